@@ -1,0 +1,16 @@
+# The offline tool: seamless-bake and the VAP solver. OpenCV, tinyobjloader, CLI11 and nlohmann-json
+# are used here and nowhere else.
+find_package(SeamlessOpenCV REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+# The solver and its I/O as a library, so that the tests and the CLI share it.
+add_library(seamless_bake_core STATIC
+  src/io/seam_writer.cpp
+)
+target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(seamless_bake_core PUBLIC seamless::runtime SeamlessOpenCV::OpenCV
+  tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")

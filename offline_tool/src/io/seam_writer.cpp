@@ -1,0 +1,146 @@
+// seam_writer.cpp: the .seam encoder; the layout is docs/format.md, the constants runtime's seam_format.h.
+#include "io/seam_writer.h"
+
+#include "seamless/seam_format.h"
+#include "seamless/seamless.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace seamless::bake {
+namespace {
+
+class ByteWriter {
+public:
+    void u16(uint16_t v) { raw(&v, 2); }
+    void u32(uint32_t v) { raw(&v, 4); }
+    void u64(uint64_t v) { raw(&v, 8); }
+    void f32(float v) { raw(&v, 4); }
+    void f64(double v) { raw(&v, 8); }
+    void raw(const void* p, size_t n) {
+        const auto* b = static_cast<const uint8_t*>(p);
+        bytes_.insert(bytes_.end(), b, b + n);
+    }
+    void name(const std::string& s) {
+        char field[SEAM_NAME_FIELD_SIZE] = {};
+        std::memcpy(field, s.data(), std::min(s.size(), sizeof field));
+        raw(field, sizeof field);
+    }
+    void pad4() {
+        while (bytes_.size() % 4) bytes_.push_back(0);
+    }
+    std::vector<uint8_t>& bytes() { return bytes_; }
+
+private:
+    std::vector<uint8_t> bytes_;
+};
+
+struct SectionWriter {
+    ByteWriter& out;
+    uint32_t count = 0;
+
+    template <typename Fill>
+    void section(uint32_t tag, Fill fill) {
+        out.u32(tag);
+        const size_t size_at = out.bytes().size();
+        out.u32(0);
+        const size_t start = out.bytes().size();
+        fill(out);
+        const size_t size = out.bytes().size() - start;
+        if (size > UINT32_MAX) throw std::length_error("a .seam section exceeds 4 GiB");
+        const uint32_t size32 = static_cast<uint32_t>(size);
+        std::memcpy(out.bytes().data() + size_at, &size32, 4);
+        out.pad4();
+        ++count;
+    }
+};
+
+uint16_t quantize(float v, float lo, float hi) {
+    if (!(hi > lo)) return 0;
+    const double q = std::round((static_cast<double>(v) - lo) / (static_cast<double>(hi) - lo) * 65535.0);
+    return static_cast<uint16_t>(std::clamp(q, 0.0, 65535.0));
+}
+
+}  // namespace
+
+std::vector<uint8_t> encode_seam(const SeamContents& c) {
+    const size_t m = c.assignment.size();
+    const size_t n = c.corners.size() / 2;
+    const size_t t = c.indices.size() / 3;
+    assert(c.flat.size() == m * 3 && c.target.size() == m * 3 && c.uvs.size() == m * 2);
+    assert(c.indices.size() == t * 3 && c.corners.size() == n * 2);
+    assert(c.stagger.empty() || c.stagger.size() == m);
+    if (m < 1 || m > SEAM_MAX_VERTICES || n < 1 || n > SEAM_MAX_CORNERS || t > SEAM_MAX_TRIANGLES)
+        throw std::length_error("the transition exceeds the .seam format's caps (docs/format.md)");
+
+    ByteWriter out;
+    out.raw("SEAM", 4);
+    out.u16(SEAM_FORMAT_VERSION_MAJOR);
+    out.u16(SEAM_FORMAT_VERSION_MINOR);
+    out.u32(SEAM_HEADER_SIZE);
+    out.u32(0);  // file_size, patched below
+    out.u32(static_cast<uint32_t>(m));
+    out.u32(static_cast<uint32_t>(t));
+    out.u32(static_cast<uint32_t>(n));
+    const uint32_t flags = (c.quantize ? SEAM_FLAG_QUANTIZED : 0u) | (c.image.empty() ? 0u : SEAM_FLAG_HAS_IMAGE);
+    out.u32(flags);
+    out.u32(0);  // section_count, patched below
+    out.u32(0);  // checksum, patched below
+
+    SectionWriter sections{out};
+    const auto floats = [](const std::vector<float>& v) { return [&v](ByteWriter& w) { w.raw(v.data(), v.size() * 4); }; };
+    if (c.quantize) {
+        sections.section(SEAM_TAG_QPOS, [&](ByteWriter& w) {
+            float lo[3], hi[3];
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = hi[a] = c.flat[a];
+                for (size_t i = 0; i < m; ++i) {
+                    lo[a] = std::min({lo[a], c.flat[i * 3 + a], c.target[i * 3 + a]});
+                    hi[a] = std::max({hi[a], c.flat[i * 3 + a], c.target[i * 3 + a]});
+                }
+            }
+            for (float v : lo) w.f32(v);
+            for (float v : hi) w.f32(v);
+            for (const std::vector<float>* set : {&c.flat, &c.target})
+                for (size_t i = 0; i < m * 3; ++i) w.u16(quantize((*set)[i], lo[i % 3], hi[i % 3]));
+        });
+    } else {
+        sections.section(SEAM_TAG_FLAT, floats(c.flat));
+        sections.section(SEAM_TAG_TRGT, floats(c.target));
+    }
+    sections.section(SEAM_TAG_UV00, floats(c.uvs));
+    sections.section(SEAM_TAG_TRIS, [&](ByteWriter& w) { w.raw(c.indices.data(), c.indices.size() * 4); });
+    sections.section(SEAM_TAG_ASGN, [&](ByteWriter& w) { w.raw(c.assignment.data(), c.assignment.size() * 4); });
+    sections.section(SEAM_TAG_CORN, floats(c.corners));
+    sections.section(SEAM_TAG_META, [&](ByteWriter& w) {
+        w.f64(c.objective);
+        w.f64(c.f1);
+        w.f64(c.f2);
+        w.f64(c.w1);
+        w.f64(c.w2);
+        w.u64(c.seed);
+        w.u32(c.image_width);
+        w.u32(c.image_height);
+        w.u32((c.flip_y ? SEAM_META_FLIP_Y : 0u) | (c.up_y ? SEAM_META_UP_Y : 0u));
+        w.u32(0);
+        w.name(c.algorithm);
+        w.name(c.tool_version);
+    });
+    if (!c.stagger.empty()) sections.section(SEAM_TAG_STAG, floats(c.stagger));
+    if (!c.image.empty()) sections.section(SEAM_TAG_IMAG, [&](ByteWriter& w) { w.raw(c.image.data(), c.image.size()); });
+
+    std::vector<uint8_t>& bytes = out.bytes();
+    if (bytes.size() > UINT32_MAX) throw std::length_error("the .seam file would exceed 4 GiB");
+    const uint32_t file_size = static_cast<uint32_t>(bytes.size());
+    std::memcpy(bytes.data() + SEAM_OFFSET_FILE_SIZE, &file_size, 4);
+    std::memcpy(bytes.data() + SEAM_OFFSET_SECTION_COUNT, &sections.count, 4);
+    uint32_t crc = seam_crc32(0, bytes.data(), SEAM_OFFSET_CHECKSUM);
+    crc = seam_crc32(crc, bytes.data() + SEAM_HEADER_SIZE, bytes.size() - SEAM_HEADER_SIZE);
+    std::memcpy(bytes.data() + SEAM_OFFSET_CHECKSUM, &crc, 4);
+    return std::move(bytes);
+}
+
+}  // namespace seamless::bake

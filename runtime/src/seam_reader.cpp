@@ -1,0 +1,489 @@
+// seam_reader.cpp: loads and validates .seam files (docs/format.md). Safe for untrusted input: every
+// length is compared by subtraction before it is used, every size is computed in 64 bits, every index is
+// checked, every float is checked finite. No exceptions, no RTTI, no STL containers.
+#include "seamless/seamless.h"
+#include "seamless/seam_format.h"
+#include "runtime_alloc.h"
+
+#include <cassert>
+#include <cerrno>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "seam_reader.cpp assumes a little-endian host (the format is little-endian)"
+#endif
+
+struct seam_asset {
+    seam_runtime::Allocator allocator;
+    seam_info info;
+    void* owned_bytes;       // copy of the file, or NULL when borrowed
+    float* owned_positions;  // dequantised flat + target (quantised files), or NULL
+    const float* flat;
+    const float* target;
+    const float* uvs;
+    const uint32_t* indices;
+    const uint32_t* assignment;
+    const float* corners;
+    const float* stagger;
+    const void* image;
+    size_t image_size;
+};
+
+namespace {
+
+seam_result fail(seam_diagnostic* diagnostic, seam_result result, const char* format, ...)
+    __attribute__((format(printf, 3, 4)));
+
+seam_result fail(seam_diagnostic* diagnostic, seam_result result, const char* format, ...) {
+    if (diagnostic) {
+        va_list args;
+        va_start(args, format);
+        vsnprintf(diagnostic->message, sizeof(diagnostic->message), format, args);
+        va_end(args);
+    }
+    return result;
+}
+
+uint16_t read_u16(const uint8_t* p) {
+    uint16_t v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+uint32_t read_u32(const uint8_t* p) {
+    uint32_t v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+uint64_t read_u64(const uint8_t* p) {
+    uint64_t v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+double read_f64(const uint8_t* p) {
+    double v;
+    memcpy(&v, p, sizeof v);
+    return v;
+}
+
+void tag_name(uint32_t tag, char out[5]) {
+    for (int i = 0; i < 4; ++i) {
+        char c = static_cast<char>((tag >> (8 * i)) & 0xFF);
+        out[i] = (c >= 32 && c < 127) ? c : '?';
+    }
+    out[4] = '\0';
+}
+
+struct Section {
+    const uint8_t* data;
+    uint32_t size;
+    bool present;
+};
+
+enum SectionIndex { kFlat, kTarget, kQuantized, kUv, kTriangles, kAssignment, kCorners, kMeta, kImage, kStagger, kSectionKinds };
+
+const uint32_t kKnownTags[kSectionKinds] = {SEAM_TAG_FLAT, SEAM_TAG_TRGT, SEAM_TAG_QPOS, SEAM_TAG_UV00, SEAM_TAG_TRIS,
+                                            SEAM_TAG_ASGN, SEAM_TAG_CORN, SEAM_TAG_META, SEAM_TAG_IMAG, SEAM_TAG_STAG};
+
+// Checks that a float array (read through memcpy, so any alignment) is finite and, when asked, in [lo, hi].
+bool floats_ok(const uint8_t* p, uint64_t count, bool ranged, float lo, float hi, uint64_t* bad_index) {
+    for (uint64_t i = 0; i < count; ++i) {
+        float v;
+        memcpy(&v, p + i * 4, 4);
+        if (!std::isfinite(v) || (ranged && (v < lo || v > hi))) {
+            *bad_index = i;
+            return false;
+        }
+    }
+    return true;
+}
+
+seam_result check_size(seam_diagnostic* d, const Section& s, uint64_t expected, const char* name) {
+    if (s.size != expected)
+        return fail(d, SEAM_ERROR_MALFORMED, "%s section: %u bytes, the counts demand %llu", name, s.size,
+                    static_cast<unsigned long long>(expected));
+    return SEAM_OK;
+}
+
+void copy_name(char out[17], const uint8_t* field) {
+    memcpy(out, field, SEAM_NAME_FIELD_SIZE);
+    out[16] = '\0';
+    for (int i = 0; i < 16; ++i)
+        if (out[i] != '\0' && (out[i] < 32 || out[i] > 126)) out[i] = '?';
+}
+
+// Validates the bytes and fills everything in `asset` that points into them. `bytes` is where the asset
+// will read from (the caller's buffer or the asset's copy).
+seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_diagnostic* d) {
+    if (size < SEAM_HEADER_SIZE)
+        return fail(d, SEAM_ERROR_TRUNCATED, "header: %zu bytes, a .seam header needs %d", size, SEAM_HEADER_SIZE);
+    if (memcmp(bytes, "SEAM", 4) != 0) return fail(d, SEAM_ERROR_BAD_MAGIC, "header: magic is not \"SEAM\"");
+    seam_info& info = asset->info;
+    info.version_major = read_u16(bytes + SEAM_OFFSET_VERSION_MAJOR);
+    info.version_minor = read_u16(bytes + SEAM_OFFSET_VERSION_MINOR);
+    if (info.version_major != SEAM_FORMAT_VERSION_MAJOR)
+        return fail(d, SEAM_ERROR_UNSUPPORTED_VERSION, "header: format version %u.%u, this reader reads %d.x",
+                    info.version_major, info.version_minor, SEAM_FORMAT_VERSION_MAJOR);
+    const uint32_t header_size = read_u32(bytes + SEAM_OFFSET_HEADER_SIZE);
+    if (header_size < SEAM_HEADER_SIZE || header_size % 4 != 0 || header_size > size)
+        return fail(d, SEAM_ERROR_MALFORMED, "header: header_size %u is not a multiple of 4 in [%d, %zu]",
+                    header_size, SEAM_HEADER_SIZE, size);
+    const uint32_t file_size = read_u32(bytes + SEAM_OFFSET_FILE_SIZE);
+    if (file_size > size)
+        return fail(d, SEAM_ERROR_TRUNCATED, "header: file_size is %u bytes but only %zu are present", file_size, size);
+    if (file_size < size)
+        return fail(d, SEAM_ERROR_MALFORMED, "header: file_size is %u bytes but %zu are present (trailing bytes)",
+                    file_size, size);
+    const uint32_t m = read_u32(bytes + SEAM_OFFSET_VERTEX_COUNT);
+    const uint32_t t = read_u32(bytes + SEAM_OFFSET_TRIANGLE_COUNT);
+    const uint32_t n = read_u32(bytes + SEAM_OFFSET_CORNER_COUNT);
+    const uint32_t flags = read_u32(bytes + SEAM_OFFSET_FLAGS);
+    const uint32_t section_count = read_u32(bytes + SEAM_OFFSET_SECTION_COUNT);
+    if (m < 1 || m > SEAM_MAX_VERTICES)
+        return fail(d, SEAM_ERROR_LIMIT, "header: vertex_count %u is outside [1, %u]", m, SEAM_MAX_VERTICES);
+    if (t > SEAM_MAX_TRIANGLES)
+        return fail(d, SEAM_ERROR_LIMIT, "header: triangle_count %u exceeds %u", t, SEAM_MAX_TRIANGLES);
+    if (n < 1 || n > SEAM_MAX_CORNERS)
+        return fail(d, SEAM_ERROR_LIMIT, "header: corner_count %u is outside [1, %u]", n, SEAM_MAX_CORNERS);
+    if (section_count > SEAM_MAX_SECTIONS)
+        return fail(d, SEAM_ERROR_LIMIT, "header: section_count %u exceeds %u", section_count, SEAM_MAX_SECTIONS);
+    if (flags & ~static_cast<uint32_t>(SEAM_KNOWN_FLAGS))
+        return fail(d, SEAM_ERROR_MALFORMED, "header: unknown flag bits 0x%x", flags & ~static_cast<uint32_t>(SEAM_KNOWN_FLAGS));
+
+    uint32_t crc = seam_crc32(0, bytes, SEAM_OFFSET_CHECKSUM);
+    crc = seam_crc32(crc, bytes + SEAM_HEADER_SIZE, size - SEAM_HEADER_SIZE);
+    const uint32_t stored_crc = read_u32(bytes + SEAM_OFFSET_CHECKSUM);
+    if (crc != stored_crc)
+        return fail(d, SEAM_ERROR_CHECKSUM, "header: checksum 0x%08x, the bytes give 0x%08x", stored_crc, crc);
+
+    Section sections[kSectionKinds];
+    memset(sections, 0, sizeof sections);
+    size_t offset = header_size;
+    for (uint32_t s = 0; s < section_count; ++s) {
+        if (size - offset < SEAM_SECTION_HEADER_SIZE)
+            return fail(d, SEAM_ERROR_TRUNCATED, "section %u: header at offset %zu runs past the end", s, offset);
+        const uint32_t tag = read_u32(bytes + offset);
+        const uint32_t payload = read_u32(bytes + offset + 4);
+        char name[5];
+        tag_name(tag, name);
+        offset += SEAM_SECTION_HEADER_SIZE;
+        const uint64_t padded = (static_cast<uint64_t>(payload) + 3u) & ~static_cast<uint64_t>(3u);
+        if (padded > size - offset)
+            return fail(d, SEAM_ERROR_TRUNCATED, "%s section: %u bytes at offset %zu run past the end", name, payload,
+                        offset);
+        for (int k = 0; k < kSectionKinds; ++k) {
+            if (kKnownTags[k] != tag) continue;
+            if (sections[k].present) return fail(d, SEAM_ERROR_MALFORMED, "%s section: appears twice", name);
+            sections[k].present = true;
+            sections[k].data = bytes + offset;
+            sections[k].size = payload;
+        }
+        offset += static_cast<size_t>(padded);
+    }
+    if (offset != size)
+        return fail(d, SEAM_ERROR_MALFORMED, "sections end at offset %zu but the file has %zu bytes", offset, size);
+
+    const bool quantized = (flags & SEAM_FLAG_QUANTIZED) != 0;
+    const bool has_image = (flags & SEAM_FLAG_HAS_IMAGE) != 0;
+    struct Required {
+        int index;
+        const char* name;
+    };
+    const Required required[] = {{kUv, "UV00"}, {kTriangles, "TRIS"}, {kAssignment, "ASGN"}, {kCorners, "CORN"}, {kMeta, "META"}};
+    for (const Required& r : required)
+        if (!sections[r.index].present)
+            return fail(d, SEAM_ERROR_MISSING_SECTION, "%s section: required but absent", r.name);
+    if (quantized) {
+        if (!sections[kQuantized].present)
+            return fail(d, SEAM_ERROR_MISSING_SECTION, "QPOS section: the quantised flag is set but it is absent");
+        if (sections[kFlat].present || sections[kTarget].present)
+            return fail(d, SEAM_ERROR_MALFORMED, "FLAT/TRGT sections: present in a quantised file");
+    } else {
+        if (!sections[kFlat].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "FLAT section: required but absent");
+        if (!sections[kTarget].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "TRGT section: required but absent");
+        if (sections[kQuantized].present)
+            return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: present but the quantised flag is not set");
+    }
+    if (has_image != sections[kImage].present)
+        return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: %s but the image flag is %s",
+                    sections[kImage].present ? "present" : "absent", has_image ? "set" : "clear");
+
+    const uint64_t m64 = m, t64 = t, n64 = n;
+    seam_result r;
+    if (quantized) {
+        if ((r = check_size(d, sections[kQuantized], 24 + m64 * 12, "QPOS")) != SEAM_OK) return r;
+    } else {
+        if ((r = check_size(d, sections[kFlat], m64 * 12, "FLAT")) != SEAM_OK) return r;
+        if ((r = check_size(d, sections[kTarget], m64 * 12, "TRGT")) != SEAM_OK) return r;
+    }
+    if ((r = check_size(d, sections[kUv], m64 * 8, "UV00")) != SEAM_OK) return r;
+    if ((r = check_size(d, sections[kTriangles], t64 * 12, "TRIS")) != SEAM_OK) return r;
+    if ((r = check_size(d, sections[kAssignment], m64 * 4, "ASGN")) != SEAM_OK) return r;
+    if ((r = check_size(d, sections[kCorners], n64 * 8, "CORN")) != SEAM_OK) return r;
+    if (sections[kStagger].present && (r = check_size(d, sections[kStagger], m64 * 4, "STAG")) != SEAM_OK) return r;
+    if (sections[kMeta].size < SEAM_META_SIZE)
+        return fail(d, SEAM_ERROR_MALFORMED, "META section: %u bytes, at least %d needed", sections[kMeta].size,
+                    SEAM_META_SIZE);
+    if (has_image && sections[kImage].size == 0) return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: empty");
+
+    const uint8_t* tris = sections[kTriangles].data;
+    for (uint64_t i = 0; i < t64 * 3; ++i) {
+        const uint32_t index = read_u32(tris + i * 4);
+        if (index >= m)
+            return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "TRIS section: triangle %llu uses vertex %u, vertex_count is %u",
+                        static_cast<unsigned long long>(i / 3), index, m);
+    }
+    const uint8_t* asgn = sections[kAssignment].data;
+    for (uint64_t i = 0; i < m64; ++i) {
+        const uint32_t corner = read_u32(asgn + i * 4);
+        if (corner >= n)
+            return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "ASGN section: vertex %llu uses corner %u, corner_count is %u",
+                        static_cast<unsigned long long>(i), corner, n);
+    }
+    uint64_t bad = 0;
+    if (!quantized) {
+        if (!floats_ok(sections[kFlat].data, m64 * 3, false, 0, 0, &bad))
+            return fail(d, SEAM_ERROR_MALFORMED, "FLAT section: coordinate %llu is not finite", static_cast<unsigned long long>(bad));
+        if (!floats_ok(sections[kTarget].data, m64 * 3, false, 0, 0, &bad))
+            return fail(d, SEAM_ERROR_MALFORMED, "TRGT section: coordinate %llu is not finite", static_cast<unsigned long long>(bad));
+    } else {
+        const uint8_t* q = sections[kQuantized].data;
+        if (!floats_ok(q, 6, false, 0, 0, &bad))
+            return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: box value %llu is not finite", static_cast<unsigned long long>(bad));
+        float box[6];
+        memcpy(box, q, sizeof box);
+        for (int a = 0; a < 3; ++a)
+            if (!(box[3 + a] >= box[a]))
+                return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: box max < min on axis %d", a);
+    }
+    if (!floats_ok(sections[kUv].data, m64 * 2, true, 0.0f, 1.0f, &bad))
+        return fail(d, SEAM_ERROR_MALFORMED, "UV00 section: value %llu is not in [0, 1]", static_cast<unsigned long long>(bad));
+    if (!floats_ok(sections[kCorners].data, n64 * 2, false, 0, 0, &bad))
+        return fail(d, SEAM_ERROR_MALFORMED, "CORN section: value %llu is not finite", static_cast<unsigned long long>(bad));
+    if (sections[kStagger].present && !floats_ok(sections[kStagger].data, m64, true, 0.0f, 1.0f, &bad))
+        return fail(d, SEAM_ERROR_MALFORMED, "STAG section: key %llu is not in [0, 1]", static_cast<unsigned long long>(bad));
+
+    const uint8_t* meta = sections[kMeta].data;
+    info.objective = read_f64(meta + 0);
+    info.f1 = read_f64(meta + 8);
+    info.f2 = read_f64(meta + 16);
+    info.w1 = read_f64(meta + 24);
+    info.w2 = read_f64(meta + 32);
+    info.seed = read_u64(meta + 40);
+    info.image_width = read_u32(meta + 48);
+    info.image_height = read_u32(meta + 52);
+    const uint32_t options = read_u32(meta + 56);
+    info.flip_y = (options & SEAM_META_FLIP_Y) != 0;
+    info.up_y = (options & SEAM_META_UP_Y) != 0;
+    copy_name(info.algorithm, meta + 64);
+    copy_name(info.tool_version, meta + 80);
+    if (info.image_width < 1 || info.image_height < 1)
+        return fail(d, SEAM_ERROR_MALFORMED, "META section: image size %ux%u", info.image_width, info.image_height);
+
+    info.vertex_count = m;
+    info.triangle_count = t;
+    info.corner_count = n;
+    info.quantized = quantized;
+    info.has_image = has_image;
+    info.has_stagger = sections[kStagger].present;
+
+    asset->uvs = reinterpret_cast<const float*>(sections[kUv].data);
+    asset->indices = reinterpret_cast<const uint32_t*>(sections[kTriangles].data);
+    asset->assignment = reinterpret_cast<const uint32_t*>(sections[kAssignment].data);
+    asset->corners = reinterpret_cast<const float*>(sections[kCorners].data);
+    asset->stagger = sections[kStagger].present ? reinterpret_cast<const float*>(sections[kStagger].data) : nullptr;
+    asset->image = has_image ? sections[kImage].data : nullptr;
+    asset->image_size = has_image ? sections[kImage].size : 0;
+    if (!quantized) {
+        asset->flat = reinterpret_cast<const float*>(sections[kFlat].data);
+        asset->target = reinterpret_cast<const float*>(sections[kTarget].data);
+    } else {
+        // m <= 2^24, so 6 * m * sizeof(float) fits easily in size_t.
+        float* positions = static_cast<float*>(asset->allocator.allocate(static_cast<size_t>(m64 * 6 * sizeof(float))));
+        if (!positions) return fail(d, SEAM_ERROR_OUT_OF_MEMORY, "QPOS section: cannot allocate %u positions", m);
+        asset->owned_positions = positions;
+        const uint8_t* q = sections[kQuantized].data;
+        float box[6];
+        memcpy(box, q, sizeof box);
+        const uint8_t* codes = q + 24;
+        for (uint64_t i = 0; i < m64 * 6; ++i) {
+            const int axis = static_cast<int>(i % 3);
+            const float scale = (box[3 + axis] - box[axis]) / 65535.0f;
+            positions[i] = box[axis] + static_cast<float>(read_u16(codes + i * 2)) * scale;
+        }
+        asset->flat = positions;
+        asset->target = positions + m64 * 3;
+    }
+    for (int a = 0; a < 3; ++a) {
+        info.bounds_min[a] = asset->flat[a];
+        info.bounds_max[a] = asset->flat[a];
+    }
+    for (uint64_t i = 0; i < m64; ++i) {
+        for (int a = 0; a < 3; ++a) {
+            const float f = asset->flat[i * 3 + a], g = asset->target[i * 3 + a];
+            info.bounds_min[a] = fminf(info.bounds_min[a], fminf(f, g));
+            info.bounds_max[a] = fmaxf(info.bounds_max[a], fmaxf(f, g));
+        }
+    }
+    return SEAM_OK;
+}
+
+// The reflected CRC-32 table of polynomial 0xEDB88320, built at compile time.
+struct Crc32Table {
+    uint32_t entries[256];
+    constexpr Crc32Table() : entries() {
+        for (uint32_t i = 0; i < 256; ++i) {
+            uint32_t c = i;
+            for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+            entries[i] = c;
+        }
+    }
+};
+
+}  // namespace
+
+extern "C" {
+
+const char* seam_result_string(seam_result result) {
+    switch (result) {
+        case SEAM_OK: return "ok";
+        case SEAM_ERROR_INVALID_ARGUMENT: return "invalid argument";
+        case SEAM_ERROR_IO: return "i/o error";
+        case SEAM_ERROR_OUT_OF_MEMORY: return "out of memory";
+        case SEAM_ERROR_TRUNCATED: return "truncated";
+        case SEAM_ERROR_BAD_MAGIC: return "not a .seam file";
+        case SEAM_ERROR_UNSUPPORTED_VERSION: return "unsupported version";
+        case SEAM_ERROR_MALFORMED: return "malformed";
+        case SEAM_ERROR_CHECKSUM: return "checksum mismatch";
+        case SEAM_ERROR_LIMIT: return "limit exceeded";
+        case SEAM_ERROR_MISSING_SECTION: return "missing section";
+        case SEAM_ERROR_INDEX_OUT_OF_RANGE: return "index out of range";
+        case SEAM_ERROR_IMAGE: return "image decode failed";
+        case SEAM_ERROR_GL: return "GL error";
+    }
+    return "unknown result";
+}
+
+seam_result seam_asset_load_memory(const void* data, size_t size, const seam_load_options* options, seam_asset** out,
+                                   seam_diagnostic* diagnostic) {
+    assert(data && out);
+    *out = nullptr;
+    if (diagnostic) diagnostic->message[0] = '\0';
+    const seam_load_options defaults = {nullptr, 0};
+    if (!options) options = &defaults;
+    const seam_runtime::Allocator allocator = seam_runtime::Allocator::from(options->allocator);
+
+    seam_asset* asset = static_cast<seam_asset*>(allocator.allocate(sizeof(seam_asset)));
+    if (!asset) return fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "cannot allocate the asset");
+    memset(asset, 0, sizeof *asset);
+    asset->allocator = allocator;
+
+    const bool aligned = (reinterpret_cast<uintptr_t>(data) % 4) == 0;
+    const uint8_t* bytes = static_cast<const uint8_t*>(data);
+    bool borrow = (options->flags & SEAM_LOAD_BORROW) && aligned;
+    if (borrow && size >= SEAM_HEADER_SIZE && (read_u32(bytes + SEAM_OFFSET_FLAGS) & SEAM_FLAG_QUANTIZED))
+        borrow = false;  // quantised positions are decoded anyway; the rest must then be copied to stay aligned
+    if (!borrow && size > 0) {
+        void* copy = allocator.allocate(size);
+        if (!copy) {
+            allocator.release(asset);
+            return fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "cannot allocate %zu bytes for the file", size);
+        }
+        memcpy(copy, data, size);
+        asset->owned_bytes = copy;
+        bytes = static_cast<const uint8_t*>(copy);
+    }
+    const seam_result result = parse(bytes, size, asset, diagnostic);
+    if (result != SEAM_OK) {
+        seam_asset_free(asset);
+        return result;
+    }
+    asset->info.borrowed = borrow;
+    *out = asset;
+    return SEAM_OK;
+}
+
+seam_result seam_asset_load_file(const char* path, const seam_load_options* options, seam_asset** out,
+                                 seam_diagnostic* diagnostic) {
+    assert(path && out);
+    *out = nullptr;
+    FILE* file = fopen(path, "rb");
+    if (!file) return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot open: %s", path, strerror(errno));
+    const seam_load_options defaults = {nullptr, 0};
+    const seam_runtime::Allocator allocator = seam_runtime::Allocator::from((options ? options : &defaults)->allocator);
+    long length = -1;
+    if (fseek(file, 0, SEEK_END) == 0) length = ftell(file);
+    if (length < 0 || fseek(file, 0, SEEK_SET) != 0) {
+        fclose(file);
+        return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot determine the file size", path);
+    }
+    if (length == 0) {
+        fclose(file);
+        return fail(diagnostic, SEAM_ERROR_TRUNCATED, "%s: the file is empty", path);
+    }
+    void* buffer = allocator.allocate(static_cast<size_t>(length));
+    if (!buffer) {
+        fclose(file);
+        return fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "%s: cannot allocate %ld bytes", path, length);
+    }
+    const size_t got = fread(buffer, 1, static_cast<size_t>(length), file);
+    fclose(file);
+    if (got != static_cast<size_t>(length)) {
+        allocator.release(buffer);
+        return fail(diagnostic, SEAM_ERROR_IO, "%s: read %zu of %ld bytes", path, got, length);
+    }
+    seam_load_options borrowed = options ? *options : defaults;
+    borrowed.flags |= SEAM_LOAD_BORROW;  // the buffer below is handed over to the asset, no second copy
+    seam_diagnostic inner;
+    const seam_result result = seam_asset_load_memory(buffer, got, &borrowed, out, &inner);
+    if (result != SEAM_OK) {
+        allocator.release(buffer);
+        return fail(diagnostic, result, "%s: %s", path, inner.message);
+    }
+    if ((*out)->owned_bytes) {
+        allocator.release(buffer);  // it was copied (quantised file)
+    } else {
+        (*out)->owned_bytes = buffer;  // adopt the read buffer
+        (*out)->info.borrowed = 0;
+    }
+    return SEAM_OK;
+}
+
+void seam_asset_free(seam_asset* asset) {
+    if (!asset) return;
+    const seam_runtime::Allocator allocator = asset->allocator;
+    if (asset->owned_positions) allocator.release(asset->owned_positions);
+    if (asset->owned_bytes) allocator.release(asset->owned_bytes);
+    allocator.release(asset);
+}
+
+void seam_asset_get_info(const seam_asset* asset, seam_info* out) {
+    assert(asset && out);
+    *out = asset->info;
+}
+
+const float* seam_asset_flat_positions(const seam_asset* asset) { assert(asset); return asset->flat; }
+const float* seam_asset_target_positions(const seam_asset* asset) { assert(asset); return asset->target; }
+const float* seam_asset_uvs(const seam_asset* asset) { assert(asset); return asset->uvs; }
+const uint32_t* seam_asset_indices(const seam_asset* asset) { assert(asset); return asset->indices; }
+const uint32_t* seam_asset_assignment(const seam_asset* asset) { assert(asset); return asset->assignment; }
+const float* seam_asset_corners(const seam_asset* asset) { assert(asset); return asset->corners; }
+const float* seam_asset_stagger_keys(const seam_asset* asset) { assert(asset); return asset->stagger; }
+
+const void* seam_asset_image(const seam_asset* asset, size_t* size) {
+    assert(asset);
+    if (size) *size = asset->image_size;
+    return asset->image;
+}
+
+uint32_t seam_crc32(uint32_t crc, const void* data, size_t size) {
+    static constexpr Crc32Table kTable{};
+    const uint8_t* p = static_cast<const uint8_t*>(data);
+    crc = ~crc;
+    for (size_t i = 0; i < size; ++i) crc = kTable.entries[(crc ^ p[i]) & 0xFF] ^ (crc >> 8);
+    return ~crc;
+}
+
+}  // extern "C"
