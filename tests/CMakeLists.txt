@@ -1,7 +1,9 @@
+# Every suite is a GoogleTest executable under ctest. Each subfolder proves one part against its spec.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Format and reader tests (docs/format.md).
-add_executable(seam_format_tests format/seam_reader_test.cpp)
-target_link_libraries(seam_format_tests PRIVATE seamless_bake_core seamless::runtime GTest::gtest_main)
-gtest_discover_tests(seam_format_tests DISCOVERY_TIMEOUT 60)
+foreach(suite format solver bake runtime render fuzz)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
+    add_subdirectory(${suite})
+  endif()
+endforeach()
