@@ -8,6 +8,7 @@ find_package(Threads REQUIRED)
 
 # The solver and its I/O as a library, so that the tests and the CLI share it.
 add_library(seamless_bake_core STATIC
+  src/io/obj_mesh.cpp
   src/io/seam_writer.cpp
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

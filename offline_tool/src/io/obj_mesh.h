@@ -1,0 +1,22 @@
+// obj_mesh.h: Wavefront OBJ input through tinyobjloader.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace seamless::bake {
+
+struct Mesh {
+    std::vector<double> positions;  // the OBJ's `v` records in file order, x y z each (what vap.md calls V)
+    std::vector<uint32_t> indices;  // faces triangulated, 3 per triangle, 0-based, each < vertex_count()
+    size_t vertex_count() const { return positions.size() / 3; }
+    size_t triangle_count() const { return indices.size() / 3; }
+};
+
+// Loads `path`. Throws InputError (naming the path) for a missing or unreadable file, a parse error, no
+// vertices, a non-finite coordinate, a face index outside the vertex list, or more vertices than a .seam
+// file holds.
+Mesh load_obj_mesh(const std::string& path);
+
+}  // namespace seamless::bake
