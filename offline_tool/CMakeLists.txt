@@ -8,10 +8,27 @@ find_package(Threads REQUIRED)
 
 # The solver and its I/O as a library, so that the tests and the CLI share it.
 add_library(seamless_bake_core STATIC
+  src/bake/bake.cpp
+  src/io/atomic_file.cpp
+  src/io/image_corners.cpp
   src/io/obj_mesh.cpp
+  src/io/report.cpp
   src/io/seam_writer.cpp
+  src/vap/instance.cpp
+  src/vap/objective.cpp
+  src/vap/evaluator.cpp
+  src/vap/gain_table.cpp
+  src/vap/thread_pool.cpp
+  src/vap/search.cpp
+  src/vap/greedy.cpp
+  src/vap/local_search.cpp
+  src/vap/simulated_annealing.cpp
+  src/vap/iterated_local_search.cpp
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(seamless_bake_core PUBLIC seamless::runtime SeamlessOpenCV::OpenCV
   tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
+
+add_executable(seamless-bake src/cli/bake_main.cpp)
+target_link_libraries(seamless-bake PRIVATE seamless_bake_core CLI11::CLI11)

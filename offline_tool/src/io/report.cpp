@@ -1,0 +1,58 @@
+// report.cpp: the report as nlohmann-json; doubles are written with 17 significant digits (exact).
+#include "io/report.h"
+
+#include <nlohmann/json.hpp>
+
+namespace seamless::bake {
+
+std::string report_json(const BakeOptions& options, const vap::Instance& instance, const BakeOutcome& outcome) {
+    using nlohmann::json;
+    json report;
+    report["tool"] = {{"name", "seamless-bake"}, {"version", SEAMLESS_VERSION}};
+    report["inputs"] = {{"image", options.image_path},
+                        {"mesh", options.mesh_path},
+                        {"corners_file", options.corners_path.empty() ? json(nullptr) : json(options.corners_path)},
+                        {"image_width", outcome.image_width},
+                        {"image_height", outcome.image_height},
+                        {"vertex_count", outcome.vertex_count},
+                        {"triangle_count", outcome.triangle_count},
+                        {"corner_count", outcome.corner_count}};
+    json detector = {{"method", !options.corners_path.empty() ? "file" : options.corners.harris ? "harris" : "shi-tomasi"},
+                     {"max_corners", options.corners.max_corners},
+                     {"quality", options.corners.quality},
+                     {"min_distance", options.corners.min_distance}};
+    report["options"] = {{"w1", instance.w1()},
+                         {"w2", instance.w2()},
+                         {"flip_y", options.instance.flip_y},
+                         {"up", options.instance.up == vap::UpAxis::Y ? "y" : "z"},
+                         {"seed", options.seed},
+                         {"eval", options.evaluator == vap::EvaluatorKind::Full ? "full" : "incremental"},
+                         {"time_limit", options.time_limit_seconds},
+                         {"max_iterations", options.iteration_limit},
+                         {"detector", detector},
+                         {"sa", {{"t0", options.annealing.t0}, {"tf", options.annealing.tf}, {"steps", options.annealing.steps}}},
+                         {"ils", {{"patience", options.ils.patience}}}};
+    json corners = json::array();
+    for (int c = 0; c < instance.corner_count(); ++c) corners.push_back({instance.corner_x(c), instance.corner_y(c)});
+    report["corners"] = corners;
+    json results = json::array();
+    for (const vap::SearchResult& r : outcome.results) {
+        results.push_back({{"algorithm", r.algorithm},
+                           {"objective", r.value.f},
+                           {"f1", r.value.f1},
+                           {"f2", r.value.f2},
+                           {"seconds", r.seconds},
+                           {"iterations", r.iterations},
+                           {"moves_evaluated", r.moves_evaluated},
+                           {"stop_reason", vap::stop_reason_name(r.stop_reason)},
+                           {"assignment", r.assignment}});
+    }
+    report["results"] = results;
+    const vap::SearchResult& best = outcome.results[outcome.best];
+    report["best"] = {{"algorithm", best.algorithm}, {"objective", best.value.f}, {"index", outcome.best}};
+    report["output"] = options.output_path;
+    report["interrupted"] = outcome.interrupted;
+    return report.dump(2) + "\n";
+}
+
+}  // namespace seamless::bake

@@ -1,0 +1,73 @@
+// evaluator.h: how a search prices its moves. A move sets one vertex's corner (the neighbourhood N(A) of
+// vap.md eq. 4.5). Three evaluators give the same numbers at different costs:
+//   Full       every proposal by full re-evaluation, O(m^2): the oracle and the --eval full baseline;
+//   Direct     a proposal's delta in O(m), an accepted move in O(m);
+//   GainTable  D[i][c] = sum_{j != i} h(a(c, A_j), b_ij) kept up to date: a proposal in O(1), a
+//              best-improvement scan in O(m n), an accepted move in O(m n), building it O(m^2 n).
+// f2's normaliser R (eq. 4.3) depends on which corners are used; UsedCornerRadius keeps it in O(n) per move.
+#pragma once
+
+#include "vap/instance.h"
+#include "vap/objective.h"
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+namespace seamless::vap {
+
+class ThreadPool;
+
+enum class EvaluatorKind { Full, Direct, GainTable };
+
+struct Move {
+    int vertex = -1;
+    int corner = -1;
+    double delta = std::numeric_limits<double>::infinity();
+};
+
+// A move must lower f by more than this to count as an improvement (guards against float noise).
+constexpr double kMinImprovement = 1e-12;
+
+class Evaluator {
+public:
+    virtual ~Evaluator() = default;
+    // f(A') - f(A) where A' moves `vertex` to `corner`; `corner` must differ from the vertex's current one.
+    virtual double delta(int vertex, int corner) = 0;
+    virtual void apply(int vertex, int corner) = 0;
+    // The best move of the whole neighbourhood (ties: lowest vertex, then lowest corner).
+    virtual Move best_move();
+
+    double objective() const;  // f of the current assignment
+    const Assignment& assignment() const { return assignment_; }
+    const Instance& instance() const { return instance_; }
+    uint64_t moves_evaluated() const { return moves_evaluated_; }
+
+protected:
+    Evaluator(const Instance& instance, Assignment start);
+    // The f2 part of f after moving vertex i from corner p to q (p may equal q: no move).
+    double snap_part_after(int i, int p, int q) const;
+    double snap_part() const;
+    // Bookkeeping shared by every evaluator once a move is accepted; delta_f1 is the change of eq. 4.1.
+    void commit(int vertex, int corner, double delta_f1);
+
+    const Instance& instance_;
+    Assignment assignment_;
+    double f1_ = 0;          // eq. 4.1 sum of the current assignment
+    double snap_sum_ = 0;    // sum_i |v_i - g(c_{A_i})|^2
+    uint64_t moves_evaluated_ = 0;
+
+private:
+    // R's bookkeeping: corners sorted by radius, largest first, and how many vertices use each.
+    std::vector<int> by_radius_;
+    std::vector<int> use_count_;
+    int largest_used_ = -1, second_used_ = -1;  // positions in by_radius_
+    void find_largest_used();
+    double radius() const;
+    double radius_without(int p) const;  // R if vertex leaving corner p were the last to use it
+};
+
+std::unique_ptr<Evaluator> make_evaluator(EvaluatorKind kind, const Instance& instance, Assignment start,
+                                          ThreadPool* pool);
+
+}  // namespace seamless::vap

@@ -1,0 +1,30 @@
+// greedy.cpp: the initial solution of vap.md section 4.4.
+#include "vap/algorithms.h"
+
+#include <chrono>
+
+namespace seamless::vap {
+
+Assignment greedy_assignment(const Instance& instance) {
+    Assignment assignment(instance.vertex_count());
+    for (int i = 0; i < instance.vertex_count(); ++i) {
+        int best = 0;
+        for (int c = 1; c < instance.corner_count(); ++c)
+            if (instance.snap_distance(i, c) < instance.snap_distance(i, best)) best = c;
+        assignment[i] = best;
+    }
+    return assignment;
+}
+
+SearchResult run_greedy(const Instance& instance) {
+    const auto start = std::chrono::steady_clock::now();
+    SearchResult result;
+    result.algorithm = "greedy";
+    result.assignment = greedy_assignment(instance);
+    result.value = evaluate(instance, result.assignment);
+    result.stop_reason = StopReason::Constructed;
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace seamless::vap

@@ -1,0 +1,87 @@
+// instance.cpp: precomputes everything of vap.md that does not depend on the assignment.
+#include "vap/instance.h"
+
+#include <algorithm>
+
+namespace seamless::vap {
+
+Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& mesh_positions,
+                   const InstanceOptions& options)
+    : options_(options), corners_(std::move(corners_xy)) {
+    if (!(options.w1 >= 0.0 && options.w1 <= 1.0)) throw std::invalid_argument("w1 must lie in [0, 1]");
+    if (corners_.size() < 2 || corners_.size() % 2) throw std::invalid_argument("corners must be (x, y) pairs");
+    if (mesh_positions.size() < 3 || mesh_positions.size() % 3) throw std::invalid_argument("vertices must be (x, y, z)");
+    n_ = static_cast<int>(corners_.size() / 2);
+    m_ = static_cast<int>(mesh_positions.size() / 3);
+
+    // View coordinates: +Z (x, y, z) or Y-up (x, -z, y), vap.md "Inputs".
+    vx_.resize(m_);
+    vy_.resize(m_);
+    vz_.resize(m_);
+    for (int i = 0; i < m_; ++i) {
+        const double x = mesh_positions[3 * i], y = mesh_positions[3 * i + 1], z = mesh_positions[3 * i + 2];
+        vx_[i] = x;
+        vy_[i] = options.up == UpAxis::Z ? y : -z;
+        vz_[i] = options.up == UpAxis::Z ? z : y;
+    }
+
+    // Dc and Dv: the largest squared pairwise distances.
+    for (int p = 0; p < n_; ++p)
+        for (int q = p + 1; q < n_; ++q) {
+            const double dx = corner_x(p) - corner_x(q), dy = corner_y(p) - corner_y(q);
+            dc_ = std::max(dc_, dx * dx + dy * dy);
+        }
+    if (dc_ == 0.0)
+        throw DegenerateInstance(DegenerateInstance::Part::Corners,
+                                 "fewer than 2 distinct corners: the corner distances (Dc) are all 0");
+    for (int i = 0; i < m_; ++i)
+        for (int j = i + 1; j < m_; ++j) {
+            const double dx = vx_[i] - vx_[j], dy = vy_[i] - vy_[j], dz = vz_[i] - vz_[j];
+            dv_ = std::max(dv_, dx * dx + dy * dy + dz * dz);
+        }
+    if (dv_ == 0.0 && m_ > 1)
+        throw DegenerateInstance(DegenerateInstance::Part::Mesh, "all mesh vertices coincide: Dv is 0");
+    inv_dv_ = dv_ > 0 ? 1.0 / dv_ : 0.0;
+
+    corner_pairs_.resize(static_cast<size_t>(n_) * n_);
+    for (int p = 0; p < n_; ++p)
+        for (int q = 0; q < n_; ++q) {
+            const double dx = corner_x(p) - corner_x(q), dy = corner_y(p) - corner_y(q);
+            corner_pairs_[static_cast<size_t>(p) * n_ + q] = (dx * dx + dy * dy) / dc_;
+        }
+
+    // g (eq. 4.2): the corners' box onto the mesh's x-y box, at the mesh's lowest depth.
+    double ax = corner_x(0), ay = corner_y(0), dx = ax, dy = ay;
+    for (int c = 1; c < n_; ++c) {
+        ax = std::min(ax, corner_x(c));
+        dx = std::max(dx, corner_x(c));
+        ay = std::min(ay, corner_y(c));
+        dy = std::max(dy, corner_y(c));
+    }
+    const double mx0 = *std::min_element(vx_.begin(), vx_.end()), mx1 = *std::max_element(vx_.begin(), vx_.end());
+    const double my0 = *std::min_element(vy_.begin(), vy_.end()), my1 = *std::max_element(vy_.begin(), vy_.end());
+    const double min_depth = *std::min_element(vz_.begin(), vz_.end());
+    gx_.resize(n_);
+    gy_.resize(n_);
+    gz_.assign(n_, min_depth);
+    for (int c = 0; c < n_; ++c) {
+        // A degenerate box on either side maps that coordinate to the middle of the other box.
+        gx_[c] = (dx > ax && mx1 > mx0) ? mx0 + (corner_x(c) - ax) / (dx - ax) * (mx1 - mx0) : 0.5 * (mx0 + mx1);
+        const double fy = options.flip_y ? (dy - corner_y(c)) : (corner_y(c) - ay);
+        gy_[c] = (dy > ay && my1 > my0) ? my0 + fy / (dy - ay) * (my1 - my0) : 0.5 * (my0 + my1);
+    }
+
+    corner_radius_.assign(n_, 0.0);
+    for (int c = 0; c < n_; ++c)
+        for (int l = 0; l < m_; ++l) corner_radius_[c] = std::max(corner_radius_[c], snap_distance(l, c));
+
+    pair_weight_ = m_ > 1 ? 2.0 * options.w1 / (static_cast<double>(m_) * (m_ - 1)) : 0.0;
+    snap_weight_ = (1.0 - options.w1) / m_;
+}
+
+Vec3 Instance::mapped_corner_mesh(int c) const {
+    if (options_.up == UpAxis::Z) return {gx_[c], gy_[c], gz_[c]};
+    return {gx_[c], gz_[c], -gy_[c]};  // view (x, -z, y) back to mesh (x, y, z)
+}
+
+}  // namespace seamless::vap

@@ -1,0 +1,53 @@
+// iterated_local_search.cpp: ILS (vap.md section 4.5): descend, then {perturb with 10 + m/100 random moves;
+// descend; keep the result if it beats the best, else go back to the best} until `patience` rounds in a
+// row bring no improvement.
+#include "vap/algorithms.h"
+#include "vap/local_search.h"
+#include "vap/random.h"
+
+namespace seamless::vap {
+
+SearchResult iterated_local_search(const Instance& instance, const Assignment& start, const SearchContext& context,
+                                   const IteratedLocalSearchOptions& options) {
+    SearchClock clock(context.limits);
+    auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
+    Random random(context.seed);
+    const int m = instance.vertex_count(), n = instance.corner_count();
+    const int kick = 10 + m / 100;
+
+    uint64_t steps = 0, rounds = 0;
+    StopReason reason = descend_best(*evaluator, clock, &steps, &rounds);
+    Assignment best = evaluator->assignment();
+    double best_f = evaluator->objective();
+    int without_improvement = 0;
+    while (reason == StopReason::LocalOptimum) {
+        if (without_improvement >= options.patience) {
+            reason = StopReason::NoImprovement;
+            break;
+        }
+        if (clock.should_stop(rounds, &reason)) break;
+        for (int k = 0; k < kick; ++k) {
+            const int i = static_cast<int>(random.below(static_cast<uint32_t>(m)));
+            int q = static_cast<int>(random.below(static_cast<uint32_t>(n - 1)));
+            if (q >= evaluator->assignment()[i]) ++q;
+            evaluator->apply(i, q);
+        }
+        reason = descend_best(*evaluator, clock, &steps, &rounds);
+        ++rounds;
+        if (evaluator->objective() < best_f - kMinImprovement) {
+            best = evaluator->assignment();
+            best_f = evaluator->objective();
+            without_improvement = 0;
+        } else {
+            ++without_improvement;
+            for (int i = 0; i < m; ++i)
+                if (evaluator->assignment()[i] != best[i]) evaluator->apply(i, best[i]);
+        }
+        clock.report(best_f);
+    }
+    SearchResult result;
+    finish_result(instance, "ils", best, clock, rounds, evaluator->moves_evaluated(), reason, &result);
+    return result;
+}
+
+}  // namespace seamless::vap

@@ -1,0 +1,74 @@
+// local_search.cpp: LS first improvement and LS best improvement (vap.md section 4.5).
+#include "vap/local_search.h"
+
+#include "vap/algorithms.h"
+
+namespace seamless::vap {
+
+void finish_result(const Instance& instance, const char* algorithm, const Assignment& assignment,
+                   const SearchClock& clock, uint64_t iterations, uint64_t moves_evaluated, StopReason reason,
+                   SearchResult* result) {
+    result->algorithm = algorithm;
+    result->assignment = assignment;
+    result->value = evaluate(instance, assignment);
+    result->seconds = clock.elapsed();
+    result->iterations = iterations;
+    result->moves_evaluated = moves_evaluated;
+    result->stop_reason = reason;
+}
+
+StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations) {
+    StopReason reason;
+    for (;;) {
+        if (clock.should_stop(*iterations, &reason)) return reason;
+        const Move move = evaluator.best_move();
+        if (!(move.delta < -kMinImprovement)) return StopReason::LocalOptimum;
+        evaluator.apply(move.vertex, move.corner);
+        ++*steps;
+        clock.report(evaluator.objective());
+    }
+}
+
+SearchResult local_search_best(const Instance& instance, const Assignment& start, const SearchContext& context) {
+    SearchClock clock(context.limits);
+    auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
+    uint64_t steps = 0;
+    const StopReason reason = descend_best(*evaluator, clock, &steps, &steps);
+    SearchResult result;
+    finish_result(instance, "ls-best", evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
+                  &result);
+    return result;
+}
+
+SearchResult local_search_first(const Instance& instance, const Assignment& start, const SearchContext& context) {
+    SearchClock clock(context.limits);
+    auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
+    const int m = instance.vertex_count(), n = instance.corner_count();
+    const uint64_t neighbourhood = static_cast<uint64_t>(m) * (n - 1);
+    const uint64_t interval = clock_interval(context.evaluator);
+    uint64_t steps = 0, since_improvement = 0, proposals = 0;
+    int vertex = 0, corner = 0;
+    StopReason reason = StopReason::LocalOptimum;
+    while (since_improvement < neighbourhood) {
+        if (proposals++ % interval == 0 && clock.should_stop(steps, &reason)) break;
+        if (corner != evaluator->assignment()[vertex]) {
+            ++since_improvement;
+            if (evaluator->delta(vertex, corner) < -kMinImprovement) {
+                evaluator->apply(vertex, corner);
+                ++steps;
+                since_improvement = 0;
+                clock.report(evaluator->objective());
+            }
+        }
+        if (++corner == n) {
+            corner = 0;
+            if (++vertex == m) vertex = 0;
+        }
+    }
+    SearchResult result;
+    finish_result(instance, "ls-first", evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
+                  &result);
+    return result;
+}
+
+}  // namespace seamless::vap

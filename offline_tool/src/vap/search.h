@@ -1,0 +1,61 @@
+// search.h: what every algorithm of vap.md takes and returns: limits, stop reasons, results.
+#pragma once
+
+#include "vap/evaluator.h"
+#include "vap/instance.h"
+#include "vap/objective.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace seamless::vap {
+
+class ThreadPool;
+
+enum class StopReason { Constructed, LocalOptimum, ScheduleEnd, NoImprovement, IterationLimit, TimeLimit, Interrupted };
+const char* stop_reason_name(StopReason reason);  // the report's "stop_reason" strings
+
+struct SearchLimits {
+    double time_limit_seconds = 0;              // 0: none
+    uint64_t iteration_limit = 0;               // 0: none (iterations as each algorithm counts them)
+    const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by SIGINT) to stop with the best found
+    // Called at most ten times a second with the seconds elapsed and the best f so far.
+    std::function<void(double, double)> progress;
+};
+
+struct SearchResult {
+    std::string algorithm;
+    Assignment assignment;
+    ObjectiveValue value;  // by full re-evaluation of `assignment`
+    double seconds = 0;
+    uint64_t iterations = 0;
+    uint64_t moves_evaluated = 0;
+    StopReason stop_reason = StopReason::Constructed;
+};
+
+// Everything a run needs besides the instance and its start.
+struct SearchContext {
+    EvaluatorKind evaluator = EvaluatorKind::GainTable;  // Full for --eval full
+    ThreadPool* pool = nullptr;
+    SearchLimits limits;
+    uint64_t seed = 1;
+};
+
+// Tracks time, iteration and interrupt limits for one run.
+class SearchClock {
+public:
+    explicit SearchClock(const SearchLimits& limits);
+    // The reason to stop now, or false. Reads the clock on every call: call it once per step.
+    bool should_stop(uint64_t iterations, StopReason* reason);
+    void report(double best_f);  // throttled progress
+    double elapsed() const;
+
+private:
+    const SearchLimits& limits_;
+    std::chrono::steady_clock::time_point start_, last_report_;
+};
+
+}  // namespace seamless::vap

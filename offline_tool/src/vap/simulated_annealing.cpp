@@ -1,0 +1,90 @@
+// simulated_annealing.cpp: SA with the Lundy-Mees schedule (vap.md section 4.5, eqs. 4.6-4.7).
+//
+// Defaults derived from the instance when not given (documented in offline_tool/README.md):
+//   sample 1,000 random neighbours of the start (or all, when fewer) and look at the uphill deltas;
+//   T0 accepts the mean uphill delta with probability 0.8:       T0 = -mean / ln 0.8;
+//   Tf accepts the 10th-percentile uphill delta with prob 0.001:  Tf = -p10 / ln 0.001;
+//   M = 10 m (n - 1) proposals (ten neighbourhoods), clamped to [20,000, 1,000,000].
+#include "vap/algorithms.h"
+#include "vap/local_search.h"
+#include "vap/random.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace seamless::vap {
+
+LundyMeesSchedule::LundyMeesSchedule(double t0, double tf, uint64_t steps)
+    : temperature_(t0), beta_((t0 - tf) / (static_cast<double>(steps) * t0 * tf)) {}
+
+AnnealingOptions derive_annealing_options(const Instance& instance, const Assignment& start,
+                                          const AnnealingOptions& given, uint64_t seed) {
+    AnnealingOptions options = given;
+    const int m = instance.vertex_count(), n = instance.corner_count();
+    const uint64_t neighbourhood = static_cast<uint64_t>(m) * (n - 1);
+    if (options.steps == 0) options.steps = std::clamp<uint64_t>(10 * neighbourhood, 20000, 1000000);
+    if (options.t0 > 0 && options.tf > 0) return options;
+
+    auto evaluator = make_evaluator(EvaluatorKind::Direct, instance, start, nullptr);
+    Random random(seed ^ 0xA5A5A5A5DEADBEEFull);
+    const uint64_t samples = std::min<uint64_t>(1000, neighbourhood);
+    std::vector<double> uphill;
+    for (uint64_t s = 0; s < samples; ++s) {
+        const int i = static_cast<int>(random.below(static_cast<uint32_t>(m)));
+        int q = static_cast<int>(random.below(static_cast<uint32_t>(n - 1)));
+        if (q >= start[i]) ++q;
+        const double d = evaluator->delta(i, q);
+        if (d > 0) uphill.push_back(d);
+    }
+    double mean = 1e-6, low = 1e-9;  // a start with no uphill neighbour sampled: a cold, short schedule
+    if (!uphill.empty()) {
+        std::sort(uphill.begin(), uphill.end());
+        mean = 0;
+        for (double d : uphill) mean += d;
+        mean /= static_cast<double>(uphill.size());
+        low = uphill[uphill.size() / 10];
+    }
+    if (options.t0 <= 0) options.t0 = -mean / std::log(0.8);
+    if (options.tf <= 0) options.tf = std::min(-low / std::log(0.001), options.t0 * 0.5);
+    if (options.tf >= options.t0) options.tf = options.t0 * 0.5;
+    return options;
+}
+
+SearchResult simulated_annealing(const Instance& instance, const Assignment& start, const SearchContext& context,
+                                 const AnnealingOptions& given) {
+    SearchClock clock(context.limits);
+    const AnnealingOptions options = derive_annealing_options(instance, start, given, context.seed);
+    const EvaluatorKind kind = context.evaluator == EvaluatorKind::Full ? EvaluatorKind::Full : EvaluatorKind::Direct;
+    auto evaluator = make_evaluator(kind, instance, start, context.pool);
+    LundyMeesSchedule schedule(options.t0, options.tf, options.steps);
+    Random random(context.seed);
+    const int m = instance.vertex_count(), n = instance.corner_count();
+    const uint64_t interval = clock_interval(kind);
+
+    Assignment best = start;
+    double best_f = evaluator->objective();
+    StopReason reason = StopReason::ScheduleEnd;
+    uint64_t step = 0;
+    for (; step < options.steps; ++step) {
+        if (step % interval == 0 && clock.should_stop(step, &reason)) break;
+        const int i = static_cast<int>(random.below(static_cast<uint32_t>(m)));
+        int q = static_cast<int>(random.below(static_cast<uint32_t>(n - 1)));
+        if (q >= evaluator->assignment()[i]) ++q;
+        const double d = evaluator->delta(i, q);
+        const double u = random.uniform();  // drawn every step, so the stream does not depend on d
+        if (d <= 0 || u < std::exp(-d / schedule.temperature())) {
+            evaluator->apply(i, q);
+            if (evaluator->objective() < best_f - kMinImprovement) {
+                best_f = evaluator->objective();
+                best = evaluator->assignment();
+            }
+        }
+        schedule.advance();
+        if (step % interval == 0) clock.report(best_f);
+    }
+    SearchResult result;
+    finish_result(instance, "sa", best, clock, step, evaluator->moves_evaluated(), reason, &result);
+    return result;
+}
+
+}  // namespace seamless::vap
