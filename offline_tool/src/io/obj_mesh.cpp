@@ -7,14 +7,42 @@
 #include <tiny_obj_loader.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 namespace seamless::bake {
 
+namespace {
+
+// tinyobjloader reads "nan" and "inf" as numbers it then replaces, so a file with them would load as a
+// silently different mesh. This pass over the raw `v` records refuses them, naming the line.
+void check_vertex_records_finite(std::istream& in, const std::string& path) {
+    std::string line;
+    size_t line_number = 0, vertex = 0;
+    while (std::getline(in, line)) {
+        ++line_number;
+        if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+        ++vertex;
+        const char* p = line.c_str() + 2;
+        for (int axis = 0; axis < 3; ++axis) {
+            char* end = nullptr;
+            const double value = std::strtod(p, &end);
+            if (end == p) break;  // fewer than three numbers: tinyobjloader's concern
+            if (!std::isfinite(value))
+                throw InputError(path, "line " + std::to_string(line_number) + ": vertex " + std::to_string(vertex) +
+                                           " has a non-finite coordinate");
+            p = end;
+        }
+    }
+}
+
+}  // namespace
+
 Mesh load_obj_mesh(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw InputError(path, "cannot open the mesh file");
+    check_vertex_records_finite(probe, path);
     probe.close();
 
     tinyobj::ObjReaderConfig config;

@@ -1,0 +1,137 @@
+// The goal function on tiny cases computed by hand from vap.md eqs. 4.1-4.4 and 4.2.
+#include "vap/objective.h"
+
+#include <gtest/gtest.h>
+
+using namespace seamless::vap;
+
+namespace {
+
+// Two corners 10 px apart, two vertices 1 unit apart: the corner box's y and the mesh box's y are both
+// degenerate (vap.md: mapped to the middle of the other box). Dc = 100, Dv = 1, g(c0) = v0, g(c1) = v1.
+Instance two_by_two() { return Instance({0, 0, 10, 0}, {0, 0, 0, 1, 0, 0}, InstanceOptions{}); }
+
+TEST(Objective, TwoVerticesPerfectMatchIsZero) {
+    const ObjectiveValue v = evaluate(two_by_two(), {0, 1});
+    EXPECT_DOUBLE_EQ(v.f1, 0.0);
+    EXPECT_DOUBLE_EQ(v.f2, 0.0);
+    EXPECT_DOUBLE_EQ(v.f, 0.0);
+}
+
+TEST(Objective, TwoVerticesOnOneCorner) {
+    // a01 = 0, b01 = 1: h = 1. Snaps 0 + 1, R = 1 (only c0 used). f = 2*0.5/(2*1)*1 + 0.5/2*1.
+    const ObjectiveValue v = evaluate(two_by_two(), {0, 0});
+    EXPECT_DOUBLE_EQ(v.f1, 1.0);
+    EXPECT_DOUBLE_EQ(v.f2, 1.0);
+    EXPECT_DOUBLE_EQ(v.f, 0.75);
+}
+
+TEST(Objective, TwoVerticesSwapped) {
+    // a01 = b01 = 1: f1 = 0. Snaps 1 + 1, R = 1: f2 = 2, f = 0.5 / 2 * 2.
+    const ObjectiveValue v = evaluate(two_by_two(), {1, 0});
+    EXPECT_DOUBLE_EQ(v.f1, 0.0);
+    EXPECT_DOUBLE_EQ(v.f2, 2.0);
+    EXPECT_DOUBLE_EQ(v.f, 0.5);
+}
+
+// Corners (0,0), (4,0), (0,3) px (y down); vertices (0,0,0), (4,0,0), (0,3,2). Dc = 25, Dv = 29.
+// Corner box (0,0)-(4,3), mesh box (0,0)-(4,3), min z = 0: g(x, y) = (x, 3 - y, 0).
+const std::vector<double> kTriangleCorners = {0, 0, 4, 0, 0, 3};
+const std::vector<double> kTriangleMesh = {0, 0, 0, 4, 0, 0, 0, 3, 2};
+
+TEST(Objective, ThreeVerticesByHand) {
+    const Instance instance(kTriangleCorners, kTriangleMesh, InstanceOptions{});
+    EXPECT_DOUBLE_EQ(instance.corner_diameter_sq(), 25.0);
+    EXPECT_DOUBLE_EQ(instance.vertex_diameter_sq(), 29.0);
+    const ObjectiveValue v = evaluate(instance, {0, 1, 2});
+    // h01 = (16/25 - 16/29) / (16/25) = 4/29; h02 = (13/29 - 9/25) / (13/29) = 64/325; h12 = 0.
+    EXPECT_NEAR(v.f1, 4.0 / 29 + 64.0 / 325, 1e-15);
+    // Snaps: |(0,0,0)-(0,3,0)|^2 = 9, |(4,0,0)-(4,3,0)|^2 = 9, |(0,3,2)-(0,0,0)|^2 = 13; R = 25.
+    EXPECT_NEAR(v.f2, 31.0 / 25, 1e-15);
+    EXPECT_NEAR(v.f, (4.0 / 29 + 64.0 / 325) / 6 + 0.5 / 3 * 31.0 / 25, 1e-15);
+}
+
+TEST(Objective, ThreeVerticesOneCorner) {
+    const Instance instance(kTriangleCorners, kTriangleMesh, InstanceOptions{});
+    const ObjectiveValue v = evaluate(instance, {2, 2, 2});
+    EXPECT_DOUBLE_EQ(v.f1, 3.0);                    // every a_ij = 0 < b_ij: h = 1
+    EXPECT_NEAR(v.f2, (0.0 + 16 + 13) / 16, 1e-15);  // R over the used corner c2 = (0,0,0) only: 16
+}
+
+TEST(Objective, NoFlipYIsTheThesisLiteralForm) {
+    InstanceOptions options;
+    options.flip_y = false;  // g(x, y) = (x, y, 0)
+    const Instance instance(kTriangleCorners, kTriangleMesh, options);
+    const ObjectiveValue v = evaluate(instance, {0, 1, 2});
+    EXPECT_NEAR(v.f1, 4.0 / 29 + 64.0 / 325, 1e-15);  // f1 does not depend on g
+    EXPECT_NEAR(v.f2, 4.0 / 29, 1e-15);                // snaps 0, 0, 4; R = |g(c1) - v2|^2 = 29
+}
+
+TEST(Objective, WeightsAreW1AndOneMinusW1) {
+    InstanceOptions options;
+    options.w1 = 1.0;
+    const Instance only_f1(kTriangleCorners, kTriangleMesh, options);
+    EXPECT_NEAR(evaluate(only_f1, {0, 1, 2}).f, (4.0 / 29 + 64.0 / 325) / 3, 1e-15);
+    options.w1 = 0.0;
+    const Instance only_f2(kTriangleCorners, kTriangleMesh, options);
+    EXPECT_NEAR(evaluate(only_f2, {0, 1, 2}).f, 31.0 / 25 / 3, 1e-15);
+}
+
+TEST(Objective, FourVerticesSquareIdentityIsZero) {
+    // A square seen from +Z, corners in image coordinates (y down) so that g maps each onto its vertex.
+    const Instance instance({0, 0, 8, 0, 8, 8, 0, 8}, {0, 1, 0, 1, 1, 0, 1, 0, 0, 0, 0, 0}, InstanceOptions{});
+    const ObjectiveValue v = evaluate(instance, {0, 1, 2, 3});
+    EXPECT_NEAR(v.f, 0.0, 1e-15);
+    // Rotating the matching by one corner keeps all distances except the diagonals' roles: f1 = 0 still,
+    // but every vertex travels one edge: f2 = 4 * 1 / R with R = 2 (the diagonal).
+    const ObjectiveValue r = evaluate(instance, {1, 2, 3, 0});
+    EXPECT_NEAR(r.f1, 0.0, 1e-15);
+    EXPECT_NEAR(r.f2, 2.0, 1e-15);
+}
+
+TEST(Objective, UpYSeesTheMeshFromPlusY) {
+    // The same mesh stored Y-up: (x, y, z)_file = (x, depth, -screen_up).
+    std::vector<double> y_up;
+    for (size_t i = 0; i < kTriangleMesh.size(); i += 3)
+        y_up.insert(y_up.end(), {kTriangleMesh[i], kTriangleMesh[i + 2], -kTriangleMesh[i + 1]});
+    InstanceOptions options;
+    options.up = UpAxis::Y;
+    const Instance rotated(kTriangleCorners, y_up, options);
+    const Instance plain(kTriangleCorners, kTriangleMesh, InstanceOptions{});
+    for (const Assignment& a : {Assignment{0, 1, 2}, Assignment{2, 0, 1}, Assignment{1, 1, 0}})
+        EXPECT_NEAR(evaluate(rotated, a).f, evaluate(plain, a).f, 1e-15);
+    // g is mapped back into the file's own coordinates.
+    const Vec3 g = rotated.mapped_corner_mesh(0);  // view (0, 3, 0)
+    EXPECT_DOUBLE_EQ(g.x, 0.0);
+    EXPECT_DOUBLE_EQ(g.y, 0.0);
+    EXPECT_DOUBLE_EQ(g.z, -3.0);
+}
+
+TEST(Objective, DegenerateCornerBoxMapsToTheMiddle) {
+    // Corners on a vertical line: x maps to the middle of the mesh's x range.
+    const Instance instance({5, 0, 5, 10}, {0, 0, 0, 2, 1, 0}, InstanceOptions{});
+    EXPECT_DOUBLE_EQ(instance.mapped_corner_view(0).x, 1.0);
+    EXPECT_DOUBLE_EQ(instance.mapped_corner_view(0).y, 1.0);  // y = 0 px is the top: mesh y max
+    EXPECT_DOUBLE_EQ(instance.mapped_corner_view(1).y, 0.0);
+}
+
+TEST(Objective, DegenerateProblemsAreRefused) {
+    EXPECT_THROW(Instance({3, 3, 3, 3}, {0, 0, 0, 1, 0, 0}, InstanceOptions{}), DegenerateInstance);
+    EXPECT_THROW(Instance({0, 0, 1, 1}, {1, 1, 1, 1, 1, 1}, InstanceOptions{}), DegenerateInstance);
+    try {
+        Instance({0, 0, 1, 1}, {1, 1, 1, 1, 1, 1}, InstanceOptions{});
+    } catch (const DegenerateInstance& e) {
+        EXPECT_EQ(e.part, DegenerateInstance::Part::Mesh);
+    }
+}
+
+TEST(Objective, OneVertexHasNoPairs) {
+    const Instance instance({0, 0, 10, 0}, {1, 2, 3}, InstanceOptions{});
+    const ObjectiveValue v = evaluate(instance, {1});
+    EXPECT_DOUBLE_EQ(v.f1, 0.0);
+    EXPECT_DOUBLE_EQ(instance.pair_weight(), 0.0);
+    // One vertex: g maps both corners to the middle of a point box, the vertex itself: f2 = 0 (R = 0).
+    EXPECT_DOUBLE_EQ(v.f, 0.0);
+}
+
+}  // namespace
