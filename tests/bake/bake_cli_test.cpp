@@ -1,0 +1,312 @@
+// seamless-bake as a user runs it: the Cross example, a case never seen before checked by an independent
+// recomputation of vap.md, read-back of the .seam, determinism, and every bad input with its exit code,
+// its message and no output file.
+#include "io/obj_mesh.h"
+#include "prism_case.h"
+#include "seamless/seamless.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct BakeRun {
+    int exit_code;
+    std::string err;
+};
+
+class BakeTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir_ = fs::temp_directory_path() / (std::string("seamless_bake_") + info->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    BakeRun run_bake(const std::string& args) const {
+        const std::string err = path("stderr.txt");
+        const std::string command = std::string(SEAMLESS_BAKE_EXE) + " " + args + " 2>" + err + " >/dev/null";
+        const int status = std::system(command.c_str());
+        std::ifstream in(err);
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, std::string(std::istreambuf_iterator<char>(in), {})};
+    }
+
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path(name)) << text;
+        return path(name);
+    }
+
+    fs::path dir_;
+};
+
+const std::string kCrossPng = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.png";
+const std::string kCrossObj = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.obj";
+
+json read_json(const std::string& path) {
+    std::ifstream in(path);
+    return json::parse(in);
+}
+
+std::vector<uint8_t> read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// vap.md written out once more, independently of offline_tool/src/vap: f1, f2 and f of an assignment.
+struct Recomputed {
+    double f1, f2, f;
+};
+Recomputed recompute(const std::vector<std::array<double, 2>>& c, const std::vector<double>& v, const std::vector<int>& a,
+                     double w1, bool flip_y) {
+    const size_t m = v.size() / 3, n = c.size();
+    auto sq2 = [](double x, double y) { return x * x + y * y; };
+    double dc = 0, dv = 0;
+    for (size_t k = 0; k < n; ++k)
+        for (size_t l = 0; l < n; ++l) dc = std::max(dc, sq2(c[k][0] - c[l][0], c[k][1] - c[l][1]));
+    for (size_t k = 0; k < m; ++k)
+        for (size_t l = 0; l < m; ++l) {
+            const double dx = v[3 * k] - v[3 * l], dy = v[3 * k + 1] - v[3 * l + 1], dz = v[3 * k + 2] - v[3 * l + 2];
+            dv = std::max(dv, dx * dx + dy * dy + dz * dz);
+        }
+    double f1 = 0;
+    for (size_t i = 0; i < m; ++i)
+        for (size_t j = i + 1; j < m; ++j) {
+            const double aij = sq2(c[a[i]][0] - c[a[j]][0], c[a[i]][1] - c[a[j]][1]) / dc;
+            const double dx = v[3 * i] - v[3 * j], dy = v[3 * i + 1] - v[3 * j + 1], dz = v[3 * i + 2] - v[3 * j + 2];
+            const double bij = (dx * dx + dy * dy + dz * dz) / dv;
+            const double top = std::max(aij, bij);
+            f1 += top > 0 ? std::fabs(aij - bij) / top : 0;
+        }
+    double ax = 1e300, ay = 1e300, dx = -1e300, dy = -1e300, mx0 = 1e300, my0 = 1e300, mx1 = -1e300, my1 = -1e300,
+           mz = 1e300;
+    for (const auto& p : c) ax = std::min(ax, p[0]), ay = std::min(ay, p[1]), dx = std::max(dx, p[0]), dy = std::max(dy, p[1]);
+    for (size_t i = 0; i < m; ++i) {
+        mx0 = std::min(mx0, v[3 * i]), mx1 = std::max(mx1, v[3 * i]);
+        my0 = std::min(my0, v[3 * i + 1]), my1 = std::max(my1, v[3 * i + 1]);
+        mz = std::min(mz, v[3 * i + 2]);
+    }
+    auto g = [&](int k) {
+        const double gx = mx0 + (c[k][0] - ax) / (dx - ax) * (mx1 - mx0);
+        const double gy = my0 + (flip_y ? dy - c[k][1] : c[k][1] - ay) / (dy - ay) * (my1 - my0);
+        return std::array<double, 3>{gx, gy, mz};
+    };
+    double r = 0, snap = 0;
+    for (size_t k = 0; k < m; ++k)
+        for (size_t l = 0; l < m; ++l) {
+            const auto p = g(a[k]);
+            r = std::max(r, sq2(p[0] - v[3 * l], p[1] - v[3 * l + 1]) + std::pow(p[2] - v[3 * l + 2], 2));
+        }
+    for (size_t i = 0; i < m; ++i) {
+        const auto p = g(a[i]);
+        snap += sq2(p[0] - v[3 * i], p[1] - v[3 * i + 1]) + std::pow(p[2] - v[3 * i + 2], 2);
+    }
+    const double f2 = r > 0 ? snap / r : 0;
+    return {f1, f2, 2 * w1 / (m * (m - 1.0)) * f1 + (1 - w1) / m * f2};
+}
+
+TEST_F(BakeTest, CrossExampleBakesAndReadsBack) {
+    const BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("cross.seam") + " --report " + path("r.json") +
+                         " --algo all --quiet");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json report = read_json(path("r.json"));
+    EXPECT_EQ(report["inputs"]["vertex_count"], 24);
+    EXPECT_EQ(report["inputs"]["triangle_count"], 44);
+    EXPECT_EQ(report["inputs"]["image_width"], 256);
+    EXPECT_EQ(report["corners"].size(), 12u);  // the plus sign's 12 outline corners
+    ASSERT_EQ(report["results"].size(), 5u);
+    const char* reasons[] = {"constructed", "local_optimum", "local_optimum", "schedule_end", "no_improvement"};
+    for (size_t k = 0; k < 5; ++k) EXPECT_EQ(report["results"][k]["stop_reason"], reasons[k]);
+
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    ASSERT_EQ(seam_asset_load_file(path("cross.seam").c_str(), nullptr, &asset, &d), SEAM_OK) << d.message;
+    seam_info info;
+    seam_asset_get_info(asset, &info);
+    EXPECT_EQ(info.vertex_count, 24u);
+    EXPECT_EQ(info.corner_count, 12u);
+    EXPECT_DOUBLE_EQ(info.objective, report["best"]["objective"].get<double>());
+    const seamless::bake::Mesh mesh = seamless::bake::load_obj_mesh(kCrossObj);
+    const json& best = report["results"][report["best"]["index"].get<size_t>()];
+    for (size_t i = 0; i < 24; ++i) {
+        for (int a = 0; a < 3; ++a)
+            EXPECT_EQ(seam_asset_target_positions(asset)[i * 3 + a], static_cast<float>(mesh.positions[i * 3 + a]));
+        EXPECT_EQ(seam_asset_assignment(asset)[i], best["assignment"][i].get<uint32_t>());
+        // The flat state lies at the mesh's lowest z (eq. 4.2) and, for the Cross, exactly under the
+        // vertex's outline corner: the matching found puts each vertex on its own corner.
+        EXPECT_FLOAT_EQ(seam_asset_flat_positions(asset)[i * 3 + 2], 0.0f);
+        EXPECT_NEAR(seam_asset_flat_positions(asset)[i * 3 + 0], mesh.positions[i * 3 + 0], 0.02);
+        EXPECT_NEAR(seam_asset_flat_positions(asset)[i * 3 + 1], mesh.positions[i * 3 + 1], 0.02);
+    }
+    seam_asset_free(asset);
+}
+
+TEST_F(BakeTest, UnseenCaseObjectivesMatchAnIndependentRecomputation) {
+    const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(200, 5, 0.45, 0.3), 200, 0.4,
+                                                          dir_.string(), "star");
+    for (const std::string& extra : {std::string(""), std::string(" --no-flip-y --w1 0.3")}) {
+        const BakeRun run = run_bake(star.image_path + " " + star.mesh_path + " -o " + path("star.seam") + " --report " +
+                             path("star.json") + " --algo all --quiet --seed 7" + extra);
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        const json report = read_json(path("star.json"));
+        std::vector<std::array<double, 2>> corners;
+        for (const json& c : report["corners"]) corners.push_back({c[0].get<double>(), c[1].get<double>()});
+        EXPECT_GE(corners.size(), 10u);
+        const seamless::bake::Mesh mesh = seamless::bake::load_obj_mesh(star.mesh_path);
+        const double w1 = report["options"]["w1"];
+        const bool flip = report["options"]["flip_y"];
+        EXPECT_EQ(flip, extra.empty());
+        for (const json& r : report["results"]) {
+            const std::vector<int> a = r["assignment"].get<std::vector<int>>();
+            ASSERT_EQ(a.size(), mesh.vertex_count());
+            const Recomputed x = recompute(corners, mesh.positions, a, w1, flip);
+            EXPECT_NEAR(r["objective"].get<double>(), x.f, 1e-6) << r["algorithm"];
+            EXPECT_NEAR(r["f1"].get<double>(), x.f1, 1e-6 * std::max(1.0, x.f1)) << r["algorithm"];
+            EXPECT_NEAR(r["f2"].get<double>(), x.f2, 1e-6 * std::max(1.0, x.f2)) << r["algorithm"];
+        }
+        EXPECT_TRUE(fs::exists(path("star.seam")));
+    }
+}
+
+TEST_F(BakeTest, QuantisedPositionsReadBackWithinOneStep) {
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("q.seam") + " --quantize --embed-image -q").exit_code, 0);
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q").exit_code, 0);
+    seam_asset *q = nullptr, *f = nullptr;
+    ASSERT_EQ(seam_asset_load_file(path("q.seam").c_str(), nullptr, &q, nullptr), SEAM_OK);
+    ASSERT_EQ(seam_asset_load_file(path("f.seam").c_str(), nullptr, &f, nullptr), SEAM_OK);
+    seam_info info;
+    seam_asset_get_info(f, &info);
+    for (size_t i = 0; i < 24 * 3; ++i) {
+        const float extent = info.bounds_max[i % 3] - info.bounds_min[i % 3];
+        EXPECT_NEAR(seam_asset_flat_positions(q)[i], seam_asset_flat_positions(f)[i], extent / 65535.0 + 1e-7);
+        EXPECT_NEAR(seam_asset_target_positions(q)[i], seam_asset_target_positions(f)[i], extent / 65535.0 + 1e-7);
+    }
+    size_t image_size = 0;
+    ASSERT_NE(seam_asset_image(q, &image_size), nullptr);
+    EXPECT_EQ(image_size, fs::file_size(kCrossPng));
+    EXPECT_EQ(seam_asset_image(f, &image_size), nullptr);
+    seam_asset_free(q);
+    seam_asset_free(f);
+}
+
+TEST_F(BakeTest, SameInputsGiveByteIdenticalFilesWhateverTheThreads) {
+    const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(160, 7, 0.5, 0.1), 160, 0.3,
+                                                          dir_.string(), "s7");
+    const std::string common = star.image_path + " " + star.mesh_path + " --algo all --seed 3 -q ";
+    ASSERT_EQ(run_bake(common + "--threads 1 -o " + path("a.seam")).exit_code, 0);
+    ASSERT_EQ(run_bake(common + "--threads 2 -o " + path("b.seam")).exit_code, 0);
+    ASSERT_EQ(run_bake(common + "--threads 2 -o " + path("c.seam")).exit_code, 0);
+    EXPECT_EQ(read_bytes(path("a.seam")), read_bytes(path("b.seam")));
+    EXPECT_EQ(read_bytes(path("b.seam")), read_bytes(path("c.seam")));
+}
+
+TEST_F(BakeTest, TransparentBackgroundCountsAsBackground) {
+    const auto cross = seamless::testing::write_prism_case(seamless::testing::cross_outline(128), 128, 0.5,
+                                                           dir_.string(), "clear", /*transparent=*/true);
+    ASSERT_EQ(run_bake(cross.image_path + " " + cross.mesh_path + " -o " + path("t.seam") + " --report " + path("t.json") + " -q")
+                  .exit_code,
+              0);
+    EXPECT_EQ(read_json(path("t.json"))["corners"].size(), 12u);
+}
+
+TEST_F(BakeTest, CornersFromAFile) {
+    const std::string corners = write("c.json", R"({"corners": [[32, 96], [224, 96], [224, 160], [32, 160]]})");
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " --corners " + corners + " -o " + path("c.seam") + " --report " +
+                   path("c.report.json") + " -q")
+                  .exit_code,
+              0);
+    const json report = read_json(path("c.report.json"));
+    EXPECT_EQ(report["corners"], json::parse("[[32.0, 96.0], [224.0, 96.0], [224.0, 160.0], [32.0, 160.0]]"));
+    EXPECT_EQ(report["options"]["detector"]["method"], "file");
+}
+
+// A bad input: its exit code, a message naming the file and the problem, and no output written (an
+// existing output keeps its bytes).
+TEST_F(BakeTest, BadInputsGiveTheirExitCodeAMessageAndNoOutput) {
+    const std::string blank = path("blank.png");
+    {
+        // An image with no corners: one flat colour, written as a real PNG.
+        const auto c = seamless::testing::write_prism_case({{10, 10}, {11, 10}, {11, 11}}, 64, 1, dir_.string(), "tiny");
+        fs::rename(c.image_path, blank);  // a 1-pixel triangle: at most one corner-like spot
+    }
+    const std::string not_image = write("not_image.png", "this is text, not a PNG");
+    const std::string no_vertices = write("empty.obj", "# no vertices\n");
+    const std::string nan = write("nan.obj", "v 0 0 0\nv nan 1 0\nv 1 1 0\nf 1 2 3\n");
+    const std::string bad_face = write("badface.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n");
+    const std::string same = write("same.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n");
+    const std::string bad_json = write("bad.json", "{\"corners\": [[1, 2], [3]]}");
+    const std::string one_corner = write("one.json", "{\"corners\": [[5, 5]]}");
+    const std::string out = path("out.seam");
+    struct Case {
+        std::string args;
+        int exit_code;
+        std::string file, message;
+    };
+    const std::vector<Case> cases = {
+        {path("missing.png") + " " + kCrossObj, 1, "missing.png", "cannot open"},
+        {kCrossPng + " " + path("missing.obj"), 1, "missing.obj", "cannot open"},
+        {not_image + " " + kCrossObj, 1, "not_image.png", "not an image"},
+        {kCrossPng + " " + no_vertices, 1, "empty.obj", "no vertices"},
+        {kCrossPng + " " + nan, 1, "nan.obj", "non-finite"},
+        {kCrossPng + " " + bad_face, 1, "badface.obj", "refers to vertex 7"},
+        {kCrossPng + " " + same, 1, "same.obj", "degenerate"},
+        {blank + " " + kCrossObj, 1, "blank.png", "at least 2 distinct corners"},
+        {kCrossPng + " " + kCrossObj + " --corners " + bad_json, 1, "bad.json", "corner 1"},
+        {kCrossPng + " " + kCrossObj + " --corners " + one_corner, 1, "one.json", "at least 2"},
+        {kCrossPng + " " + kCrossObj + " --w1 2", 2, "", "w1"},
+        {kCrossPng + " " + kCrossObj + " --algo magic", 2, "", "algo"},
+        {kCrossPng + " " + kCrossObj + " --no-such-option", 2, "", "no-such-option"},
+        {kCrossPng, 2, "", "mesh"},
+    };
+    for (const Case& c : cases) {
+        for (bool existing : {false, true}) {
+            fs::remove(out);
+            if (existing) write("out.seam", "keep me");
+            const BakeRun run = run_bake(c.args + " -o " + out + " --report " + path("out.json") + " -q");
+            EXPECT_EQ(run.exit_code, c.exit_code) << c.args << "\n" << run.err;
+            EXPECT_NE(run.err.find(c.file), std::string::npos) << run.err;
+            EXPECT_NE(run.err.find(c.message), std::string::npos) << run.err;
+            EXPECT_FALSE(fs::exists(path("out.json"))) << c.args;
+            if (existing) {
+                std::ifstream in(out);
+                EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "keep me") << c.args;
+            } else {
+                EXPECT_FALSE(fs::exists(out)) << c.args;
+            }
+            for (const auto& entry : fs::directory_iterator(dir_))  // no temporary left behind
+                EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+        }
+    }
+}
+
+TEST_F(BakeTest, UnwritableOutputIsExitCodeThreeAndLeavesNothing) {
+    const BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("no/such/dir/out.seam") + " -q");
+    EXPECT_EQ(run.exit_code, 3) << run.err;
+    EXPECT_NE(run.err.find("no/such/dir/out.seam"), std::string::npos) << run.err;
+}
+
+TEST_F(BakeTest, HelpAndVersion) {
+    const BakeRun help = run_bake("--help");
+    EXPECT_EQ(help.exit_code, 0);
+    const BakeRun version = run_bake("--version");
+    EXPECT_EQ(version.exit_code, 0);
+}
+
+}  // namespace
