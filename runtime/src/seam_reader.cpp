@@ -312,6 +312,10 @@ seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_dia
             const int axis = static_cast<int>(i % 3);
             const float scale = (box[3 + axis] - box[axis]) / 65535.0f;
             positions[i] = box[axis] + static_cast<float>(read_u16(codes + i * 2)) * scale;
+            // A finite box can still decode to infinity (max - min, or min + q * scale, overflows).
+            if (!std::isfinite(positions[i]))
+                return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: coordinate %llu decodes to a non-finite value (box too large)",
+                            static_cast<unsigned long long>(i));
         }
         asset->flat = positions;
         asset->target = positions + m64 * 3;

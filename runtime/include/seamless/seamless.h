@@ -119,6 +119,196 @@ SEAM_API const void* seam_asset_image(const seam_asset* asset, size_t* size);
  * checksum; exposed so that writers compute the same value. */
 SEAM_API uint32_t seam_crc32(uint32_t crc, const void* data, size_t size);
 
+
+/* ===================================================================================================
+ * Playback (GL-free, in seamless_runtime). Everything below works on caller-owned plain structs: no
+ * allocation, no locks; one player per widget, used by one thread at a time.
+ * =================================================================================================== */
+
+typedef enum seam_easing_kind {
+    SEAM_EASING_LINEAR = 0,       /* y = x (the zero-initialised easing) */
+    SEAM_EASING_SMOOTHSTEP = 1,   /* y = x^2 (3 - 2x) */
+    SEAM_EASING_CUBIC_BEZIER = 2, /* CSS cubic-bezier(params[0..3] = x1, y1, x2, y2), x1 and x2 in [0, 1] */
+    SEAM_EASING_SPRING = 3        /* damped spring: params[0] damping ratio in (0, 1] (1 = critical),
+                                     params[1] angular frequency in radians per unit of progress (> 0);
+                                     may overshoot 1 */
+} seam_easing_kind;
+
+typedef struct seam_easing {
+    int32_t kind; /* seam_easing_kind */
+    float params[4];
+} seam_easing;
+
+typedef enum seam_easing_preset {
+    SEAM_EASE = 0,         /* cubic-bezier(0.25, 0.1, 0.25, 1) */
+    SEAM_EASE_IN = 1,      /* cubic-bezier(0.42, 0, 1, 1) */
+    SEAM_EASE_OUT = 2,     /* cubic-bezier(0, 0, 0.58, 1) */
+    SEAM_EASE_IN_OUT = 3   /* cubic-bezier(0.42, 0, 0.58, 1) */
+} seam_easing_preset;
+
+SEAM_API seam_easing seam_easing_linear(void);
+SEAM_API seam_easing seam_easing_smoothstep(void);
+/* x1 and x2 are clamped to [0, 1] (CSS rule: the curve must be a function of x). */
+SEAM_API seam_easing seam_easing_cubic_bezier(float x1, float y1, float x2, float y2);
+SEAM_API seam_easing seam_easing_from_preset(seam_easing_preset preset);
+/* damping_ratio is clamped to [0.05, 1], angular_frequency to >= 1. */
+SEAM_API seam_easing seam_easing_spring(float damping_ratio, float angular_frequency);
+
+/* The eased value of progress x (clamped to [0, 1]). ease(0) = 0 and ease(1) = 1 exactly for every kind.
+ * Cubic-bezier solves x(s) = x by Newton's method (8 steps) falling back to bisection (24 steps), the same
+ * fixed-iteration algorithm the GLES vertex shader runs, so the CPU and GPU paths agree. */
+SEAM_API float seam_ease(const seam_easing* easing, float x);
+
+/* What one frame draws: global progress, stagger amount and easing. A player produces it; it can also be
+ * filled by hand. Vertex i with stagger key k_i (see seam_stagger_keys) moves at local progress
+ *   local_i = clamp((progress - stagger * k_i) / (1 - stagger), 0, 1),   t_i = ease(local_i)
+ * and sits at flat_i * (1 - t_i) + target_i * t_i. stagger = 0 (or no keys) moves every vertex together. */
+typedef struct seam_frame {
+    float progress; /* [0, 1] */
+    float stagger;  /* [0, 0.95]: the fraction of the duration over which vertex starts are spread */
+    seam_easing easing;
+} seam_frame;
+
+/* t_i of a vertex with stagger key `key` (0 when there are no keys). */
+SEAM_API float seam_frame_vertex_t(const seam_frame* frame, float key);
+
+enum { SEAM_FORWARD = 1, SEAM_REVERSE = -1, SEAM_PAUSED = 0 };
+
+/* A player: a caller-owned plain struct (put it in the widget). Read the fields freely; change them only
+ * through the functions below. */
+typedef struct seam_player {
+    seam_easing easing;
+    float duration;    /* seconds, > 0 */
+    float progress;    /* [0, 1]: 0 = flat (image), 1 = target (mesh) */
+    float stagger;     /* see seam_frame */
+    int32_t direction; /* SEAM_FORWARD, SEAM_REVERSE or SEAM_PAUSED */
+} seam_player;
+
+/* duration must be > 0 (assert). easing NULL means linear. Starts paused at progress 0. */
+SEAM_API void seam_player_init(seam_player* player, float duration_seconds, const seam_easing* easing);
+/* Sets the stagger amount, clamped to [0, 0.95]. */
+SEAM_API void seam_player_set_stagger(seam_player* player, float stagger);
+/* Starts moving towards 1 (SEAM_FORWARD) or 0 (SEAM_REVERSE), from wherever the player is: reversing
+ * mid-way continues from the current point, so the drawn shape does not jump. SEAM_PAUSED stops. */
+SEAM_API void seam_player_play(seam_player* player, int32_t direction);
+/* Jumps to `progress` (clamped to [0, 1]); the direction is kept. */
+SEAM_API void seam_player_seek(seam_player* player, float progress);
+/* Moves by dt seconds (dt < 0 is treated as 0) in the current direction, stopping at the end. Returns 1
+ * while the player is still moving after this step, 0 once it has reached the end of its direction (it
+ * then pauses) or when it is paused. O(1); no allocation. */
+SEAM_API int seam_player_advance(seam_player* player, float dt);
+/* The eased value ease(progress), i.e. t of an unstaggered vertex. */
+SEAM_API float seam_player_value(const seam_player* player);
+SEAM_API seam_frame seam_player_frame(const seam_player* player);
+
+/* ===================================================================================================
+ * Stagger keys and the CPU path (GL-free, in seamless_runtime).
+ * =================================================================================================== */
+
+typedef enum seam_stagger_source {
+    SEAM_STAGGER_HEIGHT = 1,   /* the target height (z, or y for a mesh baked with --up y), low rises first */
+    SEAM_STAGGER_DISTANCE = 2, /* the target position's distance from seam_stagger_desc.point, near first */
+    SEAM_STAGGER_FILE = 3      /* the file's STAG section (seam_asset_stagger_keys) */
+} seam_stagger_source;
+
+typedef struct seam_stagger_desc {
+    int32_t source;   /* seam_stagger_source */
+    float point[3];   /* SEAM_STAGGER_DISTANCE: mesh coordinates */
+    int32_t invert;   /* nonzero: key = 1 - key (high first / far first) */
+} seam_stagger_desc;
+
+/* Writes vertex_count keys in [0, 1] into out_keys (caller-owned, vertex_count floats), normalised over
+ * the asset (the smallest value gets 0, the largest 1; all 0 when every value is equal). Compute them once
+ * per asset; they are what seam_interpolate and seam_renderer_create take. SEAM_ERROR_MISSING_SECTION
+ * for SEAM_STAGGER_FILE on a file without STAG; SEAM_ERROR_INVALID_ARGUMENT for an unknown source. */
+SEAM_API seam_result seam_stagger_keys(const seam_asset* asset, const seam_stagger_desc* desc, float* out_keys,
+                                       seam_diagnostic* diagnostic);
+
+/* The CPU path: writes vertex_count * 3 floats (x y z per vertex) into out_xyz for `frame`. keys: NULL
+ * or vertex_count stagger keys. Without stagger the loop is one multiply-add pair per float over
+ * contiguous arrays (vectorised by the compiler); with stagger it evaluates the easing per vertex.
+ * No allocation. out_xyz must not overlap the asset. */
+SEAM_API void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const float* keys, float* out_xyz);
+
+/* The inner loop on raw arrays: out[i] = flat[i] * (1 - t) + target[i] * t for i < float_count. */
+SEAM_API void seam_mix_positions(const float* flat, const float* target, size_t float_count, float t, float* out);
+
+/* ===================================================================================================
+ * Camera (GL-free, in seamless_runtime). Matrices are column-major float[16], as glUniformMatrix4fv
+ * takes them; they map mesh coordinates to clip space.
+ * =================================================================================================== */
+
+/* How the image lies in mesh space: fitted once per asset from the flat positions and their UVs
+ * (least squares, O(vertex_count)). */
+typedef struct seam_image_fit {
+    int32_t axis_u, axis_v, axis_h;  /* mesh axes of the image plane and of the height */
+    double to_pixels[2][3];          /* pixel = to_pixels * (p[axis_u], p[axis_v], 1) */
+    double pixels_per_unit;          /* sqrt |det| of the 2x2 part */
+    double flat_height;              /* mean flat p[axis_h] */
+    float bounds_min[3], bounds_max[3];
+    uint32_t image_width, image_height;
+} seam_image_fit;
+
+SEAM_API seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out, seam_diagnostic* diagnostic);
+
+typedef struct seam_camera_desc {
+    float tilt;        /* radians about the image's horizontal axis; 0 = straight on, > 0 shows the bottom side */
+    float zoom;        /* 1 (or 0) = the image fills the viewport; < 1 shows more */
+    float aspect;      /* viewport width / height; 0 = the image's aspect */
+    int32_t perspective; /* nonzero: perspective projection of vertical field of view fov_y */
+    float fov_y;       /* radians, perspective only; 0 = 0.6 */
+} seam_camera_desc;
+
+typedef struct seam_camera {
+    float view_projection[16]; /* column-major, mesh -> clip */
+    float light_dir[3];        /* unit, mesh space, towards the light (a key light above-left of the viewer) */
+    float eye_dir[3];          /* unit, mesh space, towards the viewer */
+} seam_camera;
+
+/* O(1). With tilt 0, zoom 1, no perspective and the image's aspect, a flat vertex with UV (u, v) lands
+ * exactly on clip (2u - 1, 1 - 2v): the t = 0 frame is the image, pixel for pixel. The depth range covers
+ * the mesh's bounds with a margin for spring overshoot. desc NULL = all defaults. */
+SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out);
+
+/* ===================================================================================================
+ * GLES renderer (in seamless_runtime_gles: links libGLESv2; GLES 2.0 baseline, GLES 3 features when the
+ * context has them). Every seam_renderer_* call needs the same current GL context on the calling thread.
+ * GL state contract: see docs/runtime.md ("GL state").
+ * =================================================================================================== */
+
+enum {
+    SEAM_RENDER_SMOOTH_NORMALS = 1u << 0, /* area-weighted vertex normals (default: flat per triangle) */
+    SEAM_RENDER_NO_TEXTURE = 1u << 1,     /* ignore IMAG: the flat state uses base_color */
+    SEAM_RENDER_NO_STATE_RESTORE = 1u << 2 /* skip the glGet queries and the restore (the host resets state) */
+};
+
+typedef struct seam_renderer_options {
+    const seam_allocator* allocator; /* for the renderer's own memory (creation only) */
+    uint32_t flags;                  /* SEAM_RENDER_* */
+    const float* stagger_keys;       /* NULL or vertex_count keys, uploaded at creation (copied) */
+    float base_color[4];             /* lit mesh colour; all zero = (0.8, 0.8, 0.82, 1) */
+    float ambient;                   /* [0, 1]; 0 = 0.25 */
+} seam_renderer_options;
+
+typedef struct seam_renderer seam_renderer;
+
+/* Uploads the asset (positions, UVs, normals, keys, indices; the IMAG image decoded with stb_image as a
+ * texture) and compiles the program. The asset may be freed afterwards. SEAM_ERROR_IMAGE if the image does
+ * not decode or exceeds GL_MAX_TEXTURE_SIZE, SEAM_ERROR_GL with the info log if a shader fails. */
+SEAM_API seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options,
+                                          seam_renderer** out, seam_diagnostic* diagnostic);
+/* Deletes the GL objects and frees the renderer; NULL is allowed. */
+SEAM_API void seam_renderer_destroy(seam_renderer* renderer);
+/* Draws one frame into the bound framebuffer and viewport (depth test on; the caller clears). Per frame:
+ * a few uniforms and one draw call, no per-vertex CPU work, no allocation. */
+SEAM_API seam_result seam_renderer_draw(seam_renderer* renderer, const seam_frame* frame, const seam_camera* camera);
+/* GLES 3 only (SEAM_ERROR_GL otherwise): runs the vertex stage with transform feedback and writes the
+ * positions it computes for `frame` into out_xyz (vertex_count * 3 floats, per asset vertex; in flat-normal
+ * mode a vertex used by no triangle is left unwritten). For tests and debugging; allocates a GL buffer. */
+SEAM_API seam_result seam_renderer_capture_positions(seam_renderer* renderer, const seam_frame* frame, float* out_xyz);
+/* 3 when the renderer uses GLES 3 features (VAO, 32-bit indices, transform feedback), else 2. */
+SEAM_API int seam_renderer_gles_version(const seam_renderer* renderer);
+
 #ifdef __cplusplus
 }
 #endif

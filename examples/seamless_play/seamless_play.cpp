@@ -1,0 +1,177 @@
+// seamless-play: renders frames of a .seam transition headless (EGL) to PNG files.
+//
+//   seamless-play FILE.seam [--t T]... [--frames N] [--size WxH] [-o OUTDIR] [--sheet SHEET.png]
+//                 [--ease NAME] [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS]
+//                 [--smooth] [--no-texture]
+//
+// Exit codes: 0 success, 1 the file cannot be loaded, 2 bad usage, 3 rendering or writing failed.
+// Depends on the runtime and platform/ only. The argument parser is hand-written on purpose: CLI11 is an
+// offline_tool dependency and this program must build with the runtime and platform alone.
+#include "seamless/seamless.h"
+#include "seamless_platform/headless_gl.h"
+#include "seamless_platform/preview.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage =
+    "usage: seamless-play FILE.seam [--t T]... [--frames N] [--size WxH] [-o OUTDIR] [--sheet SHEET.png]\n"
+    "                     [--ease linear|smoothstep|ease|ease-in|ease-out|ease-in-out|spring|bezier:x1,y1,x2,y2]\n"
+    "                     [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS] [--smooth] [--no-texture]\n"
+    "  writes OUTDIR/frame_NNN_tT.png for each --t (and N evenly spaced frames for --frames N),\n"
+    "  and a contact sheet of those frames with --sheet. Default: --t 0 --t 0.5 --t 1, 256x256, OUTDIR '.'\n";
+
+int usage(const char* message) {
+    fprintf(stderr, "seamless-play: %s\n%s", message, kUsage);
+    return 2;
+}
+
+bool parse_float(const char* text, float* out) {
+    char* end = nullptr;
+    errno = 0;
+    const float v = strtof(text, &end);
+    if (errno || end == text || *end != '\0') return false;
+    *out = v;
+    return true;
+}
+
+bool parse_easing(const std::string& name, seam_easing* out) {
+    if (name == "linear") *out = seam_easing_linear();
+    else if (name == "smoothstep") *out = seam_easing_smoothstep();
+    else if (name == "ease") *out = seam_easing_from_preset(SEAM_EASE);
+    else if (name == "ease-in") *out = seam_easing_from_preset(SEAM_EASE_IN);
+    else if (name == "ease-out") *out = seam_easing_from_preset(SEAM_EASE_OUT);
+    else if (name == "ease-in-out") *out = seam_easing_from_preset(SEAM_EASE_IN_OUT);
+    else if (name == "spring") *out = seam_easing_spring(0.45f, 18.0f);
+    else if (name.rfind("bezier:", 0) == 0) {
+        float p[4];
+        if (sscanf(name.c_str() + 7, "%f,%f,%f,%f", &p[0], &p[1], &p[2], &p[3]) != 4) return false;
+        *out = seam_easing_cubic_bezier(p[0], p[1], p[2], p[3]);
+    } else return false;
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string input, out_dir = ".", sheet;
+    std::vector<float> times;
+    int frames = 0, width = 256, height = 256;
+    seamless::platform::PreviewOptions preview;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const bool has_value = i + 1 < argc;
+        auto value = [&]() { return argv[++i]; };
+        if (arg == "-h" || arg == "--help") {
+            fputs(kUsage, stdout);
+            return 0;
+        } else if (arg == "--t") {
+            float t;
+            if (!has_value || !parse_float(value(), &t) || !(t >= 0 && t <= 1)) return usage("--t needs a number in [0, 1]");
+            times.push_back(t);
+        } else if (arg == "--frames") {
+            if (!has_value) return usage("--frames needs a count");
+            frames = atoi(value());
+            if (frames < 1 || frames > 1000) return usage("--frames needs a count in [1, 1000]");
+        } else if (arg == "--size") {
+            if (!has_value || sscanf(value(), "%dx%d", &width, &height) != 2 || width < 1 || height < 1 || width > 8192 ||
+                height > 8192)
+                return usage("--size needs WxH, each in [1, 8192]");
+        } else if (arg == "-o" || arg == "--output") {
+            if (!has_value) return usage("-o needs a directory");
+            out_dir = value();
+        } else if (arg == "--sheet") {
+            if (!has_value) return usage("--sheet needs a PNG path");
+            sheet = value();
+        } else if (arg == "--ease") {
+            if (!has_value || !parse_easing(value(), &preview.easing)) return usage("--ease: unknown easing");
+        } else if (arg == "--stagger") {
+            if (!has_value) return usage("--stagger needs height, distance or file");
+            const std::string s = value();
+            preview.stagger_source = s == "height" ? SEAM_STAGGER_HEIGHT
+                                     : s == "distance" ? SEAM_STAGGER_DISTANCE
+                                     : s == "file" ? SEAM_STAGGER_FILE : -1;
+            if (preview.stagger_source < 0) return usage("--stagger needs height, distance or file");
+            if (preview.stagger == 0) preview.stagger = 0.5f;
+        } else if (arg == "--stagger-amount") {
+            if (!has_value || !parse_float(value(), &preview.stagger) || !(preview.stagger >= 0 && preview.stagger <= 0.95f))
+                return usage("--stagger-amount needs a number in [0, 0.95]");
+        } else if (arg == "--tilt") {
+            if (!has_value || !parse_float(value(), &preview.tilt)) return usage("--tilt needs radians");
+        } else if (arg == "--smooth") {
+            preview.render_flags |= SEAM_RENDER_SMOOTH_NORMALS;
+        } else if (arg == "--no-texture") {
+            preview.render_flags |= SEAM_RENDER_NO_TEXTURE;
+        } else if (!arg.empty() && arg[0] == '-') {
+            return usage(("unknown option " + arg).c_str());
+        } else if (input.empty()) {
+            input = arg;
+        } else {
+            return usage("more than one input file");
+        }
+    }
+    if (input.empty()) return usage("no input .seam file");
+    for (int i = 0; i < frames; ++i) times.push_back(frames == 1 ? 0.0f : static_cast<float>(i) / static_cast<float>(frames - 1));
+    if (times.empty()) times = {0.0f, 0.5f, 1.0f};
+    preview.width = width;
+    preview.height = height;
+
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    const seam_result loaded = seam_asset_load_file(input.c_str(), nullptr, &asset, &d);
+    if (loaded != SEAM_OK) {
+        fprintf(stderr, "seamless-play: cannot load %s: %s (%s)\n", input.c_str(), seam_result_string(loaded), d.message);
+        return 1;
+    }
+    std::string error;
+    int status = 0;
+    {
+        auto context = seamless::platform::HeadlessContext::create(&error);
+        seamless::platform::PreviewRenderer renderer;
+        std::error_code ec;
+        std::filesystem::create_directories(out_dir, ec);
+        if (!context || !renderer.init(asset, preview, &error)) {
+            status = 3;
+        } else {
+            std::vector<uint8_t> rgba, sheet_pixels;
+            const int gap = 4;
+            const int columns = static_cast<int>(times.size()) < 8 ? static_cast<int>(times.size()) : 8;
+            const int rows = (static_cast<int>(times.size()) + columns - 1) / columns;
+            const int sheet_w = columns * width + (columns + 1) * gap, sheet_h = rows * height + (rows + 1) * gap;
+            if (!sheet.empty()) sheet_pixels.assign(static_cast<size_t>(sheet_w) * sheet_h * 4, 255);
+            for (size_t k = 0; k < times.size() && status == 0; ++k) {
+                char name[64];
+                snprintf(name, sizeof name, "frame_%03zu_t%.3f.png", k, static_cast<double>(times[k]));
+                const std::string path = (std::filesystem::path(out_dir) / name).string();
+                if (!renderer.render(times[k], &rgba, &error) ||
+                    !seamless::platform::write_png(path, width, height, rgba.data(), &error)) {
+                    status = 3;
+                    break;
+                }
+                printf("wrote %s\n", path.c_str());
+                if (!sheet.empty()) {
+                    const int x0 = gap + static_cast<int>(k % columns) * (width + gap);
+                    const int y0 = gap + static_cast<int>(k / columns) * (height + gap);
+                    for (int y = 0; y < height; ++y)
+                        memcpy(&sheet_pixels[(static_cast<size_t>(y0 + y) * sheet_w + x0) * 4],
+                               &rgba[static_cast<size_t>(y) * width * 4], static_cast<size_t>(width) * 4);
+                }
+            }
+            if (status == 0 && !sheet.empty()) {
+                if (seamless::platform::write_png(sheet, sheet_w, sheet_h, sheet_pixels.data(), &error))
+                    printf("wrote %s\n", sheet.c_str());
+                else status = 3;
+            }
+        }
+    }
+    seam_asset_free(asset);
+    if (status) fprintf(stderr, "seamless-play: %s\n", error.c_str());
+    return status;
+}

@@ -1,0 +1,14 @@
+# platform/: headless EGL + GLES offscreen rendering, readback and PNG I/O, and the preview renderer
+# (contact sheets). Used by the render tests, seamless-play and seamless-bake --preview; not shipped.
+find_path(SEAMLESS_EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+find_library(SEAMLESS_EGL_LIBRARY EGL REQUIRED)
+
+add_library(seamless_platform STATIC
+  src/headless_gl.cpp
+  src/image_io.cpp
+  src/preview.cpp
+)
+target_include_directories(seamless_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(seamless_platform SYSTEM PRIVATE ${SEAMLESS_STB_INCLUDE_DIR} PUBLIC ${SEAMLESS_EGL_INCLUDE_DIR})
+target_link_libraries(seamless_platform PUBLIC seamless::runtime_gles ${SEAMLESS_EGL_LIBRARY})
+add_library(seamless::platform ALIAS seamless_platform)

@@ -1,0 +1,57 @@
+// preview.h: renders an asset's transition to pixels and PNGs: single frames (seamless-play) and a contact
+// sheet of frames t = 0..1 (seamless-bake --preview). Uses seamless_runtime_gles and headless_gl.h.
+#pragma once
+
+#include "seamless/seamless.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace seamless::platform {
+
+struct PreviewOptions {
+    int width = 256, height = 256;  // pixels per frame
+    float tilt = 0.6f;              // camera tilt (radians) reached at t = 1; t = 0 is always straight on
+    float zoom_out = 0.2f;          // the view widens by this fraction at t = 1 (room for the tilted mesh)
+    seam_easing easing = seam_easing_linear();
+    float stagger = 0.0f;           // [0, 0.95]; keys from stagger_source (needs the keys to exist)
+    int stagger_source = 0;         // 0 = none, else seam_stagger_source (HEIGHT, DISTANCE from the centre, FILE)
+    uint32_t render_flags = 0;      // SEAM_RENDER_*
+    uint8_t background[4] = {255, 255, 255, 255};
+};
+
+// Draws frames of one asset. Needs a current GL context (HeadlessContext) for its whole life.
+class PreviewRenderer {
+public:
+    PreviewRenderer() = default;
+    ~PreviewRenderer();
+    PreviewRenderer(const PreviewRenderer&) = delete;
+    PreviewRenderer& operator=(const PreviewRenderer&) = delete;
+
+    bool init(const seam_asset* asset, const PreviewOptions& options, std::string* error);
+    // Renders progress t in [0, 1] and reads it back: width * height * 4 bytes, rows top first.
+    bool render(float t, std::vector<uint8_t>* rgba, std::string* error);
+    const PreviewOptions& options() const { return options_; }
+
+private:
+    PreviewOptions options_;
+    seam_renderer* renderer_ = nullptr;
+    seam_image_fit fit_{};
+    unsigned framebuffer_ = 0, colour_ = 0, depth_ = 0;
+};
+
+struct SheetOptions {
+    int frames = 8;      // >= 2, at t = i / (frames - 1)
+    int columns = 0;     // 0 = all frames in one row
+    int gap = 4;         // pixels between frames
+    PreviewOptions frame;  // size and look of each frame
+};
+
+// Renders a contact sheet of options.frames frames from t = 0 to 1 of `asset` into the PNG `png_path`.
+// Creates its own headless EGL context when none is current on the calling thread (and releases it).
+// Returns false with a message in *error (a GL, context or file problem).
+bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, const SheetOptions& options,
+                          std::string* error);
+
+}  // namespace seamless::platform

@@ -1,0 +1,40 @@
+// image_io.cpp: PNG writing (stb_image_write) and image reading (stb_image) for headless_gl.h. The stb
+// implementations here are static to this file, so they never clash with the runtime's or a host's.
+#include "seamless_platform/headless_gl.h"
+
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb/stb_image_write.h>
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
+namespace seamless::platform {
+
+bool write_png(const std::string& path, int width, int height, const uint8_t* rgba, std::string* error) {
+    if (width < 1 || height < 1 || !rgba) {
+        if (error) *error = path + ": nothing to write";
+        return false;
+    }
+    if (!stbi_write_png(path.c_str(), width, height, 4, rgba, width * 4)) {
+        if (error) *error = path + ": cannot write the PNG";
+        return false;
+    }
+    return true;
+}
+
+bool read_image_rgba(const std::string& path, int* width, int* height, std::vector<uint8_t>* rgba, std::string* error) {
+    int channels = 0;
+    unsigned char* pixels = stbi_load(path.c_str(), width, height, &channels, 4);
+    if (!pixels) {
+        if (error) *error = path + ": cannot read the image: " + stbi_failure_reason();
+        return false;
+    }
+    rgba->assign(pixels, pixels + static_cast<size_t>(*width) * static_cast<size_t>(*height) * 4);
+    stbi_image_free(pixels);
+    return true;
+}
+
+}  // namespace seamless::platform

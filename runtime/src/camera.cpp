@@ -1,0 +1,223 @@
+// camera.cpp: the image fit and the camera helper of seamless.h. Double precision inside; O(vertex_count)
+// for the fit (once per asset), O(1) for a camera.
+#include "seamless/seamless.h"
+
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace {
+
+struct Mat4 {
+    double m[4][4];  // row-major while composing
+};
+
+Mat4 identity() {
+    Mat4 r;
+    memset(&r, 0, sizeof r);
+    for (int i = 0; i < 4; ++i) r.m[i][i] = 1.0;
+    return r;
+}
+
+Mat4 mul(const Mat4& a, const Mat4& b) {
+    Mat4 r;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            double s = 0;
+            for (int k = 0; k < 4; ++k) s += a.m[i][k] * b.m[k][j];
+            r.m[i][j] = s;
+        }
+    return r;
+}
+
+void apply(const Mat4& a, const double p[3], double out[4]) {
+    for (int i = 0; i < 4; ++i) out[i] = a.m[i][0] * p[0] + a.m[i][1] * p[1] + a.m[i][2] * p[2] + a.m[i][3];
+}
+
+// Solves the 3x3 system a x = b by Cramer's rule; false when singular.
+bool solve3(const double a[3][3], const double b[3], double x[3]) {
+    const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    double scale = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) scale = fmax(scale, fabs(a[i][j]));
+    if (!(fabs(det) > 1e-12 * scale * scale * scale)) return false;
+    for (int c = 0; c < 3; ++c) {
+        double m[3][3];
+        memcpy(m, a, sizeof m);
+        for (int r = 0; r < 3; ++r) m[r][c] = b[r];
+        x[c] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) /
+               det;
+    }
+    return true;
+}
+
+}  // namespace
+
+extern "C" {
+
+seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out, seam_diagnostic* diagnostic) {
+    assert(asset && out);
+    (void)diagnostic;
+    seam_info info;
+    seam_asset_get_info(asset, &info);
+    memset(out, 0, sizeof *out);
+    const float* flat = seam_asset_flat_positions(asset);
+    const float* uv = seam_asset_uvs(asset);
+    const uint32_t m = info.vertex_count;
+    out->image_width = info.image_width;
+    out->image_height = info.image_height;
+    memcpy(out->bounds_min, info.bounds_min, sizeof out->bounds_min);
+    memcpy(out->bounds_max, info.bounds_max, sizeof out->bounds_max);
+
+    // The height axis: the one along which the flat state is thinnest (it is planar); ties go to the
+    // baker's up axis.
+    float lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = flat[a];
+    for (uint32_t i = 0; i < m; ++i)
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = fminf(lo[a], flat[i * 3 + a]);
+            hi[a] = fmaxf(hi[a], flat[i * 3 + a]);
+        }
+    int h = info.up_y ? 1 : 2;
+    for (int a = 0; a < 3; ++a)
+        if (hi[a] - lo[a] < hi[h] - lo[h]) h = a;
+    out->axis_h = h;
+    out->axis_u = h == 0 ? 1 : 0;
+    out->axis_v = h == 2 ? 1 : 2;
+    const int au = out->axis_u, av = out->axis_v;
+
+    // Least squares pixel = A (x, y, 1) over the vertices.
+    double ata[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, atx[3] = {0, 0, 0}, aty[3] = {0, 0, 0};
+    double height_sum = 0;
+    for (uint32_t i = 0; i < m; ++i) {
+        const double row[3] = {flat[i * 3 + au], flat[i * 3 + av], 1.0};
+        const double px = static_cast<double>(uv[i * 2]) * info.image_width;
+        const double py = static_cast<double>(uv[i * 2 + 1]) * info.image_height;
+        for (int r = 0; r < 3; ++r) {
+            for (int c = 0; c < 3; ++c) ata[r][c] += row[r] * row[c];
+            atx[r] += row[r] * px;
+            aty[r] += row[r] * py;
+        }
+        height_sum += flat[i * 3 + h];
+    }
+    out->flat_height = height_sum / m;
+    double cx[3], cy[3];
+    if (!solve3(ata, atx, cx) || !solve3(ata, aty, cy)) {
+        // Degenerate (collinear UVs or positions): map the flat bounds onto the image, y flipped.
+        const double w = fmax(hi[au] - lo[au], 1e-6), hh = fmax(hi[av] - lo[av], 1e-6);
+        cx[0] = info.image_width / w, cx[1] = 0, cx[2] = -lo[au] * cx[0];
+        cy[0] = 0, cy[1] = -(info.image_height / hh), cy[2] = info.image_height - lo[av] * cy[1];
+    }
+    for (int c = 0; c < 3; ++c) {
+        out->to_pixels[0][c] = cx[c];
+        out->to_pixels[1][c] = cy[c];
+    }
+    out->pixels_per_unit = sqrt(fabs(cx[0] * cy[1] - cx[1] * cy[0]));
+    if (!(out->pixels_per_unit > 0)) out->pixels_per_unit = 1;
+    return SEAM_OK;
+}
+
+void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out) {
+    assert(fit && out);
+    seam_camera_desc d;
+    memset(&d, 0, sizeof d);
+    if (desc) d = *desc;
+    const double W = fit->image_width, H = fit->image_height;
+    const double zoom = d.zoom > 0 ? d.zoom : 1.0;
+    const double image_aspect = W / H, aspect = d.aspect > 0 ? d.aspect : image_aspect;
+    const double ax = aspect > image_aspect ? image_aspect / aspect : 1.0;
+    const double ay = aspect > image_aspect ? 1.0 : aspect / image_aspect;
+    const double ppu = fit->pixels_per_unit;
+
+    // mesh -> pixel space (X right, Y down, Z = height in pixels towards the viewer)
+    Mat4 to_pixels;
+    memset(&to_pixels, 0, sizeof to_pixels);
+    for (int r = 0; r < 2; ++r) {
+        to_pixels.m[r][fit->axis_u] = fit->to_pixels[r][0];
+        to_pixels.m[r][fit->axis_v] = fit->to_pixels[r][1];
+        to_pixels.m[r][3] = fit->to_pixels[r][2];
+    }
+    to_pixels.m[2][fit->axis_h] = ppu;
+    to_pixels.m[2][3] = -ppu * fit->flat_height;
+    to_pixels.m[3][3] = 1;
+
+    // Height range of the bounds, for the rotation centre.
+    double zlo = 1e300, zhi = -1e300;
+    for (int k = 0; k < 8; ++k) {
+        const double p[3] = {(k & 1) ? fit->bounds_max[0] : fit->bounds_min[0], (k & 2) ? fit->bounds_max[1] : fit->bounds_min[1],
+                             (k & 4) ? fit->bounds_max[2] : fit->bounds_min[2]};
+        double q[4];
+        apply(to_pixels, p, q);
+        zlo = fmin(zlo, q[2]);
+        zhi = fmax(zhi, q[2]);
+    }
+    Mat4 centre = identity();
+    centre.m[0][3] = -W / 2;
+    centre.m[1][3] = -H / 2;
+    centre.m[2][3] = -(zlo + zhi) / 2;
+    const double c = cos(d.tilt), s = sin(d.tilt);
+    Mat4 rotate = identity();
+    rotate.m[1][1] = c, rotate.m[1][2] = s;
+    rotate.m[2][1] = -s, rotate.m[2][2] = c;
+    const Mat4 view = mul(rotate, mul(centre, to_pixels));
+
+    // Depth extent of the bounds after the rotation, with a margin for spring overshoot.
+    double zr = 0;
+    for (int k = 0; k < 8; ++k) {
+        const double p[3] = {(k & 1) ? fit->bounds_max[0] : fit->bounds_min[0], (k & 2) ? fit->bounds_max[1] : fit->bounds_min[1],
+                             (k & 4) ? fit->bounds_max[2] : fit->bounds_min[2]};
+        double q[4];
+        apply(view, p, q);
+        zr = fmax(zr, fabs(q[2]));
+    }
+    zr = fmax(zr * 1.5 + 1.0, 1.0);
+
+    Mat4 proj;
+    memset(&proj, 0, sizeof proj);
+    proj.m[0][0] = 2.0 / W * zoom * ax;
+    proj.m[1][1] = -2.0 / H * zoom * ay;
+    if (!d.perspective) {
+        proj.m[2][2] = -1.0 / zr;
+        proj.m[3][3] = 1.0;
+    } else {
+        const double fov = d.fov_y > 0 ? d.fov_y : 0.6;
+        // Distance so that the plane Z' = 0 appears as in the orthographic view.
+        double D = (H / 2) / tan(fov / 2);
+        if (D < zr * 1.05) D = zr * 1.05;
+        const double n = D - zr, f = D + zr;
+        // w = (D - Z') / D; z_clip = ((f + n) / (f - n) * (D - Z') - 2 f n / (f - n)) / D
+        proj.m[3][2] = -1.0 / D;
+        proj.m[3][3] = 1.0;
+        proj.m[2][2] = -(f + n) / (f - n) / D;
+        proj.m[2][3] = ((f + n) / (f - n) * D - 2 * f * n / (f - n)) / D;
+    }
+    const Mat4 vp = mul(proj, view);
+    for (int col = 0; col < 4; ++col)
+        for (int row = 0; row < 4; ++row) out->view_projection[col * 4 + row] = static_cast<float>(vp.m[row][col]);
+
+    // Directions: from the rotated frame back to pixel space, then to mesh space.
+    const double a00 = fit->to_pixels[0][0], a01 = fit->to_pixels[0][1], a10 = fit->to_pixels[1][0], a11 = fit->to_pixels[1][1];
+    const double det = a00 * a11 - a01 * a10;
+    struct Local {
+        static void to_mesh(const seam_image_fit* f, double det, double a00, double a01, double a10, double a11, double c,
+                            double s, const double rotated[3], float out3[3]) {
+            const double X = rotated[0], Y = rotated[1] * c - rotated[2] * s, Z = rotated[1] * s + rotated[2] * c;
+            double m[3] = {0, 0, 0};
+            if (det != 0) {
+                m[f->axis_u] = (a11 * X - a01 * Y) / det;
+                m[f->axis_v] = (-a10 * X + a00 * Y) / det;
+            }
+            m[f->axis_h] = Z / f->pixels_per_unit;
+            const double len = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+            for (int i = 0; i < 3; ++i) out3[i] = static_cast<float>(len > 0 ? m[i] / len : (i == f->axis_h ? 1 : 0));
+        }
+    };
+    const double eye[3] = {0, 0, 1}, light[3] = {-0.35, -0.5, 1.0};
+    Local::to_mesh(fit, det, a00, a01, a10, a11, c, s, eye, out->eye_dir);
+    Local::to_mesh(fit, det, a00, a01, a10, a11, c, s, light, out->light_dir);
+}
+
+}  // extern "C"

@@ -1,0 +1,72 @@
+// player.cpp: the per-widget player of seamless.h. O(1) per call, no allocation, no global state.
+#include "seamless/seamless.h"
+
+#include <cassert>
+
+namespace {
+float clamp01(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x); }
+}  // namespace
+
+extern "C" {
+
+void seam_player_init(seam_player* player, float duration_seconds, const seam_easing* easing) {
+    assert(player && duration_seconds > 0.0f);
+    player->easing = easing ? *easing : seam_easing_linear();
+    player->duration = duration_seconds;
+    player->progress = 0.0f;
+    player->stagger = 0.0f;
+    player->direction = SEAM_PAUSED;
+}
+
+void seam_player_set_stagger(seam_player* player, float stagger) {
+    assert(player);
+    player->stagger = stagger < 0.0f ? 0.0f : (stagger > 0.95f ? 0.95f : stagger);
+}
+
+void seam_player_play(seam_player* player, int32_t direction) {
+    assert(player);
+    assert(direction == SEAM_FORWARD || direction == SEAM_REVERSE || direction == SEAM_PAUSED);
+    player->direction = direction;  // progress is untouched: a reversal continues from here
+}
+
+void seam_player_seek(seam_player* player, float progress) {
+    assert(player);
+    player->progress = clamp01(progress);
+}
+
+int seam_player_advance(seam_player* player, float dt) {
+    assert(player && player->duration > 0.0f);
+    if (player->direction == SEAM_PAUSED) return 0;
+    if (!(dt > 0.0f)) dt = 0.0f;  // also catches NaN
+    const float step = dt / player->duration;
+    if (player->direction == SEAM_FORWARD) {
+        player->progress = player->progress + step >= 1.0f ? 1.0f : player->progress + step;
+        if (player->progress >= 1.0f) {
+            player->direction = SEAM_PAUSED;
+            return 0;
+        }
+    } else {
+        player->progress = player->progress - step <= 0.0f ? 0.0f : player->progress - step;
+        if (player->progress <= 0.0f) {
+            player->direction = SEAM_PAUSED;
+            return 0;
+        }
+    }
+    return 1;
+}
+
+float seam_player_value(const seam_player* player) {
+    assert(player);
+    return seam_ease(&player->easing, player->progress);
+}
+
+seam_frame seam_player_frame(const seam_player* player) {
+    assert(player);
+    seam_frame frame;
+    frame.progress = player->progress;
+    frame.stagger = player->stagger;
+    frame.easing = player->easing;
+    return frame;
+}
+
+}  // extern "C"
