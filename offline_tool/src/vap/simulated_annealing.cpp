@@ -1,10 +1,14 @@
 // simulated_annealing.cpp: SA with the Lundy-Mees schedule (vap.md section 4.5, eqs. 4.6-4.7).
 //
 // Defaults derived from the instance when not given (documented in offline_tool/README.md):
-//   sample 1,000 random neighbours of the start (or all, when fewer) and look at the uphill deltas;
-//   T0 accepts the mean uphill delta with probability 0.8:       T0 = -mean / ln 0.8;
-//   Tf accepts the 10th-percentile uphill delta with prob 0.001:  Tf = -p10 / ln 0.001;
+//   sample 1,000 random neighbours of the start (or all, when fewer) and take the 10th percentile p10 of
+//   the uphill deltas (the small uphill moves, which decide whether a search can leave a basin);
+//   T0 accepts p10 with probability 0.1:  T0 = -p10 / ln 0.1;   Tf = T0 / 100;
 //   M = 10 m (n - 1) proposals (ten neighbourhoods), clamped to [20,000, 1,000,000].
+// The search starts from the greedy solution, which is already good: the classic hot start (accepting
+// the mean uphill move with probability 0.8) only destroys it. Measured on a 3,721 x 35 instance
+// (docs/BENCHMARKS.md), the hot start ended no better than greedy after 300,000 steps; this one ended
+// within 1% of the local searches.
 #include "vap/algorithms.h"
 #include "vap/local_search.h"
 #include "vap/random.h"
@@ -36,17 +40,13 @@ AnnealingOptions derive_annealing_options(const Instance& instance, const Assign
         const double d = evaluator->delta(i, q);
         if (d > 0) uphill.push_back(d);
     }
-    double mean = 1e-6, low = 1e-9;  // a start with no uphill neighbour sampled: a cold, short schedule
+    double low = 1e-9;  // no uphill neighbour sampled: a cold schedule
     if (!uphill.empty()) {
         std::sort(uphill.begin(), uphill.end());
-        mean = 0;
-        for (double d : uphill) mean += d;
-        mean /= static_cast<double>(uphill.size());
         low = uphill[uphill.size() / 10];
     }
-    if (options.t0 <= 0) options.t0 = -mean / std::log(0.8);
-    if (options.tf <= 0) options.tf = std::min(-low / std::log(0.001), options.t0 * 0.5);
-    if (options.tf >= options.t0) options.tf = options.t0 * 0.5;
+    if (options.t0 <= 0) options.t0 = -low / std::log(0.1);
+    if (options.tf <= 0 || options.tf >= options.t0) options.tf = options.t0 / 100;
     return options;
 }
 
