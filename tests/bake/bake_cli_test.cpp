@@ -16,7 +16,12 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <chrono>
+#include <csignal>
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -300,6 +305,40 @@ TEST_F(BakeTest, UnwritableOutputIsExitCodeThreeAndLeavesNothing) {
     const BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("no/such/dir/out.seam") + " -q");
     EXPECT_EQ(run.exit_code, 3) << run.err;
     EXPECT_NE(run.err.find("no/such/dir/out.seam"), std::string::npos) << run.err;
+}
+
+TEST_F(BakeTest, CtrlCStopsTheSearchAndWritesTheBestFound) {
+    // A search that would run for minutes: full re-evaluation of a 900-vertex grid.
+    std::string obj;
+    for (int j = 0; j < 30; ++j)
+        for (int i = 0; i < 30; ++i) obj += "v " + std::to_string(i) + " " + std::to_string(j) + " " + std::to_string((i * j) % 7) + "\n";
+    const std::string mesh = write("grid.obj", obj);
+    const std::string out = path("int.seam"), report = path("int.json");
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        const int null = open("/dev/null", O_WRONLY);
+        dup2(null, 2);
+        execl(SEAMLESS_BAKE_EXE, SEAMLESS_BAKE_EXE, kCrossPng.c_str(), mesh.c_str(), "-o", out.c_str(), "--report",
+              report.c_str(), "--algo", "greedy", "--algo", "ls-first", "--algo", "ils", "--eval", "full", "-q",
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Wait until the search is under way (greedy is instant; the first full evaluations take a while).
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    ASSERT_EQ(kill(child, SIGINT), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const json r = read_json(report);
+    EXPECT_TRUE(r["interrupted"].get<bool>());
+    ASSERT_EQ(r["results"].size(), 2u);  // ils never started
+    EXPECT_EQ(r["results"][1]["stop_reason"], "interrupted");
+    EXPECT_LE(r["results"][1]["objective"].get<double>(), r["results"][0]["objective"].get<double>());
+    seam_asset* asset = nullptr;
+    EXPECT_EQ(seam_asset_load_file(out.c_str(), nullptr, &asset, nullptr), SEAM_OK);
+    seam_asset_free(asset);
 }
 
 TEST_F(BakeTest, HelpAndVersion) {

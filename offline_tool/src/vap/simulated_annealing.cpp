@@ -6,9 +6,7 @@
 //   T0 accepts p10 with probability 0.1:  T0 = -p10 / ln 0.1;   Tf = T0 / 100;
 //   M = 10 m (n - 1) proposals (ten neighbourhoods), clamped to [20,000, 1,000,000].
 // The search starts from the greedy solution, which is already good: the classic hot start (accepting
-// the mean uphill move with probability 0.8) only destroys it. Measured on a 3,721 x 35 instance
-// (docs/BENCHMARKS.md), the hot start ended no better than greedy after 300,000 steps; this one ended
-// within 1% of the local searches.
+// the mean uphill move with probability 0.8) only undoes it (docs/BENCHMARKS.md, "SA start temperature").
 #include "vap/algorithms.h"
 #include "vap/local_search.h"
 #include "vap/random.h"
