@@ -39,14 +39,16 @@ int seam_player_advance(seam_player* player, float dt) {
     if (player->direction == SEAM_PAUSED) return 0;
     if (!(dt > 0.0f)) dt = 0.0f;  // also catches NaN
     const float step = dt / player->duration;
+    // Within kSnap of an end counts as the end, so that float rounding never adds an invisible extra frame.
+    const float kSnap = 1e-6f;
     if (player->direction == SEAM_FORWARD) {
-        player->progress = player->progress + step >= 1.0f ? 1.0f : player->progress + step;
+        player->progress = player->progress + step >= 1.0f - kSnap ? 1.0f : player->progress + step;
         if (player->progress >= 1.0f) {
             player->direction = SEAM_PAUSED;
             return 0;
         }
     } else {
-        player->progress = player->progress - step <= 0.0f ? 0.0f : player->progress - step;
+        player->progress = player->progress - step <= kSnap ? 0.0f : player->progress - step;
         if (player->progress <= 0.0f) {
             player->direction = SEAM_PAUSED;
             return 0;

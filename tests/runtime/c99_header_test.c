@@ -1,0 +1,18 @@
+/* The C API header compiles as strict C99 (-std=c99 -pedantic-errors) and links against the library. */
+#include "seamless/seamless.h"
+
+#include <stdio.h>
+
+int main(void) {
+    seam_player player;
+    seam_easing ease = seam_easing_from_preset(SEAM_EASE_OUT);
+    seam_frame frame;
+    seam_player_init(&player, 1.0f, &ease);
+    seam_player_play(&player, SEAM_FORWARD);
+    while (seam_player_advance(&player, 0.25f)) {
+    }
+    frame = seam_player_frame(&player);
+    if (seam_frame_vertex_t(&frame, 0.0f) != 1.0f) return 1;
+    printf("%s\n", seam_result_string(SEAM_ERROR_TRUNCATED));
+    return 0;
+}

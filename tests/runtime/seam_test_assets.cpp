@@ -1,0 +1,62 @@
+// seam_test_assets.cpp: see seam_test_assets.h.
+#include "seam_test_assets.h"
+
+#include "io/seam_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <utility>
+
+namespace seamless::rt_testing {
+
+std::string cross_png() { return std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.png"; }
+std::string cross_obj() { return std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.obj"; }
+
+std::vector<uint8_t> read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const std::string& obj_path, int image_size,
+                                      const IdealSeamOptions& options, bake::Mesh* mesh_out) {
+    const bake::Mesh mesh = bake::load_obj_mesh(obj_path);
+    const size_t m = mesh.vertex_count();
+    double z_min = mesh.positions[2], x_min = mesh.positions[0], x_max = mesh.positions[0];
+    for (size_t i = 0; i < m; ++i) {
+        z_min = std::min(z_min, mesh.positions[i * 3 + 2]);
+        x_min = std::min(x_min, mesh.positions[i * 3]);
+        x_max = std::max(x_max, mesh.positions[i * 3]);
+    }
+    bake::SeamContents c;
+    std::map<std::pair<long, long>, uint32_t> corner_of;
+    const double half = image_size / 2.0;
+    for (size_t i = 0; i < m; ++i) {
+        const double x = mesh.positions[i * 3], y = mesh.positions[i * 3 + 1], z = mesh.positions[i * 3 + 2];
+        c.target.insert(c.target.end(), {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
+        c.flat.insert(c.flat.end(), {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z_min)});
+        const double px = x * 64.0 + half, py = half - y * 64.0;
+        c.uvs.insert(c.uvs.end(), {static_cast<float>(px / image_size), static_cast<float>(py / image_size)});
+        const std::pair<long, long> key{std::lround(px * 1000), std::lround(py * 1000)};
+        auto found = corner_of.find(key);
+        if (found == corner_of.end()) {
+            found = corner_of.emplace(key, static_cast<uint32_t>(c.corners.size() / 2)).first;
+            c.corners.insert(c.corners.end(), {static_cast<float>(px), static_cast<float>(py)});
+        }
+        c.assignment.push_back(found->second);
+        if (options.stagger_section)
+            c.stagger.push_back(x_max > x_min ? static_cast<float>((x - x_min) / (x_max - x_min)) : 0.0f);
+    }
+    c.indices = mesh.indices;
+    if (options.embed_image) c.image = read_file(image_path);
+    c.image_width = c.image_height = static_cast<uint32_t>(image_size);
+    c.algorithm = "ideal";
+    c.tool_version = "test";
+    c.quantize = options.quantize;
+    if (mesh_out) *mesh_out = mesh;
+    return bake::encode_seam(c);
+}
+
+}  // namespace seamless::rt_testing

@@ -1,0 +1,187 @@
+// Stagger keys and the CPU path (seamless.h: seam_stagger_keys, seam_frame_vertex_t, seam_interpolate),
+// and the camera's t = 0 contract (seam_camera_make), on real .seam files of the Cross.
+#include "seam_test_assets.h"
+#include "seamless/seamless.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+using seamless::rt_testing::cross_obj;
+using seamless::rt_testing::cross_png;
+using seamless::rt_testing::ideal_prism_seam;
+using seamless::rt_testing::IdealSeamOptions;
+
+struct Loaded {
+    std::vector<uint8_t> bytes;
+    seam_asset* asset = nullptr;
+    seam_info info{};
+    explicit Loaded(const IdealSeamOptions& o = IdealSeamOptions()) {
+        bytes = ideal_prism_seam(cross_png(), cross_obj(), 256, o);
+        seam_diagnostic d;
+        EXPECT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, &d), SEAM_OK) << d.message;
+        seam_asset_get_info(asset, &info);
+    }
+    ~Loaded() { seam_asset_free(asset); }
+};
+
+TEST(Stagger, HeightKeysAreNormalisedTargetHeights) {
+    Loaded a;
+    std::vector<float> keys(a.info.vertex_count);
+    seam_stagger_desc desc{};
+    desc.source = SEAM_STAGGER_HEIGHT;
+    ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
+    const float* target = seam_asset_target_positions(a.asset);
+    for (uint32_t i = 0; i < a.info.vertex_count; ++i) EXPECT_EQ(keys[i], target[i * 3 + 2] / 0.5f) << i;  // z in {0, 0.5}
+    desc.invert = 1;
+    ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
+    for (uint32_t i = 0; i < a.info.vertex_count; ++i) EXPECT_EQ(keys[i], 1.0f - target[i * 3 + 2] / 0.5f);
+}
+
+TEST(Stagger, DistanceKeysGrowWithDistance) {
+    Loaded a;
+    std::vector<float> keys(a.info.vertex_count);
+    seam_stagger_desc desc{};
+    desc.source = SEAM_STAGGER_DISTANCE;
+    desc.point[0] = -1.5f, desc.point[1] = 0.5f, desc.point[2] = 0.0f;  // vertex 1 of the Cross
+    ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
+    EXPECT_EQ(keys[1], 0.0f);
+    const float* p = seam_asset_target_positions(a.asset);
+    float far = 0;
+    for (uint32_t i = 0; i < a.info.vertex_count; ++i) far = std::fmax(far, std::hypot(p[i * 3] + 1.5f, p[i * 3 + 1] - 0.5f, p[i * 3 + 2]));
+    for (uint32_t i = 0; i < a.info.vertex_count; ++i)
+        EXPECT_NEAR(keys[i], std::hypot(p[i * 3] + 1.5f, p[i * 3 + 1] - 0.5f, p[i * 3 + 2]) / far, 1e-6) << i;
+}
+
+TEST(Stagger, FileKeysNeedTheSection) {
+    Loaded without;
+    std::vector<float> keys(without.info.vertex_count, -1.0f);
+    seam_stagger_desc desc{};
+    desc.source = SEAM_STAGGER_FILE;
+    seam_diagnostic d;
+    EXPECT_EQ(seam_stagger_keys(without.asset, &desc, keys.data(), &d), SEAM_ERROR_MISSING_SECTION);
+    EXPECT_NE(std::string(d.message).find("STAG"), std::string::npos);
+    IdealSeamOptions o;
+    o.stagger_section = true;
+    Loaded with(o);
+    ASSERT_EQ(seam_stagger_keys(with.asset, &desc, keys.data(), nullptr), SEAM_OK);
+    const float* stored = seam_asset_stagger_keys(with.asset);
+    for (uint32_t i = 0; i < with.info.vertex_count; ++i) EXPECT_EQ(keys[i], stored[i]);
+    desc.source = 99;
+    EXPECT_EQ(seam_stagger_keys(with.asset, &desc, keys.data(), nullptr), SEAM_ERROR_INVALID_ARGUMENT);
+}
+
+TEST(Stagger, VertexTimesSpreadOverTheDuration) {
+    seam_frame f{};
+    f.stagger = 0.5f;
+    f.easing = seam_easing_linear();
+    for (float key : {0.0f, 0.3f, 1.0f}) {
+        f.progress = 0.0f;
+        EXPECT_EQ(seam_frame_vertex_t(&f, key), 0.0f);
+        f.progress = 1.0f;
+        EXPECT_EQ(seam_frame_vertex_t(&f, key), 1.0f) << "everyone arrives at the end";
+    }
+    f.progress = 0.25f;
+    EXPECT_FLOAT_EQ(seam_frame_vertex_t(&f, 0.0f), 0.5f) << "key 0 starts at once and runs for 1 - stagger";
+    EXPECT_EQ(seam_frame_vertex_t(&f, 1.0f), 0.0f) << "key 1 waits until progress = stagger";
+    f.progress = 0.75f;
+    EXPECT_FLOAT_EQ(seam_frame_vertex_t(&f, 1.0f), 0.5f);
+    EXPECT_EQ(seam_frame_vertex_t(&f, 0.0f), 1.0f);
+}
+
+TEST(Interpolate, EndsAreExactAndMiddleIsTheMix) {
+    for (bool quantize : {false, true}) {
+        IdealSeamOptions o;
+        o.quantize = quantize;
+        Loaded a(o);
+        const uint32_t m = a.info.vertex_count;
+        const float* flat = seam_asset_flat_positions(a.asset);
+        const float* target = seam_asset_target_positions(a.asset);
+        std::vector<float> out(m * 3 + 1, 12345.0f);  // one guard float after the end
+        seam_frame f{};
+        f.easing = seam_easing_from_preset(SEAM_EASE);
+        f.progress = 0.0f;
+        seam_interpolate(a.asset, &f, nullptr, out.data());
+        for (uint32_t i = 0; i < m * 3; ++i) ASSERT_EQ(out[i], flat[i]);
+        f.progress = 1.0f;
+        seam_interpolate(a.asset, &f, nullptr, out.data());
+        for (uint32_t i = 0; i < m * 3; ++i) ASSERT_EQ(out[i], target[i]);
+        f.progress = 0.5f;
+        const float t = seam_ease(&f.easing, 0.5f);
+        seam_interpolate(a.asset, &f, nullptr, out.data());
+        for (uint32_t i = 0; i < m * 3; ++i) ASSERT_NEAR(out[i], flat[i] + t * (target[i] - flat[i]), 1e-6);
+        EXPECT_EQ(out[m * 3], 12345.0f) << "writes exactly vertex_count * 3 floats";
+    }
+}
+
+TEST(Interpolate, StaggeredMatchesThePerVertexFormula) {
+    Loaded a;
+    const uint32_t m = a.info.vertex_count;
+    std::vector<float> keys(m), out(m * 3);
+    seam_stagger_desc desc{};
+    desc.source = SEAM_STAGGER_HEIGHT;
+    ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
+    seam_frame f{};
+    f.stagger = 0.6f;
+    f.easing = seam_easing_spring(0.5f, 15.0f);
+    const float* flat = seam_asset_flat_positions(a.asset);
+    const float* target = seam_asset_target_positions(a.asset);
+    for (float progress : {0.1f, 0.4f, 0.7f}) {
+        f.progress = progress;
+        seam_interpolate(a.asset, &f, keys.data(), out.data());
+        int moved_low = 0, moved_high = 0;
+        for (uint32_t i = 0; i < m; ++i) {
+            const float local = std::fmin(std::fmax((progress - 0.6f * keys[i]) / 0.4f, 0.0f), 1.0f);
+            const float t = seam_ease(&f.easing, local);
+            for (int a3 = 0; a3 < 3; ++a3)
+                ASSERT_NEAR(out[i * 3 + a3], flat[i * 3 + a3] * (1 - t) + target[i * 3 + a3] * t, 1e-6);
+            if (t > 0) (keys[i] == 0 ? moved_low : moved_high)++;
+        }
+        if (progress < 0.6f) {
+            EXPECT_EQ(moved_high, 0) << "the top vertices wait for the stagger";
+        }
+        EXPECT_GT(moved_low, 0);
+    }
+}
+
+TEST(Interpolate, MixPositionsRawLoop) {
+    const float a[5] = {0, 1, 2, 3, 4}, b[5] = {10, 11, 12, 13, 14};
+    float out[5];
+    seam_mix_positions(a, b, 5, 0.25f, out);
+    for (int i = 0; i < 5; ++i) EXPECT_FLOAT_EQ(out[i], a[i] + 2.5f);
+}
+
+TEST(Camera, StraightOnCameraPutsTheImageOnTheViewport) {
+    Loaded a;
+    seam_image_fit fit;
+    ASSERT_EQ(seam_image_fit_compute(a.asset, &fit, nullptr), SEAM_OK);
+    EXPECT_EQ(fit.axis_h, 2);
+    EXPECT_NEAR(fit.pixels_per_unit, 64.0, 1e-6);
+    seam_camera cam;
+    seam_camera_make(&fit, nullptr, &cam);
+    const float* flat = seam_asset_flat_positions(a.asset);
+    const float* uv = seam_asset_uvs(a.asset);
+    const float* target = seam_asset_target_positions(a.asset);
+    const float* m = cam.view_projection;
+    for (uint32_t i = 0; i < a.info.vertex_count; ++i) {
+        const float* p = flat + i * 3;
+        const float x = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
+        const float y = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
+        const float w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+        EXPECT_NEAR(x / w, 2 * uv[i * 2] - 1, 1e-6);
+        EXPECT_NEAR(y / w, 1 - 2 * uv[i * 2 + 1], 1e-6);
+        // depth: the raised target is nearer (smaller NDC z) than the flat state, and inside the clip range
+        const float* q = target + i * 3;
+        const float zf = m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14];
+        const float zt = m[2] * q[0] + m[6] * q[1] + m[10] * q[2] + m[14];
+        EXPECT_LE(zt, zf);
+        EXPECT_GT(zt, -1.0f);
+        EXPECT_LT(zf, 1.0f);
+    }
+    EXPECT_NEAR(cam.eye_dir[2], 1.0f, 1e-6) << "looking down -z at a z-up mesh";
+}
+
+}  // namespace
