@@ -154,6 +154,10 @@ TEST_F(BakeTest, CrossExampleBakesAndReadsBack) {
         for (int a = 0; a < 3; ++a)
             EXPECT_EQ(seam_asset_target_positions(asset)[i * 3 + a], static_cast<float>(mesh.positions[i * 3 + a]));
         EXPECT_EQ(seam_asset_assignment(asset)[i], best["assignment"][i].get<uint32_t>());
+        // UV = the assigned corner's pixel centre as a texture coordinate (docs/format.md, UV00).
+        const json& corner = report["corners"][best["assignment"][i].get<size_t>()];
+        EXPECT_FLOAT_EQ(seam_asset_uvs(asset)[i * 2 + 0], static_cast<float>((corner[0].get<double>() + 0.5) / 256));
+        EXPECT_FLOAT_EQ(seam_asset_uvs(asset)[i * 2 + 1], static_cast<float>((corner[1].get<double>() + 0.5) / 256));
         // The flat state lies at the mesh's lowest z (eq. 4.2) and, for the Cross, exactly under the
         // vertex's outline corner: the matching found puts each vertex on its own corner.
         EXPECT_FLOAT_EQ(seam_asset_flat_positions(asset)[i * 3 + 2], 0.0f);

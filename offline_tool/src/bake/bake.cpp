@@ -23,6 +23,8 @@ const std::vector<std::string>& algorithm_names() {
 
 namespace {
 
+constexpr double kMaxGainTableBytes = 4.0 * (1ull << 30);  // 4 GiB
+
 vap::SearchResult run_algorithm(const std::string& name, const vap::Instance& instance, const vap::Assignment& start,
                                 const vap::SearchContext& context, const BakeOptions& options) {
     if (name == "greedy") return vap::run_greedy(instance);
@@ -43,8 +45,9 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
         const int corner = best.assignment[i];
         const vap::Vec3 flat = instance.mapped_corner_mesh(corner);
         c.flat.insert(c.flat.end(), {static_cast<float>(flat.x), static_cast<float>(flat.y), static_cast<float>(flat.z)});
-        c.uvs.push_back(std::clamp(static_cast<float>(instance.corner_x(corner) / image.width), 0.0f, 1.0f));
-        c.uvs.push_back(std::clamp(static_cast<float>(instance.corner_y(corner) / image.height), 0.0f, 1.0f));
+        // Pixel centres sit at integer coordinates (OpenCV's convention), texel centres at (k + 0.5) / size.
+        c.uvs.push_back(std::clamp(static_cast<float>((instance.corner_x(corner) + 0.5) / image.width), 0.0f, 1.0f));
+        c.uvs.push_back(std::clamp(static_cast<float>((instance.corner_y(corner) + 0.5) / image.height), 0.0f, 1.0f));
         c.assignment.push_back(static_cast<uint32_t>(corner));
     }
     c.target.assign(mesh.positions.begin(), mesh.positions.end());
@@ -83,6 +86,14 @@ BakeOutcome bake(const BakeOptions& given) {
                                             (from_file ? "" : " (try a lower --quality or give --corners FILE.json)"));
     if (corners.size() / 2 > SEAM_MAX_CORNERS)
         throw InputError(corner_source, "more than " + std::to_string(SEAM_MAX_CORNERS) + " corners");
+
+    // The gain table holds m x n doubles; refuse what cannot fit rather than fail half-way.
+    const double table_bytes = static_cast<double>(mesh.vertex_count()) * static_cast<double>(corners.size() / 2) * 8;
+    if (options.evaluator == vap::EvaluatorKind::GainTable && table_bytes > kMaxGainTableBytes)
+        throw InputError(corner_source, std::to_string(corners.size() / 2) + " corners for " +
+                                            std::to_string(mesh.vertex_count()) + " vertices need a " +
+                                            std::to_string(static_cast<long long>(table_bytes / (1 << 20))) +
+                                            " MiB gain table; use fewer corners (--max-corners)");
 
     std::unique_ptr<vap::Instance> instance;
     try {
