@@ -154,9 +154,11 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
         zlo = fmin(zlo, q[2]);
         zhi = fmax(zhi, q[2]);
     }
+    // Image positions are pixel-centre coordinates (pixel i's centre at i, as OpenCV and the baker count
+    // them); the viewport's pixel i spans [i, i + 1), hence the half pixel.
     Mat4 centre = identity();
-    centre.m[0][3] = -W / 2;
-    centre.m[1][3] = -H / 2;
+    centre.m[0][3] = 0.5 - W / 2;
+    centre.m[1][3] = 0.5 - H / 2;
     centre.m[2][3] = -(zlo + zhi) / 2;
     const double c = cos(d.tilt), s = sin(d.tilt);
     Mat4 rotate = identity();

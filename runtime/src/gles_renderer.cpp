@@ -141,7 +141,8 @@ void face_normal(const float* p, uint32_t a, uint32_t b, uint32_t c, float n[3])
 
 struct seam_renderer {
     Allocator allocator;
-    int gles;
+    int gles;          // the path used: 2 or 3
+    int context_gles;  // what the context offers (VAO state is saved whenever it has one)
     uint32_t flags;
     uint32_t vertex_count;         // asset vertices
     uint32_t render_vertex_count;  // vertices in the VBO (asset vertices, or 3 per triangle with flat normals)
@@ -149,7 +150,8 @@ struct seam_renderer {
     GLenum index_type;
     uint32_t* source_vertex;       // flat normals: asset vertex of each render vertex (for capture), else NULL
     GLuint program, vbo, ibo, vao, texture;
-    GLint u_view_projection, u_frame, u_kind, u_ease, u_image, u_light, u_color, u_shade;
+    GLint u_view_projection, u_frame, u_kind, u_ease, u_uv_offset, u_image, u_light, u_color, u_shade;
+    float uv_offset[2];
     float color[4];
     float ambient;
     int textured;
@@ -197,6 +199,7 @@ void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
         ease[3] = 0.0f;
     }
     glUniform4fv(r->u_ease, 1, ease);
+    glUniform2fv(r->u_uv_offset, 1, r->uv_offset);
 }
 
 }  // namespace
@@ -212,7 +215,8 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     memset(&o, 0, sizeof o);
     if (options) o = *options;
     const Allocator allocator = Allocator::from(o.allocator);
-    const int gles = context_gles_version();
+    const int context_gles = context_gles_version();
+    const int gles = (o.flags & SEAM_RENDER_FORCE_GLES2) && context_gles > 2 ? 2 : context_gles;
     if (gles == 0) return fail(diagnostic, SEAM_ERROR_GL, "renderer: no current GL context (glGetString failed)");
 
     seam_info info;
@@ -240,6 +244,7 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     memset(r, 0, sizeof *r);
     r->allocator = allocator;
     r->gles = gles;
+    r->context_gles = context_gles;
     r->flags = o.flags;
     r->vertex_count = m;
     r->render_vertex_count = static_cast<uint32_t>(render_vertices);
@@ -250,7 +255,8 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     r->ambient = o.ambient > 0.0f ? (o.ambient > 1.0f ? 1.0f : o.ambient) : 0.25f;
 
     SavedState saved;
-    saved.save(gles);
+    saved.save(context_gles);
+    if (context_gles >= 3) glBindVertexArray(0);  // never record into the host's vertex array object
     seam_result result = SEAM_OK;
     const float* flat = seam_asset_flat_positions(asset);
     const float* target = seam_asset_target_positions(asset);
@@ -303,6 +309,9 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     r->u_frame = glGetUniformLocation(r->program, "u_frame");
     r->u_kind = glGetUniformLocation(r->program, "u_kind");
     r->u_ease = glGetUniformLocation(r->program, "u_ease");
+    r->u_uv_offset = glGetUniformLocation(r->program, "u_uv_offset");
+    r->uv_offset[0] = 0.5f / static_cast<float>(info.image_width);
+    r->uv_offset[1] = 0.5f / static_cast<float>(info.image_height);
     r->u_image = glGetUniformLocation(r->program, "u_image");
     r->u_light = glGetUniformLocation(r->program, "u_light");
     r->u_color = glGetUniformLocation(r->program, "u_color");
@@ -422,7 +431,7 @@ done:
     allocator.release(vertices);
     allocator.release(normals);
     allocator.release(index_data);
-    saved.restore(gles);
+    saved.restore(context_gles);
     if (result != SEAM_OK) {
         seam_renderer_destroy(r);
         return result;
@@ -452,7 +461,7 @@ seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const 
     assert(r && frame && camera);
     const bool restore = !(r->flags & SEAM_RENDER_NO_STATE_RESTORE);
     SavedState saved;
-    if (restore) saved.save(r->gles);
+    if (restore) saved.save(r->context_gles);
     glUseProgram(r->program);
     glUniformMatrix4fv(r->u_view_projection, 1, GL_FALSE, camera->view_projection);
     set_uniforms(r, frame);
@@ -468,18 +477,23 @@ seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const 
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
     if (r->gles >= 3) glBindVertexArray(r->vao);
-    else bind_attributes(r);
+    else {
+        if (r->context_gles >= 3) glBindVertexArray(0);
+        bind_attributes(r);
+    }
     if (r->index_count) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r->index_count), r->index_type, nullptr);
     else glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r->render_vertex_count));
     if (r->gles < 3) unbind_attributes();
-    if (restore) saved.restore(r->gles);
-    else if (r->gles >= 3) glBindVertexArray(0);
+    if (restore) saved.restore(r->context_gles);
+    else if (r->context_gles >= 3) glBindVertexArray(0);
     return SEAM_OK;
 }
 
 seam_result seam_renderer_capture_positions(seam_renderer* r, const seam_frame* frame, float* out_xyz) {
     assert(r && frame && out_xyz);
     if (r->gles < 3) return SEAM_ERROR_GL;
+    // Even with rasterizer discard a draw needs a complete framebuffer (a surfaceless context has none).
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return SEAM_ERROR_GL;
     SavedState saved;
     saved.save(r->gles);
     GLint previous_tf_buffer = 0;

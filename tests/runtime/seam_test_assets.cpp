@@ -1,6 +1,7 @@
 // seam_test_assets.cpp: see seam_test_assets.h.
 #include "seam_test_assets.h"
 
+#include "bake/bake.h"
 #include "io/seam_writer.h"
 
 #include <algorithm>
@@ -20,6 +21,17 @@ std::vector<uint8_t> read_file(const std::string& path) {
     return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+std::vector<uint8_t> baked_seam(const std::string& image_path, const std::string& obj_path, const std::string& output_path) {
+    bake::BakeOptions o;
+    o.image_path = image_path;
+    o.mesh_path = obj_path;
+    o.output_path = output_path;
+    o.embed_image = true;
+    o.threads = 1;
+    bake::bake(o);
+    return read_file(output_path);
+}
+
 std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const std::string& obj_path, int image_size,
                                       const IdealSeamOptions& options, bake::Mesh* mesh_out) {
     const bake::Mesh mesh = bake::load_obj_mesh(obj_path);
@@ -37,7 +49,9 @@ std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const std::
         const double x = mesh.positions[i * 3], y = mesh.positions[i * 3 + 1], z = mesh.positions[i * 3 + 2];
         c.target.insert(c.target.end(), {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
         c.flat.insert(c.flat.end(), {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z_min)});
-        const double px = x * 64.0 + half, py = half - y * 64.0;
+        // The prism images put the outline at x * 64 + half in pixel-edge units; image positions in a .seam are
+        // pixel-centre coordinates (pixel i's centre at i, as the baker's corners), half a pixel less.
+        const double px = x * 64.0 + half - 0.5, py = half - y * 64.0 - 0.5;
         c.uvs.insert(c.uvs.end(), {static_cast<float>(px / image_size), static_cast<float>(py / image_size)});
         const std::pair<long, long> key{std::lround(px * 1000), std::lround(py * 1000)};
         auto found = corner_of.find(key);

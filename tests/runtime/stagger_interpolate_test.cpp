@@ -171,8 +171,9 @@ TEST(Camera, StraightOnCameraPutsTheImageOnTheViewport) {
         const float x = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
         const float y = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
         const float w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
-        EXPECT_NEAR(x / w, 2 * uv[i * 2] - 1, 1e-6);
-        EXPECT_NEAR(y / w, 1 - 2 * uv[i * 2 + 1], 1e-6);
+        // pixel-centre convention: UV * 256 is the centre of a pixel, half a pixel right of its left edge
+        EXPECT_NEAR(x / w, 2 * (uv[i * 2] + 0.5f / 256) - 1, 1e-6);
+        EXPECT_NEAR(y / w, 1 - 2 * (uv[i * 2 + 1] + 0.5f / 256), 1e-6);
         // depth: the raised target is nearer (smaller NDC z) than the flat state, and inside the clip range
         const float* q = target + i * 3;
         const float zf = m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14];

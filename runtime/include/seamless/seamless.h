@@ -265,8 +265,10 @@ typedef struct seam_camera {
     float eye_dir[3];          /* unit, mesh space, towards the viewer */
 } seam_camera;
 
-/* O(1). With tilt 0, zoom 1, no perspective and the image's aspect, a flat vertex with UV (u, v) lands
- * exactly on clip (2u - 1, 1 - 2v): the t = 0 frame is the image, pixel for pixel. The depth range covers
+/* O(1). UV * image size are read as pixel-centre coordinates (pixel i's centre at i, the convention of
+ * OpenCV and of the baker's corners). With tilt 0, zoom 1, no perspective and the image's aspect, a flat
+ * vertex with UV (u, v) lands exactly on clip (2 (u + 0.5 / W) - 1, 1 - 2 (v + 0.5 / H)), and the renderer
+ * samples the texture at UV + half a texel: the t = 0 frame is the image, pixel for pixel. The depth range covers
  * the mesh's bounds with a margin for spring overshoot. desc NULL = all defaults. */
 SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out);
 
@@ -279,7 +281,8 @@ SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc
 enum {
     SEAM_RENDER_SMOOTH_NORMALS = 1u << 0, /* area-weighted vertex normals (default: flat per triangle) */
     SEAM_RENDER_NO_TEXTURE = 1u << 1,     /* ignore IMAG: the flat state uses base_color */
-    SEAM_RENDER_NO_STATE_RESTORE = 1u << 2 /* skip the glGet queries and the restore (the host resets state) */
+    SEAM_RENDER_NO_STATE_RESTORE = 1u << 2, /* skip the glGet queries and the restore (the host resets state) */
+    SEAM_RENDER_FORCE_GLES2 = 1u << 3       /* use the GLES 2.0 path even in a GLES 3 context (tests, old devices) */
 };
 
 typedef struct seam_renderer_options {
@@ -302,7 +305,7 @@ SEAM_API void seam_renderer_destroy(seam_renderer* renderer);
 /* Draws one frame into the bound framebuffer and viewport (depth test on; the caller clears). Per frame:
  * a few uniforms and one draw call, no per-vertex CPU work, no allocation. */
 SEAM_API seam_result seam_renderer_draw(seam_renderer* renderer, const seam_frame* frame, const seam_camera* camera);
-/* GLES 3 only (SEAM_ERROR_GL otherwise): runs the vertex stage with transform feedback and writes the
+/* GLES 3 only, with a complete framebuffer bound (SEAM_ERROR_GL otherwise): runs the vertex stage with transform feedback and writes the
  * positions it computes for `frame` into out_xyz (vertex_count * 3 floats, per asset vertex; in flat-normal
  * mode a vertex used by no triangle is left unwritten). For tests and debugging; allocates a GL buffer. */
 SEAM_API seam_result seam_renderer_capture_positions(seam_renderer* renderer, const seam_frame* frame, float* out_xyz);

@@ -1,0 +1,12 @@
+# Render tests: the GLES path through real Mesa EGL (llvmpipe), headless. A test that cannot create a
+# context fails; none is skipped. Also seamless-play end to end.
+add_executable(render_tests render_test.cpp ../support/prism_case.cpp)
+target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(render_tests PRIVATE seamless_rt_test_assets seamless::platform GTest::gtest_main)
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(seamless_play_tests seamless_play_test.cpp)
+target_link_libraries(seamless_play_tests PRIVATE seamless_rt_test_assets seamless::platform GTest::gtest_main)
+target_compile_definitions(seamless_play_tests PRIVATE SEAMLESS_PLAY_EXE="$<TARGET_FILE:seamless-play>")
+add_dependencies(seamless_play_tests seamless-play)
+gtest_discover_tests(seamless_play_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,150 @@
+// seamless-play end to end (examples/seamless_play): real files in, PNGs out, exit codes and messages;
+// and platform's render_contact_sheet creating its own context (none is current in this process).
+#include "seam_test_assets.h"
+#include "seamless_platform/headless_gl.h"
+#include "seamless_platform/preview.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace seamless::rt_testing;
+
+struct PlayResult {
+    int code;
+    std::string output;
+};
+
+PlayResult run(const std::string& arguments) {
+    const std::string command = std::string(SEAMLESS_PLAY_EXE) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    PlayResult r{-1, ""};
+    if (!pipe) return r;
+    char buffer[512];
+    while (fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+    const int status = pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+class SeamlessPlay : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("seamless_play_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        seam_ = (dir_ / "cross.seam").string();
+        baked_seam(cross_png(), cross_obj(), seam_);  // the real pipeline, image embedded
+    }
+    fs::path dir_;
+    std::string seam_;
+};
+
+TEST_F(SeamlessPlay, WritesOnePngPerT) {
+    const fs::path out = dir_ / "frames";
+    const PlayResult r = run(seam_ + " --t 0 --t 0.5 --t 1 --size 256x256 -o " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    std::vector<std::vector<uint8_t>> frames;
+    for (const char* name : {"frame_000_t0.000.png", "frame_001_t0.500.png", "frame_002_t1.000.png"}) {
+        int w = 0, h = 0;
+        std::vector<uint8_t> rgba;
+        std::string error;
+        ASSERT_TRUE(seamless::platform::read_image_rgba((out / name).string(), &w, &h, &rgba, &error)) << error;
+        EXPECT_EQ(w, 256);
+        EXPECT_EQ(h, 256);
+        frames.push_back(rgba);
+    }
+    // t = 0 is the image (PSNR over the image's foreground, where the shape is), t = 0.5 and t = 1 are not.
+    int w = 0, h = 0;
+    std::vector<uint8_t> image;
+    std::string error;
+    ASSERT_TRUE(seamless::platform::read_image_rgba(cross_png(), &w, &h, &image, &error));
+    auto psnr = [&](const std::vector<uint8_t>& a) {
+        double s = 0;
+        size_t n = 0;
+        for (size_t i = 0; i < a.size(); i += 4) {
+            if (0.299 * image[i] + 0.587 * image[i + 1] + 0.114 * image[i + 2] >= 181) continue;
+            ++n;
+            for (int c = 0; c < 3; ++c) s += std::pow(a[i + c] - image[i + c], 2.0);
+        }
+        const double mse = s / (3.0 * static_cast<double>(n));
+        return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99.0;
+    };
+    EXPECT_GT(psnr(frames[0]), 35.0);
+    EXPECT_LT(psnr(frames[1]), 25.0);
+    EXPECT_LT(psnr(frames[2]), 25.0);
+}
+
+TEST_F(SeamlessPlay, FramesAndSheet) {
+    const fs::path out = dir_ / "frames", sheet = dir_ / "sheet.png";
+    const PlayResult r = run(seam_ + " --frames 5 --size 64x48 --ease ease-in-out --stagger height -o " + out.string() +
+                      " --sheet " + sheet.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(out)) count += entry.path().extension() == ".png";
+    EXPECT_EQ(count, 5);
+    int w = 0, h = 0;
+    std::vector<uint8_t> rgba;
+    std::string error;
+    ASSERT_TRUE(seamless::platform::read_image_rgba(sheet.string(), &w, &h, &rgba, &error)) << error;
+    EXPECT_EQ(w, 5 * 64 + 6 * 4);
+    EXPECT_EQ(h, 48 + 2 * 4);
+}
+
+TEST_F(SeamlessPlay, AFileItCannotLoadIsExit1NamingTheFile) {
+    const std::string missing = (dir_ / "nope.seam").string();
+    PlayResult r = run(missing + " -o " + (dir_ / "o").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.output.find(missing), std::string::npos) << r.output;
+    const std::string truncated = (dir_ / "truncated.seam").string();
+    fs::copy_file(seam_, truncated);
+    fs::resize_file(truncated, fs::file_size(truncated) / 2);
+    r = run(truncated + " -o " + (dir_ / "o").string());
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.output.find(truncated), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "o")) << "nothing written";
+}
+
+TEST_F(SeamlessPlay, BadUsageIsExit2) {
+    EXPECT_EQ(run("").code, 2);
+    EXPECT_EQ(run(seam_ + " --t 2").code, 2);
+    EXPECT_EQ(run(seam_ + " --size 0x5").code, 2);
+    EXPECT_EQ(run(seam_ + " --bogus").code, 2);
+    EXPECT_EQ(run(seam_ + " --ease wobble").code, 2);
+    EXPECT_EQ(run(seam_ + " " + seam_).code, 2);
+    EXPECT_EQ(run("--help").code, 0);
+}
+
+TEST_F(SeamlessPlay, ContactSheetFunctionMakesItsOwnContext) {
+    seam_asset* asset = nullptr;
+    ASSERT_EQ(seam_asset_load_file(seam_.c_str(), nullptr, &asset, nullptr), SEAM_OK);
+    seamless::platform::SheetOptions o;
+    o.frames = 6;
+    o.columns = 3;
+    o.frame.width = 80;
+    o.frame.height = 60;
+    const std::string sheet = (dir_ / "preview.png").string();
+    std::string error;
+    ASSERT_TRUE(seamless::platform::render_contact_sheet(asset, sheet, o, &error)) << error;
+    int w = 0, h = 0;
+    std::vector<uint8_t> rgba;
+    ASSERT_TRUE(seamless::platform::read_image_rgba(sheet, &w, &h, &rgba, &error)) << error;
+    EXPECT_EQ(w, 3 * 80 + 4 * 4);
+    EXPECT_EQ(h, 2 * 60 + 3 * 4);
+    EXPECT_FALSE(seamless::platform::render_contact_sheet(asset, (dir_ / "no/such/dir/x.png").string(), o, &error));
+    EXPECT_NE(error.find("x.png"), std::string::npos) << error;
+    seam_asset_free(asset);
+}
+
+}  // namespace
