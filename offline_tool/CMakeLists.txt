@@ -26,7 +26,7 @@ add_library(seamless_bake_core STATIC
   src/vap/iterated_local_search.cpp
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seamless_bake_core PUBLIC seamless::runtime SeamlessOpenCV::OpenCV
+target_link_libraries(seamless_bake_core PUBLIC seamless::runtime seamless::platform SeamlessOpenCV::OpenCV
   tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
 

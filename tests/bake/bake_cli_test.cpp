@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <array>
@@ -343,6 +344,26 @@ TEST_F(BakeTest, CtrlCStopsTheSearchAndWritesTheBestFound) {
     seam_asset* asset = nullptr;
     EXPECT_EQ(seam_asset_load_file(out.c_str(), nullptr, &asset, nullptr), SEAM_OK);
     seam_asset_free(asset);
+}
+
+TEST_F(BakeTest, PreviewRendersAContactSheetThroughHeadlessEgl) {
+    const BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("p.seam") + " --embed-image --preview " +
+                                 path("sheet.png") + " --preview-frames 5 --preview-size 96 -q");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const cv::Mat sheet = cv::imread(path("sheet.png"), cv::IMREAD_COLOR);
+    ASSERT_FALSE(sheet.empty());
+    EXPECT_GE(sheet.rows, 96);
+    EXPECT_GE(sheet.cols, 5 * 96);
+    // Each frame shows the orange cross on white: count strongly coloured pixels in each fifth.
+    for (int frame = 0; frame < 5; ++frame) {
+        int coloured = 0;
+        for (int y = 0; y < sheet.rows; ++y)
+            for (int x = frame * sheet.cols / 5; x < (frame + 1) * sheet.cols / 5; ++x) {
+                const cv::Vec3b p = sheet.at<cv::Vec3b>(y, x);
+                if (p[2] > p[0] + 60) ++coloured;  // red well above blue
+            }
+        EXPECT_GT(coloured, 96 * 96 / 10) << "frame " << frame;
+    }
 }
 
 TEST_F(BakeTest, HelpAndVersion) {

@@ -9,6 +9,8 @@
 #include "io/report.h"
 #include "io/seam_writer.h"
 #include "seamless/seam_format.h"
+#include "seamless/seamless.h"
+#include "seamless_platform/preview.h"
 #include "vap/thread_pool.h"
 
 #include <algorithm>
@@ -68,6 +70,24 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
     c.tool_version = SEAMLESS_VERSION;
     c.quantize = options.quantize;
     return c;
+}
+
+// Renders the contact sheet of the encoded transition through the runtime and the headless platform,
+// exactly as a device would play it, into a temporary next to the preview path.
+std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam) {
+    seam_asset* asset = nullptr;
+    seam_diagnostic diagnostic;
+    if (seam_asset_load_memory(seam.data(), seam.size(), nullptr, &asset, &diagnostic) != SEAM_OK)
+        throw std::logic_error(std::string("the encoded transition does not load: ") + diagnostic.message);
+    auto file = std::make_unique<AtomicFile>(options.preview_path);
+    platform::SheetOptions sheet;
+    sheet.frames = options.preview_frames;
+    sheet.frame.width = sheet.frame.height = options.preview_size;
+    std::string error;
+    const bool ok = platform::render_contact_sheet(asset, file->temporary_path(), sheet, &error);
+    seam_asset_free(asset);
+    if (!ok) throw OutputError(options.preview_path, "cannot render the preview: " + error);
+    return file;
 }
 
 }  // namespace
@@ -143,8 +163,11 @@ BakeOutcome bake(const BakeOptions& given) {
         const std::string text = report_json(options, *instance, outcome);
         report_file = std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end()));
     }
+    std::unique_ptr<AtomicFile> preview_file;
+    if (!options.preview_path.empty()) preview_file = render_preview(options, seam);
     seam_file.commit();
     if (report_file) report_file->commit();
+    if (preview_file) preview_file->commit();
     return outcome;
 }
 

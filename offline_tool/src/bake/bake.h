@@ -16,6 +16,9 @@ struct BakeOptions {
     std::string image_path, mesh_path, output_path;
     std::string report_path;       // empty: no report
     std::string corners_path;      // empty: detect
+    std::string preview_path;      // empty: no preview; else a PNG contact sheet of frames t = 0..1
+    int preview_frames = 8;
+    int preview_size = 192;        // pixels per (square) frame
     CornerOptions corners;
     vap::InstanceOptions instance;
     std::vector<std::string> algorithms{"greedy", "ls-best"};  // run in this order; each starts from greedy

@@ -70,6 +70,10 @@ int main(int argc, char** argv) {
     app.add_option("--ils-patience", options.ils.patience, "ILS rounds without improvement before it stops")
         ->check(CLI::Range(1, 1000000));
     app.add_flag("--embed-image", options.embed_image, "store the image in the .seam file");
+    app.add_option("--preview", options.preview_path,
+                   "also render a PNG contact sheet of the transition, t = 0 to 1 (headless EGL)");
+    app.add_option("--preview-frames", options.preview_frames, "frames in the preview sheet")->check(CLI::Range(2, 64));
+    app.add_option("--preview-size", options.preview_size, "pixels per preview frame")->check(CLI::Range(16, 2048));
     app.add_flag("--quantize", options.quantize, "store positions as 16-bit integers");
     bool quiet = false;
     app.add_flag("-q,--quiet", quiet, "no progress line");

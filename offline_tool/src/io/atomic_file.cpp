@@ -42,6 +42,15 @@ AtomicFile::AtomicFile(const std::string& path, const std::vector<uint8_t>& byte
     if (close(fd) != 0) fail(errno);
 }
 
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
+    std::string pattern = path + ".tmp-XXXXXX";
+    const int fd = mkstemp(pattern.data());
+    if (fd < 0) throw OutputError(path, std::string("cannot create a file next to it: ") + std::strerror(errno));
+    fchmod(fd, 0644);
+    close(fd);
+    temporary_ = pattern;
+}
+
 AtomicFile::~AtomicFile() {
     if (!committed_ && !temporary_.empty()) unlink(temporary_.c_str());
 }

@@ -13,6 +13,9 @@ class AtomicFile {
 public:
     // Throws OutputError when the temporary cannot be created or written.
     AtomicFile(const std::string& path, const std::vector<uint8_t>& bytes);
+    // An empty temporary for another writer to fill through temporary_path() before commit().
+    explicit AtomicFile(const std::string& path);
+    const std::string& temporary_path() const { return temporary_; }
     ~AtomicFile();
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
