@@ -20,3 +20,7 @@ set_source_files_properties(c99_header_test.c PROPERTIES COMPILE_OPTIONS "-std=c
 target_link_libraries(runtime_c99_header_test PRIVATE seamless::runtime)
 set_target_properties(runtime_c99_header_test PROPERTIES LINKER_LANGUAGE CXX)
 add_test(NAME runtime.c99_header COMMAND runtime_c99_header_test)
+
+# Not a test: prints the per-frame costs quoted in docs/runtime.md.
+add_executable(runtime_bench runtime_bench.cpp)
+target_link_libraries(runtime_bench PRIVATE seamless_bake_core seamless::platform)

@@ -195,6 +195,19 @@ TEST(Limits, IterationLimitAndInterruptStopTheSearch) {
     }
 }
 
+TEST(Limits, TimeLimitStopsAFullEvaluationScanMidway) {
+    // One best-improvement scan of this instance by full re-evaluation costs about 7e9 pair terms.
+    Fixture fx(800, 30, 13);
+    SearchContext full = fx.context;
+    full.evaluator = EvaluatorKind::Full;
+    full.limits.time_limit_seconds = 0.05;
+    const SearchResult r = local_search_best(fx.instance, greedy_assignment(fx.instance), full);
+    EXPECT_EQ(r.stop_reason, StopReason::TimeLimit);
+    EXPECT_EQ(r.iterations, 0u);
+    EXPECT_GT(r.moves_evaluated, 0u);
+    EXPECT_LT(r.moves_evaluated, 800u * 29u);  // stopped inside the first scan
+}
+
 TEST(IteratedLocalSearch, StopsAfterPatienceRoundsWithoutImprovement) {
     Fixture fx(30, 8, 6);
     IteratedLocalSearchOptions ils;

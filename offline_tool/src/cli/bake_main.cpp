@@ -139,7 +139,10 @@ int main(int argc, char** argv) {
                              r.algorithm.c_str(), r.value.f, r.value.f1, r.value.f2, r.seconds,
                              vap::stop_reason_name(r.stop_reason));
             }
-            std::fprintf(stderr, "wrote %s\n", options.output_path.c_str());
+            std::fprintf(stderr, "wrote %s", options.output_path.c_str());
+            if (!options.report_path.empty()) std::fprintf(stderr, ", %s", options.report_path.c_str());
+            if (!options.preview_path.empty()) std::fprintf(stderr, ", %s", options.preview_path.c_str());
+            std::fprintf(stderr, "\n");
         }
         if (outcome.interrupted) {
             std::fprintf(stderr, "seamless-bake: interrupted; wrote the best assignment found so far\n");

@@ -73,11 +73,12 @@ void Evaluator::commit(int vertex, int corner, double delta_f1) {
     find_largest_used();
 }
 
-Move Evaluator::best_move() {
+Move Evaluator::best_move(const std::function<bool()>* stop) {
     Move best;
     for (int i = 0; i < instance_.vertex_count(); ++i)
         for (int q = 0; q < instance_.corner_count(); ++q) {
             if (q == assignment_[i]) continue;
+            if (stop && (*stop)()) return Move{};
             const double d = delta(i, q);
             if (d < best.delta) best = {i, q, d};
         }

@@ -11,6 +11,7 @@
 #include "vap/objective.h"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -35,8 +36,10 @@ public:
     // f(A') - f(A) where A' moves `vertex` to `corner`; `corner` must differ from the vertex's current one.
     virtual double delta(int vertex, int corner) = 0;
     virtual void apply(int vertex, int corner) = 0;
-    // The best move of the whole neighbourhood (ties: lowest vertex, then lowest corner).
-    virtual Move best_move();
+    // The best move of the whole neighbourhood (ties: lowest vertex, then lowest corner). When `stop` is
+    // given, the scan asks it between proposals (the Full evaluator's scan can take hours) and returns
+    // a Move with vertex -1 once it says true.
+    virtual Move best_move(const std::function<bool()>* stop = nullptr);
 
     double objective() const;  // f of the current assignment
     const Assignment& assignment() const { return assignment_; }

@@ -53,7 +53,7 @@ public:
         commit(vertex, corner, delta_f1);
     }
 
-    Move best_move() override {
+    Move best_move(const std::function<bool()>*) override {  // O(m n): no need to stop mid-scan
         const int m = instance_.vertex_count();
         const double current_snap = snap_part();
         const double pair_weight = instance_.pair_weight();

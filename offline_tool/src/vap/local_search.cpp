@@ -19,9 +19,12 @@ void finish_result(const Instance& instance, const char* algorithm, const Assign
 
 StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations) {
     StopReason reason;
+    bool stopped = false;
+    const std::function<bool()> stop = [&] { return stopped = clock.should_stop(*iterations, &reason); };
     for (;;) {
-        if (clock.should_stop(*iterations, &reason)) return reason;
-        const Move move = evaluator.best_move();
+        if (stop()) return reason;
+        const Move move = evaluator.best_move(&stop);
+        if (stopped) return reason;
         if (!(move.delta < -kMinImprovement)) return StopReason::LocalOptimum;
         evaluator.apply(move.vertex, move.corner);
         ++*steps;

@@ -1,0 +1,142 @@
+// runtime_bench: measures the runtime's per-frame costs for docs/runtime.md (not a test; no timing is
+// asserted anywhere). A grid mesh of N x N vertices (default 1024 x 1024) is encoded with the offline
+// tool's writer, loaded, and played.
+//   build-rt/tests/runtime/runtime_bench [N]
+#include "io/seam_writer.h"
+#include "seamless/seamless.h"
+#include "seamless_platform/headless_gl.h"
+
+#include <GLES3/gl3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace {
+
+double seconds_now() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Best of `repeats` runs of `frames` calls of f(frame), in seconds per call.
+template <class F>
+double best_per_call(int repeats, int frames, F f) {
+    double best = 1e30;
+    for (int r = 0; r < repeats; ++r) {
+        const double start = seconds_now();
+        for (int i = 0; i < frames; ++i) f(i);
+        best = std::min(best, (seconds_now() - start) / frames);
+    }
+    return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int n = argc > 1 ? std::max(2, atoi(argv[1])) : 1024;
+    seamless::bake::SeamContents c;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const float u = static_cast<float>(x) / (n - 1), v = static_cast<float>(y) / (n - 1);
+            c.flat.insert(c.flat.end(), {u * 4 - 2, 2 - v * 4, 0});
+            c.target.insert(c.target.end(), {u * 4 - 2, 2 - v * 4, 0.5f * std::sin(u * 6.28f) * std::cos(v * 6.28f)});
+            c.uvs.insert(c.uvs.end(), {u, v});
+            c.assignment.push_back(0);
+        }
+    for (int y = 0; y + 1 < n; ++y)
+        for (int x = 0; x + 1 < n; ++x) {
+            const uint32_t a = y * n + x, b = a + 1, d = a + n, e = d + 1;
+            c.indices.insert(c.indices.end(), {a, d, b, b, d, e});
+        }
+    c.corners = {0, 0};
+    c.image_width = c.image_height = 256;
+    const std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    if (seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, &d) != SEAM_OK) {
+        fprintf(stderr, "%s\n", d.message);
+        return 1;
+    }
+    const size_t m = static_cast<size_t>(n) * n;
+    std::vector<float> out(m * 3), keys(m);
+    seam_stagger_desc sd{};
+    sd.source = SEAM_STAGGER_HEIGHT;
+    seam_stagger_keys(asset, &sd, keys.data(), nullptr);
+    printf("mesh: %zu vertices, %zu triangles\n", m, c.indices.size() / 3);
+
+    volatile float sink = 0;
+    seam_frame f{};
+    f.easing = seam_easing_linear();
+    const int frames = std::max(10, static_cast<int>(200000000 / m / 20));
+    double s = best_per_call(5, frames, [&](int i) {
+        f.progress = (i % 100) / 100.0f;
+        seam_interpolate(asset, &f, nullptr, out.data());
+        sink = sink + out[i % (m * 3)];
+    });
+    printf("CPU seam_interpolate, no stagger:            %.3f ns per vertex (%.2f ms per frame)\n", s * 1e9 / m, s * 1e3);
+    f.easing = seam_easing_from_preset(SEAM_EASE_IN_OUT);
+    f.stagger = 0.5f;
+    s = best_per_call(3, std::max(3, frames / 10), [&](int i) {
+        f.progress = (i % 100) / 100.0f;
+        seam_interpolate(asset, &f, keys.data(), out.data());
+        sink = sink + out[i % (m * 3)];
+    });
+    printf("CPU seam_interpolate, stagger + ease-in-out:  %.3f ns per vertex (cubic-bezier solved per vertex)\n", s * 1e9 / m);
+    f.easing = seam_easing_smoothstep();
+    s = best_per_call(3, std::max(3, frames / 10), [&](int i) {
+        f.progress = (i % 100) / 100.0f;
+        seam_interpolate(asset, &f, keys.data(), out.data());
+        sink = sink + out[i % (m * 3)];
+    });
+    printf("CPU seam_interpolate, stagger + smoothstep:   %.3f ns per vertex\n", s * 1e9 / m);
+
+    seam_player p;
+    const seam_easing e = seam_easing_from_preset(SEAM_EASE);
+    seam_player_init(&p, 0.3f, &e);
+    s = best_per_call(5, 1000000, [&](int i) {
+        if (i % 30 == 0) seam_player_play(&p, (i / 30) % 2 ? SEAM_REVERSE : SEAM_FORWARD);
+        seam_player_advance(&p, 1.0f / 60);
+        sink = sink + seam_player_value(&p);
+    });
+    printf("seam_player_advance + seam_player_value (ease): %.1f ns per call\n", s * 1e9);
+
+    std::string error;
+    auto context = seamless::platform::HeadlessContext::create(&error);
+    if (!context) {
+        fprintf(stderr, "%s\n", error.c_str());
+        return 1;
+    }
+    auto target = seamless::platform::OffscreenTarget::create(512, 512, &error);
+    seam_image_fit fit;
+    seam_image_fit_compute(asset, &fit, nullptr);
+    seam_camera cam;
+    seam_camera_make(&fit, nullptr, &cam);
+    for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_NO_STATE_RESTORE)}) {
+        seam_renderer* r = nullptr;
+        seam_renderer_options o{};
+        o.flags = flags;
+        o.stagger_keys = keys.data();
+        if (seam_renderer_create(asset, &o, &r, &d) != SEAM_OK) {
+            fprintf(stderr, "%s\n", d.message);
+            return 1;
+        }
+        f.progress = 0.5f;
+        s = best_per_call(3, 2000, [&](int) { seam_renderer_draw(r, &f, &cam); });
+        glFinish();
+        printf("seam_renderer_draw CPU cost (call only%s): %.2f us\n",
+               flags ? ", SEAM_RENDER_NO_STATE_RESTORE" : ", with state save/restore", s * 1e6);
+        if (!flags) {
+            s = best_per_call(3, 5, [&](int) {
+                seam_renderer_draw(r, &f, &cam);
+                glFinish();
+            });
+            printf("seam_renderer_draw + glFinish on %s, 512x512: %.2f ms per frame\n", context->renderer().c_str(), s * 1e3);
+        }
+        seam_renderer_destroy(r);
+    }
+    seam_asset_free(asset);
+    return sink == 12345.0f;
+}
