@@ -3,6 +3,7 @@
 // in one run, and prints a Markdown table. Speed is compared as moves evaluated per second, so a full
 // evaluation that hits its time limit still gives a ratio. Usage:
 //   seamless-vap-bench [--full-limit SECONDS] [--limit SECONDS] [--cases cross,dodecahedron,plane,map]
+//   seamless-vap-bench --write-cases DIR   (writes DIR/NAME.obj and DIR/NAME.corners.json for seamless-bake)
 #include "io/image_corners.h"
 #include "io/obj_mesh.h"
 #include "vap/algorithms.h"
@@ -73,23 +74,47 @@ Case cross(const std::string& examples) {
     return {"cross", bake::detect_corners(image, bake::CornerOptions{}), mesh.positions};
 }
 
+// The case as files seamless-bake reads: the vertices as an OBJ (no faces) and the corners as JSON.
+void write_case(const Case& c, const std::string& dir) {
+    std::FILE* obj = std::fopen((dir + "/" + c.name + ".obj").c_str(), "w");
+    std::FILE* json = std::fopen((dir + "/" + c.name + ".corners.json").c_str(), "w");
+    if (!obj || !json) {
+        std::fprintf(stderr, "seamless-vap-bench: cannot write into %s\n", dir.c_str());
+        std::exit(1);
+    }
+    for (size_t i = 0; i < c.positions.size(); i += 3)
+        std::fprintf(obj, "v %.17g %.17g %.17g\n", c.positions[i], c.positions[i + 1], c.positions[i + 2]);
+    std::fprintf(json, "{\"corners\": [");
+    for (size_t k = 0; k < c.corners.size(); k += 2)
+        std::fprintf(json, "%s[%.17g, %.17g]", k ? ", " : "", c.corners[k], c.corners[k + 1]);
+    std::fprintf(json, "]}\n");
+    std::fclose(obj);
+    std::fclose(json);
+}
+
 double moves_per_second(const vap::SearchResult& r) { return r.seconds > 0 ? r.moves_evaluated / r.seconds : 0; }
 
 }  // namespace
 
 int main(int argc, char** argv) {
     double full_limit = 10, limit = 0;
-    std::string wanted = "cross,dodecahedron,plane,map";
+    std::string wanted = "cross,dodecahedron,plane,map", write_dir;
     for (int k = 1; k + 1 < argc; k += 2) {
         if (!std::strcmp(argv[k], "--full-limit")) full_limit = std::atof(argv[k + 1]);
         else if (!std::strcmp(argv[k], "--limit")) limit = std::atof(argv[k + 1]);
         else if (!std::strcmp(argv[k], "--cases")) wanted = argv[k + 1];
+        else if (!std::strcmp(argv[k], "--write-cases")) write_dir = argv[k + 1];
     }
     std::vector<Case> cases;
     if (wanted.find("cross") != std::string::npos) cases.push_back(cross(SEAMLESS_EXAMPLES_DIR));
     if (wanted.find("dodecahedron") != std::string::npos) cases.push_back(dodecahedron());
     if (wanted.find("plane") != std::string::npos) cases.push_back(height_field("plane", 107, 35, 0, 35, 1));
     if (wanted.find("map") != std::string::npos) cases.push_back(height_field("map", 96, 97, 52, 35, 2));
+
+    if (!write_dir.empty()) {
+        for (const Case& c : cases) write_case(c, write_dir);
+        return 0;
+    }
 
     vap::ThreadPool pool(0);
     std::printf("| case | m | n | algorithm | f | seconds | stop | moves evaluated | moves/s | full: moves/s (stop) | speed-up |\n");
