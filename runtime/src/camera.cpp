@@ -217,7 +217,7 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
             for (int i = 0; i < 3; ++i) out3[i] = static_cast<float>(len > 0 ? m[i] / len : (i == f->axis_h ? 1 : 0));
         }
     };
-    const double eye[3] = {0, 0, 1}, light[3] = {-0.35, -0.5, 1.0};
+    const double eye[3] = {0, 0, 1}, light[3] = {-0.35, 0.15, 1.0};  // view space: left of and near the eye
     Local::to_mesh(fit, det, a00, a01, a10, a11, c, s, eye, out->eye_dir);
     Local::to_mesh(fit, det, a00, a01, a10, a11, c, s, light, out->light_dir);
 }

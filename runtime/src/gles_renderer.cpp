@@ -412,6 +412,27 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
                 result = fail(diagnostic, SEAM_ERROR_IMAGE, "IMAG section: %dx%d exceeds GL_MAX_TEXTURE_SIZE %d", w, h, max_size);
                 goto done;
             }
+            if (o.flags & SEAM_RENDER_TINT_FROM_IMAGE) {
+                // The area-weighted mean colour at the triangles' UV centroids (inside the shape, away from the
+                // anti-aliased outline; triangles that are degenerate in the image weigh nothing).
+                double sum[3] = {0, 0, 0}, weight = 0;
+                for (uint32_t t = 0; t < T; ++t) {
+                    const float* a = uvs + indices[t * 3] * 2;
+                    const float* b = uvs + indices[t * 3 + 1] * 2;
+                    const float* c = uvs + indices[t * 3 + 2] * 2;
+                    const double area = std::fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) * 0.5;
+                    if (!(area > 0)) continue;
+                    int x = static_cast<int>((a[0] + b[0] + c[0]) / 3.0f * static_cast<float>(w));
+                    int y = static_cast<int>((a[1] + b[1] + c[1]) / 3.0f * static_cast<float>(h));
+                    x = x < 0 ? 0 : (x >= w ? w - 1 : x);
+                    y = y < 0 ? 0 : (y >= h ? h - 1 : y);
+                    const unsigned char* texel = pixels + (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 4;
+                    for (int k = 0; k < 3; ++k) sum[k] += area * texel[k];
+                    weight += area;
+                }
+                if (weight > 0)
+                    for (int k = 0; k < 3; ++k) r->color[k] = static_cast<float>(sum[k] / (255.0 * weight));
+            }
             glGenTextures(1, &r->texture);
             glActiveTexture(GL_TEXTURE0);
             glBindTexture(GL_TEXTURE_2D, r->texture);

@@ -33,10 +33,9 @@ double best_per_call(int repeats, int frames, F f) {
     return best;
 }
 
-}  // namespace
 
-int main(int argc, char** argv) {
-    const int n = argc > 1 ? std::max(2, atoi(argv[1])) : 1024;
+// An n x n grid: flat z = 0, target a height field; UVs across the image.
+seam_asset* make_grid(int n) {
     seamless::bake::SeamContents c;
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
@@ -58,14 +57,24 @@ int main(int argc, char** argv) {
     seam_diagnostic d;
     if (seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, &d) != SEAM_OK) {
         fprintf(stderr, "%s\n", d.message);
-        return 1;
+        return nullptr;
     }
+    return asset;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    setvbuf(stdout, nullptr, _IOLBF, 0);
+    const int n = argc > 1 ? std::max(2, atoi(argv[1])) : 1024;
+    seam_asset* asset = make_grid(n);
+    if (!asset) return 1;
     const size_t m = static_cast<size_t>(n) * n;
     std::vector<float> out(m * 3), keys(m);
     seam_stagger_desc sd{};
     sd.source = SEAM_STAGGER_HEIGHT;
     seam_stagger_keys(asset, &sd, keys.data(), nullptr);
-    printf("mesh: %zu vertices, %zu triangles\n", m, c.indices.size() / 3);
+    printf("mesh: %zu vertices\n", m);
 
     volatile float sink = 0;
     seam_frame f{};
@@ -110,33 +119,43 @@ int main(int argc, char** argv) {
         return 1;
     }
     auto target = seamless::platform::OffscreenTarget::create(512, 512, &error);
-    seam_image_fit fit;
-    seam_image_fit_compute(asset, &fit, nullptr);
-    seam_camera cam;
-    seam_camera_make(&fit, nullptr, &cam);
-    for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_NO_STATE_RESTORE)}) {
+    seam_diagnostic d;
+    // Per-draw overhead of the renderer itself, on an 8 x 8 grid (so that llvmpipe's software vertex and
+    // pixel work, which a GPU does, hardly counts); then a whole frame of the big grid on llvmpipe.
+    seam_asset* small = make_grid(8);
+    for (int pass = 0; pass < 3; ++pass) {
+        seam_asset* which = pass < 2 ? small : asset;
+        const uint32_t flags = pass == 1 ? static_cast<uint32_t>(SEAM_RENDER_NO_STATE_RESTORE) : 0u;
+        seam_image_fit fit;
+        seam_image_fit_compute(which, &fit, nullptr);
+        seam_camera cam;
+        seam_camera_make(&fit, nullptr, &cam);
         seam_renderer* r = nullptr;
         seam_renderer_options o{};
         o.flags = flags;
-        o.stagger_keys = keys.data();
-        if (seam_renderer_create(asset, &o, &r, &d) != SEAM_OK) {
+        if (seam_renderer_create(which, &o, &r, &d) != SEAM_OK) {
             fprintf(stderr, "%s\n", d.message);
             return 1;
         }
-        f.progress = 0.5f;
-        s = best_per_call(3, 2000, [&](int) { seam_renderer_draw(r, &f, &cam); });
-        glFinish();
-        printf("seam_renderer_draw CPU cost (call only%s): %.2f us\n",
-               flags ? ", SEAM_RENDER_NO_STATE_RESTORE" : ", with state save/restore", s * 1e6);
-        if (!flags) {
-            s = best_per_call(3, 5, [&](int) {
-                seam_renderer_draw(r, &f, &cam);
+        seam_frame g{};
+        g.progress = 0.5f;
+        g.easing = seam_easing_from_preset(SEAM_EASE);
+        if (pass < 2) {
+            s = best_per_call(5, 200, [&](int) { seam_renderer_draw(r, &g, &cam); });
+            glFinish();
+            printf("seam_renderer_draw call, 8x8 grid (%s): %.2f us\n",
+                   flags ? "SEAM_RENDER_NO_STATE_RESTORE" : "with state save/restore", s * 1e6);
+        } else {
+            s = best_per_call(2, 3, [&](int) {
+                seam_renderer_draw(r, &g, &cam);
                 glFinish();
             });
-            printf("seam_renderer_draw + glFinish on %s, 512x512: %.2f ms per frame\n", context->renderer().c_str(), s * 1e3);
+            printf("seam_renderer_draw + glFinish, %zu vertices, 512x512, %s: %.2f ms per frame\n", m,
+                   context->renderer().c_str(), s * 1e3);
         }
         seam_renderer_destroy(r);
     }
+    seam_asset_free(small);
     seam_asset_free(asset);
     return sink == 12345.0f;
 }

@@ -261,7 +261,7 @@ typedef struct seam_camera_desc {
 
 typedef struct seam_camera {
     float view_projection[16]; /* column-major, mesh -> clip */
-    float light_dir[3];        /* unit, mesh space, towards the light (a key light above-left of the viewer) */
+    float light_dir[3];        /* unit, mesh space, towards the light (a key light left of the viewer) */
     float eye_dir[3];          /* unit, mesh space, towards the viewer */
 } seam_camera;
 
@@ -282,7 +282,8 @@ enum {
     SEAM_RENDER_SMOOTH_NORMALS = 1u << 0, /* area-weighted vertex normals (default: flat per triangle) */
     SEAM_RENDER_NO_TEXTURE = 1u << 1,     /* ignore IMAG: the flat state uses base_color */
     SEAM_RENDER_NO_STATE_RESTORE = 1u << 2, /* skip the glGet queries and the restore (the host resets state) */
-    SEAM_RENDER_FORCE_GLES2 = 1u << 3       /* use the GLES 2.0 path even in a GLES 3 context (tests, old devices) */
+    SEAM_RENDER_FORCE_GLES2 = 1u << 3,      /* use the GLES 2.0 path even in a GLES 3 context (tests, old devices) */
+    SEAM_RENDER_TINT_FROM_IMAGE = 1u << 4   /* base colour = mean image colour under the vertices' UVs (needs IMAG) */
 };
 
 typedef struct seam_renderer_options {
