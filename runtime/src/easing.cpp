@@ -7,7 +7,8 @@
 
 namespace {
 
-float clamp01(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x); }
+// NaN maps to 0, so that a bad progress can never reach the positions.
+float clamp01(float x) { return !(x > 0.0f) ? 0.0f : (x > 1.0f ? 1.0f : x); }
 
 // One coordinate of the cubic Bezier with end points 0 and 1 and control values a, b.
 float bezier(float a, float b, float s) {
@@ -108,7 +109,10 @@ float seam_ease(const seam_easing* easing, float x) {
 float seam_frame_vertex_t(const seam_frame* frame, float key) {
     assert(frame);
     float local = frame->progress;
-    if (frame->stagger > 0.0f) local = (frame->progress - frame->stagger * key) / (1.0f - frame->stagger);
+    if (frame->stagger > 0.0f) {
+        const float s = frame->stagger > 0.95f ? 0.95f : frame->stagger;  // as the renderer clamps it
+        local = (frame->progress - s * key) / (1.0f - s);
+    }
     return seam_ease(&frame->easing, local);
 }
 

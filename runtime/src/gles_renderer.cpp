@@ -181,7 +181,8 @@ void unbind_attributes() {
 }
 
 void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
-    glUniform2f(r->u_frame, frame->progress, frame->stagger > 0.0f ? frame->stagger : 0.0f);
+    const float stagger = frame->stagger > 0.0f ? (frame->stagger > 0.95f ? 0.95f : frame->stagger) : 0.0f;
+    glUniform2f(r->u_frame, frame->progress, stagger);
     glUniform1i(r->u_kind, frame->easing.kind);
     float ease[4];
     memcpy(ease, frame->easing.params, sizeof ease);
@@ -223,6 +224,7 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     seam_asset_get_info(asset, &info);
     const uint32_t m = info.vertex_count, T = info.triangle_count;
     const bool smooth = (o.flags & SEAM_RENDER_SMOOTH_NORMALS) != 0;
+    if (T == 0) return fail(diagnostic, SEAM_ERROR_INVALID_ARGUMENT, "renderer: the asset has no triangles (TRIS is empty)");
     // Sizes in 64 bits: 3 * T <= 3 * 2^25 render vertices of 48 bytes stays far below 2^63, and is checked
     // against what GLsizeiptr and a GLsizei count hold.
     const uint64_t render_vertices = smooth ? m : 3ull * T;
@@ -230,7 +232,7 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     if (render_vertices > 0x7fffffffull || vbo_bytes > static_cast<uint64_t>(PTRDIFF_MAX) || vbo_bytes > SIZE_MAX)
         return fail(diagnostic, SEAM_ERROR_LIMIT, "renderer: %llu render vertices exceed what GL can take",
                     static_cast<unsigned long long>(render_vertices));
-    if (render_vertices == 0) return fail(diagnostic, SEAM_ERROR_INVALID_ARGUMENT, "renderer: the asset has no triangles");
+
     GLenum index_type = GL_UNSIGNED_SHORT;
     if (smooth && m > 65536) {
         if (gles < 3 && !has_extension("GL_OES_element_index_uint"))

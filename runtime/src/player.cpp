@@ -4,7 +4,8 @@
 #include <cassert>
 
 namespace {
-float clamp01(float x) { return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x); }
+// NaN maps to 0, so that a bad progress can never reach the positions.
+float clamp01(float x) { return !(x > 0.0f) ? 0.0f : (x > 1.0f ? 1.0f : x); }
 }  // namespace
 
 extern "C" {
@@ -20,7 +21,7 @@ void seam_player_init(seam_player* player, float duration_seconds, const seam_ea
 
 void seam_player_set_stagger(seam_player* player, float stagger) {
     assert(player);
-    player->stagger = stagger < 0.0f ? 0.0f : (stagger > 0.95f ? 0.95f : stagger);
+    player->stagger = !(stagger > 0.0f) ? 0.0f : (stagger > 0.95f ? 0.95f : stagger);
 }
 
 void seam_player_play(seam_player* player, int32_t direction) {

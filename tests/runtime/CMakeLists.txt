@@ -9,10 +9,12 @@ add_executable(runtime_tests easing_test.cpp player_test.cpp stagger_interpolate
 target_link_libraries(runtime_tests PRIVATE seamless_rt_test_assets GTest::gtest_main)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
 
-# malloc is interposed in this executable only.
-add_executable(runtime_no_alloc_tests no_alloc_test.cpp)
-target_link_libraries(runtime_no_alloc_tests PRIVATE seamless_rt_test_assets GTest::gtest_main)
-gtest_discover_tests(runtime_no_alloc_tests DISCOVERY_TIMEOUT 60)
+# malloc is interposed in this executable only (not under the sanitizers, which own malloc themselves).
+if(NOT SEAMLESS_SANITIZE)
+  add_executable(runtime_no_alloc_tests no_alloc_test.cpp)
+  target_link_libraries(runtime_no_alloc_tests PRIVATE seamless_rt_test_assets GTest::gtest_main)
+  gtest_discover_tests(runtime_no_alloc_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # seamless.h as strict C99, linked against the static library (C++ inside, hence the C++ linker).
 add_executable(runtime_c99_header_test c99_header_test.c)

@@ -98,3 +98,24 @@ TEST(Player, CppWrapper) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Player, NanNeverReachesTheValue) {
+    seam_player p;
+    seam_player_init(&p, 1.0f, nullptr);
+    seam_player_seek(&p, NAN);
+    EXPECT_EQ(p.progress, 0.0f);
+    seam_player_set_stagger(&p, NAN);
+    EXPECT_EQ(p.stagger, 0.0f);
+    const seam_easing e = seam_easing_from_preset(SEAM_EASE);
+    EXPECT_EQ(seam_ease(&e, NAN), 0.0f);
+    seam_frame f{};
+    f.progress = 0.5f;
+    f.stagger = 7.0f;  // filled by hand, out of range: clamped to 0.95 as the renderer does
+    EXPECT_EQ(seam_frame_vertex_t(&f, 1.0f), 0.0f);
+    f.progress = 1.0f;
+    EXPECT_EQ(seam_frame_vertex_t(&f, 1.0f), 1.0f);
+}
+
+}  // namespace

@@ -186,3 +186,58 @@ TEST(Camera, StraightOnCameraPutsTheImageOnTheViewport) {
 }
 
 }  // namespace
+
+namespace {
+
+// Clip position of mesh point p under a column-major matrix.
+void project(const float* m, const float* p, float out[3]) {
+    const float w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+    for (int r = 0; r < 3; ++r) out[r] = (m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]) / w;
+}
+
+TEST(Camera, AspectLetterboxesZoomWidensTiltShowsTheSides) {
+    Loaded a;
+    seam_image_fit fit;
+    ASSERT_EQ(seam_image_fit_compute(a.asset, &fit, nullptr), SEAM_OK);
+    seam_camera base, wide, tall, zoomed, tilted;
+    seam_camera_desc d{};
+    seam_camera_make(&fit, &d, &base);
+    d.aspect = 2.0f;  // viewport twice as wide as the (square) image: x shrinks by half
+    seam_camera_make(&fit, &d, &wide);
+    d.aspect = 0.5f;  // twice as tall: y shrinks by half
+    seam_camera_make(&fit, &d, &tall);
+    d.aspect = 0;
+    d.zoom = 0.5f;
+    seam_camera_make(&fit, &d, &zoomed);
+    d.zoom = 1;
+    d.tilt = 0.7f;
+    seam_camera_make(&fit, &d, &tilted);
+    const float* flat = seam_asset_flat_positions(a.asset);
+    const float* target = seam_asset_target_positions(a.asset);
+    for (uint32_t i = 0; i < a.info.vertex_count; ++i) {
+        float b[3], w[3], t[3], z[3];
+        project(base.view_projection, flat + i * 3, b);
+        project(wide.view_projection, flat + i * 3, w);
+        project(tall.view_projection, flat + i * 3, t);
+        project(zoomed.view_projection, flat + i * 3, z);
+        EXPECT_NEAR(w[0], b[0] * 0.5f, 1e-6);
+        EXPECT_NEAR(w[1], b[1], 1e-6);
+        EXPECT_NEAR(t[0], b[0], 1e-6);
+        EXPECT_NEAR(t[1], b[1] * 0.5f, 1e-6);
+        EXPECT_NEAR(z[0], b[0] * 0.5f, 1e-6);
+    }
+    // Tilted: a raised vertex (z = 0.5) and the one below it (z = 0) separate vertically on screen, and the
+    // raised one moves down (towards -y in clip space): the eye moved towards the image's top edge, and the
+    // faces that face up in the image become visible.
+    float top[3], bottom[3];
+    project(tilted.view_projection, target + 12 * 3, top);  // vertex 13 of cross.obj: (-0.5, 0.5, 0.5)
+    project(tilted.view_projection, target + 0 * 3, bottom);  // vertex 1: (-0.5, 0.5, 0)
+    EXPECT_NEAR(top[0], bottom[0], 1e-6);
+    EXPECT_LT(top[1], bottom[1] - 0.1f);
+    EXPECT_LT(top[2], bottom[2]) << "the raised vertex is nearer";
+    EXPECT_GT(tilted.eye_dir[2], 0.7f);
+    EXPECT_NEAR(tilted.eye_dir[1], std::sin(0.7f), 1e-5) << "the eye moved towards +y (the image's top)";
+    EXPECT_NEAR(tilted.eye_dir[2], std::cos(0.7f), 1e-5);
+}
+
+}  // namespace

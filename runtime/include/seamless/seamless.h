@@ -165,7 +165,7 @@ SEAM_API float seam_ease(const seam_easing* easing, float x);
  * and sits at flat_i * (1 - t_i) + target_i * t_i. stagger = 0 (or no keys) moves every vertex together. */
 typedef struct seam_frame {
     float progress; /* [0, 1] */
-    float stagger;  /* [0, 0.95]: the fraction of the duration over which vertex starts are spread */
+    float stagger;  /* [0, 0.95] (larger is clamped): the fraction of the duration over which vertex starts are spread */
     seam_easing easing;
 } seam_frame;
 
@@ -252,7 +252,8 @@ typedef struct seam_image_fit {
 SEAM_API seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out, seam_diagnostic* diagnostic);
 
 typedef struct seam_camera_desc {
-    float tilt;        /* radians about the image's horizontal axis; 0 = straight on, > 0 shows the bottom side */
+    float tilt;        /* radians about the image's horizontal axis; 0 = straight on, > 0 moves the eye towards the
+                          image's top edge (the faces that face up in the image show, raised parts move down) */
     float zoom;        /* 1 (or 0) = the image fills the viewport; < 1 shows more */
     float aspect;      /* viewport width / height; 0 = the image's aspect */
     int32_t perspective; /* nonzero: perspective projection of vertical field of view fov_y */
