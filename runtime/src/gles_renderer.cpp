@@ -154,6 +154,7 @@ struct seam_renderer {
     float uv_offset[2];
     float color[4];
     float ambient;
+    int has_keys;  // stagger keys were uploaded
     int textured;
 };
 
@@ -182,6 +183,13 @@ void unbind_attributes() {
 
 void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
     const float stagger = frame->stagger > 0.0f ? (frame->stagger > 0.95f ? 0.95f : frame->stagger) : 0.0f;
+    if (stagger == 0.0f || !r->has_keys) {
+        // Every vertex has the same t: ease once here (the very function the CPU path uses) and let the
+        // shader only mix, so that no per-vertex easing runs at all.
+        glUniform2f(r->u_frame, seam_ease(&frame->easing, frame->progress), 0.0f);
+        glUniform1i(r->u_kind, -1);
+        return;
+    }
     glUniform2f(r->u_frame, frame->progress, stagger);
     glUniform1i(r->u_kind, frame->easing.kind);
     float ease[4];
@@ -200,7 +208,6 @@ void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
         ease[3] = 0.0f;
     }
     glUniform4fv(r->u_ease, 1, ease);
-    glUniform2fv(r->u_uv_offset, 1, r->uv_offset);
 }
 
 }  // namespace
@@ -251,6 +258,7 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     r->vertex_count = m;
     r->render_vertex_count = static_cast<uint32_t>(render_vertices);
     r->index_type = index_type;
+    r->has_keys = o.stagger_keys != nullptr;
     const bool default_color = o.base_color[0] == 0 && o.base_color[1] == 0 && o.base_color[2] == 0 && o.base_color[3] == 0;
     const float fallback[4] = {0.8f, 0.8f, 0.82f, 1.0f};
     memcpy(r->color, default_color ? fallback : o.base_color, sizeof r->color);
@@ -487,6 +495,7 @@ seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const 
     if (restore) saved.save(r->context_gles);
     glUseProgram(r->program);
     glUniformMatrix4fv(r->u_view_projection, 1, GL_FALSE, camera->view_projection);
+    glUniform2fv(r->u_uv_offset, 1, r->uv_offset);
     set_uniforms(r, frame);
     glUniform3fv(r->u_light, 1, camera->light_dir);
     glUniform4fv(r->u_color, 1, r->color);

@@ -17,7 +17,7 @@ attribute vec2 a_uv;
 attribute float a_key;
 uniform mat4 u_view_projection;
 uniform vec2 u_frame;   // progress, stagger
-uniform int u_kind;     // seam_easing_kind
+uniform int u_kind;     // seam_easing_kind, or -1: u_frame.x is t itself
 uniform vec4 u_ease;    // bezier: x1 y1 x2 y2; spring: zeta omega (1 - raw(1)) 0
 uniform vec2 u_uv_offset; // half a texel: UV * size are pixel-centre coordinates
 varying vec2 v_uv;
@@ -62,6 +62,7 @@ float spring_raw(float zeta, float omega, float x) {
     return 1.0 - exp(-zeta * omega * x) * (cos(wd * x) + (zeta * omega / wd) * sin(wd * x));
 }
 float ease(float x) {
+    if (u_kind < 0) return x;  // no stagger: the CPU eased once, x is already t
     x = clamp(x, 0.0, 1.0);
     if (x == 0.0) return 0.0;
     if (x == 1.0) return 1.0;

@@ -483,7 +483,9 @@ TEST_F(BadFiles, CorruptOrTruncatedFilesFailToLoadAndNoGlCallIsMade) {
     auto attempt = [&](const std::vector<uint8_t>& bytes) {
         seam_asset* asset = reinterpret_cast<seam_asset*>(1);
         seam_diagnostic d;
-        const seam_result result = seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, &d);
+        const uint8_t none = 0;  // a NULL buffer is a caller bug (assert); an empty one is bad data
+        const seam_result result =
+            seam_asset_load_memory(bytes.empty() ? &none : bytes.data(), bytes.size(), nullptr, &asset, &d);
         EXPECT_NE(result, SEAM_OK);
         EXPECT_EQ(asset, nullptr);
         seam_renderer* r = nullptr;
