@@ -2,7 +2,7 @@
 //
 //   seamless-play FILE.seam [--t T]... [--frames N] [--size WxH] [-o OUTDIR] [--sheet SHEET.png]
 //                 [--ease NAME] [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS]
-//                 [--smooth] [--no-texture]
+//                 [--smooth] [--no-texture] [--perspective]
 //
 // Exit codes: 0 success, 1 the file cannot be loaded, 2 bad usage, 3 rendering or writing failed.
 // Depends on the runtime and platform/ only. The argument parser is hand-written on purpose: CLI11 is an
@@ -24,7 +24,7 @@ namespace {
 const char* kUsage =
     "usage: seamless-play FILE.seam [--t T]... [--frames N] [--size WxH] [-o OUTDIR] [--sheet SHEET.png]\n"
     "                     [--ease linear|smoothstep|ease|ease-in|ease-out|ease-in-out|spring|bezier:x1,y1,x2,y2]\n"
-    "                     [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS] [--smooth] [--no-texture]\n"
+    "                     [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS] [--smooth] [--no-texture] [--perspective]\n"
     "  writes OUTDIR/frame_NNN_tT.png for each --t (and N evenly spaced frames for --frames N),\n"
     "  and a contact sheet of those frames with --sheet. Default: --t 0 --t 0.5 --t 1, 256x256, OUTDIR '.'\n";
 
@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
                 return usage("--stagger-amount needs a number in [0, 0.95]");
         } else if (arg == "--tilt") {
             if (!has_value || !parse_float(value(), &preview.tilt)) return usage("--tilt needs radians");
+        } else if (arg == "--perspective") {
+            preview.perspective = true;
         } else if (arg == "--smooth") {
             preview.render_flags |= SEAM_RENDER_SMOOTH_NORMALS;
         } else if (arg == "--no-texture") {

@@ -87,6 +87,7 @@ bool PreviewRenderer::render(float t, std::vector<uint8_t>* rgba, std::string* e
     desc.tilt = options_.tilt * view_t;
     desc.zoom = 1.0f - options_.zoom_out * view_t;
     desc.aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
+    desc.perspective = options_.perspective ? 1 : 0;
     seam_camera camera;
     seam_camera_make(&fit_, &desc, &camera);
     const seam_result result = seam_renderer_draw(renderer_, &frame, &camera);

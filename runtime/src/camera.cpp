@@ -144,22 +144,10 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
     to_pixels.m[2][3] = -ppu * fit->flat_height;
     to_pixels.m[3][3] = 1;
 
-    // Height range of the bounds, for the rotation centre.
-    double zlo = 1e300, zhi = -1e300;
-    for (int k = 0; k < 8; ++k) {
-        const double p[3] = {(k & 1) ? fit->bounds_max[0] : fit->bounds_min[0], (k & 2) ? fit->bounds_max[1] : fit->bounds_min[1],
-                             (k & 4) ? fit->bounds_max[2] : fit->bounds_min[2]};
-        double q[4];
-        apply(to_pixels, p, q);
-        zlo = fmin(zlo, q[2]);
-        zhi = fmax(zhi, q[2]);
-    }
-    // Image positions are pixel-centre coordinates (pixel i's centre at i, as OpenCV and the baker count
-    // them); the viewport's pixel i spans [i, i + 1), hence the half pixel.
     Mat4 centre = identity();
     centre.m[0][3] = 0.5 - W / 2;
-    centre.m[1][3] = 0.5 - H / 2;
-    centre.m[2][3] = -(zlo + zhi) / 2;
+    centre.m[1][3] = 0.5 - H / 2;  // the rotation axis lies in the image plane (flat height), so that a
+                                   // perspective view matches the orthographic one there
     const double c = cos(d.tilt), s = sin(d.tilt);
     Mat4 rotate = identity();
     rotate.m[1][1] = c, rotate.m[1][2] = s;
@@ -186,7 +174,7 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
         proj.m[3][3] = 1.0;
     } else {
         const double fov = d.fov_y > 0 ? d.fov_y : 0.6;
-        // Distance so that the plane Z' = 0 appears as in the orthographic view.
+        // Distance so that the image plane (Z' = 0 untilted) appears as in the orthographic view.
         double D = (H / 2) / tan(fov / 2);
         if (D < zr * 1.05) D = zr * 1.05;
         const double n = D - zr, f = D + zr;

@@ -183,6 +183,23 @@ TEST(Camera, StraightOnCameraPutsTheImageOnTheViewport) {
         EXPECT_LT(zf, 1.0f);
     }
     EXPECT_NEAR(cam.eye_dir[2], 1.0f, 1e-6) << "looking down -z at a z-up mesh";
+    // Perspective equals orthographic in the image plane: the flat state lands on the same pixels.
+    seam_camera_desc pd{};
+    pd.perspective = 1;
+    seam_camera persp;
+    seam_camera_make(&fit, &pd, &persp);
+    const float* q = persp.view_projection;
+    for (uint32_t i = 0; i < a.info.vertex_count; ++i) {
+        const float* p = flat + i * 3;
+        const float w = q[3] * p[0] + q[7] * p[1] + q[11] * p[2] + q[15];
+        EXPECT_NEAR((q[0] * p[0] + q[4] * p[1] + q[8] * p[2] + q[12]) / w, 2 * (uv[i * 2] + 0.5f / 256) - 1, 1e-5);
+        EXPECT_NEAR((q[1] * p[0] + q[5] * p[1] + q[9] * p[2] + q[13]) / w, 1 - 2 * (uv[i * 2 + 1] + 0.5f / 256), 1e-5);
+        const float* t = target + i * 3;
+        const float wt = q[3] * t[0] + q[7] * t[1] + q[11] * t[2] + q[15];
+        if (t[2] > 0) {
+            EXPECT_LT(wt, w) << "raised vertices are nearer the eye (larger on screen)";
+        }
+    }
 }
 
 }  // namespace
@@ -238,6 +255,43 @@ TEST(Camera, AspectLetterboxesZoomWidensTiltShowsTheSides) {
     EXPECT_GT(tilted.eye_dir[2], 0.7f);
     EXPECT_NEAR(tilted.eye_dir[1], std::sin(0.7f), 1e-5) << "the eye moved towards +y (the image's top)";
     EXPECT_NEAR(tilted.eye_dir[2], std::cos(0.7f), 1e-5);
+}
+
+}  // namespace
+
+#include <thread>
+
+namespace {
+
+TEST(Threads, OneAssetManyPlayersOnManyThreads) {
+    Loaded a;
+    const uint32_t m = a.info.vertex_count;
+    std::vector<float> keys(m);
+    seam_stagger_desc desc{};
+    desc.source = SEAM_STAGGER_HEIGHT;
+    ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
+    // Each thread plays its own player over the shared, immutable asset; the results must equal a
+    // single-threaded replay of the same player.
+    auto play = [&](int seed, std::vector<float>* trace) {
+        const seam_easing e = seam_easing_spring(0.3f + 0.1f * (seed % 5), 12.0f + seed);
+        seam_player p;
+        seam_player_init(&p, 0.2f + 0.05f * seed, &e);
+        seam_player_set_stagger(&p, (seed % 2) * 0.5f);
+        std::vector<float> xyz(m * 3);
+        for (int frame = 0; frame < 2000; ++frame) {
+            if (frame % 37 == 0) seam_player_play(&p, (frame / 37) % 2 ? SEAM_REVERSE : SEAM_FORWARD);
+            seam_player_advance(&p, 1.0f / 120);
+            const seam_frame f = seam_player_frame(&p);
+            seam_interpolate(a.asset, &f, keys.data(), xyz.data());
+            trace->push_back(xyz[(frame * 7) % (m * 3)]);
+        }
+    };
+    std::vector<std::vector<float>> threaded(4), serial(4);
+    std::vector<std::thread> threads;
+    for (int k = 0; k < 4; ++k) threads.emplace_back(play, k, &threaded[k]);
+    for (std::thread& t : threads) t.join();
+    for (int k = 0; k < 4; ++k) play(k, &serial[k]);
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(threaded[k] == serial[k]) << k;
 }
 
 }  // namespace

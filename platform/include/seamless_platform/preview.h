@@ -14,6 +14,7 @@ struct PreviewOptions {
     int width = 256, height = 256;  // pixels per frame
     float tilt = 0.6f;              // camera tilt (radians) reached at t = 1; t = 0 is always straight on
     float zoom_out = 0.2f;          // the view widens by this fraction at t = 1 (room for the tilted mesh)
+    bool perspective = false;       // perspective projection (matches the orthographic one on the middle plane)
     seam_easing easing = seam_easing_linear();
     float stagger = 0.0f;           // [0, 0.95]; keys from stagger_source (needs the keys to exist)
     int stagger_source = 0;         // 0 = none, else seam_stagger_source (HEIGHT, DISTANCE from the centre, FILE)

@@ -256,7 +256,8 @@ typedef struct seam_camera_desc {
                           image's top edge (the faces that face up in the image show, raised parts move down) */
     float zoom;        /* 1 (or 0) = the image fills the viewport; < 1 shows more */
     float aspect;      /* viewport width / height; 0 = the image's aspect */
-    int32_t perspective; /* nonzero: perspective projection of vertical field of view fov_y */
+    int32_t perspective; /* nonzero: perspective projection of vertical field of view fov_y, equal to the
+                            orthographic one in the image plane (so t = 0 still shows the image) */
     float fov_y;       /* radians, perspective only; 0 = 0.6 */
 } seam_camera_desc;
 
