@@ -1,6 +1,7 @@
 // easing.cpp: the easing curves of seamless.h. The cubic-bezier solver and the spring are written so that
 // gles_shaders.h can run the very same fixed-iteration algorithm in a vertex shader.
 #include "seamless/seamless.h"
+#include "easing_internal.h"
 
 #include <cassert>
 #include <cmath>
@@ -55,6 +56,8 @@ float spring_raw(float zeta, float omega, float x) {
 
 }  // namespace
 
+float seam_runtime::spring_end_correction(float zeta, float omega) { return 1.0f - spring_raw(zeta, omega, 1.0f); }
+
 extern "C" {
 
 seam_easing seam_easing_linear(void) {
@@ -100,7 +103,7 @@ float seam_ease(const seam_easing* easing, float x) {
         case SEAM_EASING_CUBIC_BEZIER: return cubic_bezier(easing->params, x);
         case SEAM_EASING_SPRING: {
             const float zeta = easing->params[0], omega = easing->params[1];
-            return spring_raw(zeta, omega, x) + (1.0f - spring_raw(zeta, omega, 1.0f)) * x;
+            return spring_raw(zeta, omega, x) + seam_runtime::spring_end_correction(zeta, omega) * x;
         }
         default: return x;
     }

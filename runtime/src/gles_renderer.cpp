@@ -3,6 +3,7 @@
 // transform feedback (seam_renderer_capture_positions). Everything is uploaded once at creation; a draw
 // sets a few uniforms and issues one draw call.
 #include "seamless/seamless.h"
+#include "easing_internal.h"
 #include "gles_shaders.h"
 #include "image_decode.h"
 #include "runtime_alloc.h"
@@ -195,16 +196,7 @@ void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
     float ease[4];
     memcpy(ease, frame->easing.params, sizeof ease);
     if (frame->easing.kind == SEAM_EASING_SPRING) {
-        // The linear end correction of easing.cpp, computed by the same CPU code: ease(x) = raw(x) + c x with
-        // raw(x) = ease(x) - c x; at x -> 1, c = 1 - raw(1). Derive raw(1) from a spring without correction.
-        const float zeta = ease[0], omega = ease[1];
-        float raw1;
-        if (zeta >= 1.0f) raw1 = 1.0f - std::exp(-omega) * (1.0f + omega);
-        else {
-            const float wd = omega * std::sqrt(1.0f - zeta * zeta);
-            raw1 = 1.0f - std::exp(-zeta * omega) * (std::cos(wd) + (zeta * omega / wd) * std::sin(wd));
-        }
-        ease[2] = 1.0f - raw1;
+        ease[2] = seam_runtime::spring_end_correction(ease[0], ease[1]);  // computed once, by easing.cpp
         ease[3] = 0.0f;
     }
     glUniform4fv(r->u_ease, 1, ease);

@@ -306,7 +306,8 @@ SEAM_API seam_result seam_renderer_create(const seam_asset* asset, const seam_re
 /* Deletes the GL objects and frees the renderer; NULL is allowed. */
 SEAM_API void seam_renderer_destroy(seam_renderer* renderer);
 /* Draws one frame into the bound framebuffer and viewport (depth test on; the caller clears). Per frame:
- * a few uniforms and one draw call, no per-vertex CPU work, no allocation. */
+ * a few uniforms and one draw call, no per-vertex CPU work, no allocation. Returns SEAM_OK; it does not
+ * call glGetError (a synchronisation point on some drivers): check errors in the host's own debug path. */
 SEAM_API seam_result seam_renderer_draw(seam_renderer* renderer, const seam_frame* frame, const seam_camera* camera);
 /* GLES 3 only, with a complete framebuffer bound (SEAM_ERROR_GL otherwise): runs the vertex stage with transform feedback and writes the
  * positions it computes for `frame` into out_xyz (vertex_count * 3 floats, per asset vertex; in flat-normal
