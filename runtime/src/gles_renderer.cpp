@@ -234,7 +234,7 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
 
     GLenum index_type = GL_UNSIGNED_SHORT;
     if (smooth && m > 65536) {
-        if (gles < 3 && !has_extension("GL_OES_element_index_uint"))
+        if (context_gles < 3 && !has_extension("GL_OES_element_index_uint"))
             return fail(diagnostic, SEAM_ERROR_LIMIT,
                         "renderer: %u vertices need 32-bit indices (GLES 3 or GL_OES_element_index_uint)", m);
         index_type = GL_UNSIGNED_INT;

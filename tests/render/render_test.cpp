@@ -318,6 +318,50 @@ TEST_F(GpuCpu, TransformFeedbackPositionsEqualTheCpuPath) {
     EXPECT_LE(worst, 1e-5) << "positions are within 1e-5 units (the Cross spans 3 units)";
 }
 
+TEST_F(GpuCpu, AMeshOver65536VerticesUses32BitIndicesOnBothPaths) {
+    // A 300 x 300 grid (90,000 vertices) with smooth normals: one index buffer that 16 bits cannot address.
+    const int n = 300;
+    seamless::bake::SeamContents c;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const float u = static_cast<float>(x) / (n - 1), v = static_cast<float>(y) / (n - 1);
+            c.flat.insert(c.flat.end(), {u * 4 - 2, 2 - v * 4, 0});
+            c.target.insert(c.target.end(), {u * 4 - 2, 2 - v * 4, 0.4f * std::sin(u * 9) * std::cos(v * 7)});
+            c.uvs.insert(c.uvs.end(), {u, v});
+            c.assignment.push_back(0);
+        }
+    for (int y = 0; y + 1 < n; ++y)
+        for (int x = 0; x + 1 < n; ++x) {
+            const uint32_t a = y * n + x, b = a + 1, d = a + n, e = d + 1;
+            c.indices.insert(c.indices.end(), {a, d, b, b, d, e});
+        }
+    c.corners = {0, 0};
+    c.image_width = c.image_height = 64;
+    const std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
+    seam_asset* asset = nullptr;
+    ASSERT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr), SEAM_OK);
+    std::string error;
+    auto target = seamless::platform::OffscreenTarget::create(96, 96, &error);
+    const seam_frame f = frame_at(0.6f, seam_easing_from_preset(SEAM_EASE));
+    std::vector<float> gpu(static_cast<size_t>(n) * n * 3, NAN), cpu(gpu.size());
+    seam_renderer* r = make_renderer(asset, SEAM_RENDER_SMOOTH_NORMALS);
+    ASSERT_TRUE(r);
+    ASSERT_EQ(seam_renderer_capture_positions(r, &f, gpu.data()), SEAM_OK);
+    seam_interpolate(asset, &f, nullptr, cpu.data());
+    EXPECT_TRUE(gpu == cpu);
+    const seam_camera cam = camera_for(asset, 0.4f, 0.9f);
+    const std::vector<uint8_t> three = draw(r, f, cam, 96, 96, kWhite);
+    seam_renderer_destroy(r);
+    seam_renderer* r2 = make_renderer(asset, SEAM_RENDER_SMOOTH_NORMALS | SEAM_RENDER_FORCE_GLES2);
+    ASSERT_TRUE(r2);
+    EXPECT_TRUE(draw(r2, f, cam, 96, 96, kWhite) == three) << "the GLES 2 path draws it too (32-bit indices: core here, GL_OES_element_index_uint on GLES 2)";
+    size_t drawn = 0;
+    for (size_t i = 0; i < three.size(); i += 4) drawn += three[i] != 255;
+    EXPECT_GT(drawn, 96u * 96 / 2);
+    seam_renderer_destroy(r2);
+    seam_asset_free(asset);
+}
+
 // ---- determinism, the GLES 2 path ----
 class Determinism : public RenderTest {};
 
