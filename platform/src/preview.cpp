@@ -146,4 +146,17 @@ bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, 
     return write_png(png_path, sheet_w, sheet_h, sheet.data(), error);
 }
 
+bool render_contact_sheet(const std::string& seam_path, const std::string& png_path, const SheetOptions& options,
+                          std::string* error) {
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    if (seam_asset_load_file(seam_path.c_str(), nullptr, &asset, &d) != SEAM_OK) {
+        if (error) *error = d.message;
+        return false;
+    }
+    const bool ok = render_contact_sheet(asset, png_path, options, error);
+    seam_asset_free(asset);
+    return ok;
+}
+
 }  // namespace seamless::platform

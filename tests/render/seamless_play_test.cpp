@@ -145,6 +145,15 @@ TEST_F(SeamlessPlay, ContactSheetFunctionMakesItsOwnContext) {
     EXPECT_FALSE(seamless::platform::render_contact_sheet(asset, (dir_ / "no/such/dir/x.png").string(), o, &error));
     EXPECT_NE(error.find("x.png"), std::string::npos) << error;
     seam_asset_free(asset);
+    // From a path, as seamless-bake --preview calls it.
+    const std::string from_path = (dir_ / "from_path.png").string();
+    ASSERT_TRUE(seamless::platform::render_contact_sheet(seam_, from_path, o, &error)) << error;
+    std::vector<uint8_t> again;
+    ASSERT_TRUE(seamless::platform::read_image_rgba(from_path, &w, &h, &again, &error));
+    EXPECT_TRUE(again == rgba) << "same asset, same sheet";
+    const std::string missing = (dir_ / "missing.seam").string();
+    EXPECT_FALSE(seamless::platform::render_contact_sheet(missing, from_path, o, &error));
+    EXPECT_NE(error.find(missing), std::string::npos) << error;
 }
 
 }  // namespace

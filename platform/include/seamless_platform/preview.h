@@ -55,4 +55,9 @@ struct SheetOptions {
 bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, const SheetOptions& options,
                           std::string* error);
 
+// The same from a .seam file on disk (loaded, rendered, freed). A file that does not load: false, and the
+// reader's message (naming the path) in *error.
+bool render_contact_sheet(const std::string& seam_path, const std::string& png_path, const SheetOptions& options,
+                          std::string* error);
+
 }  // namespace seamless::platform
