@@ -217,14 +217,22 @@ TEST_F(BakeTest, QuantisedPositionsReadBackWithinOneStep) {
 }
 
 TEST_F(BakeTest, SameInputsGiveByteIdenticalFilesWhateverTheThreads) {
-    const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(160, 7, 0.5, 0.1), 160, 0.3,
-                                                          dir_.string(), "s7");
-    const std::string common = star.image_path + " " + star.mesh_path + " --algo all --seed 3 -q ";
+    // 1,600 vertices x 20 corners: large enough that the gain table's passes are split over threads.
+    std::string obj, corners = "{\"corners\": [";
+    for (int j = 0; j < 40; ++j)
+        for (int i = 0; i < 40; ++i)
+            obj += "v " + std::to_string(i * 0.1) + " " + std::to_string(j * 0.1) + " " + std::to_string(((i * 7 + j * 3) % 11) * 0.05) + "\n";
+    for (int k = 0; k < 20; ++k)
+        corners += (k ? ", [" : "[") + std::to_string((k * 37) % 250) + ", " + std::to_string((k * 91) % 250) + "]";
+    const std::string mesh = write("grid.obj", obj), corner_file = write("grid.json", corners + "]}");
+    const std::string common = kCrossPng + " " + mesh + " --corners " + corner_file +
+                               " --algo all --sa-steps 20000 --ils-patience 3 --seed 3 -q ";
     ASSERT_EQ(run_bake(common + "--threads 1 -o " + path("a.seam")).exit_code, 0);
     ASSERT_EQ(run_bake(common + "--threads 2 -o " + path("b.seam")).exit_code, 0);
-    ASSERT_EQ(run_bake(common + "--threads 2 -o " + path("c.seam")).exit_code, 0);
+    ASSERT_EQ(run_bake(common + "--threads 3 -o " + path("c.seam")).exit_code, 0);
     EXPECT_EQ(read_bytes(path("a.seam")), read_bytes(path("b.seam")));
     EXPECT_EQ(read_bytes(path("b.seam")), read_bytes(path("c.seam")));
+    EXPECT_GT(read_bytes(path("a.seam")).size(), 1600u * 12);
 }
 
 TEST_F(BakeTest, TransparentBackgroundCountsAsBackground) {
