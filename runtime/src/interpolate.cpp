@@ -24,13 +24,33 @@ void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const fl
         seam_mix_positions(flat, target, m * 3, seam_frame_vertex_t(frame, 0.0f), out_xyz);
         return;
     }
-    float* __restrict out = out_xyz;
-    for (size_t i = 0; i < m; ++i) {
-        const float t = seam_frame_vertex_t(frame, keys[i]);
-        const float s = 1.0f - t;
-        out[i * 3 + 0] = flat[i * 3 + 0] * s + target[i * 3 + 0] * t;
-        out[i * 3 + 1] = flat[i * 3 + 1] * s + target[i * 3 + 1] * t;
-        out[i * 3 + 2] = flat[i * 3 + 2] * s + target[i * 3 + 2] * t;
+    // Staggered: per block of vertices, the per-vertex t into a stack scratch (the easing), spread to one t
+    // per coordinate, then the same contiguous mix loop as above. No allocation; 4 KiB of stack.
+    const float stagger = frame->stagger > 0.95f ? 0.95f : frame->stagger;
+    const float p = frame->progress, span = 1.0f - stagger;
+    const int kind = frame->easing.kind;
+    const size_t kBlock = 256;
+    float t_vertex[256], t_coord[256 * 3];
+    for (size_t first = 0; first < m; first += kBlock) {
+        const size_t n = m - first < kBlock ? m - first : kBlock;
+        const float* __restrict k = keys + first;
+        if (kind == SEAM_EASING_LINEAR || kind == SEAM_EASING_SMOOTHSTEP) {
+            // Branch-free, vectorised; the same values as seam_frame_vertex_t.
+            for (size_t i = 0; i < n; ++i) {
+                float x = (p - stagger * k[i]) / span;
+                x = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
+                t_vertex[i] = x;
+            }
+            if (kind == SEAM_EASING_SMOOTHSTEP)
+                for (size_t i = 0; i < n; ++i) t_vertex[i] = t_vertex[i] * t_vertex[i] * (3.0f - 2.0f * t_vertex[i]);
+        } else {
+            for (size_t i = 0; i < n; ++i) t_vertex[i] = seam_frame_vertex_t(frame, k[i]);
+        }
+        for (size_t i = 0; i < n; ++i) t_coord[i * 3] = t_coord[i * 3 + 1] = t_coord[i * 3 + 2] = t_vertex[i];
+        const float* __restrict f = flat + first * 3;
+        const float* __restrict g = target + first * 3;
+        float* __restrict o = out_xyz + first * 3;
+        for (size_t j = 0; j < n * 3; ++j) o[j] = f[j] * (1.0f - t_coord[j]) + g[j] * t_coord[j];
     }
 }
 
