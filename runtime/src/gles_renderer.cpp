@@ -10,6 +10,18 @@
 
 #include <GLES3/gl3.h>
 
+// The GLES 3 entry points are weak: the library also loads against a GLES 2-only libGLESv2, and then
+// takes the GLES 2 path (context_gles_version checks that they resolved).
+#pragma weak glBindVertexArray
+#pragma weak glGenVertexArrays
+#pragma weak glDeleteVertexArrays
+#pragma weak glTransformFeedbackVaryings
+#pragma weak glBeginTransformFeedback
+#pragma weak glEndTransformFeedback
+#pragma weak glBindBufferBase
+#pragma weak glMapBufferRange
+#pragma weak glUnmapBuffer
+
 #include <cassert>
 #include <cmath>
 #include <cstdarg>
@@ -82,6 +94,12 @@ struct SavedState {
     }
 };
 
+bool have_gles3_entry_points() {
+    return glBindVertexArray && glGenVertexArrays && glDeleteVertexArrays && glTransformFeedbackVaryings &&
+           glBeginTransformFeedback && glEndTransformFeedback && glBindBufferBase && glMapBufferRange && glUnmapBuffer;
+}
+
+// 0 without a current context; 3 for a GLES 3.x context whose library exports the GLES 3 functions; else 2.
 int context_gles_version() {
     const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
     if (!version) return 0;
@@ -89,7 +107,7 @@ int context_gles_version() {
     const char* p = strstr(version, prefix);
     if (!p) return 2;
     p += strlen(prefix);
-    return (*p >= '3' && *p <= '9') ? 3 : 2;
+    return (*p >= '3' && *p <= '9') && have_gles3_entry_points() ? 3 : 2;
 }
 
 bool has_extension(const char* name) {
