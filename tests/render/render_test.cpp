@@ -282,37 +282,42 @@ TEST_F(FlatFrame, WithoutTextureTheFlatStateIsTheBaseColour) {
 class GpuCpu : public RenderTest {};
 
 TEST_F(GpuCpu, TransformFeedbackPositionsEqualTheCpuPath) {
-    Asset a(cross_png(), cross_obj(), 256);
-    const uint32_t m = a.info.vertex_count;
-    std::vector<float> keys(m);
-    seam_stagger_desc desc{};
-    desc.source = SEAM_STAGGER_HEIGHT;
-    ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
-    const seam_easing easings[] = {seam_easing_linear(), seam_easing_smoothstep(), seam_easing_from_preset(SEAM_EASE),
-                                   seam_easing_from_preset(SEAM_EASE_IN_OUT), seam_easing_spring(0.35f, 18.0f)};
     double worst = 0;
-    std::string error;
-    auto target = seamless::platform::OffscreenTarget::create(16, 16, &error);  // a draw needs a framebuffer
-    ASSERT_TRUE(target) << error;
-    for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_SMOOTH_NORMALS)}) {
-        seam_renderer* r = make_renderer(a.asset, flags, keys.data());
-        ASSERT_TRUE(r);
-        ASSERT_EQ(seam_renderer_gles_version(r), 3);
-        for (const seam_easing& e : easings)
-            for (float stagger : {0.0f, 0.5f})
-                for (float progress : {0.0f, 0.25f, 0.5f, 0.8f, 1.0f}) {
-                    const seam_frame f = frame_at(progress, e, stagger);
-                    std::vector<float> gpu(m * 3, NAN), cpu(m * 3);
-                    ASSERT_EQ(seam_renderer_capture_positions(r, &f, gpu.data()), SEAM_OK);
-                    seam_interpolate(a.asset, &f, keys.data(), cpu.data());
-                    for (uint32_t i = 0; i < m * 3; ++i) {
-                        if (progress == 0.0f || progress == 1.0f) {
-                            ASSERT_EQ(gpu[i], cpu[i]) << "exact at the ends";
+    for (bool quantize : {false, true}) {  // FLAT/TRGT, and QPOS (dequantised by the reader)
+        IdealSeamOptions options;
+        options.quantize = quantize;
+        Asset a(cross_png(), cross_obj(), 256, options);
+        ASSERT_EQ(a.info.quantized, quantize ? 1 : 0);
+        const uint32_t m = a.info.vertex_count;
+        std::vector<float> keys(m);
+        seam_stagger_desc desc{};
+        desc.source = SEAM_STAGGER_HEIGHT;
+        ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
+        const seam_easing easings[] = {seam_easing_linear(), seam_easing_smoothstep(), seam_easing_from_preset(SEAM_EASE),
+                                       seam_easing_from_preset(SEAM_EASE_IN_OUT), seam_easing_spring(0.35f, 18.0f)};
+        std::string error;
+        auto target = seamless::platform::OffscreenTarget::create(16, 16, &error);  // a draw needs a framebuffer
+        ASSERT_TRUE(target) << error;
+        for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_SMOOTH_NORMALS)}) {
+            seam_renderer* r = make_renderer(a.asset, flags, keys.data());
+            ASSERT_TRUE(r);
+            ASSERT_EQ(seam_renderer_gles_version(r), 3);
+            for (const seam_easing& e : easings)
+                for (float stagger : {0.0f, 0.5f})
+                    for (float progress : {0.0f, 0.25f, 0.5f, 0.8f, 1.0f}) {
+                        const seam_frame f = frame_at(progress, e, stagger);
+                        std::vector<float> gpu(m * 3, NAN), cpu(m * 3);
+                        ASSERT_EQ(seam_renderer_capture_positions(r, &f, gpu.data()), SEAM_OK);
+                        seam_interpolate(a.asset, &f, keys.data(), cpu.data());
+                        for (uint32_t i = 0; i < m * 3; ++i) {
+                            if (progress == 0.0f || progress == 1.0f) {
+                                ASSERT_EQ(gpu[i], cpu[i]) << "exact at the ends";
+                            }
+                            worst = std::fmax(worst, std::fabs(gpu[i] - cpu[i]));
                         }
-                        worst = std::fmax(worst, std::fabs(gpu[i] - cpu[i]));
                     }
-                }
-        seam_renderer_destroy(r);
+            seam_renderer_destroy(r);
+        }
     }
     printf("largest GPU-CPU position difference: %g mesh units\n", worst);
     EXPECT_LE(worst, 1e-5) << "positions are within 1e-5 units (the Cross spans 3 units)";

@@ -295,3 +295,63 @@ TEST(Threads, OneAssetManyPlayersOnManyThreads) {
 }
 
 }  // namespace
+
+#include "io/seam_writer.h"
+
+namespace {
+
+TEST(Camera, AYUpMeshIsFramedAlongY) {
+    // The Cross turned Y-up (Blender's OBJ export): (x, y, z) -> (x, z, -y). The flat state lies in the
+    // plane y = 0 and the prism rises along +y; the fit must find that and frame it like the Z-up one.
+    const std::vector<uint8_t> zup = ideal_prism_seam(cross_png(), cross_obj(), 256, IdealSeamOptions());
+    seam_asset* src = nullptr;
+    ASSERT_EQ(seam_asset_load_memory(zup.data(), zup.size(), nullptr, &src, nullptr), SEAM_OK);
+    seam_info info;
+    seam_asset_get_info(src, &info);
+    const uint32_t m = info.vertex_count;
+    seamless::bake::SeamContents c;
+    for (uint32_t i = 0; i < m; ++i) {
+        const float* f = seam_asset_flat_positions(src) + i * 3;
+        const float* t = seam_asset_target_positions(src) + i * 3;
+        c.flat.insert(c.flat.end(), {f[0], f[2], -f[1]});
+        c.target.insert(c.target.end(), {t[0], t[2], -t[1]});
+    }
+    c.uvs.assign(seam_asset_uvs(src), seam_asset_uvs(src) + m * 2);
+    c.indices.assign(seam_asset_indices(src), seam_asset_indices(src) + info.triangle_count * 3);
+    c.assignment.assign(seam_asset_assignment(src), seam_asset_assignment(src) + m);
+    c.corners.assign(seam_asset_corners(src), seam_asset_corners(src) + info.corner_count * 2);
+    c.image_width = c.image_height = 256;
+    c.up_y = true;
+    seam_asset_free(src);
+    const std::vector<uint8_t> yup = seamless::bake::encode_seam(c);
+    seam_asset* asset = nullptr;
+    ASSERT_EQ(seam_asset_load_memory(yup.data(), yup.size(), nullptr, &asset, nullptr), SEAM_OK);
+    seam_image_fit fit;
+    ASSERT_EQ(seam_image_fit_compute(asset, &fit, nullptr), SEAM_OK);
+    EXPECT_EQ(fit.axis_h, 1);
+    EXPECT_NEAR(fit.pixels_per_unit, 64.0, 1e-6);
+    seam_camera cam;
+    seam_camera_make(&fit, nullptr, &cam);
+    const float* flat = seam_asset_flat_positions(asset);
+    const float* target = seam_asset_target_positions(asset);
+    const float* uv = seam_asset_uvs(asset);
+    for (uint32_t i = 0; i < m; ++i) {
+        float p[3], q[3];
+        project(cam.view_projection, flat + i * 3, p);
+        project(cam.view_projection, target + i * 3, q);
+        EXPECT_NEAR(p[0], 2 * (uv[i * 2] + 0.5f / 256) - 1, 1e-5);
+        EXPECT_NEAR(p[1], 1 - 2 * (uv[i * 2 + 1] + 0.5f / 256), 1e-5);
+        if (target[i * 3 + 1] > 0) {
+            EXPECT_LT(q[2], p[2]) << "raised (+y) vertices are nearer";
+        }
+    }
+    EXPECT_NEAR(cam.eye_dir[1], 1.0f, 1e-6) << "looking down -y";
+    std::vector<float> keys(m);
+    seam_stagger_desc desc{};
+    desc.source = SEAM_STAGGER_HEIGHT;
+    ASSERT_EQ(seam_stagger_keys(asset, &desc, keys.data(), nullptr), SEAM_OK);
+    for (uint32_t i = 0; i < m; ++i) EXPECT_EQ(keys[i], target[i * 3 + 1] / 0.5f) << "height is y for --up y";
+    seam_asset_free(asset);
+}
+
+}  // namespace
