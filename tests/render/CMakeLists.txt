@@ -8,7 +8,8 @@ target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../s
 target_link_libraries(render_tests PRIVATE seamless_rt_test_assets seamless::platform GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(seamless_play_tests seamless_play_test.cpp)
+add_executable(seamless_play_tests seamless_play_test.cpp ../support/prism_case.cpp)
+target_include_directories(seamless_play_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(seamless_play_tests PRIVATE seamless_rt_test_assets seamless::platform GTest::gtest_main)
 target_compile_definitions(seamless_play_tests PRIVATE SEAMLESS_PLAY_EXE="$<TARGET_FILE:seamless-play>")
 add_dependencies(seamless_play_tests seamless-play)

@@ -1,5 +1,6 @@
 // seamless-play end to end (examples/seamless_play): real files in, PNGs out, exit codes and messages;
 // and platform's render_contact_sheet creating its own context (none is current in this process).
+#include "prism_case.h"
 #include "seam_test_assets.h"
 #include "seamless_platform/headless_gl.h"
 #include "seamless_platform/preview.h"
@@ -8,6 +9,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -83,6 +85,63 @@ TEST_F(SeamlessPlay, WritesOnePngPerT) {
     EXPECT_GT(psnr(frames[0]), 35.0);
     EXPECT_LT(psnr(frames[1]), 25.0);
     EXPECT_LT(psnr(frames[2]), 25.0);
+}
+
+// Foreground PSNR of `frame` against `image` (pixels darker than the light background), in dB.
+double foreground_psnr(const std::vector<uint8_t>& frame, const std::vector<uint8_t>& image) {
+    double s = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < frame.size(); i += 4) {
+        if (0.299 * image[i] + 0.587 * image[i + 1] + 0.114 * image[i + 2] >= 181) continue;
+        ++n;
+        for (int c = 0; c < 3; ++c) s += std::pow(frame[i + c] - image[i + c], 2.0);
+    }
+    const double mse = s / (3.0 * static_cast<double>(n));
+    return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99.0;
+}
+
+TEST_F(SeamlessPlay, AnUnseenCaseBakedByThePipelineShowsImageMorphAndMesh) {
+    // A 7-point star the project has never seen: image + prism made on the fly, baked by seamless::bake.
+    const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(160, 7, 0.55, 0.2), 160, 0.3,
+                                                          dir_.string(), "star7");
+    const std::string seam = (dir_ / "star7.seam").string();
+    baked_seam(star.image_path, star.mesh_path, seam);
+    const fs::path out = dir_ / "frames";
+    const PlayResult r = run(seam + " --t 0 --t 0.5 --t 1 --size 160x160 -o " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    int w = 0, h = 0;
+    std::vector<uint8_t> image, f0, f5, f1;
+    std::string error;
+    ASSERT_TRUE(seamless::platform::read_image_rgba(star.image_path, &w, &h, &image, &error)) << error;
+    ASSERT_TRUE(seamless::platform::read_image_rgba((out / "frame_000_t0.000.png").string(), &w, &h, &f0, &error));
+    ASSERT_TRUE(seamless::platform::read_image_rgba((out / "frame_001_t0.500.png").string(), &w, &h, &f5, &error));
+    ASSERT_TRUE(seamless::platform::read_image_rgba((out / "frame_002_t1.000.png").string(), &w, &h, &f1, &error));
+    // Silhouette IoU against the image's foreground (the lit mesh is tinted from the image, so colour alone
+    // does not tell the states apart; the shape does). t = 0 is bounded by the baker's corner accuracy at the
+    // star's acute tips, not by the renderer (render_tests check that on exact corners).
+    auto iou = [&](const std::vector<uint8_t>& frame) {
+        size_t both = 0, either = 0;
+        for (size_t i = 0; i < frame.size(); i += 4) {
+            const bool a = 0.299 * image[i] + 0.587 * image[i + 1] + 0.114 * image[i + 2] < 181;
+            const bool b = 0.299 * frame[i] + 0.587 * frame[i + 1] + 0.114 * frame[i + 2] < 181;
+            both += a && b;
+            either += a || b;
+        }
+        return static_cast<double>(both) / static_cast<double>(either);
+    };
+    const double i0 = iou(f0), i5 = iou(f5), i1 = iou(f1);
+    printf("star7 silhouette IoU: t=0 %.3f, t=0.5 %.3f, t=1 %.3f; foreground PSNR t=0 %.1f dB\n", i0, i5, i1,
+           foreground_psnr(f0, image));
+    EXPECT_GT(i0, 0.93) << "t = 0 is the image";
+    EXPECT_LT(i5, i0 - 0.05) << "t = 0.5 has moved";
+    EXPECT_LT(i1, i5) << "t = 1 is further still (tilted, lit mesh)";
+    // The mesh at t = 1 is lit: its pixels are not all one colour as the flat star's are.
+    std::vector<int> shades;
+    for (size_t i = 0; i < f1.size(); i += 4)
+        if (f1[i] != 255 || f1[i + 1] != 255 || f1[i + 2] != 255) shades.push_back(f1[i] + f1[i + 1] + f1[i + 2]);
+    ASSERT_FALSE(shades.empty());
+    const auto [lo, hi] = std::minmax_element(shades.begin(), shades.end());
+    EXPECT_GT(*hi - *lo, 60) << "faces at different angles get different light";
 }
 
 TEST_F(SeamlessPlay, FramesAndSheet) {
