@@ -54,7 +54,7 @@ static_assert(sizeof(RenderVertex) == 48, "tightly packed");
 // The GL state a draw changes, saved before and put back after (unless SEAM_RENDER_NO_STATE_RESTORE).
 struct SavedState {
     GLint program, array_buffer, element_buffer, vertex_array, active_texture, texture_2d, depth_func,
-        unpack_alignment;
+        unpack_alignment, blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha, blend_eq_rgb, blend_eq_alpha;
     GLboolean depth_test, cull_face, blend, depth_mask;
 
     void save(int gles) {
@@ -72,6 +72,12 @@ struct SavedState {
         cull_face = glIsEnabled(GL_CULL_FACE);
         blend = glIsEnabled(GL_BLEND);
         glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+        glGetIntegerv(GL_BLEND_SRC_RGB, &blend_src_rgb);
+        glGetIntegerv(GL_BLEND_DST_RGB, &blend_dst_rgb);
+        glGetIntegerv(GL_BLEND_SRC_ALPHA, &blend_src_alpha);
+        glGetIntegerv(GL_BLEND_DST_ALPHA, &blend_dst_alpha);
+        glGetIntegerv(GL_BLEND_EQUATION_RGB, &blend_eq_rgb);
+        glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &blend_eq_alpha);
     }
     static void set(GLenum cap, GLboolean on) {
         if (on) glEnable(cap);
@@ -91,6 +97,9 @@ struct SavedState {
         set(GL_CULL_FACE, cull_face);
         set(GL_BLEND, blend);
         glDepthMask(depth_mask);
+        glBlendFuncSeparate(static_cast<GLenum>(blend_src_rgb), static_cast<GLenum>(blend_dst_rgb),
+                            static_cast<GLenum>(blend_src_alpha), static_cast<GLenum>(blend_dst_alpha));
+        glBlendEquationSeparate(static_cast<GLenum>(blend_eq_rgb), static_cast<GLenum>(blend_eq_alpha));
     }
 };
 
@@ -517,7 +526,13 @@ seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const 
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_CULL_FACE);
-    glDisable(GL_BLEND);
+    if (r->flags & SEAM_RENDER_ALPHA_BLEND) {
+        glEnable(GL_BLEND);
+        glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
     if (r->gles >= 3) glBindVertexArray(r->vao);
     else {
         if (r->context_gles >= 3) glBindVertexArray(0);

@@ -278,6 +278,52 @@ TEST_F(FlatFrame, WithoutTextureTheFlatStateIsTheBaseColour) {
     seam_renderer_destroy(r);
 }
 
+TEST_F(FlatFrame, TransparentEdgesBlendWithAlphaBlend) {
+    // A star on a transparent background: with SEAM_RENDER_ALPHA_BLEND the t = 0 frame over blue is the image
+    // composited over blue (straight alpha); without it, the anti-aliased edge texels are written opaque.
+    const std::string dir = temp_dir("seamless_render_transparent");
+    const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(128, 5, 0.5, 0.4), 128, 0.3,
+                                                          dir, "star_alpha", /*transparent=*/true);
+    Asset a(star.image_path, star.mesh_path, 128);
+    int w = 0, h = 0;
+    std::vector<uint8_t> image;
+    std::string error;
+    ASSERT_TRUE(seamless::platform::read_image_rgba(star.image_path, &w, &h, &image, &error)) << error;
+    const float blue[4] = {0, 0, 1, 1};
+    // Which pixels the flat mesh covers: drawn untextured (opaque base colour) over blue.
+    seam_renderer* mask_renderer = make_renderer(a.asset, SEAM_RENDER_NO_TEXTURE);
+    const std::vector<uint8_t> mask = draw(mask_renderer, frame_at(0.0f), camera_for(a.asset, 0, 1), w, h, blue);
+    seam_renderer_destroy(mask_renderer);
+    double agreement[2];
+    size_t partial = 0;
+    for (int blend = 0; blend < 2; ++blend) {
+        seam_renderer* r = make_renderer(a.asset, blend ? static_cast<uint32_t>(SEAM_RENDER_ALPHA_BLEND) : 0u);
+        const std::vector<uint8_t> px = draw(r, frame_at(0.0f), camera_for(a.asset, 0, 1), w, h, blue);
+        seam_renderer_destroy(r);
+        size_t close = 0, considered = 0;
+        for (size_t i = 0; i < px.size(); i += 4) {
+            const int alpha = image[i + 3];
+            if (alpha == 0 || alpha == 255) continue;  // the anti-aliased edge is what differs
+            if (mask[i] == 0 && mask[i + 1] == 0 && mask[i + 2] == 255) continue;  // outside the mesh
+            if (!blend) ++partial;
+            ++considered;
+            const double bg[3] = {0, 0, 255};
+            bool ok = true;
+            for (int c = 0; c < 3; ++c) {
+                const double expected = image[i + c] * alpha / 255.0 + bg[c] * (1 - alpha / 255.0);
+                ok = ok && std::fabs(px[i + c] - expected) <= 3;
+            }
+            close += ok;
+        }
+        agreement[blend] = considered ? static_cast<double>(close) / considered : 0;
+    }
+    printf("covered edge pixels: %zu; composited correctly: %.3f with ALPHA_BLEND, %.3f without\n", partial,
+           agreement[1], agreement[0]);
+    EXPECT_GT(partial, 50u);
+    EXPECT_GE(agreement[1], 0.99) << "every covered edge texel is blended over the background";
+    EXPECT_LT(agreement[0], 0.2) << "without the flag they are written opaque";
+}
+
 // ---- GPU and CPU agree ----
 class GpuCpu : public RenderTest {};
 
@@ -423,10 +469,12 @@ class GlState : public RenderTest {};
 
 TEST_F(GlState, DrawRestoresWhatItChanges) {
     Asset a(cross_png(), cross_obj(), 256);
-    for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_FORCE_GLES2)}) {
+    for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_FORCE_GLES2), static_cast<uint32_t>(SEAM_RENDER_ALPHA_BLEND)}) {
         seam_renderer* r = make_renderer(a.asset, flags);
         std::string error;
         auto target = seamless::platform::OffscreenTarget::create(64, 64, &error);
+        glBlendFuncSeparate(GL_ONE, GL_ZERO, GL_DST_ALPHA, GL_ZERO);
+        glBlendEquationSeparate(GL_FUNC_SUBTRACT, GL_FUNC_ADD);
         GLuint host_vao = 0, host_buffer = 0, host_texture = 0;
         glGenVertexArrays(1, &host_vao);
         glBindVertexArray(host_vao);
@@ -464,6 +512,14 @@ TEST_F(GlState, DrawRestoresWhatItChanges) {
         EXPECT_FALSE(glIsEnabled(GL_DEPTH_TEST));
         EXPECT_TRUE(glIsEnabled(GL_CULL_FACE));
         EXPECT_TRUE(glIsEnabled(GL_BLEND));
+        glGetIntegerv(GL_BLEND_SRC_RGB, &v);
+        EXPECT_EQ(v, GL_ONE);
+        glGetIntegerv(GL_BLEND_DST_RGB, &v);
+        EXPECT_EQ(v, GL_ZERO);
+        glGetIntegerv(GL_BLEND_SRC_ALPHA, &v);
+        EXPECT_EQ(v, GL_DST_ALPHA);
+        glGetIntegerv(GL_BLEND_EQUATION_RGB, &v);
+        EXPECT_EQ(v, GL_FUNC_SUBTRACT);
         GLint enabled = 1;
         glGetVertexAttribiv(0, GL_VERTEX_ATTRIB_ARRAY_ENABLED, &enabled);
         EXPECT_EQ(enabled, 0) << "the host's VAO was not touched";
@@ -474,6 +530,8 @@ TEST_F(GlState, DrawRestoresWhatItChanges) {
         glDeleteTextures(1, &host_texture);
         glDisable(GL_CULL_FACE);
         glDisable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ZERO);
+        glBlendEquation(GL_FUNC_ADD);
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
         seam_renderer_destroy(r);

@@ -285,7 +285,9 @@ enum {
     SEAM_RENDER_NO_TEXTURE = 1u << 1,     /* ignore IMAG: the flat state uses base_color */
     SEAM_RENDER_NO_STATE_RESTORE = 1u << 2, /* skip the glGet queries and the restore (the host resets state) */
     SEAM_RENDER_FORCE_GLES2 = 1u << 3,      /* use the GLES 2.0 path even in a GLES 3 context (tests, old devices) */
-    SEAM_RENDER_TINT_FROM_IMAGE = 1u << 4   /* base colour = mean image colour under the vertices' UVs (needs IMAG) */
+    SEAM_RENDER_TINT_FROM_IMAGE = 1u << 4,  /* base colour = mean image colour inside the shape (needs IMAG) */
+    SEAM_RENDER_ALPHA_BLEND = 1u << 5       /* blend by the image's alpha (straight alpha: SRC_ALPHA,
+                                               ONE_MINUS_SRC_ALPHA) for images with transparent edges */
 };
 
 typedef struct seam_renderer_options {
