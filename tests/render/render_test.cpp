@@ -5,6 +5,7 @@
 #include "render_fixture.h"
 #include "seam_test_assets.h"
 #include "io/seam_writer.h"
+#include "seamless/seamless.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -461,6 +462,28 @@ TEST_F(Determinism, AGles2ContextWorks) {
     size_t drawn = 0;
     for (size_t i = 0; i < px.size(); i += 4) drawn += px[i] != 255;
     EXPECT_GT(drawn, 500u) << gles2->version();
+    seam_renderer_destroy(r);
+}
+
+TEST_F(Determinism, TheCppWrapperDrawsTheSameAsTheCApi) {
+    Asset a(cross_png(), cross_obj(), 256);
+    seamless::Asset asset;
+    seam_diagnostic d;
+    ASSERT_EQ(asset.load_memory(a.bytes.data(), a.bytes.size(), &d), SEAM_OK) << d.message;
+    seamless::Renderer renderer;
+    ASSERT_EQ(renderer.create(asset), SEAM_OK);
+    seamless::Player player(1.0f, seam_easing_from_preset(SEAM_EASE));
+    player.play();
+    player.advance(0.4f);
+    const seam_camera cam = camera_for(a.asset, 0.3f, 0.9f);
+    std::string error;
+    auto target = seamless::platform::OffscreenTarget::create(64, 64, &error);
+    target->clear(1, 1, 1, 1);
+    ASSERT_EQ(renderer.draw(player.frame(), cam), SEAM_OK);
+    std::vector<uint8_t> cpp;
+    target->read_rgba(&cpp);
+    seam_renderer* r = make_renderer(a.asset);
+    EXPECT_TRUE(draw(r, frame_at(0.4f, seam_easing_from_preset(SEAM_EASE)), cam, 64, 64, kWhite) == cpp);
     seam_renderer_destroy(r);
 }
 

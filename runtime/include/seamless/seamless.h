@@ -1,7 +1,9 @@
 /* seamless.h: the seamless runtime's C API (C99; no STL, no exceptions across it).
  *
  * Loads a `.seam` transition file (docs/format.md) baked by seamless-bake and gives access to its
- * flat (t = 0) and target (t = 1) vertex positions, UVs, triangles and metadata.
+ * flat (t = 0) and target (t = 1) vertex positions, UVs, triangles and metadata; plays it (easing, a
+ * per-widget player, stagger), interpolates it on the CPU, frames it with a camera, and draws it with GLES
+ * (seam_renderer_*, in the separate seamless_runtime_gles library). The embedding guide is docs/runtime.md.
  *
  * Contracts:
  * - Bad data is a result: every function that reads file bytes returns a seam_result and, when given a
@@ -10,6 +12,8 @@
  * - A caller's bug (a NULL required pointer) is an assert.
  * - A loaded seam_asset is immutable; any number of threads may read it at once. Free it once, after
  *   every user is done.
+ * - Memory comes from the seam_allocator given at load / creation, and only there: playing, interpolating
+ *   and drawing a frame allocate nothing. Output buffers are the caller's; their sizes are stated.
  */
 #ifndef SEAMLESS_H
 #define SEAMLESS_H
