@@ -5,6 +5,7 @@
 #include <EGL/eglext.h>
 #include <GLES3/gl3.h>
 
+#include <cstdlib>
 #include <cstring>
 
 namespace seamless::platform {
@@ -35,7 +36,9 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const ContextOptions& o
     std::string attempts;
     EGLDisplay display = EGL_NO_DISPLAY;
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (has_token(client, "EGL_MESA_platform_surfaceless")) {
+    if (!options.try_surfaceless) {
+        attempts += "surfaceless platform not tried; ";
+    } else if (has_token(client, "EGL_MESA_platform_surfaceless")) {
         auto get_platform_display =
             reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
         if (get_platform_display) display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
@@ -48,12 +51,15 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const ContextOptions& o
         attempts += "no EGL_MESA_platform_surfaceless; ";
     }
     if (display == EGL_NO_DISPLAY) {
+        // Headless machines have no X11/Wayland display for Mesa to default to; its surfaceless platform
+        // still offers pbuffers. A caller's own EGL_PLATFORM is kept.
+        setenv("EGL_PLATFORM", "surfaceless", 0);
         display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
         if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) {
             set_error(error, "headless EGL: " + attempts + egl_error("default display eglInitialize"));
             return nullptr;
         }
-        c->platform_ = "pbuffer";
+        c->platform_ = "default display";
     }
     c->display_ = display;
     if (!eglBindAPI(EGL_OPENGL_ES_API)) {

@@ -487,6 +487,27 @@ TEST_F(Determinism, TheCppWrapperDrawsTheSameAsTheCApi) {
     seam_renderer_destroy(r);
 }
 
+TEST_F(Determinism, ThePbufferFallbackRendersTheSameFrame) {
+    Asset a(cross_png(), cross_obj(), 256);
+    const seam_camera cam = camera_for(a.asset, 0.5f, 0.85f);
+    const seam_frame f = frame_at(0.7f, seam_easing_from_preset(SEAM_EASE));
+    seam_renderer* r = make_renderer(a.asset);
+    const std::vector<uint8_t> surfaceless = draw(r, f, cam, 96, 96, kWhite);
+    seam_renderer_destroy(r);
+    EXPECT_EQ(context_->platform(), "surfaceless");
+    seamless::platform::ContextOptions o;
+    o.try_surfaceless = false;
+    std::string error;
+    auto fallback = seamless::platform::HeadlessContext::create(o, &error);
+    ASSERT_TRUE(fallback) << error;
+    EXPECT_EQ(fallback->platform(), "default display");
+    EXPECT_TRUE(fallback->uses_pbuffer());
+    r = make_renderer(a.asset);
+    ASSERT_TRUE(r);
+    EXPECT_TRUE(draw(r, f, cam, 96, 96, kWhite) == surfaceless);
+    seam_renderer_destroy(r);
+}
+
 // ---- the GL state contract (docs/runtime.md, "GL state") ----
 class GlState : public RenderTest {};
 

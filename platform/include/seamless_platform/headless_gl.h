@@ -12,10 +12,14 @@
 namespace seamless::platform {
 
 struct ContextOptions {
-    int gles_major = 3;  // 3 (falls back to 2 when 3 is refused) or 2
+    int gles_major = 3;             // 3 (falls back to 2 when 3 is refused) or 2
+    bool try_surfaceless = true;    // false: go straight to the pbuffer fallback (tests of that path)
 };
 
 // An EGL display + GLES context, current on the creating thread from create() until destruction.
+// Order: eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA) with no surface; else the default display
+// (with EGL_PLATFORM=surfaceless put in the environment when it is unset, since Mesa's default display
+// needs a window system otherwise) and a 1x1 pbuffer.
 class HeadlessContext {
 public:
     static std::unique_ptr<HeadlessContext> create(const ContextOptions& options, std::string* error);
@@ -26,8 +30,10 @@ public:
 
     // Makes the context current on the calling thread again.
     bool make_current();
-    // "surfaceless" or "pbuffer".
+    // "surfaceless" or "default display".
     const std::string& platform() const { return platform_; }
+    // True when a 1x1 pbuffer is current (no surfaceless context).
+    bool uses_pbuffer() const { return surface_ != nullptr; }
     // The GL_VERSION / GL_RENDERER strings.
     const std::string& version() const { return version_; }
     const std::string& renderer() const { return renderer_; }
