@@ -54,6 +54,9 @@ protected:
     // Bookkeeping shared by every evaluator once a move is accepted; delta_f1 is the change of eq. 4.1.
     void commit(int vertex, int corner, double delta_f1);
 
+    double radius() const;
+    double radius_without(int p) const;  // R if the vertex leaving corner p were the last to use it
+
     const Instance& instance_;
     Assignment assignment_;
     double f1_ = 0;          // eq. 4.1 sum of the current assignment
@@ -66,8 +69,6 @@ private:
     std::vector<int> use_count_;
     int largest_used_ = -1, second_used_ = -1;  // positions in by_radius_
     void find_largest_used();
-    double radius() const;
-    double radius_without(int p) const;  // R if vertex leaving corner p were the last to use it
 };
 
 std::unique_ptr<Evaluator> make_evaluator(EvaluatorKind kind, const Instance& instance, Assignment start,

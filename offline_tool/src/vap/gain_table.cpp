@@ -20,6 +20,9 @@ public:
         : Evaluator(instance, std::move(start)), pool_(pool), n_(instance.corner_count()) {
         const int m = instance.vertex_count();
         table_.assign(static_cast<size_t>(m) * n_, 0.0);
+        snap_.resize(static_cast<size_t>(m) * n_);
+        for (int i = 0; i < m; ++i)
+            for (int c = 0; c < n_; ++c) snap_[static_cast<size_t>(i) * n_ + c] = instance.snap_distance(i, c);
         for_rows([this, m](int i) {
             double* row = &table_[static_cast<size_t>(i) * n_];
             for (int j = 0; j < m; ++j) {
@@ -56,19 +59,25 @@ public:
     Move best_move(const std::function<bool()>*) override {  // O(m n): no need to stop mid-scan
         const int m = instance_.vertex_count();
         const double current_snap = snap_part();
-        const double pair_weight = instance_.pair_weight();
+        const double pair_weight = instance_.pair_weight(), snap_weight = instance_.snap_weight();
         Move parts[64];
         const int part_count = pool_ ? std::min(pool_->size(), 64) : 1;
+        // Bit for bit the arithmetic of delta(), with what depends only on the row hoisted out of the loop.
         const auto scan = [&](size_t begin, size_t end, int part) {
             Move best;
             for (size_t i = begin; i < end; ++i) {
-                const int v = static_cast<int>(i);
-                const int p = assignment_[v];
+                const int p = assignment_[i];
                 const double* row = &table_[i * n_];
+                const double* snap = &snap_[i * n_];
+                const double radius_left = radius_without(p);
+                const double snap_rest = snap_sum_ - snap[p];
+                const double pair_here = row[p];
                 for (int q = 0; q < n_; ++q) {
                     if (q == p) continue;
-                    const double d = pair_weight * (row[q] - row[p]) + snap_part_after(v, p, q) - current_snap;
-                    if (d < best.delta) best = {v, q, d};
+                    const double r = std::max(radius_left, instance_.corner_radius(q));
+                    const double snap_part = r > 0 ? snap_weight * ((snap_rest + snap[q]) / r) : 0.0;
+                    const double d = pair_weight * (row[q] - pair_here) + snap_part - current_snap;
+                    if (d < best.delta) best = {static_cast<int>(i), q, d};
                 }
             }
             parts[part] = best;
@@ -102,6 +111,7 @@ private:
     ThreadPool* pool_;
     int n_;
     std::vector<double> table_;
+    std::vector<double> snap_;  // |v_i - g(c)|^2, m x n: fixed for the instance
 };
 
 }  // namespace
