@@ -582,6 +582,52 @@ TEST_F(GlState, DrawRestoresWhatItChanges) {
     }
 }
 
+class OddAssets : public RenderTest {};
+
+TEST_F(OddAssets, DegenerateButValidAssetsDrawWithoutErrors) {
+    // Valid files a baker could write for odd inputs: one vertex used three times (a zero-area triangle,
+    // no normal), collinear UVs (no image fit), and a huge coordinate range.
+    struct Case {
+        std::vector<float> flat, target, uvs;
+        std::vector<uint32_t> indices;
+    };
+    const Case cases[] = {
+        {{0, 0, 0}, {0, 0, 1}, {0.5f, 0.5f}, {0, 0, 0}},
+        {{0, 0, 0, 1, 0, 0, 2, 0, 0}, {0, 0, 0, 1, 0, 1, 2, 0, 0}, {0, 0.5f, 0.5f, 0.5f, 1, 0.5f}, {0, 1, 2}},
+        {{-1e18f, 0, 0, 1e18f, 0, 0, 0, 1e18f, 0}, {-1e18f, 0, 0, 1e18f, 0, 0, 0, 1e18f, 1e18f}, {0, 1, 1, 1, 0.5f, 0}, {0, 1, 2}},
+    };
+    std::string error;
+    auto target = seamless::platform::OffscreenTarget::create(32, 32, &error);
+    for (const Case& k : cases) {
+        seamless::bake::SeamContents c;
+        c.flat = k.flat;
+        c.target = k.target;
+        c.uvs = k.uvs;
+        c.indices = k.indices;
+        c.assignment.assign(k.flat.size() / 3, 0);
+        c.corners = {1, 1};
+        c.image_width = c.image_height = 32;
+        const std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
+        seam_asset* asset = nullptr;
+        ASSERT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr), SEAM_OK);
+        seam_image_fit fit;
+        EXPECT_EQ(seam_image_fit_compute(asset, &fit, nullptr), SEAM_OK);
+        for (int smooth = 0; smooth < 2; ++smooth) {
+            seam_renderer* r = make_renderer(asset, smooth ? static_cast<uint32_t>(SEAM_RENDER_SMOOTH_NORMALS) : 0u);
+            ASSERT_TRUE(r);
+            seam_camera cam;
+            seam_camera_make(&fit, nullptr, &cam);
+            const seam_frame f = frame_at(0.5f);
+            EXPECT_EQ(seam_renderer_draw(r, &f, &cam), SEAM_OK);
+            std::vector<float> gpu(k.flat.size());
+            EXPECT_EQ(seam_renderer_capture_positions(r, &f, gpu.data()), SEAM_OK);
+            EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+            seam_renderer_destroy(r);
+        }
+        seam_asset_free(asset);
+    }
+}
+
 // ---- memory: only at creation ----
 struct CountingAllocator {
     long allocations = 0, frees = 0;
