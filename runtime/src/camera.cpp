@@ -145,8 +145,10 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
     to_pixels.m[3][3] = 1;
 
     Mat4 centre = identity();
-    centre.m[0][3] = 0.5 - W / 2;
-    centre.m[1][3] = 0.5 - H / 2;  // the rotation axis lies in the image plane (flat height), so that a
+    // UV x size are texture coordinates in pixels (texel k spans [k, k + 1], docs/format.md UV00), so
+    // the image's pixel space maps onto the viewport with no half-pixel shift.
+    centre.m[0][3] = -W / 2;
+    centre.m[1][3] = -H / 2;  // the rotation axis lies in the image plane (flat height), so that a
                                    // perspective view matches the orthographic one there
     const double c = cos(d.tilt), s = sin(d.tilt);
     Mat4 rotate = identity();

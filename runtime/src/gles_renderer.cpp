@@ -178,8 +178,7 @@ struct seam_renderer {
     GLenum index_type;
     uint32_t* source_vertex;       // flat normals: asset vertex of each render vertex (for capture), else NULL
     GLuint program, vbo, ibo, vao, texture;
-    GLint u_view_projection, u_frame, u_kind, u_ease, u_uv_offset, u_image, u_light, u_color, u_shade;
-    float uv_offset[2];
+    GLint u_view_projection, u_frame, u_kind, u_ease, u_image, u_light, u_color, u_shade;
     float color[4];
     float ambient;
     int has_keys;  // stagger keys were uploaded
@@ -338,9 +337,6 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     r->u_frame = glGetUniformLocation(r->program, "u_frame");
     r->u_kind = glGetUniformLocation(r->program, "u_kind");
     r->u_ease = glGetUniformLocation(r->program, "u_ease");
-    r->u_uv_offset = glGetUniformLocation(r->program, "u_uv_offset");
-    r->uv_offset[0] = 0.5f / static_cast<float>(info.image_width);
-    r->uv_offset[1] = 0.5f / static_cast<float>(info.image_height);
     r->u_image = glGetUniformLocation(r->program, "u_image");
     r->u_light = glGetUniformLocation(r->program, "u_light");
     r->u_color = glGetUniformLocation(r->program, "u_color");
@@ -514,7 +510,6 @@ seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const 
     if (restore) saved.save(r->context_gles);
     glUseProgram(r->program);
     glUniformMatrix4fv(r->u_view_projection, 1, GL_FALSE, camera->view_projection);
-    glUniform2fv(r->u_uv_offset, 1, r->uv_offset);
     set_uniforms(r, frame);
     glUniform3fv(r->u_light, 1, camera->light_dir);
     glUniform4fv(r->u_color, 1, r->color);

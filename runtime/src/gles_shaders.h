@@ -19,7 +19,6 @@ uniform mat4 u_view_projection;
 uniform vec2 u_frame;   // progress, stagger
 uniform int u_kind;     // seam_easing_kind, or -1: u_frame.x is t itself
 uniform vec4 u_ease;    // bezier: x1 y1 x2 y2; spring: zeta omega (1 - raw(1)) 0
-uniform vec2 u_uv_offset; // half a texel: UV * size are pixel-centre coordinates
 varying vec2 v_uv;
 varying vec3 v_normal;
 varying float v_t;
@@ -80,7 +79,7 @@ void main() {
 #if __VERSION__ >= 300
     v_position = p;
 #endif
-    v_uv = a_uv + u_uv_offset;
+    v_uv = a_uv;  // UV00 is already a texture coordinate: texel centres at (k + 0.5) / size
     v_normal = a_normal;
     v_t = t;
     gl_Position = u_view_projection * vec4(p, 1.0);

@@ -171,9 +171,9 @@ TEST(Camera, StraightOnCameraPutsTheImageOnTheViewport) {
         const float x = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
         const float y = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
         const float w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
-        // pixel-centre convention: UV * 256 is the centre of a pixel, half a pixel right of its left edge
-        EXPECT_NEAR(x / w, 2 * (uv[i * 2] + 0.5f / 256) - 1, 1e-6);
-        EXPECT_NEAR(y / w, 1 - 2 * (uv[i * 2 + 1] + 0.5f / 256), 1e-6);
+        // UV00 is a texture coordinate (docs/format.md): UV [0, 1] spans the viewport exactly
+        EXPECT_NEAR(x / w, 2 * uv[i * 2] - 1, 1e-6);
+        EXPECT_NEAR(y / w, 1 - 2 * uv[i * 2 + 1], 1e-6);
         // depth: the raised target is nearer (smaller NDC z) than the flat state, and inside the clip range
         const float* q = target + i * 3;
         const float zf = m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14];
@@ -192,8 +192,8 @@ TEST(Camera, StraightOnCameraPutsTheImageOnTheViewport) {
     for (uint32_t i = 0; i < a.info.vertex_count; ++i) {
         const float* p = flat + i * 3;
         const float w = q[3] * p[0] + q[7] * p[1] + q[11] * p[2] + q[15];
-        EXPECT_NEAR((q[0] * p[0] + q[4] * p[1] + q[8] * p[2] + q[12]) / w, 2 * (uv[i * 2] + 0.5f / 256) - 1, 1e-5);
-        EXPECT_NEAR((q[1] * p[0] + q[5] * p[1] + q[9] * p[2] + q[13]) / w, 1 - 2 * (uv[i * 2 + 1] + 0.5f / 256), 1e-5);
+        EXPECT_NEAR((q[0] * p[0] + q[4] * p[1] + q[8] * p[2] + q[12]) / w, 2 * uv[i * 2] - 1, 1e-5);
+        EXPECT_NEAR((q[1] * p[0] + q[5] * p[1] + q[9] * p[2] + q[13]) / w, 1 - 2 * uv[i * 2 + 1], 1e-5);
         const float* t = target + i * 3;
         const float wt = q[3] * t[0] + q[7] * t[1] + q[11] * t[2] + q[15];
         if (t[2] > 0) {
@@ -339,8 +339,8 @@ TEST(Camera, AYUpMeshIsFramedAlongY) {
         float p[3], q[3];
         project(cam.view_projection, flat + i * 3, p);
         project(cam.view_projection, target + i * 3, q);
-        EXPECT_NEAR(p[0], 2 * (uv[i * 2] + 0.5f / 256) - 1, 1e-5);
-        EXPECT_NEAR(p[1], 1 - 2 * (uv[i * 2 + 1] + 0.5f / 256), 1e-5);
+        EXPECT_NEAR(p[0], 2 * uv[i * 2] - 1, 1e-5);
+        EXPECT_NEAR(p[1], 1 - 2 * uv[i * 2 + 1], 1e-5);
         if (target[i * 3 + 1] > 0) {
             EXPECT_LT(q[2], p[2]) << "raised (+y) vertices are nearer";
         }

@@ -271,10 +271,10 @@ typedef struct seam_camera {
     float eye_dir[3];          /* unit, mesh space, towards the viewer */
 } seam_camera;
 
-/* O(1). UV * image size are read as pixel-centre coordinates (pixel i's centre at i, the convention of
- * OpenCV and of the baker's corners). With tilt 0, zoom 1, no perspective and the image's aspect, a flat
- * vertex with UV (u, v) lands exactly on clip (2 (u + 0.5 / W) - 1, 1 - 2 (v + 0.5 / H)), and the renderer
- * samples the texture at UV + half a texel: the t = 0 frame is the image, pixel for pixel. The depth range covers
+/* O(1). UV00 holds texture coordinates (docs/format.md: texel k spans [k, k + 1] / size; the baker writes
+ * a corner at OpenCV pixel-centre x as (x + 0.5) / W). With tilt 0, zoom 1, no perspective and the image's
+ * aspect, a flat vertex with UV (u, v) lands exactly on clip (2 u - 1, 1 - 2 v), where the renderer samples
+ * the texture at UV: the t = 0 frame is the image, pixel for pixel. The depth range covers
  * the mesh's bounds with a margin for spring overshoot. desc NULL = all defaults. */
 SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out);
 
