@@ -6,6 +6,7 @@
 #include "easing_internal.h"
 #include "gles_shaders.h"
 #include "image_decode.h"
+#include "diagnostic.h"
 #include "runtime_alloc.h"
 
 #include <GLES3/gl3.h>
@@ -33,17 +34,7 @@ namespace {
 
 using seam_runtime::Allocator;
 
-seam_result fail(seam_diagnostic* diagnostic, seam_result result, const char* format, ...)
-    __attribute__((format(printf, 3, 4)));
-seam_result fail(seam_diagnostic* diagnostic, seam_result result, const char* format, ...) {
-    if (diagnostic) {
-        va_list args;
-        va_start(args, format);
-        vsnprintf(diagnostic->message, sizeof(diagnostic->message), format, args);
-        va_end(args);
-    }
-    return result;
-}
+using seam_runtime::fail;
 
 // Interleaved render vertex: flat xyz, target xyz, normal xyz, uv, key.
 struct RenderVertex {

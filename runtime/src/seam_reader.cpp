@@ -3,6 +3,7 @@
 // checked, every float is checked finite. No exceptions, no RTTI, no STL containers.
 #include "seamless/seamless.h"
 #include "seamless/seam_format.h"
+#include "diagnostic.h"
 #include "runtime_alloc.h"
 
 #include <cassert>
@@ -34,18 +35,7 @@ struct seam_asset {
 
 namespace {
 
-seam_result fail(seam_diagnostic* diagnostic, seam_result result, const char* format, ...)
-    __attribute__((format(printf, 3, 4)));
-
-seam_result fail(seam_diagnostic* diagnostic, seam_result result, const char* format, ...) {
-    if (diagnostic) {
-        va_list args;
-        va_start(args, format);
-        vsnprintf(diagnostic->message, sizeof(diagnostic->message), format, args);
-        va_end(args);
-    }
-    return result;
-}
+using seam_runtime::fail;
 
 uint16_t read_u16(const uint8_t* p) {
     uint16_t v;
