@@ -106,6 +106,12 @@ TEST(Algorithms, FullEvaluationFindsTheSameSolutions) {
     ils.patience = 3;
     EXPECT_EQ(iterated_local_search(fx.instance, start, fx.context, ils).assignment,
               iterated_local_search(fx.instance, start, full, ils).assignment);
+    // SA switches from direct pricing to the gain table on the way (a cold schedule accepts little);
+    // the walk must not change.
+    AnnealingOptions sa;
+    sa.steps = 30000;
+    EXPECT_EQ(simulated_annealing(fx.instance, start, fx.context, sa).assignment,
+              simulated_annealing(fx.instance, start, full, sa).assignment);
 }
 
 TEST(Algorithms, SameSeedSameResultWhateverTheThreads) {

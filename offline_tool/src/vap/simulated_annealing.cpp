@@ -4,7 +4,7 @@
 //   sample 1,000 random neighbours of the start (or all, when fewer) and take the 10th percentile p10 of
 //   the uphill deltas (the small uphill moves, which decide whether a search can leave a basin);
 //   T0 accepts p10 with probability 0.1:  T0 = -p10 / ln 0.1;   Tf = T0 / 100;
-//   M = 10 m (n - 1) proposals (ten neighbourhoods), clamped to [20,000, 1,000,000].
+//   M = 10 m (n - 1) proposals (ten neighbourhoods), clamped to [20,000, 5,000,000].
 // The search starts from the greedy solution, which is already good: the classic hot start (accepting
 // the mean uphill move with probability 0.8) only undoes it (docs/BENCHMARKS.md, "SA start temperature").
 #include "vap/algorithms.h"
@@ -24,7 +24,7 @@ AnnealingOptions derive_annealing_options(const Instance& instance, const Assign
     AnnealingOptions options = given;
     const int m = instance.vertex_count(), n = instance.corner_count();
     const uint64_t neighbourhood = static_cast<uint64_t>(m) * (n - 1);
-    if (options.steps == 0) options.steps = std::clamp<uint64_t>(10 * neighbourhood, 20000, 1000000);
+    if (options.steps == 0) options.steps = std::clamp<uint64_t>(10 * neighbourhood, 20000, 5000000);
     if (options.t0 > 0 && options.tf > 0) return options;
 
     auto evaluator = make_evaluator(EvaluatorKind::Direct, instance, start, nullptr);
@@ -52,12 +52,19 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
                                  const AnnealingOptions& given) {
     SearchClock clock(context.limits);
     const AnnealingOptions options = derive_annealing_options(instance, start, given, context.seed);
-    const EvaluatorKind kind = context.evaluator == EvaluatorKind::Full ? EvaluatorKind::Full : EvaluatorKind::Direct;
+    // Pricing: a proposal costs O(m) directly, or O(1) with the gain table, whose accepted moves cost
+    // O(m n) instead of O(m). The table wins once fewer than about one proposal in n is accepted, which
+    // a cold schedule reaches soon: start direct, and switch (once) when a window's acceptance rate
+    // falls below 1 / n. The switch depends only on the accept/reject sequence: still deterministic.
+    EvaluatorKind kind = context.evaluator == EvaluatorKind::Full ? EvaluatorKind::Full : EvaluatorKind::Direct;
     auto evaluator = make_evaluator(kind, instance, start, context.pool);
     LundyMeesSchedule schedule(options.t0, options.tf, options.steps);
     Random random(context.seed);
     const int m = instance.vertex_count(), n = instance.corner_count();
     const uint64_t interval = clock_interval(kind);
+    constexpr uint64_t kWindow = 4096;
+    const bool may_switch = context.evaluator == EvaluatorKind::GainTable;
+    uint64_t window_accepted = 0, moves_before_switch = 0;
 
     Assignment best = start;
     double best_f = evaluator->objective();
@@ -72,6 +79,7 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
         const double u = random.uniform();  // drawn every step, so the stream does not depend on d
         if (d <= 0 || u < std::exp(-d / schedule.temperature())) {
             evaluator->apply(i, q);
+            ++window_accepted;
             if (evaluator->objective() < best_f - kMinImprovement) {
                 best_f = evaluator->objective();
                 best = evaluator->assignment();
@@ -79,9 +87,17 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
         }
         schedule.advance();
         if (step % interval == 0) clock.report(best_f);
+        if (may_switch && kind == EvaluatorKind::Direct && (step + 1) % kWindow == 0) {
+            if (window_accepted * static_cast<uint64_t>(n) < kWindow) {
+                moves_before_switch = evaluator->moves_evaluated();
+                kind = EvaluatorKind::GainTable;
+                evaluator = make_evaluator(kind, instance, evaluator->assignment(), context.pool);
+            }
+            window_accepted = 0;
+        }
     }
     SearchResult result;
-    finish_result(instance, "sa", best, clock, step, evaluator->moves_evaluated(), reason, &result);
+    finish_result(instance, "sa", best, clock, step, moves_before_switch + evaluator->moves_evaluated(), reason, &result);
     return result;
 }
 
