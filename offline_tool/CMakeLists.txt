@@ -26,10 +26,6 @@ add_library(seamless_bake_core STATIC
   src/vap/iterated_local_search.cpp
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-# The solver's inner loops (gain table rows over corners) vectorise at -O3, not at -O2
-# (docs/BENCHMARKS.md, "Compiler flags").
-set_source_files_properties(src/vap/gain_table.cpp src/vap/evaluator.cpp src/vap/objective.cpp
-  PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O3>")
 target_link_libraries(seamless_bake_core PUBLIC seamless::runtime seamless::platform SeamlessOpenCV::OpenCV
   tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
