@@ -1,6 +1,7 @@
 // Tests of the .seam format: the writer (offline_tool/src/io/seam_writer.cpp) and the reader
 // (runtime/src/seam_reader.cpp) against docs/format.md, "Layout" and "Validation".
 #include "io/seam_writer.h"
+#include "seam_samples.h"
 #include "seamless/seam_format.h"
 #include "seamless/seamless.h"
 
@@ -17,25 +18,7 @@ using seamless::bake::SeamContents;
 
 namespace {
 
-// A small valid transition: a quad of 4 vertices over 3 corners.
-SeamContents sample_contents() {
-    SeamContents c;
-    c.target = {0, 0, 0, 1, 0, 0, 1, 1, 0.5f, 0, 1, 0.25f};
-    c.flat = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
-    c.uvs = {0, 1, 1, 1, 1, 0, 0, 0};
-    c.indices = {0, 1, 2, 0, 2, 3};
-    c.assignment = {0, 1, 2, 2};
-    c.corners = {0, 64, 64, 64, 64, 0};
-    c.objective = 0.25;
-    c.f1 = 1.5;
-    c.f2 = 0.75;
-    c.seed = 42;
-    c.image_width = 64;
-    c.image_height = 64;
-    c.algorithm = "ls-best";
-    c.tool_version = "0.1.0";
-    return c;
-}
+SeamContents sample_contents() { return seamless::testing::quad_contents(); }
 
 uint32_t get_u32(const std::vector<uint8_t>& b, size_t at) {
     uint32_t v;

@@ -11,7 +11,7 @@ target_compile_definitions(seam_fuzz_replay_tests PRIVATE SEAM_FUZZ_DIR="${CMAKE
 
 if(TARGET seamless_bake_core)
   add_library(seam_fuzz_fixtures STATIC seam_fixtures.cpp)
-  target_include_directories(seam_fuzz_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(seam_fuzz_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
   target_link_libraries(seam_fuzz_fixtures PUBLIC seamless_bake_core seamless::runtime)
   add_executable(seam_fuzz_make_fixtures make_seam_fixtures.cpp)
   target_link_libraries(seam_fuzz_make_fixtures PRIVATE seam_fuzz_fixtures)

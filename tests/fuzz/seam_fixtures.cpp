@@ -1,5 +1,6 @@
 // seam_fixtures.cpp: builds the fuzz corpus and the bad-file fixtures (see seam_fixtures.h).
 #include "seam_fixtures.h"
+#include "seam_samples.h"
 
 #include "io/seam_writer.h"
 #include "seam_result_names.h"
@@ -129,24 +130,7 @@ Bytes tiny_png() {
 }
 
 // The format tests' quad: 4 vertices, 2 triangles, 3 corners of a 64x64 image.
-SeamContents quad() {
-    SeamContents c;
-    c.target = {0, 0, 0, 1, 0, 0, 1, 1, 0.5f, 0, 1, 0.25f};
-    c.flat = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
-    c.uvs = {0, 1, 1, 1, 1, 0, 0, 0};
-    c.indices = {0, 1, 2, 0, 2, 3};
-    c.assignment = {0, 1, 2, 2};
-    c.corners = {0, 64, 64, 64, 64, 0};
-    c.objective = 0.25;
-    c.f1 = 1.5;
-    c.f2 = 0.75;
-    c.seed = 42;
-    c.image_width = 64;
-    c.image_height = 64;
-    c.algorithm = "ls-best";
-    c.tool_version = "0.1.0";
-    return c;
-}
+SeamContents quad() { return seamless::testing::quad_contents(); }
 
 // A hexagonal prism (12 vertices, 20 triangles) over the 6 corners of a hexagon drawn in a 64x64 image:
 // the top and bottom vertex of each side edge are assigned the same corner.

@@ -2,6 +2,7 @@
 // t = 1 against an independent rendering of the OBJ, t = 0 against the image, GPU positions against the
 // CPU path, determinism, the GLES 2 path, the GL state contract, and bad files.
 #include "prism_case.h"
+#include "seam_samples.h"
 #include "render_fixture.h"
 #include "seam_test_assets.h"
 #include "io/seam_writer.h"
@@ -373,22 +374,7 @@ TEST_F(GpuCpu, TransformFeedbackPositionsEqualTheCpuPath) {
 TEST_F(GpuCpu, AMeshOver65536VerticesUses32BitIndicesOnBothPaths) {
     // A 300 x 300 grid (90,000 vertices) with smooth normals: one index buffer that 16 bits cannot address.
     const int n = 300;
-    seamless::bake::SeamContents c;
-    for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x) {
-            const float u = static_cast<float>(x) / (n - 1), v = static_cast<float>(y) / (n - 1);
-            c.flat.insert(c.flat.end(), {u * 4 - 2, 2 - v * 4, 0});
-            c.target.insert(c.target.end(), {u * 4 - 2, 2 - v * 4, 0.4f * std::sin(u * 9) * std::cos(v * 7)});
-            c.uvs.insert(c.uvs.end(), {u, v});
-            c.assignment.push_back(0);
-        }
-    for (int y = 0; y + 1 < n; ++y)
-        for (int x = 0; x + 1 < n; ++x) {
-            const uint32_t a = y * n + x, b = a + 1, d = a + n, e = d + 1;
-            c.indices.insert(c.indices.end(), {a, d, b, b, d, e});
-        }
-    c.corners = {0, 0};
-    c.image_width = c.image_height = 64;
+    const seamless::bake::SeamContents c = seamless::testing::grid_contents(n, 0.4f, 9, 7, 64);
     const std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
     seam_asset* asset = nullptr;
     ASSERT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr), SEAM_OK);

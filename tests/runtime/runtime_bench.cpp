@@ -1,8 +1,9 @@
 // runtime_bench: measures the runtime's per-frame costs for docs/runtime.md (not a test; no timing is
 // asserted anywhere). A grid mesh of N x N vertices (default 1024 x 1024) is encoded with the offline
 // tool's writer, loaded, and played.
-//   build-rt/tests/runtime/runtime_bench [N]
+//   build/tests/runtime/runtime_bench [N]
 #include "io/seam_writer.h"
+#include "seam_samples.h"
 #include "seamless/seamless.h"
 #include "seamless_platform/headless_gl.h"
 
@@ -36,22 +37,7 @@ double best_per_call(int repeats, int frames, F f) {
 
 // An n x n grid: flat z = 0, target a height field; UVs across the image.
 seam_asset* make_grid(int n) {
-    seamless::bake::SeamContents c;
-    for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x) {
-            const float u = static_cast<float>(x) / (n - 1), v = static_cast<float>(y) / (n - 1);
-            c.flat.insert(c.flat.end(), {u * 4 - 2, 2 - v * 4, 0});
-            c.target.insert(c.target.end(), {u * 4 - 2, 2 - v * 4, 0.5f * std::sin(u * 6.28f) * std::cos(v * 6.28f)});
-            c.uvs.insert(c.uvs.end(), {u, v});
-            c.assignment.push_back(0);
-        }
-    for (int y = 0; y + 1 < n; ++y)
-        for (int x = 0; x + 1 < n; ++x) {
-            const uint32_t a = y * n + x, b = a + 1, d = a + n, e = d + 1;
-            c.indices.insert(c.indices.end(), {a, d, b, b, d, e});
-        }
-    c.corners = {0, 0};
-    c.image_width = c.image_height = 256;
+    const seamless::bake::SeamContents c = seamless::testing::grid_contents(n, 0.5f, 6.28f, 6.28f, 256);
     const std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
     seam_asset* asset = nullptr;
     seam_diagnostic d;
