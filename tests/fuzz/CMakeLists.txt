@@ -22,6 +22,14 @@ endif()
 # PRE_TEST: the fixture list is read when ctest runs, so a new file in bad/ needs no rebuild.
 gtest_discover_tests(seam_fuzz_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 
+# The baker's own input handling (OBJ checks, corners JSON): replayed always, fuzzed with SEAMLESS_FUZZ.
+if(TARGET seamless_bake_core)
+  add_executable(bake_inputs_replay_tests bake_inputs_replay_test.cpp bake_inputs_fuzz.cpp)
+  target_link_libraries(bake_inputs_replay_tests PRIVATE seamless_bake_core GTest::gtest_main)
+  target_compile_definitions(bake_inputs_replay_tests PRIVATE BAKE_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bake_corpus")
+  gtest_discover_tests(bake_inputs_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
+endif()
+
 if(SEAMLESS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(WARNING "SEAMLESS_FUZZ needs clang (libFuzzer); seam_reader_fuzz is not built with ${CMAKE_CXX_COMPILER_ID}")
@@ -33,5 +41,13 @@ if(SEAMLESS_FUZZ)
     target_include_directories(seam_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src)
     target_compile_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS} -fno-exceptions -fno-rtti)
     target_link_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+    # The baker's loaders, compiled into the target for coverage (their objects take precedence over the
+    # bake core's copies); OpenCV, tinyobjloader and nlohmann-json come from the bake core's interface.
+    add_executable(bake_inputs_fuzz bake_inputs_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/obj_mesh.cpp
+                                    ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
+    target_include_directories(bake_inputs_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/offline_tool/src)
+    target_link_libraries(bake_inputs_fuzz PRIVATE seamless_bake_core)
+    target_compile_options(bake_inputs_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+    target_link_options(bake_inputs_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
   endif()
 endif()
