@@ -16,15 +16,19 @@
 
 namespace {
 
-const std::string& scratch_path() {
-    static const std::string path = [] {
-        char pattern[] = "/tmp/seamless_bake_fuzz_XXXXXX";
-        const int fd = mkstemp(pattern);
+char g_scratch[] = "/tmp/seamless_bake_fuzz_XXXXXX";
+
+// One scratch file per process, removed at exit.
+const char* scratch_path() {
+    static const bool made = [] {
+        const int fd = mkstemp(g_scratch);
         if (fd < 0) std::abort();
         close(fd);
-        return std::string(pattern);
+        std::atexit([] { unlink(g_scratch); });
+        return true;
     }();
-    return path;
+    (void)made;
+    return g_scratch;
 }
 
 void check(bool ok) {
@@ -35,7 +39,7 @@ void check(bool ok) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size < 1) return 0;
-    const std::string& path = scratch_path();
+    const std::string path = scratch_path();
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (!file) std::abort();
     if (size > 1) std::fwrite(data + 1, 1, size - 1, file);
