@@ -12,36 +12,6 @@
 
 namespace seamless::bake {
 
-AtomicFile::AtomicFile(const std::string& path, const std::vector<uint8_t>& bytes) : path_(path) {
-    std::string pattern = path + ".tmp-XXXXXX";
-    const int fd = mkstemp(pattern.data());
-    if (fd < 0) throw OutputError(path, std::string("cannot create a file next to it: ") + std::strerror(errno));
-    temporary_ = pattern;
-    // The destructor does not run when the constructor throws: remove the temporary here.
-    const auto fail = [&](int error) {
-        unlink(temporary_.c_str());
-        throw OutputError(path, std::string("cannot write: ") + std::strerror(error));
-    };
-    size_t written = 0;
-    while (written < bytes.size()) {
-        const ssize_t n = write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const int error = n < 0 ? errno : EIO;
-            close(fd);
-            fail(error);
-        }
-        written += static_cast<size_t>(n);
-    }
-    fchmod(fd, 0644);
-    if (fsync(fd) != 0) {
-        const int error = errno;
-        close(fd);
-        fail(error);
-    }
-    if (close(fd) != 0) fail(errno);
-}
-
 AtomicFile::AtomicFile(const std::string& path) : path_(path) {
     std::string pattern = path + ".tmp-XXXXXX";
     const int fd = mkstemp(pattern.data());
@@ -49,6 +19,25 @@ AtomicFile::AtomicFile(const std::string& path) : path_(path) {
     fchmod(fd, 0644);
     close(fd);
     temporary_ = pattern;
+}
+
+// Delegates the temporary's creation, so a throw below runs the destructor, which removes it.
+AtomicFile::AtomicFile(const std::string& path, const std::vector<uint8_t>& bytes) : AtomicFile(path) {
+    const int fd = open(temporary_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd < 0) throw OutputError(path, std::string("cannot write: ") + std::strerror(errno));
+    const auto fail = [&](int error) {
+        close(fd);
+        throw OutputError(path, std::string("cannot write: ") + std::strerror(error));
+    };
+    size_t written = 0;
+    while (written < bytes.size()) {
+        const ssize_t n = write(fd, bytes.data() + written, bytes.size() - written);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) fail(n < 0 ? errno : EIO);
+        written += static_cast<size_t>(n);
+    }
+    if (fsync(fd) != 0) fail(errno);
+    if (close(fd) != 0) throw OutputError(path, std::string("cannot write: ") + std::strerror(errno));
 }
 
 AtomicFile::~AtomicFile() {

@@ -90,9 +90,8 @@ namespace {
 // Every proposal by full re-evaluation: O(m^2). The oracle, and the --eval full baseline.
 class FullEvaluator final : public Evaluator {
 public:
-    FullEvaluator(const Instance& instance, Assignment start) : Evaluator(instance, std::move(start)) {
-        current_ = evaluate(instance_, assignment_).f;
-    }
+    FullEvaluator(const Instance& instance, Assignment start)
+        : Evaluator(instance, std::move(start)), current_(objective()) {}
     double delta(int vertex, int corner) override {
         ++moves_evaluated_;
         const int p = assignment_[vertex];
