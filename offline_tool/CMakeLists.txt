@@ -9,6 +9,7 @@ find_package(Threads REQUIRED)
 # The solver and its I/O as a library, so that the tests and the CLI share it.
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
+  src/bake/fidelity.cpp
   src/io/atomic_file.cpp
   src/io/image_corners.cpp
   src/io/obj_mesh.cpp
@@ -16,6 +17,7 @@ add_library(seamless_bake_core STATIC
   src/io/seam_writer.cpp
   src/vap/instance.cpp
   src/vap/objective.cpp
+  src/vap/coverage.cpp
   src/vap/evaluator.cpp
   src/vap/gain_table.cpp
   src/vap/thread_pool.cpp
@@ -37,3 +39,7 @@ target_link_libraries(seamless-bake PRIVATE seamless_bake_core CLI11::CLI11)
 add_executable(seamless-vap-bench bench/vap_bench.cpp)
 target_link_libraries(seamless-vap-bench PRIVATE seamless_bake_core)
 target_compile_definitions(seamless-vap-bench PRIVATE SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# Test-case maker: a mesh's silhouette as a flat icon (docs/BENCHMARKS.md, tests).
+add_executable(seamless-silhouette tools/silhouette.cpp)
+target_link_libraries(seamless-silhouette PRIVATE seamless_bake_core CLI11::CLI11)

@@ -173,7 +173,7 @@ TEST_F(BakeTest, UnseenCaseObjectivesMatchAnIndependentRecomputation) {
                                                           dir_.string(), "star");
     for (const std::string& extra : {std::string(""), std::string(" --no-flip-y --w1 0.3")}) {
         const BakeRun run = run_bake(star.image_path + " " + star.mesh_path + " -o " + path("star.seam") + " --report " +
-                             path("star.json") + " --algo all --quiet --seed 7" + extra);
+                             path("star.json") + " --algo all --quiet --seed 7 --up z" + extra);
         ASSERT_EQ(run.exit_code, 0) << run.err;
         const json report = read_json(path("star.json"));
         std::vector<std::array<double, 2>> corners;

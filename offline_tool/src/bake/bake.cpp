@@ -14,6 +14,7 @@
 #include "vap/thread_pool.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <memory>
 
 namespace seamless::bake {
@@ -65,7 +66,7 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
     c.image_width = static_cast<uint32_t>(image.width);
     c.image_height = static_cast<uint32_t>(image.height);
     c.flip_y = options.instance.flip_y;
-    c.up_y = options.instance.up == vap::UpAxis::Y;
+    c.up_y = instance.options().up == vap::UpAxis::Y;
     c.algorithm = best.algorithm;
     c.tool_version = SEAMLESS_VERSION;
     c.quantize = options.quantize;
@@ -88,6 +89,25 @@ std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std
     seam_asset_free(asset);
     if (!ok) throw OutputError(options.preview_path, "cannot render the preview: " + error);
     return file;
+}
+
+// What a user should know before trusting the output: results that look worse than greedy's.
+void add_warnings(const BakeOptions& options, BakeOutcome* outcome) {
+    const auto greedy = std::find_if(outcome->results.begin(), outcome->results.end(),
+                                     [](const vap::SearchResult& r) { return r.algorithm == "greedy"; });
+    const double greedy_iou = greedy != outcome->results.end()
+                                  ? outcome->fidelity[static_cast<size_t>(greedy - outcome->results.begin())].iou
+                                  : outcome->view_trials.empty() ? -1.0 : outcome->view_trials[outcome->up_index()].greedy_iou;
+    for (size_t k = 0; k < outcome->results.size(); ++k) {
+        const double iou = outcome->fidelity[k].iou;
+        if (greedy_iou >= 0 && iou < greedy_iou - kIouTolerance) {
+            char text[200];
+            std::snprintf(text, sizeof text, "%s%s covers the image less than greedy (IoU %.3f against %.3f)%s",
+                          k == outcome->best ? "the written result, " : "", outcome->results[k].algorithm.c_str(), iou,
+                          greedy_iou, options.instance.w3 == 0 ? "; --w3 0 ignores coverage" : "; try a larger --w3");
+            outcome->warnings.push_back(text);
+        }
+    }
 }
 
 }  // namespace
@@ -115,23 +135,48 @@ BakeOutcome bake(const BakeOptions& given) {
                                             std::to_string(static_cast<long long>(table_bytes / (1 << 20))) +
                                             " MiB gain table; use fewer corners (--max-corners)");
 
+    // The fidelity model: the image's foreground on the working grid, the mesh's triangles.
+    const Foreground foreground = image_foreground(image, options.coverage_size);
+    const auto coverage = std::make_shared<const vap::CoverageModel>(corners, static_cast<int>(mesh.vertex_count()),
+                                                                     mesh.indices, foreground.target);
+    const auto make_instance = [&](vap::UpAxis up) {
+        vap::InstanceOptions instance_options = options.instance;
+        instance_options.up = up;
+        try {
+            return std::make_unique<vap::Instance>(corners, mesh.positions, instance_options, coverage);
+        } catch (const vap::DegenerateInstance& e) {
+            throw InputError(e.part == vap::DegenerateInstance::Part::Corners ? corner_source : options.mesh_path,
+                             std::string("degenerate problem: ") + e.what());
+        }
+    };
+    BakeOutcome outcome;
     std::unique_ptr<vap::Instance> instance;
-    try {
-        instance = std::make_unique<vap::Instance>(corners, mesh.positions, options.instance);
-    } catch (const vap::DegenerateInstance& e) {
-        throw InputError(e.part == vap::DegenerateInstance::Part::Corners ? corner_source : options.mesh_path,
-                         std::string("degenerate problem: ") + e.what());
+    if (options.auto_up) {
+        // Each view axis's greedy flat state; the first of the best coverage wins (z, then y, then x).
+        for (vap::UpAxis up : {vap::UpAxis::Z, vap::UpAxis::Y, vap::UpAxis::X}) {
+            auto trial = make_instance(up);
+            const double iou = vap::Coverage(*coverage, vap::greedy_assignment(*trial)).iou();
+            outcome.view_trials.push_back({up, iou});
+            if (!instance || iou > outcome.view_trials[static_cast<size_t>(outcome.up_index())].greedy_iou) {
+                instance = std::move(trial);
+                outcome.up = up;
+            }
+        }
+    } else {
+        instance = make_instance(options.instance.up);
+        outcome.up = options.instance.up;
     }
+    options.instance.up = outcome.up;
 
     vap::ThreadPool pool(options.threads);
     const vap::Assignment start = vap::greedy_assignment(*instance);
     if (std::find(options.algorithms.begin(), options.algorithms.end(), "sa") != options.algorithms.end())
         options.annealing = vap::derive_annealing_options(*instance, start, options.annealing, options.seed);
 
-    BakeOutcome outcome;
     outcome.vertex_count = instance->vertex_count();
     outcome.triangle_count = static_cast<int>(mesh.triangle_count());
     outcome.corner_count = instance->corner_count();
+    outcome.candidate_count = instance->candidate_count();
     outcome.image_width = image.width;
     outcome.image_height = image.height;
     for (const std::string& name : options.algorithms) {
@@ -143,17 +188,20 @@ BakeOutcome bake(const BakeOptions& given) {
         context.limits.iteration_limit = options.iteration_limit;
         context.limits.interrupt = options.interrupt;
         if (options.progress)
-            context.limits.progress = [&](double elapsed, double best_f) {
-                options.progress(name, elapsed, options.time_limit_seconds, best_f);
+            context.limits.progress = [&](double elapsed, double best_f, double iou) {
+                options.progress(name, elapsed, options.time_limit_seconds, best_f, iou);
             };
         outcome.results.push_back(run_algorithm(name, *instance, start, context, options));
+        outcome.fidelity.push_back(
+            measure_fidelity(*instance, *coverage, foreground, mesh.indices, outcome.results.back().assignment));
         if (outcome.results.back().stop_reason == vap::StopReason::Interrupted) {
             outcome.interrupted = true;
             break;  // the remaining algorithms are skipped: the user asked to stop
         }
     }
     for (size_t k = 1; k < outcome.results.size(); ++k)
-        if (outcome.results[k].value.f < outcome.results[outcome.best].value.f) outcome.best = k;
+        if (outcome.results[k].value.searched < outcome.results[outcome.best].value.searched) outcome.best = k;
+    add_warnings(options, &outcome);
 
     const vap::SearchResult& best = outcome.results[outcome.best];
     const std::vector<uint8_t> seam = encode_seam(transition_contents(options, *instance, mesh, image, best));

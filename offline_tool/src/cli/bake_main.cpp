@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
                  "Problem) and writes the transition as a .seam file.\n\nExit codes: 0 success, 1 bad input, 2 bad "
                  "usage, 3 an output could not be written, 130 interrupted (best found so far written)."};
     app.set_version_flag("--version", std::string("seamless-bake ") + SEAMLESS_VERSION);
+    app.option_defaults()->always_capture_default();
     app.add_option("image", options.image_path, "the 2D image (PNG, JPEG, ...)")->required();
     app.add_option("mesh", options.mesh_path, "the 3D mesh (Wavefront OBJ)")->required();
     app.add_option("-o,--output", options.output_path, "the .seam file to write")->required();
@@ -45,13 +46,23 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     app.add_option("--max-iterations", options.iteration_limit, "iterations per algorithm (0: none)");
     app.add_option("--seed", options.seed, "random seed (sa, ils)");
-    double w1 = 0.5;
+    double w1 = options.instance.w1;
     app.add_option("--w1", w1, "weight of f1 (distance coherence); w2 = 1 - w1")->check(CLI::Range(0.0, 1.0));
+    app.add_option("--w3", options.instance.w3,
+                   "weight of f3 = 1 - IoU of the flat state and the image's foreground (0: the thesis' objective)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--coverage-size", options.coverage_size, "longest side of the grid f3 and IoU are measured on")
+        ->check(CLI::Range(16, 4096));
+    app.add_option("--candidates", options.instance.candidates,
+                   "corners each vertex may move to, nearest first (0: all up to 256 corners, else 32)")
+        ->check(CLI::Range(0, 65536));
     bool no_flip_y = false;
     app.add_flag("--no-flip-y", no_flip_y, "the thesis' literal eq. 4.2: (y - a.y) instead of (d.y - y)");
-    std::string up = "z";
-    app.add_option("--up", up, "the mesh's view axis: z (seen from +Z) or y (Y-up, Blender's OBJ export)")
-        ->check(CLI::IsMember({"z", "y"}));
+    std::string up = "auto";
+    app.add_option("--up", up,
+                   "the mesh's view axis: z (seen from +Z), y (Y-up, Blender's OBJ export), x, or auto (the one whose "
+                   "greedy flat state covers the image best)")
+        ->check(CLI::IsMember({"auto", "z", "y", "x"}));
     app.add_flag("--harris", options.corners.harris, "Harris corners instead of Shi-Tomasi");
     app.add_option("--max-corners", options.corners.max_corners, "most corners to detect")->check(CLI::Range(2, 65536));
     app.add_option("--quality", options.corners.quality, "corner quality level, relative to the strongest")
@@ -96,7 +107,8 @@ int main(int argc, char** argv) {
     }
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
-    options.instance.up = up == "y" ? vap::UpAxis::Y : vap::UpAxis::Z;
+    options.auto_up = up == "auto";
+    options.instance.up = up == "y" ? vap::UpAxis::Y : up == "x" ? vap::UpAxis::X : vap::UpAxis::Z;
     options.evaluator = eval == "full" ? vap::EvaluatorKind::Full : vap::EvaluatorKind::GainTable;
     if (!algorithms.empty()) {
         options.algorithms.clear();
@@ -116,11 +128,12 @@ int main(int argc, char** argv) {
 
     const bool live = !quiet && isatty(STDERR_FILENO);
     if (live) {
-        options.progress = [](const std::string& algorithm, double elapsed, double limit, double best) {
+        options.progress = [](const std::string& algorithm, double elapsed, double limit, double best, double iou) {
             if (limit > 0)
-                std::fprintf(stderr, "\r\033[K%s  %.1f s / %.0f s  best f = %.7f", algorithm.c_str(), elapsed, limit, best);
+                std::fprintf(stderr, "\r\033[K%s  %.1f s / %.0f s  best F = %.7f  IoU %.4f", algorithm.c_str(), elapsed,
+                             limit, best, iou);
             else
-                std::fprintf(stderr, "\r\033[K%s  %.1f s  best f = %.7f", algorithm.c_str(), elapsed, best);
+                std::fprintf(stderr, "\r\033[K%s  %.1f s  best F = %.7f  IoU %.4f", algorithm.c_str(), elapsed, best, iou);
             std::fflush(stderr);
         };
     }
@@ -131,14 +144,25 @@ int main(int argc, char** argv) {
         const bake::BakeOutcome outcome = bake::bake(options);
         if (live) std::fprintf(stderr, "\r\033[K");
         if (!quiet) {
-            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image)\n", outcome.vertex_count,
-                         outcome.triangle_count, outcome.corner_count, outcome.image_width, outcome.image_height);
+            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image), seen from +%s", outcome.vertex_count,
+                         outcome.triangle_count, outcome.corner_count, outcome.image_width, outcome.image_height,
+                         vap::up_axis_name(outcome.up));
+            if (!outcome.view_trials.empty()) {
+                std::fprintf(stderr, " (--up auto, greedy IoU");
+                for (const bake::ViewTrial& trial : outcome.view_trials)
+                    std::fprintf(stderr, " %s %.3f", vap::up_axis_name(trial.up), trial.greedy_iou);
+                std::fprintf(stderr, ")");
+            }
+            std::fprintf(stderr, "\n");
             for (size_t k = 0; k < outcome.results.size(); ++k) {
                 const vap::SearchResult& r = outcome.results[k];
-                std::fprintf(stderr, "%c %-8s f = %.7f  (f1 %.4f, f2 %.4f)  %8.3f s  %s\n", k == outcome.best ? '*' : ' ',
-                             r.algorithm.c_str(), r.value.f, r.value.f1, r.value.f2, r.seconds,
+                std::fprintf(stderr, "%c %-8s F = %.7f  f = %.7f  IoU %.4f  PSNR %5.1f dB  %8.3f s  %s\n",
+                             k == outcome.best ? '*' : ' ', r.algorithm.c_str(), r.value.searched, r.value.f,
+                             outcome.fidelity[k].iou, outcome.fidelity[k].psnr, r.seconds,
                              vap::stop_reason_name(r.stop_reason));
             }
+            std::fprintf(stderr, "* the lowest F = f + %g f3 (f3 = 1 - IoU): the result written\n", options.instance.w3);
+            for (const std::string& warning : outcome.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
             std::fprintf(stderr, "wrote %s", options.output_path.c_str());
             if (!options.report_path.empty()) std::fprintf(stderr, ", %s", options.report_path.c_str());
             if (!options.preview_path.empty()) std::fprintf(stderr, ", %s", options.preview_path.c_str());

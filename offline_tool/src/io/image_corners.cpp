@@ -35,6 +35,7 @@ LoadedImage load_image(const std::string& path) {
     }
     image.width = decoded.cols;
     image.height = decoded.rows;
+    image.pixels = decoded;
     if (decoded.channels() == 4) {
         // A transparent background counts as background: composite over black or white, whichever
         // contrasts with the opaque pixels, so that only the shape's outline makes corners.

@@ -14,6 +14,7 @@ struct LoadedImage {
     int width = 0, height = 0;
     std::vector<uint8_t> file_bytes;  // the file as read, for --embed-image
     cv::Mat gray;                     // 8-bit luminance, a transparent background composited away
+    cv::Mat pixels;                   // the decoded image, 8-bit, 1, 3 (BGR) or 4 (BGRA) channels
 };
 
 // Throws InputError for a missing file or one OpenCV cannot decode.

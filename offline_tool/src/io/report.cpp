@@ -21,10 +21,20 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                      {"max_corners", options.corners.max_corners},
                      {"quality", options.corners.quality},
                      {"min_distance", options.corners.min_distance}};
+    json view_trials = json::array();
+    for (const ViewTrial& trial : outcome.view_trials)
+        view_trials.push_back({{"up", vap::up_axis_name(trial.up)}, {"greedy_iou", trial.greedy_iou}});
     report["options"] = {{"w1", instance.w1()},
                          {"w2", instance.w2()},
+                         {"w3", options.instance.w3},
                          {"flip_y", options.instance.flip_y},
-                         {"up", options.instance.up == vap::UpAxis::Y ? "y" : "z"},
+                         {"up", vap::up_axis_name(outcome.up)},
+                         {"up_auto", options.auto_up ? json(view_trials) : json(nullptr)},
+                         {"coverage", {{"grid_width", instance.coverage() ? instance.coverage()->width() : 0},
+                                       {"grid_height", instance.coverage() ? instance.coverage()->height() : 0},
+                                       {"size", options.coverage_size}}},
+                         {"neighbourhood", {{"candidates", outcome.candidate_count},
+                                            {"complete", outcome.candidate_count == outcome.corner_count}}},
                          {"seed", options.seed},
                          {"eval", options.evaluator == vap::EvaluatorKind::Full ? "full" : "incremental"},
                          {"time_limit", options.time_limit_seconds},
@@ -36,11 +46,20 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
     for (int c = 0; c < instance.corner_count(); ++c) corners.push_back({instance.corner_x(c), instance.corner_y(c)});
     report["corners"] = corners;
     json results = json::array();
-    for (const vap::SearchResult& r : outcome.results) {
+    for (size_t k = 0; k < outcome.results.size(); ++k) {
+        const vap::SearchResult& r = outcome.results[k];
+        const FidelityMetrics& fidelity = outcome.fidelity[k];
         results.push_back({{"algorithm", r.algorithm},
                            {"objective", r.value.f},
                            {"f1", r.value.f1},
                            {"f2", r.value.f2},
+                           {"f3", r.value.f3},
+                           {"searched", r.value.searched},
+                           {"iou", fidelity.iou},
+                           {"psnr", fidelity.psnr},
+                           {"flipped_triangles", fidelity.flipped_triangles},
+                           {"largest_corner_load", fidelity.largest_corner_load},
+                           {"neighbourhood", r.neighbourhood},
                            {"seconds", r.seconds},
                            {"iterations", r.iterations},
                            {"moves_evaluated", r.moves_evaluated},
@@ -49,7 +68,12 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
     }
     report["results"] = results;
     const vap::SearchResult& best = outcome.results[outcome.best];
-    report["best"] = {{"algorithm", best.algorithm}, {"objective", best.value.f}, {"index", outcome.best}};
+    report["best"] = {{"algorithm", best.algorithm},
+                      {"objective", best.value.f},
+                      {"searched", best.value.searched},
+                      {"iou", outcome.fidelity[outcome.best].iou},
+                      {"index", outcome.best}};
+    report["warnings"] = outcome.warnings;
     report["output"] = options.output_path;
     report["interrupted"] = outcome.interrupted;
     return report.dump(2) + "\n";

@@ -26,7 +26,19 @@ Evaluator::Evaluator(const Instance& instance, Assignment start)
     }
     find_largest_used();
     f1_ = evaluate(instance, assignment_).f1;
+    if (instance.coverage()) coverage_ = std::make_unique<Coverage>(*instance.coverage(), assignment_);
 }
+
+Evaluator::~Evaluator() = default;
+
+double Evaluator::fidelity_delta(int vertex, int corner) {
+    if (!coverage_ || instance_.w3() == 0) return 0.0;
+    return instance_.w3() * (coverage_->f3_after(coverage_->change(assignment_, vertex, corner)) - coverage_->f3());
+}
+
+double Evaluator::fidelity_part() const { return coverage_ ? instance_.w3() * coverage_->f3() : 0.0; }
+
+double Evaluator::iou() const { return coverage_ ? coverage_->iou() : 1.0; }
 
 void Evaluator::find_largest_used() {
     largest_used_ = second_used_ = -1;
@@ -61,10 +73,11 @@ double Evaluator::snap_part_after(int i, int p, int q) const {
     return r > 0 ? instance_.snap_weight() * (sum / r) : 0.0;
 }
 
-double Evaluator::objective() const { return instance_.pair_weight() * f1_ + snap_part(); }
+double Evaluator::objective() const { return instance_.pair_weight() * f1_ + snap_part() + fidelity_part(); }
 
 void Evaluator::commit(int vertex, int corner, double delta_f1) {
     const int p = assignment_[vertex];
+    if (coverage_) last_change_ = coverage_->apply(assignment_, vertex, corner);
     snap_sum_ += instance_.snap_distance(vertex, corner) - instance_.snap_distance(vertex, p);
     --use_count_[p];
     ++use_count_[corner];
@@ -75,8 +88,10 @@ void Evaluator::commit(int vertex, int corner, double delta_f1) {
 
 Move Evaluator::best_move(const std::function<bool()>* stop) {
     Move best;
+    const int k = instance_.candidate_count();
     for (int i = 0; i < instance_.vertex_count(); ++i)
-        for (int q = 0; q < instance_.corner_count(); ++q) {
+        for (const int32_t* c = instance_.candidates(i); c != instance_.candidates(i) + k; ++c) {
+            const int q = *c;
             if (q == assignment_[i]) continue;
             if (stop && (*stop)()) return Move{};
             const double d = delta(i, q);
@@ -96,7 +111,7 @@ public:
         ++moves_evaluated_;
         const int p = assignment_[vertex];
         assignment_[vertex] = corner;
-        const double proposed = evaluate(instance_, assignment_).f;
+        const double proposed = evaluate(instance_, assignment_).searched;
         assignment_[vertex] = p;
         return proposed - current_;
     }
@@ -107,7 +122,7 @@ public:
         assignment_[vertex] = p;
         commit(vertex, corner, value.f1 - f1_);
         f1_ = value.f1;
-        current_ = value.f;
+        current_ = value.searched;
     }
 
 private:
@@ -121,16 +136,17 @@ public:
     double delta(int vertex, int corner) override {
         ++moves_evaluated_;
         const int p = assignment_[vertex];
-        return instance_.pair_weight() * pair_delta(vertex, p, corner) + snap_part_after(vertex, p, corner) - snap_part();
+        return instance_.pair_weight() * pair_delta(vertex, p, corner) + snap_part_after(vertex, p, corner) - snap_part() +
+               fidelity_delta(vertex, corner);
     }
     void apply(int vertex, int corner) override {
         commit(vertex, corner, pair_delta(vertex, assignment_[vertex], corner));
     }
 
 private:
-    double pair_delta(int i, int p, int q) const {
-        const double* row_p = instance_.corner_pair_row(p);
-        const double* row_q = instance_.corner_pair_row(q);
+    double pair_delta(int i, int p, int q) {
+        const double* row_p = instance_.corner_pair_row(p, scratch_p_);
+        const double* row_q = instance_.corner_pair_row(q, scratch_q_);
         const int32_t* a = assignment_.data();
         double sum = 0;
         const int m = instance_.vertex_count();
@@ -144,6 +160,7 @@ private:
         }
         return sum;
     }
+    std::vector<double> scratch_p_, scratch_q_;  // rows of a when the instance has no corner table
 };
 
 }  // namespace

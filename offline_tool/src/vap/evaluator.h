@@ -1,10 +1,14 @@
-// evaluator.h: how a search prices its moves. A move sets one vertex's corner (the neighbourhood N(A) of
-// vap.md eq. 4.5). Three evaluators give the same numbers at different costs:
-//   Full       every proposal by full re-evaluation, O(m^2): the oracle and the --eval full baseline;
+// evaluator.h: how a search prices its moves. A move sets one vertex's corner to one of its candidates
+// (the neighbourhood of docs/vap.md: the thesis' N(A), eq. 4.5, or candidate lists of k corners). Moves are
+// priced in the searched objective F = f + w3 f3. Three evaluators give the same numbers at different costs:
+//   Full       every proposal by full re-evaluation, O(m^2) plus a full rasterisation: the oracle and the
+//              --eval full baseline;
 //   Direct     a proposal's delta in O(m), an accepted move in O(m);
-//   GainTable  D[i][c] = sum_{j != i} h(a(c, A_j), b_ij) kept up to date: a proposal in O(1), a
-//              best-improvement scan in O(m n), an accepted move in O(m n), building it O(m^2 n).
-// f2's normaliser R (eq. 4.3) depends on which corners are used; UsedCornerRadius keeps it in O(n) per move.
+//   GainTable  D[i][s] = sum_{j != i} h(a(cand_i[s], A_j), b_ij) kept up to date: a proposal in O(1), a
+//              best-improvement scan in O(m k), an accepted move in O(m k), building it O(m^2 k).
+// f3's part of a move re-rasterises the moved vertex's triangles (coverage.h); the gain table also caches
+// it per candidate until a move changes pixels near it. f2's normaliser R (eq. 4.3) depends on which
+// corners are used; the base class keeps it in O(n) per move.
 #pragma once
 
 #include "vap/instance.h"
@@ -32,22 +36,26 @@ constexpr double kMinImprovement = 1e-12;
 
 class Evaluator {
 public:
-    virtual ~Evaluator() = default;
-    // f(A') - f(A) where A' moves `vertex` to `corner`; `corner` must differ from the vertex's current one.
+    virtual ~Evaluator();
+    // F(A') - F(A) where A' moves `vertex` to `corner`; `corner` must differ from the vertex's current one.
     virtual double delta(int vertex, int corner) = 0;
     virtual void apply(int vertex, int corner) = 0;
-    // The best move of the whole neighbourhood (ties: lowest vertex, then lowest corner). When `stop` is
-    // given, the scan asks it between proposals (the Full evaluator's scan can take hours) and returns
-    // a Move with vertex -1 once it says true.
+    // The best move of the whole neighbourhood (ties: lowest vertex, then the candidate nearest first).
+    // When `stop` is given, the scan asks it between proposals (the Full evaluator's scan can take hours)
+    // and returns a Move with vertex -1 once it says true.
     virtual Move best_move(const std::function<bool()>* stop = nullptr);
 
-    double objective() const;  // f of the current assignment
+    double objective() const;  // F = f + w3 f3 of the current assignment
+    double iou() const;        // 1 - f3 of the current assignment (1 without a coverage model)
     const Assignment& assignment() const { return assignment_; }
     const Instance& instance() const { return instance_; }
     uint64_t moves_evaluated() const { return moves_evaluated_; }
 
 protected:
     Evaluator(const Instance& instance, Assignment start);
+    // w3 times f3's change when `vertex` moves to `corner` (0 when w3 is 0 or there is no model).
+    double fidelity_delta(int vertex, int corner);
+    double fidelity_part() const;  // w3 f3 of the current assignment
     // The f2 part of f after moving vertex i from corner p to q (p may equal q: no move).
     double snap_part_after(int i, int p, int q) const;
     double snap_part() const;
@@ -62,6 +70,8 @@ protected:
     double f1_ = 0;          // eq. 4.1 sum of the current assignment
     double snap_sum_ = 0;    // sum_i |v_i - g(c_{A_i})|^2
     uint64_t moves_evaluated_ = 0;
+    std::unique_ptr<Coverage> coverage_;       // the flat state's pixel counts, when the instance has a model
+    Coverage::Changed last_change_;            // the pixels the last commit changed
 
 private:
     // R's bookkeeping: corners sorted by radius, largest first, and how many vertices use each.

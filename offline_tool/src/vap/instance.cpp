@@ -2,27 +2,46 @@
 #include "vap/instance.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace seamless::vap {
 
+const char* up_axis_name(UpAxis up) {
+    switch (up) {
+        case UpAxis::Z: return "z";
+        case UpAxis::Y: return "y";
+        case UpAxis::X: return "x";
+    }
+    return "?";
+}
+
+Vec3 view_coordinates(UpAxis up, double x, double y, double z) {
+    switch (up) {
+        case UpAxis::Z: return {x, y, z};
+        case UpAxis::Y: return {x, -z, y};
+        case UpAxis::X: return {y, z, x};
+    }
+    return {x, y, z};
+}
+
 Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& mesh_positions,
-                   const InstanceOptions& options)
-    : options_(options), corners_(std::move(corners_xy)) {
+                   const InstanceOptions& options, std::shared_ptr<const CoverageModel> coverage)
+    : options_(options), corners_(std::move(corners_xy)), coverage_(std::move(coverage)) {
     if (!(options.w1 >= 0.0 && options.w1 <= 1.0)) throw std::invalid_argument("w1 must lie in [0, 1]");
+    if (!(options.w3 >= 0.0 && std::isfinite(options.w3))) throw std::invalid_argument("w3 must be >= 0");
+    if (options.candidates < 0) throw std::invalid_argument("the candidate count must be >= 0");
     if (corners_.size() < 2 || corners_.size() % 2) throw std::invalid_argument("corners must be (x, y) pairs");
     if (mesh_positions.size() < 3 || mesh_positions.size() % 3) throw std::invalid_argument("vertices must be (x, y, z)");
     n_ = static_cast<int>(corners_.size() / 2);
     m_ = static_cast<int>(mesh_positions.size() / 3);
 
-    // View coordinates: +Z (x, y, z) or Y-up (x, -z, y), vap.md "Inputs".
+    // View coordinates (instance.h, UpAxis).
     vx_.resize(m_);
     vy_.resize(m_);
     vz_.resize(m_);
     for (int i = 0; i < m_; ++i) {
-        const double x = mesh_positions[3 * i], y = mesh_positions[3 * i + 1], z = mesh_positions[3 * i + 2];
-        vx_[i] = x;
-        vy_[i] = options.up == UpAxis::Z ? y : -z;
-        vz_[i] = options.up == UpAxis::Z ? z : y;
+        const Vec3 v = view_coordinates(options.up, mesh_positions[3 * i], mesh_positions[3 * i + 1], mesh_positions[3 * i + 2]);
+        vx_[i] = v.x, vy_[i] = v.y, vz_[i] = v.z;
     }
 
     // Dc and Dv: the largest squared pairwise distances.
@@ -43,12 +62,14 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
         throw DegenerateInstance(DegenerateInstance::Part::Mesh, "all mesh vertices coincide: Dv is 0");
     inv_dv_ = dv_ > 0 ? 1.0 / dv_ : 0.0;
 
-    corner_pairs_.resize(static_cast<size_t>(n_) * n_);
-    for (int p = 0; p < n_; ++p)
-        for (int q = 0; q < n_; ++q) {
-            const double dx = corner_x(p) - corner_x(q), dy = corner_y(p) - corner_y(q);
-            corner_pairs_[static_cast<size_t>(p) * n_ + q] = (dx * dx + dy * dy) / dc_;
-        }
+    if (n_ <= kCornerTableMax) {
+        corner_pairs_.resize(static_cast<size_t>(n_) * n_);
+        for (int p = 0; p < n_; ++p)
+            for (int q = 0; q < n_; ++q) {
+                const double dx = corner_x(p) - corner_x(q), dy = corner_y(p) - corner_y(q);
+                corner_pairs_[static_cast<size_t>(p) * n_ + q] = (dx * dx + dy * dy) / dc_;
+            }
+    }
 
     // g (eq. 4.2): the corners' box onto the mesh's x-y box, at the mesh's lowest depth.
     double ax = corner_x(0), ay = corner_y(0), dx = ax, dy = ay;
@@ -75,13 +96,41 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
     for (int c = 0; c < n_; ++c)
         for (int l = 0; l < m_; ++l) corner_radius_[c] = std::max(corner_radius_[c], snap_distance(l, c));
 
+    // The neighbourhood: every corner, or each vertex's k nearest by |v_i - g(c)| (the flat-plane
+    // distance plus a constant depth), ties to the lowest index, so the greedy corner is always first.
+    k_ = options.candidates > 0 ? options.candidates : n_ <= kFullNeighbourhoodCorners ? n_ : kDefaultCandidates;
+    k_ = std::min(std::max(k_, 2), n_);
+    if (full_neighbourhood()) {
+        all_corners_.resize(n_);
+        for (int c = 0; c < n_; ++c) all_corners_[c] = c;
+    } else {
+        candidates_.resize(static_cast<size_t>(m_) * k_);
+        std::vector<std::pair<double, int32_t>> order(n_);
+        for (int i = 0; i < m_; ++i) {
+            for (int c = 0; c < n_; ++c) order[c] = {snap_distance(i, c), c};
+            std::partial_sort(order.begin(), order.begin() + k_, order.end());
+            for (int s = 0; s < k_; ++s) candidates_[static_cast<size_t>(i) * k_ + s] = order[s].second;
+        }
+    }
+
     pair_weight_ = m_ > 1 ? 2.0 * options.w1 / (static_cast<double>(m_) * (m_ - 1)) : 0.0;
     snap_weight_ = (1.0 - options.w1) / m_;
 }
 
+const double* Instance::corner_pair_row(int p, std::vector<double>& scratch) const {
+    if (!corner_pairs_.empty()) return corner_pairs_.data() + static_cast<size_t>(p) * n_;
+    scratch.resize(n_);
+    for (int q = 0; q < n_; ++q) scratch[q] = corner_pair(p, q);
+    return scratch.data();
+}
+
 Vec3 Instance::mapped_corner_mesh(int c) const {
-    if (options_.up == UpAxis::Z) return {gx_[c], gy_[c], gz_[c]};
-    return {gx_[c], gz_[c], -gy_[c]};  // view (x, -z, y) back to mesh (x, y, z)
+    switch (options_.up) {
+        case UpAxis::Z: return {gx_[c], gy_[c], gz_[c]};
+        case UpAxis::Y: return {gx_[c], gz_[c], -gy_[c]};  // view (x, -z, y) back to mesh (x, y, z)
+        case UpAxis::X: return {gz_[c], gx_[c], gy_[c]};   // view (y, z, x) back to mesh (x, y, z)
+    }
+    return {};
 }
 
 }  // namespace seamless::vap

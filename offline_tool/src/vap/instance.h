@@ -2,17 +2,32 @@
 // mesh vertices in view coordinates, the corner-to-mesh map g and the normalisers Dc, Dv and R's parts.
 #pragma once
 
+#include "vap/coverage.h"
+
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace seamless::vap {
 
-using Assignment = std::vector<int32_t>;  // A_i: 0-based corner index of vertex i
+// Assignment (coverage.h): A_i, the 0-based corner index of vertex i.
 
-enum class UpAxis { Z, Y };
+// The view axis (vap.md "Inputs"): the mesh axis that points at the viewer. (screen-right, screen-up,
+// depth) = (x, y, z) for Z, (x, -z, y) for Y, (y, z, x) for X.
+enum class UpAxis { Z, Y, X };
+const char* up_axis_name(UpAxis up);  // "z", "y", "x"
+
+struct Vec3;
+// A mesh point (x, y, z) in view coordinates: (screen-right, screen-up, depth).
+Vec3 view_coordinates(UpAxis up, double x, double y, double z);
+
+// Up to this many corners every vertex may move to every corner (the thesis' neighbourhood, eq. 4.5);
+// above it, to its kDefaultCandidates nearest corners (docs/vap.md, "Candidate lists").
+constexpr int kFullNeighbourhoodCorners = 256;
+constexpr int kDefaultCandidates = 32;
 
 struct Vec3 {
     double x = 0, y = 0, z = 0;
@@ -22,6 +37,8 @@ struct InstanceOptions {
     double w1 = 0.5;      // w2 = 1 - w1
     bool flip_y = true;   // eq. 4.2 with (d.y - y); false: the thesis' literal (y - a.y)
     UpAxis up = UpAxis::Z;
+    double w3 = 0;        // weight of the fidelity term f3 (docs/vap.md); needs a coverage model
+    int candidates = 0;   // K, corners each vertex may move to; 0: automatic (above); >= n: all
 };
 
 // Thrown when vap.md calls the problem degenerate: Dc = 0 (fewer than two distinct corners) or Dv = 0.
@@ -42,13 +59,17 @@ class Instance {
 public:
     // corners_xy: n (x, y) pixel pairs; mesh_positions: m (x, y, z) in the OBJ's own coordinates.
     // Throws DegenerateInstance, or std::invalid_argument for an empty input or w1 outside [0, 1].
-    Instance(std::vector<double> corners_xy, const std::vector<double>& mesh_positions, const InstanceOptions& options);
+    // `coverage` (optional) gives f3; without it f3 is 0 whatever w3.
+    Instance(std::vector<double> corners_xy, const std::vector<double>& mesh_positions, const InstanceOptions& options,
+             std::shared_ptr<const CoverageModel> coverage = nullptr);
 
     int vertex_count() const { return m_; }
     int corner_count() const { return n_; }
     const InstanceOptions& options() const { return options_; }
     double w1() const { return options_.w1; }
     double w2() const { return 1.0 - options_.w1; }
+    double w3() const { return coverage_ ? options_.w3 : 0.0; }
+    const CoverageModel* coverage() const { return coverage_.get(); }
 
     // Weights of eq. 4.4: f = pair_weight * f1 + snap_weight * f2.
     double pair_weight() const { return pair_weight_; }
@@ -59,9 +80,23 @@ public:
         const double dx = vx_[i] - vx_[j], dy = vy_[i] - vy_[j], dz = vz_[i] - vz_[j];
         return (dx * dx + dy * dy + dz * dz) * inv_dv_;
     }
-    // |c_p - c_q|^2 / Dc; row p is contiguous over q (the table is symmetric).
-    double corner_pair(int p, int q) const { return corner_pairs_[static_cast<size_t>(p) * n_ + q]; }
-    const double* corner_pair_row(int p) const { return corner_pairs_.data() + static_cast<size_t>(p) * n_; }
+    // a = |c_p - c_q|^2 / Dc, from a table up to kCornerTableMax corners, else computed.
+    double corner_pair(int p, int q) const {
+        if (!corner_pairs_.empty()) return corner_pairs_[static_cast<size_t>(p) * n_ + q];
+        const double dx = corner_x(p) - corner_x(q), dy = corner_y(p) - corner_y(q);
+        return (dx * dx + dy * dy) / dc_;
+    }
+    // Row p of a over every q: the table's row, or `scratch` filled with it.
+    const double* corner_pair_row(int p, std::vector<double>& scratch) const;
+    static constexpr int kCornerTableMax = 2048;
+
+    // The neighbourhood: the corners vertex i may move to, nearest to its own position in the flat
+    // plane first (ties: lowest index). candidate_count() == corner_count() is the thesis' N(A).
+    int candidate_count() const { return k_; }
+    bool full_neighbourhood() const { return k_ == n_; }
+    const int32_t* candidates(int i) const {
+        return full_neighbourhood() ? all_corners_.data() : &candidates_[static_cast<size_t>(i) * k_];
+    }
     // |v_i - g(c)|^2
     double snap_distance(int i, int c) const {
         const double dx = vx_[i] - gx_[c], dy = vy_[i] - gy_[c], dz = vz_[i] - gz_[c];
@@ -86,7 +121,11 @@ private:
     std::vector<double> corners_;
     std::vector<double> vx_, vy_, vz_;  // view coordinates: screen-right, screen-up, depth
     std::vector<double> gx_, gy_, gz_;  // g(c) in view coordinates
-    std::vector<double> corner_pairs_;  // n x n, normalised by Dc
+    std::vector<double> corner_pairs_;  // n x n, normalised by Dc; empty above kCornerTableMax
+    std::shared_ptr<const CoverageModel> coverage_;
+    int k_ = 0;
+    std::vector<int32_t> all_corners_;  // 0 .. n-1 (full neighbourhood)
+    std::vector<int32_t> candidates_;   // m x k (restricted neighbourhood)
     std::vector<double> corner_radius_;
     double dc_ = 0, dv_ = 0, inv_dv_ = 0;
     double pair_weight_ = 0, snap_weight_ = 0;

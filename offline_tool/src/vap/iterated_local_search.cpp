@@ -12,7 +12,7 @@ SearchResult iterated_local_search(const Instance& instance, const Assignment& s
     SearchClock clock(context.limits);
     auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
     Random random(context.seed);
-    const int m = instance.vertex_count(), n = instance.corner_count();
+    const int m = instance.vertex_count();
     const int kick = 10 + m / 100;
 
     uint64_t steps = 0, rounds = 0;
@@ -27,10 +27,8 @@ SearchResult iterated_local_search(const Instance& instance, const Assignment& s
         }
         if (clock.should_stop(rounds, &reason)) break;
         for (int k = 0; k < kick; ++k) {
-            const int i = static_cast<int>(random.below(static_cast<uint32_t>(m)));
-            int q = static_cast<int>(random.below(static_cast<uint32_t>(n - 1)));
-            if (q >= evaluator->assignment()[i]) ++q;
-            evaluator->apply(i, q);
+            const Move move = random_neighbour(instance, evaluator->assignment(), random);
+            evaluator->apply(move.vertex, move.corner);
         }
         reason = descend_best(*evaluator, clock, &steps, &rounds);
         ++rounds;
@@ -43,7 +41,7 @@ SearchResult iterated_local_search(const Instance& instance, const Assignment& s
             for (int i = 0; i < m; ++i)
                 if (evaluator->assignment()[i] != best[i]) evaluator->apply(i, best[i]);
         }
-        clock.report(best_f);
+        clock.report(best_f, evaluator->iou());
     }
     SearchResult result;
     finish_result(instance, "ils", best, clock, rounds, evaluator->moves_evaluated(), reason, &result);

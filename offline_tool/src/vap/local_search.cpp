@@ -15,6 +15,7 @@ void finish_result(const Instance& instance, const char* algorithm, const Assign
     result->iterations = iterations;
     result->moves_evaluated = moves_evaluated;
     result->stop_reason = reason;
+    result->neighbourhood = neighbourhood_size(instance);
 }
 
 StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations) {
@@ -28,7 +29,7 @@ StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* step
         if (!(move.delta < -kMinImprovement)) return StopReason::LocalOptimum;
         evaluator.apply(move.vertex, move.corner);
         ++*steps;
-        clock.report(evaluator.objective());
+        clock.report(evaluator.objective(), evaluator.iou());
     }
 }
 
@@ -46,25 +47,26 @@ SearchResult local_search_best(const Instance& instance, const Assignment& start
 SearchResult local_search_first(const Instance& instance, const Assignment& start, const SearchContext& context) {
     SearchClock clock(context.limits);
     auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
-    const int m = instance.vertex_count(), n = instance.corner_count();
-    const uint64_t neighbourhood = static_cast<uint64_t>(m) * (n - 1);
+    const int m = instance.vertex_count(), k = instance.candidate_count();
+    const uint64_t neighbourhood = neighbourhood_size(instance);
     const uint64_t interval = clock_interval(context.evaluator);
     uint64_t steps = 0, since_improvement = 0, proposals = 0;
-    int vertex = 0, corner = 0;
+    int vertex = 0, slot = 0;
     StopReason reason = StopReason::LocalOptimum;
     while (since_improvement < neighbourhood) {
         if (proposals++ % interval == 0 && clock.should_stop(steps, &reason)) break;
+        const int corner = instance.candidates(vertex)[slot];
         if (corner != evaluator->assignment()[vertex]) {
             ++since_improvement;
             if (evaluator->delta(vertex, corner) < -kMinImprovement) {
                 evaluator->apply(vertex, corner);
                 ++steps;
                 since_improvement = 0;
-                clock.report(evaluator->objective());
+                clock.report(evaluator->objective(), evaluator->iou());
             }
         }
-        if (++corner == n) {
-            corner = 0;
+        if (++slot == k) {
+            slot = 0;
             if (++vertex == m) vertex = 0;
         }
     }

@@ -8,6 +8,28 @@ namespace seamless::vap {
 // How many proposals pass between two clock reads: every one when each costs O(m^2).
 inline uint64_t clock_interval(EvaluatorKind kind) { return kind == EvaluatorKind::Full ? 1 : 256; }
 
+// The neighbourhood's size: m (k - 1) moves, k the candidate count (n with the thesis' N(A)).
+inline uint64_t neighbourhood_size(const Instance& instance) {
+    return static_cast<uint64_t>(instance.vertex_count()) * (instance.candidate_count() - 1);
+}
+
+// A uniformly random neighbour of `assignment`: a vertex, and one of its candidates other than its corner.
+// (A current corner off the candidate list: one of the first k - 1 candidates.)
+template <typename Random>
+Move random_neighbour(const Instance& instance, const Assignment& assignment, Random& random) {
+    const int m = instance.vertex_count(), k = instance.candidate_count();
+    const int i = static_cast<int>(random.below(static_cast<uint32_t>(m)));
+    const int32_t* cand = instance.candidates(i);
+    int s = static_cast<int>(random.below(static_cast<uint32_t>(k - 1)));
+    // Skip the current corner's slot: the draw over k - 1 slots then stays uniform.
+    for (int t = 0; t <= s && t < k; ++t)
+        if (cand[t] == assignment[i]) {
+            ++s;
+            break;
+        }
+    return {i, cand[std::min(s, k - 1)], 0.0};
+}
+
 // Takes best-improvement moves until none improves (LocalOptimum) or a limit stops it. `steps` counts
 // the moves taken, across calls; the iteration limit is checked against *iterations (ILS counts rounds).
 StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations);

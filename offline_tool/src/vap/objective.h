@@ -1,5 +1,5 @@
-// objective.h: the goal function of shared/spec/vap.md (eqs. 4.1, 4.3, 4.4), evaluated from scratch. This
-// O(m^2) evaluation is the oracle every incremental evaluator is tested against.
+// objective.h: the goal function of docs/vap.md (the thesis' eqs. 4.1, 4.3, 4.4 and the fidelity term f3),
+// evaluated from scratch. This O(m^2) evaluation is the oracle every incremental evaluator is tested against.
 #pragma once
 
 #include "vap/instance.h"
@@ -9,7 +9,9 @@ namespace seamless::vap {
 struct ObjectiveValue {
     double f1 = 0;  // eq. 4.1, the raw sum over i < j, in [0, m(m-1)/2]
     double f2 = 0;  // eq. 4.3, the raw sum, in [0, m]
-    double f = 0;   // eq. 4.4, in [0, 1]
+    double f = 0;   // eq. 4.4, in [0, 1]: the thesis' objective
+    double f3 = 0;  // docs/vap.md: 1 - IoU of the flat state's coverage and the foreground; 0 without a model
+    double searched = 0;  // F = f + w3 f3, what the searches minimise (= f when w3 = 0)
 };
 
 // `assignment` must hold vertex_count() entries in [0, corner_count()).

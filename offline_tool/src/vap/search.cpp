@@ -39,12 +39,12 @@ bool SearchClock::should_stop(uint64_t iterations, StopReason* reason) {
     return false;
 }
 
-void SearchClock::report(double best_f) {
+void SearchClock::report(double best_f, double iou) {
     if (!limits_.progress) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last_report_ < std::chrono::milliseconds(100)) return;
     last_report_ = now;
-    limits_.progress(elapsed(), best_f);
+    limits_.progress(elapsed(), best_f, iou);
 }
 
 }  // namespace seamless::vap

@@ -22,14 +22,16 @@ struct SearchLimits {
     double time_limit_seconds = 0;              // 0: none
     uint64_t iteration_limit = 0;               // 0: none (iterations as each algorithm counts them)
     const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by SIGINT) to stop with the best found
-    // Called at most ten times a second with the seconds elapsed and the best f so far.
-    std::function<void(double, double)> progress;
+    // Called at most ten times a second with the seconds elapsed, the best searched objective F so far
+    // and the IoU of the current flat state (1 without a coverage model).
+    std::function<void(double, double, double)> progress;
 };
 
 struct SearchResult {
     std::string algorithm;
     Assignment assignment;
     ObjectiveValue value;  // by full re-evaluation of `assignment`
+    uint64_t neighbourhood = 0;  // m (k - 1): the moves its local optimum is optimal over
     double seconds = 0;
     uint64_t iterations = 0;
     uint64_t moves_evaluated = 0;
@@ -50,7 +52,7 @@ public:
     explicit SearchClock(const SearchLimits& limits);
     // The reason to stop now, or false. Reads the clock on every call: call it once per step.
     bool should_stop(uint64_t iterations, StopReason* reason);
-    void report(double best_f);  // throttled progress
+    void report(double best_f, double iou);  // throttled progress
     double elapsed() const;
 
 private:

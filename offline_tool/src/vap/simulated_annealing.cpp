@@ -4,7 +4,7 @@
 //   sample 1,000 random neighbours of the start (or all, when fewer) and take the 10th percentile p10 of
 //   the uphill deltas (the small uphill moves, which decide whether a search can leave a basin);
 //   T0 accepts p10 with probability 0.1:  T0 = -p10 / ln 0.1;   Tf = T0 / 100;
-//   M = 10 m (n - 1) proposals (ten neighbourhoods), clamped to [20,000, 5,000,000].
+//   M = 10 m (k - 1) proposals (ten neighbourhoods, k candidates a vertex), clamped to [20,000, 5,000,000].
 // The search starts from the greedy solution, which is already good: the classic hot start (accepting
 // the mean uphill move with probability 0.8) only undoes it (docs/BENCHMARKS.md, "SA start temperature").
 #include "vap/algorithms.h"
@@ -22,8 +22,7 @@ LundyMeesSchedule::LundyMeesSchedule(double t0, double tf, uint64_t steps)
 AnnealingOptions derive_annealing_options(const Instance& instance, const Assignment& start,
                                           const AnnealingOptions& given, uint64_t seed) {
     AnnealingOptions options = given;
-    const int m = instance.vertex_count(), n = instance.corner_count();
-    const uint64_t neighbourhood = static_cast<uint64_t>(m) * (n - 1);
+    const uint64_t neighbourhood = neighbourhood_size(instance);
     if (options.steps == 0) options.steps = std::clamp<uint64_t>(10 * neighbourhood, 20000, 5000000);
     if (options.t0 > 0 && options.tf > 0) return options;
 
@@ -32,10 +31,8 @@ AnnealingOptions derive_annealing_options(const Instance& instance, const Assign
     const uint64_t samples = std::min<uint64_t>(1000, neighbourhood);
     std::vector<double> uphill;
     for (uint64_t s = 0; s < samples; ++s) {
-        const int i = static_cast<int>(random.below(static_cast<uint32_t>(m)));
-        int q = static_cast<int>(random.below(static_cast<uint32_t>(n - 1)));
-        if (q >= start[i]) ++q;
-        const double d = evaluator->delta(i, q);
+        const Move move = random_neighbour(instance, start, random);
+        const double d = evaluator->delta(move.vertex, move.corner);
         if (d > 0) uphill.push_back(d);
     }
     double low = 1e-9;  // no uphill neighbour sampled: a cold schedule
@@ -55,12 +52,12 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
     // Pricing: a proposal costs O(m) directly, or O(1) with the gain table, whose accepted moves cost
     // O(m n) instead of O(m). The table wins once fewer than about one proposal in n is accepted, which
     // a cold schedule reaches soon: start direct, and switch (once) when a window's acceptance rate
-    // falls below 1 / n. The switch depends only on the accept/reject sequence: still deterministic.
+    // falls below 1 / k (k candidates a vertex). The switch depends only on the accept/reject sequence: still deterministic.
     EvaluatorKind kind = context.evaluator == EvaluatorKind::Full ? EvaluatorKind::Full : EvaluatorKind::Direct;
     auto evaluator = make_evaluator(kind, instance, start, context.pool);
     LundyMeesSchedule schedule(options.t0, options.tf, options.steps);
     Random random(context.seed);
-    const int m = instance.vertex_count(), n = instance.corner_count();
+    const int k = instance.candidate_count();
     const uint64_t interval = clock_interval(kind);
     constexpr uint64_t kWindow = 4096;
     const bool may_switch = context.evaluator == EvaluatorKind::GainTable;
@@ -72,9 +69,8 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
     uint64_t step = 0;
     for (; step < options.steps; ++step) {
         if (step % interval == 0 && clock.should_stop(step, &reason)) break;
-        const int i = static_cast<int>(random.below(static_cast<uint32_t>(m)));
-        int q = static_cast<int>(random.below(static_cast<uint32_t>(n - 1)));
-        if (q >= evaluator->assignment()[i]) ++q;
+        const Move move = random_neighbour(instance, evaluator->assignment(), random);
+        const int i = move.vertex, q = move.corner;
         const double d = evaluator->delta(i, q);
         const double u = random.uniform();  // drawn every step, so the stream does not depend on d
         if (d <= 0 || u < std::exp(-d / schedule.temperature())) {
@@ -86,9 +82,9 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
             }
         }
         schedule.advance();
-        if (step % interval == 0) clock.report(best_f);
+        if (step % interval == 0) clock.report(best_f, evaluator->iou());
         if (may_switch && kind == EvaluatorKind::Direct && (step + 1) % kWindow == 0) {
-            if (window_accepted * static_cast<uint64_t>(n) < kWindow) {
+            if (window_accepted * static_cast<uint64_t>(k) < kWindow) {
                 moves_before_switch = evaluator->moves_evaluated();
                 kind = EvaluatorKind::GainTable;
                 evaluator = make_evaluator(kind, instance, evaluator->assignment(), context.pool);

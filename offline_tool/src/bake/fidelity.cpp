@@ -1,0 +1,118 @@
+// fidelity.cpp: the foreground mask (OpenCV) and the fidelity figures of a result (fidelity.h).
+#include "bake/fidelity.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace seamless::bake {
+namespace {
+
+// The most frequent colour along the image's border (ties: the smallest packed value).
+cv::Vec3b border_colour(const cv::Mat& bgr) {
+    std::map<uint32_t, int> votes;
+    const auto vote = [&](int x, int y) {
+        const cv::Vec3b c = bgr.at<cv::Vec3b>(y, x);
+        ++votes[(uint32_t(c[0]) << 16) | (uint32_t(c[1]) << 8) | c[2]];
+    };
+    for (int x = 0; x < bgr.cols; ++x) vote(x, 0), vote(x, bgr.rows - 1);
+    for (int y = 1; y + 1 < bgr.rows; ++y) vote(0, y), vote(bgr.cols - 1, y);
+    uint32_t best = 0;
+    int most = -1;
+    for (const auto& [packed, count] : votes)
+        if (count > most) best = packed, most = count;
+    return cv::Vec3b(uchar(best >> 16), uchar(best >> 8), uchar(best));
+}
+
+}  // namespace
+
+Foreground image_foreground(const LoadedImage& image, int grid_size) {
+    const cv::Mat& pixels = image.pixels;
+    cv::Mat bgr, mask;  // mask: 1.0 foreground, 0.0 background, full resolution
+    Foreground result;
+    if (pixels.channels() == 4) {
+        cv::cvtColor(pixels, bgr, cv::COLOR_BGRA2BGR);
+        std::vector<cv::Mat> planes;
+        cv::split(pixels, planes);
+        cv::threshold(planes[3], mask, 127, 1.0, cv::THRESH_BINARY);
+        result.background = cv::Vec3b(0, 0, 0);
+    } else {
+        if (pixels.channels() == 1)
+            cv::cvtColor(pixels, bgr, cv::COLOR_GRAY2BGR);
+        else
+            bgr = pixels;
+        result.background = border_colour(bgr);
+        cv::Mat difference;
+        cv::absdiff(bgr, cv::Scalar(result.background[0], result.background[1], result.background[2]), difference);
+        std::vector<cv::Mat> planes;
+        cv::split(difference, planes);
+        cv::Mat largest = cv::max(cv::max(planes[0], planes[1]), planes[2]);
+        cv::threshold(largest, mask, kBackgroundTolerance, 1.0, cv::THRESH_BINARY);
+    }
+    mask.convertTo(mask, CV_32F);
+
+    const int longest = std::max(image.width, image.height);
+    const double scale = static_cast<double>(std::min(grid_size, longest)) / longest;
+    const int width = std::max(1, static_cast<int>(std::lround(image.width * scale)));
+    const int height = std::max(1, static_cast<int>(std::lround(image.height * scale)));
+    const int interpolation = cv::INTER_AREA;
+    cv::Mat grid_mask;
+    cv::resize(mask, grid_mask, cv::Size(width, height), 0, 0, interpolation);
+    cv::resize(bgr, result.colour, cv::Size(width, height), 0, 0, interpolation);
+
+    vap::CoverageTarget& target = result.target;
+    target.width = width;
+    target.height = height;
+    target.scale = scale;
+    target.foreground.resize(static_cast<size_t>(width) * height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            target.foreground[static_cast<size_t>(y) * width + x] = grid_mask.at<float>(y, x) >= 0.5f;
+    return result;
+}
+
+FidelityMetrics measure_fidelity(const vap::Instance& instance, const vap::CoverageModel& model, const Foreground& foreground,
+                                 const std::vector<uint32_t>& triangles, const vap::Assignment& assignment) {
+    FidelityMetrics metrics;
+    const vap::Coverage coverage(model, assignment);
+    metrics.iou = coverage.iou();
+
+    // Where the flat state covers a pixel it shows the image's own texel there (its UVs are its corners'
+    // positions), so the error comes from the foreground pixels it leaves uncovered.
+    double squared_error = 0;
+    int64_t samples = 0;
+    const std::vector<uint32_t>& counts = coverage.counts();
+    for (int y = 0; y < model.height(); ++y)
+        for (int x = 0; x < model.width(); ++x) {
+            const size_t p = static_cast<size_t>(y) * model.width() + x;
+            if (!model.foreground(p)) continue;
+            samples += 3;
+            if (counts[p] > 0) continue;
+            const cv::Vec3b c = foreground.colour.at<cv::Vec3b>(y, x);
+            for (int k = 0; k < 3; ++k) {
+                const double e = double(c[k]) - double(foreground.background[k]);
+                squared_error += e * e;
+            }
+        }
+    const double mse = samples > 0 ? squared_error / samples : 0.0;
+    metrics.psnr = mse > 0 ? std::min(kPsnrCap, 10.0 * std::log10(255.0 * 255.0 / mse)) : kPsnrCap;
+
+    for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        const vap::Vec3 a = instance.vertex_view(triangles[t]), b = instance.vertex_view(triangles[t + 1]),
+                        c = instance.vertex_view(triangles[t + 2]);
+        const vap::Vec3 fa = instance.mapped_corner_view(assignment[triangles[t]]),
+                        fb = instance.mapped_corner_view(assignment[triangles[t + 1]]),
+                        fc = instance.mapped_corner_view(assignment[triangles[t + 2]]);
+        const double projected = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        const double flat = (fb.x - fa.x) * (fc.y - fa.y) - (fc.x - fa.x) * (fb.y - fa.y);
+        if (projected * flat < 0) ++metrics.flipped_triangles;
+    }
+
+    std::vector<int> load(instance.corner_count(), 0);
+    for (int32_t c : assignment) metrics.largest_corner_load = std::max(metrics.largest_corner_load, ++load[c]);
+    return metrics;
+}
+
+}  // namespace seamless::bake

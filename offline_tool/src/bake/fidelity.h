@@ -1,0 +1,43 @@
+// fidelity.h: what the user sees at t = 0, measured (docs/vap.md, "The fidelity term"). The image's
+// foreground F on the working grid, and for a result: the IoU of the flat state's coverage with F, the
+// PSNR of the textured flat state over F, flipped triangles and the largest corner load.
+#pragma once
+
+#include "io/image_corners.h"
+#include "vap/instance.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace seamless::bake {
+
+// The working grid's longest side, in grid pixels (--coverage-size); an image smaller than that is its
+// own grid.
+constexpr int kDefaultCoverageSize = 512;
+
+// The foreground: alpha >= 128 where the image has an alpha channel; otherwise pixels whose colour
+// differs from the border's dominant colour by more than kBackgroundTolerance in some channel. Computed
+// at full resolution and area-averaged onto a grid whose longest side is min(`grid_size`, the image's),
+// a grid pixel being foreground when at least half of it is.
+constexpr int kBackgroundTolerance = 32;
+struct Foreground {
+    vap::CoverageTarget target;
+    cv::Mat colour;            // the image on the same grid, 8-bit BGR, for the PSNR
+    cv::Vec3b background{};    // what an uncovered pixel shows: the border's colour (black when transparent)
+};
+Foreground image_foreground(const LoadedImage& image, int grid_size);
+
+struct FidelityMetrics {
+    double iou = 1;                // |F ∩ C| / |F ∪ C| on the working grid
+    double psnr = 0;               // dB over F's pixels, the flat state textured, uncovered pixels the background
+    int flipped_triangles = 0;     // flat triangles turned over against the mesh's projection
+    int largest_corner_load = 0;   // the most vertices on one corner
+};
+// PSNR of identical images: reported as this cap rather than infinity.
+constexpr double kPsnrCap = 100.0;
+
+FidelityMetrics measure_fidelity(const vap::Instance& instance, const vap::CoverageModel& model, const Foreground& foreground,
+                                 const std::vector<uint32_t>& triangles, const vap::Assignment& assignment);
+
+}  // namespace seamless::bake

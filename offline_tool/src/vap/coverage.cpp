@@ -1,0 +1,294 @@
+// coverage.cpp: f3's pixel counts (coverage.h), rasterised span by span.
+#include "vap/coverage.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <stdexcept>
+
+namespace seamless::vap {
+
+CoverageModel::CoverageModel(const std::vector<double>& corners_xy, int vertex_count, std::vector<uint32_t> triangles,
+                             CoverageTarget target)
+    : target_(std::move(target)), triangles_(std::move(triangles)) {
+    if (target_.width < 1 || target_.height < 1 ||
+        target_.foreground.size() != static_cast<size_t>(target_.width) * target_.height || !(target_.scale > 0))
+        throw std::invalid_argument("coverage target: the mask does not match its grid");
+    if (triangles_.size() % 3) throw std::invalid_argument("coverage: triangles must be index triples");
+    for (uint8_t f : target_.foreground) foreground_count_ += f != 0;
+    const size_t n = corners_xy.size() / 2;
+    gx_.resize(n);
+    gy_.resize(n);
+    for (size_t c = 0; c < n; ++c) {
+        gx_[c] = (corners_xy[2 * c] + 0.5) * target_.scale;
+        gy_[c] = (corners_xy[2 * c + 1] + 0.5) * target_.scale;
+    }
+    // Incidence (each triangle once per vertex) and neighbours (each once), as compressed rows.
+    std::vector<std::vector<int32_t>> incident(vertex_count), neighbours(vertex_count);
+    for (int t = 0; t < triangle_count(); ++t) {
+        const uint32_t* v = triangle(t);
+        for (int k = 0; k < 3; ++k) {
+            if (v[k] >= static_cast<uint32_t>(vertex_count)) throw std::invalid_argument("coverage: index out of range");
+            auto& list = incident[v[k]];
+            if (list.empty() || list.back() != t) list.push_back(t);
+            for (int l = 0; l < 3; ++l)
+                if (v[l] != v[k]) neighbours[v[k]].push_back(static_cast<int32_t>(v[l]));
+        }
+    }
+    incident_start_.push_back(0);
+    neighbour_start_.push_back(0);
+    for (int i = 0; i < vertex_count; ++i) {
+        incident_.insert(incident_.end(), incident[i].begin(), incident[i].end());
+        incident_start_.push_back(static_cast<int32_t>(incident_.size()));
+        auto& list = neighbours[i];
+        std::sort(list.begin(), list.end());
+        list.erase(std::unique(list.begin(), list.end()), list.end());
+        neighbours_.insert(neighbours_.end(), list.begin(), list.end());
+        neighbour_start_.push_back(static_cast<int32_t>(neighbours_.size()));
+    }
+}
+
+Coverage::Coverage(const CoverageModel& model, const Assignment& assignment)
+    : model_(model), counts_(static_cast<size_t>(model.width()) * model.height(), 0) {
+    Box box{0, 0, -1, -1};
+    for (int t = 0; t < model.triangle_count(); ++t) raster(assignment, t, -1, -1, +1, &box, nullptr);
+    empty_fg_.resize(static_cast<size_t>(model.width() + 1) * model.height());
+    empty_bg_.resize(empty_fg_.size());
+    update_empty_prefix(0, model.height() - 1);
+}
+
+double Coverage::f3_after(CoverageChange change) const {
+    const int64_t intersection = totals_.intersection + change.intersection;
+    const int64_t union_size = model_.foreground_count() + totals_.background + change.background;
+    return union_size > 0 ? 1.0 - static_cast<double>(intersection) / static_cast<double>(union_size) : 0.0;
+}
+
+namespace {
+
+// One triangle on the grid, its edges as x = x0 + (y - y0) * slope, and the rows whose pixel centres it
+// may hold.
+struct GridTriangle {
+    double x[3], y[3], slope[3];
+    int row0, row1;  // row0 > row1: covers nothing (collapsed, or between pixel centres)
+};
+
+GridTriangle grid_triangle(const CoverageModel& model, const Assignment& assignment, int t, int moved, int corner) {
+    GridTriangle g;
+    const uint32_t* v = model.triangle(t);
+    for (int k = 0; k < 3; ++k) {
+        const int c = static_cast<int>(v[k]) == moved ? corner : assignment[v[k]];
+        g.x[k] = model.corner_gx(c);
+        g.y[k] = model.corner_gy(c);
+    }
+    const double area2 = (g.x[1] - g.x[0]) * (g.y[2] - g.y[0]) - (g.x[2] - g.x[0]) * (g.y[1] - g.y[0]);
+    if (!(std::fabs(area2) > 1e-12)) {  // a collapsed triangle covers nothing
+        g.row0 = 0, g.row1 = -1;
+        return g;
+    }
+    for (int k = 0; k < 3; ++k) {
+        const int l = k == 2 ? 0 : k + 1;
+        g.slope[k] = g.y[l] != g.y[k] ? (g.x[l] - g.x[k]) / (g.y[l] - g.y[k]) : 0.0;
+    }
+    const double ymin = std::min({g.y[0], g.y[1], g.y[2]}), ymax = std::max({g.y[0], g.y[1], g.y[2]});
+    g.row0 = std::max(0, static_cast<int>(std::ceil(ymin - 0.5)));
+    g.row1 = std::min(model.height() - 1, static_cast<int>(std::floor(ymax - 0.5)));
+    return g;
+}
+
+// The columns [*col0, *col1] of `row` whose pixel centres lie in the triangle (edges included); false
+// when there are none. The one rule every count and every change of f3 uses.
+inline bool row_span(const GridTriangle& g, int row, int width, int* col0, int* col1) {
+    const double yc = row + 0.5;
+    double left = HUGE_VAL, right = -HUGE_VAL;
+    for (int k = 0; k < 3; ++k) {
+        const int l = k == 2 ? 0 : k + 1;
+        const double ya = g.y[k], yb = g.y[l];
+        if (ya == yb || yc < std::min(ya, yb) || yc > std::max(ya, yb)) continue;
+        const double xc = g.x[k] + (yc - ya) * g.slope[k];
+        left = std::min(left, xc);
+        right = std::max(right, xc);
+    }
+    if (!(left <= right)) return false;
+    *col0 = std::max(0, static_cast<int>(std::ceil(left - 0.5)));
+    *col1 = std::min(width - 1, static_cast<int>(std::floor(right - 0.5)));
+    return *col0 <= *col1;
+}
+
+void grow(Coverage::Box* box, int col0, int col1, int row) {
+    if (box->x0 > box->x1) {
+        *box = {col0, row, col1, row};
+        return;
+    }
+    box->x0 = std::min(box->x0, col0);
+    box->x1 = std::max(box->x1, col1);
+    box->y0 = std::min(box->y0, row);
+    box->y1 = std::max(box->y1, row);
+}
+
+}  // namespace
+
+void Coverage::raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Box* flips) {
+    const GridTriangle g = grid_triangle(model_, assignment, t, moved, corner);
+    const int width = model_.width();
+    for (int row = g.row0; row <= g.row1; ++row) {
+        int col0, col1;
+        if (!row_span(g, row, width, &col0, &col1)) continue;
+        grow(box, col0, col1, row);
+        const size_t base = static_cast<size_t>(row) * width;
+        uint32_t* count = &counts_[base];
+        int flip0 = width, flip1 = -1;
+        if (sign > 0) {
+            for (int col = col0; col <= col1; ++col)
+                if (count[col]++ == 0) {
+                    if (model_.foreground(base + col))
+                        ++totals_.intersection;
+                    else
+                        ++totals_.background;
+                    flip0 = std::min(flip0, col), flip1 = col;
+                }
+        } else {
+            for (int col = col0; col <= col1; ++col) {
+                assert(count[col] > 0);
+                if (--count[col] == 0) {
+                    if (model_.foreground(base + col))
+                        --totals_.intersection;
+                    else
+                        --totals_.background;
+                    flip0 = std::min(flip0, col), flip1 = col;
+                }
+            }
+        }
+        if (flips && flip0 <= flip1) grow(flips, flip0, flip1, row);
+    }
+}
+
+void Coverage::raster_fan(const Assignment& assignment, int vertex, int corner, int sign, Box* box, Box* flips) {
+    for (const int32_t* t = model_.incident_begin(vertex); t != model_.incident_end(vertex); ++t)
+        raster(assignment, *t, vertex, corner, sign, box, flips);
+}
+
+void Coverage::update_empty_prefix(int row0, int row1) {
+    const int width = model_.width();
+    for (int row = row0; row <= row1; ++row) {
+        const size_t base = static_cast<size_t>(row) * width;
+        int32_t* fg = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
+        int32_t* bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
+        fg[0] = bg[0] = 0;
+        for (int col = 0; col < width; ++col) {
+            const bool empty = counts_[base + col] == 0, f = model_.foreground(base + col);
+            fg[col + 1] = fg[col] + (empty && f);
+            bg[col + 1] = bg[col] + (empty && !f);
+        }
+    }
+}
+
+void Coverage::prepare_fan(const Assignment& assignment, int vertex, Pricer& pricer) const {
+    pricer.vertex = vertex;
+    pricer.version = version_;
+    const int width = model_.width();
+    Box box{0, 0, -1, -1};
+    for (const int32_t* t = model_.incident_begin(vertex); t != model_.incident_end(vertex); ++t) {
+        const GridTriangle g = grid_triangle(model_, assignment, *t, -1, -1);
+        for (int row = g.row0; row <= g.row1; ++row) {
+            int col0, col1;
+            if (row_span(g, row, width, &col0, &col1)) grow(&box, col0, col1, row);
+        }
+    }
+    pricer.box = box;
+    pricer.only_fg = pricer.only_bg = 0;
+    if (box.x0 > box.x1) return;
+    const int bw = box.x1 - box.x0 + 1, bh = box.y1 - box.y0 + 1;
+    pricer.multiplicity.assign(static_cast<size_t>(bw) * bh, 0);
+    for (const int32_t* t = model_.incident_begin(vertex); t != model_.incident_end(vertex); ++t) {
+        const GridTriangle g = grid_triangle(model_, assignment, *t, -1, -1);
+        for (int row = g.row0; row <= g.row1; ++row) {
+            int col0, col1;
+            if (!row_span(g, row, width, &col0, &col1)) continue;
+            uint32_t* mult = &pricer.multiplicity[static_cast<size_t>(row - box.y0) * bw - box.x0];
+            for (int col = col0; col <= col1; ++col) ++mult[col];
+        }
+    }
+    pricer.only_fg_prefix.resize(static_cast<size_t>(bw + 1) * bh);
+    pricer.only_bg_prefix.resize(static_cast<size_t>(bw + 1) * bh);
+    for (int r = 0; r < bh; ++r) {
+        const size_t base = static_cast<size_t>(box.y0 + r) * width + box.x0;
+        const uint32_t* mult = &pricer.multiplicity[static_cast<size_t>(r) * bw];
+        int32_t* fg = &pricer.only_fg_prefix[static_cast<size_t>(r) * (bw + 1)];
+        int32_t* bg = &pricer.only_bg_prefix[static_cast<size_t>(r) * (bw + 1)];
+        fg[0] = bg[0] = 0;
+        for (int x = 0; x < bw; ++x) {
+            const bool only = mult[x] > 0 && counts_[base + x] == mult[x], f = model_.foreground(base + x);
+            fg[x + 1] = fg[x] + (only && f);
+            bg[x + 1] = bg[x] + (only && !f);
+        }
+        pricer.only_fg += fg[bw];
+        pricer.only_bg += bg[bw];
+    }
+}
+
+CoverageChange Coverage::change(const Assignment& assignment, int vertex, int corner, Pricer& pricer) const {
+    // After the move a pixel outside the old fan is newly covered when it was empty and the new fan
+    // holds it; a pixel only the old fan covered is lost unless the new fan holds it.
+    if (pricer.vertex != vertex || pricer.version != version_) prepare_fan(assignment, vertex, pricer);
+    const int width = model_.width();
+    GridTriangle fan[64];
+    std::vector<GridTriangle> fan_heap;
+    const int count = static_cast<int>(model_.incident_end(vertex) - model_.incident_begin(vertex));
+    GridTriangle* tris = fan;
+    if (count > 64) {
+        fan_heap.resize(count);
+        tris = fan_heap.data();
+    }
+    int row0 = model_.height(), row1 = -1;
+    for (int k = 0; k < count; ++k) {
+        tris[k] = grid_triangle(model_, assignment, model_.incident_begin(vertex)[k], vertex, corner);
+        if (tris[k].row0 <= tris[k].row1) row0 = std::min(row0, tris[k].row0), row1 = std::max(row1, tris[k].row1);
+    }
+    int64_t gained_fg = 0, gained_bg = 0, kept_fg = 0, kept_bg = 0;
+    const int bw = pricer.box.x1 - pricer.box.x0 + 1;
+    for (int row = row0; row <= row1; ++row) {
+        pricer.spans.clear();
+        for (int k = 0; k < count; ++k) {
+            int col0, col1;
+            if (row >= tris[k].row0 && row <= tris[k].row1 && row_span(tris[k], row, width, &col0, &col1))
+                pricer.spans.emplace_back(col0, col1);
+        }
+        if (pricer.spans.empty()) continue;
+        std::sort(pricer.spans.begin(), pricer.spans.end());
+        const int32_t* empty_fg = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
+        const int32_t* empty_bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
+        const bool in_box = row >= pricer.box.y0 && row <= pricer.box.y1;
+        const int32_t* only_fg = in_box ? &pricer.only_fg_prefix[static_cast<size_t>(row - pricer.box.y0) * (bw + 1)] : nullptr;
+        const int32_t* only_bg = in_box ? &pricer.only_bg_prefix[static_cast<size_t>(row - pricer.box.y0) * (bw + 1)] : nullptr;
+        size_t k = 0;
+        while (k < pricer.spans.size()) {
+            int left = pricer.spans[k].first, right = pricer.spans[k].second;
+            for (++k; k < pricer.spans.size() && pricer.spans[k].first <= right + 1; ++k) right = std::max(right, pricer.spans[k].second);
+            gained_fg += empty_fg[right + 1] - empty_fg[left];
+            gained_bg += empty_bg[right + 1] - empty_bg[left];
+            if (in_box) {
+                const int a = std::max(left, pricer.box.x0) - pricer.box.x0, b = std::min(right, pricer.box.x1) - pricer.box.x0;
+                if (a <= b) {
+                    kept_fg += only_fg[b + 1] - only_fg[a];
+                    kept_bg += only_bg[b + 1] - only_bg[a];
+                }
+            }
+        }
+    }
+    return {gained_fg - (pricer.only_fg - kept_fg), gained_bg - (pricer.only_bg - kept_bg)};
+}
+
+Coverage::Changed Coverage::apply(const Assignment& assignment, int vertex, int corner) {
+    Changed changed;
+    raster_fan(assignment, vertex, assignment[vertex], -1, &changed.counts, &changed.covered);
+    raster_fan(assignment, vertex, corner, +1, &changed.counts, &changed.covered);
+    if (changed.covered.x0 <= changed.covered.x1) update_empty_prefix(changed.covered.y0, changed.covered.y1);
+    ++version_;
+    return changed;
+}
+
+double Coverage::evaluate(const CoverageModel& model, const Assignment& assignment) {
+    return Coverage(model, assignment).f3();
+}
+
+}  // namespace seamless::vap

@@ -1,0 +1,125 @@
+// coverage.h: the fidelity term f3 of docs/vap.md: how much of the image's foreground the flat state
+// covers. The flat state is the mesh's triangles with every vertex at its corner; its coverage C(A) is
+// their union rasterised at pixel centres on a grid over the image, the foreground F a mask on the same
+// grid, and f3(A) = 1 - |F ∩ C| / |F ∪ C| (0 when both are empty).
+//
+// CoverageModel holds what does not depend on the assignment (grid, mask, triangles, incidence);
+// Coverage holds a per-pixel count of the flat triangles over each pixel for one assignment, so that a
+// move re-rasterises only the moved vertex's triangles (old -1, new +1), never the whole mesh.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace seamless::vap {
+
+using Assignment = std::vector<int32_t>;
+
+// The image's foreground on the working grid. Grid pixel (x, y) covers image coordinates
+// [x / scale - 0.5, (x + 1) / scale - 0.5) (image pixel centres sit at integers), row-major.
+struct CoverageTarget {
+    int width = 0, height = 0;
+    double scale = 1;                 // grid pixels per image pixel
+    std::vector<uint8_t> foreground;  // width * height, 1 = foreground
+};
+
+class CoverageModel {
+public:
+    // corners_xy: the instance's (x, y) pixel pairs; triangles: 3 vertex indices each, < vertex_count.
+    CoverageModel(const std::vector<double>& corners_xy, int vertex_count, std::vector<uint32_t> triangles,
+                  CoverageTarget target);
+
+    int width() const { return target_.width; }
+    int height() const { return target_.height; }
+    bool foreground(size_t pixel) const { return target_.foreground[pixel] != 0; }
+    int64_t foreground_count() const { return foreground_count_; }
+    const CoverageTarget& target() const { return target_; }
+    // Corner c in grid coordinates.
+    double corner_gx(int c) const { return gx_[c]; }
+    double corner_gy(int c) const { return gy_[c]; }
+    int triangle_count() const { return static_cast<int>(triangles_.size() / 3); }
+    const uint32_t* triangle(int t) const { return &triangles_[3 * static_cast<size_t>(t)]; }
+    // The triangles that use vertex i (each once), and the other vertices of those triangles.
+    const int32_t* incident_begin(int i) const { return &incident_[incident_start_[i]]; }
+    const int32_t* incident_end(int i) const { return &incident_[incident_start_[i + 1]]; }
+    const int32_t* neighbours_begin(int i) const { return &neighbours_[neighbour_start_[i]]; }
+    const int32_t* neighbours_end(int i) const { return &neighbours_[neighbour_start_[i + 1]]; }
+
+private:
+    CoverageTarget target_;
+    int64_t foreground_count_ = 0;
+    std::vector<double> gx_, gy_;
+    std::vector<uint32_t> triangles_;
+    std::vector<int32_t> incident_start_, incident_;
+    std::vector<int32_t> neighbour_start_, neighbours_;
+};
+
+// A change of the two pixel counts f3 depends on.
+struct CoverageChange {
+    int64_t intersection = 0;  // |F ∩ C|
+    int64_t background = 0;    // |C \ F|
+};
+
+class Coverage {
+public:
+    Coverage(const CoverageModel& model, const Assignment& assignment);
+
+    double f3() const { return f3_after({}); }
+    double iou() const { return 1.0 - f3(); }
+    double f3_after(CoverageChange change) const;
+    // A grid box {x0, y0, x1, y1}, inclusive; x0 > x1 when empty.
+    struct Box {
+        int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    };
+    // Scratch for change(): one per thread that prices moves at once.
+    struct Pricer {
+        int vertex = -1;
+        uint64_t version = ~0ull;
+        Box box;  // the vertex's old fan
+        int64_t only_fg = 0, only_bg = 0;
+        std::vector<int32_t> only_fg_prefix, only_bg_prefix;  // (box width + 1) per box row
+        std::vector<uint32_t> multiplicity;                  // the fan's own cover count over its box
+        std::vector<std::pair<int, int>> spans;              // one row's spans
+    };
+    // How the counts change if `vertex` moves to `corner` under `assignment` (the current one); the
+    // counts are not touched, so threads may price at once, each with its own pricer.
+    CoverageChange change(const Assignment& assignment, int vertex, int corner, Pricer& pricer) const;
+    CoverageChange change(const Assignment& assignment, int vertex, int corner) {
+        return change(assignment, vertex, corner, pricer_);
+    }
+    struct Changed {
+        Box counts;   // the pixels whose cover count changed
+        Box covered;  // the pixels that became covered or uncovered (within `counts`)
+    };
+    // Moves `vertex` to `corner`; `assignment` is the state before the move.
+    Changed apply(const Assignment& assignment, int vertex, int corner);
+    const std::vector<uint32_t>& counts() const { return counts_; }
+    const CoverageModel& model() const { return model_; }
+
+    // f3 of `assignment` rasterised from scratch: the oracle.
+    static double evaluate(const CoverageModel& model, const Assignment& assignment);
+
+private:
+    // Adds `sign` (+1 or -1) to every pixel centre inside triangle t with vertex `moved` at `corner`
+    // (moved = -1: as assigned), updating the pixel counts; `box` grows to the rows and spans touched.
+    // `flips` (optional) grows to the pixels whose count went from or to 0.
+    void raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Box* flips);
+    void raster_fan(const Assignment& assignment, int vertex, int corner, int sign, Box* box, Box* flips);
+    // The old fan of `vertex` (its triangles as assigned): which of its pixels only it covers.
+    void prepare_fan(const Assignment& assignment, int vertex, Pricer& pricer) const;
+    void update_empty_prefix(int row0, int row1);
+
+    const CoverageModel& model_;
+    std::vector<uint32_t> counts_;
+    CoverageChange totals_;
+
+    // change() without touching the counts: per row, prefix counts of the uncovered pixels (foreground,
+    // background), so that a span's gain is two subtractions; the pricer holds, for the vertex being
+    // priced, prefix counts over its fan's box of the pixels only its fan covers (what a move may uncover).
+    std::vector<int32_t> empty_fg_, empty_bg_;  // (width + 1) per row
+    uint64_t version_ = 0;                      // bumped by apply(): invalidates the pricers' fans
+    Pricer pricer_;
+};
+
+}  // namespace seamless::vap

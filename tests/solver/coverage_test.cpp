@@ -1,0 +1,153 @@
+// The fidelity term f3 (docs/vap.md, "The fidelity term"): incremental pixel counts against rasterising
+// from scratch, and every evaluator's delta of F = f + w3 f3 against full re-evaluation, after thousands
+// of random moves, with the full neighbourhood and with candidate lists.
+#include "random_instance.h"
+#include "vap/algorithms.h"
+#include "vap/coverage.h"
+#include "vap/evaluator.h"
+#include "vap/thread_pool.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+using namespace seamless::vap;
+using seamless::testing::random_assignment;
+using seamless::testing::random_problem;
+
+namespace {
+
+// A grid over the 200 x 150 image of random_problem, its foreground a disc plus a bar, and triangles
+// joining random vertex triples (some repeated, some sharing vertices), like a real mesh's fans.
+std::shared_ptr<const CoverageModel> random_model(const std::vector<double>& corners, int m, int triangles, double scale,
+                                                  unsigned seed) {
+    CoverageTarget target;
+    target.scale = scale;
+    target.width = static_cast<int>(200 * scale);
+    target.height = static_cast<int>(150 * scale);
+    target.foreground.resize(static_cast<size_t>(target.width) * target.height);
+    for (int y = 0; y < target.height; ++y)
+        for (int x = 0; x < target.width; ++x) {
+            const double u = (x + 0.5) / scale, v = (y + 0.5) / scale;
+            const bool disc = (u - 90) * (u - 90) + (v - 70) * (v - 70) < 55 * 55;
+            const bool bar = u > 150 && u < 185 && v > 20 && v < 130;
+            target.foreground[static_cast<size_t>(y) * target.width + x] = disc || bar;
+        }
+    std::mt19937 rng(seed);
+    std::vector<uint32_t> indices;
+    for (int t = 0; t < triangles; ++t) {
+        const uint32_t a = rng() % m, b = (a + 1 + rng() % 3) % m, c = rng() % m;
+        indices.insert(indices.end(), {a, b, c});
+    }
+    return std::make_shared<const CoverageModel>(corners, m, indices, target);
+}
+
+TEST(Coverage, ChangeEqualsRasterisingFromScratch) {
+    const auto problem = random_problem(30, 12, 11);
+    const auto model = random_model(problem.corners, 30, 60, 1.5, 3);
+    Assignment a = random_assignment(30, 12, 5);
+    Coverage coverage(*model, a);
+    std::mt19937 rng(9);
+    for (int k = 0; k < 3000; ++k) {
+        const int i = static_cast<int>(rng() % 30), q = static_cast<int>(rng() % 12);
+        Assignment moved = a;
+        moved[i] = q;
+        const double expected = Coverage::evaluate(*model, moved);
+        ASSERT_NEAR(coverage.f3_after(coverage.change(a, i, q)), expected, 1e-12) << "move " << k;
+        if (rng() % 3 == 0) {
+            coverage.apply(a, i, q);
+            a = moved;
+            ASSERT_NEAR(coverage.f3(), expected, 1e-12) << "after move " << k;
+        }
+    }
+}
+
+TEST(Coverage, SimpleShapesGiveTheirIoU) {
+    // Two corners' square: the foreground is the left half of a 10 x 10 grid; the flat state a square
+    // over the whole grid covers it all (IoU 1/2), over the left half exactly (IoU 1).
+    CoverageTarget target{10, 10, 1.0, std::vector<uint8_t>(100, 0)};
+    for (int y = 0; y < 10; ++y)
+        for (int x = 0; x < 5; ++x) target.foreground[y * 10 + x] = 1;
+    const std::vector<double> corners{-0.5, -0.5, 9.5, -0.5, 9.5, 9.5, -0.5, 9.5, 4.5, -0.5, 4.5, 9.5};
+    const CoverageModel model(corners, 4, {0, 1, 2, 0, 2, 3}, target);
+    EXPECT_NEAR(Coverage(model, {0, 1, 2, 3}).iou(), 0.5, 1e-12);
+    EXPECT_NEAR(Coverage(model, {0, 4, 5, 3}).iou(), 1.0, 1e-12);
+    EXPECT_NEAR(Coverage(model, {0, 0, 0, 0}).iou(), 0.0, 1e-12);  // collapsed: covers nothing
+}
+
+struct Case {
+    int m, n, candidates, threads;
+    EvaluatorKind kind;
+};
+
+class FidelityMatchesFull : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FidelityMatchesFull, AfterThousandsOfRandomMoves) {
+    const Case c = GetParam();
+    const auto problem = random_problem(c.m, c.n, 400u + c.m + c.n);
+    InstanceOptions options;
+    options.w3 = 0.7;
+    options.candidates = c.candidates;
+    const Instance instance(problem.corners, problem.positions, options, random_model(problem.corners, c.m, 2 * c.m, 1.0, 7));
+    ThreadPool pool(c.threads);
+    Assignment current = greedy_assignment(instance);
+    auto evaluator = make_evaluator(c.kind, instance, current, &pool);
+    std::mt19937 rng(17u + c.m);
+    const int k = instance.candidate_count();
+    double F = evaluate(instance, current).searched;
+    for (int step = 0; step < 2000; ++step) {
+        const int i = static_cast<int>(rng() % c.m);
+        const int q = instance.candidates(i)[rng() % k];
+        if (q == current[i]) continue;
+        Assignment proposed = current;
+        proposed[i] = q;
+        const double F_proposed = evaluate(instance, proposed).searched;
+        ASSERT_NEAR(evaluator->delta(i, q), F_proposed - F, 1e-9) << "move " << step;
+        if (rng() % 2) {
+            evaluator->apply(i, q);
+            current = proposed;
+            F = F_proposed;
+            ASSERT_NEAR(evaluator->objective(), F, 1e-9) << "after move " << step;
+        }
+        if (step % 200 == 0) {  // the best-move scan (with its cache) against a scan of delta()
+            const Move best = evaluator->best_move();
+            Move expected;
+            for (int v = 0; v < c.m; ++v)
+                for (int s = 0; s < k; ++s) {
+                    const int corner = instance.candidates(v)[s];
+                    if (corner == current[v]) continue;
+                    Assignment a = current;
+                    a[v] = corner;
+                    const double d = evaluate(instance, a).searched - F;
+                    if (d < expected.delta - 1e-12) expected = {v, corner, d};
+                }
+            ASSERT_NEAR(best.delta, expected.delta, 1e-9) << "scan at move " << step;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, FidelityMatchesFull,
+                         ::testing::Values(Case{30, 12, 0, 1, EvaluatorKind::Direct}, Case{30, 12, 0, 1, EvaluatorKind::GainTable},
+                                           Case{30, 12, 5, 2, EvaluatorKind::GainTable},
+                                           Case{60, 40, 8, 1, EvaluatorKind::Direct},
+                                           Case{60, 40, 8, 2, EvaluatorKind::GainTable},
+                                           Case{20, 9, 0, 1, EvaluatorKind::Full}));
+
+TEST(Fidelity, W3ZeroIsTheThesisObjective) {
+    const auto problem = random_problem(25, 10, 3);
+    InstanceOptions options;
+    const Instance thesis(problem.corners, problem.positions, options);
+    const Instance with_model(problem.corners, problem.positions, options, random_model(problem.corners, 25, 50, 1.0, 2));
+    const Assignment a = random_assignment(25, 10, 4);
+    const ObjectiveValue x = evaluate(thesis, a), y = evaluate(with_model, a);
+    EXPECT_EQ(x.f, y.f);
+    EXPECT_EQ(y.searched, y.f);  // w3 = 0: F is f, though f3 is measured
+    EXPECT_GT(y.f3, 0.0);
+    SearchContext context;
+    EXPECT_EQ(local_search_best(thesis, greedy_assignment(thesis), context).assignment,
+              local_search_best(with_model, greedy_assignment(with_model), context).assignment);
+}
+
+}  // namespace
