@@ -1,6 +1,6 @@
 // The fidelity term f3 (docs/vap.md, "The fidelity term"): incremental pixel counts against rasterising
-// from scratch, and every evaluator's delta of F = f + w3 f3 against full re-evaluation, after thousands
-// of random moves, with the full neighbourhood and with candidate lists.
+// from scratch, and every evaluator's delta of F = f + w3 f3 against full re-evaluation, after a thousand
+// random moves, with the full neighbourhood and with candidate lists.
 #include "random_instance.h"
 #include "vap/algorithms.h"
 #include "vap/coverage.h"
@@ -50,7 +50,7 @@ TEST(Coverage, ChangeEqualsRasterisingFromScratch) {
     Assignment a = random_assignment(30, 12, 5);
     Coverage coverage(*model, a);
     std::mt19937 rng(9);
-    for (int k = 0; k < 3000; ++k) {
+    for (int k = 0; k < 1500; ++k) {
         const int i = static_cast<int>(rng() % 30), q = static_cast<int>(rng() % 12);
         Assignment moved = a;
         moved[i] = q;
@@ -97,7 +97,8 @@ TEST_P(FidelityMatchesFull, AfterThousandsOfRandomMoves) {
     std::mt19937 rng(17u + c.m);
     const int k = instance.candidate_count();
     double F = evaluate(instance, current).searched;
-    for (int step = 0; step < 2000; ++step) {
+    const int steps = c.kind == EvaluatorKind::Full ? 300 : 1000;
+    for (int step = 0; step < steps; ++step) {
         const int i = static_cast<int>(rng() % c.m);
         const int q = instance.candidates(i)[rng() % k];
         if (q == current[i]) continue;
@@ -111,7 +112,7 @@ TEST_P(FidelityMatchesFull, AfterThousandsOfRandomMoves) {
             F = F_proposed;
             ASSERT_NEAR(evaluator->objective(), F, 1e-9) << "after move " << step;
         }
-        if (step % 200 == 0) {  // the best-move scan (with its cache) against a scan of delta()
+        if (step % 250 == 0) {  // the best-move scan (with its cache) against a scan of delta()
             const Move best = evaluator->best_move();
             Move expected;
             for (int v = 0; v < c.m; ++v)

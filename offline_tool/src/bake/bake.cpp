@@ -13,6 +13,9 @@
 #include "seamless_platform/preview.h"
 #include "vap/thread_pool.h"
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -75,7 +78,8 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
 
 // Renders the contact sheet of the encoded transition through the runtime and the headless platform,
 // exactly as a device would play it, into a temporary next to the preview path.
-std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam) {
+std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam,
+                                           const std::string& label) {
     seam_asset* asset = nullptr;
     seam_diagnostic diagnostic;
     if (seam_asset_load_memory(seam.data(), seam.size(), nullptr, &asset, &diagnostic) != SEAM_OK)
@@ -88,7 +92,18 @@ std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std
     const bool ok = platform::render_contact_sheet(asset, file->temporary_path(), sheet, &error);
     seam_asset_free(asset);
     if (!ok) throw OutputError(options.preview_path, "cannot render the preview: " + error);
-    return file;
+    // A strip under the frames names the result and its figures.
+    const cv::Mat rendered = cv::imread(file->temporary_path(), cv::IMREAD_UNCHANGED);
+    if (rendered.empty()) throw OutputError(options.preview_path, "cannot read back the rendered preview");
+    const double font_scale = 0.4;
+    const int strip = 18;
+    cv::Mat labelled(rendered.rows + strip, rendered.cols, rendered.type(), cv::Scalar::all(255));
+    rendered.copyTo(labelled(cv::Rect(0, 0, rendered.cols, rendered.rows)));
+    cv::putText(labelled, label, cv::Point(4, rendered.rows + strip - 5), cv::FONT_HERSHEY_SIMPLEX, font_scale,
+                cv::Scalar(0, 0, 0, 255), 1, cv::LINE_AA);
+    std::vector<uint8_t> png;
+    if (!cv::imencode(".png", labelled, png)) throw OutputError(options.preview_path, "cannot encode the labelled preview");
+    return std::make_unique<AtomicFile>(options.preview_path, png);
 }
 
 // What a user should know before trusting the output: results that look worse than greedy's.
@@ -212,7 +227,12 @@ BakeOutcome bake(const BakeOptions& given) {
         report_file = std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end()));
     }
     std::unique_ptr<AtomicFile> preview_file;
-    if (!options.preview_path.empty()) preview_file = render_preview(options, seam);
+    if (!options.preview_path.empty()) {
+        char label[160];
+        std::snprintf(label, sizeof label, "%s   f = %.5f   IoU %.4f   PSNR %.1f dB   (t = 0 .. 1)", best.algorithm.c_str(),
+                      best.value.f, outcome.fidelity[outcome.best].iou, outcome.fidelity[outcome.best].psnr);
+        preview_file = render_preview(options, seam, label);
+    }
     seam_file.commit();
     if (report_file) report_file->commit();
     if (preview_file) preview_file->commit();

@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     app.add_option("--coverage-size", options.coverage_size, "longest side of the grid f3 and IoU are measured on")
         ->check(CLI::Range(16, 4096));
     app.add_option("--candidates", options.instance.candidates,
-                   "corners each vertex may move to, nearest first (0: all up to 256 corners, else 32)")
+                   "corners each vertex may move to, nearest first (0: 16 when --w3 > 0; else all up to 256 corners, else 32)")
         ->check(CLI::Range(0, 65536));
     bool no_flip_y = false;
     app.add_flag("--no-flip-y", no_flip_y, "the thesis' literal eq. 4.2: (y - a.y) instead of (d.y - y)");

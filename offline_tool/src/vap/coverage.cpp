@@ -55,6 +55,39 @@ Coverage::Coverage(const CoverageModel& model, const Assignment& assignment)
     empty_fg_.resize(static_cast<size_t>(model.width() + 1) * model.height());
     empty_bg_.resize(empty_fg_.size());
     update_empty_prefix(0, model.height() - 1);
+    empty_fg_sat_.assign(static_cast<size_t>(model.width() + 1) * (model.height() + 1), 0);
+    covered_bg_sat_.assign(empty_fg_sat_.size(), 0);
+    update_tables(0);
+}
+
+void Coverage::update_tables(int row0) {
+    const int width = model_.width();
+    for (int row = row0; row < model_.height(); ++row) {
+        const size_t base = static_cast<size_t>(row) * width;
+        const int32_t* fg_above = &empty_fg_sat_[static_cast<size_t>(row) * (width + 1)];
+        const int32_t* bg_above = &covered_bg_sat_[static_cast<size_t>(row) * (width + 1)];
+        int32_t* fg = &empty_fg_sat_[static_cast<size_t>(row + 1) * (width + 1)];
+        int32_t* bg = &covered_bg_sat_[static_cast<size_t>(row + 1) * (width + 1)];
+        int32_t fg_row = 0, bg_row = 0;
+        for (int col = 0; col < width; ++col) {
+            const bool covered = counts_[base + col] > 0, f = model_.foreground(base + col);
+            fg_row += !covered && f;
+            bg_row += covered && !f;
+            fg[col + 1] = fg_above[col + 1] + fg_row;
+            bg[col + 1] = bg_above[col + 1] + bg_row;
+        }
+    }
+}
+
+int64_t Coverage::in_box(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1) const {
+    // The pixels whose centres (c + 0.5) may lie in [x0, x1]: as row_span rounds.
+    const int c0 = std::max(0, static_cast<int>(std::ceil(x0 - 0.5)));
+    const int c1 = std::min(model_.width() - 1, static_cast<int>(std::floor(x1 - 0.5)));
+    const int r0 = std::max(0, static_cast<int>(std::ceil(y0 - 0.5)));
+    const int r1 = std::min(model_.height() - 1, static_cast<int>(std::floor(y1 - 0.5)));
+    if (c0 > c1 || r0 > r1) return 0;
+    const size_t w = static_cast<size_t>(model_.width()) + 1;
+    return int64_t(sat[(r1 + 1) * w + c1 + 1]) - sat[r0 * w + c1 + 1] - sat[(r1 + 1) * w + c0] + sat[r0 * w + c0];
 }
 
 double Coverage::f3_after(CoverageChange change) const {
@@ -127,7 +160,15 @@ void grow(Coverage::Box* box, int col0, int col1, int row) {
 
 }  // namespace
 
-void Coverage::raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Box* flips) {
+// The level of a pixel's change: 0 when its count went from or to 0, else 1 + floor(log2 of the lower of
+// the two counts), at most Coverage::kLevels - 1.
+inline int change_level(uint32_t lower) {
+    if (lower == 0) return 0;
+    const int level = 32 - __builtin_clz(lower);
+    return level < Coverage::kLevels ? level : Coverage::kLevels - 1;
+}
+
+void Coverage::raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Changed* changed) {
     const GridTriangle g = grid_triangle(model_, assignment, t, moved, corner);
     const int width = model_.width();
     for (int row = g.row0; row <= g.row1; ++row) {
@@ -136,35 +177,54 @@ void Coverage::raster(const Assignment& assignment, int t, int moved, int corner
         grow(box, col0, col1, row);
         const size_t base = static_cast<size_t>(row) * width;
         uint32_t* count = &counts_[base];
-        int flip0 = width, flip1 = -1;
-        if (sign > 0) {
-            for (int col = col0; col <= col1; ++col)
-                if (count[col]++ == 0) {
-                    if (model_.foreground(base + col))
-                        ++totals_.intersection;
-                    else
-                        ++totals_.background;
-                    flip0 = std::min(flip0, col), flip1 = col;
-                }
-        } else {
-            for (int col = col0; col <= col1; ++col) {
+        int first[kLevels], last[kLevels];  // per level, the span of this row's changes
+        for (int l = 0; l < kLevels; ++l) first[l] = width, last[l] = -1;
+        for (int col = col0; col <= col1; ++col) {
+            uint32_t lower;
+            if (sign > 0) {
+                lower = count[col]++;
+            } else {
                 assert(count[col] > 0);
-                if (--count[col] == 0) {
-                    if (model_.foreground(base + col))
-                        --totals_.intersection;
-                    else
-                        --totals_.background;
-                    flip0 = std::min(flip0, col), flip1 = col;
-                }
+                lower = --count[col];
+            }
+            if (lower == 0) {
+                const int64_t step = sign > 0 ? 1 : -1;
+                if (model_.foreground(base + col))
+                    totals_.intersection += step;
+                else
+                    totals_.background += step;
+            }
+            if (changed) {
+                const int l = change_level(lower);
+                first[l] = std::min(first[l], col);
+                last[l] = col;
             }
         }
-        if (flips && flip0 <= flip1) grow(flips, flip0, flip1, row);
+        if (changed)
+            for (int l = 0; l < kLevels; ++l)
+                if (first[l] <= last[l]) grow(&changed->by_level[l], first[l], last[l], row);
     }
 }
 
-void Coverage::raster_fan(const Assignment& assignment, int vertex, int corner, int sign, Box* box, Box* flips) {
+void Coverage::raster_fan(const Assignment& assignment, int vertex, int corner, int sign, Box* box, Changed* changed) {
     for (const int32_t* t = model_.incident_begin(vertex); t != model_.incident_end(vertex); ++t)
-        raster(assignment, *t, vertex, corner, sign, box, flips);
+        raster(assignment, *t, vertex, corner, sign, box, changed);
+}
+
+Coverage::Box Coverage::Changed::up_to(uint32_t count) const {
+    Box box;
+    const int top = change_level(count);
+    for (int l = 0; l <= top; ++l) {
+        const Box& b = by_level[l];
+        if (b.x0 > b.x1) continue;
+        if (box.x0 > box.x1) {
+            box = b;
+        } else {
+            box.x0 = std::min(box.x0, b.x0), box.x1 = std::max(box.x1, b.x1);
+            box.y0 = std::min(box.y0, b.y0), box.y1 = std::max(box.y1, b.y1);
+        }
+    }
+    return box;
 }
 
 void Coverage::update_empty_prefix(int row0, int row1) {
@@ -280,9 +340,14 @@ CoverageChange Coverage::change(const Assignment& assignment, int vertex, int co
 
 Coverage::Changed Coverage::apply(const Assignment& assignment, int vertex, int corner) {
     Changed changed;
-    raster_fan(assignment, vertex, assignment[vertex], -1, &changed.counts, &changed.covered);
-    raster_fan(assignment, vertex, corner, +1, &changed.counts, &changed.covered);
-    if (changed.covered.x0 <= changed.covered.x1) update_empty_prefix(changed.covered.y0, changed.covered.y1);
+    Box box;
+    raster_fan(assignment, vertex, assignment[vertex], -1, &box, &changed);
+    raster_fan(assignment, vertex, corner, +1, &box, &changed);
+    const Box& covered = changed.by_level[0];
+    if (covered.x0 <= covered.x1) {
+        update_empty_prefix(covered.y0, covered.y1);
+        update_tables(covered.y0);
+    }
     ++version_;
     return changed;
 }

@@ -88,13 +88,24 @@ public:
     CoverageChange change(const Assignment& assignment, int vertex, int corner) {
         return change(assignment, vertex, corner, pricer_);
     }
+    // Where an accepted move changed the counts, by level: level 0 holds the pixels that became covered
+    // or uncovered, level l > 0 those whose lower count (before or after) lies in [2^(l-1), 2^l)
+    // (the last level: all above). A pixel whose counts stayed above c cannot change which pixels
+    // a fan of at most c triangles covers alone.
+    static constexpr int kLevels = 8;
     struct Changed {
-        Box counts;   // the pixels whose cover count changed
-        Box covered;  // the pixels that became covered or uncovered (within `counts`)
+        Box by_level[kLevels];
+        Box up_to(uint32_t count) const;  // the union of the levels of counts up to `count`
     };
     // Moves `vertex` to `corner`; `assignment` is the state before the move.
     Changed apply(const Assignment& assignment, int vertex, int corner);
     const std::vector<uint32_t>& counts() const { return counts_; }
+    // Pixels whose centres may lie in the box [x0, x1] x [y0, y1] (grid coordinates) that are empty and
+    // foreground, or covered and background: summed-area tables, O(1).
+    int64_t empty_foreground_in(double x0, double x1, double y0, double y1) const { return in_box(empty_fg_sat_, x0, x1, y0, y1); }
+    int64_t covered_background_in(double x0, double x1, double y0, double y1) const {
+        return in_box(covered_bg_sat_, x0, x1, y0, y1);
+    }
     const CoverageModel& model() const { return model_; }
 
     // f3 of `assignment` rasterised from scratch: the oracle.
@@ -103,12 +114,14 @@ public:
 private:
     // Adds `sign` (+1 or -1) to every pixel centre inside triangle t with vertex `moved` at `corner`
     // (moved = -1: as assigned), updating the pixel counts; `box` grows to the rows and spans touched.
-    // `flips` (optional) grows to the pixels whose count went from or to 0.
-    void raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Box* flips);
-    void raster_fan(const Assignment& assignment, int vertex, int corner, int sign, Box* box, Box* flips);
+    // `changed` (optional) grows by level (Changed) to the pixels whose count changed.
+    void raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Changed* changed);
+    void raster_fan(const Assignment& assignment, int vertex, int corner, int sign, Box* box, Changed* changed);
     // The old fan of `vertex` (its triangles as assigned): which of its pixels only it covers.
     void prepare_fan(const Assignment& assignment, int vertex, Pricer& pricer) const;
     void update_empty_prefix(int row0, int row1);
+    void update_tables(int row0);  // the summed-area tables from row0 down
+    int64_t in_box(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1) const;
 
     const CoverageModel& model_;
     std::vector<uint32_t> counts_;
@@ -118,6 +131,7 @@ private:
     // background), so that a span's gain is two subtractions; the pricer holds, for the vertex being
     // priced, prefix counts over its fan's box of the pixels only its fan covers (what a move may uncover).
     std::vector<int32_t> empty_fg_, empty_bg_;  // (width + 1) per row
+    std::vector<int32_t> empty_fg_sat_, covered_bg_sat_;  // (width + 1) x (height + 1)
     uint64_t version_ = 0;                      // bumped by apply(): invalidates the pricers' fans
     Pricer pricer_;
 };

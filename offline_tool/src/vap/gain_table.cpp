@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 namespace seamless::vap {
 namespace {
@@ -92,18 +93,21 @@ public:
         if (fidelity_on()) invalidate_after_move(vertex);
     }
 
-    Move best_move(const std::function<bool()>* stop) override {
+    Move best_move(const std::function<bool()>*) override {  // O(m k): no need to stop mid-scan
         const int m = instance_.vertex_count();
         const double current_snap = snap_part();
         const double pair_weight = instance_.pair_weight(), snap_weight = instance_.snap_weight();
-        const double w3 = instance_.w3();
-        if (fidelity_on() && !refresh_cache(stop)) return Move{};
-        const double current_f3 = fidelity_on() ? coverage_->f3() : 0.0;
+        const bool fidelity = fidelity_on();
+        const double w3 = instance_.w3(), current_f3 = fidelity ? coverage_->f3() : 0.0;
         const int part_count = pool_ ? pool_->size() : 1;
-        parts_.assign(part_count, Move{});
+        parts_.assign(part_count, Ranked{});
+        pending_.resize(part_count);
         // Bit for bit the arithmetic of delta(), with what depends only on the row hoisted out of the loop.
+        // With f3, an entry whose cached pixel change is stale gets a lower bound instead (pending).
         const auto scan = [&](size_t begin, size_t end, int part) {
-            Move best;
+            Ranked best;
+            std::vector<Ranked>& pending = pending_[part];
+            pending.clear();
             for (size_t i = begin; i < end; ++i) {
                 const int p = assignment_[i];
                 const double* row = &table_[i * k_];
@@ -112,14 +116,26 @@ public:
                 const double radius_left = radius_without(p);
                 const double snap_rest = snap_sum_ - instance_.snap_distance(static_cast<int>(i), p);
                 const double pair_here = full_ ? row[p] : own_[i];
+                FanBounds bounds;
+                if (fidelity) bounds = fan_bounds(static_cast<int>(i));
                 for (int s = 0; s < k_; ++s) {
                     const int q = cand[s];
                     if (q == p) continue;
                     const double r = std::max(radius_left, instance_.corner_radius(q));
                     const double snap_part = r > 0 ? snap_weight * ((snap_rest + snap[s]) / r) : 0.0;
-                    double d = pair_weight * (row[s] - pair_here) + snap_part - current_snap;
-                    if (w3 > 0) d += w3 * (coverage_->f3_after(cache_[i * k_ + s]) - current_f3);
-                    if (d < best.delta) best = {static_cast<int>(i), q, d};
+                    const double d = pair_weight * (row[s] - pair_here) + snap_part - current_snap;
+                    const Ranked entry{d, static_cast<int>(i), s, d};
+                    if (!fidelity) {
+                        if (entry.before(best)) best = entry;
+                        continue;
+                    }
+                    const size_t e = i * k_ + s;
+                    if (cache_valid_[e]) {
+                        const Ranked exact{d + w3 * (coverage_->f3_after(cache_[e]) - current_f3), entry.vertex, s, d};
+                        if (exact.before(best)) best = exact;
+                    } else {
+                        pending.push_back({d + w3 * (f3_lower_bound(bounds, q) - current_f3), entry.vertex, s, d});
+                    }
                 }
             }
             parts_[part] = best;
@@ -129,11 +145,25 @@ public:
         else
             scan(0, static_cast<size_t>(m), 0);
         moves_evaluated_ += static_cast<uint64_t>(m) * (k_ - 1);
-        // Parts cover increasing vertex ranges, so a strict < keeps the lowest index on ties.
-        Move best;
-        for (const Move& part : parts_)
-            if (part.delta < best.delta) best = part;
-        return best;
+        Ranked best;
+        for (const Ranked& part : parts_)
+            if (part.before(best)) best = part;
+        if (fidelity) {
+            // Price exactly the stale entries whose bound could beat the best, in scan order (one vertex's
+            // candidates share the preparation of its old fan); the best only falls as they are priced.
+            for (const std::vector<Ranked>& pending : pending_)
+                for (const Ranked& bound : pending) {
+                    if (bound.delta > best.delta) continue;
+                    const size_t e = static_cast<size_t>(bound.vertex) * k_ + bound.slot;
+                    cache_[e] = coverage_->change(assignment_, bound.vertex, instance_.candidates(bound.vertex)[bound.slot]);
+                    cache_valid_[e] = 1;
+                    const Ranked exact{bound.thesis + w3 * (coverage_->f3_after(cache_[e]) - current_f3), bound.vertex,
+                                       bound.slot, bound.thesis};
+                    if (exact.before(best)) best = exact;
+                }
+        }
+        if (best.vertex < 0) return Move{};
+        return {best.vertex, instance_.candidates(best.vertex)[best.slot], best.delta};
     }
 
 private:
@@ -153,45 +183,59 @@ private:
         return sum;
     }
 
-    // Recomputes the invalid cached pixel changes, vertices split over the threads. False when `stop`
-    // said so (asked between vertices, on the calling thread's part).
-    bool refresh_cache(const std::function<bool()>* stop) {
-        const int m = instance_.vertex_count();
-        const int parts = pool_ ? pool_->size() : 1;
-        if (static_cast<int>(pricers_.size()) < parts) pricers_.resize(parts);
-        std::atomic<bool> stopped{false};
-        const auto refresh = [&](size_t begin, size_t end, int part) {
-            Coverage::Pricer& pricer = pricers_[part];
-            for (size_t i = begin; i < end && !stopped.load(std::memory_order_relaxed); ++i) {
-                if (part == 0 && stop && (*stop)()) stopped = true;
-                const int32_t* cand = instance_.candidates(static_cast<int>(i));
-                for (int s = 0; s < k_; ++s) {
-                    const size_t e = i * k_ + s;
-                    if (cache_valid_[e]) continue;
-                    cache_[e] = cand[s] == assignment_[i] ? CoverageChange{}
-                                                          : coverage_->change(assignment_, static_cast<int>(i), cand[s], pricer);
-                    cache_valid_[e] = 1;
-                }
-            }
-        };
-        if (pool_ && parts > 1)
-            pool_->parallel_for(static_cast<size_t>(m), refresh, 64);
-        else
-            refresh(0, static_cast<size_t>(m), 0);
-        return !stopped;
+    // A move's delta (or a bound on it), ordered as the scan's ties go: lowest vertex, then slot.
+    struct Ranked {
+        double delta = std::numeric_limits<double>::infinity();
+        int vertex = -1, slot = -1;
+        double thesis = 0;  // the move's change of f, without f3's part
+        bool before(const Ranked& o) const {
+            if (delta != o.delta) return delta < o.delta;
+            return vertex != o.vertex ? (o.vertex < 0 || (vertex >= 0 && vertex < o.vertex)) : slot < o.slot;
+        }
+    };
+
+    // What bounds a move of vertex i whatever its corner: its neighbours' box and its old fan's box.
+    struct FanBounds {
+        double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;  // the neighbours' corners
+        int64_t covered_background = 0;  // covered background pixels in the old fan's box: the most it can uncover
+    };
+    FanBounds fan_bounds(int i) const {
+        const CoverageModel& model = *instance_.coverage();
+        FanBounds b;
+        for (const int32_t* j = model.neighbours_begin(i); j != model.neighbours_end(i); ++j) {
+            const int c = assignment_[*j];
+            b.x0 = std::min(b.x0, model.corner_gx(c)), b.x1 = std::max(b.x1, model.corner_gx(c));
+            b.y0 = std::min(b.y0, model.corner_gy(c)), b.y1 = std::max(b.y1, model.corner_gy(c));
+        }
+        const int p = assignment_[i];
+        b.covered_background = coverage_->covered_background_in(
+            std::min(b.x0, model.corner_gx(p)), std::max(b.x1, model.corner_gx(p)), std::min(b.y0, model.corner_gy(p)),
+            std::max(b.y1, model.corner_gy(p)));
+        return b;
+    }
+    // f3 after the move can be no lower than with every empty foreground pixel of the new fan's box
+    // covered and every covered background pixel of the old fan's box uncovered.
+    double f3_lower_bound(const FanBounds& b, int corner) const {
+        const CoverageModel& model = *instance_.coverage();
+        const double cx = model.corner_gx(corner), cy = model.corner_gy(corner);
+        const int64_t gain = coverage_->empty_foreground_in(std::min(b.x0, cx), std::max(b.x1, cx), std::min(b.y0, cy),
+                                                            std::max(b.y1, cy));
+        return coverage_->f3_after({gain, -b.covered_background});
     }
 
     // After `moved` moved: its own and its neighbours' rows change shape. Otherwise an entry (i, c) reads
-    // the counts in i's old fan (which pixels only it covers) and which pixels are empty in its new fan:
-    // a row goes when its old fan's box meets the changed counts, an entry when its new fan's box meets
-    // the pixels that became covered or uncovered.
+    // the counts in i's old fan (which pixels only it covers: a count equal to its own, at most its fan's
+    // size) and which pixels are empty in its new fan: a row goes when its old fan's box meets counts
+    // changed at or below its fan's size, an entry when its new fan's box meets the pixels that became
+    // covered or uncovered.
     void invalidate_after_move(int moved) {
         const CoverageModel& model = *instance_.coverage();
         const auto drop_row = [&](int i) { std::fill_n(&cache_valid_[static_cast<size_t>(i) * k_], k_, 0); };
         drop_row(moved);
         for (const int32_t* j = model.neighbours_begin(moved); j != model.neighbours_end(moved); ++j) drop_row(*j);
-        const Coverage::Box counts = last_change_.counts, covered = last_change_.covered;
-        if (counts.x0 > counts.x1) return;
+        const Coverage::Box covered = last_change_.by_level[0];
+        const Coverage::Box all = last_change_.up_to(~0u);
+        if (all.x0 > all.x1) return;
         const auto meets = [](double x0, double x1, double y0, double y1, const Coverage::Box& box) {
             return box.x0 <= box.x1 && std::floor(x0) <= box.x1 && std::ceil(x1) >= box.x0 && std::floor(y0) <= box.y1 &&
                    std::ceil(y1) >= box.y0;
@@ -208,7 +252,8 @@ private:
                 y1 = std::max(y1, model.corner_gy(c));
             }
             const double px = model.corner_gx(assignment_[i]), py = model.corner_gy(assignment_[i]);
-            if (meets(std::min(x0, px), std::max(x1, px), std::min(y0, py), std::max(y1, py), counts)) {
+            const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
+            if (meets(std::min(x0, px), std::max(x1, px), std::min(y0, py), std::max(y1, py), last_change_.up_to(fan_size))) {
                 drop_row(i);
                 continue;
             }
@@ -242,8 +287,8 @@ private:
     std::vector<double> own_;    // D[i][A_i] with candidate lists
     std::vector<CoverageChange> cache_;  // m x k: f3's pixel changes of each move, when w3 > 0
     std::vector<uint8_t> cache_valid_;
-    std::vector<Move> parts_;
-    std::vector<Coverage::Pricer> pricers_;  // one per thread for refresh_cache
+    std::vector<Ranked> parts_;
+    std::vector<std::vector<Ranked>> pending_;  // per part: stale entries and their bounds, in scan order
     std::vector<double> scratch_new_, scratch_old_;
 };
 

@@ -98,7 +98,11 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
 
     // The neighbourhood: every corner, or each vertex's k nearest by |v_i - g(c)| (the flat-plane
     // distance plus a constant depth), ties to the lowest index, so the greedy corner is always first.
-    k_ = options.candidates > 0 ? options.candidates : n_ <= kFullNeighbourhoodCorners ? n_ : kDefaultCandidates;
+    const bool fidelity_searched = coverage_ && options.w3 > 0;
+    k_ = options.candidates > 0           ? options.candidates
+         : fidelity_searched              ? kFidelityCandidates
+         : n_ <= kFullNeighbourhoodCorners ? n_
+                                           : kDefaultCandidates;
     k_ = std::min(std::max(k_, 2), n_);
     if (full_neighbourhood()) {
         all_corners_.resize(n_);

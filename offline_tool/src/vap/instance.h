@@ -24,10 +24,12 @@ struct Vec3;
 // A mesh point (x, y, z) in view coordinates: (screen-right, screen-up, depth).
 Vec3 view_coordinates(UpAxis up, double x, double y, double z);
 
-// Up to this many corners every vertex may move to every corner (the thesis' neighbourhood, eq. 4.5);
-// above it, to its kDefaultCandidates nearest corners (docs/vap.md, "Candidate lists").
+// The default neighbourhood (docs/vap.md, "Candidate lists"): when f3 is searched (w3 > 0 with a coverage
+// model), each vertex's kFidelityCandidates nearest corners; otherwise every corner (the thesis' N(A),
+// eq. 4.5) up to kFullNeighbourhoodCorners corners, and the kDefaultCandidates nearest above.
 constexpr int kFullNeighbourhoodCorners = 256;
 constexpr int kDefaultCandidates = 32;
+constexpr int kFidelityCandidates = 16;
 
 struct Vec3 {
     double x = 0, y = 0, z = 0;
@@ -38,7 +40,7 @@ struct InstanceOptions {
     bool flip_y = true;   // eq. 4.2 with (d.y - y); false: the thesis' literal (y - a.y)
     UpAxis up = UpAxis::Z;
     double w3 = 0;        // weight of the fidelity term f3 (docs/vap.md); needs a coverage model
-    int candidates = 0;   // K, corners each vertex may move to; 0: automatic (above); >= n: all
+    int candidates = 0;   // k, corners each vertex may move to; 0: the default (above); >= n: all
 };
 
 // Thrown when vap.md calls the problem degenerate: Dc = 0 (fewer than two distinct corners) or Dv = 0.
