@@ -1,5 +1,11 @@
 cmake_minimum_required(VERSION 3.20)
-project(seamless VERSION 0.1.0 LANGUAGES C CXX)
+# The version has one home, seamless.h (SEAM_VERSION_*); the SONAME carries its major number.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/runtime/include/seamless/seamless.h" seamless_version_lines
+     REGEX "^#define SEAM_VERSION_(MAJOR|MINOR|PATCH) [0-9]+$")
+foreach(part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*SEAM_VERSION_${part} ([0-9]+).*" "\\1" seamless_version_${part} "${seamless_version_lines}")
+endforeach()
+project(seamless VERSION ${seamless_version_MAJOR}.${seamless_version_MINOR}.${seamless_version_PATCH} LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -27,19 +33,26 @@ if(SEAMLESS_SANITIZE)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 
 add_subdirectory(runtime)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/platform/CMakeLists.txt")
+# platform/ (headless EGL) and the programs on it, where the target has EGL (cross builds may not).
+find_path(SEAMLESS_EGL_INCLUDE_DIR EGL/egl.h)
+find_library(SEAMLESS_EGL_LIBRARY EGL)
+set(seamless_have_egl OFF)
+if(SEAMLESS_EGL_INCLUDE_DIR AND SEAMLESS_EGL_LIBRARY AND SEAMLESS_GLESV2_LIBRARY)
+  set(seamless_have_egl ON)
+endif()
+option(SEAMLESS_BUILD_PLATFORM "Build platform/ (headless EGL), seamless-play and the render tests" ${seamless_have_egl})
+if(SEAMLESS_BUILD_PLATFORM)
   add_subdirectory(platform)
 endif()
-if(SEAMLESS_BUILD_OFFLINE_TOOL)
-  add_subdirectory(offline_tool)
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt")
-  add_subdirectory(examples)
-endif()
-# The tests make their fixtures with the offline tool (the .seam writer, OBJ loading, OpenCV images).
-if(SEAMLESS_BUILD_TESTS AND SEAMLESS_BUILD_OFFLINE_TOOL)
+add_subdirectory(examples)
+# The solver and the .seam writer always (standard library only); the baker with SEAMLESS_BUILD_OFFLINE_TOOL.
+add_subdirectory(offline_tool)
+include(cmake/SeamlessAddTransition.cmake)
+include(cmake/SeamlessInstall.cmake)
+if(SEAMLESS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -1,19 +1,14 @@
-# The offline tool: seamless-bake and the VAP solver. OpenCV, tinyobjloader, CLI11 and nlohmann-json
-# are used here and nowhere else.
-find_package(SeamlessOpenCV REQUIRED)
-find_package(tinyobjloader REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
+# The offline tool, in three layers:
+#   seamless_vap          the VAP solver (shared/spec/vap.md): standard library and threads only, no I/O
+#   seamless_seam_writer  the .seam encoder: standard library and the runtime's format header only
+#   seamless_bake_core    inputs (OBJ, image, corners), the bake pipeline and its report, on top of both;
+#                         OpenCV, tinyobjloader and nlohmann-json are used here and nowhere else
+# and seamless-bake (CLI11). The first two are built in every configuration (the tests use them); the rest
+# only with SEAMLESS_BUILD_OFFLINE_TOOL.
 find_package(Threads REQUIRED)
 
-# The solver and its I/O as a library, so that the tests and the CLI share it.
-add_library(seamless_bake_core STATIC
-  src/bake/bake.cpp
-  src/io/atomic_file.cpp
-  src/io/image_corners.cpp
-  src/io/obj_mesh.cpp
-  src/io/report.cpp
-  src/io/seam_writer.cpp
+add_library(seamless_vap STATIC
+  src/vap/algorithm_table.cpp
   src/vap/instance.cpp
   src/vap/objective.cpp
   src/vap/evaluator.cpp
@@ -25,13 +20,37 @@ add_library(seamless_bake_core STATIC
   src/vap/simulated_annealing.cpp
   src/vap/iterated_local_search.cpp
 )
+target_include_directories(seamless_vap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(seamless_vap PUBLIC Threads::Threads)
+
+add_library(seamless_seam_writer STATIC src/io/seam_writer.cpp)
+target_include_directories(seamless_seam_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(seamless_seam_writer PUBLIC seamless::runtime)
+
+if(NOT SEAMLESS_BUILD_OFFLINE_TOOL)
+  return()
+endif()
+
+find_package(SeamlessOpenCV REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(seamless_bake_core STATIC
+  src/bake/bake.cpp
+  src/bake/report.cpp
+  src/io/atomic_file.cpp
+  src/io/image_corners.cpp
+  src/io/obj_mesh.cpp
+)
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seamless_bake_core PUBLIC seamless::runtime seamless::platform SeamlessOpenCV::OpenCV
-  tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_writer seamless::runtime seamless::platform
+  SeamlessOpenCV::OpenCV tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
 
 add_executable(seamless-bake src/cli/bake_main.cpp)
 target_link_libraries(seamless-bake PRIVATE seamless_bake_core CLI11::CLI11)
+add_executable(seamless::bake ALIAS seamless-bake)
 
 # Benchmarks (not run by ctest): scripts/bench runs it and docs/BENCHMARKS.md records its output.
 add_executable(seamless-vap-bench bench/vap_bench.cpp)

@@ -1,10 +1,13 @@
 # seamless::runtime: what ships on devices. Standard library, GLES, stb_image and GLM only.
 #
-# Two libraries, each static and shared:
+# Two libraries, each static and shared (the shared ones export the SEAM_API functions only, with a SONAME
+# of the major version: libseamless.so.0):
 #   seamless_runtime      (seamless::runtime,      libseamless)       reader, playback, CPU path, camera: GL-free
 #   seamless_runtime_gles (seamless::runtime_gles, libseamless_gles)  the GLES renderer; links libGLESv2 and the core
 set(SEAMLESS_RUNTIME_SOURCES
   src/seam_reader.cpp
+  src/crc32.cpp
+  src/version.cpp
   src/easing.cpp
   src/player.cpp
   src/stagger.cpp
@@ -18,17 +21,27 @@ set(SEAMLESS_RUNTIME_GLES_SOURCES
 
 find_path(SEAMLESS_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 find_path(SEAMLESS_GLES_INCLUDE_DIR GLES3/gl3.h REQUIRED)
-find_library(SEAMLESS_GLESV2_LIBRARY GLESv2 REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+  # A cross sysroot may have the Khronos headers but not the target's libGLESv2: the renderer is then built
+  # unlinked against it, and the application links libGLESv2 (its -lGLESv2 comes with the package).
+  find_library(SEAMLESS_GLESV2_LIBRARY GLESv2)
+else()
+  find_library(SEAMLESS_GLESV2_LIBRARY GLESv2 REQUIRED)
+endif()
 
 function(seamless_runtime_target name kind sources output)
   add_library(${name} ${kind} ${sources})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden C_VISIBILITY_PRESET hidden
                                            VISIBILITY_INLINES_HIDDEN ON OUTPUT_NAME ${output})
-  if(NOT "${kind}" STREQUAL "STATIC")
+  if("${kind}" STREQUAL "SHARED")
+    set_target_properties(${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
     target_link_libraries(${name} PRIVATE m)
+    # Every symbol a shared runtime needs from elsewhere is named at link time.
+    target_link_options(${name} PRIVATE LINKER:--no-undefined)
   endif()
 endfunction()
 
@@ -40,10 +53,17 @@ add_library(seamless::runtime_shared ALIAS seamless_runtime_shared)
 
 seamless_runtime_target(seamless_runtime_gles STATIC "${SEAMLESS_RUNTIME_GLES_SOURCES}" seamless_gles)
 seamless_runtime_target(seamless_runtime_gles_shared SHARED "${SEAMLESS_RUNTIME_GLES_SOURCES}" seamless_gles)
+if(SEAMLESS_GLESV2_LIBRARY)
+  set(seamless_glesv2 $<BUILD_INTERFACE:${SEAMLESS_GLESV2_LIBRARY}>)
+else()
+  set_target_properties(seamless_runtime_gles_shared PROPERTIES LINK_OPTIONS "")  # libGLESv2 comes with the app
+  set(seamless_glesv2 "")
+endif()
 foreach(t seamless_runtime_gles seamless_runtime_gles_shared)
   target_include_directories(${t} SYSTEM PRIVATE ${SEAMLESS_STB_INCLUDE_DIR})
-  target_include_directories(${t} SYSTEM PUBLIC ${SEAMLESS_GLES_INCLUDE_DIR})
-  target_link_libraries(${t} PUBLIC ${SEAMLESS_GLESV2_LIBRARY})
+  target_include_directories(${t} SYSTEM PUBLIC $<BUILD_INTERFACE:${SEAMLESS_GLES_INCLUDE_DIR}>)
+  # Installed: plain -lGLESv2, found where the consumer's toolchain finds it.
+  target_link_libraries(${t} PUBLIC ${seamless_glesv2} $<INSTALL_INTERFACE:GLESv2>)
 endforeach()
 target_link_libraries(seamless_runtime_gles PUBLIC seamless_runtime)
 target_link_libraries(seamless_runtime_gles_shared PUBLIC seamless_runtime_shared)

@@ -1,8 +1,30 @@
 # Every suite is a GoogleTest executable under ctest. Each subfolder proves one part against its spec.
-find_package(GTest REQUIRED)
+# The runtime's suites (format, runtime, fuzz replay) and the solver's need no offline dependency and run
+# in every configuration, cross builds included; bake/ and render/ need the offline tool.
+if(CMAKE_CROSSCOMPILING)
+  # GoogleTest built for the target from the sources Debian's libgtest-dev ships.
+  set(SEAMLESS_GTEST_SOURCE_DIR "/usr/src/googletest" CACHE PATH "GoogleTest sources for cross builds")
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${SEAMLESS_GTEST_SOURCE_DIR} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL SYSTEM)
+  add_library(GTest::gtest_main ALIAS gtest_main)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
-foreach(suite format solver bake runtime render fuzz)
+# Test support that needs only the standard library and the .seam writer.
+add_library(seamless_test_support STATIC support/prism_mesh.cpp)
+target_include_directories(seamless_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(seamless_test_support PUBLIC seamless_seam_writer seamless::runtime)
+
+# Prism cases with their images (OpenCV) for the suites that bake.
+if(TARGET seamless_bake_core)
+  add_library(seamless_test_prism_case STATIC support/prism_case.cpp)
+  target_link_libraries(seamless_test_prism_case PUBLIC seamless_test_support PRIVATE seamless_bake_core)  # OpenCV
+endif()
+
+foreach(suite format solver bake runtime render fuzz consumer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()

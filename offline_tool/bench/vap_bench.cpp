@@ -6,7 +6,7 @@
 //   seamless-vap-bench --write-cases DIR   (writes DIR/NAME.obj and DIR/NAME.corners.json for seamless-bake)
 #include "io/image_corners.h"
 #include "io/obj_mesh.h"
-#include "vap/algorithms.h"
+#include "vap/algorithm_table.h"
 #include "vap/thread_pool.h"
 
 #include <chrono>
@@ -122,18 +122,16 @@ int main(int argc, char** argv) {
     for (const Case& c : cases) {
         const vap::Instance instance(c.corners, c.positions, vap::InstanceOptions{});
         const vap::Assignment start = vap::greedy_assignment(instance);
-        for (const char* algorithm : {"ls-first", "ls-best", "sa", "ils"}) {
+        for (const vap::AlgorithmEntry& entry : vap::algorithm_table()) {
+            if (!entry.searches) continue;
+            const char* algorithm = entry.name;
             vap::SearchResult results[2];
             for (int full = 0; full < 2; ++full) {
                 vap::SearchContext context;
                 context.pool = &pool;
                 context.evaluator = full ? vap::EvaluatorKind::Full : vap::EvaluatorKind::GainTable;
                 context.limits.time_limit_seconds = full ? full_limit : limit;
-                const std::string a = algorithm;
-                results[full] = a == "ls-first" ? vap::local_search_first(instance, start, context)
-                              : a == "ls-best"  ? vap::local_search_best(instance, start, context)
-                              : a == "sa"       ? vap::simulated_annealing(instance, start, context, {})
-                                                : vap::iterated_local_search(instance, start, context, {});
+                results[full] = entry.run(instance, start, context, vap::AlgorithmOptions{});
             }
             const vap::SearchResult& r = results[0];
             const double fast = moves_per_second(r), slow = moves_per_second(results[1]);

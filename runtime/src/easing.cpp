@@ -47,16 +47,7 @@ float cubic_bezier(const float p[4], float x) {
     return bezier(y1, y2, s);
 }
 
-// Step response of a damped harmonic oscillator, corrected linearly so that it ends at exactly 1.
-float spring_raw(float zeta, float omega, float x) {
-    if (zeta >= 1.0f) return 1.0f - std::exp(-omega * x) * (1.0f + omega * x);
-    const float wd = omega * std::sqrt(1.0f - zeta * zeta);
-    return 1.0f - std::exp(-zeta * omega * x) * (std::cos(wd * x) + (zeta * omega / wd) * std::sin(wd * x));
-}
-
 }  // namespace
-
-float seam_runtime::spring_end_correction(float zeta, float omega) { return 1.0f - spring_raw(zeta, omega, 1.0f); }
 
 extern "C" {
 
@@ -103,7 +94,7 @@ float seam_ease(const seam_easing* easing, float x) {
         case SEAM_EASING_CUBIC_BEZIER: return cubic_bezier(easing->params, x);
         case SEAM_EASING_SPRING: {
             const float zeta = easing->params[0], omega = easing->params[1];
-            return spring_raw(zeta, omega, x) + seam_runtime::spring_end_correction(zeta, omega) * x;
+            return seam_runtime::spring_raw(zeta, omega, x) + seam_runtime::spring_end_correction(zeta, omega) * x;
         }
         default: return x;
     }

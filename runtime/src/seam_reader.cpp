@@ -5,6 +5,7 @@
 #include "seamless/seam_format.h"
 #include "diagnostic.h"
 #include "runtime_alloc.h"
+#include "validate.h"
 
 #include <cassert>
 #include <cerrno>
@@ -79,15 +80,8 @@ const uint32_t kKnownTags[kSectionKinds] = {SEAM_TAG_FLAT, SEAM_TAG_TRGT, SEAM_T
 
 // Checks that a float array (read through memcpy, so any alignment) is finite and, when asked, in [lo, hi].
 bool floats_ok(const uint8_t* p, uint64_t count, bool ranged, float lo, float hi, uint64_t* bad_index) {
-    for (uint64_t i = 0; i < count; ++i) {
-        float v;
-        memcpy(&v, p + i * 4, 4);
-        if (!std::isfinite(v) || (ranged && (v < lo || v > hi))) {
-            *bad_index = i;
-            return false;
-        }
-    }
-    return true;
+    *bad_index = ranged ? seam_runtime::first_bad_float<true>(p, count, lo, hi) : seam_runtime::first_bad_float<false>(p, count);
+    return *bad_index == count;
 }
 
 seam_result check_size(seam_diagnostic* d, const Section& s, uint64_t expected, const char* name) {
@@ -219,19 +213,13 @@ seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_dia
     if (has_image && sections[kImage].size == 0) return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: empty");
 
     const uint8_t* tris = sections[kTriangles].data;
-    for (uint64_t i = 0; i < t64 * 3; ++i) {
-        const uint32_t index = read_u32(tris + i * 4);
-        if (index >= m)
-            return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "TRIS section: triangle %llu uses vertex %u, vertex_count is %u",
-                        static_cast<unsigned long long>(i / 3), index, m);
-    }
+    if (const uint64_t i = seam_runtime::first_index_at_least(tris, t64 * 3, m); i < t64 * 3)
+        return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "TRIS section: triangle %llu uses vertex %u, vertex_count is %u",
+                    static_cast<unsigned long long>(i / 3), read_u32(tris + i * 4), m);
     const uint8_t* asgn = sections[kAssignment].data;
-    for (uint64_t i = 0; i < m64; ++i) {
-        const uint32_t corner = read_u32(asgn + i * 4);
-        if (corner >= n)
-            return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "ASGN section: vertex %llu uses corner %u, corner_count is %u",
-                        static_cast<unsigned long long>(i), corner, n);
-    }
+    if (const uint64_t i = seam_runtime::first_index_at_least(asgn, m64, n); i < m64)
+        return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "ASGN section: vertex %llu uses corner %u, corner_count is %u",
+                    static_cast<unsigned long long>(i), read_u32(asgn + i * 4), n);
     uint64_t bad = 0;
     if (!quantized) {
         if (!floats_ok(sections[kFlat].data, m64 * 3, false, 0, 0, &bad))
@@ -310,31 +298,9 @@ seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_dia
         asset->flat = positions;
         asset->target = positions + m64 * 3;
     }
-    for (int a = 0; a < 3; ++a) {
-        info.bounds_min[a] = asset->flat[a];
-        info.bounds_max[a] = asset->flat[a];
-    }
-    for (uint64_t i = 0; i < m64; ++i) {
-        for (int a = 0; a < 3; ++a) {
-            const float f = asset->flat[i * 3 + a], g = asset->target[i * 3 + a];
-            info.bounds_min[a] = fminf(info.bounds_min[a], fminf(f, g));
-            info.bounds_max[a] = fmaxf(info.bounds_max[a], fmaxf(f, g));
-        }
-    }
+    seam_runtime::position_bounds(asset->flat, asset->target, m64, info.bounds_min, info.bounds_max);
     return SEAM_OK;
 }
-
-// The reflected CRC-32 table of polynomial 0xEDB88320, built at compile time.
-struct Crc32Table {
-    uint32_t entries[256];
-    constexpr Crc32Table() : entries() {
-        for (uint32_t i = 0; i < 256; ++i) {
-            uint32_t c = i;
-            for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-            entries[i] = c;
-        }
-    }
-};
 
 }  // namespace
 
@@ -470,14 +436,6 @@ const void* seam_asset_image(const seam_asset* asset, size_t* size) {
     assert(asset);
     if (size) *size = asset->image_size;
     return asset->image;
-}
-
-uint32_t seam_crc32(uint32_t crc, const void* data, size_t size) {
-    static constexpr Crc32Table kTable{};
-    const uint8_t* p = static_cast<const uint8_t*>(data);
-    crc = ~crc;
-    for (size_t i = 0; i < size; ++i) crc = kTable.entries[(crc ^ p[i]) & 0xFF] ^ (crc >> 8);
-    return ~crc;
 }
 
 }  // extern "C"

@@ -1,26 +1,23 @@
 # The .seam reader's fuzz target (docs/fuzzing.md).
-# - Always: seam_fuzz_replay_tests replays tests/fuzz/corpus and tests/fuzz/bad through the fuzz entry
-#   point (seam_reader_fuzz.cpp compiled in) and checks bad/MANIFEST.txt; with the offline tool also the
-#   generator seam_fuzz_make_fixtures, and a test that the committed files are what it writes.
+# - Always (cross builds too): seam_fuzz_replay_tests replays tests/fuzz/corpus and tests/fuzz/bad through
+#   the fuzz entry point (seam_reader_fuzz.cpp compiled in), checks bad/MANIFEST.txt, and that the committed
+#   files are what the generator seam_fuzz_make_fixtures writes (it needs only the .seam writer).
 # - With SEAMLESS_FUZZ=ON and clang: the libFuzzer binary seam_reader_fuzz (scripts/fuzz builds and runs it).
 option(SEAMLESS_FUZZ "Build the libFuzzer target seam_reader_fuzz (clang only)" OFF)
 
+add_library(seam_fuzz_fixtures STATIC seam_fixtures.cpp)
+target_include_directories(seam_fuzz_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(seam_fuzz_fixtures PUBLIC seamless_test_support)
+add_executable(seam_fuzz_make_fixtures make_seam_fixtures.cpp)
+target_link_libraries(seam_fuzz_make_fixtures PRIVATE seam_fuzz_fixtures)
+
 add_executable(seam_fuzz_replay_tests seam_fuzz_replay_test.cpp seam_reader_fuzz.cpp)
-target_link_libraries(seam_fuzz_replay_tests PRIVATE seamless::runtime GTest::gtest_main)
+target_link_libraries(seam_fuzz_replay_tests PRIVATE seam_fuzz_fixtures GTest::gtest_main)
 target_compile_definitions(seam_fuzz_replay_tests PRIVATE SEAM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-if(TARGET seamless_bake_core)
-  add_library(seam_fuzz_fixtures STATIC seam_fixtures.cpp)
-  target_include_directories(seam_fuzz_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-  target_link_libraries(seam_fuzz_fixtures PUBLIC seamless_bake_core seamless::runtime)
-  add_executable(seam_fuzz_make_fixtures make_seam_fixtures.cpp)
-  target_link_libraries(seam_fuzz_make_fixtures PRIVATE seam_fuzz_fixtures)
-  target_link_libraries(seam_fuzz_replay_tests PRIVATE seam_fuzz_fixtures)
-  target_compile_definitions(seam_fuzz_replay_tests PRIVATE SEAM_FUZZ_HAVE_GENERATOR=1)
-endif()
-
 # PRE_TEST: the fixture list is read when ctest runs, so a new file in bad/ needs no rebuild.
-gtest_discover_tests(seam_fuzz_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(seam_fuzz_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS runtime)
 
 # The baker's own input handling (OBJ checks, corners JSON): replayed always, fuzzed with SEAMLESS_FUZZ.
 if(TARGET seamless_bake_core)

@@ -4,12 +4,10 @@
 //   into this test) without tripping a contract;
 // - every file of bad/ is listed in bad/MANIFEST.txt and gives exactly its listed result with a message,
 //   and passes the fuzz target too;
-// - (with the offline tool) the committed files are byte-for-byte what seam_fuzz_make_fixtures writes.
+// - the committed files are byte-for-byte what seam_fuzz_make_fixtures writes.
 #include "seam_result_names.h"
 #include "seamless/seamless.h"
-#ifdef SEAM_FUZZ_HAVE_GENERATOR
 #include "seam_fixtures.h"
-#endif
 
 #include <gtest/gtest.h>
 
@@ -148,7 +146,6 @@ TEST_P(SeamFuzzBad, GivesItsManifestResultWithAMessage) {
 INSTANTIATE_TEST_SUITE_P(Bad, SeamFuzzBad, testing::ValuesIn(read_manifest()),
                          [](const testing::TestParamInfo<ManifestEntry>& info) { return test_name(info.param.file); });
 
-#ifdef SEAM_FUZZ_HAVE_GENERATOR
 // The committed files are what the generator writes: regenerate them (docs/fuzzing.md) after changing it.
 TEST(SeamFuzzReplay, CommittedFixturesMatchTheGenerator) {
     const std::vector<seamless::fuzz::Fixture> fixtures = seamless::fuzz::make_seam_fixtures();
@@ -174,6 +171,5 @@ TEST(SeamFuzzReplay, GeneratorIsDeterministic) {
     ASSERT_EQ(a.size(), b.size());
     for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].bytes, b[i].bytes) << a[i].path;
 }
-#endif
 
 }  // namespace

@@ -1,16 +1,20 @@
 # Render tests: the GLES path through real Mesa EGL (llvmpipe), headless. A test that cannot create a
-# context fails; none is skipped. Also seamless-play end to end. Needs the offline tool (test assets).
-if(NOT TARGET seamless_rt_test_assets)
+# context fails; none is skipped. Also seamless-play end to end. They bake with the real pipeline and draw
+# prism cases (OpenCV), so they need the offline tool.
+if(NOT TARGET seamless_bake_core)
   return()
 endif()
-add_executable(render_tests render_test.cpp ../support/prism_case.cpp)
-target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(render_tests PRIVATE seamless_rt_test_assets seamless::platform GTest::gtest_main)
+add_library(seamless_render_test_assets STATIC baked_seam.cpp)
+target_include_directories(seamless_render_test_assets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(seamless_render_test_assets PUBLIC seamless_rt_test_assets seamless_test_prism_case
+  seamless::platform PRIVATE seamless_bake_core)
+
+add_executable(render_tests render_test.cpp)
+target_link_libraries(render_tests PRIVATE seamless_render_test_assets GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(seamless_play_tests seamless_play_test.cpp ../support/prism_case.cpp)
-target_include_directories(seamless_play_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(seamless_play_tests PRIVATE seamless_rt_test_assets seamless::platform GTest::gtest_main)
+add_executable(seamless_play_tests seamless_play_test.cpp)
+target_link_libraries(seamless_play_tests PRIVATE seamless_render_test_assets GTest::gtest_main)
 target_compile_definitions(seamless_play_tests PRIVATE SEAMLESS_PLAY_EXE="$<TARGET_FILE:seamless-play>")
 add_dependencies(seamless_play_tests seamless-play)
 gtest_discover_tests(seamless_play_tests DISCOVERY_TIMEOUT 60)

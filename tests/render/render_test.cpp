@@ -3,6 +3,7 @@
 // CPU path, determinism, the GLES 2 path, the GL state contract, and bad files.
 #include "prism_case.h"
 #include "seam_samples.h"
+#include "baked_seam.h"
 #include "render_fixture.h"
 #include "seam_test_assets.h"
 #include "io/seam_writer.h"
@@ -17,6 +18,7 @@
 namespace {
 
 using namespace seamless::render_testing;
+using seamless::rt_testing::cross_mesh;
 using seamless::rt_testing::cross_obj;
 using seamless::rt_testing::cross_png;
 using seamless::rt_testing::ideal_prism_seam;
@@ -29,14 +31,16 @@ struct Asset {
     std::vector<uint8_t> bytes;
     seam_asset* asset = nullptr;
     seam_info info{};
-    seamless::bake::Mesh mesh;
-    Asset(const std::string& png, const std::string& obj, int size, const IdealSeamOptions& o = IdealSeamOptions()) {
-        bytes = ideal_prism_seam(png, obj, size, o, &mesh);
+    seamless::testing::PrismMesh mesh;
+    Asset(const std::string& png, const seamless::testing::PrismMesh& prism, int size,
+          const IdealSeamOptions& o = IdealSeamOptions())
+        : mesh(prism) {
+        bytes = ideal_prism_seam(png, mesh, size, o);
         load();
     }
     // Baked by the real pipeline (seamless::bake::bake) into `seam_path`.
     Asset(const std::string& png, const std::string& obj, const std::string& seam_path) {
-        bytes = seamless::rt_testing::baked_seam(png, obj, seam_path);
+        bytes = seamless::render_testing::baked_seam(png, obj, seam_path);
         load();
     }
     void load() {
@@ -116,7 +120,7 @@ GLuint compile_reference() {
     return p;
 }
 
-std::vector<uint8_t> draw_reference(const seamless::bake::Mesh& mesh, const seam_camera& cam, int w, int h) {
+std::vector<uint8_t> draw_reference(const seamless::testing::PrismMesh& mesh, const seam_camera& cam, int w, int h) {
     std::vector<float> data;  // position, normal per triangle corner; normals in double
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
         const double* a = &mesh.positions[mesh.indices[t * 3] * 3];
@@ -183,7 +187,7 @@ Difference compare(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b)
 class TargetFrame : public RenderTest {};
 
 TEST_F(TargetFrame, EqualsTheObjRenderedDirectly) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     seam_renderer* r = make_renderer(a.asset);
     ASSERT_TRUE(r);
     for (float tilt : {0.0f, 0.6f, -0.9f}) {
@@ -271,7 +275,7 @@ TEST_F(FlatFrame, AnUnseenStarShowsTheImageToo) {
 }
 
 TEST_F(FlatFrame, WithoutTextureTheFlatStateIsTheBaseColour) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     seam_renderer* r = make_renderer(a.asset, SEAM_RENDER_NO_TEXTURE);
     const std::vector<uint8_t> px = draw(r, frame_at(0.0f), camera_for(a.asset, 0, 1), 256, 256, kWhite);
     const size_t centre = (128 * 256 + 128) * 4;
@@ -286,7 +290,7 @@ TEST_F(FlatFrame, TransparentEdgesBlendWithAlphaBlend) {
     const std::string dir = temp_dir("seamless_render_transparent");
     const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(128, 5, 0.5, 0.4), 128, 0.3,
                                                           dir, "star_alpha", /*transparent=*/true);
-    Asset a(star.image_path, star.mesh_path, 128);
+    Asset a(star.image_path, star.mesh, 128);
     int w = 0, h = 0;
     std::vector<uint8_t> image;
     std::string error;
@@ -334,7 +338,7 @@ TEST_F(GpuCpu, TransformFeedbackPositionsEqualTheCpuPath) {
     for (bool quantize : {false, true}) {  // FLAT/TRGT, and QPOS (dequantised by the reader)
         IdealSeamOptions options;
         options.quantize = quantize;
-        Asset a(cross_png(), cross_obj(), 256, options);
+        Asset a(cross_png(), cross_mesh(), 256, options);
         ASSERT_EQ(a.info.quantized, quantize ? 1 : 0);
         const uint32_t m = a.info.vertex_count;
         std::vector<float> keys(m);
@@ -404,7 +408,7 @@ TEST_F(GpuCpu, AMeshOver65536VerticesUses32BitIndicesOnBothPaths) {
 class Determinism : public RenderTest {};
 
 TEST_F(Determinism, SameInputSameBytes) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     const seam_camera cam = camera_for(a.asset, 0.5f, 0.85f);
     std::vector<uint8_t> first, second;
     for (int run = 0; run < 2; ++run) {
@@ -417,7 +421,7 @@ TEST_F(Determinism, SameInputSameBytes) {
 }
 
 TEST_F(Determinism, TheGles2PathDrawsTheSameFrames) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     const seam_camera cam = camera_for(a.asset, 0.5f, 0.85f);
     seam_renderer* r3 = make_renderer(a.asset);
     seam_renderer* r2 = make_renderer(a.asset, SEAM_RENDER_FORCE_GLES2);
@@ -441,7 +445,7 @@ TEST_F(Determinism, AGles2ContextWorks) {
     std::string error;
     auto gles2 = seamless::platform::HeadlessContext::create(o, &error);
     ASSERT_TRUE(gles2) << error;
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     seam_renderer* r = make_renderer(a.asset);
     ASSERT_TRUE(r);
     const std::vector<uint8_t> px = draw(r, frame_at(1.0f), camera_for(a.asset, 0.5f, 0.8f), 64, 64, kWhite);
@@ -452,7 +456,7 @@ TEST_F(Determinism, AGles2ContextWorks) {
 }
 
 TEST_F(Determinism, TheCppWrapperDrawsTheSameAsTheCApi) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     seamless::Asset asset;
     seam_diagnostic d;
     ASSERT_EQ(asset.load_memory(a.bytes.data(), a.bytes.size(), &d), SEAM_OK) << d.message;
@@ -474,7 +478,7 @@ TEST_F(Determinism, TheCppWrapperDrawsTheSameAsTheCApi) {
 }
 
 TEST_F(Determinism, ThePbufferFallbackRendersTheSameFrame) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     const seam_camera cam = camera_for(a.asset, 0.5f, 0.85f);
     const seam_frame f = frame_at(0.7f, seam_easing_from_preset(SEAM_EASE));
     seam_renderer* r = make_renderer(a.asset);
@@ -498,7 +502,7 @@ TEST_F(Determinism, ThePbufferFallbackRendersTheSameFrame) {
 class GlState : public RenderTest {};
 
 TEST_F(GlState, DrawRestoresWhatItChanges) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_FORCE_GLES2), static_cast<uint32_t>(SEAM_RENDER_ALPHA_BLEND)}) {
         seam_renderer* r = make_renderer(a.asset, flags);
         std::string error;
@@ -630,7 +634,7 @@ struct CountingAllocator {
 class Memory : public RenderTest {};
 
 TEST_F(Memory, TheRendererAllocatesThroughTheHookAndNothingPerFrame) {
-    Asset a(cross_png(), cross_obj(), 256);
+    Asset a(cross_png(), cross_mesh(), 256);
     CountingAllocator counter;
     const seam_allocator hooks = {&CountingAllocator::alloc, &CountingAllocator::release, &counter};
     seam_renderer_options o{};
@@ -659,7 +663,7 @@ TEST_F(Memory, TheRendererAllocatesThroughTheHookAndNothingPerFrame) {
 class BadFiles : public RenderTest {};
 
 TEST_F(BadFiles, CorruptOrTruncatedFilesFailToLoadAndNoGlCallIsMade) {
-    const std::vector<uint8_t> good = ideal_prism_seam(cross_png(), cross_obj(), 256, IdealSeamOptions());
+    const std::vector<uint8_t> good = ideal_prism_seam(cross_png(), cross_mesh(), 256, IdealSeamOptions());
     GLuint before = 0, after = 0;
     glGenBuffers(1, &before);
     size_t rejected = 0;
@@ -694,12 +698,11 @@ TEST_F(BadFiles, CorruptOrTruncatedFilesFailToLoadAndNoGlCallIsMade) {
 TEST_F(BadFiles, AnUndecodableEmbeddedImageIsAnError) {
     IdealSeamOptions o;
     o.embed_image = false;
-    seamless::bake::Mesh mesh;
     // A valid file whose IMAG bytes are not an image: made through the writer, so the checksum is right.
     std::vector<uint8_t> bytes;
     {
         seamless::bake::SeamContents c;
-        const std::vector<uint8_t> plain = ideal_prism_seam(cross_png(), cross_obj(), 256, o, &mesh);
+        const std::vector<uint8_t> plain = ideal_prism_seam(cross_png(), cross_mesh(), 256, o);
         seam_asset* asset = nullptr;
         ASSERT_EQ(seam_asset_load_memory(plain.data(), plain.size(), nullptr, &asset, nullptr), SEAM_OK);
         seam_info info;

@@ -1,6 +1,7 @@
 // seamless-play end to end (examples/seamless_play): real files in, PNGs out, exit codes and messages;
 // and platform's render_contact_sheet creating its own context (none is current in this process).
 #include "prism_case.h"
+#include "baked_seam.h"
 #include "seam_test_assets.h"
 #include "seamless_platform/headless_gl.h"
 #include "seamless_platform/preview.h"
@@ -20,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace seamless::rt_testing;
+using seamless::render_testing::baked_seam;
 
 struct PlayResult {
     int code;

@@ -59,7 +59,7 @@ TEST(NoAllocation, TheCounterSeesAllocations) {
 
 TEST(NoAllocation, PlaybackAndCpuInterpolationAllocateNothingPerFrame) {
     using namespace seamless::rt_testing;
-    const std::vector<uint8_t> bytes = ideal_prism_seam(cross_png(), cross_obj(), 256, IdealSeamOptions());
+    const std::vector<uint8_t> bytes = ideal_prism_seam(cross_png(), cross_mesh(), 256, IdealSeamOptions());
     seam_asset* asset = nullptr;
     ASSERT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr), SEAM_OK);
     seam_info info;

@@ -1,6 +1,6 @@
-// runtime_bench: measures the runtime's per-frame costs for docs/runtime.md (not a test; no timing is
-// asserted anywhere). A grid mesh of N x N vertices (default 1024 x 1024) is encoded with the offline
-// tool's writer, loaded, and played.
+// runtime_bench: measures the GLES renderer's per-draw costs for docs/BENCHMARKS.md (not a test; no timing
+// is asserted anywhere) through headless EGL. A grid mesh of N x N vertices (default 1024 x 1024) is
+// encoded with the .seam writer, loaded, and drawn. The CPU costs are runtime_cpu_bench's.
 //   build/tests/runtime/runtime_bench [N]
 #include "io/seam_writer.h"
 #include "seam_samples.h"
@@ -56,47 +56,8 @@ int main(int argc, char** argv) {
     seam_asset* asset = make_grid(n);
     if (!asset) return 1;
     const size_t m = static_cast<size_t>(n) * n;
-    std::vector<float> out(m * 3), keys(m);
-    seam_stagger_desc sd{};
-    sd.source = SEAM_STAGGER_HEIGHT;
-    seam_stagger_keys(asset, &sd, keys.data(), nullptr);
     printf("mesh: %zu vertices\n", m);
-
-    volatile float sink = 0;
-    seam_frame f{};
-    f.easing = seam_easing_linear();
-    const int frames = std::max(10, static_cast<int>(200000000 / m / 20));
-    double s = best_per_call(5, frames, [&](int i) {
-        f.progress = (i % 100) / 100.0f;
-        seam_interpolate(asset, &f, nullptr, out.data());
-        sink = sink + out[i % (m * 3)];
-    });
-    printf("CPU seam_interpolate, no stagger:            %.3f ns per vertex (%.2f ms per frame)\n", s * 1e9 / m, s * 1e3);
-    f.easing = seam_easing_from_preset(SEAM_EASE_IN_OUT);
-    f.stagger = 0.5f;
-    s = best_per_call(3, std::max(3, frames / 10), [&](int i) {
-        f.progress = (i % 100) / 100.0f;
-        seam_interpolate(asset, &f, keys.data(), out.data());
-        sink = sink + out[i % (m * 3)];
-    });
-    printf("CPU seam_interpolate, stagger + ease-in-out:  %.3f ns per vertex (cubic-bezier solved per vertex)\n", s * 1e9 / m);
-    f.easing = seam_easing_smoothstep();
-    s = best_per_call(3, std::max(3, frames / 10), [&](int i) {
-        f.progress = (i % 100) / 100.0f;
-        seam_interpolate(asset, &f, keys.data(), out.data());
-        sink = sink + out[i % (m * 3)];
-    });
-    printf("CPU seam_interpolate, stagger + smoothstep:   %.3f ns per vertex\n", s * 1e9 / m);
-
-    seam_player p;
-    const seam_easing e = seam_easing_from_preset(SEAM_EASE);
-    seam_player_init(&p, 0.3f, &e);
-    s = best_per_call(5, 1000000, [&](int i) {
-        if (i % 30 == 0) seam_player_play(&p, (i / 30) % 2 ? SEAM_REVERSE : SEAM_FORWARD);
-        seam_player_advance(&p, 1.0f / 60);
-        sink = sink + seam_player_value(&p);
-    });
-    printf("seam_player_advance + seam_player_value (ease): %.1f ns per call\n", s * 1e9);
+    double s = 0;
 
     std::string error;
     auto context = seamless::platform::HeadlessContext::create(&error);
@@ -143,5 +104,5 @@ int main(int argc, char** argv) {
     }
     seam_asset_free(small);
     seam_asset_free(asset);
-    return sink == 12345.0f;
+    return 0;
 }

@@ -1,7 +1,6 @@
 // seam_test_assets.cpp: see seam_test_assets.h.
 #include "seam_test_assets.h"
 
-#include "bake/bake.h"
 #include "io/seam_writer.h"
 
 #include <algorithm>
@@ -21,20 +20,8 @@ std::vector<uint8_t> read_file(const std::string& path) {
     return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-std::vector<uint8_t> baked_seam(const std::string& image_path, const std::string& obj_path, const std::string& output_path) {
-    bake::BakeOptions o;
-    o.image_path = image_path;
-    o.mesh_path = obj_path;
-    o.output_path = output_path;
-    o.embed_image = true;
-    o.threads = 1;
-    bake::bake(o);
-    return read_file(output_path);
-}
-
-std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const std::string& obj_path, int image_size,
-                                      const IdealSeamOptions& options, bake::Mesh* mesh_out) {
-    const bake::Mesh mesh = bake::load_obj_mesh(obj_path);
+std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const testing::PrismMesh& mesh, int image_size,
+                                      const IdealSeamOptions& options) {
     const size_t m = mesh.vertex_count();
     double z_min = mesh.positions[2], x_min = mesh.positions[0], x_max = mesh.positions[0];
     for (size_t i = 0; i < m; ++i) {
@@ -69,7 +56,6 @@ std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const std::
     c.algorithm = "ideal";
     c.tool_version = "test";
     c.quantize = options.quantize;
-    if (mesh_out) *mesh_out = mesh;
     return bake::encode_seam(c);
 }
 

@@ -1,8 +1,8 @@
-// seam_test_assets.h: real .seam files for the runtime and render tests, made with the offline tool's
-// writer (encode_seam) from the image + prism cases of examples/cross and tests/support/prism_case.h.
+// seam_test_assets.h: real .seam files for the runtime and render tests, made with the .seam writer
+// (encode_seam; standard library only) from prism meshes (tests/support/prism_mesh.h) and their images.
 #pragma once
 
-#include "io/obj_mesh.h"
+#include "prism_mesh.h"
 
 #include <cstdint>
 #include <string>
@@ -10,9 +10,10 @@
 
 namespace seamless::rt_testing {
 
-// The bundled Cross (examples/cross).
+// The bundled Cross (examples/cross): its image, its OBJ, and that OBJ's mesh made in memory.
 std::string cross_png();
 std::string cross_obj();
+inline testing::PrismMesh cross_mesh() { return testing::cross_prism_mesh(); }
 
 struct IdealSeamOptions {
     bool embed_image = true;
@@ -22,14 +23,10 @@ struct IdealSeamOptions {
 
 // The transition a perfect matching gives for a prism case (64 px per unit, centred): the flat position of
 // each vertex is its target projected onto z = min z, its UV the matching image position (pixel-centre
-// coordinates, the baker's convention) / image size, and the
-// corners the distinct outline points. `mesh` receives the OBJ as loaded.
-std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const std::string& obj_path, int image_size,
-                                      const IdealSeamOptions& options, bake::Mesh* mesh = nullptr);
-
-// The real pipeline: seamless::bake::bake (corner detection, greedy + ls-best, --embed-image) writes
-// `output_path`; returns its bytes.
-std::vector<uint8_t> baked_seam(const std::string& image_path, const std::string& obj_path, const std::string& output_path);
+// coordinates, the baker's convention) / image size, and the corners the distinct outline points.
+// `image_path` is read only when the image is embedded.
+std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const testing::PrismMesh& mesh, int image_size,
+                                      const IdealSeamOptions& options);
 
 std::vector<uint8_t> read_file(const std::string& path);
 

@@ -10,7 +10,7 @@
 
 namespace {
 
-using seamless::rt_testing::cross_obj;
+using seamless::rt_testing::cross_mesh;
 using seamless::rt_testing::cross_png;
 using seamless::rt_testing::ideal_prism_seam;
 using seamless::rt_testing::IdealSeamOptions;
@@ -20,7 +20,7 @@ struct Loaded {
     seam_asset* asset = nullptr;
     seam_info info{};
     explicit Loaded(const IdealSeamOptions& o = IdealSeamOptions()) {
-        bytes = ideal_prism_seam(cross_png(), cross_obj(), 256, o);
+        bytes = ideal_prism_seam(cross_png(), cross_mesh(), 256, o);
         seam_diagnostic d;
         EXPECT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, &d), SEAM_OK) << d.message;
         seam_asset_get_info(asset, &info);
@@ -303,7 +303,7 @@ namespace {
 TEST(Camera, AYUpMeshIsFramedAlongY) {
     // The Cross turned Y-up (Blender's OBJ export): (x, y, z) -> (x, z, -y). The flat state lies in the
     // plane y = 0 and the prism rises along +y; the fit must find that and frame it like the Z-up one.
-    const std::vector<uint8_t> zup = ideal_prism_seam(cross_png(), cross_obj(), 256, IdealSeamOptions());
+    const std::vector<uint8_t> zup = ideal_prism_seam(cross_png(), cross_mesh(), 256, IdealSeamOptions());
     seam_asset* src = nullptr;
     ASSERT_EQ(seam_asset_load_memory(zup.data(), zup.size(), nullptr, &src, nullptr), SEAM_OK);
     seam_info info;

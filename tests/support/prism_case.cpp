@@ -10,42 +10,6 @@
 #include <stdexcept>
 
 namespace seamless::testing {
-namespace {
-
-double cross2(const Point2& o, const Point2& a, const Point2& b) {
-    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
-}
-
-// Ear clipping of a simple polygon given counter-clockwise in a y-up frame; returns index triples.
-std::vector<int> ear_clip(const std::vector<Point2>& p) {
-    std::vector<int> remaining(p.size()), triangles;
-    for (size_t i = 0; i < p.size(); ++i) remaining[i] = static_cast<int>(i);
-    while (remaining.size() > 3) {
-        bool clipped = false;
-        for (size_t k = 0; k < remaining.size() && !clipped; ++k) {
-            const int a = remaining[(k + remaining.size() - 1) % remaining.size()], b = remaining[k],
-                      c = remaining[(k + 1) % remaining.size()];
-            if (cross2(p[a], p[b], p[c]) <= 0) continue;  // reflex
-            bool inside = false;
-            for (int q : remaining) {
-                if (q == a || q == b || q == c) continue;
-                if (cross2(p[a], p[b], p[q]) >= 0 && cross2(p[b], p[c], p[q]) >= 0 && cross2(p[c], p[a], p[q]) >= 0) {
-                    inside = true;
-                    break;
-                }
-            }
-            if (inside) continue;
-            triangles.insert(triangles.end(), {a, b, c});
-            remaining.erase(remaining.begin() + static_cast<long>(k));
-            clipped = true;
-        }
-        if (!clipped) throw std::runtime_error("ear clipping failed: the outline is not a simple polygon");
-    }
-    triangles.insert(triangles.end(), remaining.begin(), remaining.end());
-    return triangles;
-}
-
-}  // namespace
 
 PrismCase write_prism_case(const std::vector<Point2>& outline, int size, double height, const std::string& directory,
                            const std::string& name, bool transparent) {
@@ -68,13 +32,10 @@ PrismCase write_prism_case(const std::vector<Point2>& outline, int size, double 
         cv::imwrite(result.image_path, image);
     }
 
-    // The mesh: pixels -> units (y up), counter-clockwise in that frame.
-    std::vector<Point2> p;
-    for (const Point2& q : outline) p.push_back({(q.x - size / 2.0) / 64.0, (size / 2.0 - q.y) / 64.0});
-    double area = 0;
-    for (size_t i = 0; i < p.size(); ++i) area += cross2({0, 0}, p[i], p[(i + 1) % p.size()]);
-    if (area < 0) std::reverse(p.begin(), p.end());
-    const std::vector<int> cap = ear_clip(p);
+    // The mesh, as prism_mesh() makes it.
+    const PrismFaces faces = prism_faces(outline, size);
+    const std::vector<Point2>& p = faces.outline_units;
+    const std::vector<int>& cap = faces.cap;
     const int k = static_cast<int>(p.size());
     std::ofstream obj(result.mesh_path);
     obj << "# " << name << ": a prism of " << k << " outline corners at two heights\n";
@@ -89,24 +50,8 @@ PrismCase write_prism_case(const std::vector<Point2>& outline, int size, double 
         obj << "f " << i + 1 << " " << j + 1 << " " << j + k + 1 << " " << i + k + 1 << "\n";
     }
     result.vertex_count = 2 * k;
+    result.mesh = prism_mesh(outline, size, height);
     return result;
-}
-
-std::vector<Point2> cross_outline(int size) {
-    const double s = size;
-    const double a = s * 0.125, b = s * 0.375, c = s * 0.625, d = s * 0.875;
-    return {{b, a}, {c, a}, {c, b}, {d, b}, {d, c}, {c, c}, {c, d}, {b, d}, {b, c}, {a, c}, {a, b}, {b, b}};
-}
-
-std::vector<Point2> star_outline(int size, int points, double inner_ratio, double phase) {
-    std::vector<Point2> outline;
-    const double r = size * 0.4;
-    for (int i = 0; i < 2 * points; ++i) {
-        const double angle = phase + M_PI * i / points;
-        const double radius = (i % 2 == 0) ? r : r * inner_ratio;
-        outline.push_back({size / 2.0 + radius * std::cos(angle), size / 2.0 - radius * std::sin(angle)});
-    }
-    return outline;
 }
 
 }  // namespace seamless::testing

@@ -3,18 +3,17 @@
 // cases the project has never seen, and to make examples/cross.
 #pragma once
 
+#include "prism_mesh.h"
+
 #include <string>
 #include <vector>
 
 namespace seamless::testing {
 
-struct Point2 {
-    double x, y;
-};
-
 struct PrismCase {
     std::string image_path, mesh_path;
     int vertex_count = 0;
+    PrismMesh mesh;  // the mesh of the OBJ, at full precision (the OBJ has 6 significant digits)
 };
 
 // Draws `outline` (pixels, a simple polygon, counter-clockwise on screen or not) filled dark on a light
@@ -23,11 +22,5 @@ struct PrismCase {
 // centred, 64 px per unit) at z = 0 and z = height, with side quads and caps triangulated by ear clipping.
 PrismCase write_prism_case(const std::vector<Point2>& outline, int size, double height, const std::string& directory,
                            const std::string& name, bool transparent = false);
-
-// The thesis' Cross: a plus sign with 12 outline corners in a size x size image.
-std::vector<Point2> cross_outline(int size);
-
-// A star-shaped polygon with `points` outer corners and as many inner ones, rotated by `phase` radians.
-std::vector<Point2> star_outline(int size, int points, double inner_ratio, double phase);
 
 }  // namespace seamless::testing

@@ -3,11 +3,12 @@
 // except the complete outputs.
 #include "bake/bake.h"
 
+#include "bake/report.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/obj_mesh.h"
-#include "io/report.h"
 #include "io/seam_writer.h"
+#include "vap/algorithm_table.h"
 #include "seamless/seam_format.h"
 #include "seamless/seamless.h"
 #include "seamless_platform/preview.h"
@@ -18,23 +19,15 @@
 
 namespace seamless::bake {
 
-const std::vector<std::string>& algorithm_names() {
-    static const std::vector<std::string> names{"greedy", "ls-first", "ls-best", "sa", "ils"};
-    return names;
-}
-
 namespace {
 
 constexpr double kMaxGainTableBytes = 4.0 * (1ull << 30);  // 4 GiB
 
 vap::SearchResult run_algorithm(const std::string& name, const vap::Instance& instance, const vap::Assignment& start,
                                 const vap::SearchContext& context, const BakeOptions& options) {
-    if (name == "greedy") return vap::run_greedy(instance);
-    if (name == "ls-first") return vap::local_search_first(instance, start, context);
-    if (name == "ls-best") return vap::local_search_best(instance, start, context);
-    if (name == "sa") return vap::simulated_annealing(instance, start, context, options.annealing);
-    if (name == "ils") return vap::iterated_local_search(instance, start, context, options.ils);
-    throw std::invalid_argument("unknown algorithm '" + name + "'");
+    const vap::AlgorithmEntry* entry = vap::find_algorithm(name);
+    if (!entry) throw std::invalid_argument("unknown algorithm '" + name + "'");
+    return entry->run(instance, start, context, vap::AlgorithmOptions{options.annealing, options.ils});
 }
 
 SeamContents transition_contents(const BakeOptions& options, const vap::Instance& instance, const Mesh& mesh,
@@ -125,7 +118,8 @@ BakeOutcome bake(const BakeOptions& given) {
 
     vap::ThreadPool pool(options.threads);
     const vap::Assignment start = vap::greedy_assignment(*instance);
-    if (std::find(options.algorithms.begin(), options.algorithms.end(), "sa") != options.algorithms.end())
+    const std::string annealing = vap::algorithm_name(vap::AlgorithmId::Sa);
+    if (std::find(options.algorithms.begin(), options.algorithms.end(), annealing) != options.algorithms.end())
         options.annealing = vap::derive_annealing_options(*instance, start, options.annealing, options.seed);
 
     BakeOutcome outcome;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "io/image_corners.h"
-#include "vap/algorithms.h"
+#include "vap/algorithm_table.h"
 
 #include <atomic>
 #include <functional>
@@ -21,7 +21,7 @@ struct BakeOptions {
     int preview_size = 192;        // pixels per (square) frame
     CornerOptions corners;
     vap::InstanceOptions instance;
-    std::vector<std::string> algorithms{"greedy", "ls-best"};  // run in this order; each starts from greedy
+    std::vector<std::string> algorithms = vap::default_algorithm_names();  // run in this order; each starts from greedy
     vap::EvaluatorKind evaluator = vap::EvaluatorKind::GainTable;  // Full: --eval full
     int threads = 0;               // 0: all cores
     double time_limit_seconds = 0; // per algorithm; 0: none
@@ -43,9 +43,6 @@ struct BakeOutcome {
     int vertex_count = 0, triangle_count = 0, corner_count = 0;
     int image_width = 0, image_height = 0;
 };
-
-// The algorithm names --algo takes, in the order `all` runs them.
-const std::vector<std::string>& algorithm_names();
 
 // Throws InputError (bad input: exit 1), OutputError (exit 3). Writes the outputs atomically, all or none.
 BakeOutcome bake(const BakeOptions& options);

@@ -23,6 +23,8 @@ extern "C" void on_interrupt(int) {
 
 enum ExitCode { kSuccess = 0, kBadInput = 1, kBadUsage = 2, kOutputFailed = 3, kInterrupted = 130 };
 
+constexpr const char* kAllAlgorithms = "all";  // --algo all: every algorithm of the table, in its order
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,10 +39,18 @@ int main(int argc, char** argv) {
     app.add_option("-o,--output", options.output_path, "the .seam file to write")->required();
     app.add_option("--report", options.report_path, "also write a JSON report of every algorithm's result");
 
-    std::vector<std::string> algorithms;
+    std::vector<std::string> algorithms, algorithm_choices;
+    std::string algorithm_help;
+    for (const vap::AlgorithmEntry& entry : vap::algorithm_table()) {
+        algorithm_choices.push_back(entry.name);
+        algorithm_help += std::string(entry.name) + " (" + entry.summary + "), ";
+    }
+    algorithm_choices.push_back(kAllAlgorithms);
+    std::string default_help;
+    for (const std::string& name : options.algorithms) default_help += (default_help.empty() ? "" : " ") + name;
     app.add_option("--algo", algorithms,
-                   "greedy, ls-first, ls-best, sa, ils or all; repeatable (default: greedy ls-best)")
-        ->check(CLI::IsMember({"greedy", "ls-first", "ls-best", "sa", "ils", "all"}));
+                   algorithm_help + "or " + kAllAlgorithms + "; repeatable (default: " + default_help + ")")
+        ->check(CLI::IsMember(algorithm_choices));
     app.add_option("--time-limit", options.time_limit_seconds, "seconds per algorithm (0: none)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--max-iterations", options.iteration_limit, "iterations per algorithm (0: none)");
@@ -101,8 +111,8 @@ int main(int argc, char** argv) {
     if (!algorithms.empty()) {
         options.algorithms.clear();
         for (const std::string& a : algorithms) {
-            if (a == "all") {
-                for (const std::string& name : bake::algorithm_names()) options.algorithms.push_back(name);
+            if (a == kAllAlgorithms) {
+                for (const vap::AlgorithmEntry& entry : vap::algorithm_table()) options.algorithms.push_back(entry.name);
             } else {
                 options.algorithms.push_back(a);
             }

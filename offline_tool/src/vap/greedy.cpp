@@ -1,5 +1,5 @@
 // greedy.cpp: the initial solution of vap.md section 4.4.
-#include "vap/algorithms.h"
+#include "vap/algorithm_table.h"
 
 #include <chrono>
 
@@ -19,7 +19,7 @@ Assignment greedy_assignment(const Instance& instance) {
 SearchResult run_greedy(const Instance& instance) {
     const auto start = std::chrono::steady_clock::now();
     SearchResult result;
-    result.algorithm = "greedy";
+    result.algorithm = algorithm_name(AlgorithmId::Greedy);
     result.assignment = greedy_assignment(instance);
     result.value = evaluate(instance, result.assignment);
     result.stop_reason = StopReason::Constructed;

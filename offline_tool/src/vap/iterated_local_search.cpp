@@ -1,7 +1,7 @@
 // iterated_local_search.cpp: ILS (vap.md section 4.5): descend, then {perturb with 10 + m/100 random moves;
 // descend; keep the result if it beats the best, else go back to the best} until `patience` rounds in a
 // row bring no improvement.
-#include "vap/algorithms.h"
+#include "vap/algorithm_table.h"
 #include "vap/local_search.h"
 #include "vap/random.h"
 
@@ -46,7 +46,7 @@ SearchResult iterated_local_search(const Instance& instance, const Assignment& s
         clock.report(best_f);
     }
     SearchResult result;
-    finish_result(instance, "ils", best, clock, rounds, evaluator->moves_evaluated(), reason, &result);
+    finish_result(instance, algorithm_name(AlgorithmId::Ils), best, clock, rounds, evaluator->moves_evaluated(), reason, &result);
     return result;
 }
 

@@ -1,7 +1,7 @@
 // local_search.cpp: LS first improvement and LS best improvement (vap.md section 4.5).
 #include "vap/local_search.h"
 
-#include "vap/algorithms.h"
+#include "vap/algorithm_table.h"
 
 namespace seamless::vap {
 
@@ -38,7 +38,7 @@ SearchResult local_search_best(const Instance& instance, const Assignment& start
     uint64_t steps = 0;
     const StopReason reason = descend_best(*evaluator, clock, &steps, &steps);
     SearchResult result;
-    finish_result(instance, "ls-best", evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
+    finish_result(instance, algorithm_name(AlgorithmId::LsBest), evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
                   &result);
     return result;
 }
@@ -69,7 +69,7 @@ SearchResult local_search_first(const Instance& instance, const Assignment& star
         }
     }
     SearchResult result;
-    finish_result(instance, "ls-first", evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
+    finish_result(instance, algorithm_name(AlgorithmId::LsFirst), evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
                   &result);
     return result;
 }

@@ -7,7 +7,7 @@
 //   M = 10 m (n - 1) proposals (ten neighbourhoods), clamped to [20,000, 5,000,000].
 // The search starts from the greedy solution, which is already good: the classic hot start (accepting
 // the mean uphill move with probability 0.8) only undoes it (docs/BENCHMARKS.md, "SA start temperature").
-#include "vap/algorithms.h"
+#include "vap/algorithm_table.h"
 #include "vap/local_search.h"
 #include "vap/random.h"
 
@@ -97,7 +97,7 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
         }
     }
     SearchResult result;
-    finish_result(instance, "sa", best, clock, step, moves_before_switch + evaluator->moves_evaluated(), reason, &result);
+    finish_result(instance, algorithm_name(AlgorithmId::Sa), best, clock, step, moves_before_switch + evaluator->moves_evaluated(), reason, &result);
     return result;
 }
 

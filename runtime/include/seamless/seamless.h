@@ -25,12 +25,25 @@
 extern "C" {
 #endif
 
-#if defined(_WIN32)
-#define SEAM_API
-#else
+/* Marks the exported functions. Define SEAM_API before including this header to override it (e.g. empty,
+ * or a dllexport/dllimport pair); by default the shared libraries, built with hidden visibility, export
+ * exactly these functions. */
+#ifndef SEAM_API
+#if defined(__GNUC__) || defined(__clang__)
 #define SEAM_API __attribute__((visibility("default")))
+#else
+#define SEAM_API
+#endif
 #endif
 
+/* The library's version (semantic versioning; the shared libraries' SONAME carries the major number). The
+ * build reads it from here. SEAM_VERSION is major * 10000 + minor * 100 + patch. */
+#define SEAM_VERSION_MAJOR 0
+#define SEAM_VERSION_MINOR 1
+#define SEAM_VERSION_PATCH 0
+#define SEAM_VERSION (SEAM_VERSION_MAJOR * 10000 + SEAM_VERSION_MINOR * 100 + SEAM_VERSION_PATCH)
+
+/* The .seam format version this runtime reads (docs/format.md): any minor of this major. */
 #define SEAM_FORMAT_VERSION_MAJOR 1
 #define SEAM_FORMAT_VERSION_MINOR 0
 
@@ -50,6 +63,9 @@ typedef enum seam_result {
     SEAM_ERROR_IMAGE = -12,            /* the embedded image cannot be decoded */
     SEAM_ERROR_GL = -13                /* a GL call failed (rendering) */
 } seam_result;
+
+/* SEAM_VERSION of the library actually linked (which may differ from the header's with a shared library). */
+SEAM_API uint32_t seam_version(void);
 
 /* A short, static, human-readable name for a result ("truncated", "checksum mismatch", ...). */
 SEAM_API const char* seam_result_string(seam_result result);

@@ -1,5 +1,5 @@
 // report.cpp: the report as nlohmann-json; doubles are written with 17 significant digits (exact).
-#include "io/report.h"
+#include "bake/report.h"
 
 #include <nlohmann/json.hpp>
 

@@ -1,0 +1,21 @@
+# check_exports.cmake -DNM=nm -DLIBRARIES="a.so;b.so": every dynamic symbol a shared runtime library
+# defines is a SEAM_API function (seam_*): hidden visibility keeps everything else inside.
+foreach(library IN LISTS LIBRARIES)
+  execute_process(COMMAND ${NM} -D --defined-only ${library} RESULT_VARIABLE code OUTPUT_VARIABLE symbols)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "${NM} -D failed on ${library}")
+  endif()
+  string(REGEX MATCHALL "[^\n]+" lines "${symbols}")
+  set(exported 0)
+  foreach(line IN LISTS lines)
+    if(line MATCHES " [TDRBVW] seam_[a-z0-9_]+$")
+      math(EXPR exported "${exported} + 1")
+    elseif(NOT line MATCHES " A [A-Za-z0-9_.@]+$")  # version nodes, if any
+      message(FATAL_ERROR "${library} exports a symbol that is not part of seamless.h: ${line}")
+    endif()
+  endforeach()
+  if(exported LESS 5)
+    message(FATAL_ERROR "${library} exports only ${exported} seam_* functions")
+  endif()
+  message(STATUS "${library}: ${exported} seam_* functions exported, nothing else")
+endforeach()
