@@ -7,6 +7,15 @@
 # only with SEAMLESS_BUILD_OFFLINE_TOOL.
 find_package(Threads REQUIRED)
 
+add_library(seamless_seam_writer STATIC src/io/seam_writer.cpp)
+target_include_directories(seamless_seam_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(seamless_seam_writer PUBLIC seamless::runtime)
+
+# Cross builds are for devices: they leave the solver (and its tests) out unless the baker is built too.
+if(CMAKE_CROSSCOMPILING AND NOT SEAMLESS_BUILD_OFFLINE_TOOL)
+  return()
+endif()
+
 add_library(seamless_vap STATIC
   src/vap/algorithm_table.cpp
   src/vap/instance.cpp
@@ -22,10 +31,6 @@ add_library(seamless_vap STATIC
 )
 target_include_directories(seamless_vap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(seamless_vap PUBLIC Threads::Threads)
-
-add_library(seamless_seam_writer STATIC src/io/seam_writer.cpp)
-target_include_directories(seamless_seam_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(seamless_seam_writer PUBLIC seamless::runtime)
 
 if(NOT SEAMLESS_BUILD_OFFLINE_TOOL)
   return()

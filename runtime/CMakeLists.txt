@@ -29,6 +29,10 @@ else()
   find_library(SEAMLESS_GLESV2_LIBRARY GLESv2 REQUIRED)
 endif()
 
+# The reader decodes the same floats on every target: without this, AArch64 compilers fuse QPOS's
+# min + code * scale into one FMA, which rounds differently (and can turn an overflow into a finite value).
+set_source_files_properties(src/seam_reader.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+
 function(seamless_runtime_target name kind sources output)
   add_library(${name} ${kind} ${sources})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,4 +1,7 @@
 # The VAP solver against shared/spec/vap.md: objective, incremental evaluation, algorithms.
+if(NOT TARGET seamless_vap)
+  return()
+endif()
 add_executable(solver_tests objective_test.cpp evaluator_test.cpp algorithms_test.cpp)
 target_include_directories(solver_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(solver_tests PRIVATE seamless_vap GTest::gtest_main)
