@@ -23,8 +23,7 @@ endfunction()
 function(copy_project to)
   file(REMOVE_RECURSE ${to})
   file(COPY ${PROJECT_TEMPLATE}/ DESTINATION ${to})
-  file(COPY ${EXAMPLES_DIR}/cross/cross.png ${EXAMPLES_DIR}/cross/cross.obj ${EXAMPLES_DIR}/host_loop/host_loop.c
-       DESTINATION ${to})
+  file(COPY ${EXAMPLES_DIR}/cross/cross.png ${EXAMPLES_DIR}/cross/cross.obj DESTINATION ${to})
 endfunction()
 
 function(read_hex file out)
@@ -59,10 +58,7 @@ elseif(STEP STREQUAL "cmake_package")
     message(FATAL_ERROR "the first build did not bake both transitions")
   endif()
   run(COMMAND ${bin}/consumer ${bin}/transitions/cross.seam)
-  run(COMMAND ${bin}/host_loop ${bin}/transitions/cross_quantized.seam OUTPUT loop)
-  if(NOT loop MATCHES "settled")
-    message(FATAL_ERROR "host_loop did not play the transition to its end")
-  endif()
+  run(COMMAND ${bin}/consumer ${bin}/transitions/cross_quantized.seam)
 
   # A second build does nothing.
   run(COMMAND ${CMAKE_COMMAND} --build ${bin} OUTPUT second)
@@ -102,6 +98,25 @@ elseif(STEP STREQUAL "cmake_package")
     message(FATAL_ERROR "the build after a changed option was not a no-op the second time")
   endif()
   run(COMMAND ${bin}/consumer ${bin}/transitions/cross.seam)
+
+elseif(STEP STREQUAL "host_loop")
+  # examples/host_loop as docs/runtime.md builds it: its own project, next to the Cross it bakes.
+  set(examples ${CONSUMER_DIR}/examples)
+  file(REMOVE_RECURSE ${examples})
+  file(COPY ${EXAMPLES_DIR}/host_loop ${EXAMPLES_DIR}/cross DESTINATION ${examples})
+  set(bin ${CONSUMER_DIR}/host_loop_build)
+  file(REMOVE_RECURSE ${bin})
+  run(COMMAND ${CMAKE_COMMAND} -S ${examples}/host_loop -B ${bin} -G Ninja -DCMAKE_PREFIX_PATH=${prefix}
+              -DCMAKE_C_COMPILER=${C_COMPILER})
+  run(COMMAND ${CMAKE_COMMAND} --build ${bin})
+  run(COMMAND ${bin}/host_loop ${bin}/cross.seam OUTPUT loop)
+  if(NOT loop MATCHES "progress 0.000  t 0.000 .*(settled)")
+    message(FATAL_ERROR "host_loop did not play the transition to its end")
+  endif()
+  run(COMMAND ${CMAKE_COMMAND} --build ${bin} OUTPUT again)
+  if(NOT again MATCHES "no work to do")
+    message(FATAL_ERROR "the host loop's second build was not a no-op")
+  endif()
 
 elseif(STEP STREQUAL "pkg_config")
   # Without CMake: the compiler and pkg-config alone, against the shared libraries.

@@ -13,7 +13,6 @@ target_link_libraries(consumer PRIVATE seamless::runtime_gles ${EGL_LIBRARY})
 seamless_add_transition(consumer OUTPUT transitions/cross.seam IMAGE cross.png MESH cross.obj
                         ALGO greedy ${CONSUMER_ALGO} SEED 7 EMBED_IMAGE)
 
-# The host loop of examples/host_loop, on the CPU path, on a quantised bake of the same inputs.
-add_executable(host_loop host_loop.c)
-target_link_libraries(host_loop PRIVATE seamless::runtime)
-seamless_add_transition(host_loop OUTPUT transitions/cross_quantized.seam IMAGE cross.png MESH cross.obj QUANTIZE)
+# A second transition of the same target, so that the tests can see one rebake without the other.
+seamless_add_transition(consumer OUTPUT transitions/cross_quantized.seam IMAGE cross.png MESH cross.obj
+                        QUANTIZE EMBED_IMAGE)
