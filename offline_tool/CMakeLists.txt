@@ -20,6 +20,7 @@ add_library(seamless_vap STATIC
   src/vap/algorithm_table.cpp
   src/vap/instance.cpp
   src/vap/objective.cpp
+  src/vap/coverage.cpp
   src/vap/evaluator.cpp
   src/vap/gain_table.cpp
   src/vap/thread_pool.cpp
@@ -43,6 +44,7 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
+  src/bake/fidelity.cpp
   src/bake/report.cpp
   src/io/atomic_file.cpp
   src/io/image_corners.cpp
@@ -61,3 +63,7 @@ add_executable(seamless::bake ALIAS seamless-bake)
 add_executable(seamless-vap-bench bench/vap_bench.cpp)
 target_link_libraries(seamless-vap-bench PRIVATE seamless_bake_core)
 target_compile_definitions(seamless-vap-bench PRIVATE SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+
+# Test-case maker: a mesh's silhouette as a flat icon (docs/BENCHMARKS.md, tests).
+add_executable(seamless-silhouette tools/silhouette.cpp)
+target_link_libraries(seamless-silhouette PRIVATE seamless_bake_core CLI11::CLI11)
