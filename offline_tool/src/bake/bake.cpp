@@ -3,11 +3,12 @@
 // except the complete outputs.
 #include "bake/bake.h"
 
+#include "bake/report.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/obj_mesh.h"
-#include "io/report.h"
 #include "io/seam_writer.h"
+#include "vap/algorithm_table.h"
 #include "seamless/seam_format.h"
 #include "seamless/seamless.h"
 #include "seamless_platform/preview.h"
@@ -22,23 +23,15 @@
 
 namespace seamless::bake {
 
-const std::vector<std::string>& algorithm_names() {
-    static const std::vector<std::string> names{"greedy", "ls-first", "ls-best", "sa", "ils"};
-    return names;
-}
-
 namespace {
 
 constexpr double kMaxGainTableBytes = 4.0 * (1ull << 30);  // 4 GiB
 
 vap::SearchResult run_algorithm(const std::string& name, const vap::Instance& instance, const vap::Assignment& start,
                                 const vap::SearchContext& context, const BakeOptions& options) {
-    if (name == "greedy") return vap::run_greedy(instance);
-    if (name == "ls-first") return vap::local_search_first(instance, start, context);
-    if (name == "ls-best") return vap::local_search_best(instance, start, context);
-    if (name == "sa") return vap::simulated_annealing(instance, start, context, options.annealing);
-    if (name == "ils") return vap::iterated_local_search(instance, start, context, options.ils);
-    throw std::invalid_argument("unknown algorithm '" + name + "'");
+    const vap::AlgorithmEntry* entry = vap::find_algorithm(name);
+    if (!entry) throw std::invalid_argument("unknown algorithm '" + name + "'");
+    return entry->run(instance, start, context, vap::AlgorithmOptions{options.annealing, options.ils});
 }
 
 SeamContents transition_contents(const BakeOptions& options, const vap::Instance& instance, const Mesh& mesh,
@@ -108,8 +101,9 @@ std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std
 
 // What a user should know before trusting the output: results that look worse than greedy's.
 void add_warnings(const BakeOptions& options, BakeOutcome* outcome) {
+    const std::string greedy_name = vap::algorithm_name(vap::AlgorithmId::Greedy);
     const auto greedy = std::find_if(outcome->results.begin(), outcome->results.end(),
-                                     [](const vap::SearchResult& r) { return r.algorithm == "greedy"; });
+                                     [&](const vap::SearchResult& r) { return r.algorithm == greedy_name; });
     const double greedy_iou = greedy != outcome->results.end()
                                   ? outcome->fidelity[static_cast<size_t>(greedy - outcome->results.begin())].iou
                                   : outcome->view_trials.empty() ? -1.0 : outcome->view_trials[outcome->up_index()].greedy_iou;
@@ -185,7 +179,8 @@ BakeOutcome bake(const BakeOptions& given) {
 
     vap::ThreadPool pool(options.threads);
     const vap::Assignment start = vap::greedy_assignment(*instance);
-    if (std::find(options.algorithms.begin(), options.algorithms.end(), "sa") != options.algorithms.end())
+    const std::string annealing = vap::algorithm_name(vap::AlgorithmId::Sa);
+    if (std::find(options.algorithms.begin(), options.algorithms.end(), annealing) != options.algorithms.end())
         options.annealing = vap::derive_annealing_options(*instance, start, options.annealing, options.seed);
 
     outcome.vertex_count = instance->vertex_count();
