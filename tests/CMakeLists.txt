@@ -2,6 +2,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Case makers the suites share (and seamless-make-case).
+add_subdirectory(support)
+
 foreach(suite format solver bake runtime render fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
