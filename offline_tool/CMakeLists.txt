@@ -10,6 +10,7 @@ find_package(Threads REQUIRED)
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
   src/io/atomic_file.cpp
+  src/io/contour_corners.cpp
   src/io/image_corners.cpp
   src/io/obj_mesh.cpp
   src/io/report.cpp

@@ -5,7 +5,7 @@ include(GoogleTest)
 # Case makers the suites share (and seamless-make-case).
 add_subdirectory(support)
 
-foreach(suite format solver bake runtime render fuzz)
+foreach(suite format solver bake corners runtime render fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()

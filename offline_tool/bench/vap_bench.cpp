@@ -71,7 +71,7 @@ Case dodecahedron() {
 Case cross(const std::string& examples) {
     const bake::Mesh mesh = bake::load_obj_mesh(examples + "/cross/cross.obj");
     const bake::LoadedImage image = bake::load_image(examples + "/cross/cross.png");
-    return {"cross", bake::detect_corners(image, bake::CornerOptions{}), mesh.positions};
+    return {"cross", bake::detect_corners(image, bake::CornerOptions{}).corners, mesh.positions};
 }
 
 // The case as files seamless-bake reads: the vertices as an OBJ (no faces) and the corners as JSON.

@@ -98,8 +98,9 @@ BakeOutcome bake(const BakeOptions& given) {
     const LoadedImage image = load_image(options.image_path);
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
-    const std::vector<double> corners = from_file ? load_corners_json(options.corners_path, image.width, image.height)
-                                                  : detect_corners(image, options.corners);
+    const CornerDetection detection = from_file ? CornerDetection{} : detect_corners(image, options.corners);
+    const std::vector<double> corners =
+        from_file ? load_corners_json(options.corners_path, image.width, image.height) : detection.corners;
     if (corners.size() / 2 < 2)
         throw InputError(corner_source, "found " + std::to_string(corners.size() / 2) +
                                             " corner(s); at least 2 distinct corners are needed" +
@@ -134,6 +135,8 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.corner_count = instance->corner_count();
     outcome.image_width = image.width;
     outcome.image_height = image.height;
+    outcome.detection = detection;
+    outcome.detection.corners.clear();  // the instance holds them
     for (const std::string& name : options.algorithms) {
         vap::SearchContext context;
         context.evaluator = options.evaluator;

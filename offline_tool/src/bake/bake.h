@@ -42,6 +42,7 @@ struct BakeOutcome {
     bool interrupted = false;   // a search was interrupted; the best found so far was written
     int vertex_count = 0, triangle_count = 0, corner_count = 0;
     int image_width = 0, image_height = 0;
+    CornerDetection detection;  // what the detector did (method "file" in the report when --corners)
 };
 
 // The algorithm names --algo takes, in the order `all` runs them.

@@ -23,6 +23,26 @@ extern "C" void on_interrupt(int) {
 
 enum ExitCode { kSuccess = 0, kBadInput = 1, kBadUsage = 2, kOutputFailed = 3, kInterrupted = 130 };
 
+// Says which limit stopped detection when it stopped short of --max-corners (or cut the outlines).
+void print_detection_note(const seamless::bake::CornerOptions& options, const seamless::bake::BakeOutcome& outcome) {
+    using seamless::bake::DetectionLimit;
+    const seamless::bake::CornerDetection& d = outcome.detection;
+    const char* method = seamless::bake::detector_name(d.method);
+    if (d.bound_by == DetectionLimit::MaxCorners && d.method == seamless::bake::Detector::Contour)
+        std::fprintf(stderr, "note: %d outline vertices; --max-corners %d kept the sharpest\n", d.candidates,
+                     options.max_corners);
+    else if (d.bound_by == DetectionLimit::MinDistance)
+        std::fprintf(stderr,
+                     "note: %s found %d corners, bound by --min-distance %g: %d candidates passed --quality %g (a lower "
+                     "--min-distance gives more)\n",
+                     method, outcome.corner_count, options.min_distance, d.candidates, options.quality);
+    else if (d.bound_by == DetectionLimit::Quality)
+        std::fprintf(stderr,
+                     "note: %s found %d corners, bound by --quality %g: every candidate above it was kept (a lower "
+                     "--quality gives more)\n",
+                     method, outcome.corner_count, options.quality);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,8 +72,18 @@ int main(int argc, char** argv) {
     std::string up = "z";
     app.add_option("--up", up, "the mesh's view axis: z (seen from +Z) or y (Y-up, Blender's OBJ export)")
         ->check(CLI::IsMember({"z", "y"}));
-    app.add_flag("--harris", options.corners.harris, "Harris corners instead of Shi-Tomasi");
-    app.add_option("--max-corners", options.corners.max_corners, "most corners to detect")->check(CLI::Range(2, 65536));
+    std::map<std::string, bake::Detector> detectors;
+    for (const bake::DetectorName& entry : bake::kDetectorNames) detectors[entry.name] = entry.detector;
+    app.add_option("--detector", options.corners.detector,
+                   "contour (outline polygons of flat-coloured regions), shi-tomasi or harris (photographs); auto "
+                   "picks contour when most pixels lie in flat-colour regions")
+        ->transform(CLI::CheckedTransformer(detectors))
+        ->default_str("auto");
+    bool harris = false;
+    app.add_flag("--harris", harris, "the same as --detector harris");
+    app.add_option("--max-corners", options.corners.max_corners, "most corners to detect (0: as many as the image has)")
+        ->check(CLI::Range(0, 65536))
+        ->capture_default_str();
     app.add_option("--quality", options.corners.quality, "corner quality level, relative to the strongest")
         ->check(CLI::Range(1e-6, 1.0));
     app.add_option("--min-distance", options.corners.min_distance, "pixels between corners")
@@ -94,6 +124,7 @@ int main(int argc, char** argv) {
         std::cerr << "seamless-bake: --sa-tf must be below --sa-t0\n";
         return kBadUsage;
     }
+    if (harris) options.corners.detector = bake::Detector::Harris;
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
     options.instance.up = up == "y" ? vap::UpAxis::Y : vap::UpAxis::Z;
@@ -131,8 +162,11 @@ int main(int argc, char** argv) {
         const bake::BakeOutcome outcome = bake::bake(options);
         if (live) std::fprintf(stderr, "\r\033[K");
         if (!quiet) {
-            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image)\n", outcome.vertex_count,
-                         outcome.triangle_count, outcome.corner_count, outcome.image_width, outcome.image_height);
+            const bool detected = options.corners_path.empty();
+            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image, %s)\n", outcome.vertex_count,
+                         outcome.triangle_count, outcome.corner_count, outcome.image_width, outcome.image_height,
+                         detected ? bake::detector_name(outcome.detection.method) : "from file");
+            if (detected) print_detection_note(options.corners, outcome);
             for (size_t k = 0; k < outcome.results.size(); ++k) {
                 const vap::SearchResult& r = outcome.results[k];
                 std::fprintf(stderr, "%c %-8s f = %.7f  (f1 %.4f, f2 %.4f)  %8.3f s  %s\n", k == outcome.best ? '*' : ' ',

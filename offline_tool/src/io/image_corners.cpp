@@ -1,15 +1,18 @@
 // image_corners.cpp: image loading and corner detection with OpenCV; corner files with nlohmann-json.
 #include "io/image_corners.h"
 
+#include "io/contour_corners.h"
 #include "io/input_error.h"
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 namespace seamless::bake {
 
@@ -52,36 +55,109 @@ LoadedImage load_image(const std::string& path) {
         luminance.convertTo(l, CV_32F);
         out = l.mul(a) + (1.0 - a) * background;
         out.convertTo(image.gray, CV_8U);
+        cv::Mat c, a3;
+        colour.convertTo(c, CV_32FC3);
+        cv::merge(std::vector<cv::Mat>{a, a, a}, a3);
+        cv::Mat composited = c.mul(a3) + (cv::Scalar::all(1.0) - a3) * background;
+        composited.convertTo(image.colour, CV_8UC3);
     } else if (decoded.channels() == 3) {
         cv::cvtColor(decoded, image.gray, cv::COLOR_BGR2GRAY);
+        image.colour = decoded;
     } else if (decoded.channels() == 1) {
         image.gray = decoded;
+        image.colour = decoded;
     } else {
         throw InputError(path, "unsupported number of channels (" + std::to_string(decoded.channels()) + ")");
     }
     return image;
 }
 
-std::vector<double> detect_corners(const LoadedImage& image, const CornerOptions& options) {
+const char* detector_name(Detector detector) {
+    for (const DetectorName& entry : kDetectorNames)
+        if (entry.detector == detector) return entry.name;
+    return "?";
+}
+
+const char* detection_limit_name(DetectionLimit limit) {
+    switch (limit) {
+        case DetectionLimit::Outlines: return "outlines";
+        case DetectionLimit::MaxCorners: return "max_corners";
+        case DetectionLimit::Quality: return "quality";
+        case DetectionLimit::MinDistance: return "min_distance";
+    }
+    return "?";
+}
+
+namespace {
+
+void detect_contour(const cv::Mat& colour, const ColourRegions& regions, const CornerOptions& options,
+                    CornerDetection* out) {
+    std::vector<ContourCorner> found = contour_corners(colour, regions);
+    out->candidates = static_cast<int>(found.size());
+    if (options.max_corners > 0 && found.size() > static_cast<size_t>(options.max_corners)) {
+        std::stable_sort(found.begin(), found.end(),
+                         [](const ContourCorner& a, const ContourCorner& b) { return a.turn > b.turn; });
+        found.resize(static_cast<size_t>(options.max_corners));
+        out->bound_by = DetectionLimit::MaxCorners;
+    }
+    for (const ContourCorner& c : found) {
+        out->corners.push_back(c.x);
+        out->corners.push_back(c.y);
+    }
+}
+
+void detect_features(const cv::Mat& gray, const CornerOptions& options, CornerDetection* out) {
+    const bool harris = out->method == Detector::Harris;
     std::vector<cv::Point2f> found;
     // Pad so that corners on the image border are still seen as corners.
     const int pad = 4;
     cv::Mat padded;
-    cv::copyMakeBorder(image.gray, padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
-    cv::goodFeaturesToTrack(padded, found, options.max_corners, options.quality, options.min_distance, cv::noArray(),
-                            3, options.harris, 0.04);
+    cv::copyMakeBorder(gray, padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
+    cv::goodFeaturesToTrack(padded, found, options.max_corners, options.quality, options.min_distance, cv::noArray(), 3,
+                            harris, 0.04);
+    // Which limit stopped it: the cap, or else the candidates above the quality level (every local
+    // maximum over it, min distance 0) against those kept.
+    std::vector<cv::Point2f> candidates;
+    cv::goodFeaturesToTrack(padded, candidates, 0, options.quality, 0, cv::noArray(), 3, harris, 0.04);
+    out->candidates = static_cast<int>(candidates.size());
+    if (options.max_corners > 0 && found.size() >= static_cast<size_t>(options.max_corners))
+        out->bound_by = DetectionLimit::MaxCorners;
+    else if (candidates.size() > found.size())
+        out->bound_by = DetectionLimit::MinDistance;
+    else
+        out->bound_by = DetectionLimit::Quality;
     if (!found.empty()) {
         const cv::TermCriteria criteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001);
         cv::cornerSubPix(padded, found, cv::Size(5, 5), cv::Size(-1, -1), criteria);
     }
-    std::vector<double> corners;
     for (const cv::Point2f& p : found) {
-        const double x = std::clamp(static_cast<double>(p.x) - pad, 0.0, static_cast<double>(image.width - 1));
-        const double y = std::clamp(static_cast<double>(p.y) - pad, 0.0, static_cast<double>(image.height - 1));
-        corners.push_back(x);
-        corners.push_back(y);
+        out->corners.push_back(static_cast<double>(p.x) - pad);
+        out->corners.push_back(static_cast<double>(p.y) - pad);
     }
-    return corners;
+}
+
+}  // namespace
+
+CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& options) {
+    CornerDetection detection;
+    const cv::Mat& colour = image.colour.empty() ? image.gray : image.colour;
+    std::optional<ColourRegions> regions;
+    if (options.detector == Detector::Auto || options.detector == Detector::Contour) {
+        regions = segment_colour_regions(colour);
+        detection.flat_share = regions->flat_share;
+    }
+    detection.method = options.detector;
+    if (options.detector == Detector::Auto)
+        detection.method = regions->flat_share >= kFlatShareForContour ? Detector::Contour : Detector::ShiTomasi;
+    if (detection.method == Detector::Contour)
+        detect_contour(colour, *regions, options, &detection);
+    else
+        detect_features(image.gray, options, &detection);
+    for (size_t i = 0; i < detection.corners.size(); i += 2) {
+        detection.corners[i] = std::clamp(detection.corners[i], 0.0, static_cast<double>(image.width - 1));
+        detection.corners[i + 1] = std::clamp(detection.corners[i + 1], 0.0, static_cast<double>(image.height - 1));
+    }
+    return detection;
 }
 
 std::vector<double> load_corners_json(const std::string& path, int image_width, int image_height) {

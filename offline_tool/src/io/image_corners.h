@@ -1,4 +1,5 @@
-// image_corners.h: the input image (OpenCV) and its corners: Shi-Tomasi or Harris, refined to sub-pixel.
+// image_corners.h: the input image (OpenCV) and its corners: the outline polygons of a flat-coloured
+// image's regions (contour_corners.h), or Shi-Tomasi / Harris for photographic ones, all sub-pixel.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -14,20 +15,55 @@ struct LoadedImage {
     int width = 0, height = 0;
     std::vector<uint8_t> file_bytes;  // the file as read, for --embed-image
     cv::Mat gray;                     // 8-bit luminance, a transparent background composited away
+    cv::Mat colour;                   // 8-bit BGR (1 channel for grey images), composited like gray
 };
 
 // Throws InputError for a missing file or one OpenCV cannot decode.
 LoadedImage load_image(const std::string& path);
 
+enum class Detector { Auto, Contour, ShiTomasi, Harris };
+
+// The detectors' names (--detector, the report), in one place.
+struct DetectorName {
+    Detector detector;
+    const char* name;
+};
+inline constexpr DetectorName kDetectorNames[] = {
+    {Detector::Auto, "auto"}, {Detector::Contour, "contour"}, {Detector::ShiTomasi, "shi-tomasi"}, {Detector::Harris, "harris"}};
+const char* detector_name(Detector detector);
+
+// `auto` takes the contour detector when at least this share of the image's pixels lies in flat-colour
+// regions (contour_corners.h: ColourRegions::flat_share), else Shi-Tomasi. Anti-aliased UI art scores
+// about 0.8 to 1, photographs well under 0.5.
+constexpr double kFlatShareForContour = 0.5;
+
 struct CornerOptions {
-    bool harris = false;        // Harris response instead of Shi-Tomasi's minimum eigenvalue
-    int max_corners = 100;
-    double quality = 0.01;      // relative to the strongest corner's response
-    double min_distance = 10;   // pixels between two corners
+    Detector detector = Detector::Auto;
+    int max_corners = 0;        // 0: as many as the image has (the solver's SEAM_MAX_CORNERS still holds)
+    double quality = 0.01;      // Shi-Tomasi/Harris: relative to the strongest corner's response
+    double min_distance = 10;   // Shi-Tomasi/Harris: pixels between two corners
 };
 
-// Corners as (x, y) pixel pairs, strongest first, refined with cornerSubPix.
-std::vector<double> detect_corners(const LoadedImage& image, const CornerOptions& options);
+// What stopped detection short of finding more corners.
+enum class DetectionLimit {
+    Outlines,     // contour: every outline vertex was reported
+    MaxCorners,   // the --max-corners cap
+    Quality,      // Shi-Tomasi/Harris: no further candidate passed --quality
+    MinDistance,  // Shi-Tomasi/Harris: candidates above --quality lay within --min-distance of stronger ones
+};
+const char* detection_limit_name(DetectionLimit limit);
+
+struct CornerDetection {
+    std::vector<double> corners;   // (x, y) pixel pairs
+    Detector method = Detector::ShiTomasi;  // the detector used (never Auto)
+    double flat_share = -1;        // measured for auto and contour, else -1
+    DetectionLimit bound_by = DetectionLimit::Outlines;
+    int candidates = 0;            // Shi-Tomasi/Harris: local maxima above --quality; contour: outline vertices
+};
+
+// Contour: outline vertices, sharpest first when capped, else ring by ring. Shi-Tomasi/Harris: strongest
+// first, refined with cornerSubPix. Auto decides by flat_share (kFlatShareForContour).
+CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& options);
 
 // Reads {"corners": [[x, y], ...]} (pixels). Throws InputError naming the file for bad JSON, a bad entry,
 // or a corner outside the image.

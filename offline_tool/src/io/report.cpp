@@ -17,7 +17,13 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                         {"vertex_count", outcome.vertex_count},
                         {"triangle_count", outcome.triangle_count},
                         {"corner_count", outcome.corner_count}};
-    json detector = {{"method", !options.corners_path.empty() ? "file" : options.corners.harris ? "harris" : "shi-tomasi"},
+    const bool from_file = !options.corners_path.empty();
+    const CornerDetection& detection = outcome.detection;
+    json detector = {{"requested", from_file ? "file" : detector_name(options.corners.detector)},
+                     {"method", from_file ? "file" : detector_name(detection.method)},
+                     {"flat_share", detection.flat_share >= 0 ? json(detection.flat_share) : json(nullptr)},
+                     {"bound_by", from_file ? json(nullptr) : json(detection_limit_name(detection.bound_by))},
+                     {"candidates", from_file ? json(nullptr) : json(detection.candidates)},
                      {"max_corners", options.corners.max_corners},
                      {"quality", options.corners.quality},
                      {"min_distance", options.corners.min_distance}};

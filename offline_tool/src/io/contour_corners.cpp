@@ -1,0 +1,495 @@
+// contour_corners.cpp: see contour_corners.h. Regions come from cv::floodFill, outlines from
+// cv::findContours, polygons from cv::approxPolyDP and edge lines from cv::fitLine; what is written here
+// is the glue: the coverage of a region at anti-aliased pixels, the edge points on either side of each
+// vertex, and the merging of vertices that approxPolyDP leaves on a pixel staircase.
+#include "io/contour_corners.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace seamless::bake {
+namespace {
+
+// An edge counts as straight when every one of its edge points lies within this of its fitted line: a
+// hard-edged (staircase) line's crossing points lie within 0.5 px of it, an anti-aliased one's closer.
+constexpr double kStraightResidual = 0.8;
+// An edge is a straight line (its vertices the intersections of lines) when every point lies within this
+// of its line along the pixel axis it was found on: half a pixel on a hard edge, plus the fit's error. An
+// arc's chord (approxPolyDP's sagitta up to kOutlineTolerance) misses by more at its ends and middle.
+constexpr double kStraightAxisResidual = 0.65;
+// Edge points this close to a polygon vertex (its pixel centre) belong to the corner, not to an edge.
+constexpr double kCornerTrim = 1.5;
+// Within kCornerZone of a vertex, edge points further than kCornerOutlier from the edge's line are the
+// corner's, not the edge's.
+constexpr double kCornerZone = 5.0;
+constexpr double kCornerOutlier = 0.55;
+// Outline rings enclosing less than this (px^2, the polygon of their pixel centres: a ring around a 2 x 2
+// pixel hole encloses 9) are specks.
+constexpr double kMinRingArea = 8.0;
+// Two reported vertices closer than this are one (the same vertex seen from the regions on both sides).
+constexpr double kMergeDistance = 1.5;
+// A line intersection further than this from the vertex's pixel is not trusted (nearly parallel lines).
+constexpr double kMaxRefineShift = 4.0;
+
+struct EdgePoint {
+    cv::Point2d p;
+    int chain = 0;             // index of the outline pixel it came from
+    bool along_x = false;      // found between horizontal neighbours (else vertical ones)
+    double end_distance = 0;   // while fitting an edge: distance to the nearer of its two vertices
+    cv::Point inside, outside; // the two pixels it lies between
+    bool hard = false;         // their coverages are exactly 1 and 0 (a hard edge: the point is a midpoint)
+};
+
+struct Line {
+    bool valid = false;
+    cv::Point2d point, direction;  // direction has unit length
+    double max_residual = INFINITY;       // largest distance of a point from the line
+    double max_axis_residual = INFINITY;  // the same along each point's pixel axis (what a staircase bounds)
+};
+
+// A point's position is uncertain along the pixel axis it was found on (by up to half a pixel on a hard
+// edge), so its distance from the line counts divided by |axis . normal|: on a nearly horizontal edge the
+// points found between horizontal neighbours, where the staircase steps, pin the line. Weighted total
+// least squares, reweighted from the unweighted fit. (cv::fitLine takes no weights.)
+Line fit_line_once(const std::vector<EdgePoint>& points) {
+    Line line;
+    if (points.size() < 2) return line;
+    cv::Point2d normal(0, 0);
+    for (int pass = 0; pass < 4; ++pass) {
+        double sw = 0, mx = 0, my = 0;
+        std::vector<double> weights(points.size(), 1.0);
+        for (size_t i = 0; i < points.size(); ++i) {
+            if (pass > 0) {
+                const double cosine = std::max(0.15, std::abs(points[i].along_x ? normal.x : normal.y));
+                weights[i] = 1 / (cosine * cosine);
+            }
+            sw += weights[i], mx += weights[i] * points[i].p.x, my += weights[i] * points[i].p.y;
+        }
+        mx /= sw, my /= sw;
+        double sxx = 0, sxy = 0, syy = 0;
+        for (size_t i = 0; i < points.size(); ++i) {
+            const double dx = points[i].p.x - mx, dy = points[i].p.y - my;
+            sxx += weights[i] * dx * dx, sxy += weights[i] * dx * dy, syy += weights[i] * dy * dy;
+        }
+        const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);  // the principal axis
+        line.point = {mx, my};
+        line.direction = {std::cos(angle), std::sin(angle)};
+        normal = {-line.direction.y, line.direction.x};
+    }
+    line.max_residual = line.max_axis_residual = 0;
+    for (const EdgePoint& e : points) {
+        const cv::Point2d d = e.p - line.point;
+        const double residual = std::abs(d.x * normal.x + d.y * normal.y);
+        line.max_residual = std::max(line.max_residual, residual);
+        line.max_axis_residual =
+            std::max(line.max_axis_residual, residual / std::max(0.3, std::abs(e.along_x ? normal.x : normal.y)));
+    }
+    // Two points always fit; ask for a third before calling an edge straight.
+    line.valid = true;
+    if (points.size() < 3) {
+        line.max_residual = std::max(line.max_residual, kStraightResidual * 0.99);
+        line.max_axis_residual = std::max(line.max_axis_residual, kStraightAxisResidual * 0.99);
+    }
+    return line;
+}
+
+// On a hard edge a midpoint only says that the edge passes between two pixel centres, and a line fitted
+// to midpoints follows the staircase (over a single step it tilts by the whole step). The exact answer is
+// the set of lines that put every inside centre on one side and every outside centre on the other (the
+// digital segment's preimage, a convex polygon in slope-intercept space); its centroid is the estimate.
+// The slope is taken against the axis the least-squares line runs along. Invalid when no line separates.
+Line preimage_line(const std::vector<EdgePoint>& points, const Line& guide) {
+    Line line;
+    const bool along_x = std::abs(guide.direction.x) >= std::abs(guide.direction.y);
+    // Coordinates (u along, v across), centred on the guide's point: v = m u + c.
+    auto uv = [&](const cv::Point& p) {
+        const cv::Point2d d = cv::Point2d(p) - guide.point;
+        return along_x ? cv::Point2d(d.x, d.y) : cv::Point2d(d.y, d.x);
+    };
+    // Which side is inside: the side the inside centres lie on, by the guide.
+    double side = 0;
+    for (const EdgePoint& e : points) {
+        const cv::Point2d a = uv(e.inside), b = uv(e.outside);
+        side += (a.y - b.y);
+    }
+    if (side == 0) return line;
+    const double s = side > 0 ? 1 : -1;
+    const double m0 = along_x ? guide.direction.y / guide.direction.x : guide.direction.x / guide.direction.y;
+    // The feasible polygon in (m, c), clipped from a box around the guide by s (v - m u - c) >= 0 for inside
+    // centres and <= 0 for outside ones.
+    std::vector<cv::Point2d> polygon = {{m0 - 1, -3}, {m0 + 1, -3}, {m0 + 1, 3}, {m0 - 1, 3}};
+    auto clip = [&](double a, double b, double d) {  // keep a m + b c <= d
+        std::vector<cv::Point2d> out;
+        for (size_t i = 0; i < polygon.size(); ++i) {
+            const cv::Point2d& p = polygon[i];
+            const cv::Point2d& q = polygon[(i + 1) % polygon.size()];
+            const double fp = a * p.x + b * p.y - d, fq = a * q.x + b * q.y - d;
+            if (fp <= 0) out.push_back(p);
+            if ((fp < 0) != (fq < 0) && fp != fq) out.push_back(p + (q - p) * (fp / (fp - fq)));
+        }
+        polygon.swap(out);
+    };
+    for (const EdgePoint& e : points) {
+        const cv::Point2d a = uv(e.inside), b = uv(e.outside);
+        clip(s * a.x, s, s * a.y);       // s (a.v - m a.u - c) >= 0
+        clip(-s * b.x, -s, -s * b.y);    // s (b.v - m b.u - c) <= 0
+        if (polygon.size() < 3) return line;
+    }
+    double area = 0, cm = 0, cc = 0;
+    for (size_t i = 0; i < polygon.size(); ++i) {
+        const cv::Point2d& p = polygon[i];
+        const cv::Point2d& q = polygon[(i + 1) % polygon.size()];
+        const double w = p.x * q.y - q.x * p.y;
+        area += w, cm += (p.x + q.x) * w, cc += (p.y + q.y) * w;
+    }
+    if (std::abs(area) < 1e-12) return line;
+    const double m = cm / (3 * area), c = cc / (3 * area);
+    const cv::Point2d direction = along_x ? cv::Point2d(1, m) : cv::Point2d(m, 1);
+    line.valid = true;
+    line.point = guide.point + (along_x ? cv::Point2d(0, c) : cv::Point2d(c, 0));
+    line.direction = direction / std::hypot(direction.x, direction.y);
+    return line;
+}
+
+// Near a vertex an edge's points can belong to the other edge (an acute tip, a reflex corner): points
+// there that miss the fitted line by more than a staircase does are dropped and the line refitted.
+Line fit_line(std::vector<EdgePoint> points) {
+    Line line = fit_line_once(points);
+    for (int pass = 0; pass < 2 && line.valid && line.max_residual > kCornerOutlier; ++pass) {
+        const cv::Point2d normal(-line.direction.y, line.direction.x);
+        std::vector<EdgePoint> kept;
+        for (const EdgePoint& e : points) {
+            const cv::Point2d d = e.p - line.point;
+            if (e.end_distance > kCornerZone || std::abs(d.x * normal.x + d.y * normal.y) <= kCornerOutlier) kept.push_back(e);
+        }
+        if (kept.size() == points.size() || kept.size() < 3) break;
+        points.swap(kept);
+        line = fit_line_once(points);
+    }
+    if (line.valid && points.size() >= 3 &&
+        std::all_of(points.begin(), points.end(), [](const EdgePoint& e) { return e.hard; })) {
+        const Line exact = preimage_line(points, line);
+        if (exact.valid) line.point = exact.point, line.direction = exact.direction;
+    }
+    return line;
+}
+
+bool intersect(const Line& a, const Line& b, cv::Point2d* out) {
+    const double det = a.direction.x * b.direction.y - a.direction.y * b.direction.x;
+    if (std::abs(det) < std::sin(3.0 * CV_PI / 180)) return false;  // under 3 degrees: parallel
+    const cv::Point2d d = b.point - a.point;
+    const double t = (d.x * b.direction.y - d.y * b.direction.x) / det;
+    *out = a.point + t * a.direction;
+    return true;
+}
+
+double distance(const cv::Point2d& a, const cv::Point2d& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// One outline ring of one region: its pixel chain, the outline itself as sub-pixel edge points in chain
+// order, and the polygon (indices into those points of its vertices).
+class Ring {
+public:
+    Ring(const std::vector<cv::Point>& chain, const cv::Mat& alpha, cv::Point origin, cv::Size image)
+        : chain_(chain) {
+        collect_edge_points(alpha, origin, image);
+    }
+
+    // The polygon of the edge points by approxPolyDP, staircase vertices merged away.
+    void fit_polygon() {
+        vertices_.clear();
+        if (points_.size() < 4) return;
+        std::vector<cv::Point2f> outline, approx;
+        for (const EdgePoint& e : points_) outline.emplace_back(static_cast<float>(e.p.x), static_cast<float>(e.p.y));
+        cv::approxPolyDP(outline, approx, kOutlineTolerance, true);
+        const int n = static_cast<int>(outline.size());
+        int pos = 0;
+        while (pos < n && outline[pos] != approx[0]) ++pos;
+        if (pos == n) return;
+        for (const cv::Point2f& v : approx) {
+            int steps = 0;
+            while (outline[pos] != v && steps < n) pos = (pos + 1) % n, ++steps;
+            if (steps == n) return vertices_.clear();
+            vertices_.push_back(pos);
+        }
+        if (vertices_.size() < 3) return vertices_.clear();
+        merge_staircase_vertices();
+    }
+
+    // Appends the ring's corners (those on the image's border rows and columns left out).
+    void corners(cv::Size image, std::vector<ContourCorner>* out) const {
+        const size_t k = vertices_.size();
+        if (k < 3) return;
+        std::vector<Line> lines(k);
+        for (size_t e = 0; e < k; ++e) lines[e] = fit_line(edge_points(vertices_[e], vertices_[(e + 1) % k]));
+        std::vector<cv::Point2d> refined(k);
+        for (size_t v = 0; v < k; ++v) {
+            const Line& before = lines[(v + k - 1) % k];
+            const Line& after = lines[v];
+            const cv::Point2d on_outline = points_[vertices_[v]].p;
+            cv::Point2d p;
+            const bool straight = before.valid && after.valid && before.max_residual <= kStraightResidual &&
+                                  after.max_residual <= kStraightResidual;
+            refined[v] = straight && intersect(before, after, &p) && distance(p, on_outline) <= kMaxRefineShift ? p : on_outline;
+        }
+        for (size_t v = 0; v < k; ++v) {
+            const cv::Point& pixel = chain_[points_[vertices_[v]].chain];
+            if (pixel.x <= 0 || pixel.y <= 0 || pixel.x >= image.width - 1 || pixel.y >= image.height - 1) continue;
+            const cv::Point2d a = refined[v] - refined[(v + k - 1) % k], b = refined[(v + 1) % k] - refined[v];
+            const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y));
+            out->push_back({refined[v].x, refined[v].y, turn});
+        }
+    }
+
+private:
+    // For each chain pixel (inside, alpha >= 0.5), where the coverage crosses 0.5 towards each 4-neighbour
+    // outside the region on the ring's outer side (a pixel of a 1-px neck also borders the far side); a
+    // pixel's points in the chain's direction.
+    void collect_edge_points(const cv::Mat& alpha, cv::Point origin, cv::Size image) {
+        const int n = static_cast<int>(chain_.size());
+        auto at = [&](cv::Point q) -> float {
+            const cv::Point local = q - origin;
+            if (local.x < 0 || local.y < 0 || local.x >= alpha.cols || local.y >= alpha.rows) return 0.0f;
+            return alpha.at<float>(local);
+        };
+        static const cv::Point steps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+        struct Candidate {
+            EdgePoint point;
+            double side;   // > 0: towards the normal (rotated tangent), < 0: away from it
+            double along;  // position along the tangent
+        };
+        std::vector<Candidate> candidates;
+        double votes = 0;
+        for (int i = 0; i < n; ++i) {
+            const cv::Point p = chain_[i];
+            const cv::Point tangent = chain_[(i + 2) % n] - chain_[(i + n - 2) % n];
+            const float ap = at(p);
+            for (const cv::Point& s : steps) {
+                const cv::Point q = p + s;
+                if (q.x < 0 || q.y < 0 || q.x >= image.width || q.y >= image.height) continue;  // the border
+                const float aq = at(q);
+                if (aq >= 0.5f) continue;
+                const double side = double(s.x) * tangent.y - double(s.y) * tangent.x;
+                const double t = (ap - 0.5) / std::max(1e-6, double(ap - aq));
+                EdgePoint point{cv::Point2d(p.x + t * s.x, p.y + t * s.y), i, s.x != 0};
+                point.inside = p, point.outside = q, point.hard = ap == 1.0f && aq == 0.0f;
+                candidates.push_back({point,
+                                      side,
+                                      double(s.x) * tangent.x + double(s.y) * tangent.y});
+                votes += side > 0 ? 1 : side < 0 ? -1 : 0;
+            }
+        }
+        const double outward = votes >= 0 ? 1 : -1;
+        std::stable_sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+            return a.point.chain != b.point.chain ? a.point.chain < b.point.chain : a.along < b.along;
+        });
+        for (const Candidate& c : candidates)
+            if (c.side * outward > 0) points_.push_back(c.point);
+    }
+
+    // Edge points strictly between outline points a and b (cyclic), less those near either end.
+    std::vector<EdgePoint> edge_points(int a, int b, double trim_a = kCornerTrim, double trim_b = kCornerTrim) const {
+        const int n = static_cast<int>(points_.size());
+        const cv::Point2d pa = points_[a].p, pb = points_[b].p;
+        std::vector<EdgePoint> out;
+        for (int i = (a + 1) % n; i != b; i = (i + 1) % n) {
+            const double da = distance(points_[i].p, pa), db = distance(points_[i].p, pb);
+            if (da >= trim_a && db >= trim_b) {
+                out.push_back(points_[i]);
+                out.back().end_distance = std::min(da, db);
+            }
+        }
+        if (out.size() < 3 && std::max(trim_a, trim_b) > 0.6) {  // a short edge: trim less
+            const double shorter = std::max(0.6, std::min(trim_a, trim_b) / 2);
+            return edge_points(a, b, std::min(trim_a, shorter), std::min(trim_b, shorter));
+        }
+        return out;
+    }
+
+    // approxPolyDP keeps a vertex wherever a staircase strays over its tolerance; a vertex whose two edges
+    // fit one straight line is not a corner. Removes such vertices, the straightest first.
+    void merge_staircase_vertices() {
+        while (vertices_.size() > 3) {
+            const size_t k = vertices_.size();
+            size_t best = k;
+            double best_residual = kStraightResidual;
+            for (size_t v = 0; v < k; ++v) {
+                std::vector<EdgePoint> joint_points = edge_points(vertices_[(v + k - 1) % k], vertices_[(v + 1) % k]);
+                const Line joint = fit_line_once(joint_points);
+                if (joint.valid && joint.max_residual <= best_residual) best_residual = joint.max_residual, best = v;
+            }
+            if (best == k) return;
+            vertices_.erase(vertices_.begin() + static_cast<long>(best));
+        }
+    }
+
+    std::vector<cv::Point> chain_;
+    std::vector<EdgePoint> points_;  // the outline, in chain order
+    std::vector<int> vertices_;      // indices into points_
+};
+
+// The coverage of region `r` over `box`: 1 on its pixels, 0 on other flat regions' pixels, and on mixed
+// pixels within 2 px of it the position of the pixel's colour between the colour of a flat neighbour
+// (the one that explains it best) and the region's colour.
+cv::Mat region_coverage(const cv::Mat& image, const ColourRegions& regions, int r, const cv::Rect& box) {
+    const int channels = image.channels();
+    cv::Mat own = regions.labels(box) == r;
+    cv::Mat near;
+    cv::dilate(own, near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
+    cv::Mat alpha(box.size(), CV_32F, cv::Scalar(0));
+    const cv::Vec3d cr = regions.colours[r];
+    for (int y = 0; y < box.height; ++y)
+        for (int x = 0; x < box.width; ++x) {
+            const int gx = box.x + x, gy = box.y + y;
+            const int label = regions.labels.at<int>(gy, gx);
+            if (label == r) {
+                alpha.at<float>(y, x) = 1;
+                continue;
+            }
+            if (regions.flat[label] || !near.at<uint8_t>(y, x)) continue;
+            cv::Vec3d c(0, 0, 0);
+            for (int k = 0; k < channels; ++k) c[k] = image.ptr<uint8_t>(gy)[gx * channels + k];
+            double best_error = INFINITY, best_alpha = 0;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) {
+                    const int nx = gx + dx, ny = gy + dy;
+                    if (nx < 0 || ny < 0 || nx >= image.cols || ny >= image.rows) continue;
+                    const int other = regions.labels.at<int>(ny, nx);
+                    if (other == r || !regions.flat[other]) continue;
+                    const cv::Vec3d cb = regions.colours[other];
+                    const cv::Vec3d span = cr - cb;
+                    const double length2 = span.dot(span);
+                    if (length2 <= 0) continue;
+                    const double t = std::clamp((c - cb).dot(span) / length2, 0.0, 1.0);
+                    const cv::Vec3d miss = c - (cb + t * span);
+                    const double error = miss.dot(miss);
+                    if (error < best_error) best_error = error, best_alpha = t;
+                }
+            alpha.at<float>(y, x) = static_cast<float>(best_alpha);
+        }
+    return alpha;
+}
+
+}  // namespace
+
+ColourRegions segment_colour_regions(const cv::Mat& image) {
+    CV_Assert(image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3));
+    const int w = image.cols, h = image.rows, channels = image.channels();
+    ColourRegions regions;
+    regions.labels = cv::Mat(h, w, CV_32S, cv::Scalar(-1));
+    cv::Mat mask = cv::Mat::zeros(h + 2, w + 2, CV_8U);
+    const cv::Scalar tolerance = cv::Scalar::all(kColourTolerance);
+    const int flags = 4 | cv::FLOODFILL_FIXED_RANGE | cv::FLOODFILL_MASK_ONLY | (255 << 8);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            if (regions.labels.at<int>(y, x) >= 0) continue;
+            cv::Rect box;
+            const int area = cv::floodFill(image, mask, cv::Point(x, y), cv::Scalar(), &box, tolerance, tolerance, flags);
+            const int id = static_cast<int>(regions.areas.size());
+            for (int yy = box.y; yy < box.y + box.height; ++yy) {
+                uint8_t* m = mask.ptr<uint8_t>(yy + 1) + 1;
+                int* label = regions.labels.ptr<int>(yy);
+                for (int xx = box.x; xx < box.x + box.width; ++xx)
+                    if (m[xx] == 255) m[xx] = 1, label[xx] = id;
+            }
+            cv::Vec3d colour(0, 0, 0);
+            for (int k = 0; k < channels; ++k) colour[k] = image.ptr<uint8_t>(y)[x * channels + k];
+            regions.colours.push_back(colour);
+            regions.areas.push_back(area);
+            regions.boxes.push_back(box);
+        }
+    }
+    // Flat: big enough and with a pixel whose 8 neighbours all share its region.
+    std::vector<bool> has_core(regions.areas.size(), false);
+    for (int y = 1; y + 1 < h; ++y) {
+        const int *up = regions.labels.ptr<int>(y - 1), *row = regions.labels.ptr<int>(y),
+                  *down = regions.labels.ptr<int>(y + 1);
+        for (int x = 1; x + 1 < w; ++x) {
+            const int l = row[x];
+            if (has_core[l]) continue;
+            if (up[x - 1] == l && up[x] == l && up[x + 1] == l && row[x - 1] == l && row[x + 1] == l && down[x - 1] == l &&
+                down[x] == l && down[x + 1] == l)
+                has_core[l] = true;
+        }
+    }
+    double flat_pixels = 0;
+    regions.flat.resize(regions.areas.size());
+    for (size_t r = 0; r < regions.areas.size(); ++r) {
+        regions.flat[r] = has_core[r] && regions.areas[r] >= kMinRegionArea;
+        if (regions.flat[r]) flat_pixels += regions.areas[r];
+    }
+    regions.flat_share = flat_pixels / (double(w) * h);
+    return regions;
+}
+
+std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourRegions& regions) {
+    const cv::Size size = image.size();
+    const cv::Rect whole(0, 0, size.width, size.height);
+    std::vector<ContourCorner> found;
+    for (size_t r = 0; r < regions.areas.size(); ++r) {
+        if (!regions.flat[r]) continue;
+        const cv::Rect& b = regions.boxes[r];
+        const cv::Rect box = cv::Rect(b.x - 3, b.y - 3, b.width + 6, b.height + 6) & whole;
+        const cv::Mat alpha = region_coverage(image, regions, static_cast<int>(r), box);
+        const cv::Mat inside = alpha >= 0.5f;
+        std::vector<std::vector<cv::Point>> chains;
+        std::vector<cv::Vec4i> hierarchy;
+        cv::findContours(inside.clone(), chains, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE, box.tl());
+        // A ring is an outline where it borders another flat region; one that borders only mixed pixels is
+        // a speck (a sharp anti-aliased tip's last pixels can part from it) and has no corners of its own.
+        auto borders_another_region = [&](const std::vector<cv::Point>& chain) {
+            static const cv::Point steps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+            for (const cv::Point& p : chain)
+                for (const cv::Point& s : steps) {
+                    const cv::Point q = p + s;
+                    if (!whole.contains(q)) continue;
+                    const int label = regions.labels.at<int>(q);
+                    if (label != static_cast<int>(r) && regions.flat[label] && box.contains(q) &&
+                        !inside.at<uint8_t>(q - box.tl()))
+                        return true;
+                }
+            return false;
+        };
+        for (const std::vector<cv::Point>& chain : chains) {
+            if (chain.size() < 4 || std::abs(cv::contourArea(chain)) < kMinRingArea || !borders_another_region(chain)) continue;
+            Ring ring(chain, alpha, box.tl(), size);
+            ring.fit_polygon();
+            ring.corners(size, &found);
+        }
+    }
+    // One corner per place: the two regions along an edge both report its vertices.
+    std::vector<ContourCorner> merged;
+    std::vector<int> weight;
+    std::unordered_map<long long, std::vector<int>> grid;
+    auto key = [](long long gx, long long gy) { return gx * 1000003LL + gy; };
+    for (const ContourCorner& c : found) {
+        const long long gx = static_cast<long long>(std::floor(c.x)), gy = static_cast<long long>(std::floor(c.y));
+        int hit = -1;
+        for (long long dy = -1; dy <= 1 && hit < 0; ++dy)
+            for (long long dx = -1; dx <= 1 && hit < 0; ++dx) {
+                const auto cell = grid.find(key(gx + dx, gy + dy));
+                if (cell == grid.end()) continue;
+                for (int m : cell->second)
+                    if (std::hypot(merged[m].x - c.x, merged[m].y - c.y) < kMergeDistance) {
+                        hit = m;
+                        break;
+                    }
+            }
+        if (hit < 0) {
+            grid[key(gx, gy)].push_back(static_cast<int>(merged.size()));
+            merged.push_back(c);
+            weight.push_back(1);
+        } else {
+            ContourCorner& m = merged[hit];
+            const double w = weight[hit]++;
+            m.x = (m.x * w + c.x) / (w + 1);
+            m.y = (m.y * w + c.y) / (w + 1);
+            m.turn = std::max(m.turn, c.turn);
+        }
+    }
+    return merged;
+}
+
+}  // namespace seamless::bake
