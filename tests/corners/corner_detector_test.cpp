@@ -180,8 +180,11 @@ TEST_F(CornerTest, StarsAtManyPhasesAndPointCounts) {
                 const Match m = match(star, aa, points(detect(star, aa, contour()).corners));
                 EXPECT_TRUE(all_found_and_only_them(m))
                     << tips << " tips, phase " << phase << (aa ? ", anti-aliased: " : ": ") << m.describe();
-                if (aa) EXPECT_EQ(m.exact, m.truths) << tips << " tips, phase " << phase << ": " << m.describe();
-                if (!aa) add(&hard, m);
+                if (aa) {
+                    EXPECT_EQ(m.exact, m.truths) << tips << " tips, phase " << phase << ": " << m.describe();
+                } else {
+                    add(&hard, m);
+                }
             }
     EXPECT_EQ(hard.truths, 5 * (6 + 8 + 10 + 12 + 14 + 16));
     expect_hard_edges(hard, "stars");
@@ -194,8 +197,11 @@ TEST_F(CornerTest, RectanglesAtEveryAngleHaveFourCornersAndNoneOnTheirEdges) {
             const drawn::Drawing box = single(128, {drawn::rotated_rectangle({63.7, 64.2}, 70, 44, degrees * M_PI / 180)});
             const Match m = match(box, aa, points(detect(box, aa, contour()).corners));
             EXPECT_TRUE(all_found_and_only_them(m)) << degrees << " degrees" << (aa ? ", anti-aliased: " : ": ") << m.describe();
-            if (aa) EXPECT_EQ(m.exact, 4) << degrees << " degrees: " << m.describe();
-            if (!aa) add(&hard, m);
+            if (aa) {
+                EXPECT_EQ(m.exact, 4) << degrees << " degrees: " << m.describe();
+            } else {
+                add(&hard, m);
+            }
         }
     expect_hard_edges(hard, "rectangles");
 }
@@ -208,8 +214,11 @@ TEST_F(CornerTest, LongThinBarsAtEveryAngleGiveNoCornerAlongTheirEdges) {
             const drawn::Drawing bar = single(200, {drawn::rotated_rectangle({100.2, 99.9}, 150, 9, degrees * M_PI / 180)});
             const Match m = match(bar, aa, points(detect(bar, aa, contour()).corners));
             EXPECT_TRUE(all_found_and_only_them(m)) << degrees << " degrees" << (aa ? ", anti-aliased: " : ": ") << m.describe();
-            if (aa) EXPECT_EQ(m.exact, 4) << degrees << " degrees: " << m.describe();
-            if (!aa) add(&hard, m);
+            if (aa) {
+                EXPECT_EQ(m.exact, 4) << degrees << " degrees: " << m.describe();
+            } else {
+                add(&hard, m);
+            }
         }
     expect_hard_edges(hard, "bars");
 }
@@ -221,8 +230,11 @@ TEST_F(CornerTest, RegularPolygons) {
             const drawn::Drawing polygon = single(180, {drawn::star_ring({90, 90}, 75, sides, 1, 0.1 * sides)});
             const Match m = match(polygon, aa, points(detect(polygon, aa, contour()).corners));
             EXPECT_TRUE(all_found_and_only_them(m)) << sides << " sides" << (aa ? ", anti-aliased: " : ": ") << m.describe();
-            if (aa) EXPECT_EQ(m.exact, sides) << sides << " sides: " << m.describe();
-            if (!aa) add(&hard, m);
+            if (aa) {
+                EXPECT_EQ(m.exact, sides) << sides << " sides: " << m.describe();
+            } else {
+                add(&hard, m);
+            }
         }
     expect_hard_edges(hard, "regular polygons");
 }
@@ -306,7 +318,9 @@ TEST_F(CornerTest, RoundedRectanglesGiveCornersOnTheirArcsOnly) {
                 }
             }
             for (int q = 0; q < 4; ++q) EXPECT_GE(per_arc[q], 1) << "radius " << radius << ", arc " << q;
-            if (radius == 3.0) EXPECT_EQ(found.size(), 4u) << (aa ? "anti-aliased" : "hard edges");
+            if (radius == 3.0) {
+                EXPECT_EQ(found.size(), 4u) << (aa ? "anti-aliased" : "hard edges");
+            }
         }
 }
 
