@@ -29,8 +29,13 @@ constexpr double kCornerOutlier = 0.55;
 // Outline rings enclosing less than this (px^2, the polygon of their pixel centres: a ring around a 2 x 2
 // pixel hole encloses 9) are specks.
 constexpr double kMinRingArea = 8.0;
+// A polygon vertex this far from the chord of its neighbours is never merged away as staircase wobble
+// (which approxPolyDP keeps at just over kOutlineTolerance).
+constexpr double kStaircaseWobble = 2.0;
+// Polygon sides shorter than this are a blunt corner's two vertices (Ring::collapse_chamfers).
+constexpr double kChamfer = 2.5;
 // Two reported vertices closer than this are one (the same vertex seen from the regions on both sides).
-constexpr double kMergeDistance = 1.5;
+constexpr double kMergeDistance = 2.0;
 // A line intersection further than this from the vertex's pixel is not trusted (nearly parallel lines).
 constexpr double kMaxRefineShift = 4.0;
 
@@ -203,7 +208,10 @@ public:
         if (points_.size() < 4) return;
         std::vector<cv::Point2f> outline, approx;
         for (const EdgePoint& e : points_) outline.emplace_back(static_cast<float>(e.p.x), static_cast<float>(e.p.y));
-        cv::approxPolyDP(outline, approx, kOutlineTolerance, true);
+        // A hard edge's midpoints lie up to half a pixel off its line, so a chord between two of them up to a
+        // pixel off: a hard-edged ring gets kHardOutlineTolerance, else approxPolyDP would split its edges.
+        const size_t hard = static_cast<size_t>(std::count_if(points_.begin(), points_.end(), [](const EdgePoint& e) { return e.hard; }));
+        cv::approxPolyDP(outline, approx, 2 * hard >= points_.size() ? kHardOutlineTolerance : kOutlineTolerance, true);
         const int n = static_cast<int>(outline.size());
         int pos = 0;
         while (pos < n && outline[pos] != approx[0]) ++pos;
@@ -216,6 +224,7 @@ public:
         }
         if (vertices_.size() < 3) return vertices_.clear();
         merge_staircase_vertices();
+        collapse_chamfers();
     }
 
     // Appends the ring's corners (those on the image's border rows and columns left out).
@@ -273,7 +282,10 @@ private:
                 if (aq >= 0.5f) continue;
                 const double side = double(s.x) * tangent.y - double(s.y) * tangent.x;
                 const double t = (ap - 0.5) / std::max(1e-6, double(ap - aq));
-                EdgePoint point{cv::Point2d(p.x + t * s.x, p.y + t * s.y), i, s.x != 0};
+                EdgePoint point;
+                point.p = cv::Point2d(p.x + t * s.x, p.y + t * s.y);
+                point.chain = i;
+                point.along_x = s.x != 0;
                 point.inside = p, point.outside = q, point.hard = ap == 1.0f && aq == 0.0f;
                 candidates.push_back({point,
                                       side,
@@ -316,12 +328,35 @@ private:
             size_t best = k;
             double best_residual = kStraightResidual;
             for (size_t v = 0; v < k; ++v) {
-                std::vector<EdgePoint> joint_points = edge_points(vertices_[(v + k - 1) % k], vertices_[(v + 1) % k]);
-                const Line joint = fit_line_once(joint_points);
-                if (joint.valid && joint.max_residual <= best_residual) best_residual = joint.max_residual, best = v;
+                const int before = vertices_[(v + k - 1) % k], after = vertices_[(v + 1) % k];
+                const cv::Point2d chord = points_[after].p - points_[before].p, off = points_[vertices_[v]].p - points_[before].p;
+                const double length = std::hypot(chord.x, chord.y);
+                if (length > 0 && std::abs(chord.x * off.y - chord.y * off.x) / length >= kStaircaseWobble)
+                    continue;  // strays too far from its neighbours' chord to be a staircase's wobble (a small notch, say)
+                const Line joint = fit_line_once(edge_points(before, after));
+                if (!joint.valid) continue;
+                // Straight: within kStraightResidual of the line, or on a staircase within half a pixel (plus
+                // the fit's error) of it along each point's pixel axis.
+                const double residual = std::min(joint.max_residual, joint.max_axis_residual * (kStraightResidual / kStraightAxisResidual));
+                if (residual <= best_residual) best_residual = residual, best = v;
             }
             if (best == k) return;
             vertices_.erase(vertices_.begin() + static_cast<long>(best));
+        }
+    }
+
+    // A blunt staircase corner can come out as two vertices a pixel or two apart; sides shorter than
+    // kChamfer are below what the pixels resolve, so one vertex goes and the other becomes the meeting
+    // point of the longer sides around them.
+    void collapse_chamfers() {
+        for (size_t v = 0; vertices_.size() > 3 && v < vertices_.size();) {
+            const size_t next = (v + 1) % vertices_.size();
+            if (distance(points_[vertices_[v]].p, points_[vertices_[next]].p) < kChamfer) {
+                vertices_.erase(vertices_.begin() + static_cast<long>(next));
+                if (next < v) --v;
+            } else {
+                ++v;
+            }
         }
     }
 
@@ -465,7 +500,8 @@ std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourReg
     std::unordered_map<long long, std::vector<int>> grid;
     auto key = [](long long gx, long long gy) { return gx * 1000003LL + gy; };
     for (const ContourCorner& c : found) {
-        const long long gx = static_cast<long long>(std::floor(c.x)), gy = static_cast<long long>(std::floor(c.y));
+        const long long gx = static_cast<long long>(std::floor(c.x / kMergeDistance)),
+                        gy = static_cast<long long>(std::floor(c.y / kMergeDistance));
         int hit = -1;
         for (long long dy = -1; dy <= 1 && hit < 0; ++dy)
             for (long long dx = -1; dx <= 1 && hit < 0; ++dx) {

@@ -36,6 +36,9 @@ struct ContourCorner {
 // The outline tolerance: approxPolyDP's epsilon in pixels. A curve becomes a polygon whose chords lie
 // within it of the curve, so curves get vertices (on the outline) where they bend by more than this.
 constexpr double kOutlineTolerance = 1.0;
+// The same for an outline that is mostly hard edges (no anti-aliasing): its pixel staircase strays up to a
+// pixel from the chords of a straight edge.
+constexpr double kHardOutlineTolerance = 1.5;
 
 // The vertices of every flat region's outline polygons (outer and hole rings), sub-pixel: where the
 // two edges meeting at a vertex are straight, the vertex is the intersection of lines fitted to their
