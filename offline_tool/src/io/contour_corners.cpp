@@ -417,17 +417,34 @@ ColourRegions segment_colour_regions(const cv::Mat& image) {
     cv::Mat mask = cv::Mat::zeros(h + 2, w + 2, CV_8U);
     const cv::Scalar tolerance = cv::Scalar::all(kColourTolerance);
     const int flags = 4 | cv::FLOODFILL_FIXED_RANGE | cv::FLOODFILL_MASK_ONLY | (255 << 8);
+    auto alike_neighbour = [&](int x, int y) {
+        const uint8_t* p = image.ptr<uint8_t>(y) + x * channels;
+        auto alike = [&](int nx, int ny) {
+            if (nx < 0 || ny < 0 || nx >= w || ny >= h) return false;
+            const uint8_t* q = image.ptr<uint8_t>(ny) + nx * channels;
+            for (int k = 0; k < channels; ++k)
+                if (std::abs(int(p[k]) - int(q[k])) > kColourTolerance) return false;
+            return true;
+        };
+        return alike(x + 1, y) || alike(x - 1, y) || alike(x, y + 1) || alike(x, y - 1);
+    };
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             if (regions.labels.at<int>(y, x) >= 0) continue;
-            cv::Rect box;
-            const int area = cv::floodFill(image, mask, cv::Point(x, y), cv::Scalar(), &box, tolerance, tolerance, flags);
             const int id = static_cast<int>(regions.areas.size());
-            for (int yy = box.y; yy < box.y + box.height; ++yy) {
-                uint8_t* m = mask.ptr<uint8_t>(yy + 1) + 1;
-                int* label = regions.labels.ptr<int>(yy);
-                for (int xx = box.x; xx < box.x + box.width; ++xx)
-                    if (m[xx] == 255) m[xx] = 1, label[xx] = id;
+            cv::Rect box(x, y, 1, 1);
+            int area = 1;
+            if (alike_neighbour(x, y)) {
+                area = cv::floodFill(image, mask, cv::Point(x, y), cv::Scalar(), &box, tolerance, tolerance, flags);
+                for (int yy = box.y; yy < box.y + box.height; ++yy) {
+                    uint8_t* m = mask.ptr<uint8_t>(yy + 1) + 1;
+                    int* label = regions.labels.ptr<int>(yy);
+                    for (int xx = box.x; xx < box.x + box.width; ++xx)
+                        if (m[xx] == 255) m[xx] = 1, label[xx] = id;
+                }
+            } else {  // a pixel unlike its four neighbours (most anti-aliased edge pixels): a region of its own
+                mask.at<uint8_t>(y + 1, x + 1) = 1;
+                regions.labels.at<int>(y, x) = id;
             }
             cv::Vec3d colour(0, 0, 0);
             for (int k = 0; k < channels; ++k) colour[k] = image.ptr<uint8_t>(y)[x * channels + k];
