@@ -227,6 +227,7 @@ MapCase make_map_case(const MapOptions& options) {
         const double ew = (w * ca + h * sa) * scale, eh = (w * sa + h * ca) * scale;
         const Point2 centre{bx0 + ew / 2 + random.uniform(0, room - ew), by0 + eh / 2 + random.uniform(0, room - eh)};
         fp.outline = transformed(local, angle, centre);
+        fp.angle = angle;
         if (!rotated && !options.antialias)
             for (Point2& p : fp.outline) p.x = snap_half(p.x), p.y = snap_half(p.y);
         fp.height = random.uniform(options.min_height, options.max_height);
@@ -245,7 +246,7 @@ MapCase make_map_case(const MapOptions& options) {
 
 std::string map_obj(const MapCase& map) {
     std::ostringstream obj;
-    obj << std::setprecision(10);
+    obj << std::setprecision(15);
     const MapOptions& o = map.options;
     obj << "# seamless-make-case map: " << map.footprints.size() << " footprints extruded, " << o.size << " px, seed "
         << o.seed << ", " << o.px_per_unit << " px per unit, seen from +Z (x right, y up)\n";
@@ -287,7 +288,7 @@ void write_map_case(const MapCase& map, const std::string& directory) {
     write_text(directory + "/map.obj", map_obj(map));
     const MapOptions& o = map.options;
     std::ostringstream json;
-    json << std::setprecision(12);
+    json << std::setprecision(15);
     json << "{\n  \"image\": \"map.png\", \"mesh\": \"map.obj\", \"width\": " << o.size << ", \"height\": " << o.size
          << ",\n  \"convention\": \"pixels; pixel (i, j) is the unit square centred on (i, j); mesh x = (px - size/2) / "
             "px_per_unit, y = (size/2 - py) / px_per_unit\",\n"
@@ -302,7 +303,8 @@ void write_map_case(const MapCase& map, const std::string& directory) {
     json << ",\n  \"footprints\": [\n";
     for (size_t i = 0; i < map.footprints.size(); ++i) {
         const Footprint& fp = map.footprints[i];
-        json << "    {\"kind\": \"" << kind_name(fp.kind) << "\", \"height\": " << fp.height << ", \"vertices\": ";
+        json << "    {\"kind\": \"" << kind_name(fp.kind) << "\", \"height\": " << fp.height << ", \"angle\": " << fp.angle
+             << ", \"vertices\": ";
         json_points(json, fp.outline);
         json << "}" << (i + 1 < map.footprints.size() ? ",\n" : "\n");
     }

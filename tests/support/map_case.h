@@ -68,6 +68,7 @@ struct MapOptions {
 struct Footprint {
     std::vector<Point2> outline;  // pixels, as drawn
     double height = 0;            // mesh units
+    double angle = 0;             // radians the footprint is turned by (0: axis-aligned)
     enum class Kind { Rectangle, Rotated, LShape } kind = Kind::Rectangle;
 };
 

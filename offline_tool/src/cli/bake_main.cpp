@@ -72,22 +72,25 @@ int main(int argc, char** argv) {
     std::string up = "z";
     app.add_option("--up", up, "the mesh's view axis: z (seen from +Z) or y (Y-up, Blender's OBJ export)")
         ->check(CLI::IsMember({"z", "y"}));
-    std::map<std::string, bake::Detector> detectors;
-    for (const bake::DetectorName& entry : bake::kDetectorNames) detectors[entry.name] = entry.detector;
-    app.add_option("--detector", options.corners.detector,
+    std::vector<std::string> detector_names;
+    for (const bake::DetectorName& entry : bake::kDetectorNames) detector_names.push_back(entry.name);
+    std::string detector = bake::detector_name(options.corners.detector);
+    app.add_option("--detector", detector,
                    "contour (outline polygons of flat-coloured regions), shi-tomasi or harris (photographs); auto "
                    "picks contour when most pixels lie in flat-colour regions")
-        ->transform(CLI::CheckedTransformer(detectors))
-        ->default_str("auto");
+        ->check(CLI::IsMember(detector_names))
+        ->capture_default_str();
     bool harris = false;
     app.add_flag("--harris", harris, "the same as --detector harris");
     app.add_option("--max-corners", options.corners.max_corners, "most corners to detect (0: as many as the image has)")
         ->check(CLI::Range(0, 65536))
         ->capture_default_str();
-    app.add_option("--quality", options.corners.quality, "corner quality level, relative to the strongest")
-        ->check(CLI::Range(1e-6, 1.0));
-    app.add_option("--min-distance", options.corners.min_distance, "pixels between corners")
-        ->check(CLI::NonNegativeNumber);
+    app.add_option("--quality", options.corners.quality, "shi-tomasi/harris: corner quality level, relative to the strongest")
+        ->check(CLI::Range(1e-6, 1.0))
+        ->capture_default_str();
+    app.add_option("--min-distance", options.corners.min_distance, "shi-tomasi/harris: pixels between corners")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     app.add_option("--corners", options.corners_path, "take the corners from {\"corners\": [[x, y], ...]}");
     std::string eval = "incremental";
     app.add_option("--eval", eval, "incremental (gain table, O(1)/O(m) per move) or full (O(m^2) per move)")
@@ -124,6 +127,8 @@ int main(int argc, char** argv) {
         std::cerr << "seamless-bake: --sa-tf must be below --sa-t0\n";
         return kBadUsage;
     }
+    for (const bake::DetectorName& entry : bake::kDetectorNames)
+        if (detector == entry.name) options.corners.detector = entry.detector;
     if (harris) options.corners.detector = bake::Detector::Harris;
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
