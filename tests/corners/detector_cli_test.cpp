@@ -134,6 +134,16 @@ TEST_F(DetectorCliTest, BadDetectorIsBadUsageAndHelpShowsTheDefaults) {
     EXPECT_NE(help.out.find("--max-corners"), std::string::npos);
 }
 
+TEST_F(DetectorCliTest, AnImageWithoutOutlinesIsBadInputWithAHint) {
+    const drawn::Drawing plain{64, 64, {120, 80, 40}, {}};  // one colour, no shape
+    drawn::write_drawing(plain, false, dir_.string(), "plain");
+    const ToolRun r = run(SEAMLESS_BAKE_EXE, path("plain.png") + " " + path("map.obj") + " -o " + path("plain.seam"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("plain.png: found 0 corner(s)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("try --detector shi-tomasi"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("plain.seam")));
+}
+
 TEST_F(DetectorCliTest, MakeCaseToolWritesTheThreeFiles) {
     const ToolRun r = run(SEAMLESS_MAKE_CASE_EXE, "--buildings 20 --size 128 --seed 3 -o " + path("made"));
     ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -104,7 +104,10 @@ BakeOutcome bake(const BakeOptions& given) {
     if (corners.size() / 2 < 2)
         throw InputError(corner_source, "found " + std::to_string(corners.size() / 2) +
                                             " corner(s); at least 2 distinct corners are needed" +
-                                            (from_file ? "" : " (try a lower --quality or give --corners FILE.json)"));
+                                            (from_file ? ""
+                                             : detection.method == Detector::Contour
+                                                 ? " (the contour detector found no more outline vertices; try --detector shi-tomasi or give --corners FILE.json)"
+                                                 : " (try a lower --quality or give --corners FILE.json)"));
     if (corners.size() / 2 > SEAM_MAX_CORNERS)
         throw InputError(corner_source, "more than " + std::to_string(SEAM_MAX_CORNERS) + " corners");
 
