@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -41,7 +43,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
 
     const drawn::MapCase map = drawn::make_map_case(options);
-    const std::string file = (std::filesystem::temp_directory_path() / "seamless_corner_bench.png").string();
+    const std::string file = (std::filesystem::temp_directory_path() / ("seamless_corner_bench_" + std::to_string(getpid()) + ".png")).string();
     if (!cv::imwrite(file, drawn::render_drawing(map.drawing, options.antialias))) {
         std::fprintf(stderr, "cannot write %s\n", file.c_str());
         return 1;

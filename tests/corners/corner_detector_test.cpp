@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -28,7 +29,9 @@ class CornerTest : public ::testing::Test {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / (std::string("seamless_corners_") + info->test_suite_name() + "_" + info->name());
+        // The pid: other checkouts on the machine may run the same test at the same time.
+        dir_ = fs::temp_directory_path() /
+               (std::string("seamless_corners_") + info->test_suite_name() + "_" + info->name() + "_" + std::to_string(getpid()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }

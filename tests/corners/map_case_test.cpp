@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 namespace drawn = seamless::testing;
@@ -95,7 +96,7 @@ TEST(MapCase, FootprintsKeepTheirDistanceAndDrawTheirArea) {
 }
 
 TEST(MapCase, ObjSeenFromZLiesOnTheFootprints) {
-    const fs::path dir = fs::temp_directory_path() / "seamless_map_case_obj";
+    const fs::path dir = fs::temp_directory_path() / ("seamless_map_case_obj_" + std::to_string(getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     drawn::MapOptions options;
