@@ -47,6 +47,7 @@ add_library(seamless_bake_core STATIC
   src/bake/fidelity.cpp
   src/bake/report.cpp
   src/io/atomic_file.cpp
+  src/io/contour_corners.cpp
   src/io/image_corners.cpp
   src/io/obj_mesh.cpp
 )

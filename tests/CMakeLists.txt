@@ -26,7 +26,12 @@ if(TARGET seamless_bake_core)
   target_link_libraries(seamless_test_prism_case PUBLIC seamless_test_support PRIVATE seamless_bake_core)  # OpenCV
 endif()
 
-foreach(suite format solver bake runtime render fuzz consumer)
+# Case makers for drawn images and maps (map_case.h) and seamless-make-case (OpenCV).
+if(TARGET seamless_bake_core)
+  add_subdirectory(support)
+endif()
+
+foreach(suite format solver bake corners runtime render fuzz consumer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()

@@ -25,6 +25,26 @@ enum ExitCode { kSuccess = 0, kBadInput = 1, kBadUsage = 2, kOutputFailed = 3, k
 
 constexpr const char* kAllAlgorithms = "all";  // --algo all: every algorithm of the table, in its order
 
+// Says which limit stopped detection when it stopped short of --max-corners (or cut the outlines).
+void print_detection_note(const seamless::bake::CornerOptions& options, const seamless::bake::BakeOutcome& outcome) {
+    using seamless::bake::DetectionLimit;
+    const seamless::bake::CornerDetection& d = outcome.detection;
+    const char* method = seamless::bake::detector_name(d.method);
+    if (d.bound_by == DetectionLimit::MaxCorners && d.method == seamless::bake::Detector::Contour)
+        std::fprintf(stderr, "note: %d outline vertices; --max-corners %d kept the sharpest\n", d.candidates,
+                     options.max_corners);
+    else if (d.bound_by == DetectionLimit::MinDistance)
+        std::fprintf(stderr,
+                     "note: %s found %d corners, bound by --min-distance %g: %d candidates passed --quality %g (a lower "
+                     "--min-distance gives more)\n",
+                     method, outcome.corner_count, options.min_distance, d.candidates, options.quality);
+    else if (d.bound_by == DetectionLimit::Quality)
+        std::fprintf(stderr,
+                     "note: %s found %d corners, bound by --quality %g: every candidate above it was kept (a lower "
+                     "--quality gives more)\n",
+                     method, outcome.corner_count, options.quality);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -73,12 +93,25 @@ int main(int argc, char** argv) {
                    "the mesh's view axis: z (seen from +Z), y (Y-up, Blender's OBJ export), x, or auto (the one whose "
                    "greedy flat state covers the image best)")
         ->check(CLI::IsMember({"auto", "z", "y", "x"}));
-    app.add_flag("--harris", options.corners.harris, "Harris corners instead of Shi-Tomasi");
-    app.add_option("--max-corners", options.corners.max_corners, "most corners to detect")->check(CLI::Range(2, 65536));
-    app.add_option("--quality", options.corners.quality, "corner quality level, relative to the strongest")
-        ->check(CLI::Range(1e-6, 1.0));
-    app.add_option("--min-distance", options.corners.min_distance, "pixels between corners")
-        ->check(CLI::NonNegativeNumber);
+    std::vector<std::string> detector_names;
+    for (const bake::DetectorName& entry : bake::kDetectorNames) detector_names.push_back(entry.name);
+    std::string detector = bake::detector_name(options.corners.detector);
+    app.add_option("--detector", detector,
+                   "contour (outline polygons of flat-coloured regions), shi-tomasi or harris (photographs); auto "
+                   "picks contour when most pixels lie in flat-colour regions")
+        ->check(CLI::IsMember(detector_names))
+        ->capture_default_str();
+    bool harris = false;
+    app.add_flag("--harris", harris, "the same as --detector harris");
+    app.add_option("--max-corners", options.corners.max_corners, "most corners to detect (0: as many as the image has)")
+        ->check(CLI::Range(0, 65536))
+        ->capture_default_str();
+    app.add_option("--quality", options.corners.quality, "shi-tomasi/harris: corner quality level, relative to the strongest")
+        ->check(CLI::Range(1e-6, 1.0))
+        ->capture_default_str();
+    app.add_option("--min-distance", options.corners.min_distance, "shi-tomasi/harris: pixels between corners")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     app.add_option("--corners", options.corners_path, "take the corners from {\"corners\": [[x, y], ...]}");
     std::string eval = "incremental";
     app.add_option("--eval", eval, "incremental (gain table, O(1)/O(m) per move) or full (O(m^2) per move)")
@@ -115,6 +148,9 @@ int main(int argc, char** argv) {
         std::cerr << "seamless-bake: --sa-tf must be below --sa-t0\n";
         return kBadUsage;
     }
+    for (const bake::DetectorName& entry : bake::kDetectorNames)
+        if (detector == entry.name) options.corners.detector = entry.detector;
+    if (harris) options.corners.detector = bake::Detector::Harris;
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
     options.auto_up = up == "auto";
@@ -154,8 +190,10 @@ int main(int argc, char** argv) {
         const bake::BakeOutcome outcome = bake::bake(options);
         if (live) std::fprintf(stderr, "\r\033[K");
         if (!quiet) {
-            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image), seen from +%s", outcome.vertex_count,
-                         outcome.triangle_count, outcome.corner_count, outcome.image_width, outcome.image_height,
+            const bool detected = options.corners_path.empty();
+            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image, %s), seen from +%s",
+                         outcome.vertex_count, outcome.triangle_count, outcome.corner_count, outcome.image_width,
+                         outcome.image_height, detected ? bake::detector_name(outcome.detection.method) : "from file",
                          vap::up_axis_name(outcome.up));
             if (!outcome.view_trials.empty()) {
                 std::fprintf(stderr, " (--up auto, greedy IoU");
@@ -164,6 +202,7 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, ")");
             }
             std::fprintf(stderr, "\n");
+            if (detected) print_detection_note(options.corners, outcome);
             for (size_t k = 0; k < outcome.results.size(); ++k) {
                 const vap::SearchResult& r = outcome.results[k];
                 std::fprintf(stderr, "%c %-8s F = %.7f  f = %.7f  IoU %.4f  PSNR %5.1f dB  %8.3f s  %s\n",
