@@ -382,3 +382,39 @@ TEST_F(BakeTest, HelpAndVersion) {
 }
 
 }  // namespace
+
+// docs/vap.md, "The fidelity term": every result carries the figures; the written result is the lowest F
+// and looks no worse than greedy (IoU within 0.002); --w3 0 is the thesis' objective; --up auto sees a
+// Z-extruded prism from +z.
+TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
+    const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(240, 7, 0.5, 0.2), 240, 0.5,
+                                                          dir_.string(), "star7");
+    for (const std::string& w3 : {std::string(""), std::string(" --w3 0")}) {
+        const BakeRun run = run_bake(star.image_path + " " + star.mesh_path + " -o " + path("s.seam") + " --report " +
+                                     path("s.json") + " --algo all --quiet" + w3);
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        const json report = read_json(path("s.json"));
+        EXPECT_EQ(report["options"]["up"], "z");
+        ASSERT_EQ(report["options"]["up_auto"].size(), 3u);
+        const double weight = report["options"]["w3"];
+        EXPECT_EQ(weight, w3.empty() ? 0.5 : 0.0);
+        const json& results = report["results"];
+        ASSERT_EQ(results[0]["algorithm"], "greedy");
+        const double greedy_iou = results[0]["iou"];
+        EXPECT_GT(greedy_iou, 0.9);
+        size_t lowest = 0;
+        for (size_t k = 0; k < results.size(); ++k) {
+            const json& r = results[k];
+            EXPECT_NEAR(r["f3"].get<double>(), 1.0 - r["iou"].get<double>(), 1e-12);
+            EXPECT_NEAR(r["searched"].get<double>(), r["objective"].get<double>() + weight * r["f3"].get<double>(), 1e-12);
+            EXPECT_GT(r["psnr"].get<double>(), 10.0);
+            EXPECT_GE(r["largest_corner_load"].get<int>(), 1);
+            EXPECT_GE(r["flipped_triangles"].get<int>(), 0);
+            if (r["searched"] < results[lowest]["searched"]) lowest = k;
+            if (weight > 0) {
+                EXPECT_GE(r["iou"].get<double>(), greedy_iou - 0.002) << r["algorithm"];
+            }
+        }
+        EXPECT_EQ(report["best"]["index"].get<size_t>(), lowest);
+    }
+}

@@ -36,7 +36,7 @@ Foreground image_foreground(const LoadedImage& image, int grid_size) {
         cv::cvtColor(pixels, bgr, cv::COLOR_BGRA2BGR);
         std::vector<cv::Mat> planes;
         cv::split(pixels, planes);
-        cv::threshold(planes[3], mask, 127, 1.0, cv::THRESH_BINARY);
+        planes[3].convertTo(mask, CV_32F, 1.0 / 255);  // coverage: alpha
         result.background = cv::Vec3b(0, 0, 0);
     } else {
         if (pixels.channels() == 1)
@@ -48,10 +48,16 @@ Foreground image_foreground(const LoadedImage& image, int grid_size) {
         cv::absdiff(bgr, cv::Scalar(result.background[0], result.background[1], result.background[2]), difference);
         std::vector<cv::Mat> planes;
         cv::split(difference, planes);
-        cv::Mat largest = cv::max(cv::max(planes[0], planes[1]), planes[2]);
-        cv::threshold(largest, mask, kBackgroundTolerance, 1.0, cv::THRESH_BINARY);
+        cv::Mat largest = cv::max(cv::max(planes[0], planes[1]), planes[2]), local;
+        // Coverage of a pixel unlike the background: its difference over the largest difference around it
+        // (an anti-aliased edge pixel against the shape's own colour next to it), so that edges count by
+        // how much of them the shape covers.
+        cv::dilate(largest, local, cv::Mat::ones(3, 3, CV_8U));
+        largest.convertTo(largest, CV_32F);
+        local.convertTo(local, CV_32F);
+        mask = largest / cv::max(local, 1.0f);
+        mask.setTo(0.0f, largest <= static_cast<float>(kBackgroundTolerance));
     }
-    mask.convertTo(mask, CV_32F);
 
     const int longest = std::max(image.width, image.height);
     const double scale = static_cast<double>(std::min(grid_size, longest)) / longest;

@@ -16,10 +16,11 @@ namespace seamless::bake {
 // own grid.
 constexpr int kDefaultCoverageSize = 512;
 
-// The foreground: alpha >= 128 where the image has an alpha channel; otherwise pixels whose colour
-// differs from the border's dominant colour by more than kBackgroundTolerance in some channel. Computed
-// at full resolution and area-averaged onto a grid whose longest side is min(`grid_size`, the image's),
-// a grid pixel being foreground when at least half of it is.
+// The foreground: a pixel's coverage is its alpha where the image has an alpha channel; otherwise 0 for
+// a colour within kBackgroundTolerance (every channel) of the border's dominant colour, else its largest
+// channel difference from it over the largest such difference in its 3 x 3 neighbourhood (an
+// anti-aliased edge pixel counts by how much of it the shape covers). Area-averaged onto a grid whose
+// longest side is min(`grid_size`, the image's); a grid pixel is foreground when its coverage is >= 1/2.
 constexpr int kBackgroundTolerance = 32;
 struct Foreground {
     vap::CoverageTarget target;
