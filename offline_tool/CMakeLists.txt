@@ -1,7 +1,11 @@
-# The offline tool: seamless-bake and the VAP solver. OpenCV, tinyobjloader, CLI11 and nlohmann-json
-# are used here and nowhere else.
+# The offline tool: seamless-bake and the VAP solver. OpenCV, tinyobjloader, tinygltf, meshoptimizer,
+# Draco, CLI11 and nlohmann-json are used here and nowhere else.
 find_package(SeamlessOpenCV REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# tinygltf: only the header of Debian's libtinygltf-dev; src/io/tinygltf_impl.cpp compiles it.
+find_path(SEAMLESS_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression decoding
+find_package(draco REQUIRED)          # KHR_draco_mesh_compression decoding
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
@@ -10,8 +14,14 @@ find_package(Threads REQUIRED)
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
   src/io/atomic_file.cpp
+  src/io/gltf_accessors.cpp
+  src/io/gltf_draco.cpp
+  src/io/gltf_mesh.cpp
+  src/io/gltf_writer.cpp
   src/io/image_corners.cpp
+  src/io/mesh_input.cpp
   src/io/obj_mesh.cpp
+  src/io/tinygltf_impl.cpp
   src/io/report.cpp
   src/io/seam_writer.cpp
   src/vap/instance.cpp
@@ -26,8 +36,10 @@ add_library(seamless_bake_core STATIC
   src/vap/iterated_local_search.cpp
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(seamless_bake_core SYSTEM PUBLIC ${SEAMLESS_TINYGLTF_INCLUDE_DIR})
 target_link_libraries(seamless_bake_core PUBLIC seamless::runtime seamless::platform SeamlessOpenCV::OpenCV
-  tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json Threads::Threads)
+  tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
 
 add_executable(seamless-bake src/cli/bake_main.cpp)

@@ -8,6 +8,7 @@
 // Depends on the runtime and platform/ only. The argument parser is hand-written on purpose: CLI11 is an
 // offline_tool dependency and this program must build with the runtime and platform alone.
 #include "seamless/seamless.h"
+#include "seamless_platform/easing_name.h"
 #include "seamless_platform/headless_gl.h"
 #include "seamless_platform/preview.h"
 
@@ -23,7 +24,7 @@ namespace {
 
 const char* kUsage =
     "usage: seamless-play FILE.seam [--t T]... [--frames N] [--size WxH] [-o OUTDIR] [--sheet SHEET.png]\n"
-    "                     [--ease linear|smoothstep|ease|ease-in|ease-out|ease-in-out|spring|bezier:x1,y1,x2,y2]\n"
+    "                     [--ease " SEAMLESS_EASING_NAMES "]\n"
     "                     [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS] [--smooth] [--no-texture] [--perspective]\n"
     "  writes OUTDIR/frame_NNN_tT.png for each --t (and N evenly spaced frames for --frames N),\n"
     "  and a contact sheet of those frames with --sheet. Default: --t 0 --t 0.5 --t 1, 256x256, OUTDIR '.'\n";
@@ -39,22 +40,6 @@ bool parse_float(const char* text, float* out) {
     const float v = strtof(text, &end);
     if (errno || end == text || *end != '\0') return false;
     *out = v;
-    return true;
-}
-
-bool parse_easing(const std::string& name, seam_easing* out) {
-    if (name == "linear") *out = seam_easing_linear();
-    else if (name == "smoothstep") *out = seam_easing_smoothstep();
-    else if (name == "ease") *out = seam_easing_from_preset(SEAM_EASE);
-    else if (name == "ease-in") *out = seam_easing_from_preset(SEAM_EASE_IN);
-    else if (name == "ease-out") *out = seam_easing_from_preset(SEAM_EASE_OUT);
-    else if (name == "ease-in-out") *out = seam_easing_from_preset(SEAM_EASE_IN_OUT);
-    else if (name == "spring") *out = seam_easing_spring(0.45f, 18.0f);
-    else if (name.rfind("bezier:", 0) == 0) {
-        float p[4];
-        if (sscanf(name.c_str() + 7, "%f,%f,%f,%f", &p[0], &p[1], &p[2], &p[3]) != 4) return false;
-        *out = seam_easing_cubic_bezier(p[0], p[1], p[2], p[3]);
-    } else return false;
     return true;
 }
 
@@ -91,7 +76,7 @@ int main(int argc, char** argv) {
             if (!has_value) return usage("--sheet needs a PNG path");
             sheet = value();
         } else if (arg == "--ease") {
-            if (!has_value || !parse_easing(value(), &preview.easing)) return usage("--ease: unknown easing");
+            if (!has_value || !seamless::platform::parse_easing_name(value(), &preview.easing)) return usage("--ease: unknown easing");
         } else if (arg == "--stagger") {
             if (!has_value) return usage("--stagger needs height, distance or file");
             const std::string s = value();

@@ -4,8 +4,9 @@
 #include "bake/bake.h"
 
 #include "io/atomic_file.h"
+#include "io/gltf_writer.h"
 #include "io/input_error.h"
-#include "io/obj_mesh.h"
+#include "io/mesh_input.h"
 #include "io/report.h"
 #include "io/seam_writer.h"
 #include "seamless/seam_format.h"
@@ -94,7 +95,8 @@ std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std
 
 BakeOutcome bake(const BakeOptions& given) {
     BakeOptions options = given;
-    const Mesh mesh = load_obj_mesh(options.mesh_path);
+    const Mesh mesh = load_mesh(options.mesh_path);
+    if (options.up_from_mesh && mesh.natural_up) options.instance.up = *mesh.natural_up;
     const LoadedImage image = load_image(options.image_path);
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
@@ -132,6 +134,8 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.vertex_count = instance->vertex_count();
     outcome.triangle_count = static_cast<int>(mesh.triangle_count());
     outcome.corner_count = instance->corner_count();
+    outcome.welded_vertices = mesh.welded_vertices;
+    outcome.unused_vertices = mesh.unused_vertices;
     outcome.image_width = image.width;
     outcome.image_height = image.height;
     for (const std::string& name : options.algorithms) {
@@ -156,7 +160,8 @@ BakeOutcome bake(const BakeOptions& given) {
         if (outcome.results[k].value.f < outcome.results[outcome.best].value.f) outcome.best = k;
 
     const vap::SearchResult& best = outcome.results[outcome.best];
-    const std::vector<uint8_t> seam = encode_seam(transition_contents(options, *instance, mesh, image, best));
+    const SeamContents contents = transition_contents(options, *instance, mesh, image, best);
+    const std::vector<uint8_t> seam = encode_seam(contents);
     AtomicFile seam_file(options.output_path, seam);
     std::unique_ptr<AtomicFile> report_file;
     if (!options.report_path.empty()) {
@@ -165,9 +170,23 @@ BakeOutcome bake(const BakeOptions& given) {
     }
     std::unique_ptr<AtomicFile> preview_file;
     if (!options.preview_path.empty()) preview_file = render_preview(options, seam);
+    std::unique_ptr<AtomicFile> gltf_file, gltf_bin_file;
+    if (!options.gltf_path.empty()) {
+        GltfTransition transition;
+        transition.seam = &contents;
+        transition.image = image.file_bytes;
+        transition.easing = options.gltf_easing;
+        transition.easing_name = options.gltf_easing_name;
+        transition.duration_seconds = options.gltf_duration_seconds;
+        const GltfFiles files = encode_gltf(transition, options.gltf_path);
+        gltf_file = std::make_unique<AtomicFile>(options.gltf_path, files.main);
+        if (!files.bin_path.empty()) gltf_bin_file = std::make_unique<AtomicFile>(files.bin_path, files.bin);
+    }
     seam_file.commit();
     if (report_file) report_file->commit();
     if (preview_file) preview_file->commit();
+    if (gltf_bin_file) gltf_bin_file->commit();
+    if (gltf_file) gltf_file->commit();
     return outcome;
 }
 

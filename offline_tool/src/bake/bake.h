@@ -1,8 +1,10 @@
-// bake.h: one bake, end to end: image + OBJ -> corners -> VAP searches -> .seam (+ report). The CLI
+// bake.h: one bake, end to end: image + mesh (OBJ or glTF) -> corners -> VAP searches -> .seam (+ report,
+// preview, glTF). The CLI
 // (bake_main.cpp) parses options into BakeOptions and maps the exceptions to exit codes.
 #pragma once
 
 #include "io/image_corners.h"
+#include "seamless/seamless.h"
 #include "vap/algorithms.h"
 
 #include <atomic>
@@ -31,6 +33,12 @@ struct BakeOptions {
     vap::IteratedLocalSearchOptions ils;
     bool embed_image = false;
     bool quantize = false;
+    // --up not given: the mesh format's own view axis (glTF: Y), when it has one, replaces instance.up.
+    bool up_from_mesh = false;
+    std::string gltf_path;         // empty: no glTF; else .glb, or .gltf with a .bin beside it
+    seam_easing gltf_easing = seam_easing_linear();  // the glTF's weight animation
+    std::string gltf_easing_name = "linear";
+    double gltf_duration_seconds = 1.0;
     const std::atomic<bool>* interrupt = nullptr;
     // Progress: algorithm, seconds elapsed, the time limit (0: none), best f.
     std::function<void(const std::string&, double, double, double)> progress;
@@ -41,6 +49,7 @@ struct BakeOutcome {
     size_t best = 0;            // index into results
     bool interrupted = false;   // a search was interrupted; the best found so far was written
     int vertex_count = 0, triangle_count = 0, corner_count = 0;
+    size_t welded_vertices = 0, unused_vertices = 0;  // glTF input (Mesh)
     int image_width = 0, image_height = 0;
 };
 

@@ -3,10 +3,14 @@
 // assignment found so far was written).
 #include "bake/bake.h"
 #include "io/input_error.h"
+#include "io/gltf_writer.h"
+#include "io/mesh_input.h"
+#include "seamless_platform/easing_name.h"
 
 #include <CLI/CLI.hpp>
 
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -33,7 +37,7 @@ int main(int argc, char** argv) {
                  "usage, 3 an output could not be written, 130 interrupted (best found so far written)."};
     app.set_version_flag("--version", std::string("seamless-bake ") + SEAMLESS_VERSION);
     app.add_option("image", options.image_path, "the 2D image (PNG, JPEG, ...)")->required();
-    app.add_option("mesh", options.mesh_path, "the 3D mesh (Wavefront OBJ)")->required();
+    app.add_option("mesh", options.mesh_path, "the 3D mesh (Wavefront OBJ, or glTF 2.0 .gltf/.glb)")->required();
     app.add_option("-o,--output", options.output_path, "the .seam file to write")->required();
     app.add_option("--report", options.report_path, "also write a JSON report of every algorithm's result");
 
@@ -49,8 +53,9 @@ int main(int argc, char** argv) {
     app.add_option("--w1", w1, "weight of f1 (distance coherence); w2 = 1 - w1")->check(CLI::Range(0.0, 1.0));
     bool no_flip_y = false;
     app.add_flag("--no-flip-y", no_flip_y, "the thesis' literal eq. 4.2: (y - a.y) instead of (d.y - y)");
-    std::string up = "z";
-    app.add_option("--up", up, "the mesh's view axis: z (seen from +Z) or y (Y-up, Blender's OBJ export)")
+    std::string up;
+    app.add_option("--up", up, "the mesh's view axis: z (seen from +Z) or y (Y-up, Blender's OBJ export); "
+                               "default z for OBJ, y for glTF")
         ->check(CLI::IsMember({"z", "y"}));
     app.add_flag("--harris", options.corners.harris, "Harris corners instead of Shi-Tomasi");
     app.add_option("--max-corners", options.corners.max_corners, "most corners to detect")->check(CLI::Range(2, 65536));
@@ -75,6 +80,15 @@ int main(int argc, char** argv) {
     app.add_option("--preview-frames", options.preview_frames, "frames in the preview sheet")->check(CLI::Range(2, 64));
     app.add_option("--preview-size", options.preview_size, "pixels per preview frame")->check(CLI::Range(16, 2048));
     app.add_flag("--quantize", options.quantize, "store positions as 16-bit integers");
+    app.add_option("--gltf", options.gltf_path,
+                   "also write the transition as glTF 2.0: OUT.glb, or OUT.gltf with OUT.bin beside it");
+    app.add_option("--gltf-ease", options.gltf_easing_name, "the easing of the glTF's animation: " SEAMLESS_EASING_NAMES)
+        ->check([](const std::string& name) {
+            seam_easing easing;
+            return seamless::platform::parse_easing_name(name, &easing) ? std::string() : "unknown easing '" + name + "'";
+        });
+    app.add_option("--gltf-duration", options.gltf_duration_seconds, "seconds of the glTF's animation")
+        ->check(CLI::Range(1e-3, 3600.0));
     bool quiet = false;
     app.add_flag("-q,--quiet", quiet, "no progress line");
 
@@ -97,6 +111,22 @@ int main(int argc, char** argv) {
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
     options.instance.up = up == "y" ? vap::UpAxis::Y : vap::UpAxis::Z;
+    options.up_from_mesh = up.empty();
+    seamless::platform::parse_easing_name(options.gltf_easing_name, &options.gltf_easing);
+    if (!options.gltf_path.empty()) {
+        if (!bake::is_gltf_path(options.gltf_path)) {
+            std::cerr << "seamless-bake: --gltf needs a .glb or .gltf path\n";
+            return kBadUsage;
+        }
+        const std::string bin = bake::is_gltf_json_path(options.gltf_path)
+                                    ? std::filesystem::path(options.gltf_path).replace_extension(".bin").string()
+                                    : std::string();
+        for (const std::string& other : {options.output_path, options.report_path, options.preview_path})
+            if (!other.empty() && (other == options.gltf_path || other == bin)) {
+                std::cerr << "seamless-bake: --gltf would overwrite " << other << "\n";
+                return kBadUsage;
+            }
+    }
     options.evaluator = eval == "full" ? vap::EvaluatorKind::Full : vap::EvaluatorKind::GainTable;
     if (!algorithms.empty()) {
         options.algorithms.clear();
@@ -133,6 +163,9 @@ int main(int argc, char** argv) {
         if (!quiet) {
             std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image)\n", outcome.vertex_count,
                          outcome.triangle_count, outcome.corner_count, outcome.image_width, outcome.image_height);
+            if (outcome.welded_vertices || outcome.unused_vertices)
+                std::fprintf(stderr, "glTF: %zu vertices welded into an equal position, %zu unused ones dropped\n",
+                             outcome.welded_vertices, outcome.unused_vertices);
             for (size_t k = 0; k < outcome.results.size(); ++k) {
                 const vap::SearchResult& r = outcome.results[k];
                 std::fprintf(stderr, "%c %-8s f = %.7f  (f1 %.4f, f2 %.4f)  %8.3f s  %s\n", k == outcome.best ? '*' : ' ',
@@ -142,6 +175,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "wrote %s", options.output_path.c_str());
             if (!options.report_path.empty()) std::fprintf(stderr, ", %s", options.report_path.c_str());
             if (!options.preview_path.empty()) std::fprintf(stderr, ", %s", options.preview_path.c_str());
+            if (!options.gltf_path.empty()) std::fprintf(stderr, ", %s", options.gltf_path.c_str());
             std::fprintf(stderr, "\n");
         }
         if (outcome.interrupted) {

@@ -1,7 +1,10 @@
 // obj_mesh.h: Wavefront OBJ input through tinyobjloader.
 #pragma once
 
+#include "vap/instance.h"
+
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +13,10 @@ namespace seamless::bake {
 struct Mesh {
     std::vector<double> positions;  // the OBJ's `v` records in file order, x y z each (what vap.md calls V)
     std::vector<uint32_t> indices;  // faces triangulated, 3 per triangle, 0-based, each < vertex_count()
+    // The view axis the file's format defines (glTF: Y up), or none (OBJ has no convention).
+    std::optional<vap::UpAxis> natural_up;
+    size_t welded_vertices = 0;  // glTF: vertices merged into an equal position of the same primitive
+    size_t unused_vertices = 0;  // glTF: vertices no triangle refers to (dropped)
     size_t vertex_count() const { return positions.size() / 3; }
     size_t triangle_count() const { return indices.size() / 3; }
 };

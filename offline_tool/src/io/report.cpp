@@ -16,7 +16,9 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                         {"image_height", outcome.image_height},
                         {"vertex_count", outcome.vertex_count},
                         {"triangle_count", outcome.triangle_count},
-                        {"corner_count", outcome.corner_count}};
+                        {"corner_count", outcome.corner_count},
+                        {"welded_vertices", outcome.welded_vertices},
+                        {"unused_vertices", outcome.unused_vertices}};
     json detector = {{"method", !options.corners_path.empty() ? "file" : options.corners.harris ? "harris" : "shi-tomasi"},
                      {"max_corners", options.corners.max_corners},
                      {"quality", options.corners.quality},
@@ -51,6 +53,7 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
     const vap::SearchResult& best = outcome.results[outcome.best];
     report["best"] = {{"algorithm", best.algorithm}, {"objective", best.value.f}, {"index", outcome.best}};
     report["output"] = options.output_path;
+    report["gltf"] = options.gltf_path.empty() ? json(nullptr) : json(options.gltf_path);
     report["interrupted"] = outcome.interrupted;
     return report.dump(2) + "\n";
 }

@@ -1,0 +1,24 @@
+// gltf_mesh.h: glTF 2.0 input (.gltf with embedded, data-URI or external buffers, .glb) through tinygltf.
+#pragma once
+
+#include "io/obj_mesh.h"
+
+#include <string>
+
+namespace seamless::bake {
+
+// Loads the triangles of every mesh primitive placed by the default scene (the first scene when none is
+// named default; every root node when the file has no scene), node transforms applied, in scene order:
+// - TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN primitives, with or without indices of any index type;
+//   POINTS and LINES primitives are skipped.
+// - Within each placed primitive, vertices with equal positions are welded into the first of them
+//   (glTF splits a vertex wherever its UV or normal changes); vertices no triangle uses are dropped, and
+//   triangles that welding collapses are dropped. Mesh::welded_vertices and unused_vertices count them.
+// - POSITION may be float or quantised (KHR_mesh_quantization); EXT_meshopt_compression views and
+//   KHR_draco_mesh_compression primitives are decoded.
+// Mesh::natural_up is Y (glTF is Y-up). Throws InputError naming the path for an unreadable or malformed
+// file, an unsupported required extension, no triangle primitive, a missing POSITION, an index outside
+// its primitive's vertices, a non-finite position, or more vertices than a .seam file holds.
+Mesh load_gltf_mesh(const std::string& path);
+
+}  // namespace seamless::bake

@@ -1,0 +1,40 @@
+// gltf_writer.h: a baked transition as glTF 2.0 (offline_tool/README.md, "Outputs"; docs/gltf.md), for
+// engines that play glTF morph targets (three.js, Filament, Godot, Babylon, Unity through glTFast).
+#pragma once
+
+#include "io/seam_writer.h"
+#include "seamless/seamless.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace seamless::bake {
+
+struct GltfTransition {
+    const SeamContents* seam = nullptr;  // flat, target, uvs, indices and metadata, as the .seam stores them
+    std::vector<uint8_t> image;          // the image file's bytes (any format OpenCV reads; PNG and JPEG kept as is)
+    seam_easing easing = seam_easing_linear();  // sampled into the morph weight animation
+    std::string easing_name = "linear";         // recorded in extras
+    double duration_seconds = 1.0;              // > 0
+};
+
+struct GltfFiles {
+    std::vector<uint8_t> main;  // the .glb, or the .gltf JSON text
+    std::vector<uint8_t> bin;   // a .gltf's buffer, for bin_path; empty for a .glb
+    std::string bin_path;       // `path` with its extension replaced by .bin (a .gltf only)
+};
+
+// True when `path` names a .gltf (JSON + .bin) rather than a .glb output (letter case ignored).
+bool is_gltf_json_path(const std::string& path);
+
+// One mesh, one primitive: POSITION = the flat state, one morph target = target - flat (POSITION and
+// NORMAL), NORMAL = the flat state's normal (towards the viewer), TEXCOORD_0 = the .seam's UVs, the
+// image as an unlit (KHR_materials_unlit), double-sided baseColorTexture, so weight 0 shows the image;
+// an animation of the morph weight from 0 to 1 over `duration_seconds` (the easing sampled as linear
+// keys); the objective, the algorithm and the weights in the mesh's extras.seamless. `path` decides the
+// container (is_gltf_json_path) and the .bin name. Throws InputError when the image cannot be decoded
+// for re-encoding as PNG.
+GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path);
+
+}  // namespace seamless::bake
