@@ -1,0 +1,14 @@
+# glTF in and out (offline_tool/README.md, docs/gltf.md): the loader against files made here and by
+# third-party converters, the export against the Khronos glTF-Validator, and the export played by three.js
+# in headless Chromium against seamless-play's frames. The node packages are tests/gltf/package.json's,
+# installed by scripts/setup (npm ci); the converters and Chromium are Debian's. A missing tool fails the
+# test that needs it (with the command that installs it); nothing is skipped.
+find_package(meshoptimizer REQUIRED)  # the tests encode their own EXT_meshopt_compression files
+add_executable(gltf_input_tests gltf_input_test.cpp ../support/gltf_builder.cpp)
+target_include_directories(gltf_input_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(gltf_input_tests PRIVATE seamless_bake_core meshoptimizer::meshoptimizer GTest::gtest_main)
+target_compile_definitions(gltf_input_tests PRIVATE
+  SEAMLESS_BAKE_EXE="$<TARGET_FILE:seamless-bake>"
+  SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+add_dependencies(gltf_input_tests seamless-bake)
+gtest_discover_tests(gltf_input_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,423 @@
+// glTF input (offline_tool/src/io/gltf_mesh.h): files made here in every storage, index type and
+// primitive mode against the OBJ they were made from; node transforms, welding, quantised, sparse and
+// meshopt-compressed data; and every bad file through the CLI: exit 1, the file named, nothing written.
+#include "gltf_builder.h"
+#include "io/gltf_mesh.h"
+#include "io/input_error.h"
+#include "io/mesh_input.h"
+#include "io/obj_mesh.h"
+
+#include <gtest/gtest.h>
+#include <meshoptimizer.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using seamless::bake::Mesh;
+using namespace seamless::testing;
+
+const std::string kCrossObj = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.obj";
+const std::string kCrossPng = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.png";
+
+class GltfInput : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("seamless_gltf_in_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+using Triangle = std::array<std::array<double, 3>, 3>;
+
+// A triangle as its three positions, rotated so that the smallest comes first (orientation kept).
+Triangle triangle_of(const Mesh& mesh, size_t t) {
+    Triangle tri;
+    for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a) tri[k][a] = mesh.positions[3 * mesh.indices[3 * t + k] + a];
+    const int first = static_cast<int>(std::min_element(tri.begin(), tri.end()) - tri.begin());
+    std::rotate(tri.begin(), tri.begin() + first, tri.end());
+    return tri;
+}
+
+std::vector<Triangle> sorted_triangles(const Mesh& mesh) {
+    std::vector<Triangle> out;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) out.push_back(triangle_of(mesh, t));
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::vector<std::array<double, 3>> sorted_positions(const Mesh& mesh) {
+    std::vector<std::array<double, 3>> out;
+    for (size_t i = 0; i < mesh.vertex_count(); ++i)
+        out.push_back({mesh.positions[3 * i], mesh.positions[3 * i + 1], mesh.positions[3 * i + 2]});
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+// The OBJ's triangles with every corner its own vertex (as a converter splits them at UV or normal
+// seams): 3 vertices per triangle, indices 0, 1, 2, ...
+std::vector<float> split_corners(const Mesh& mesh) {
+    std::vector<float> xyz;
+    for (uint32_t index : mesh.indices)
+        for (int a = 0; a < 3; ++a) xyz.push_back(static_cast<float>(mesh.positions[3 * index + a]));
+    return xyz;
+}
+
+std::vector<uint32_t> iota(size_t n) {
+    std::vector<uint32_t> v(n);
+    for (size_t k = 0; k < n; ++k) v[k] = static_cast<uint32_t>(k);
+    return v;
+}
+
+TEST_F(GltfInput, PrismInEveryStorageAndIndexTypeMatchesItsObj) {
+    const Mesh obj = seamless::bake::load_obj_mesh(kCrossObj);
+    const std::vector<float> corners = split_corners(obj);
+    for (GltfStorage storage : {GltfStorage::Glb, GltfStorage::DataUri, GltfStorage::ExternalBin}) {
+        for (int index_type : {0, kUnsignedByte, kUnsignedShort, kUnsignedInt}) {
+            GltfBuilder b;
+            const int positions = b.positions(corners);
+            const int indices = index_type ? b.indices(iota(corners.size() / 3), index_type) : -1;
+            b.scene({b.node(b.mesh(positions, indices))});
+            const std::string file = path("cross" + std::string(storage == GltfStorage::Glb ? ".glb" : ".gltf"));
+            b.write(file, storage);
+            SCOPED_TRACE("storage " + std::to_string(static_cast<int>(storage)) + ", index type " + std::to_string(index_type));
+            const Mesh mesh = seamless::bake::load_mesh(file);
+            ASSERT_TRUE(mesh.natural_up.has_value());
+            EXPECT_EQ(*mesh.natural_up, seamless::vap::UpAxis::Y);
+            EXPECT_EQ(mesh.vertex_count(), obj.vertex_count());
+            EXPECT_EQ(mesh.welded_vertices, corners.size() / 3 - obj.vertex_count());
+            EXPECT_EQ(mesh.unused_vertices, 0u);
+            EXPECT_EQ(sorted_positions(mesh), sorted_positions(obj));
+            EXPECT_EQ(sorted_triangles(mesh), sorted_triangles(obj));
+        }
+    }
+    EXPECT_FALSE(seamless::bake::load_obj_mesh(kCrossObj).natural_up.has_value());
+}
+
+TEST_F(GltfInput, StripsAndFansBecomeTheSpecsTriangles) {
+    // A strip over two rows b_i = (i, 0), t_i = (i, 1): b0 t0 b1 t1 b2 t2 b3 t3 (glTF 2.0, 3.7.2.1).
+    std::vector<float> strip;
+    for (int i = 0; i < 4; ++i) strip.insert(strip.end(), {float(i), 0, 0, float(i), 1, 0});
+    GltfBuilder b;
+    b.scene({b.node(b.mesh(b.positions(strip), b.indices(iota(8), kUnsignedByte), 5))});
+    b.write(path("strip.glb"), GltfStorage::Glb);
+    Mesh mesh = seamless::bake::load_gltf_mesh(path("strip.glb"));
+    auto at = [](double x, double y) { return std::array<double, 3>{x, y, 0}; };
+    const std::vector<Triangle> expected_strip = {
+        {at(0, 0), at(0, 1), at(1, 0)}, {at(0, 1), at(1, 1), at(1, 0)}, {at(1, 0), at(1, 1), at(2, 0)},
+        {at(1, 1), at(2, 1), at(2, 0)}, {at(2, 0), at(2, 1), at(3, 0)}, {at(2, 1), at(3, 1), at(3, 0)}};
+    ASSERT_EQ(mesh.triangle_count(), expected_strip.size());
+    for (size_t t = 0; t < expected_strip.size(); ++t) {
+        Triangle want = expected_strip[t];
+        std::rotate(want.begin(), std::min_element(want.begin(), want.end()), want.end());
+        EXPECT_EQ(triangle_of(mesh, t), want) << "strip triangle " << t;
+    }
+
+    // A fan: the centre, then a ring of six whose last vertex repeats the first one's position.
+    std::vector<float> fan = {0, 0, 0};
+    for (int k = 0; k <= 6; ++k) fan.insert(fan.end(), {float(std::round(std::cos(k % 6 * M_PI / 3) * 4)), float(std::round(std::sin(k % 6 * M_PI / 3) * 4)), 0});
+    GltfBuilder f;
+    f.scene({f.node(f.mesh(f.positions(fan), f.indices(iota(8), kUnsignedShort), 6))});
+    f.write(path("fan.gltf"), GltfStorage::DataUri);
+    mesh = seamless::bake::load_gltf_mesh(path("fan.gltf"));
+    ASSERT_EQ(mesh.triangle_count(), 6u);
+    EXPECT_EQ(mesh.vertex_count(), 7u);
+    EXPECT_EQ(mesh.welded_vertices, 1u);
+    for (size_t t = 0; t < 6; ++t) {
+        // p_t = {v_(t+1), v_(t+2), v_0}
+        Triangle want;
+        for (int k = 0; k < 3; ++k) {
+            const size_t v = k == 2 ? 0 : t + 1 + k;
+            want[k] = {fan[3 * v], fan[3 * v + 1], fan[3 * v + 2]};
+        }
+        std::rotate(want.begin(), std::min_element(want.begin(), want.end()), want.end());
+        EXPECT_EQ(triangle_of(mesh, t), want) << "fan triangle " << t;
+    }
+}
+
+TEST_F(GltfInput, NodeTransformsOfTheDefaultSceneOnly) {
+    GltfBuilder b;
+    const int unit = b.mesh(b.positions({1, 0, 0, 0, 1, 0, 0, 0, 1}), -1);
+    const int elsewhere = b.mesh(b.positions({100, 0, 0, 0, 100, 0, 0, 0, 100}), -1);
+    const int other = b.node(elsewhere);
+    // Parent: translate (1, 2, 3), scale 2; child: 90 degrees about Z. Another root: a matrix moving x by 10.
+    const int child = b.node(unit, {{"rotation", {0, 0, std::sqrt(0.5), std::sqrt(0.5)}}});
+    const int parent = b.node(-1, {{"translation", {1, 2, 3}}, {"scale", {2, 2, 2}}, {"children", {child}}});
+    const int moved = b.node(unit, {{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 10, 0, 0, 1}}});
+    b.scene({other});
+    b.scene({parent, moved});  // the default (the last one made)
+    b.write(path("nodes.glb"), GltfStorage::Glb);
+    const Mesh mesh = seamless::bake::load_gltf_mesh(path("nodes.glb"));
+    // Rz90 (x, y, z) = (-y, x, z); then * 2; then + (1, 2, 3).
+    const std::vector<double> expected = {1, 4, 3, -1, 2, 3, 1, 2, 5, 11, 0, 0, 10, 1, 0, 10, 0, 1};
+    ASSERT_EQ(mesh.positions.size(), expected.size());
+    for (size_t k = 0; k < expected.size(); ++k) EXPECT_NEAR(mesh.positions[k], expected[k], 1e-12) << k;
+    EXPECT_EQ(mesh.triangle_count(), 2u);
+
+    // No scene at all: every root node.
+    GltfBuilder n;
+    const int tri = n.mesh(n.positions({0, 0, 0, 1, 0, 0, 0, 1, 0}), -1);
+    n.node(tri);
+    n.node(tri, {{"translation", {0, 0, 5}}});
+    n.write(path("no_scene.gltf"), GltfStorage::ExternalBin);
+    EXPECT_EQ(seamless::bake::load_gltf_mesh(path("no_scene.gltf")).vertex_count(), 6u);
+}
+
+TEST_F(GltfInput, WeldsEqualPositionsWithinAPrimitiveOnly) {
+    // A cube as exporters write it: 4 vertices per face (per-face normals), 24 in all.
+    std::vector<float> xyz;
+    std::vector<uint32_t> indices;
+    for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+            const uint32_t base = static_cast<uint32_t>(xyz.size() / 3);
+            for (int corner = 0; corner < 4; ++corner) {
+                float p[3];
+                p[axis] = float(side);
+                p[(axis + 1) % 3] = float(corner & 1);
+                p[(axis + 2) % 3] = float((corner >> 1) & 1);
+                xyz.insert(xyz.end(), p, p + 3);
+            }
+            indices.insert(indices.end(), {base, base + 1, base + 3, base, base + 3, base + 2});
+        }
+    GltfBuilder b;
+    b.scene({b.node(b.mesh(b.positions(xyz), b.indices(indices, kUnsignedShort)))});
+    b.write(path("cube.glb"), GltfStorage::Glb);
+    Mesh mesh = seamless::bake::load_gltf_mesh(path("cube.glb"));
+    EXPECT_EQ(mesh.vertex_count(), 8u);
+    EXPECT_EQ(mesh.welded_vertices, 16u);
+    EXPECT_EQ(mesh.triangle_count(), 12u);
+    for (uint32_t i : mesh.indices) EXPECT_LT(i, 8u);
+
+    // Two primitives sharing an edge stay apart; a vertex no triangle uses is dropped.
+    GltfBuilder two;
+    const int a = two.positions({0, 0, 0, 1, 0, 0, 0, 1, 0, 7, 7, 7});
+    const int c = two.positions({1, 0, 0, 0, 1, 0, 1, 1, 0});
+    const int ia = two.indices({0, 1, 2}, kUnsignedByte);
+    two.doc["meshes"].push_back({{"primitives",
+                                  {{{"attributes", {{"POSITION", a}}}, {"indices", ia}}, {{"attributes", {{"POSITION", c}}}}}}});
+    two.scene({two.node(0)});
+    two.write(path("two.gltf"), GltfStorage::DataUri);
+    mesh = seamless::bake::load_gltf_mesh(path("two.gltf"));
+    EXPECT_EQ(mesh.vertex_count(), 6u);
+    EXPECT_EQ(mesh.welded_vertices, 0u);
+    EXPECT_EQ(mesh.unused_vertices, 1u);
+    EXPECT_EQ(mesh.triangle_count(), 2u);
+
+    // Triangles that welding collapses into a line are dropped.
+    GltfBuilder line;
+    line.scene({line.node(line.mesh(line.positions({0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0}), -1))});
+    line.write(path("line.glb"), GltfStorage::Glb);
+    mesh = seamless::bake::load_gltf_mesh(path("line.glb"));
+    EXPECT_EQ(mesh.triangle_count(), 1u);
+    EXPECT_EQ(mesh.vertex_count(), 3u);
+}
+
+TEST_F(GltfInput, QuantisedAndSparsePositions) {
+    // KHR_mesh_quantization: normalised SHORT positions (c / 32767, at least -1) under a scaling node.
+    GltfBuilder b;
+    const std::vector<int16_t> shorts = {32767, 0, 0, 0, -32768, 0, 0, 0, 16384};
+    const int q = b.accessor(shorts, kShort, "VEC3", true);
+    b.doc["accessors"][q]["min"] = {0, -32768, 0};
+    b.doc["accessors"][q]["max"] = {32767, 0, 16384};
+    b.doc["extensionsUsed"] = {"KHR_mesh_quantization"};
+    b.doc["extensionsRequired"] = {"KHR_mesh_quantization"};
+    b.scene({b.node(b.mesh(q, -1), {{"scale", {2, 2, 2}}})});
+    b.write(path("quantised.glb"), GltfStorage::Glb);
+    Mesh mesh = seamless::bake::load_gltf_mesh(path("quantised.glb"));
+    const std::vector<double> expected = {2, 0, 0, 0, -2, 0, 0, 0, 2 * 16384.0 / 32767.0};
+    ASSERT_EQ(mesh.positions.size(), expected.size());
+    for (size_t k = 0; k < expected.size(); ++k) EXPECT_DOUBLE_EQ(mesh.positions[k], expected[k]) << k;
+
+    // Sparse: vertex 1 of a buffer-backed accessor replaced; and an accessor with no buffer view (zeros).
+    GltfBuilder s;
+    const int base = s.positions({0, 0, 0, 1, 0, 0, 0, 1, 0});
+    const int where = s.view(std::vector<uint8_t>{1}.data(), 1);
+    const std::vector<float> value = {5, 5, 5};
+    const int what = s.view(value.data(), 12);
+    s.doc["accessors"][base]["sparse"] = {{"count", 1},
+                                          {"indices", {{"bufferView", where}, {"componentType", kUnsignedByte}}},
+                                          {"values", {{"bufferView", what}}}};
+    const int zeros = s.add_accessor(-1, kFloat, 3, "VEC3");
+    const std::vector<uint8_t> two = {1, 2};
+    const std::vector<float> values = {3, 0, 0, 0, 3, 0};
+    s.doc["accessors"][zeros]["sparse"] = {{"count", 2},
+                                           {"indices", {{"bufferView", s.view(two.data(), 2)}, {"componentType", kUnsignedByte}}},
+                                           {"values", {{"bufferView", s.view(values.data(), 24)}}}};
+    s.doc["accessors"][zeros]["min"] = {0, 0, 0};
+    s.doc["accessors"][zeros]["max"] = {3, 3, 0};
+    s.doc["meshes"].push_back({{"primitives", {{{"attributes", {{"POSITION", base}}}}, {{"attributes", {{"POSITION", zeros}}}}}}});
+    s.scene({s.node(0)});
+    s.write(path("sparse.gltf"), GltfStorage::ExternalBin);
+    mesh = seamless::bake::load_gltf_mesh(path("sparse.gltf"));
+    EXPECT_EQ(mesh.positions, (std::vector<double>{0, 0, 0, 5, 5, 5, 0, 1, 0, 0, 0, 0, 3, 0, 0, 0, 3, 0}));
+}
+
+// The OBJ as an EXT_meshopt_compression file encoded here with meshoptimizer, fallback buffer and all.
+void write_meshopt_cross(const std::string& file, bool corrupt) {
+    const Mesh obj = seamless::bake::load_obj_mesh(kCrossObj);
+    const std::vector<float> xyz(obj.positions.begin(), obj.positions.end());
+    const size_t count = xyz.size() / 3;
+    std::vector<uint8_t> vertices(meshopt_encodeVertexBufferBound(count, 12));
+    vertices.resize(meshopt_encodeVertexBuffer(vertices.data(), vertices.size(), xyz.data(), count, 12));
+    std::vector<uint8_t> indices(meshopt_encodeIndexBufferBound(obj.indices.size(), count));
+    indices.resize(meshopt_encodeIndexBuffer(indices.data(), indices.size(), obj.indices.data(), obj.indices.size()));
+    if (corrupt) vertices.resize(vertices.size() / 2);
+    GltfBuilder b;
+    const int vv = b.view(vertices.data(), vertices.size());
+    const int iv = b.view(indices.data(), indices.size());
+    const size_t vertex_offset = b.doc["bufferViews"][vv]["byteOffset"], index_offset = b.doc["bufferViews"][iv]["byteOffset"];
+    b.doc["bufferViews"] = nlohmann::json::array();
+    b.doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", count * 12}, {"byteStride", 12},
+                                    {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", vertex_offset},
+                                                    {"byteLength", vertices.size()}, {"byteStride", 12}, {"count", count}, {"mode", "ATTRIBUTES"}}}}}});
+    b.doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", count * 12}, {"byteLength", obj.indices.size() * 4},
+                                    {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", index_offset},
+                                                    {"byteLength", indices.size()}, {"byteStride", 4}, {"count", obj.indices.size()}, {"mode", "TRIANGLES"}}}}}});
+    const int positions = b.add_accessor(0, kFloat, count, "VEC3");
+    b.doc["accessors"][positions]["min"] = {-1.5, -1.5, 0};
+    b.doc["accessors"][positions]["max"] = {1.5, 1.5, 0.5};
+    b.scene({b.node(b.mesh(positions, b.add_accessor(1, kUnsignedInt, obj.indices.size(), "SCALAR")))});
+    b.doc["extensionsUsed"] = {"EXT_meshopt_compression"};
+    b.doc["extensionsRequired"] = {"EXT_meshopt_compression"};
+    // Buffer 1: the fallback, which holds no data (readers that decode never look at it).
+    b.doc["buffers"] = {nullptr, {{"byteLength", count * 12 + obj.indices.size() * 4},
+                                  {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}};
+    b.write(file, GltfStorage::Glb);
+}
+
+TEST_F(GltfInput, MeshoptCompressedViewsDecodeToTheObj) {
+    write_meshopt_cross(path("meshopt.glb"), false);
+    const Mesh obj = seamless::bake::load_obj_mesh(kCrossObj);
+    const Mesh mesh = seamless::bake::load_gltf_mesh(path("meshopt.glb"));
+    EXPECT_EQ(mesh.positions, obj.positions);  // same order: the file keeps the OBJ's vertex order
+    // The index codec may rotate a triangle's corners (keeping its winding).
+    EXPECT_EQ(sorted_triangles(mesh), sorted_triangles(obj));
+}
+
+struct CliRun {
+    int exit_code;
+    std::string err;
+};
+
+CliRun run_bake(const std::string& args, const std::string& err_file) {
+    const std::string command = std::string(SEAMLESS_BAKE_EXE) + " " + args + " 2>" + err_file + " >/dev/null";
+    const int status = std::system(command.c_str());
+    std::ifstream in(err_file);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, std::string(std::istreambuf_iterator<char>(in), {})};
+}
+
+TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
+    struct Case {
+        std::string name, expected;  // file name, a part of the message
+        std::function<void(const std::string&)> make;
+    };
+    auto triangle = [](GltfBuilder& b) { return b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0}); };
+    const std::vector<Case> cases = {
+        {"points.glb", "no triangle primitive", [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(triangle(b), -1, 0))});
+             b.doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 1}});
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"no_position.glb", "no POSITION attribute", [&](const std::string& f) {
+             GltfBuilder b;
+             const int n = triangle(b);
+             b.doc["meshes"].push_back({{"primitives", {{{"attributes", {{"NORMAL", n}}}}}}});
+             b.scene({b.node(0)});
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"bad_index.gltf", "outside its 3 vertices", [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(triangle(b), b.indices({0, 1, 3}, kUnsignedShort)))});
+             b.write(f, GltfStorage::DataUri);
+         }},
+        {"nan.glb", "is not finite", [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(b.accessor(std::vector<float>{0, 0, 0, std::nanf(""), 0, 0, 0, 1, 0}, kFloat, "VEC3"), -1))});
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"inf.glb", "is not finite", [&](const std::string& f) {
+             GltfBuilder b;
+             const float inf = std::numeric_limits<float>::infinity();
+             b.scene({b.node(b.mesh(b.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, -inf, 0}, kFloat, "VEC3"), -1))});
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"instancing.glb", "requires the glTF extension EXT_mesh_gpu_instancing", [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(triangle(b), -1))});
+             b.doc["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
+             b.doc["extensionsRequired"] = {"EXT_mesh_gpu_instancing"};
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"outside.glb", "do not fit in its buffer view", [&](const std::string& f) {
+             GltfBuilder b;
+             const int p = triangle(b);
+             b.doc["accessors"][p]["count"] = 4;
+             b.scene({b.node(b.mesh(p, -1))});
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"cycle.gltf", "cycle", [&](const std::string& f) {
+             GltfBuilder b;
+             const int m = b.mesh(triangle(b), -1);
+             b.node(m, {{"children", {1}}});
+             b.node(-1, {{"children", {0}}});
+             b.doc["scenes"] = {{{"nodes", {0}}}};
+             b.write(f, GltfStorage::DataUri);
+         }},
+        {"no_mesh.glb", "places no mesh", [&](const std::string& f) {
+             GltfBuilder b;
+             triangle(b);
+             b.scene({b.node(-1)});
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"missing_bin.gltf", "not a readable glTF", [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(triangle(b), -1))});
+             b.write(f, GltfStorage::ExternalBin);
+             fs::remove(fs::path(f).replace_extension(".bin"));
+         }},
+        {"not_json.gltf", "not a readable glTF JSON file", [&](const std::string& f) { std::ofstream(f) << "{ this is not json"; }},
+        {"truncated.glb", "not a readable glTF binary", [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(triangle(b), -1))});
+             std::vector<uint8_t> bytes = b.glb();
+             bytes.resize(bytes.size() - 10);
+             std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+         }},
+        {"meshopt_corrupt.glb", "EXT_meshopt_compression", [&](const std::string& f) { write_meshopt_cross(f, true); }},
+        {"missing.glb", "cannot read the mesh file", [](const std::string&) {}},
+    };
+    for (const Case& c : cases) {
+        const std::string file = path(c.name);
+        c.make(file);
+        const std::string out = path("out.seam"), report = path("out.json"), gltf = path("out.glb");
+        const CliRun run = run_bake(kCrossPng + " " + file + " -o " + out + " --report " + report + " --gltf " + gltf + " -q",
+                                    path("err.txt"));
+        EXPECT_EQ(run.exit_code, 1) << c.name << ": " << run.err;
+        EXPECT_NE(run.err.find(file), std::string::npos) << c.name << ": " << run.err;
+        EXPECT_NE(run.err.find(c.expected), std::string::npos) << c.name << ": " << run.err;
+        EXPECT_FALSE(fs::exists(out)) << c.name;
+        EXPECT_FALSE(fs::exists(report)) << c.name;
+        EXPECT_FALSE(fs::exists(gltf)) << c.name;
+    }
+}
+
+}  // namespace
