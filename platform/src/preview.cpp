@@ -67,6 +67,18 @@ bool PreviewRenderer::init(const seam_asset* asset, const PreviewOptions& option
     return true;
 }
 
+seam_camera preview_camera(const seam_image_fit& fit, const PreviewOptions& options, float t) {
+    const float view_t = std::clamp(seam_ease(&options.easing, std::clamp(t, 0.0f, 1.0f)), 0.0f, 1.0f);
+    seam_camera_desc desc{};
+    desc.tilt = options.tilt * view_t;
+    desc.zoom = 1.0f - options.zoom_out * view_t;
+    desc.aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
+    desc.perspective = options.perspective ? 1 : 0;
+    seam_camera camera;
+    seam_camera_make(&fit, &desc, &camera);
+    return camera;
+}
+
 bool PreviewRenderer::render(float t, std::vector<uint8_t>* rgba, std::string* error) {
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
@@ -82,14 +94,7 @@ bool PreviewRenderer::render(float t, std::vector<uint8_t>* rgba, std::string* e
     frame.progress = std::clamp(t, 0.0f, 1.0f);
     frame.stagger = options_.stagger;
     frame.easing = options_.easing;
-    const float view_t = std::clamp(seam_ease(&frame.easing, frame.progress), 0.0f, 1.0f);
-    seam_camera_desc desc{};
-    desc.tilt = options_.tilt * view_t;
-    desc.zoom = 1.0f - options_.zoom_out * view_t;
-    desc.aspect = static_cast<float>(options_.width) / static_cast<float>(options_.height);
-    desc.perspective = options_.perspective ? 1 : 0;
-    seam_camera camera;
-    seam_camera_make(&fit_, &desc, &camera);
+    const seam_camera camera = preview_camera(fit_, options_, t);
     const seam_result result = seam_renderer_draw(renderer_, &frame, &camera);
 
     const size_t row = static_cast<size_t>(options_.width) * 4;

@@ -12,3 +12,16 @@ target_compile_definitions(gltf_input_tests PRIVATE
   SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 add_dependencies(gltf_input_tests seamless-bake)
 gtest_discover_tests(gltf_input_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60)
+
+set(SEAMLESS_GLTF_TOOL_DEFINITIONS
+  SEAMLESS_BAKE_EXE="$<TARGET_FILE:seamless-bake>"
+  SEAMLESS_PLAY_EXE="$<TARGET_FILE:seamless-play>"
+  SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  SEAMLESS_GLTF_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(gltf_engine_tests gltf_engine_test.cpp ../support/prism_case.cpp)
+target_include_directories(gltf_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(gltf_engine_tests PRIVATE seamless_bake_core seamless::platform GTest::gtest_main)
+target_compile_definitions(gltf_engine_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
+add_dependencies(gltf_engine_tests seamless-bake seamless-play)
+gtest_discover_tests(gltf_engine_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

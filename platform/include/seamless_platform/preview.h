@@ -22,6 +22,10 @@ struct PreviewOptions {
     uint8_t background[4] = {255, 255, 255, 255};
 };
 
+// The camera of a preview frame at progress t: the image fitted to the frame, tilted and widened as the
+// eased t grows (PreviewRenderer::render draws with it; other renderers can match its frames with it).
+seam_camera preview_camera(const seam_image_fit& fit, const PreviewOptions& options, float t);
+
 // Draws frames of one asset. Needs a current GL context (HeadlessContext) for its whole life.
 class PreviewRenderer {
 public:
