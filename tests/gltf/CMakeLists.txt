@@ -25,3 +25,10 @@ target_link_libraries(gltf_engine_tests PRIVATE seamless_bake_core seamless::pla
 target_compile_definitions(gltf_engine_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
 add_dependencies(gltf_engine_tests seamless-bake seamless-play)
 gtest_discover_tests(gltf_engine_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(gltf_export_tests gltf_export_test.cpp ../support/gltf_builder.cpp ../support/prism_case.cpp)
+target_include_directories(gltf_export_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(gltf_export_tests PRIVATE seamless_bake_core seamless::platform GTest::gtest_main)
+target_compile_definitions(gltf_export_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
+add_dependencies(gltf_export_tests seamless-bake)
+gtest_discover_tests(gltf_export_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

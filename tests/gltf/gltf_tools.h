@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -70,7 +71,8 @@ protected:
         fs::create_directories(dir_);
     }
     void TearDown() override {
-        if (!HasFailure()) fs::remove_all(dir_);  // kept for a look when the test failed
+        // Kept for a look when the test failed, or when SEAMLESS_KEEP_TEST_FILES is set.
+        if (!HasFailure() && !std::getenv("SEAMLESS_KEEP_TEST_FILES")) fs::remove_all(dir_);
     }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
     CommandRun bake(const std::string& args) const {

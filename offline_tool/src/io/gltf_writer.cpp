@@ -192,7 +192,8 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     target["POSITION"] = buffer.floats(position_delta, 3, kArrayBuffer, true);
     target["NORMAL"] = buffer.floats(normal_delta, 3, kArrayBuffer, false);
     primitive.targets.push_back(target);
-    primitive.indices = buffer.indices(s.indices, m);
+    if (s.indices.empty()) primitive.mode = TINYGLTF_MODE_POINTS;  // vertices only: nothing to fill
+    else primitive.indices = buffer.indices(s.indices, m);
     primitive.material = 0;
 
     tinygltf::Mesh mesh;

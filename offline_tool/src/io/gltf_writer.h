@@ -28,7 +28,7 @@ struct GltfFiles {
 // True when `path` names a .gltf (JSON + .bin) rather than a .glb output (letter case ignored).
 bool is_gltf_json_path(const std::string& path);
 
-// One mesh, one primitive: POSITION = the flat state, one morph target = target - flat (POSITION and
+// One mesh, one primitive (POINTS when the transition has no triangles): POSITION = the flat state, one morph target = target - flat (POSITION and
 // NORMAL), NORMAL = the flat state's normal (towards the viewer), TEXCOORD_0 = the .seam's UVs, the
 // image as an unlit (KHR_materials_unlit), double-sided baseColorTexture, so weight 0 shows the image;
 // an animation of the morph weight from 0 to 1 over `duration_seconds` (the easing sampled as linear
