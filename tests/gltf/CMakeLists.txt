@@ -32,3 +32,10 @@ target_link_libraries(gltf_export_tests PRIVATE seamless_bake_core seamless::pla
 target_compile_definitions(gltf_export_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
 add_dependencies(gltf_export_tests seamless-bake)
 gtest_discover_tests(gltf_export_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+add_executable(gltf_converter_tests gltf_converter_test.cpp ../support/prism_case.cpp)
+target_include_directories(gltf_converter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(gltf_converter_tests PRIVATE seamless_bake_core GTest::gtest_main)
+target_compile_definitions(gltf_converter_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
+add_dependencies(gltf_converter_tests seamless-bake)
+gtest_discover_tests(gltf_converter_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
