@@ -3,10 +3,16 @@
 # in headless Chromium against seamless-play's frames. The node packages are tests/gltf/package.json's,
 # installed by scripts/setup (npm ci); the converters and Chromium are Debian's. A missing tool fails the
 # test that needs it (with the command that installs it); nothing is skipped.
-find_package(meshoptimizer REQUIRED)  # the tests encode their own EXT_meshopt_compression files
-add_executable(gltf_input_tests gltf_input_test.cpp ../support/gltf_builder.cpp)
-target_include_directories(gltf_input_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(gltf_input_tests PRIVATE seamless_bake_core meshoptimizer::meshoptimizer GTest::gtest_main)
+# Test files made here, compressed ones with the encoders of the libraries the baker decodes with.
+find_package(meshoptimizer REQUIRED)
+find_package(draco REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_library(seamless_gltf_test_files STATIC ../support/gltf_builder.cpp ../support/gltf_compressed.cpp)
+target_include_directories(seamless_gltf_test_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(seamless_gltf_test_files PUBLIC nlohmann_json::nlohmann_json PRIVATE meshoptimizer::meshoptimizer draco::draco)
+
+add_executable(gltf_input_tests gltf_input_test.cpp)
+target_link_libraries(gltf_input_tests PRIVATE seamless_bake_core seamless_gltf_test_files GTest::gtest_main)
 target_compile_definitions(gltf_input_tests PRIVATE
   SEAMLESS_BAKE_EXE="$<TARGET_FILE:seamless-bake>"
   SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -26,9 +32,8 @@ target_compile_definitions(gltf_engine_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINI
 add_dependencies(gltf_engine_tests seamless-bake seamless-play)
 gtest_discover_tests(gltf_engine_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(gltf_export_tests gltf_export_test.cpp ../support/gltf_builder.cpp ../support/prism_case.cpp)
-target_include_directories(gltf_export_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(gltf_export_tests PRIVATE seamless_bake_core seamless::platform GTest::gtest_main)
+add_executable(gltf_export_tests gltf_export_test.cpp ../support/prism_case.cpp)
+target_link_libraries(gltf_export_tests PRIVATE seamless_bake_core seamless_gltf_test_files seamless::platform GTest::gtest_main)
 target_compile_definitions(gltf_export_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
 add_dependencies(gltf_export_tests seamless-bake)
 gtest_discover_tests(gltf_export_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,14 +1,14 @@
 // glTF input (offline_tool/src/io/gltf_mesh.h): files made here in every storage, index type and
-// primitive mode against the OBJ they were made from; node transforms, welding, quantised, sparse and
-// meshopt-compressed data; and every bad file through the CLI: exit 1, the file named, nothing written.
+// primitive mode against the OBJ they were made from; node transforms, welding, quantised, sparse,
+// meshopt- and Draco-compressed data; and every bad file through the CLI: exit 1, the file named, nothing written.
 #include "gltf_builder.h"
+#include "gltf_compressed.h"
 #include "io/gltf_mesh.h"
 #include "io/input_error.h"
 #include "io/mesh_input.h"
 #include "io/obj_mesh.h"
 
 #include <gtest/gtest.h>
-#include <meshoptimizer.h>
 
 #include <sys/wait.h>
 
@@ -270,46 +270,48 @@ TEST_F(GltfInput, QuantisedAndSparsePositions) {
     EXPECT_EQ(mesh.positions, (std::vector<double>{0, 0, 0, 5, 5, 5, 0, 1, 0, 0, 0, 0, 3, 0, 0, 0, 3, 0}));
 }
 
-// The OBJ as an EXT_meshopt_compression file encoded here with meshoptimizer, fallback buffer and all.
-void write_meshopt_cross(const std::string& file, bool corrupt) {
+void write_bytes(const std::string& file, const std::vector<uint8_t>& bytes) {
+    std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::vector<float> floats(const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); }
+
+// The OBJ as an EXT_meshopt_compression file encoded with meshoptimizer, fallback buffer and all.
+void write_meshopt_cross(const std::string& file, Damage damage) {
     const Mesh obj = seamless::bake::load_obj_mesh(kCrossObj);
-    const std::vector<float> xyz(obj.positions.begin(), obj.positions.end());
-    const size_t count = xyz.size() / 3;
-    std::vector<uint8_t> vertices(meshopt_encodeVertexBufferBound(count, 12));
-    vertices.resize(meshopt_encodeVertexBuffer(vertices.data(), vertices.size(), xyz.data(), count, 12));
-    std::vector<uint8_t> indices(meshopt_encodeIndexBufferBound(obj.indices.size(), count));
-    indices.resize(meshopt_encodeIndexBuffer(indices.data(), indices.size(), obj.indices.data(), obj.indices.size()));
-    if (corrupt) vertices.resize(vertices.size() / 2);
-    GltfBuilder b;
-    const int vv = b.view(vertices.data(), vertices.size());
-    const int iv = b.view(indices.data(), indices.size());
-    const size_t vertex_offset = b.doc["bufferViews"][vv]["byteOffset"], index_offset = b.doc["bufferViews"][iv]["byteOffset"];
-    b.doc["bufferViews"] = nlohmann::json::array();
-    b.doc["bufferViews"].push_back({{"buffer", 1}, {"byteLength", count * 12}, {"byteStride", 12},
-                                    {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", vertex_offset},
-                                                    {"byteLength", vertices.size()}, {"byteStride", 12}, {"count", count}, {"mode", "ATTRIBUTES"}}}}}});
-    b.doc["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", count * 12}, {"byteLength", obj.indices.size() * 4},
-                                    {"extensions", {{"EXT_meshopt_compression", {{"buffer", 0}, {"byteOffset", index_offset},
-                                                    {"byteLength", indices.size()}, {"byteStride", 4}, {"count", obj.indices.size()}, {"mode", "TRIANGLES"}}}}}});
-    const int positions = b.add_accessor(0, kFloat, count, "VEC3");
-    b.doc["accessors"][positions]["min"] = {-1.5, -1.5, 0};
-    b.doc["accessors"][positions]["max"] = {1.5, 1.5, 0.5};
-    b.scene({b.node(b.mesh(positions, b.add_accessor(1, kUnsignedInt, obj.indices.size(), "SCALAR")))});
-    b.doc["extensionsUsed"] = {"EXT_meshopt_compression"};
-    b.doc["extensionsRequired"] = {"EXT_meshopt_compression"};
-    // Buffer 1: the fallback, which holds no data (readers that decode never look at it).
-    b.doc["buffers"] = {nullptr, {{"byteLength", count * 12 + obj.indices.size() * 4},
-                                  {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}}};
-    b.write(file, GltfStorage::Glb);
+    write_bytes(file, meshopt_glb(floats(obj.positions), obj.indices, damage));
 }
 
 TEST_F(GltfInput, MeshoptCompressedViewsDecodeToTheObj) {
-    write_meshopt_cross(path("meshopt.glb"), false);
+    write_meshopt_cross(path("meshopt.glb"), Damage::None);
     const Mesh obj = seamless::bake::load_obj_mesh(kCrossObj);
     const Mesh mesh = seamless::bake::load_gltf_mesh(path("meshopt.glb"));
     EXPECT_EQ(mesh.positions, obj.positions);  // same order: the file keeps the OBJ's vertex order
     // The index codec may rotate a triangle's corners (keeping its winding).
     EXPECT_EQ(sorted_triangles(mesh), sorted_triangles(obj));
+}
+
+TEST_F(GltfInput, DracoPrimitivesDecodeToTheObj) {
+    const Mesh obj = seamless::bake::load_obj_mesh(kCrossObj);
+    for (int bits : {0, 14}) {
+        SCOPED_TRACE(bits);
+        write_bytes(path("draco.glb"), draco_glb(floats(obj.positions), obj.indices, bits));
+        const Mesh mesh = seamless::bake::load_gltf_mesh(path("draco.glb"));
+        ASSERT_EQ(mesh.vertex_count(), obj.vertex_count());
+        ASSERT_EQ(mesh.triangle_count(), obj.triangle_count());
+        // Draco orders the points its own way: every decoded vertex lies on one of the OBJ's (within the
+        // quantisation step of a 3-unit box), and the triangles are the OBJ's.
+        const double step = bits ? 3.0 / ((1 << bits) - 1) : 0.0;
+        for (size_t i = 0; i < mesh.vertex_count(); ++i) {
+            double nearest = INFINITY;
+            for (size_t j = 0; j < obj.vertex_count(); ++j)
+                nearest = std::min(nearest, std::max({std::fabs(mesh.positions[3 * i] - obj.positions[3 * j]),
+                                                      std::fabs(mesh.positions[3 * i + 1] - obj.positions[3 * j + 1]),
+                                                      std::fabs(mesh.positions[3 * i + 2] - obj.positions[3 * j + 2])}));
+            EXPECT_LE(nearest, step * 0.5 + 1e-7) << "vertex " << i;
+        }
+        if (bits == 0) EXPECT_EQ(sorted_triangles(mesh), sorted_triangles(obj));
+    }
 }
 
 struct CliRun {
@@ -402,7 +404,11 @@ TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
              bytes.resize(bytes.size() - 10);
              std::ofstream(f, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
          }},
-        {"meshopt_corrupt.glb", "EXT_meshopt_compression", [&](const std::string& f) { write_meshopt_cross(f, true); }},
+        {"meshopt_corrupt.glb", "EXT_meshopt_compression", [&](const std::string& f) { write_meshopt_cross(f, Damage::TruncatedStream); }},
+        {"draco_corrupt.glb", "KHR_draco_mesh_compression", [&](const std::string& f) {
+             const Mesh obj = seamless::bake::load_obj_mesh(kCrossObj);
+             write_bytes(f, draco_glb(floats(obj.positions), obj.indices, 14, Damage::TruncatedStream));
+         }},
         {"missing.glb", "cannot read the mesh file", [](const std::string&) {}},
     };
     for (const Case& c : cases) {

@@ -100,7 +100,7 @@ bool adapt_for_tinygltf(std::string* text) {
             const nlohmann::json* ext = buffer.contains("extensions") ? &buffer["extensions"] : nullptr;
             if (!ext || !ext->is_object() || !ext->contains("EXT_meshopt_compression")) continue;
             const nlohmann::json& meshopt = (*ext)["EXT_meshopt_compression"];
-            if (!meshopt.is_object() || meshopt.value("fallback", false) != true) continue;
+            if (!meshopt.is_object() || !meshopt.contains("fallback") || meshopt["fallback"] != true) continue;
             buffer["uri"] = "data:application/octet-stream;base64,AA==";
             buffer["byteLength"] = 1;
             changed = true;
@@ -118,7 +118,7 @@ bool adapt_for_tinygltf(std::string* text) {
             }
         }
     }
-    if (changed) *text = doc.dump();
+    if (changed) *text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     return changed;
 }
 
@@ -389,9 +389,7 @@ PrimitiveGeometry primitive_geometry(const tinygltf::Primitive& primitive, int m
     return g;
 }
 
-}  // namespace
-
-Mesh load_gltf_mesh(const std::string& path) {
+Mesh load_checked(const std::string& path) {
     const tinygltf::Model model = parse_gltf(path);
     AccessorReader reader(model, path);
     Mesh mesh;
@@ -422,6 +420,20 @@ Mesh load_gltf_mesh(const std::string& path) {
                                                     : "the default scene places no mesh");
     if (mesh.triangle_count() == 0) throw InputError(path, "no triangles: every triangle primitive is empty or degenerate");
     return mesh;
+}
+
+}  // namespace
+
+Mesh load_gltf_mesh(const std::string& path) {
+    try {
+        return load_checked(path);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw InputError(path, "not enough memory to load the glTF file");
+    } catch (const std::exception& e) {  // a library's own exception on malformed data
+        throw InputError(path, std::string("not a readable glTF file: ") + e.what());
+    }
 }
 
 }  // namespace seamless::bake
