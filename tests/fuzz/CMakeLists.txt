@@ -51,3 +51,30 @@ if(SEAMLESS_FUZZ)
     target_link_options(bake_inputs_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
   endif()
 endif()
+
+# The baker's glTF input (docs/fuzzing.md): replayed always with the generated seeds of gltf_corpus/,
+# fuzzed with SEAMLESS_FUZZ (FUZZ_TARGET=gltf_input_fuzz scripts/fuzz).
+if(TARGET seamless_gltf_test_files)
+  add_library(gltf_fuzz_seeds STATIC gltf_seeds.cpp)
+  target_link_libraries(gltf_fuzz_seeds PUBLIC seamless_gltf_test_files)
+  target_include_directories(gltf_fuzz_seeds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(gltf_fuzz_make_corpus make_gltf_corpus.cpp)
+  target_link_libraries(gltf_fuzz_make_corpus PRIVATE gltf_fuzz_seeds)
+  add_executable(gltf_input_replay_tests gltf_input_replay_test.cpp gltf_input_fuzz.cpp)
+  target_link_libraries(gltf_input_replay_tests PRIVATE seamless_bake_core gltf_fuzz_seeds GTest::gtest_main)
+  target_compile_definitions(gltf_input_replay_tests PRIVATE GLTF_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gltf_corpus")
+  gtest_discover_tests(gltf_input_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
+endif()
+if(SEAMLESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  find_package(meshoptimizer REQUIRED)
+  find_package(draco REQUIRED)
+  # The glTF loader and tinygltf compiled into the target for coverage (they take precedence over the
+  # bake core's copies); meshoptimizer and Draco are linked as they are.
+  add_executable(gltf_input_fuzz gltf_input_fuzz.cpp
+    ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_mesh.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_accessors.cpp
+    ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_draco.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/tinygltf_impl.cpp)
+  target_include_directories(gltf_input_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/offline_tool/src)
+  target_link_libraries(gltf_input_fuzz PRIVATE seamless_bake_core meshoptimizer::meshoptimizer draco::draco)
+  target_compile_options(gltf_input_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+  target_link_options(gltf_input_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+endif()
