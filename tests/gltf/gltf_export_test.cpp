@@ -118,7 +118,9 @@ void check_against_seam(const GltfExport* test, const std::string& gltf, const s
     }
     for (size_t k = 0; k < m * 2; ++k) ASSERT_EQ(static_cast<float>(texcoord[k]), uv[k]) << "uv " << k;
     for (size_t k = 0; k < triangles.size(); ++k) ASSERT_EQ(triangles[k], indices[k]) << "index " << k;
-    const double up[3] = {0, info.up_y ? 1.0 : 0.0, info.up_y ? 0.0 : 1.0};
+    // The flat normal points along the view axis the bake used (the report's; --up auto may pick any).
+    const std::string axis = json::parse(read_text(report_path))["options"]["up"].get<std::string>();
+    const double up[3] = {axis == "x" ? 1.0 : 0.0, axis == "y" ? 1.0 : 0.0, axis == "z" ? 1.0 : 0.0};
     for (size_t i = 0; i < m; ++i) {
         double length = 0;
         for (int a = 0; a < 3; ++a) {

@@ -173,7 +173,9 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     BufferBuilder buffer(&model);
 
     // The flat state lies in the plane across the view axis; its normal points at the viewer.
-    const float flat_normal[3] = {0.0f, s.up_y ? 1.0f : 0.0f, s.up_y ? 0.0f : 1.0f};
+    const int axis = transition.up == vap::UpAxis::X ? 0 : transition.up == vap::UpAxis::Y ? 1 : 2;
+    float flat_normal[3] = {0.0f, 0.0f, 0.0f};
+    flat_normal[axis] = 1.0f;
     std::vector<float> normals(m * 3), position_delta(m * 3), normal_delta(m * 3);
     const std::vector<float> target_n = target_normals(s, flat_normal);
     for (size_t i = 0; i < m; ++i)
@@ -209,7 +211,7 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     seamless["algorithm"] = tinygltf::Value(s.algorithm);
     seamless["seed"] = number(static_cast<double>(s.seed));
     seamless["flip_y"] = tinygltf::Value(s.flip_y);
-    seamless["up"] = tinygltf::Value(std::string(s.up_y ? "y" : "z"));
+    seamless["up"] = tinygltf::Value(std::string(vap::up_axis_name(transition.up)));
     seamless["image_width"] = number(s.image_width);
     seamless["image_height"] = number(s.image_height);
     seamless["corner_count"] = number(static_cast<double>(s.corners.size() / 2));

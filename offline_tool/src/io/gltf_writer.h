@@ -4,6 +4,7 @@
 
 #include "io/seam_writer.h"
 #include "seamless/seamless.h"
+#include "vap/instance.h"
 
 #include <cstdint>
 #include <string>
@@ -13,6 +14,7 @@ namespace seamless::bake {
 
 struct GltfTransition {
     const SeamContents* seam = nullptr;  // flat, target, uvs, indices and metadata, as the .seam stores them
+    vap::UpAxis up = vap::UpAxis::Z;     // the view axis: the flat state's normal points along it
     std::vector<uint8_t> image;          // the image file's bytes (any format OpenCV reads; PNG and JPEG kept as is)
     seam_easing easing = seam_easing_linear();  // sampled into the morph weight animation
     std::string easing_name = "linear";         // recorded in extras
@@ -29,7 +31,7 @@ struct GltfFiles {
 bool is_gltf_json_path(const std::string& path);
 
 // One mesh, one primitive (POINTS when the transition has no triangles): POSITION = the flat state, one morph target = target - flat (POSITION and
-// NORMAL), NORMAL = the flat state's normal (towards the viewer), TEXCOORD_0 = the .seam's UVs, the
+// NORMAL), NORMAL = the flat state's normal (+`up`, towards the viewer), TEXCOORD_0 = the .seam's UVs, the
 // image as an unlit (KHR_materials_unlit), double-sided baseColorTexture, so weight 0 shows the image;
 // an animation of the morph weight from 0 to 1 over `duration_seconds` (the easing sampled as linear
 // keys); the objective, the algorithm and the weights in the mesh's extras.seamless. `path` decides the
