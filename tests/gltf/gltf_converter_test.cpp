@@ -141,7 +141,9 @@ TEST_F(GltfConverters, ThirdPartyGlbBakesToTheSameResultAsItsObj) {
             const BakeResult r = bake_report(c.image, outputs[k], "");  // no --up: glTF's y
             ASSERT_FALSE(r.assignment.empty());
             EXPECT_EQ(r.inputs["vertex_count"], obj_mesh.vertex_count());
-            if (k < 2) EXPECT_GT(r.inputs["welded_vertices"].get<int>(), 0) << "the converter split no vertex";
+            if (k < 2) {
+                EXPECT_GT(r.inputs["welded_vertices"].get<int>(), 0) << "the converter split no vertex";
+            }
             EXPECT_NEAR(r.objective, v.expected->objective, v.objective_tolerance * v.expected->objective);
             std::printf("%s via %s: f = %.17g (OBJ %.17g), %d welded\n", c.name.c_str(), v.name.c_str(), r.objective,
                         v.expected->objective, r.inputs["welded_vertices"].get<int>());

@@ -169,7 +169,9 @@ void check_against_seam(const GltfExport* test, const std::string& gltf, const s
     EXPECT_EQ(weights.back(), 1.0);
     seam_easing easing;
     ASSERT_TRUE(seamless::platform::parse_easing_name(ease, &easing));
-    if (ease == "linear") EXPECT_EQ(times.size(), 2u);
+    if (ease == "linear") {
+        EXPECT_EQ(times.size(), 2u);
+    }
     for (size_t k = 0; k < times.size(); ++k)
         EXPECT_FLOAT_EQ(static_cast<float>(weights[k]), seam_ease(&easing, static_cast<float>(times[k] / duration))) << k;
 
@@ -247,8 +249,11 @@ TEST_F(GltfExport, EveryExportPassesTheKhronosValidatorAndReadsBackAsTheSeam) {
         files.push_back(path(name));
         const tinygltf::Model model = load_model(path(name));
         const int index_accessor = model.meshes.at(0).primitives.at(0).indices;
-        if (triangles) EXPECT_EQ(model.accessors.at(index_accessor).componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
-        else EXPECT_EQ(model.meshes[0].primitives[0].mode, TINYGLTF_MODE_POINTS);
+        if (triangles) {
+            EXPECT_EQ(model.accessors.at(index_accessor).componentType, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+        } else {
+            EXPECT_EQ(model.meshes[0].primitives[0].mode, TINYGLTF_MODE_POINTS);
+        }
     }
 
     const Validation v = validate(files);

@@ -310,7 +310,9 @@ TEST_F(GltfInput, DracoPrimitivesDecodeToTheObj) {
                                                       std::fabs(mesh.positions[3 * i + 2] - obj.positions[3 * j + 2])}));
             EXPECT_LE(nearest, step * 0.5 + 1e-7) << "vertex " << i;
         }
-        if (bits == 0) EXPECT_EQ(sorted_triangles(mesh), sorted_triangles(obj));
+        if (bits == 0) {
+            EXPECT_EQ(sorted_triangles(mesh), sorted_triangles(obj));
+        }
     }
 }
 
