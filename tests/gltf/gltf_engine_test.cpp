@@ -126,7 +126,8 @@ TEST_F(GltfEngine, ThreeJsInChromiumMatchesSeamlessPlay) {
         job["cases"].push_back({{"file", c.gltf}, {"frames", frames}, {"animation_times", times}});
     }
     std::ofstream(path("job.json")) << job.dump(1);
-    const CommandRun three = run_command(quoted(node) + " " + quoted(node_script("render_three.mjs")) + " " + path("job.json"));
+    const CommandRun three = run_command("SEAMLESS_CHROMIUM=" + quoted(chromium) + " " + quoted(node) + " " +
+                                         quoted(node_script("render_three.mjs")) + " " + path("job.json"));
     ASSERT_EQ(three.exit_code, 0) << three.output;
 
     std::istringstream lines(three.output);
