@@ -378,6 +378,11 @@ TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
              b.scene({b.node(b.mesh(p, -1))});
              b.write(f, GltfStorage::Glb);
          }},
+        {"huge_count.glb", "elements, at most 16777216 are supported", [&](const std::string& f) {
+             GltfBuilder b;  // a POSITION of 10^9 zeros (no buffer view): refused before any memory is taken
+             b.scene({b.node(b.mesh(b.add_accessor(-1, kFloat, 1000000000, "VEC3"), -1))});
+             b.write(f, GltfStorage::Glb);
+         }},
         {"cycle.gltf", "cycle", [&](const std::string& f) {
              GltfBuilder b;
              const int m = b.mesh(triangle(b), -1);

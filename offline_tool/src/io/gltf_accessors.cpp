@@ -179,7 +179,7 @@ std::vector<uint8_t> AccessorReader::decode_meshopt(int index, const tinygltf::V
 }
 
 template <typename T>
-std::vector<T> AccessorReader::read(int index, int components, bool indices, const std::string& what) {
+std::vector<T> AccessorReader::read(int index, int components, bool indices, size_t max_elements, const std::string& what) {
     const tinygltf::Accessor& a = accessor(index, what);
     const std::string name = what + ", accessor " + std::to_string(index);
     if (tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type)) != components)
@@ -188,11 +188,28 @@ std::vector<T> AccessorReader::read(int index, int components, bool indices, con
     const int size = component_size(a.componentType);
     if (size == 0 || (indices && !is_index_type(a.componentType)))
         throw InputError(path_, name + ": component type " + std::to_string(a.componentType) + " is not allowed here");
-    if (a.count > kMaxAccessorElements)
-        throw InputError(path_, name + ": " + std::to_string(a.count) + " elements, at most " +
-                                    std::to_string(kMaxAccessorElements) + " are supported");
+    const size_t cap = std::min(max_elements, kMaxAccessorElements);
+    if (a.count > cap)
+        throw InputError(path_, name + ": " + std::to_string(a.count) + " elements, at most " + std::to_string(cap) +
+                                    " are supported");
     const size_t element = static_cast<size_t>(size) * static_cast<size_t>(components);
     const bool normalized = a.normalized && !indices;
+    // The buffer view's range is checked before the output is allocated.
+    Bytes view{nullptr, 0};
+    size_t stride = element;
+    if (a.bufferView >= 0 && a.count > 0) {
+        view = view_bytes(a.bufferView, name);
+        const size_t declared = model_.bufferViews[static_cast<size_t>(a.bufferView)].byteStride;
+        stride = declared ? declared : element;
+        if (stride < element || stride > 252)
+            throw InputError(path_, name + ": byteStride " + std::to_string(stride) + " is outside [" +
+                                        std::to_string(element) + ", 252]");
+        // The last element ends at byteOffset + (count - 1) * stride + element (count <= 2^26.6, stride < 2^8).
+        if (!fits(view.size, a.byteOffset, (a.count - 1) * stride + element))
+            throw InputError(path_, name + ": " + std::to_string(a.count) + " elements from byte " +
+                                        std::to_string(a.byteOffset) + " do not fit in its buffer view (" +
+                                        std::to_string(view.size) + " bytes)");
+    }
     std::vector<T> out(a.count * static_cast<size_t>(components), T{0});
     auto store = [&](size_t k, const uint8_t* p) {
         for (int c = 0; c < components; ++c) {
@@ -200,20 +217,8 @@ std::vector<T> AccessorReader::read(int index, int components, bool indices, con
             out[k * components + c] = static_cast<T>(v);
         }
     };
-    if (a.bufferView >= 0 && a.count > 0) {
-        const Bytes view = view_bytes(a.bufferView, name);
-        const size_t declared = model_.bufferViews[static_cast<size_t>(a.bufferView)].byteStride;
-        const size_t stride = declared ? declared : element;
-        if (stride < element || stride > 252)
-            throw InputError(path_, name + ": byteStride " + std::to_string(stride) + " is outside [" +
-                                        std::to_string(element) + ", 252]");
-        // The last element ends at byteOffset + (count - 1) * stride + element (count <= 2^26.6, stride < 2^9).
-        if (!fits(view.size, a.byteOffset, (a.count - 1) * stride + element))
-            throw InputError(path_, name + ": " + std::to_string(a.count) + " elements from byte " +
-                                        std::to_string(a.byteOffset) + " do not fit in its buffer view (" +
-                                        std::to_string(view.size) + " bytes)");
+    if (view.data)
         for (size_t k = 0; k < a.count; ++k) store(k, view.data + a.byteOffset + k * stride);
-    }
     if (a.sparse.isSparse) {
         const size_t count = a.sparse.count < 0 ? SIZE_MAX : static_cast<size_t>(a.sparse.count);
         if (count > a.count) throw InputError(path_, name + ": more sparse values than elements");
@@ -240,12 +245,13 @@ std::vector<T> AccessorReader::read(int index, int components, bool indices, con
     return out;
 }
 
-std::vector<double> AccessorReader::read_floats(int index, int components, const std::string& what) {
-    return read<double>(index, components, false, what);
+std::vector<double> AccessorReader::read_floats(int index, int components, const std::string& what,
+                                                size_t max_elements) {
+    return read<double>(index, components, false, max_elements, what);
 }
 
 std::vector<uint32_t> AccessorReader::read_indices(int index, const std::string& what) {
-    return read<uint32_t>(index, 1, true, what);
+    return read<uint32_t>(index, 1, true, kMaxAccessorElements, what);
 }
 
 }  // namespace seamless::bake

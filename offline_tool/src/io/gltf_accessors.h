@@ -33,8 +33,10 @@ public:
 
     // The elements of accessor `accessor` as doubles, `components` per element (3 for POSITION); integer
     // components are converted as the glTF spec says (normalised or not, KHR_mesh_quantization), sparse
-    // substitutions applied, an accessor without a buffer view reads as zeros.
-    std::vector<double> read_floats(int accessor, int components, const std::string& what);
+    // substitutions applied, an accessor without a buffer view reads as zeros. More than `max_elements`
+    // elements is an error, found before any memory is taken for them.
+    std::vector<double> read_floats(int accessor, int components, const std::string& what,
+                                    size_t max_elements = kMaxAccessorElements);
 
     // A SCALAR accessor of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT (primitive indices).
     std::vector<uint32_t> read_indices(int accessor, const std::string& what);
@@ -44,7 +46,7 @@ public:
 
 private:
     template <typename T>
-    std::vector<T> read(int accessor, int components, bool indices, const std::string& what);
+    std::vector<T> read(int accessor, int components, bool indices, size_t max_elements, const std::string& what);
     std::vector<uint8_t> decode_meshopt(int view, const tinygltf::Value& extension, const std::string& what);
 
     const tinygltf::Model& model_;

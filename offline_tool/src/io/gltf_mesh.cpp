@@ -372,7 +372,7 @@ PrimitiveGeometry primitive_geometry(const tinygltf::Primitive& primitive, int m
     const auto position = primitive.attributes.find("POSITION");
     if (position == primitive.attributes.end()) throw InputError(path, what + ": no POSITION attribute");
     PrimitiveGeometry g;
-    g.positions = reader.read_floats(position->second, 3, what + " POSITION");
+    g.positions = reader.read_floats(position->second, 3, what + " POSITION", SEAM_MAX_VERTICES);
     const size_t count = g.positions.size() / 3;
     std::vector<uint32_t> sequence;
     if (primitive.indices >= 0) {
