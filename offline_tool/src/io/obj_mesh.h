@@ -11,7 +11,9 @@
 namespace seamless::bake {
 
 struct Mesh {
-    std::vector<double> positions;  // the OBJ's `v` records in file order, x y z each (what vap.md calls V)
+    // x y z per vertex (what vap.md calls V): an OBJ's `v` records in file order, a glTF's welded vertices
+    // (gltf_mesh.h).
+    std::vector<double> positions;
     std::vector<uint32_t> indices;  // faces triangulated, 3 per triangle, 0-based, each < vertex_count()
     // The view axis the file's format defines (glTF: Y up), or none (OBJ has no convention).
     std::optional<vap::UpAxis> natural_up;
