@@ -183,6 +183,7 @@ void check_against_seam(const GltfExport* test, const std::string& gltf, const s
     EXPECT_EQ(extras.Get("algorithm").Get<std::string>(), report["best"]["algorithm"].get<std::string>());
     EXPECT_EQ(extras.Get("w1").GetNumberAsDouble(), report["options"]["w1"].get<double>());
     EXPECT_EQ(extras.Get("w2").GetNumberAsDouble(), report["options"]["w2"].get<double>());
+    EXPECT_EQ(extras.Get("searched").GetNumberAsDouble(), report["best"]["searched"].get<double>());
     EXPECT_EQ(extras.Get("easing").Get<std::string>(), ease);
 }
 

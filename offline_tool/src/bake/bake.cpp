@@ -226,6 +226,9 @@ BakeOutcome bake(const BakeOptions& given) {
         GltfTransition transition;
         transition.seam = &contents;
         transition.up = options.instance.up;
+        transition.w3 = instance->w3();
+        transition.f3 = best.value.f3;
+        transition.searched = best.value.searched;
         transition.image = image.file_bytes;
         transition.easing = options.gltf_easing;
         transition.easing_name = options.gltf_easing_name;

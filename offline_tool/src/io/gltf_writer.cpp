@@ -208,6 +208,9 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     seamless["f2"] = number(s.f2);
     seamless["w1"] = number(s.w1);
     seamless["w2"] = number(s.w2);
+    seamless["w3"] = number(transition.w3);
+    seamless["f3"] = number(transition.f3);
+    seamless["searched"] = number(transition.searched);
     seamless["algorithm"] = tinygltf::Value(s.algorithm);
     seamless["seed"] = number(static_cast<double>(s.seed));
     seamless["flip_y"] = tinygltf::Value(s.flip_y);

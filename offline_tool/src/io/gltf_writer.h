@@ -15,6 +15,7 @@ namespace seamless::bake {
 struct GltfTransition {
     const SeamContents* seam = nullptr;  // flat, target, uvs, indices and metadata, as the .seam stores them
     vap::UpAxis up = vap::UpAxis::Z;     // the view axis: the flat state's normal points along it
+    double w3 = 0, f3 = 0, searched = 0;  // the fidelity term's weight and value, F = f + w3 f3 (docs/vap.md)
     std::vector<uint8_t> image;          // the image file's bytes (any format OpenCV reads; PNG and JPEG kept as is)
     seam_easing easing = seam_easing_linear();  // sampled into the morph weight animation
     std::string easing_name = "linear";         // recorded in extras
@@ -34,7 +35,8 @@ bool is_gltf_json_path(const std::string& path);
 // NORMAL), NORMAL = the flat state's normal (+`up`, towards the viewer), TEXCOORD_0 = the .seam's UVs, the
 // image as an unlit (KHR_materials_unlit), double-sided baseColorTexture, so weight 0 shows the image;
 // an animation of the morph weight from 0 to 1 over `duration_seconds` (the easing sampled as linear
-// keys); the objective, the algorithm and the weights in the mesh's extras.seamless. `path` decides the
+// keys); the objective (f, F and their terms), the algorithm and the weights in the mesh's
+// extras.seamless. `path` decides the
 // container (is_gltf_json_path) and the .bin name. Throws InputError when the image cannot be decoded
 // for re-encoding as PNG.
 GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path);
