@@ -2,7 +2,10 @@
 # third-party converters, the export against the Khronos glTF-Validator, and the export played by three.js
 # in headless Chromium against seamless-play's frames. The node packages are tests/gltf/package.json's,
 # installed by scripts/setup (npm ci); the converters and Chromium are Debian's. A missing tool fails the
-# test that needs it (with the command that installs it); nothing is skipped.
+# test that needs it (with the command that installs it); nothing is skipped. Needs the offline tool.
+if(NOT TARGET seamless_bake_core)
+  return()
+endif()
 # Test files made here, compressed ones with the encoders of the libraries the baker decodes with.
 find_package(meshoptimizer REQUIRED)
 find_package(draco REQUIRED)
@@ -25,22 +28,21 @@ set(SEAMLESS_GLTF_TOOL_DEFINITIONS
   SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   SEAMLESS_GLTF_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-add_executable(gltf_engine_tests gltf_engine_test.cpp ../support/prism_case.cpp)
-target_include_directories(gltf_engine_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(gltf_engine_tests PRIVATE seamless_bake_core seamless::platform GTest::gtest_main)
+add_executable(gltf_engine_tests gltf_engine_test.cpp)
+target_link_libraries(gltf_engine_tests PRIVATE seamless_bake_core seamless_test_prism_case seamless::platform GTest::gtest_main)
 target_compile_definitions(gltf_engine_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
 add_dependencies(gltf_engine_tests seamless-bake seamless-play)
 gtest_discover_tests(gltf_engine_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(gltf_export_tests gltf_export_test.cpp ../support/prism_case.cpp)
-target_link_libraries(gltf_export_tests PRIVATE seamless_bake_core seamless_gltf_test_files seamless::platform GTest::gtest_main)
+add_executable(gltf_export_tests gltf_export_test.cpp)
+target_link_libraries(gltf_export_tests PRIVATE seamless_bake_core seamless_gltf_test_files seamless_test_prism_case
+  seamless::platform GTest::gtest_main)
 target_compile_definitions(gltf_export_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
 add_dependencies(gltf_export_tests seamless-bake)
 gtest_discover_tests(gltf_export_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(gltf_converter_tests gltf_converter_test.cpp ../support/prism_case.cpp)
-target_include_directories(gltf_converter_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(gltf_converter_tests PRIVATE seamless_bake_core GTest::gtest_main)
+add_executable(gltf_converter_tests gltf_converter_test.cpp)
+target_link_libraries(gltf_converter_tests PRIVATE seamless_bake_core seamless_test_prism_case GTest::gtest_main)
 target_compile_definitions(gltf_converter_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
 add_dependencies(gltf_converter_tests seamless-bake)
 gtest_discover_tests(gltf_converter_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

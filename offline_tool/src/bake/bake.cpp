@@ -3,16 +3,20 @@
 // except the complete outputs.
 #include "bake/bake.h"
 
+#include "bake/report.h"
 #include "io/atomic_file.h"
 #include "io/gltf_writer.h"
 #include "io/input_error.h"
 #include "io/mesh_input.h"
-#include "io/report.h"
 #include "io/seam_writer.h"
+#include "vap/algorithm_table.h"
 #include "seamless/seam_format.h"
 #include "seamless/seamless.h"
 #include "seamless_platform/preview.h"
 #include "vap/thread_pool.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -20,23 +24,15 @@
 
 namespace seamless::bake {
 
-const std::vector<std::string>& algorithm_names() {
-    static const std::vector<std::string> names{"greedy", "ls-first", "ls-best", "sa", "ils"};
-    return names;
-}
-
 namespace {
 
 constexpr double kMaxGainTableBytes = 4.0 * (1ull << 30);  // 4 GiB
 
 vap::SearchResult run_algorithm(const std::string& name, const vap::Instance& instance, const vap::Assignment& start,
                                 const vap::SearchContext& context, const BakeOptions& options) {
-    if (name == "greedy") return vap::run_greedy(instance);
-    if (name == "ls-first") return vap::local_search_first(instance, start, context);
-    if (name == "ls-best") return vap::local_search_best(instance, start, context);
-    if (name == "sa") return vap::simulated_annealing(instance, start, context, options.annealing);
-    if (name == "ils") return vap::iterated_local_search(instance, start, context, options.ils);
-    throw std::invalid_argument("unknown algorithm '" + name + "'");
+    const vap::AlgorithmEntry* entry = vap::find_algorithm(name);
+    if (!entry) throw std::invalid_argument("unknown algorithm '" + name + "'");
+    return entry->run(instance, start, context, vap::AlgorithmOptions{options.annealing, options.ils});
 }
 
 SeamContents transition_contents(const BakeOptions& options, const vap::Instance& instance, const Mesh& mesh,
@@ -76,7 +72,8 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
 
 // Renders the contact sheet of the encoded transition through the runtime and the headless platform,
 // exactly as a device would play it, into a temporary next to the preview path.
-std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam) {
+std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam,
+                                           const std::string& label) {
     seam_asset* asset = nullptr;
     seam_diagnostic diagnostic;
     if (seam_asset_load_memory(seam.data(), seam.size(), nullptr, &asset, &diagnostic) != SEAM_OK)
@@ -89,13 +86,25 @@ std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std
     const bool ok = platform::render_contact_sheet(asset, file->temporary_path(), sheet, &error);
     seam_asset_free(asset);
     if (!ok) throw OutputError(options.preview_path, "cannot render the preview: " + error);
-    return file;
+    // A strip under the frames names the result and its figures.
+    const cv::Mat rendered = cv::imread(file->temporary_path(), cv::IMREAD_UNCHANGED);
+    if (rendered.empty()) throw OutputError(options.preview_path, "cannot read back the rendered preview");
+    const double font_scale = 0.4;
+    const int strip = 18;
+    cv::Mat labelled(rendered.rows + strip, rendered.cols, rendered.type(), cv::Scalar::all(255));
+    rendered.copyTo(labelled(cv::Rect(0, 0, rendered.cols, rendered.rows)));
+    cv::putText(labelled, label, cv::Point(4, rendered.rows + strip - 5), cv::FONT_HERSHEY_SIMPLEX, font_scale,
+                cv::Scalar(0, 0, 0, 255), 1, cv::LINE_AA);
+    std::vector<uint8_t> png;
+    if (!cv::imencode(".png", labelled, png)) throw OutputError(options.preview_path, "cannot encode the labelled preview");
+    return std::make_unique<AtomicFile>(options.preview_path, png);
 }
 
 // What a user should know before trusting the output: results that look worse than greedy's.
 void add_warnings(const BakeOptions& options, BakeOutcome* outcome) {
+    const std::string greedy_name = vap::algorithm_name(vap::AlgorithmId::Greedy);
     const auto greedy = std::find_if(outcome->results.begin(), outcome->results.end(),
-                                     [](const vap::SearchResult& r) { return r.algorithm == "greedy"; });
+                                     [&](const vap::SearchResult& r) { return r.algorithm == greedy_name; });
     const double greedy_iou = greedy != outcome->results.end()
                                   ? outcome->fidelity[static_cast<size_t>(greedy - outcome->results.begin())].iou
                                   : outcome->view_trials.empty() ? -1.0 : outcome->view_trials[outcome->up_index()].greedy_iou;
@@ -175,7 +184,8 @@ BakeOutcome bake(const BakeOptions& given) {
 
     vap::ThreadPool pool(options.threads);
     const vap::Assignment start = vap::greedy_assignment(*instance);
-    if (std::find(options.algorithms.begin(), options.algorithms.end(), "sa") != options.algorithms.end())
+    const std::string annealing = vap::algorithm_name(vap::AlgorithmId::Sa);
+    if (std::find(options.algorithms.begin(), options.algorithms.end(), annealing) != options.algorithms.end())
         options.annealing = vap::derive_annealing_options(*instance, start, options.annealing, options.seed);
 
     outcome.vertex_count = instance->vertex_count();
@@ -220,7 +230,12 @@ BakeOutcome bake(const BakeOptions& given) {
         report_file = std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end()));
     }
     std::unique_ptr<AtomicFile> preview_file;
-    if (!options.preview_path.empty()) preview_file = render_preview(options, seam);
+    if (!options.preview_path.empty()) {
+        char label[160];
+        std::snprintf(label, sizeof label, "%s   f = %.5f   IoU %.4f   PSNR %.1f dB   (t = 0 .. 1)", best.algorithm.c_str(),
+                      best.value.f, outcome.fidelity[outcome.best].iou, outcome.fidelity[outcome.best].psnr);
+        preview_file = render_preview(options, seam, label);
+    }
     std::unique_ptr<AtomicFile> gltf_file, gltf_bin_file;
     if (!options.gltf_path.empty()) {
         GltfTransition transition;

@@ -1,5 +1,5 @@
 // report.cpp: the report as nlohmann-json; doubles are written with 17 significant digits (exact).
-#include "io/report.h"
+#include "bake/report.h"
 
 #include <nlohmann/json.hpp>
 
@@ -42,8 +42,8 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                          {"time_limit", options.time_limit_seconds},
                          {"max_iterations", options.iteration_limit},
                          {"detector", detector},
-                         {"sa", {{"t0", options.annealing.t0}, {"tf", options.annealing.tf}, {"steps", options.annealing.steps}}},
-                         {"ils", {{"patience", options.ils.patience}}}};
+                         {vap::algorithm_name(vap::AlgorithmId::Sa), {{"t0", options.annealing.t0}, {"tf", options.annealing.tf}, {"steps", options.annealing.steps}}},
+                         {vap::algorithm_name(vap::AlgorithmId::Ils), {{"patience", options.ils.patience}}}};
     json corners = json::array();
     for (int c = 0; c < instance.corner_count(); ++c) corners.push_back({instance.corner_x(c), instance.corner_y(c)});
     report["corners"] = corners;
