@@ -1,8 +1,9 @@
 # The offline tool, in three layers:
 #   seamless_vap          the VAP solver (shared/spec/vap.md): standard library and threads only, no I/O
 #   seamless_seam_writer  the .seam encoder: standard library and the runtime's format header only
-#   seamless_bake_core    inputs (OBJ, image, corners), the bake pipeline and its report, on top of both;
-#                         OpenCV, tinyobjloader and nlohmann-json are used here and nowhere else
+#   seamless_bake_core    inputs (OBJ, glTF, image, corners), the bake pipeline, its report and the glTF
+#                         export, on top of both; OpenCV, tinyobjloader, tinygltf, meshoptimizer, Draco and
+#                         nlohmann-json are used here and nowhere else
 # and seamless-bake (CLI11). The first two are built in every configuration (the tests use them); the rest
 # only with SEAMLESS_BUILD_OFFLINE_TOOL.
 find_package(Threads REQUIRED)
@@ -39,6 +40,10 @@ endif()
 
 find_package(SeamlessOpenCV REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# tinygltf: only the header of Debian's libtinygltf-dev; src/io/tinygltf_impl.cpp compiles it.
+find_path(SEAMLESS_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression decoding
+find_package(draco REQUIRED)          # KHR_draco_mesh_compression decoding
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
@@ -48,12 +53,20 @@ add_library(seamless_bake_core STATIC
   src/bake/report.cpp
   src/io/atomic_file.cpp
   src/io/contour_corners.cpp
+  src/io/gltf_accessors.cpp
+  src/io/gltf_draco.cpp
+  src/io/gltf_mesh.cpp
+  src/io/gltf_writer.cpp
   src/io/image_corners.cpp
+  src/io/mesh_input.cpp
   src/io/obj_mesh.cpp
+  src/io/tinygltf_impl.cpp
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(seamless_bake_core SYSTEM PUBLIC ${SEAMLESS_TINYGLTF_INCLUDE_DIR})
 target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_writer seamless::runtime seamless::platform
-  SeamlessOpenCV::OpenCV tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+  SeamlessOpenCV::OpenCV tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
+  PRIVATE meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
 
 add_executable(seamless-bake src/cli/bake_main.cpp)

@@ -31,7 +31,7 @@ if(TARGET seamless_bake_core)
   add_subdirectory(support)
 endif()
 
-foreach(suite format solver bake corners runtime render fuzz consumer)
+foreach(suite format solver bake corners gltf runtime render fuzz consumer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()

@@ -5,8 +5,9 @@
 
 #include "bake/report.h"
 #include "io/atomic_file.h"
+#include "io/gltf_writer.h"
 #include "io/input_error.h"
-#include "io/obj_mesh.h"
+#include "io/mesh_input.h"
 #include "io/seam_writer.h"
 #include "vap/algorithm_table.h"
 #include "seamless/seam_format.h"
@@ -123,7 +124,11 @@ void add_warnings(const BakeOptions& options, BakeOutcome* outcome) {
 
 BakeOutcome bake(const BakeOptions& given) {
     BakeOptions options = given;
-    const Mesh mesh = load_obj_mesh(options.mesh_path);
+    const Mesh mesh = load_mesh(options.mesh_path);
+    if (options.up_from_mesh && mesh.natural_up) {
+        options.instance.up = *mesh.natural_up;  // the format defines it: no trial of the other axes
+        options.auto_up = false;
+    }
     const LoadedImage image = load_image(options.image_path);
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
@@ -190,6 +195,8 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.vertex_count = instance->vertex_count();
     outcome.triangle_count = static_cast<int>(mesh.triangle_count());
     outcome.corner_count = instance->corner_count();
+    outcome.welded_vertices = mesh.welded_vertices;
+    outcome.unused_vertices = mesh.unused_vertices;
     outcome.candidate_count = instance->candidate_count();
     outcome.image_width = image.width;
     outcome.image_height = image.height;
@@ -220,7 +227,8 @@ BakeOutcome bake(const BakeOptions& given) {
     add_warnings(options, &outcome);
 
     const vap::SearchResult& best = outcome.results[outcome.best];
-    const std::vector<uint8_t> seam = encode_seam(transition_contents(options, *instance, mesh, image, best));
+    const SeamContents contents = transition_contents(options, *instance, mesh, image, best);
+    const std::vector<uint8_t> seam = encode_seam(contents);
     AtomicFile seam_file(options.output_path, seam);
     std::unique_ptr<AtomicFile> report_file;
     if (!options.report_path.empty()) {
@@ -234,9 +242,27 @@ BakeOutcome bake(const BakeOptions& given) {
                       best.value.f, outcome.fidelity[outcome.best].iou, outcome.fidelity[outcome.best].psnr);
         preview_file = render_preview(options, seam, label);
     }
+    std::unique_ptr<AtomicFile> gltf_file, gltf_bin_file;
+    if (!options.gltf_path.empty()) {
+        GltfTransition transition;
+        transition.seam = &contents;
+        transition.up = options.instance.up;
+        transition.w3 = instance->w3();
+        transition.f3 = best.value.f3;
+        transition.searched = best.value.searched;
+        transition.image = image.file_bytes;
+        transition.easing = options.gltf_easing;
+        transition.easing_name = options.gltf_easing_name;
+        transition.duration_seconds = options.gltf_duration_seconds;
+        const GltfFiles files = encode_gltf(transition, options.gltf_path);
+        gltf_file = std::make_unique<AtomicFile>(options.gltf_path, files.main);
+        if (!files.bin_path.empty()) gltf_bin_file = std::make_unique<AtomicFile>(files.bin_path, files.bin);
+    }
     seam_file.commit();
     if (report_file) report_file->commit();
     if (preview_file) preview_file->commit();
+    if (gltf_bin_file) gltf_bin_file->commit();
+    if (gltf_file) gltf_file->commit();
     return outcome;
 }
 

@@ -1,9 +1,11 @@
-// bake.h: one bake, end to end: image + OBJ -> corners -> VAP searches -> .seam (+ report). The CLI
+// bake.h: one bake, end to end: image + mesh (OBJ or glTF) -> corners -> VAP searches -> .seam (+ report,
+// preview, glTF). The CLI
 // (bake_main.cpp) parses options into BakeOptions and maps the exceptions to exit codes.
 #pragma once
 
 #include "bake/fidelity.h"
 #include "io/image_corners.h"
+#include "seamless/seamless.h"
 #include "vap/algorithm_table.h"
 
 #include <atomic>
@@ -37,6 +39,13 @@ struct BakeOptions {
     vap::IteratedLocalSearchOptions ils;
     bool embed_image = false;
     bool quantize = false;
+    // --up not given: the mesh format's own view axis (glTF: Y), when it has one, replaces instance.up and
+    // auto_up.
+    bool up_from_mesh = false;
+    std::string gltf_path;         // empty: no glTF; else .glb, or .gltf with a .bin beside it
+    seam_easing gltf_easing = seam_easing_linear();  // the glTF's weight animation
+    std::string gltf_easing_name = "linear";
+    double gltf_duration_seconds = 1.0;
     const std::atomic<bool>* interrupt = nullptr;
     // Progress: algorithm, seconds elapsed, the time limit (0: none), best searched F, IoU of the current state.
     std::function<void(const std::string&, double, double, double, double)> progress;
@@ -72,6 +81,7 @@ struct BakeOutcome {
     }
     bool interrupted = false;   // a search was interrupted; the best found so far was written
     int vertex_count = 0, triangle_count = 0, corner_count = 0;
+    size_t welded_vertices = 0, unused_vertices = 0;  // glTF input (Mesh)
     int image_width = 0, image_height = 0;
     CornerDetection detection;  // what the detector did (method "file" in the report when --corners)
 };

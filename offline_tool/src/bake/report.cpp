@@ -16,7 +16,9 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                         {"image_height", outcome.image_height},
                         {"vertex_count", outcome.vertex_count},
                         {"triangle_count", outcome.triangle_count},
-                        {"corner_count", outcome.corner_count}};
+                        {"corner_count", outcome.corner_count},
+                        {"welded_vertices", outcome.welded_vertices},
+                        {"unused_vertices", outcome.unused_vertices}};
     const bool from_file = !options.corners_path.empty();
     const CornerDetection& detection = outcome.detection;
     json detector = {{"requested", from_file ? "file" : detector_name(options.corners.detector)},
@@ -81,6 +83,7 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                       {"index", outcome.best}};
     report["warnings"] = outcome.warnings;
     report["output"] = options.output_path;
+    report["gltf"] = options.gltf_path.empty() ? json(nullptr) : json(options.gltf_path);
     report["interrupted"] = outcome.interrupted;
     return report.dump(2) + "\n";
 }
