@@ -9,8 +9,11 @@ find_package(Threads REQUIRED)
 # The solver and its I/O as a library, so that the tests and the CLI share it.
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
+  src/bake/memory_budget.cpp
+  src/cli/exit_codes.cpp
   src/io/atomic_file.cpp
   src/io/image_corners.cpp
+  src/io/image_header.cpp
   src/io/obj_mesh.cpp
   src/io/report.cpp
   src/io/seam_writer.cpp

@@ -25,6 +25,23 @@ bool write_png(const std::string& path, int width, int height, const uint8_t* rg
     return true;
 }
 
+bool encode_png(int width, int height, const uint8_t* rgba, std::vector<uint8_t>* png, std::string* error) {
+    png->clear();
+    if (width < 1 || height < 1 || !rgba) {
+        if (error) *error = "PNG encoding: nothing to encode";
+        return false;
+    }
+    const auto append = [](void* context, void* data, int size) {
+        auto* out = static_cast<std::vector<uint8_t>*>(context);
+        out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
+    };
+    if (!stbi_write_png_to_func(append, png, width, height, 4, rgba, width * 4)) {
+        if (error) *error = "PNG encoding failed";
+        return false;
+    }
+    return true;
+}
+
 bool read_image_rgba(const std::string& path, int* width, int* height, std::vector<uint8_t>* rgba, std::string* error) {
     int channels = 0;
     unsigned char* pixels = stbi_load(path.c_str(), width, height, &channels, 4);

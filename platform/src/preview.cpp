@@ -108,8 +108,11 @@ bool PreviewRenderer::render(float t, std::vector<uint8_t>* rgba, std::string* e
     return true;
 }
 
-bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, const SheetOptions& options,
-                          std::string* error) {
+namespace {
+
+// Renders the sheet's RGBA pixels (rows top first).
+bool render_sheet_pixels(const seam_asset* asset, const SheetOptions& options, std::vector<uint8_t>* sheet, int* width,
+                         int* height, std::string* error) {
     if (!asset || options.frames < 2 || options.frame.width < 1 || options.frame.height < 1) {
         if (error) *error = "contact sheet: needs an asset, >= 2 frames and a frame size";
         return false;
@@ -120,8 +123,8 @@ bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, 
         if (!own_context) return false;
     }
     bool ok = true;
-    std::vector<uint8_t> sheet;
-    int sheet_w = 0, sheet_h = 0;
+    int& sheet_w = *width;
+    int& sheet_h = *height;
     {
         PreviewRenderer preview;
         if (!preview.init(asset, options.frame, error)) return false;
@@ -130,20 +133,37 @@ bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, 
         const int fw = options.frame.width, fh = options.frame.height, gap = std::max(0, options.gap);
         sheet_w = columns * fw + (columns + 1) * gap;
         sheet_h = rows * fh + (rows + 1) * gap;
-        sheet.resize(static_cast<size_t>(sheet_w) * static_cast<size_t>(sheet_h) * 4);
-        for (size_t i = 0; i < sheet.size(); i += 4) memcpy(&sheet[i], options.frame.background, 4);
+        sheet->resize(static_cast<size_t>(sheet_w) * static_cast<size_t>(sheet_h) * 4);
+        for (size_t i = 0; i < sheet->size(); i += 4) memcpy(&(*sheet)[i], options.frame.background, 4);
         std::vector<uint8_t> frame;
         for (int i = 0; i < options.frames && ok; ++i) {
             const float t = static_cast<float>(i) / static_cast<float>(options.frames - 1);
             ok = preview.render(t, &frame, error);
             const int x0 = gap + (i % columns) * (fw + gap), y0 = gap + (i / columns) * (fh + gap);
             for (int y = 0; y < fh && ok; ++y)
-                memcpy(&sheet[(static_cast<size_t>(y0 + y) * sheet_w + x0) * 4], &frame[static_cast<size_t>(y) * fw * 4],
+                memcpy(&(*sheet)[(static_cast<size_t>(y0 + y) * sheet_w + x0) * 4], &frame[static_cast<size_t>(y) * fw * 4],
                        static_cast<size_t>(fw) * 4);
         }
     }
-    if (!ok) return false;
-    return write_png(png_path, sheet_w, sheet_h, sheet.data(), error);
+    return ok;
+}
+
+}  // namespace
+
+bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, const SheetOptions& options,
+                          std::string* error) {
+    std::vector<uint8_t> sheet;
+    int width = 0, height = 0;
+    return render_sheet_pixels(asset, options, &sheet, &width, &height, error) &&
+           write_png(png_path, width, height, sheet.data(), error);
+}
+
+bool render_contact_sheet_png(const seam_asset* asset, const SheetOptions& options, std::vector<uint8_t>* png,
+                              std::string* error) {
+    std::vector<uint8_t> sheet;
+    int width = 0, height = 0;
+    return render_sheet_pixels(asset, options, &sheet, &width, &height, error) &&
+           encode_png(width, height, sheet.data(), png, error);
 }
 
 bool render_contact_sheet(const std::string& seam_path, const std::string& png_path, const SheetOptions& options,

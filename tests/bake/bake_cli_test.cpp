@@ -222,6 +222,7 @@ TEST_F(BakeTest, SameInputsGiveByteIdenticalFilesWhateverTheThreads) {
     for (int j = 0; j < 40; ++j)
         for (int i = 0; i < 40; ++i)
             obj += "v " + std::to_string(i * 0.1) + " " + std::to_string(j * 0.1) + " " + std::to_string(((i * 7 + j * 3) % 11) * 0.05) + "\n";
+    obj += "f 1 2 41\n";  // a mesh needs a triangle to be played
     for (int k = 0; k < 20; ++k)
         corners += (k ? ", [" : "[") + std::to_string((k * 37) % 250) + ", " + std::to_string((k * 91) % 250) + "]";
     const std::string mesh = write("grid.obj", obj), corner_file = write("grid.json", corners + "]}");
@@ -325,6 +326,7 @@ TEST_F(BakeTest, CtrlCStopsTheSearchAndWritesTheBestFound) {
     std::string obj;
     for (int j = 0; j < 30; ++j)
         for (int i = 0; i < 30; ++i) obj += "v " + std::to_string(i) + " " + std::to_string(j) + " " + std::to_string((i * j) % 7) + "\n";
+    obj += "f 1 2 31\n";
     const std::string mesh = write("grid.obj", obj);
     const std::string out = path("int.seam"), report = path("int.json");
     const pid_t child = fork();

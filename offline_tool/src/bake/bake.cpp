@@ -14,6 +14,7 @@
 #include "vap/thread_pool.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
 
 namespace seamless::bake {
@@ -25,7 +26,11 @@ const std::vector<std::string>& algorithm_names() {
 
 namespace {
 
-constexpr double kMaxGainTableBytes = 4.0 * (1ull << 30);  // 4 GiB
+uint64_t mesh_file_bytes(const std::string& path) {
+    std::error_code error;
+    const uintmax_t bytes = std::filesystem::file_size(path, error);
+    return error ? 0 : static_cast<uint64_t>(bytes);
+}
 
 vap::SearchResult run_algorithm(const std::string& name, const vap::Instance& instance, const vap::Assignment& start,
                                 const vap::SearchContext& context, const BakeOptions& options) {
@@ -73,21 +78,21 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
 }
 
 // Renders the contact sheet of the encoded transition through the runtime and the headless platform,
-// exactly as a device would play it, into a temporary next to the preview path.
-std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam) {
+// exactly as a device would play it, into PNG bytes.
+std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam) {
     seam_asset* asset = nullptr;
     seam_diagnostic diagnostic;
     if (seam_asset_load_memory(seam.data(), seam.size(), nullptr, &asset, &diagnostic) != SEAM_OK)
         throw std::logic_error(std::string("the encoded transition does not load: ") + diagnostic.message);
-    auto file = std::make_unique<AtomicFile>(options.preview_path);
     platform::SheetOptions sheet;
     sheet.frames = options.preview_frames;
     sheet.frame.width = sheet.frame.height = options.preview_size;
     std::string error;
-    const bool ok = platform::render_contact_sheet(asset, file->temporary_path(), sheet, &error);
+    std::vector<uint8_t> png;
+    const bool ok = platform::render_contact_sheet_png(asset, sheet, &png, &error);
     seam_asset_free(asset);
     if (!ok) throw OutputError(options.preview_path, "cannot render the preview: " + error);
-    return file;
+    return png;
 }
 
 }  // namespace
@@ -95,7 +100,11 @@ std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std
 BakeOutcome bake(const BakeOptions& given) {
     BakeOptions options = given;
     const Mesh mesh = load_obj_mesh(options.mesh_path);
-    const LoadedImage image = load_image(options.image_path);
+    const LoadedImage image = load_image(options.image_path, options.limits);
+    if (options.embed_image && image.format != ImageFormat::Png && image.format != ImageFormat::Jpeg)
+        throw InputError(options.image_path, std::string("--embed-image stores PNG or JPEG images only (the runtime "
+                                                         "decodes those); this one is ") +
+                                                 image_format_name(image.format));
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
     const std::vector<double> corners = from_file ? load_corners_json(options.corners_path, image.width, image.height)
@@ -107,13 +116,17 @@ BakeOutcome bake(const BakeOptions& given) {
     if (corners.size() / 2 > SEAM_MAX_CORNERS)
         throw InputError(corner_source, "more than " + std::to_string(SEAM_MAX_CORNERS) + " corners");
 
-    // The gain table holds m x n doubles; refuse what cannot fit rather than fail half-way.
-    const double table_bytes = static_cast<double>(mesh.vertex_count()) * static_cast<double>(corners.size() / 2) * 8;
-    if (options.evaluator == vap::EvaluatorKind::GainTable && table_bytes > kMaxGainTableBytes)
-        throw InputError(corner_source, std::to_string(corners.size() / 2) + " corners for " +
-                                            std::to_string(mesh.vertex_count()) + " vertices need a " +
-                                            std::to_string(static_cast<long long>(table_bytes / (1 << 20))) +
-                                            " MiB gain table; use fewer corners (--max-corners)");
+    // The solver's tables are the bake's largest allocations: refuse what exceeds the limit before any.
+    BakeSize size;
+    size.vertices = mesh.vertex_count();
+    size.corners = corners.size() / 2;
+    size.image_pixels = static_cast<uint64_t>(image.width) * static_cast<uint64_t>(image.height);
+    size.image_file_bytes = image.file_bytes.size();
+    size.mesh_file_bytes = mesh_file_bytes(options.mesh_path);
+    size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
+                      std::any_of(options.algorithms.begin(), options.algorithms.end(),
+                                  [](const std::string& name) { return name != "greedy"; });
+    check_solver_tables(predict_bake_memory(size), size, options.limits, corner_source);
 
     std::unique_ptr<vap::Instance> instance;
     try {
@@ -164,7 +177,8 @@ BakeOutcome bake(const BakeOptions& given) {
         report_file = std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end()));
     }
     std::unique_ptr<AtomicFile> preview_file;
-    if (!options.preview_path.empty()) preview_file = render_preview(options, seam);
+    if (!options.preview_path.empty())
+        preview_file = std::make_unique<AtomicFile>(options.preview_path, render_preview(options, seam));
     seam_file.commit();
     if (report_file) report_file->commit();
     if (preview_file) preview_file->commit();

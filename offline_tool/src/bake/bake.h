@@ -2,6 +2,7 @@
 // (bake_main.cpp) parses options into BakeOptions and maps the exceptions to exit codes.
 #pragma once
 
+#include "bake/memory_budget.h"
 #include "io/image_corners.h"
 #include "vap/algorithms.h"
 
@@ -31,6 +32,7 @@ struct BakeOptions {
     vap::IteratedLocalSearchOptions ils;
     bool embed_image = false;
     bool quantize = false;
+    MemoryLimits limits;           // --max-image-pixels, --max-table-memory
     const std::atomic<bool>* interrupt = nullptr;
     // Progress: algorithm, seconds elapsed, the time limit (0: none), best f.
     std::function<void(const std::string&, double, double, double)> progress;
@@ -47,7 +49,9 @@ struct BakeOutcome {
 // The algorithm names --algo takes, in the order `all` runs them.
 const std::vector<std::string>& algorithm_names();
 
-// Throws InputError (bad input: exit 1), OutputError (exit 3). Writes the outputs atomically, all or none.
+// Throws InputError (bad input: exit 1), OutputError (exit 3); anything else is a bug (exit 4) or, for
+// std::bad_alloc, the machine lacking the memory predict_bake_memory() asks for (exit 5). Writes the
+// outputs atomically, all or none.
 BakeOutcome bake(const BakeOptions& options);
 
 }  // namespace seamless::bake

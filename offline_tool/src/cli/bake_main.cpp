@@ -1,7 +1,9 @@
 // bake_main.cpp: the seamless-bake command line (CLI11). Turns BakeOptions errors into messages and exit
-// codes: 0 success, 1 bad input, 2 bad usage, 3 an output could not be written, 130 interrupted (the best
-// assignment found so far was written).
+// codes: 0 success, 1 bad input, 2 bad usage, 3 an output could not be written, 4 internal error (a bug),
+// 5 out of memory, 130 interrupted (the best assignment found so far was written). docs/errors.md lists
+// every message.
 #include "bake/bake.h"
+#include "cli/exit_codes.h"
 #include "io/input_error.h"
 
 #include <CLI/CLI.hpp>
@@ -21,7 +23,6 @@ extern "C" void on_interrupt(int) {
     std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
 }
 
-enum ExitCode { kSuccess = 0, kBadInput = 1, kBadUsage = 2, kOutputFailed = 3, kInterrupted = 130 };
 
 }  // namespace
 
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
     bake::BakeOptions options;
     CLI::App app{"seamless-bake: matches every vertex of a mesh to a corner of an image (the Vertex Assignment "
                  "Problem) and writes the transition as a .seam file.\n\nExit codes: 0 success, 1 bad input, 2 bad "
-                 "usage, 3 an output could not be written, 130 interrupted (best found so far written)."};
+                 "usage, 3 an output could not be written, 4 internal error (a bug: please report it), 5 out of "
+                 "memory, 130 interrupted (best found so far written). docs/errors.md lists every message."};
     app.set_version_flag("--version", std::string("seamless-bake ") + SEAMLESS_VERSION);
     app.add_option("image", options.image_path, "the 2D image (PNG, JPEG, ...)")->required();
     app.add_option("mesh", options.mesh_path, "the 3D mesh (Wavefront OBJ)")->required();
@@ -75,6 +77,15 @@ int main(int argc, char** argv) {
     app.add_option("--preview-frames", options.preview_frames, "frames in the preview sheet")->check(CLI::Range(2, 64));
     app.add_option("--preview-size", options.preview_size, "pixels per preview frame")->check(CLI::Range(16, 2048));
     app.add_flag("--quantize", options.quantize, "store positions as 16-bit integers");
+    app.add_option("--max-image-pixels", options.limits.max_image_pixels,
+                   "refuse images with more pixels (checked from the header, before decoding)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    uint64_t max_table_mib = options.limits.max_table_bytes >> 20;
+    app.add_option("--max-table-memory", max_table_mib,
+                   "MiB the solver's corner-distance and gain tables may take together (8 n^2 + 16 m n bytes)")
+        ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40))
+        ->capture_default_str();
     bool quiet = false;
     app.add_flag("-q,--quiet", quiet, "no progress line");
 
@@ -82,18 +93,19 @@ int main(int argc, char** argv) {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
-        return kSuccess;
+        return bake::kExitSuccess;
     } catch (const CLI::CallForVersion&) {
         std::cout << app.version() << "\n";
-        return kSuccess;
+        return bake::kExitSuccess;
     } catch (const CLI::ParseError& e) {
         std::cerr << "seamless-bake: " << e.what() << "\nRun with --help for the options.\n";
-        return kBadUsage;
+        return bake::kExitBadUsage;
     }
     if (options.annealing.t0 > 0 && options.annealing.tf > 0 && options.annealing.tf >= options.annealing.t0) {
         std::cerr << "seamless-bake: --sa-tf must be below --sa-t0\n";
-        return kBadUsage;
+        return bake::kExitBadUsage;
     }
+    options.limits.max_table_bytes = max_table_mib << 20;
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
     options.instance.up = up == "y" ? vap::UpAxis::Y : vap::UpAxis::Z;
@@ -146,20 +158,14 @@ int main(int argc, char** argv) {
         }
         if (outcome.interrupted) {
             std::fprintf(stderr, "seamless-bake: interrupted; wrote the best assignment found so far\n");
-            return kInterrupted;
+            return bake::kExitInterrupted;
         }
-        return kSuccess;
-    } catch (const bake::InputError& e) {
+        return bake::kExitSuccess;
+    } catch (...) {
         if (live) std::fprintf(stderr, "\r\033[K");
-        std::cerr << "seamless-bake: " << e.what() << "\n";
-        return kBadInput;
-    } catch (const bake::OutputError& e) {
-        if (live) std::fprintf(stderr, "\r\033[K");
-        std::cerr << "seamless-bake: " << e.what() << "\n";
-        return kOutputFailed;
-    } catch (const std::exception& e) {
-        if (live) std::fprintf(stderr, "\r\033[K");
-        std::cerr << "seamless-bake: " << e.what() << "\n";
-        return kBadInput;
+        std::string message;
+        const int code = bake::exit_code_for_exception(std::current_exception(), &message);
+        std::cerr << "seamless-bake: " << message << "\n";
+        return code;
     }
 }

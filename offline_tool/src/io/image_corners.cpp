@@ -1,6 +1,7 @@
 // image_corners.cpp: image loading and corner detection with OpenCV; corner files with nlohmann-json.
 #include "io/image_corners.h"
 
+#include "io/image_header.h"
 #include "io/input_error.h"
 
 #include <nlohmann/json.hpp>
@@ -13,13 +14,35 @@
 
 namespace seamless::bake {
 
-LoadedImage load_image(const std::string& path) {
-    std::ifstream file(path, std::ios::binary);
+LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
+    std::ifstream file(path, std::ios::binary | std::ios::ate);
     if (!file) throw InputError(path, "cannot open the image file");
+    const std::streamoff length = file.tellg();
+    if (length < 0) throw InputError(path, "cannot read the image file");
+    if (length == 0) throw InputError(path, "the image file is empty");
+    // The file is read whole (--embed-image stores it); bounded first, then the header checked before any
+    // decoder allocates for the pixels.
+    const uint64_t max_file = max_image_file_bytes(limits);
+    if (static_cast<uint64_t>(length) > max_file)
+        throw InputError(path, "the image file has " + std::to_string(length) + " bytes, above the " +
+                                   std::to_string(max_file) + " read for --max-image-pixels " +
+                                   std::to_string(limits.max_image_pixels) +
+                                   " (8 bytes a pixel plus 16 MiB; --max-image-pixels raises it)");
     LoadedImage image;
     image.path = path;
-    image.file_bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-    if (image.file_bytes.empty()) throw InputError(path, "the image file is empty");
+    image.file_bytes.resize(static_cast<size_t>(length));
+    file.seekg(0);
+    if (!file.read(reinterpret_cast<char*>(image.file_bytes.data()), length))
+        throw InputError(path, "cannot read the image file");
+    ImageHeader header;
+    std::string problem;
+    if (!read_image_header(image.file_bytes.data(), image.file_bytes.size(), &header, &problem))
+        throw InputError(path, problem);
+    if (header.pixels() > limits.max_image_pixels)
+        throw InputError(path, "the image is " + std::to_string(header.width) + "x" + std::to_string(header.height) +
+                                   " = " + std::to_string(header.pixels()) + " pixels, above the limit of " +
+                                   std::to_string(limits.max_image_pixels) + " (--max-image-pixels raises it)");
+    image.format = header.format;
     cv::Mat decoded;
     try {
         decoded = cv::imdecode(image.file_bytes, cv::IMREAD_UNCHANGED);
@@ -27,7 +50,13 @@ LoadedImage load_image(const std::string& path) {
         decoded.release();
     }
     if (decoded.empty() || decoded.cols < 1 || decoded.rows < 1)
-        throw InputError(path, "not an image OpenCV can decode (PNG, JPEG, BMP, ...)");
+        throw InputError(path, std::string("not an image OpenCV can decode (the header says ") +
+                                   image_format_name(header.format) + ", " + std::to_string(header.width) + "x" +
+                                   std::to_string(header.height) + ")");
+    if (static_cast<uint64_t>(decoded.cols) != header.width || static_cast<uint64_t>(decoded.rows) != header.height)
+        throw InputError(path, "the header says " + std::to_string(header.width) + "x" + std::to_string(header.height) +
+                                   " but the image decodes to " + std::to_string(decoded.cols) + "x" +
+                                   std::to_string(decoded.rows));
     if (decoded.depth() != CV_8U) {
         cv::Mat scaled;
         decoded.convertTo(scaled, CV_8U, decoded.depth() == CV_16U ? 1.0 / 257.0 : 255.0);

@@ -1,6 +1,9 @@
 // image_corners.h: the input image (OpenCV) and its corners: Shi-Tomasi or Harris, refined to sub-pixel.
 #pragma once
 
+#include "bake/memory_budget.h"
+#include "io/image_header.h"
+
 #include <opencv2/core.hpp>
 
 #include <cstdint>
@@ -12,12 +15,15 @@ namespace seamless::bake {
 struct LoadedImage {
     std::string path;
     int width = 0, height = 0;
+    ImageFormat format = ImageFormat::Png;  // from the header
     std::vector<uint8_t> file_bytes;  // the file as read, for --embed-image
     cv::Mat gray;                     // 8-bit luminance, a transparent background composited away
 };
 
-// Throws InputError for a missing file or one OpenCV cannot decode.
-LoadedImage load_image(const std::string& path);
+// Throws InputError for a missing file, one above max_image_file_bytes(limits), an unknown format or bad
+// header (image_header.h), more pixels than limits.max_image_pixels (checked before decoding), or one
+// OpenCV cannot decode.
+LoadedImage load_image(const std::string& path, const MemoryLimits& limits = MemoryLimits{});
 
 struct CornerOptions {
     bool harris = false;        // Harris response instead of Shi-Tomasi's minimum eigenvalue

@@ -74,6 +74,8 @@ private:
 
 // RGBA8 rows top first. false and a message naming the path on failure.
 bool write_png(const std::string& path, int width, int height, const uint8_t* rgba, std::string* error);
+// The same PNG into *png (replaced), for writers that put bytes in place themselves.
+bool encode_png(int width, int height, const uint8_t* rgba, std::vector<uint8_t>* png, std::string* error);
 // Decodes any PNG/JPEG file to RGBA8 rows top first.
 bool read_image_rgba(const std::string& path, int* width, int* height, std::vector<uint8_t>* rgba, std::string* error);
 

@@ -55,6 +55,10 @@ struct SheetOptions {
 bool render_contact_sheet(const seam_asset* asset, const std::string& png_path, const SheetOptions& options,
                           std::string* error);
 
+// The same into PNG bytes in *png instead of a file.
+bool render_contact_sheet_png(const seam_asset* asset, const SheetOptions& options, std::vector<uint8_t>* png,
+                              std::string* error);
+
 // The same from a .seam file on disk (loaded, rendered, freed). A file that does not load: false, and the
 // reader's message (naming the path) in *error.
 bool render_contact_sheet(const std::string& seam_path, const std::string& png_path, const SheetOptions& options,

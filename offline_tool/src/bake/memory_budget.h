@@ -1,0 +1,47 @@
+// memory_budget.h: a bake's memory, predicted from its sizes before anything large is allocated, and the
+// limits the input-sized allocations are checked against. The one place that knows how much the solver's
+// tables, the image and the mesh take; docs/errors.md ("Memory") states the same formula.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace seamless::bake {
+
+struct MemoryLimits {
+    uint64_t max_image_pixels = 64ull << 20;  // --max-image-pixels: 64 Mi pixels (8192 x 8192)
+    uint64_t max_table_bytes = 4ull << 30;    // --max-table-memory (MiB): the solver's tables together
+};
+
+// What the prediction is made from.
+struct BakeSize {
+    uint64_t vertices = 0;          // m
+    uint64_t corners = 0;           // n
+    uint64_t image_pixels = 0;      // width x height, from the image's header
+    uint64_t image_file_bytes = 0;  // the image file, kept for --embed-image
+    uint64_t mesh_file_bytes = 0;   // the OBJ text
+    bool gain_table = false;        // a search that keeps the gain table runs (ls-first, ls-best, ils, sa)
+};
+
+// Bytes, each part saturating at UINT64_MAX instead of wrapping.
+struct MemoryBudget {
+    uint64_t corner_pairs = 0;  // the instance's n x n corner-distance table: 8 n^2
+    uint64_t gain_table = 0;    // the gain table D and the snap table, m x n doubles each: 16 m n (0 without it)
+    uint64_t image_decode = 0;  // decoding, grey conversion and corner detection, freed before the searches
+    uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, grey image, mesh
+    uint64_t solver_tables() const;
+    uint64_t peak() const;      // resident + max(image_decode, solver_tables())
+};
+
+MemoryBudget predict_bake_memory(const BakeSize& size);
+
+// The largest image file load_image reads: 8 bytes for every pixel --max-image-pixels allows (an
+// uncompressed 16-bit RGBA file) plus 16 MiB of metadata.
+uint64_t max_image_file_bytes(const MemoryLimits& limits);
+
+// Throws InputError naming `corner_source`, the tables' sizes, the limit and --max-table-memory when the
+// solver's tables would exceed limits.max_table_bytes.
+void check_solver_tables(const MemoryBudget& budget, const BakeSize& size, const MemoryLimits& limits,
+                         const std::string& corner_source);
+
+}  // namespace seamless::bake

@@ -1,0 +1,35 @@
+// exit_codes.cpp: see exit_codes.h.
+#include "cli/exit_codes.h"
+
+#include "io/input_error.h"
+
+#include <new>
+
+namespace seamless::bake {
+
+int exit_code_for_exception(std::exception_ptr error, std::string* message) {
+    const char* kPleaseReport =
+        "\nThis is a bug in seamless-bake, not a problem with the inputs: please report it with the command line "
+        "and the input files.";
+    try {
+        std::rethrow_exception(error);
+    } catch (const InputError& e) {
+        *message = e.what();
+        return kExitBadInput;
+    } catch (const OutputError& e) {
+        *message = e.what();
+        return kExitOutputFailed;
+    } catch (const std::bad_alloc&) {
+        *message = "out of memory: this machine cannot give the bake the memory it needs (docs/errors.md, "
+                   "\"Memory\", predicts it; fewer corners or a smaller image need less)";
+        return kExitOutOfMemory;
+    } catch (const std::exception& e) {
+        *message = std::string("internal error: ") + e.what() + kPleaseReport;
+        return kExitInternalError;
+    } catch (...) {
+        *message = std::string("internal error: an exception of unknown type") + kPleaseReport;
+        return kExitInternalError;
+    }
+}
+
+}  // namespace seamless::bake
