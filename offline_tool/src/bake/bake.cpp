@@ -126,6 +126,10 @@ BakeOutcome bake(const BakeOptions& given) {
     size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
                       std::any_of(options.algorithms.begin(), options.algorithms.end(),
                                   [](const std::string& name) { return name != "greedy"; });
+    if (!options.preview_path.empty()) {
+        size.preview_frames = static_cast<uint64_t>(options.preview_frames);
+        size.preview_size = static_cast<uint64_t>(options.preview_size);
+    }
     check_solver_tables(predict_bake_memory(size), size, options.limits, corner_source);
 
     std::unique_ptr<vap::Instance> instance;

@@ -17,7 +17,9 @@ constexpr uint64_t kSaturated = std::numeric_limits<uint64_t>::max();
 uint64_t mul(uint64_t a, uint64_t b) { return a != 0 && b > kSaturated / a ? kSaturated : a * b; }
 uint64_t add(uint64_t a, uint64_t b) { return b > kSaturated - a ? kSaturated : a + b; }
 
-constexpr uint64_t kProcessBytes = 96ull << 20;  // code, libraries, thread stacks, the preview's GL context
+constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stacks
+constexpr uint64_t kGlContextBytes = 96ull << 20;  // the preview's headless EGL context (Mesa llvmpipe)
+constexpr uint64_t kPreviewSheetCopies = 3;        // the sheet's pixels, the PNG encoder's filtered rows, the PNG
 constexpr uint64_t kDecodeBytesPerPixel = 40;    // decoded planes (<= 8 B), 8-bit copy, compositing, detection
 constexpr uint64_t kGreyBytesPerPixel = 1;       // the 8-bit grey image kept for the whole bake
 constexpr uint64_t kMeshTextCopies = 3;          // the OBJ text, tinyobjloader's stream copy, its line buffers
@@ -29,13 +31,19 @@ std::string mib(uint64_t bytes) { return std::to_string((bytes + (1u << 20) - 1)
 
 uint64_t MemoryBudget::solver_tables() const { return add(corner_pairs, gain_table); }
 
-uint64_t MemoryBudget::peak() const { return add(resident, std::max(image_decode, solver_tables())); }
+uint64_t MemoryBudget::peak() const {
+    return add(resident, std::max({image_decode, solver_tables(), add(corner_pairs, preview)}));
+}
 
 MemoryBudget predict_bake_memory(const BakeSize& size) {
     MemoryBudget budget;
     budget.corner_pairs = mul(mul(size.corners, size.corners), sizeof(double));
     budget.gain_table = size.gain_table ? mul(mul(size.vertices, size.corners), 2 * sizeof(double)) : 0;
     budget.image_decode = mul(size.image_pixels, kDecodeBytesPerPixel);
+    if (size.preview_frames > 0) {
+        const uint64_t frame = mul(mul(size.preview_size, size.preview_size), 4);
+        budget.preview = add(kGlContextBytes, add(mul(mul(frame, size.preview_frames), kPreviewSheetCopies), mul(frame, 3)));
+    }
     uint64_t resident = kProcessBytes;
     resident = add(resident, size.image_file_bytes);
     resident = add(resident, mul(size.image_pixels, kGreyBytesPerPixel));

@@ -21,6 +21,8 @@ struct BakeSize {
     uint64_t image_file_bytes = 0;  // the image file, kept for --embed-image
     uint64_t mesh_file_bytes = 0;   // the OBJ text
     bool gain_table = false;        // a search that keeps the gain table runs (ls-first, ls-best, ils, sa)
+    uint64_t preview_frames = 0;    // --preview: frames of preview_size^2 pixels (0: no preview)
+    uint64_t preview_size = 0;
 };
 
 // Bytes, each part saturating at UINT64_MAX instead of wrapping.
@@ -28,9 +30,10 @@ struct MemoryBudget {
     uint64_t corner_pairs = 0;  // the instance's n x n corner-distance table: 8 n^2
     uint64_t gain_table = 0;    // the gain table D and the snap table, m x n doubles each: 16 m n (0 without it)
     uint64_t image_decode = 0;  // decoding, grey conversion and corner detection, freed before the searches
+    uint64_t preview = 0;       // --preview after the searches: the GL context, the sheet and its PNG
     uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, grey image, mesh
     uint64_t solver_tables() const;
-    uint64_t peak() const;      // resident + max(image_decode, solver_tables())
+    uint64_t peak() const;      // resident + max(image_decode, solver_tables(), corner_pairs + preview)
 };
 
 MemoryBudget predict_bake_memory(const BakeSize& size);

@@ -137,6 +137,7 @@ bool read_pnm(const Bytes& b, ImageHeader* header, std::string* problem) {
             side = side * 10 + static_cast<uint64_t>(b.data[at++] - '0');
             if (side > 0x7fffffffu) return fail(problem, "PNM header: a side above 2^31 - 1");
         }
+        if (at >= b.size) return fail(problem, "PNM header: cut short");  // a number ends at a delimiter
     }
     return set_size(header, ImageFormat::Pnm, sides[0], sides[1], problem);
 }

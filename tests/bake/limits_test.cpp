@@ -1,0 +1,253 @@
+// The baker's limits on their own: the image header reader against what OpenCV decodes, the memory
+// prediction against the measured peak of real bakes, and the exit code of every kind of failure.
+#include "bake/memory_budget.h"
+#include "bake_process.h"
+#include "cli/exit_codes.h"
+#include "io/image_header.h"
+#include "io/input_error.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define SEAMLESS_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SEAMLESS_UNDER_ASAN 1
+#endif
+#endif
+
+namespace fs = std::filesystem;
+using namespace seamless::bake;
+
+namespace {
+
+const std::string kCrossPng = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.png";
+
+class LimitsTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / (std::string("seamless_limits_") +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    fs::path dir_;
+};
+
+// Every accepted format, written by OpenCV at odd sizes and depths: the header gives the size OpenCV decodes.
+TEST_F(LimitsTest, HeaderSizeIsTheDecodedSizeForEveryAcceptedFormat) {
+    struct Format {
+        std::string extension;
+        ImageFormat format;
+        int type;
+    };
+    const std::vector<Format> formats = {
+        {".png", ImageFormat::Png, CV_8UC4},   {".png", ImageFormat::Png, CV_16UC1}, {".jpg", ImageFormat::Jpeg, CV_8UC3},
+        {".bmp", ImageFormat::Bmp, CV_8UC3},   {".bmp", ImageFormat::Bmp, CV_8UC1},  {".webp", ImageFormat::WebP, CV_8UC3},
+        {".webp", ImageFormat::WebP, CV_8UC4}, {".ppm", ImageFormat::Pnm, CV_8UC3},  {".pgm", ImageFormat::Pnm, CV_16UC1},
+        {".pbm", ImageFormat::Pnm, CV_8UC1},
+    };
+    std::mt19937 random(5);
+    for (const Format& f : formats) {
+        for (const cv::Size size : {cv::Size(1, 1), cv::Size(37, 23), cv::Size(300, 7)}) {
+            cv::Mat image(size, f.type);
+            cv::randu(image, 0, f.type == CV_16UC1 ? 65535 : 255);
+            std::vector<int> params;
+            if (f.extension == ".webp" && f.type == CV_8UC4) params = {cv::IMWRITE_WEBP_QUALITY, 101};  // lossless: VP8L
+            std::vector<uint8_t> bytes;
+            ASSERT_TRUE(cv::imencode(f.extension, image, bytes, params)) << f.extension;
+            ImageHeader header;
+            std::string problem;
+            ASSERT_TRUE(read_image_header(bytes.data(), bytes.size(), &header, &problem)) << f.extension << ": " << problem;
+            EXPECT_EQ(header.format, f.format) << f.extension;
+            const cv::Mat decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
+            EXPECT_EQ(header.width, static_cast<uint64_t>(decoded.cols)) << f.extension << " " << size;
+            EXPECT_EQ(header.height, static_cast<uint64_t>(decoded.rows)) << f.extension << " " << size;
+            EXPECT_EQ(header.width, static_cast<uint64_t>(size.width));
+            // Every prefix shorter than the header is refused (no read past the end: the ASan build checks).
+            for (size_t cut = 0; cut < std::min<size_t>(bytes.size(), 32); ++cut) {
+                std::vector<uint8_t> prefix(bytes.begin(), bytes.begin() + cut);
+                ImageHeader partial;
+                if (read_image_header(prefix.data(), prefix.size(), &partial, &problem)) {
+                    EXPECT_EQ(partial.width, header.width) << f.extension << " cut at " << cut;
+                    EXPECT_EQ(partial.height, header.height) << f.extension << " cut at " << cut;
+                }
+            }
+        }
+    }
+}
+
+TEST_F(LimitsTest, BigEndianAndLargeSidesReadExactly) {
+    // PNG IHDR of 70000 x 3: the full 32-bit big-endian fields.
+    std::vector<uint8_t> png = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                                0,    1,   0x11, 0x70, 0, 0, 0, 3, 8, 6, 0, 0, 0, 0, 0, 0, 0};
+    ImageHeader header;
+    std::string problem;
+    ASSERT_TRUE(read_image_header(png.data(), png.size(), &header, &problem)) << problem;
+    EXPECT_EQ(header.width, 70000u);
+    EXPECT_EQ(header.height, 3u);
+    EXPECT_EQ(header.pixels(), 210000u);
+    // A JPEG whose frame header follows an APP0 segment and fill bytes.
+    std::vector<uint8_t> jpeg = {0xFF, 0xD8, 0xFF, 0xE0, 0, 4, 'x', 'y', 0xFF, 0xFF, 0xC2, 0, 11, 8, 0x01, 0x02, 0x03, 0x04, 1};
+    ASSERT_TRUE(read_image_header(jpeg.data(), jpeg.size(), &header, &problem)) << problem;
+    EXPECT_EQ(header.format, ImageFormat::Jpeg);
+    EXPECT_EQ(header.height, 0x0102u);
+    EXPECT_EQ(header.width, 0x0304u);
+    // A PNM with comments between the numbers.
+    const std::string pnm = "P6\n# made by hand\n 640 # width\n480\n255\n";
+    ASSERT_TRUE(read_image_header(reinterpret_cast<const uint8_t*>(pnm.data()), pnm.size(), &header, &problem)) << problem;
+    EXPECT_EQ(header.width, 640u);
+    EXPECT_EQ(header.height, 480u);
+}
+
+// The prediction is an upper bound of the measured peak, and not a loose one: within a factor 1.6, on
+// cases where each part dominates in turn.
+TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
+#ifdef SEAMLESS_UNDER_ASAN
+    GTEST_SKIP() << "the prediction is for the release build; AddressSanitizer's shadow memory and quarantine add to it";
+#endif
+    struct Case {
+        std::string name;
+        int vertices, corners;
+        int image_side;  // 0: the Cross image
+        std::string algorithm;
+        uint64_t preview_frames = 0, preview_size = 0;
+    };
+    const std::vector<Case> cases = {
+        {"corner_table", 24, 3500, 0, "greedy"},      // 98 MB corner-distance table
+        {"gain_table", 700, 1200, 0, "ls-best"},      // 13 MB gain tables + 12 MB corner table
+        {"image", 24, 0, 3000, "greedy"},             // 9 megapixels decoded and searched for corners
+        {"preview", 24, 0, 0, "greedy", 16, 512},     // --preview: a GL context and 16 frames of 512^2 pixels
+    };
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> unit(0, 1);
+    for (const Case& c : cases) {
+        std::string image = kCrossPng;
+        int side = 256;
+        if (c.image_side) {
+            side = c.image_side;
+            cv::Mat drawn(side, side, CV_8UC4, cv::Scalar(255, 255, 255, 0));
+            drawn(cv::Rect(side / 3, side / 8, side / 3, side * 3 / 4)).setTo(cv::Scalar(20, 80, 200, 255));
+            drawn(cv::Rect(side / 8, side / 3, side * 3 / 4, side / 3)).setTo(cv::Scalar(20, 80, 200, 255));
+            image = path(c.name + ".png");
+            ASSERT_TRUE(cv::imwrite(image, drawn));
+        }
+        std::ofstream obj(path(c.name + ".obj"));
+        for (int i = 0; i < c.vertices; ++i) obj << "v " << unit(random) << " " << unit(random) << " " << 0.2 * unit(random) << "\n";
+        obj << "f 1 2 3\n";
+        obj.close();
+        std::vector<std::string> args = {image, path(c.name + ".obj"), "-o", path("out.seam"), "-q", "--algo", c.algorithm,
+                                         "--max-iterations", "3"};
+        if (c.corners) {
+            std::ofstream json(path(c.name + ".json"));
+            json << "{\"corners\": [";
+            for (int k = 0; k < c.corners; ++k) json << (k ? ", [" : "[") << unit(random) * (side - 1) << ", " << unit(random) * (side - 1) << "]";
+            json << "]}";
+            json.close();
+            args.push_back("--corners");
+            args.push_back(path(c.name + ".json"));
+        }
+        if (c.preview_frames)
+            for (const std::string& a : {std::string("--preview"), path("sheet.png"), std::string("--preview-frames"),
+                                         std::to_string(c.preview_frames), std::string("--preview-size"),
+                                         std::to_string(c.preview_size)})
+                args.push_back(a);
+        const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, args, path("stderr.txt"));
+        ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
+
+        BakeSize size;
+        size.vertices = c.vertices;
+        size.corners = c.corners ? c.corners : 12;  // the Cross-like drawing has 12 corners
+        size.image_pixels = static_cast<uint64_t>(side) * side;
+        size.image_file_bytes = fs::file_size(image);
+        size.mesh_file_bytes = fs::file_size(path(c.name + ".obj"));
+        size.gain_table = c.algorithm != "greedy";
+        size.preview_frames = c.preview_frames;
+        size.preview_size = c.preview_size;
+        const double predicted = static_cast<double>(predict_bake_memory(size).peak());
+        const double measured = static_cast<double>(run.peak_rss_kib) * 1024;
+        EXPECT_GE(predicted, measured) << c.name;
+        EXPECT_LE(predicted, 1.6 * measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
+    }
+}
+
+TEST(MemoryBudget, TablesAreExactAndSaturate) {
+    BakeSize size;
+    size.vertices = 1000;
+    size.corners = 300;
+    size.gain_table = true;
+    const MemoryBudget budget = predict_bake_memory(size);
+    EXPECT_EQ(budget.corner_pairs, 300u * 300u * 8u);
+    EXPECT_EQ(budget.gain_table, 1000u * 300u * 16u);
+    EXPECT_EQ(budget.solver_tables(), 300u * 300u * 8u + 1000u * 300u * 16u);
+    size.gain_table = false;
+    EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
+    size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around
+    EXPECT_EQ(predict_bake_memory(size).peak(), ~0ull);
+    // The limit: 4 GiB admits 23,170 corners on a small mesh, not 23,171 (8 n^2 bytes).
+    MemoryLimits limits;
+    BakeSize small;
+    small.vertices = 24;
+    small.corners = 23170;
+    EXPECT_NO_THROW(check_solver_tables(predict_bake_memory(small), small, limits, "c.json"));
+    small.corners = 23171;
+    EXPECT_THROW(check_solver_tables(predict_bake_memory(small), small, limits, "c.json"), InputError);
+}
+
+TEST(ExitCodes, EveryKindOfFailureHasItsCode) {
+    std::string message;
+    EXPECT_EQ(exit_code_for_exception(std::make_exception_ptr(InputError("a.obj", "bad")), &message), kExitBadInput);
+    EXPECT_EQ(message, "a.obj: bad");
+    EXPECT_EQ(exit_code_for_exception(std::make_exception_ptr(OutputError("o.seam", "full")), &message), kExitOutputFailed);
+    EXPECT_EQ(message, "o.seam: full");
+    EXPECT_EQ(exit_code_for_exception(std::make_exception_ptr(std::bad_alloc()), &message), kExitOutOfMemory);
+    EXPECT_NE(message.find("out of memory"), std::string::npos);
+    for (const std::exception_ptr& bug : {std::make_exception_ptr(std::logic_error("two SOF")),
+                                          std::make_exception_ptr(std::length_error("vector")),
+                                          std::make_exception_ptr(std::invalid_argument("unknown algorithm"))}) {
+        EXPECT_EQ(exit_code_for_exception(bug, &message), kExitInternalError);
+        EXPECT_EQ(message.rfind("internal error: ", 0), 0u) << message;
+        EXPECT_NE(message.find("please report it"), std::string::npos) << message;
+    }
+    EXPECT_EQ(exit_code_for_exception(std::make_exception_ptr(42), &message), kExitInternalError);
+    EXPECT_NE(message.find("please report it"), std::string::npos);
+}
+
+// A machine that cannot give what the limits allow: a real std::bad_alloc (the address space capped at
+// 1 GiB, a 3.2 GB table allowed), exit 5 and its message, no output.
+TEST_F(LimitsTest, RealOutOfMemoryIsExitCodeFive) {
+#ifdef SEAMLESS_UNDER_ASAN
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space; RLIMIT_AS cannot be used under it";
+#else
+    std::ofstream obj(path("m.obj"));
+    obj << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
+    obj.close();
+    std::ofstream json(path("c.json"));
+    json << "{\"corners\": [";
+    for (int k = 0; k < 20000; ++k) json << (k ? ", [" : "[") << (k % 250) << ", " << (k / 250) << "]";
+    json << "]}";
+    json.close();
+    seamless::testing::ChildOptions options;
+    options.address_space_limit = 1ull << 30;
+    const auto run = seamless::testing::run_child(
+        SEAMLESS_BAKE_EXE,
+        {kCrossPng, path("m.obj"), "--corners", path("c.json"), "--max-table-memory", "8192", "-o", path("o.seam"), "-q"},
+        path("stderr.txt"), options);
+    EXPECT_EQ(run.exit_code, kExitOutOfMemory) << run.err;
+    EXPECT_NE(run.err.find("seamless-bake: out of memory"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(path("o.seam")));
+#endif
+}
+
+}  // namespace
