@@ -1,5 +1,5 @@
 # seamless-bake end to end: real files in, real files out, exit codes and messages (offline_tool/README.md).
-add_executable(bake_tests bake_cli_test.cpp bad_input_test.cpp limits_test.cpp ../support/prism_case.cpp)
+add_executable(bake_tests bake_cli_test.cpp bad_input_test.cpp limits_test.cpp kill_test.cpp ../support/prism_case.cpp)
 target_include_directories(bake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(bake_tests PRIVATE seamless_bake_core GTest::gtest_main)
 target_compile_definitions(bake_tests PRIVATE
