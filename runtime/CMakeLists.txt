@@ -13,6 +13,7 @@ set(SEAMLESS_RUNTIME_SOURCES
 )
 set(SEAMLESS_RUNTIME_GLES_SOURCES
   src/gles_renderer.cpp
+  src/render_geometry.cpp
   src/stb_image_impl.c
 )
 

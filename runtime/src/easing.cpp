@@ -2,14 +2,14 @@
 // gles_shaders.h can run the very same fixed-iteration algorithm in a vertex shader.
 #include "seamless/seamless.h"
 #include "easing_internal.h"
+#include "frame_rules.h"
 
 #include <cassert>
 #include <cmath>
 
 namespace {
 
-// NaN maps to 0, so that a bad progress can never reach the positions.
-float clamp01(float x) { return !(x > 0.0f) ? 0.0f : (x > 1.0f ? 1.0f : x); }
+using seam_runtime::clamp_unit;
 
 // One coordinate of the cubic Bezier with end points 0 and 1 and control values a, b.
 float bezier(float a, float b, float s) {
@@ -71,7 +71,7 @@ seam_easing seam_easing_smoothstep(void) {
 }
 
 seam_easing seam_easing_cubic_bezier(float x1, float y1, float x2, float y2) {
-    seam_easing e = {SEAM_EASING_CUBIC_BEZIER, {clamp01(x1), y1, clamp01(x2), y2}};
+    seam_easing e = {SEAM_EASING_CUBIC_BEZIER, {clamp_unit(x1), y1, clamp_unit(x2), y2}};
     return e;
 }
 
@@ -95,7 +95,7 @@ seam_easing seam_easing_spring(float damping_ratio, float angular_frequency) {
 
 float seam_ease(const seam_easing* easing, float x) {
     assert(easing);
-    x = clamp01(x);
+    x = clamp_unit(x);
     if (x == 0.0f) return 0.0f;
     if (x == 1.0f) return 1.0f;
     switch (easing->kind) {
@@ -111,11 +111,8 @@ float seam_ease(const seam_easing* easing, float x) {
 
 float seam_frame_vertex_t(const seam_frame* frame, float key) {
     assert(frame);
-    float local = frame->progress;
-    if (frame->stagger > 0.0f) {
-        const float s = frame->stagger > 0.95f ? 0.95f : frame->stagger;  // as the renderer clamps it
-        local = (frame->progress - s * key) / (1.0f - s);
-    }
+    const float local = seam_runtime::local_progress(clamp_unit(frame->progress),
+                                                     seam_runtime::clamp_stagger(frame->stagger), key);
     return seam_ease(&frame->easing, local);
 }
 

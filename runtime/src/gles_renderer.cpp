@@ -1,12 +1,15 @@
 // gles_renderer.cpp: the GLES path of seamless.h (seam_renderer_*). GLES 2.0 baseline; with a GLES 3
 // context it uses a vertex array object (so the host's attribute state is untouched), 32-bit indices and
-// transform feedback (seam_renderer_capture_positions). Everything is uploaded once at creation; a draw
-// sets a few uniforms and issues one draw call.
+// transform feedback (seam_renderer_capture_positions). Everything is uploaded once at creation, in named
+// steps (the GL-free ones in render_geometry.cpp); a draw sets a few uniforms and issues one draw call (two
+// while a SEAM_RENDER_CROSSFADE fade is under way).
 #include "seamless/seamless.h"
+#include "diagnostic.h"
 #include "easing_internal.h"
+#include "frame_rules.h"
 #include "gles_shaders.h"
 #include "image_decode.h"
-#include "diagnostic.h"
+#include "render_geometry.h"
 #include "runtime_alloc.h"
 
 #include <GLES3/gl3.h>
@@ -36,11 +39,8 @@ using seam_runtime::Allocator;
 
 using seam_runtime::fail;
 
-// Interleaved render vertex: flat xyz, target xyz, normal xyz, uv, key.
-struct RenderVertex {
-    float flat[3], target[3], normal[3], uv[2], key;
-};
-static_assert(sizeof(RenderVertex) == 48, "tightly packed");
+using seam_runtime::RenderPlan;
+using seam_runtime::RenderVertex;
 
 // The GL state a draw changes, saved before and put back after (unless SEAM_RENDER_NO_STATE_RESTORE).
 struct SavedState {
@@ -134,28 +134,6 @@ GLuint compile(GLenum kind, const char* prefix, const char* body, char* log, siz
     return shader;
 }
 
-void normalize3(float v[3], int fallback_axis) {
-    const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (len > 1e-20f) {
-        v[0] /= len, v[1] /= len, v[2] /= len;
-    } else {
-        v[0] = v[1] = v[2] = 0.0f;
-        v[fallback_axis] = 1.0f;
-    }
-}
-
-// Unnormalised face normal (twice the area) of target triangle (a, b, c).
-void face_normal(const float* p, uint32_t a, uint32_t b, uint32_t c, float n[3]) {
-    const float* pa = p + a * 3;
-    const float* pb = p + b * 3;
-    const float* pc = p + c * 3;
-    const float u[3] = {pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
-    const float v[3] = {pc[0] - pa[0], pc[1] - pa[1], pc[2] - pa[2]};
-    n[0] = u[1] * v[2] - u[2] * v[1];
-    n[1] = u[2] * v[0] - u[0] * v[2];
-    n[2] = u[0] * v[1] - u[1] * v[0];
-}
-
 }  // namespace
 
 struct seam_renderer {
@@ -174,6 +152,10 @@ struct seam_renderer {
     float ambient;
     int has_keys;  // stagger keys were uploaded
     int textured;
+    // SEAM_RENDER_CROSSFADE (textured only): the image quad, its program and the fade's span in progress.
+    GLuint quad_program, quad_vbo, quad_vao;
+    GLint q_view_projection, q_image, q_fade;
+    float crossfade_span;
 };
 
 namespace {
@@ -200,15 +182,17 @@ void unbind_attributes() {
 }
 
 void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
-    const float stagger = frame->stagger > 0.0f ? (frame->stagger > 0.95f ? 0.95f : frame->stagger) : 0.0f;
+    // Only clamped values reach the shader (frame_rules.h), so NaN or infinite inputs give the promised frames.
+    const float progress = seam_runtime::clamp_unit(frame->progress);
+    const float stagger = seam_runtime::clamp_stagger(frame->stagger);
     if (stagger == 0.0f || !r->has_keys) {
         // Every vertex has the same t: ease once here (the very function the CPU path uses) and let the
         // shader only mix, so that no per-vertex easing runs at all.
-        glUniform2f(r->u_frame, seam_ease(&frame->easing, frame->progress), 0.0f);
+        glUniform2f(r->u_frame, seam_ease(&frame->easing, progress), 0.0f);
         glUniform1i(r->u_kind, -1);
         return;
     }
-    glUniform2f(r->u_frame, frame->progress, stagger);
+    glUniform2f(r->u_frame, progress, stagger);
     glUniform1i(r->u_kind, frame->easing.kind);
     float ease[4];
     memcpy(ease, frame->easing.params, sizeof ease);
@@ -217,6 +201,246 @@ void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
         ease[3] = 0.0f;
     }
     glUniform4fv(r->u_ease, 1, ease);
+}
+
+// ---- creation steps (each returns SEAM_OK or fails with a message; the caller restores GL state) ----
+
+// Compiles and links vs + fs with the attribute locations bound; 0 and a message on failure.
+GLuint link_program(const char* vs_body, const char* fs_body, int gles, bool capture, seam_diagnostic* d) {
+    char log[200] = "";
+    const char* vs_prefix = gles >= 3 ? "#version 300 es\n#define attribute in\n#define varying out\n" : "#version 100\n";
+    const char* fs_prefix = gles >= 3 ? "#version 300 es\n#define varying in\n#define texture2D texture\n"
+                                        "out highp vec4 seam_frag_colour;\n#define gl_FragColor seam_frag_colour\n"
+                                      : "#version 100\n";
+    const GLuint vs = compile(GL_VERTEX_SHADER, vs_prefix, vs_body, log, sizeof log);
+    const GLuint fs = vs ? compile(GL_FRAGMENT_SHADER, fs_prefix, fs_body, log, sizeof log) : 0;
+    if (!vs || !fs) {
+        if (vs) glDeleteShader(vs);
+        fail(d, SEAM_ERROR_GL, "renderer: %s shader does not compile: %s", vs ? "fragment" : "vertex", log);
+        return 0;
+    }
+    const GLuint program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glBindAttribLocation(program, seam_runtime::kAttribFlat, "a_flat");
+    glBindAttribLocation(program, seam_runtime::kAttribTarget, "a_target");
+    glBindAttribLocation(program, seam_runtime::kAttribNormal, "a_normal");
+    glBindAttribLocation(program, seam_runtime::kAttribUv, "a_uv");
+    glBindAttribLocation(program, seam_runtime::kAttribKey, "a_key");
+    if (capture) {
+        const char* varyings[1] = {"v_position"};
+        glTransformFeedbackVaryings(program, 1, varyings, GL_INTERLEAVED_ATTRIBS);
+    }
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        glDeleteProgram(program);
+        fail(d, SEAM_ERROR_GL, "renderer: program does not link: %s", log);
+        return 0;
+    }
+    return program;
+}
+
+seam_result build_program(seam_renderer* r, seam_diagnostic* d) {
+    r->program = link_program(seam_runtime::kVertexShaderBody, seam_runtime::kFragmentShaderBody, r->gles, r->gles >= 3, d);
+    if (!r->program) return SEAM_ERROR_GL;
+    r->u_view_projection = glGetUniformLocation(r->program, "u_view_projection");
+    r->u_frame = glGetUniformLocation(r->program, "u_frame");
+    r->u_kind = glGetUniformLocation(r->program, "u_kind");
+    r->u_ease = glGetUniformLocation(r->program, "u_ease");
+    r->u_image = glGetUniformLocation(r->program, "u_image");
+    r->u_light = glGetUniformLocation(r->program, "u_light");
+    r->u_color = glGetUniformLocation(r->program, "u_color");
+    r->u_shade = glGetUniformLocation(r->program, "u_shade");
+    return SEAM_OK;
+}
+
+// Builds the vertices (and indices) on the CPU into temporary memory and uploads them.
+seam_result upload_geometry(seam_renderer* r, const seam_asset* asset, const float* keys, const RenderPlan& plan,
+                            seam_diagnostic* d) {
+    const Allocator& allocator = r->allocator;
+    RenderVertex* vertices = static_cast<RenderVertex*>(allocator.allocate(static_cast<size_t>(plan.vertex_bytes)));
+    float* normals = plan.smooth ? static_cast<float*>(allocator.allocate(sizeof(float) * 3 * static_cast<size_t>(r->vertex_count)))
+                                 : nullptr;
+    void* indices = plan.smooth ? allocator.allocate(static_cast<size_t>(plan.index_bytes)) : nullptr;
+    if (!plan.smooth)
+        r->source_vertex = static_cast<uint32_t*>(allocator.allocate(sizeof(uint32_t) * static_cast<size_t>(plan.render_vertices)));
+    seam_result result = SEAM_OK;
+    if (!vertices || (plan.smooth && (!normals || !indices)) || (!plan.smooth && !r->source_vertex)) {
+        result = fail(d, SEAM_ERROR_OUT_OF_MEMORY, "renderer: cannot allocate %llu bytes of vertices",
+                      static_cast<unsigned long long>(plan.vertex_bytes));
+    } else {
+        seam_runtime::build_render_vertices(asset, keys, plan, vertices, r->source_vertex, normals);
+        if (plan.smooth) {
+            seam_runtime::build_render_indices(asset, plan, indices);
+            glGenBuffers(1, &r->ibo);
+            glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->ibo);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(plan.index_bytes), indices, GL_STATIC_DRAW);
+        }
+        if (r->gles >= 3) {
+            glGenVertexArrays(1, &r->vao);
+            glBindVertexArray(r->vao);
+        }
+        glGenBuffers(1, &r->vbo);
+        glBindBuffer(GL_ARRAY_BUFFER, r->vbo);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(plan.vertex_bytes), vertices, GL_STATIC_DRAW);
+        if (r->gles >= 3) {
+            bind_attributes(r);  // recorded in the VAO once
+            glBindVertexArray(0);
+        }
+    }
+    allocator.release(vertices);
+    allocator.release(normals);
+    allocator.release(indices);
+    return result;
+}
+
+// The IMAG image as the texture: its size checked from the header against META and the texture limit
+// before anything is decoded, then decoded (through the renderer's allocator) and uploaded.
+seam_result upload_image(seam_renderer* r, const seam_asset* asset, const seam_renderer_options& o, const seam_info& info,
+                         seam_diagnostic* d) {
+    size_t image_size = 0;
+    const void* image = seam_asset_image(asset, &image_size);
+    if (!image || (o.flags & SEAM_RENDER_NO_TEXTURE)) return SEAM_OK;
+    int w = 0, h = 0;
+    if (!seam_image_dimensions(image, image_size, o.allocator, &w, &h))
+        return fail(d, SEAM_ERROR_IMAGE, "IMAG section: not a PNG or JPEG header (or above 16384 px a side)");
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    seam_result result = seam_runtime::check_image_size(info, w, h, max_size, d);
+    if (result != SEAM_OK) return result;
+    int decoded_w = 0, decoded_h = 0;
+    unsigned char* pixels = seam_decode_image_rgba(image, image_size, o.allocator, &decoded_w, &decoded_h);
+    if (!pixels)
+        return fail(d, SEAM_ERROR_IMAGE, "IMAG section: the embedded image does not decode (PNG/JPEG, <= 16384 px a side)");
+    if (decoded_w != w || decoded_h != h) {
+        seam_free_image(pixels, o.allocator);
+        return fail(d, SEAM_ERROR_IMAGE, "IMAG section: the header says %dx%d but the image decodes to %dx%d", w, h,
+                    decoded_w, decoded_h);
+    }
+    if (o.flags & SEAM_RENDER_TINT_FROM_IMAGE) seam_runtime::mean_image_colour(asset, pixels, w, h, r->color);
+    glGenTextures(1, &r->texture);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r->texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    seam_free_image(pixels, o.allocator);
+    r->textured = 1;
+    return SEAM_OK;
+}
+
+// Quad vertex: position, uv.
+struct QuadVertex {
+    float position[3], uv[2];
+};
+
+void bind_quad_attributes(const seam_renderer* r) {
+    glBindBuffer(GL_ARRAY_BUFFER, r->quad_vbo);
+    glVertexAttribPointer(seam_runtime::kAttribFlat, 3, GL_FLOAT, GL_FALSE, sizeof(QuadVertex),
+                          reinterpret_cast<const void*>(offsetof(QuadVertex, position)));
+    glVertexAttribPointer(seam_runtime::kAttribUv, 2, GL_FLOAT, GL_FALSE, sizeof(QuadVertex),
+                          reinterpret_cast<const void*>(offsetof(QuadVertex, uv)));
+    glEnableVertexAttribArray(seam_runtime::kAttribFlat);
+    glEnableVertexAttribArray(seam_runtime::kAttribUv);
+}
+
+// SEAM_RENDER_CROSSFADE: the image's rectangle in mesh space (from the image fit the camera uses) and the
+// program that draws it.
+seam_result build_crossfade(seam_renderer* r, const seam_asset* asset, float span, seam_diagnostic* d) {
+    r->quad_program = link_program(seam_runtime::kQuadVertexShaderBody, seam_runtime::kQuadFragmentShaderBody, r->gles,
+                                   false, d);
+    if (!r->quad_program) return SEAM_ERROR_GL;
+    r->q_view_projection = glGetUniformLocation(r->quad_program, "u_view_projection");
+    r->q_image = glGetUniformLocation(r->quad_program, "u_image");
+    r->q_fade = glGetUniformLocation(r->quad_program, "u_fade");
+    r->crossfade_span = span;
+    seam_image_fit fit;
+    seam_image_fit_compute(asset, &fit, nullptr);
+    float corners[4][3];
+    seam_runtime::image_quad_corners(fit, corners);
+    const float uvs[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    QuadVertex quad[4];
+    for (int k = 0; k < 4; ++k) {
+        memcpy(quad[k].position, corners[k], sizeof quad[k].position);
+        memcpy(quad[k].uv, uvs[k], sizeof quad[k].uv);
+    }
+    if (r->gles >= 3) {
+        glGenVertexArrays(1, &r->quad_vao);
+        glBindVertexArray(r->quad_vao);
+    }
+    glGenBuffers(1, &r->quad_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, r->quad_vbo);
+    glBufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+    if (r->gles >= 3) {
+        bind_quad_attributes(r);
+        glBindVertexArray(0);
+    }
+    return SEAM_OK;
+}
+
+void draw_mesh(const seam_renderer* r, const seam_frame* frame, const seam_camera* camera) {
+    glUseProgram(r->program);
+    glUniformMatrix4fv(r->u_view_projection, 1, GL_FALSE, camera->view_projection);
+    set_uniforms(r, frame);
+    glUniform3fv(r->u_light, 1, camera->light_dir);
+    glUniform4fv(r->u_color, 1, r->color);
+    glUniform2f(r->u_shade, r->ambient, r->textured ? 1.0f : 0.0f);
+    glUniform1i(r->u_image, 0);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    if (r->flags & SEAM_RENDER_ALPHA_BLEND) {
+        glEnable(GL_BLEND);
+        glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
+    if (r->gles >= 3) glBindVertexArray(r->vao);
+    else {
+        if (r->context_gles >= 3) glBindVertexArray(0);
+        bind_attributes(r);
+    }
+    if (r->index_count) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r->index_count), r->index_type, nullptr);
+    else glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r->render_vertex_count));
+    if (r->gles < 3) unbind_attributes();
+}
+
+// The image quad over everything drawn so far, at `opacity` (1: the image alone, as it is).
+void draw_image_quad(const seam_renderer* r, const seam_camera* camera, float opacity) {
+    const bool alpha = (r->flags & SEAM_RENDER_ALPHA_BLEND) != 0;
+    glUseProgram(r->quad_program);
+    glUniformMatrix4fv(r->q_view_projection, 1, GL_FALSE, camera->view_projection);
+    glUniform1i(r->q_image, 0);
+    glUniform2f(r->q_fade, opacity, alpha ? 1.0f : 0.0f);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    if (opacity < 1.0f || alpha) {
+        glEnable(GL_BLEND);
+        glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
+    if (r->gles >= 3) glBindVertexArray(r->quad_vao);
+    else {
+        if (r->context_gles >= 3) glBindVertexArray(0);
+        bind_quad_attributes(r);
+    }
+    glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+    if (r->gles < 3) {
+        glDisableVertexAttribArray(seam_runtime::kAttribFlat);
+        glDisableVertexAttribArray(seam_runtime::kAttribUv);
+    }
 }
 
 }  // namespace
@@ -238,24 +462,11 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
 
     seam_info info;
     seam_asset_get_info(asset, &info);
-    const uint32_t m = info.vertex_count, T = info.triangle_count;
+    RenderPlan plan;
     const bool smooth = (o.flags & SEAM_RENDER_SMOOTH_NORMALS) != 0;
-    if (T == 0) return fail(diagnostic, SEAM_ERROR_INVALID_ARGUMENT, "renderer: the asset has no triangles (TRIS is empty)");
-    // Sizes in 64 bits: 3 * T <= 3 * 2^25 render vertices of 48 bytes stays far below 2^63, and is checked
-    // against what GLsizeiptr and a GLsizei count hold.
-    const uint64_t render_vertices = smooth ? m : 3ull * T;
-    const uint64_t vbo_bytes = render_vertices * sizeof(RenderVertex);
-    if (render_vertices > 0x7fffffffull || vbo_bytes > static_cast<uint64_t>(PTRDIFF_MAX) || vbo_bytes > SIZE_MAX)
-        return fail(diagnostic, SEAM_ERROR_LIMIT, "renderer: %llu render vertices exceed what GL can take",
-                    static_cast<unsigned long long>(render_vertices));
-
-    GLenum index_type = GL_UNSIGNED_SHORT;
-    if (smooth && m > 65536) {
-        if (context_gles < 3 && !has_extension("GL_OES_element_index_uint"))
-            return fail(diagnostic, SEAM_ERROR_LIMIT,
-                        "renderer: %u vertices need 32-bit indices (GLES 3 or GL_OES_element_index_uint)", m);
-        index_type = GL_UNSIGNED_INT;
-    }
+    const bool wide_ok = context_gles >= 3 || has_extension("GL_OES_element_index_uint");
+    seam_result result = seam_runtime::plan_render_geometry(info, smooth, wide_ok, &plan, diagnostic);
+    if (result != SEAM_OK) return result;
 
     seam_renderer* r = static_cast<seam_renderer*>(allocator.allocate(sizeof(seam_renderer)));
     if (!r) return fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "renderer: cannot allocate the renderer");
@@ -264,9 +475,10 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     r->gles = gles;
     r->context_gles = context_gles;
     r->flags = o.flags;
-    r->vertex_count = m;
-    r->render_vertex_count = static_cast<uint32_t>(render_vertices);
-    r->index_type = index_type;
+    r->vertex_count = info.vertex_count;
+    r->render_vertex_count = plan.render_vertices;
+    r->index_count = plan.index_count;
+    r->index_type = plan.wide_indices ? GL_UNSIGNED_INT : GL_UNSIGNED_SHORT;
     r->has_keys = o.stagger_keys != nullptr;
     const bool default_color = o.base_color[0] == 0 && o.base_color[1] == 0 && o.base_color[2] == 0 && o.base_color[3] == 0;
     const float fallback[4] = {0.8f, 0.8f, 0.82f, 1.0f};
@@ -276,198 +488,13 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     SavedState saved;
     saved.save(context_gles);
     if (context_gles >= 3) glBindVertexArray(0);  // never record into the host's vertex array object
-    seam_result result = SEAM_OK;
-    const float* flat = seam_asset_flat_positions(asset);
-    const float* target = seam_asset_target_positions(asset);
-    const float* uvs = seam_asset_uvs(asset);
-    const uint32_t* indices = seam_asset_indices(asset);
-    const float* keys = o.stagger_keys;
-    const int up_axis = info.up_y ? 1 : 2;
-    RenderVertex* vertices = nullptr;
-    float* normals = nullptr;
-    void* index_data = nullptr;
-
-    // --- program ---
-    char log[200] = "";
-    const char* vs_prefix = gles >= 3 ? "#version 300 es\n#define attribute in\n#define varying out\n" : "#version 100\n";
-    const char* fs_prefix = gles >= 3 ? "#version 300 es\n#define varying in\n#define texture2D texture\n"
-                                        "out highp vec4 seam_frag_colour;\n#define gl_FragColor seam_frag_colour\n"
-                                      : "#version 100\n";
-    const GLuint vs = compile(GL_VERTEX_SHADER, vs_prefix, seam_runtime::kVertexShaderBody, log, sizeof log);
-    const GLuint fs = vs ? compile(GL_FRAGMENT_SHADER, fs_prefix, seam_runtime::kFragmentShaderBody, log, sizeof log) : 0;
-    if (!vs || !fs) {
-        if (vs) glDeleteShader(vs);
-        result = fail(diagnostic, SEAM_ERROR_GL, "renderer: %s shader does not compile: %s", vs ? "fragment" : "vertex", log);
-        goto done;
-    }
-    r->program = glCreateProgram();
-    glAttachShader(r->program, vs);
-    glAttachShader(r->program, fs);
-    glBindAttribLocation(r->program, seam_runtime::kAttribFlat, "a_flat");
-    glBindAttribLocation(r->program, seam_runtime::kAttribTarget, "a_target");
-    glBindAttribLocation(r->program, seam_runtime::kAttribNormal, "a_normal");
-    glBindAttribLocation(r->program, seam_runtime::kAttribUv, "a_uv");
-    glBindAttribLocation(r->program, seam_runtime::kAttribKey, "a_key");
-    if (gles >= 3) {
-        const char* varyings[1] = {"v_position"};
-        glTransformFeedbackVaryings(r->program, 1, varyings, GL_INTERLEAVED_ATTRIBS);
-    }
-    glLinkProgram(r->program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    {
-        GLint ok = 0;
-        glGetProgramiv(r->program, GL_LINK_STATUS, &ok);
-        if (!ok) {
-            glGetProgramInfoLog(r->program, sizeof log, nullptr, log);
-            result = fail(diagnostic, SEAM_ERROR_GL, "renderer: program does not link: %s", log);
-            goto done;
-        }
-    }
-    r->u_view_projection = glGetUniformLocation(r->program, "u_view_projection");
-    r->u_frame = glGetUniformLocation(r->program, "u_frame");
-    r->u_kind = glGetUniformLocation(r->program, "u_kind");
-    r->u_ease = glGetUniformLocation(r->program, "u_ease");
-    r->u_image = glGetUniformLocation(r->program, "u_image");
-    r->u_light = glGetUniformLocation(r->program, "u_light");
-    r->u_color = glGetUniformLocation(r->program, "u_color");
-    r->u_shade = glGetUniformLocation(r->program, "u_shade");
-
-    // --- vertices: normals of the target, flat (per triangle) or smooth (area-weighted) ---
-    vertices = static_cast<RenderVertex*>(allocator.allocate(static_cast<size_t>(vbo_bytes)));
-    if (!vertices) {
-        result = fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "renderer: cannot allocate %llu bytes of vertices",
-                      static_cast<unsigned long long>(vbo_bytes));
-        goto done;
-    }
-    if (smooth) {
-        normals = static_cast<float*>(allocator.allocate(sizeof(float) * 3 * static_cast<size_t>(m)));
-        if (!normals) {
-            result = fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "renderer: cannot allocate normals");
-            goto done;
-        }
-        memset(normals, 0, sizeof(float) * 3 * static_cast<size_t>(m));
-        for (uint32_t t = 0; t < T; ++t) {
-            float n[3];
-            face_normal(target, indices[t * 3], indices[t * 3 + 1], indices[t * 3 + 2], n);
-            for (int k = 0; k < 3; ++k)
-                for (int a = 0; a < 3; ++a) normals[indices[t * 3 + k] * 3 + a] += n[a];
-        }
-        for (uint32_t i = 0; i < m; ++i) {
-            RenderVertex& v = vertices[i];
-            memcpy(v.flat, flat + i * 3, sizeof v.flat);
-            memcpy(v.target, target + i * 3, sizeof v.target);
-            memcpy(v.normal, normals + i * 3, sizeof v.normal);
-            normalize3(v.normal, up_axis);
-            memcpy(v.uv, uvs + i * 2, sizeof v.uv);
-            v.key = keys ? keys[i] : 0.0f;
-        }
-        const size_t index_bytes = static_cast<size_t>(T) * 3 * (index_type == GL_UNSIGNED_INT ? 4 : 2);
-        index_data = allocator.allocate(index_bytes > 0 ? index_bytes : 4);
-        if (!index_data) {
-            result = fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "renderer: cannot allocate indices");
-            goto done;
-        }
-        if (index_type == GL_UNSIGNED_INT) memcpy(index_data, indices, index_bytes);
-        else
-            for (size_t i = 0; i < static_cast<size_t>(T) * 3; ++i)
-                static_cast<uint16_t*>(index_data)[i] = static_cast<uint16_t>(indices[i]);
-        r->index_count = T * 3;
-        glGenBuffers(1, &r->ibo);
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, r->ibo);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index_bytes), index_data, GL_STATIC_DRAW);
-    } else {
-        r->source_vertex = static_cast<uint32_t*>(allocator.allocate(sizeof(uint32_t) * static_cast<size_t>(render_vertices)));
-        if (!r->source_vertex) {
-            result = fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "renderer: cannot allocate the vertex map");
-            goto done;
-        }
-        for (uint32_t t = 0; t < T; ++t) {
-            float n[3];
-            face_normal(target, indices[t * 3], indices[t * 3 + 1], indices[t * 3 + 2], n);
-            normalize3(n, up_axis);
-            for (int k = 0; k < 3; ++k) {
-                const uint32_t i = indices[t * 3 + k];
-                RenderVertex& v = vertices[t * 3 + k];
-                memcpy(v.flat, flat + i * 3, sizeof v.flat);
-                memcpy(v.target, target + i * 3, sizeof v.target);
-                memcpy(v.normal, n, sizeof v.normal);
-                memcpy(v.uv, uvs + i * 2, sizeof v.uv);
-                v.key = keys ? keys[i] : 0.0f;
-                r->source_vertex[t * 3 + k] = i;
-            }
-        }
-    }
-    if (gles >= 3) {
-        glGenVertexArrays(1, &r->vao);
-        glBindVertexArray(r->vao);
-    }
-    glGenBuffers(1, &r->vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, r->vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vbo_bytes), vertices, GL_STATIC_DRAW);
-    if (gles >= 3) {
-        bind_attributes(r);  // recorded in the VAO once
-        glBindVertexArray(0);
-    }
-
-    // --- the image ---
-    {
-        size_t image_size = 0;
-        const void* image = seam_asset_image(asset, &image_size);
-        if (image && !(o.flags & SEAM_RENDER_NO_TEXTURE)) {
-            int w = 0, h = 0;
-            unsigned char* pixels = seam_decode_image_rgba(image, image_size, o.allocator, &w, &h);
-            if (!pixels) {
-                result = fail(diagnostic, SEAM_ERROR_IMAGE, "IMAG section: the embedded image does not decode (PNG/JPEG, <= 16384 px a side)");
-                goto done;
-            }
-            GLint max_size = 0;
-            glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-            if (w > max_size || h > max_size) {
-                seam_free_image(pixels, o.allocator);
-                result = fail(diagnostic, SEAM_ERROR_IMAGE, "IMAG section: %dx%d exceeds GL_MAX_TEXTURE_SIZE %d", w, h, max_size);
-                goto done;
-            }
-            if (o.flags & SEAM_RENDER_TINT_FROM_IMAGE) {
-                // The area-weighted mean colour at the triangles' UV centroids (inside the shape, away from the
-                // anti-aliased outline; triangles that are degenerate in the image weigh nothing).
-                double sum[3] = {0, 0, 0}, weight = 0;
-                for (uint32_t t = 0; t < T; ++t) {
-                    const float* a = uvs + indices[t * 3] * 2;
-                    const float* b = uvs + indices[t * 3 + 1] * 2;
-                    const float* c = uvs + indices[t * 3 + 2] * 2;
-                    const double area = std::fabs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) * 0.5;
-                    if (!(area > 0)) continue;
-                    int x = static_cast<int>((a[0] + b[0] + c[0]) / 3.0f * static_cast<float>(w));
-                    int y = static_cast<int>((a[1] + b[1] + c[1]) / 3.0f * static_cast<float>(h));
-                    x = x < 0 ? 0 : (x >= w ? w - 1 : x);
-                    y = y < 0 ? 0 : (y >= h ? h - 1 : y);
-                    const unsigned char* texel = pixels + (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) * 4;
-                    for (int k = 0; k < 3; ++k) sum[k] += area * texel[k];
-                    weight += area;
-                }
-                if (weight > 0)
-                    for (int k = 0; k < 3; ++k) r->color[k] = static_cast<float>(sum[k] / (255.0 * weight));
-            }
-            glGenTextures(1, &r->texture);
-            glActiveTexture(GL_TEXTURE0);
-            glBindTexture(GL_TEXTURE_2D, r->texture);
-            glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-            seam_free_image(pixels, o.allocator);
-            r->textured = 1;
-        }
-    }
-    if (glGetError() != GL_NO_ERROR) result = fail(diagnostic, SEAM_ERROR_GL, "renderer: a GL call failed while uploading");
-
-done:
-    allocator.release(vertices);
-    allocator.release(normals);
-    allocator.release(index_data);
+    result = build_program(r, diagnostic);
+    if (result == SEAM_OK) result = upload_geometry(r, asset, o.stagger_keys, plan, diagnostic);
+    if (result == SEAM_OK) result = upload_image(r, asset, o, info, diagnostic);
+    if (result == SEAM_OK && (o.flags & SEAM_RENDER_CROSSFADE) && r->textured)
+        result = build_crossfade(r, asset, o.crossfade_span, diagnostic);
+    if (result == SEAM_OK && glGetError() != GL_NO_ERROR)
+        result = fail(diagnostic, SEAM_ERROR_GL, "renderer: a GL call failed while uploading");
     saved.restore(context_gles);
     if (result != SEAM_OK) {
         seam_renderer_destroy(r);
@@ -484,6 +511,9 @@ void seam_renderer_destroy(seam_renderer* r) {
     if (r->ibo) glDeleteBuffers(1, &r->ibo);
     if (r->vao) glDeleteVertexArrays(1, &r->vao);
     if (r->texture) glDeleteTextures(1, &r->texture);
+    if (r->quad_program) glDeleteProgram(r->quad_program);
+    if (r->quad_vbo) glDeleteBuffers(1, &r->quad_vbo);
+    if (r->quad_vao) glDeleteVertexArrays(1, &r->quad_vao);
     const Allocator allocator = r->allocator;
     allocator.release(r->source_vertex);
     allocator.release(r);
@@ -499,34 +529,12 @@ seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const 
     const bool restore = !(r->flags & SEAM_RENDER_NO_STATE_RESTORE);
     SavedState saved;
     if (restore) saved.save(r->context_gles);
-    glUseProgram(r->program);
-    glUniformMatrix4fv(r->u_view_projection, 1, GL_FALSE, camera->view_projection);
-    set_uniforms(r, frame);
-    glUniform3fv(r->u_light, 1, camera->light_dir);
-    glUniform4fv(r->u_color, 1, r->color);
-    glUniform2f(r->u_shade, r->ambient, r->textured ? 1.0f : 0.0f);
-    glUniform1i(r->u_image, 0);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, r->texture);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_CULL_FACE);
-    if (r->flags & SEAM_RENDER_ALPHA_BLEND) {
-        glEnable(GL_BLEND);
-        glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    } else {
-        glDisable(GL_BLEND);
-    }
-    if (r->gles >= 3) glBindVertexArray(r->vao);
-    else {
-        if (r->context_gles >= 3) glBindVertexArray(0);
-        bind_attributes(r);
-    }
-    if (r->index_count) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(r->index_count), r->index_type, nullptr);
-    else glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(r->render_vertex_count));
-    if (r->gles < 3) unbind_attributes();
+    // With the cross-fade, progress 0 is the image alone and the mesh fades in under it until the span.
+    const float opacity = r->quad_program ? seam_runtime::crossfade_opacity(frame->progress, r->crossfade_span) : 0.0f;
+    if (opacity < 1.0f) draw_mesh(r, frame, camera);
+    if (opacity > 0.0f) draw_image_quad(r, camera, opacity);
     if (restore) saved.restore(r->context_gles);
     else if (r->context_gles >= 3) glBindVertexArray(0);
     return SEAM_OK;

@@ -111,6 +111,35 @@ void main() {
 }
 )GLSL";
 
+// SEAM_RENDER_CROSSFADE: the embedded image as a quad over the image's rectangle (attributes at kAttribFlat
+// and kAttribUv), at opacity u_opacity; u_alpha_blend 1 takes the texel's alpha into account.
+constexpr const char* kQuadVertexShaderBody = R"GLSL(
+attribute vec3 a_flat;
+attribute vec2 a_uv;
+uniform mat4 u_view_projection;
+varying vec2 v_uv;
+void main() {
+    v_uv = a_uv;
+    gl_Position = u_view_projection * vec4(a_flat, 1.0);
+}
+)GLSL";
+
+constexpr const char* kQuadFragmentShaderBody = R"GLSL(
+#ifdef GL_FRAGMENT_PRECISION_HIGH
+precision highp float;
+#else
+precision mediump float;
+#endif
+uniform sampler2D u_image;
+uniform vec2 u_fade;    // opacity, 1 when the texel's alpha counts (SEAM_RENDER_ALPHA_BLEND)
+varying vec2 v_uv;
+
+void main() {
+    vec4 texel = texture2D(u_image, v_uv);
+    gl_FragColor = vec4(texel.rgb, (u_fade.y > 0.5 ? texel.a : 1.0) * u_fade.x);
+}
+)GLSL";
+
 }  // namespace seam_runtime
 
 #endif

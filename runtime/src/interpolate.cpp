@@ -1,6 +1,7 @@
 // interpolate.cpp: the CPU path (seamless.h, seam_interpolate). Plain loops over contiguous float arrays
 // with restrict pointers so that the compiler vectorises them; no allocation.
 #include "seamless/seamless.h"
+#include "frame_rules.h"
 
 #include <cassert>
 
@@ -20,14 +21,13 @@ void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const fl
     const float* __restrict flat = seam_asset_flat_positions(asset);
     const float* __restrict target = seam_asset_target_positions(asset);
     const size_t m = info.vertex_count;
-    if (!keys || !(frame->stagger > 0.0f)) {
+    const float p = seam_runtime::clamp_unit(frame->progress), stagger = seam_runtime::clamp_stagger(frame->stagger);
+    if (!keys || stagger == 0.0f) {
         seam_mix_positions(flat, target, m * 3, seam_frame_vertex_t(frame, 0.0f), out_xyz);
         return;
     }
     // Staggered: per block of vertices, the per-vertex t into a stack scratch (the easing), spread to one t
     // per coordinate, then the same contiguous mix loop as above. No allocation; 4 KiB of stack.
-    const float stagger = frame->stagger > 0.95f ? 0.95f : frame->stagger;
-    const float p = frame->progress, span = 1.0f - stagger;
     const int kind = frame->easing.kind;
     const size_t kBlock = 256;
     float t_vertex[256], t_coord[256 * 3];
@@ -35,12 +35,8 @@ void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const fl
         const size_t n = m - first < kBlock ? m - first : kBlock;
         const float* __restrict k = keys + first;
         if (kind == SEAM_EASING_LINEAR || kind == SEAM_EASING_SMOOTHSTEP) {
-            // Branch-free, vectorised; the same values as seam_frame_vertex_t.
-            for (size_t i = 0; i < n; ++i) {
-                float x = (p - stagger * k[i]) / span;
-                x = x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
-                t_vertex[i] = x;
-            }
+            // Vectorised; the same values as seam_frame_vertex_t (frame_rules.h).
+            for (size_t i = 0; i < n; ++i) t_vertex[i] = seam_runtime::local_progress(p, stagger, k[i]);
             if (kind == SEAM_EASING_SMOOTHSTEP)
                 for (size_t i = 0; i < n; ++i) t_vertex[i] = t_vertex[i] * t_vertex[i] * (3.0f - 2.0f * t_vertex[i]);
         } else {

@@ -1,12 +1,11 @@
 // player.cpp: the per-widget player of seamless.h. O(1) per call, no allocation, no global state.
 #include "seamless/seamless.h"
+#include "frame_rules.h"
 
 #include <cassert>
 
-namespace {
-// NaN maps to 0, so that a bad progress can never reach the positions.
-float clamp01(float x) { return !(x > 0.0f) ? 0.0f : (x > 1.0f ? 1.0f : x); }
-}  // namespace
+using seam_runtime::clamp_stagger;
+using seam_runtime::clamp_unit;
 
 extern "C" {
 
@@ -21,7 +20,7 @@ void seam_player_init(seam_player* player, float duration_seconds, const seam_ea
 
 void seam_player_set_stagger(seam_player* player, float stagger) {
     assert(player);
-    player->stagger = !(stagger > 0.0f) ? 0.0f : (stagger > 0.95f ? 0.95f : stagger);
+    player->stagger = clamp_stagger(stagger);
 }
 
 void seam_player_play(seam_player* player, int32_t direction) {
@@ -32,7 +31,7 @@ void seam_player_play(seam_player* player, int32_t direction) {
 
 void seam_player_seek(seam_player* player, float progress) {
     assert(player);
-    player->progress = clamp01(progress);
+    player->progress = clamp_unit(progress);
 }
 
 int seam_player_advance(seam_player* player, float dt) {

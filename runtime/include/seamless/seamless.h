@@ -158,7 +158,7 @@ SEAM_API seam_easing seam_easing_from_preset(seam_easing_preset preset);
 /* damping_ratio is clamped to [0.05, 1], angular_frequency to >= 1. */
 SEAM_API seam_easing seam_easing_spring(float damping_ratio, float angular_frequency);
 
-/* The eased value of progress x (clamped to [0, 1]). ease(0) = 0 and ease(1) = 1 exactly for every kind.
+/* The eased value of progress x (clamped to [0, 1]; NaN counts as 0, +inf as 1). ease(0) = 0 and ease(1) = 1 exactly for every kind.
  * Cubic-bezier solves x(s) = x by Newton's method (8 steps) falling back to bisection (24 steps), the same
  * fixed-iteration algorithm the GLES vertex shader runs, so the CPU and GPU paths agree. */
 SEAM_API float seam_ease(const seam_easing* easing, float x);
@@ -168,8 +168,9 @@ SEAM_API float seam_ease(const seam_easing* easing, float x);
  *   local_i = clamp((progress - stagger * k_i) / (1 - stagger), 0, 1),   t_i = ease(local_i)
  * and sits at flat_i * (1 - t_i) + target_i * t_i. stagger = 0 (or no keys) moves every vertex together. */
 typedef struct seam_frame {
-    float progress; /* [0, 1] */
-    float stagger;  /* [0, 0.95] (larger is clamped): the fraction of the duration over which vertex starts are spread */
+    float progress; /* [0, 1]; clamped, NaN and -inf count as 0, +inf as 1 */
+    float stagger;  /* [0, 0.95]: the fraction of the duration over which vertex starts are spread; clamped, NaN
+                       and -inf count as 0 (no stagger), +inf as 0.95 */
     seam_easing easing;
 } seam_frame;
 
@@ -190,12 +191,12 @@ typedef struct seam_player {
 
 /* duration must be > 0 (assert). easing NULL means linear. Starts paused at progress 0. */
 SEAM_API void seam_player_init(seam_player* player, float duration_seconds, const seam_easing* easing);
-/* Sets the stagger amount, clamped to [0, 0.95]. */
+/* Sets the stagger amount, clamped to [0, 0.95] (NaN gives 0). */
 SEAM_API void seam_player_set_stagger(seam_player* player, float stagger);
 /* Starts moving towards 1 (SEAM_FORWARD) or 0 (SEAM_REVERSE), from wherever the player is: reversing
  * mid-way continues from the current point, so the drawn shape does not jump. SEAM_PAUSED stops. */
 SEAM_API void seam_player_play(seam_player* player, int32_t direction);
-/* Jumps to `progress` (clamped to [0, 1]); the direction is kept. */
+/* Jumps to `progress` (clamped to [0, 1]; NaN gives 0); the direction is kept. */
 SEAM_API void seam_player_seek(seam_player* player, float progress);
 /* Moves by dt seconds (dt < 0 is treated as 0) in the current direction, stopping at the end. Returns 1
  * while the player is still moving after this step, 0 once it has reached the end of its direction (it
@@ -290,8 +291,13 @@ enum {
     SEAM_RENDER_NO_STATE_RESTORE = 1u << 2, /* skip the glGet queries and the restore (the host resets state) */
     SEAM_RENDER_FORCE_GLES2 = 1u << 3,      /* use the GLES 2.0 path even in a GLES 3 context (tests, old devices) */
     SEAM_RENDER_TINT_FROM_IMAGE = 1u << 4,  /* base colour = mean image colour inside the shape (needs IMAG) */
-    SEAM_RENDER_ALPHA_BLEND = 1u << 5       /* blend by the image's alpha (straight alpha: SRC_ALPHA,
+    SEAM_RENDER_ALPHA_BLEND = 1u << 5,      /* blend by the image's alpha (straight alpha: SRC_ALPHA,
                                                ONE_MINUS_SRC_ALPHA) for images with transparent edges */
+    SEAM_RENDER_CROSSFADE = 1u << 6         /* an exact first frame: at progress 0 the embedded image is drawn as a
+                                               quad over its rectangle, alone, so t = 0 is the image pixel for pixel
+                                               whatever the matching; the quad fades out linearly over the first
+                                               crossfade_span of progress while the mesh shows under it. Needs
+                                               IMAG (without a texture the flag does nothing) */
 };
 
 typedef struct seam_renderer_options {
@@ -300,19 +306,25 @@ typedef struct seam_renderer_options {
     const float* stagger_keys;       /* NULL or vertex_count keys, uploaded at creation (copied) */
     float base_color[4];             /* lit mesh colour; all zero = (0.8, 0.8, 0.82, 1) */
     float ambient;                   /* [0, 1]; 0 = 0.25 */
+    float crossfade_span;            /* SEAM_RENDER_CROSSFADE: progress at which the image has faded out, (0, 1];
+                                        0 = 0.2 */
 } seam_renderer_options;
 
 typedef struct seam_renderer seam_renderer;
 
-/* Uploads the asset (positions, UVs, normals, keys, indices; the IMAG image decoded with stb_image as a
- * texture) and compiles the program. The asset may be freed afterwards. SEAM_ERROR_IMAGE if the image does
- * not decode or exceeds GL_MAX_TEXTURE_SIZE, SEAM_ERROR_GL with the info log if a shader fails. */
+/* Uploads the asset (positions, UVs, normals, keys clamped to [0, 1], indices; the IMAG image decoded with
+ * stb_image as a texture) and compiles the program. The asset may be freed afterwards. The image's size is
+ * read from its header before anything is decoded: SEAM_ERROR_IMAGE if it is not META's image_width x
+ * image_height, exceeds GL_MAX_TEXTURE_SIZE, or does not decode; SEAM_ERROR_INVALID_ARGUMENT for an asset
+ * without triangles; SEAM_ERROR_LIMIT for more vertices than GL can take; SEAM_ERROR_GL with the info log if a
+ * shader fails. */
 SEAM_API seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options,
                                           seam_renderer** out, seam_diagnostic* diagnostic);
 /* Deletes the GL objects and frees the renderer; NULL is allowed. */
 SEAM_API void seam_renderer_destroy(seam_renderer* renderer);
 /* Draws one frame into the bound framebuffer and viewport (depth test on; the caller clears). Per frame:
- * a few uniforms and one draw call, no per-vertex CPU work, no allocation. Returns SEAM_OK; it does not
+ * a few uniforms and one draw call (two during a SEAM_RENDER_CROSSFADE fade), no per-vertex CPU work, no
+ * allocation. A NaN or infinite progress or stagger gives the frame seam_frame promises for its clamp. Returns SEAM_OK; it does not
  * call glGetError (a synchronisation point on some drivers): check errors in the host's own debug path. */
 SEAM_API seam_result seam_renderer_draw(seam_renderer* renderer, const seam_frame* frame, const seam_camera* camera);
 /* GLES 3 only, with a complete framebuffer bound (SEAM_ERROR_GL otherwise): runs the vertex stage with transform feedback and writes the
