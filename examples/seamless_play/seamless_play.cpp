@@ -2,7 +2,7 @@
 //
 //   seamless-play FILE.seam [--t T]... [--frames N] [--size WxH] [-o OUTDIR] [--sheet SHEET.png]
 //                 [--ease NAME] [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS]
-//                 [--smooth] [--no-texture] [--perspective]
+//                 [--smooth] [--no-texture] [--perspective] [--crossfade] [--crossfade-span S]
 //
 // Exit codes: 0 success, 1 the file cannot be loaded, 2 bad usage, 3 rendering or writing failed.
 // Depends on the runtime and platform/ only. The argument parser is hand-written on purpose: CLI11 is an
@@ -25,6 +25,8 @@ const char* kUsage =
     "usage: seamless-play FILE.seam [--t T]... [--frames N] [--size WxH] [-o OUTDIR] [--sheet SHEET.png]\n"
     "                     [--ease linear|smoothstep|ease|ease-in|ease-out|ease-in-out|spring|bezier:x1,y1,x2,y2]\n"
     "                     [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS] [--smooth] [--no-texture] [--perspective]\n"
+    "                     [--crossfade] [--crossfade-span S]\n"
+    "  --crossfade: t = 0 is the embedded image itself, fading into the mesh until t = S (default 0.2)\n"
     "  writes OUTDIR/frame_NNN_tT.png for each --t (and N evenly spaced frames for --frames N),\n"
     "  and a contact sheet of those frames with --sheet. Default: --t 0 --t 0.5 --t 1, 256x256, OUTDIR '.'\n";
 
@@ -109,6 +111,13 @@ int main(int argc, char** argv) {
             preview.perspective = true;
         } else if (arg == "--smooth") {
             preview.render_flags |= SEAM_RENDER_SMOOTH_NORMALS;
+        } else if (arg == "--crossfade") {
+            preview.render_flags |= SEAM_RENDER_CROSSFADE;
+        } else if (arg == "--crossfade-span") {
+            if (!has_value || !parse_float(value(), &preview.crossfade_span) ||
+                !(preview.crossfade_span > 0 && preview.crossfade_span <= 1))
+                return usage("--crossfade-span needs a number in (0, 1]");
+            preview.render_flags |= SEAM_RENDER_CROSSFADE;
         } else if (arg == "--no-texture") {
             preview.render_flags |= SEAM_RENDER_NO_TEXTURE;
         } else if (!arg.empty() && arg[0] == '-') {

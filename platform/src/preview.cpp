@@ -36,6 +36,7 @@ bool PreviewRenderer::init(const seam_asset* asset, const PreviewOptions& option
     }
     seam_renderer_options ro{};
     ro.flags = options.render_flags;
+    ro.crossfade_span = options.crossfade_span;
     ro.stagger_keys = keys.empty() ? nullptr : keys.data();
     if (seam_renderer_create(asset, &ro, &renderer_, &d) != SEAM_OK) {
         if (error) *error = d.message;

@@ -3,9 +3,11 @@
 if(NOT TARGET seamless_rt_test_assets)
   return()
 endif()
-add_executable(render_tests render_test.cpp ../support/prism_case.cpp)
+add_executable(render_tests render_test.cpp exact_frames_test.cpp ../support/prism_case.cpp)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(render_tests PRIVATE seamless_rt_test_assets seamless::platform GTest::gtest_main)
+# The renderer's GL-free creation steps are tested on their own through its private header.
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(seamless_play_tests seamless_play_test.cpp ../support/prism_case.cpp)

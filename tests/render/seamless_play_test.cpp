@@ -100,6 +100,38 @@ double foreground_psnr(const std::vector<uint8_t>& frame, const std::vector<uint
     return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99.0;
 }
 
+// --crossfade: the first frame of an unseen star, baked by the pipeline (detected corners, a silhouette
+// IoU of about 0.95 at t = 0 without it), is the image itself.
+TEST_F(SeamlessPlay, CrossfadeMakesTheFirstFrameTheImage) {
+    const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(160, 7, 0.55, 0.2), 160, 0.3,
+                                                          dir_.string(), "star7");
+    const std::string seam = (dir_ / "star7.seam").string();
+    baked_seam(star.image_path, star.mesh_path, seam);
+    int w = 0, h = 0;
+    std::vector<uint8_t> image, plain, faded, later_plain, later_faded;
+    std::string error;
+    ASSERT_TRUE(seamless::platform::read_image_rgba(star.image_path, &w, &h, &image, &error)) << error;
+    for (const char* flag : {"", " --crossfade"}) {
+        const fs::path out = dir_ / (*flag ? "faded" : "plain");
+        const PlayResult r = run(seam + " --t 0 --t 0.5 --size 160x160 -o " + out.string() + flag);
+        ASSERT_EQ(r.code, 0) << r.output;
+        ASSERT_TRUE(seamless::platform::read_image_rgba((out / "frame_000_t0.000.png").string(), &w, &h,
+                                                        *flag ? &faded : &plain, &error));
+        ASSERT_TRUE(seamless::platform::read_image_rgba((out / "frame_001_t0.500.png").string(), &w, &h,
+                                                        *flag ? &later_faded : &later_plain, &error));
+    }
+    auto largest_difference = [&](const std::vector<uint8_t>& frame) {
+        int worst = 0;
+        for (size_t i = 0; i < frame.size(); i += 4)
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(frame[i + c] - image[i + c]));
+        return worst;
+    };
+    EXPECT_GT(largest_difference(plain), 40) << "without --crossfade the star's tips differ";
+    EXPECT_LE(largest_difference(faded), 1) << "with it, t = 0 is the image pixel for pixel";
+    EXPECT_EQ(later_faded, later_plain) << "past the fade (0.2) the frames are the mesh's";
+    EXPECT_EQ(run(seam + " --crossfade-span 0").code, 2);
+}
+
 TEST_F(SeamlessPlay, AnUnseenCaseBakedByThePipelineShowsImageMorphAndMesh) {
     // A 7-point star the project has never seen: image + prism made on the fly, baked by seamless::bake.
     const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(160, 7, 0.55, 0.2), 160, 0.3,

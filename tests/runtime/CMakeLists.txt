@@ -18,7 +18,7 @@ target_include_directories(seamless_rt_test_assets PUBLIC ${CMAKE_CURRENT_SOURCE
 target_link_libraries(seamless_rt_test_assets PUBLIC seamless_bake_core seamless::runtime)
 target_compile_definitions(seamless_rt_test_assets PUBLIC SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
-add_executable(runtime_tests easing_test.cpp player_test.cpp stagger_interpolate_test.cpp)
+add_executable(runtime_tests easing_test.cpp player_test.cpp stagger_interpolate_test.cpp nonfinite_frame_test.cpp)
 target_link_libraries(runtime_tests PRIVATE seamless_rt_test_assets GTest::gtest_main)
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
 

@@ -19,6 +19,7 @@ struct PreviewOptions {
     float stagger = 0.0f;           // [0, 0.95]; keys from stagger_source (needs the keys to exist)
     int stagger_source = 0;         // 0 = none, else seam_stagger_source (HEIGHT, DISTANCE from the centre, FILE)
     uint32_t render_flags = SEAM_RENDER_TINT_FROM_IMAGE | SEAM_RENDER_ALPHA_BLEND;  // SEAM_RENDER_*
+    float crossfade_span = 0.0f;    // with SEAM_RENDER_CROSSFADE in render_flags; 0: the renderer's default
     uint8_t background[4] = {255, 255, 255, 255};
 };
 
