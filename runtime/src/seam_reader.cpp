@@ -1,10 +1,12 @@
-// seam_reader.cpp: loads and validates .seam files (docs/format.md). Safe for untrusted input: every
-// length is compared by subtraction before it is used, every size is computed in 64 bits, every index is
-// checked, every float is checked finite. No exceptions, no RTTI, no STL containers.
+// seam_reader.cpp: loads and validates .seam files (docs/format.md), in the steps of seam_reader_steps.h.
+// Safe for untrusted input: every length is compared by subtraction before it is used, every size is
+// computed in 64 bits, every index is checked, every float is checked finite. No exceptions, no RTTI, no STL
+// containers.
 #include "seamless/seamless.h"
 #include "seamless/seam_format.h"
 #include "diagnostic.h"
 #include "runtime_alloc.h"
+#include "seam_reader_steps.h"
 
 #include <cassert>
 #include <cerrno>
@@ -66,13 +68,7 @@ void tag_name(uint32_t tag, char out[5]) {
     out[4] = '\0';
 }
 
-struct Section {
-    const uint8_t* data;
-    uint32_t size;
-    bool present;
-};
-
-enum SectionIndex { kFlat, kTarget, kQuantized, kUv, kTriangles, kAssignment, kCorners, kMeta, kImage, kStagger, kSectionKinds };
+using namespace seam_runtime::reader;
 
 const uint32_t kKnownTags[kSectionKinds] = {SEAM_TAG_FLAT, SEAM_TAG_TRGT, SEAM_TAG_QPOS, SEAM_TAG_UV00, SEAM_TAG_TRIS,
                                             SEAM_TAG_ASGN, SEAM_TAG_CORN, SEAM_TAG_META, SEAM_TAG_IMAG, SEAM_TAG_STAG};
@@ -104,54 +100,65 @@ void copy_name(char out[17], const uint8_t* field) {
         if (out[i] != '\0' && (out[i] < 32 || out[i] > 126)) out[i] = '?';
 }
 
-// Validates the bytes and fills everything in `asset` that points into them. `bytes` is where the asset
-// will read from (the caller's buffer or the asset's copy).
-seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_diagnostic* d) {
+bool quantized(const Header& h) { return (h.flags & SEAM_FLAG_QUANTIZED) != 0; }
+bool has_image(const Header& h) { return (h.flags & SEAM_FLAG_HAS_IMAGE) != 0; }
+
+}  // namespace
+
+namespace seam_runtime::reader {
+
+seam_result read_header(const uint8_t* bytes, size_t size, Header* header, seam_diagnostic* d) {
+    memset(header, 0, sizeof *header);
     if (size < SEAM_HEADER_SIZE)
         return fail(d, SEAM_ERROR_TRUNCATED, "header: %zu bytes, a .seam header needs %d", size, SEAM_HEADER_SIZE);
     if (memcmp(bytes, "SEAM", 4) != 0) return fail(d, SEAM_ERROR_BAD_MAGIC, "header: magic is not \"SEAM\"");
-    seam_info& info = asset->info;
-    info.version_major = read_u16(bytes + SEAM_OFFSET_VERSION_MAJOR);
-    info.version_minor = read_u16(bytes + SEAM_OFFSET_VERSION_MINOR);
-    if (info.version_major != SEAM_FORMAT_VERSION_MAJOR)
+    Header& h = *header;
+    h.version_major = read_u16(bytes + SEAM_OFFSET_VERSION_MAJOR);
+    h.version_minor = read_u16(bytes + SEAM_OFFSET_VERSION_MINOR);
+    if (h.version_major != SEAM_FORMAT_VERSION_MAJOR)
         return fail(d, SEAM_ERROR_UNSUPPORTED_VERSION, "header: format version %u.%u, this reader reads %d.x",
-                    info.version_major, info.version_minor, SEAM_FORMAT_VERSION_MAJOR);
-    const uint32_t header_size = read_u32(bytes + SEAM_OFFSET_HEADER_SIZE);
-    if (header_size < SEAM_HEADER_SIZE || header_size % 4 != 0 || header_size > size)
+                    h.version_major, h.version_minor, SEAM_FORMAT_VERSION_MAJOR);
+    h.header_size = read_u32(bytes + SEAM_OFFSET_HEADER_SIZE);
+    if (h.header_size < SEAM_HEADER_SIZE || h.header_size % 4 != 0 || h.header_size > size)
         return fail(d, SEAM_ERROR_MALFORMED, "header: header_size %u is not a multiple of 4 in [%d, %zu]",
-                    header_size, SEAM_HEADER_SIZE, size);
-    const uint32_t file_size = read_u32(bytes + SEAM_OFFSET_FILE_SIZE);
-    if (file_size > size)
-        return fail(d, SEAM_ERROR_TRUNCATED, "header: file_size is %u bytes but only %zu are present", file_size, size);
-    if (file_size < size)
+                    h.header_size, SEAM_HEADER_SIZE, size);
+    h.file_size = read_u32(bytes + SEAM_OFFSET_FILE_SIZE);
+    if (h.file_size > size)
+        return fail(d, SEAM_ERROR_TRUNCATED, "header: file_size is %u bytes but only %zu are present", h.file_size, size);
+    if (h.file_size < size)
         return fail(d, SEAM_ERROR_MALFORMED, "header: file_size is %u bytes but %zu are present (trailing bytes)",
-                    file_size, size);
-    const uint32_t m = read_u32(bytes + SEAM_OFFSET_VERTEX_COUNT);
-    const uint32_t t = read_u32(bytes + SEAM_OFFSET_TRIANGLE_COUNT);
-    const uint32_t n = read_u32(bytes + SEAM_OFFSET_CORNER_COUNT);
-    const uint32_t flags = read_u32(bytes + SEAM_OFFSET_FLAGS);
-    const uint32_t section_count = read_u32(bytes + SEAM_OFFSET_SECTION_COUNT);
-    if (m < 1 || m > SEAM_MAX_VERTICES)
-        return fail(d, SEAM_ERROR_LIMIT, "header: vertex_count %u is outside [1, %u]", m, SEAM_MAX_VERTICES);
-    if (t > SEAM_MAX_TRIANGLES)
-        return fail(d, SEAM_ERROR_LIMIT, "header: triangle_count %u exceeds %u", t, SEAM_MAX_TRIANGLES);
-    if (n < 1 || n > SEAM_MAX_CORNERS)
-        return fail(d, SEAM_ERROR_LIMIT, "header: corner_count %u is outside [1, %u]", n, SEAM_MAX_CORNERS);
-    if (section_count > SEAM_MAX_SECTIONS)
-        return fail(d, SEAM_ERROR_LIMIT, "header: section_count %u exceeds %u", section_count, SEAM_MAX_SECTIONS);
-    if (flags & ~static_cast<uint32_t>(SEAM_KNOWN_FLAGS))
-        return fail(d, SEAM_ERROR_MALFORMED, "header: unknown flag bits 0x%x", flags & ~static_cast<uint32_t>(SEAM_KNOWN_FLAGS));
+                    h.file_size, size);
+    h.vertex_count = read_u32(bytes + SEAM_OFFSET_VERTEX_COUNT);
+    h.triangle_count = read_u32(bytes + SEAM_OFFSET_TRIANGLE_COUNT);
+    h.corner_count = read_u32(bytes + SEAM_OFFSET_CORNER_COUNT);
+    h.flags = read_u32(bytes + SEAM_OFFSET_FLAGS);
+    h.section_count = read_u32(bytes + SEAM_OFFSET_SECTION_COUNT);
+    if (h.vertex_count < 1 || h.vertex_count > SEAM_MAX_VERTICES)
+        return fail(d, SEAM_ERROR_LIMIT, "header: vertex_count %u is outside [1, %u]", h.vertex_count, SEAM_MAX_VERTICES);
+    if (h.triangle_count > SEAM_MAX_TRIANGLES)
+        return fail(d, SEAM_ERROR_LIMIT, "header: triangle_count %u exceeds %u", h.triangle_count, SEAM_MAX_TRIANGLES);
+    if (h.corner_count < 1 || h.corner_count > SEAM_MAX_CORNERS)
+        return fail(d, SEAM_ERROR_LIMIT, "header: corner_count %u is outside [1, %u]", h.corner_count, SEAM_MAX_CORNERS);
+    if (h.section_count > SEAM_MAX_SECTIONS)
+        return fail(d, SEAM_ERROR_LIMIT, "header: section_count %u exceeds %u", h.section_count, SEAM_MAX_SECTIONS);
+    if (h.flags & ~static_cast<uint32_t>(SEAM_KNOWN_FLAGS))
+        return fail(d, SEAM_ERROR_MALFORMED, "header: unknown flag bits 0x%x", h.flags & ~static_cast<uint32_t>(SEAM_KNOWN_FLAGS));
+    return SEAM_OK;
+}
 
+seam_result check_checksum(const uint8_t* bytes, size_t size, seam_diagnostic* d) {
     uint32_t crc = seam_crc32(0, bytes, SEAM_OFFSET_CHECKSUM);
     crc = seam_crc32(crc, bytes + SEAM_HEADER_SIZE, size - SEAM_HEADER_SIZE);
     const uint32_t stored_crc = read_u32(bytes + SEAM_OFFSET_CHECKSUM);
     if (crc != stored_crc)
         return fail(d, SEAM_ERROR_CHECKSUM, "header: checksum 0x%08x, the bytes give 0x%08x", stored_crc, crc);
+    return SEAM_OK;
+}
 
-    Section sections[kSectionKinds];
-    memset(sections, 0, sizeof sections);
-    size_t offset = header_size;
-    for (uint32_t s = 0; s < section_count; ++s) {
+seam_result find_sections(const uint8_t* bytes, size_t size, const Header& header, Sections* sections, seam_diagnostic* d) {
+    memset(sections, 0, sizeof *sections);
+    size_t offset = header.header_size;
+    for (uint32_t s = 0; s < header.section_count; ++s) {
         if (size - offset < SEAM_SECTION_HEADER_SIZE)
             return fail(d, SEAM_ERROR_TRUNCATED, "section %u: header at offset %zu runs past the end", s, offset);
         const uint32_t tag = read_u32(bytes + offset);
@@ -165,162 +172,210 @@ seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_dia
                         offset);
         for (int k = 0; k < kSectionKinds; ++k) {
             if (kKnownTags[k] != tag) continue;
-            if (sections[k].present) return fail(d, SEAM_ERROR_MALFORMED, "%s section: appears twice", name);
-            sections[k].present = true;
-            sections[k].data = bytes + offset;
-            sections[k].size = payload;
+            Section& known = sections->at[k];
+            if (known.present) return fail(d, SEAM_ERROR_MALFORMED, "%s section: appears twice", name);
+            known.present = true;
+            known.data = bytes + offset;
+            known.size = payload;
         }
         offset += static_cast<size_t>(padded);
     }
     if (offset != size)
         return fail(d, SEAM_ERROR_MALFORMED, "sections end at offset %zu but the file has %zu bytes", offset, size);
+    return SEAM_OK;
+}
 
-    const bool quantized = (flags & SEAM_FLAG_QUANTIZED) != 0;
-    const bool has_image = (flags & SEAM_FLAG_HAS_IMAGE) != 0;
+seam_result check_section_set(const Header& header, const Sections& sections, seam_diagnostic* d) {
+    const Section* s = sections.at;
     struct Required {
         int index;
         const char* name;
     };
     const Required required[] = {{kUv, "UV00"}, {kTriangles, "TRIS"}, {kAssignment, "ASGN"}, {kCorners, "CORN"}, {kMeta, "META"}};
     for (const Required& r : required)
-        if (!sections[r.index].present)
-            return fail(d, SEAM_ERROR_MISSING_SECTION, "%s section: required but absent", r.name);
-    if (quantized) {
-        if (!sections[kQuantized].present)
+        if (!s[r.index].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "%s section: required but absent", r.name);
+    if (quantized(header)) {
+        if (!s[kQuantized].present)
             return fail(d, SEAM_ERROR_MISSING_SECTION, "QPOS section: the quantised flag is set but it is absent");
-        if (sections[kFlat].present || sections[kTarget].present)
+        if (s[kFlat].present || s[kTarget].present)
             return fail(d, SEAM_ERROR_MALFORMED, "FLAT/TRGT sections: present in a quantised file");
     } else {
-        if (!sections[kFlat].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "FLAT section: required but absent");
-        if (!sections[kTarget].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "TRGT section: required but absent");
-        if (sections[kQuantized].present)
+        if (!s[kFlat].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "FLAT section: required but absent");
+        if (!s[kTarget].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "TRGT section: required but absent");
+        if (s[kQuantized].present)
             return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: present but the quantised flag is not set");
     }
-    if (has_image != sections[kImage].present)
+    if (has_image(header) != s[kImage].present)
         return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: %s but the image flag is %s",
-                    sections[kImage].present ? "present" : "absent", has_image ? "set" : "clear");
+                    s[kImage].present ? "present" : "absent", has_image(header) ? "set" : "clear");
+    return SEAM_OK;
+}
 
-    const uint64_t m64 = m, t64 = t, n64 = n;
+seam_result check_section_sizes(const Header& header, const Sections& sections, seam_diagnostic* d) {
+    const Section* s = sections.at;
+    const uint64_t m = header.vertex_count, t = header.triangle_count, n = header.corner_count;
     seam_result r;
-    if (quantized) {
-        if ((r = check_size(d, sections[kQuantized], 24 + m64 * 12, "QPOS")) != SEAM_OK) return r;
+    if (quantized(header)) {
+        if ((r = check_size(d, s[kQuantized], 24 + m * 12, "QPOS")) != SEAM_OK) return r;
     } else {
-        if ((r = check_size(d, sections[kFlat], m64 * 12, "FLAT")) != SEAM_OK) return r;
-        if ((r = check_size(d, sections[kTarget], m64 * 12, "TRGT")) != SEAM_OK) return r;
+        if ((r = check_size(d, s[kFlat], m * 12, "FLAT")) != SEAM_OK) return r;
+        if ((r = check_size(d, s[kTarget], m * 12, "TRGT")) != SEAM_OK) return r;
     }
-    if ((r = check_size(d, sections[kUv], m64 * 8, "UV00")) != SEAM_OK) return r;
-    if ((r = check_size(d, sections[kTriangles], t64 * 12, "TRIS")) != SEAM_OK) return r;
-    if ((r = check_size(d, sections[kAssignment], m64 * 4, "ASGN")) != SEAM_OK) return r;
-    if ((r = check_size(d, sections[kCorners], n64 * 8, "CORN")) != SEAM_OK) return r;
-    if (sections[kStagger].present && (r = check_size(d, sections[kStagger], m64 * 4, "STAG")) != SEAM_OK) return r;
-    if (sections[kMeta].size < SEAM_META_SIZE)
-        return fail(d, SEAM_ERROR_MALFORMED, "META section: %u bytes, at least %d needed", sections[kMeta].size,
-                    SEAM_META_SIZE);
-    if (has_image && sections[kImage].size == 0) return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: empty");
+    if ((r = check_size(d, s[kUv], m * 8, "UV00")) != SEAM_OK) return r;
+    if ((r = check_size(d, s[kTriangles], t * 12, "TRIS")) != SEAM_OK) return r;
+    if ((r = check_size(d, s[kAssignment], m * 4, "ASGN")) != SEAM_OK) return r;
+    if ((r = check_size(d, s[kCorners], n * 8, "CORN")) != SEAM_OK) return r;
+    if (s[kStagger].present && (r = check_size(d, s[kStagger], m * 4, "STAG")) != SEAM_OK) return r;
+    if (s[kMeta].size < SEAM_META_SIZE)
+        return fail(d, SEAM_ERROR_MALFORMED, "META section: %u bytes, at least %d needed", s[kMeta].size, SEAM_META_SIZE);
+    if (has_image(header) && s[kImage].size == 0) return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: empty");
+    return SEAM_OK;
+}
 
-    const uint8_t* tris = sections[kTriangles].data;
-    for (uint64_t i = 0; i < t64 * 3; ++i) {
+seam_result check_indices(const Header& header, const Sections& sections, seam_diagnostic* d) {
+    const uint8_t* tris = sections.at[kTriangles].data;
+    for (uint64_t i = 0; i < static_cast<uint64_t>(header.triangle_count) * 3; ++i) {
         const uint32_t index = read_u32(tris + i * 4);
-        if (index >= m)
+        if (index >= header.vertex_count)
             return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "TRIS section: triangle %llu uses vertex %u, vertex_count is %u",
-                        static_cast<unsigned long long>(i / 3), index, m);
+                        static_cast<unsigned long long>(i / 3), index, header.vertex_count);
     }
-    const uint8_t* asgn = sections[kAssignment].data;
-    for (uint64_t i = 0; i < m64; ++i) {
+    const uint8_t* asgn = sections.at[kAssignment].data;
+    for (uint64_t i = 0; i < header.vertex_count; ++i) {
         const uint32_t corner = read_u32(asgn + i * 4);
-        if (corner >= n)
+        if (corner >= header.corner_count)
             return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "ASGN section: vertex %llu uses corner %u, corner_count is %u",
-                        static_cast<unsigned long long>(i), corner, n);
+                        static_cast<unsigned long long>(i), corner, header.corner_count);
     }
+    return SEAM_OK;
+}
+
+seam_result check_values(const Header& header, const Sections& sections, seam_diagnostic* d) {
+    const Section* s = sections.at;
+    const uint64_t m = header.vertex_count, n = header.corner_count;
     uint64_t bad = 0;
-    if (!quantized) {
-        if (!floats_ok(sections[kFlat].data, m64 * 3, false, 0, 0, &bad))
+    if (!quantized(header)) {
+        if (!floats_ok(s[kFlat].data, m * 3, false, 0, 0, &bad))
             return fail(d, SEAM_ERROR_MALFORMED, "FLAT section: coordinate %llu is not finite", static_cast<unsigned long long>(bad));
-        if (!floats_ok(sections[kTarget].data, m64 * 3, false, 0, 0, &bad))
+        if (!floats_ok(s[kTarget].data, m * 3, false, 0, 0, &bad))
             return fail(d, SEAM_ERROR_MALFORMED, "TRGT section: coordinate %llu is not finite", static_cast<unsigned long long>(bad));
     } else {
-        const uint8_t* q = sections[kQuantized].data;
+        const uint8_t* q = s[kQuantized].data;
         if (!floats_ok(q, 6, false, 0, 0, &bad))
             return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: box value %llu is not finite", static_cast<unsigned long long>(bad));
         float box[6];
         memcpy(box, q, sizeof box);
         for (int a = 0; a < 3; ++a)
-            if (!(box[3 + a] >= box[a]))
-                return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: box max < min on axis %d", a);
+            if (!(box[3 + a] >= box[a])) return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: box max < min on axis %d", a);
     }
-    if (!floats_ok(sections[kUv].data, m64 * 2, true, 0.0f, 1.0f, &bad))
+    if (!floats_ok(s[kUv].data, m * 2, true, 0.0f, 1.0f, &bad))
         return fail(d, SEAM_ERROR_MALFORMED, "UV00 section: value %llu is not in [0, 1]", static_cast<unsigned long long>(bad));
-    if (!floats_ok(sections[kCorners].data, n64 * 2, false, 0, 0, &bad))
+    if (!floats_ok(s[kCorners].data, n * 2, false, 0, 0, &bad))
         return fail(d, SEAM_ERROR_MALFORMED, "CORN section: value %llu is not finite", static_cast<unsigned long long>(bad));
-    if (sections[kStagger].present && !floats_ok(sections[kStagger].data, m64, true, 0.0f, 1.0f, &bad))
+    if (s[kStagger].present && !floats_ok(s[kStagger].data, m, true, 0.0f, 1.0f, &bad))
         return fail(d, SEAM_ERROR_MALFORMED, "STAG section: key %llu is not in [0, 1]", static_cast<unsigned long long>(bad));
+    return SEAM_OK;
+}
 
-    const uint8_t* meta = sections[kMeta].data;
-    info.objective = read_f64(meta + 0);
-    info.f1 = read_f64(meta + 8);
-    info.f2 = read_f64(meta + 16);
-    info.w1 = read_f64(meta + 24);
-    info.w2 = read_f64(meta + 32);
-    info.seed = read_u64(meta + 40);
-    info.image_width = read_u32(meta + 48);
-    info.image_height = read_u32(meta + 52);
+seam_result read_meta(const Section& section, seam_info* info, seam_diagnostic* d) {
+    const uint8_t* meta = section.data;
+    info->objective = read_f64(meta + 0);
+    info->f1 = read_f64(meta + 8);
+    info->f2 = read_f64(meta + 16);
+    info->w1 = read_f64(meta + 24);
+    info->w2 = read_f64(meta + 32);
+    info->seed = read_u64(meta + 40);
+    info->image_width = read_u32(meta + 48);
+    info->image_height = read_u32(meta + 52);
     const uint32_t options = read_u32(meta + 56);
-    info.flip_y = (options & SEAM_META_FLIP_Y) != 0;
-    info.up_y = (options & SEAM_META_UP_Y) != 0;
-    copy_name(info.algorithm, meta + 64);
-    copy_name(info.tool_version, meta + 80);
-    if (info.image_width < 1 || info.image_height < 1)
-        return fail(d, SEAM_ERROR_MALFORMED, "META section: image size %ux%u", info.image_width, info.image_height);
+    info->flip_y = (options & SEAM_META_FLIP_Y) != 0;
+    info->up_y = (options & SEAM_META_UP_Y) != 0;
+    copy_name(info->algorithm, meta + 64);
+    copy_name(info->tool_version, meta + 80);
+    if (info->image_width < 1 || info->image_height < 1)
+        return fail(d, SEAM_ERROR_MALFORMED, "META section: image size %ux%u", info->image_width, info->image_height);
+    return SEAM_OK;
+}
 
-    info.vertex_count = m;
-    info.triangle_count = t;
-    info.corner_count = n;
-    info.quantized = quantized;
-    info.has_image = has_image;
-    info.has_stagger = sections[kStagger].present;
+seam_result decode_quantized(const Header& header, const Section& qpos, const Allocator& allocator, float** out,
+                             seam_diagnostic* d) {
+    const uint64_t m = header.vertex_count;
+    // m <= 2^24, so 6 * m * sizeof(float) fits easily in size_t.
+    float* positions = static_cast<float*>(allocator.allocate(static_cast<size_t>(m * 6 * sizeof(float))));
+    *out = positions;
+    if (!positions) return fail(d, SEAM_ERROR_OUT_OF_MEMORY, "QPOS section: cannot allocate %u positions", header.vertex_count);
+    float box[6];
+    memcpy(box, qpos.data, sizeof box);
+    const uint8_t* codes = qpos.data + 24;
+    for (uint64_t i = 0; i < m * 6; ++i) {
+        const int axis = static_cast<int>(i % 3);
+        const float scale = (box[3 + axis] - box[axis]) / 65535.0f;
+        positions[i] = box[axis] + static_cast<float>(read_u16(codes + i * 2)) * scale;
+        // A finite box can still decode to infinity (max - min, or min + q * scale, overflows).
+        if (!std::isfinite(positions[i]))
+            return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: coordinate %llu decodes to a non-finite value (box too large)",
+                        static_cast<unsigned long long>(i));
+    }
+    return SEAM_OK;
+}
 
-    asset->uvs = reinterpret_cast<const float*>(sections[kUv].data);
-    asset->indices = reinterpret_cast<const uint32_t*>(sections[kTriangles].data);
-    asset->assignment = reinterpret_cast<const uint32_t*>(sections[kAssignment].data);
-    asset->corners = reinterpret_cast<const float*>(sections[kCorners].data);
-    asset->stagger = sections[kStagger].present ? reinterpret_cast<const float*>(sections[kStagger].data) : nullptr;
-    asset->image = has_image ? sections[kImage].data : nullptr;
-    asset->image_size = has_image ? sections[kImage].size : 0;
-    if (!quantized) {
-        asset->flat = reinterpret_cast<const float*>(sections[kFlat].data);
-        asset->target = reinterpret_cast<const float*>(sections[kTarget].data);
-    } else {
-        // m <= 2^24, so 6 * m * sizeof(float) fits easily in size_t.
-        float* positions = static_cast<float*>(asset->allocator.allocate(static_cast<size_t>(m64 * 6 * sizeof(float))));
-        if (!positions) return fail(d, SEAM_ERROR_OUT_OF_MEMORY, "QPOS section: cannot allocate %u positions", m);
-        asset->owned_positions = positions;
-        const uint8_t* q = sections[kQuantized].data;
-        float box[6];
-        memcpy(box, q, sizeof box);
-        const uint8_t* codes = q + 24;
-        for (uint64_t i = 0; i < m64 * 6; ++i) {
-            const int axis = static_cast<int>(i % 3);
-            const float scale = (box[3 + axis] - box[axis]) / 65535.0f;
-            positions[i] = box[axis] + static_cast<float>(read_u16(codes + i * 2)) * scale;
-            // A finite box can still decode to infinity (max - min, or min + q * scale, overflows).
-            if (!std::isfinite(positions[i]))
-                return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: coordinate %llu decodes to a non-finite value (box too large)",
-                            static_cast<unsigned long long>(i));
-        }
-        asset->flat = positions;
-        asset->target = positions + m64 * 3;
-    }
-    for (int a = 0; a < 3; ++a) {
-        info.bounds_min[a] = asset->flat[a];
-        info.bounds_max[a] = asset->flat[a];
-    }
-    for (uint64_t i = 0; i < m64; ++i) {
+void compute_bounds(const float* flat, const float* target, uint32_t vertex_count, float bounds_min[3], float bounds_max[3]) {
+    for (int a = 0; a < 3; ++a) bounds_min[a] = bounds_max[a] = flat[a];
+    for (uint64_t i = 0; i < vertex_count; ++i) {
         for (int a = 0; a < 3; ++a) {
-            const float f = asset->flat[i * 3 + a], g = asset->target[i * 3 + a];
-            info.bounds_min[a] = fminf(info.bounds_min[a], fminf(f, g));
-            info.bounds_max[a] = fmaxf(info.bounds_max[a], fmaxf(f, g));
+            const float f = flat[i * 3 + a], g = target[i * 3 + a];
+            bounds_min[a] = fminf(bounds_min[a], fminf(f, g));
+            bounds_max[a] = fmaxf(bounds_max[a], fmaxf(f, g));
         }
     }
+}
+
+}  // namespace seam_runtime::reader
+
+namespace {
+
+// Validates the bytes, step by step (seam_reader_steps.h), and fills everything in `asset` that points into
+// them. `bytes` is where the asset will read from (the caller's buffer or the asset's copy).
+seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_diagnostic* d) {
+    Header header;
+    Sections sections;
+    seam_result r;
+    if ((r = read_header(bytes, size, &header, d)) != SEAM_OK) return r;
+    if ((r = check_checksum(bytes, size, d)) != SEAM_OK) return r;
+    if ((r = find_sections(bytes, size, header, &sections, d)) != SEAM_OK) return r;
+    if ((r = check_section_set(header, sections, d)) != SEAM_OK) return r;
+    if ((r = check_section_sizes(header, sections, d)) != SEAM_OK) return r;
+    if ((r = check_indices(header, sections, d)) != SEAM_OK) return r;
+    if ((r = check_values(header, sections, d)) != SEAM_OK) return r;
+    seam_info& info = asset->info;
+    if ((r = read_meta(sections.at[kMeta], &info, d)) != SEAM_OK) return r;
+
+    const Section* s = sections.at;
+    info.version_major = header.version_major;
+    info.version_minor = header.version_minor;
+    info.vertex_count = header.vertex_count;
+    info.triangle_count = header.triangle_count;
+    info.corner_count = header.corner_count;
+    info.quantized = quantized(header);
+    info.has_image = has_image(header);
+    info.has_stagger = s[kStagger].present;
+    asset->uvs = reinterpret_cast<const float*>(s[kUv].data);
+    asset->indices = reinterpret_cast<const uint32_t*>(s[kTriangles].data);
+    asset->assignment = reinterpret_cast<const uint32_t*>(s[kAssignment].data);
+    asset->corners = reinterpret_cast<const float*>(s[kCorners].data);
+    asset->stagger = s[kStagger].present ? reinterpret_cast<const float*>(s[kStagger].data) : nullptr;
+    asset->image = info.has_image ? s[kImage].data : nullptr;
+    asset->image_size = info.has_image ? s[kImage].size : 0;
+    if (!info.quantized) {
+        asset->flat = reinterpret_cast<const float*>(s[kFlat].data);
+        asset->target = reinterpret_cast<const float*>(s[kTarget].data);
+    } else {
+        // The asset owns the buffer from here, so seam_asset_free releases it on failure too.
+        if ((r = decode_quantized(header, s[kQuantized], asset->allocator, &asset->owned_positions, d)) != SEAM_OK) return r;
+        asset->flat = asset->owned_positions;
+        asset->target = asset->owned_positions + static_cast<size_t>(header.vertex_count) * 3;
+    }
+    compute_bounds(asset->flat, asset->target, header.vertex_count, info.bounds_min, info.bounds_max);
     return SEAM_OK;
 }
 

@@ -1,5 +1,6 @@
 # .seam format: writer and reader against docs/format.md.
-add_executable(seam_format_tests seam_reader_test.cpp)
+add_executable(seam_format_tests seam_reader_test.cpp seam_reader_steps_test.cpp)
 target_link_libraries(seam_format_tests PRIVATE seamless_bake_core seamless::runtime GTest::gtest_main)
-target_include_directories(seam_format_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_include_directories(seam_format_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support
+  ${PROJECT_SOURCE_DIR}/runtime/src)  # the reader's validation steps, tested one by one
 gtest_discover_tests(seam_format_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,77 @@
+// seam_reader_steps.h: the .seam reader's validation (docs/format.md, "Validation") as named steps, run in
+// this order by seam_asset_load_memory (seam_reader.cpp) and testable one by one. Each step returns SEAM_OK
+// or the result the format names, with a one-line message; none reads outside [bytes, bytes + size).
+#ifndef SEAMLESS_SEAM_READER_STEPS_H
+#define SEAMLESS_SEAM_READER_STEPS_H
+
+#include "seamless/seamless.h"
+#include "runtime_alloc.h"
+
+#include <cstddef>
+#include <cstdint>
+
+namespace seam_runtime::reader {
+
+// The header's fields (docs/format.md, "Header").
+struct Header {
+    uint16_t version_major, version_minor;
+    uint32_t header_size, file_size;
+    uint32_t vertex_count, triangle_count, corner_count;
+    uint32_t flags, section_count;
+};
+
+// A known section found in the file: its payload (without padding), or present == false.
+struct Section {
+    const uint8_t* data;
+    uint32_t size;
+    bool present;
+};
+
+enum SectionIndex { kFlat, kTarget, kQuantized, kUv, kTriangles, kAssignment, kCorners, kMeta, kImage, kStagger, kSectionKinds };
+
+struct Sections {
+    Section at[kSectionKinds];
+};
+
+// Steps 1-3: the header's size, magic, major version and header_size; file_size against `size`; the counts
+// against the caps; no unknown flag bits.
+seam_result read_header(const uint8_t* bytes, size_t size, Header* header, seam_diagnostic* d);
+
+// Step 4: the CRC-32 of the file without its checksum field equals the stored one.
+seam_result check_checksum(const uint8_t* bytes, size_t size, seam_diagnostic* d);
+
+// Step 5: section_count section headers and payloads inside the file, exactly filling it; known tags at most
+// once (unknown ones skipped).
+seam_result find_sections(const uint8_t* bytes, size_t size, const Header& header, Sections* sections, seam_diagnostic* d);
+
+// Step 6, presence: the required sections are there, and the quantised and image flags agree with the
+// sections present.
+seam_result check_section_set(const Header& header, const Sections& sections, seam_diagnostic* d);
+
+// Step 6, sizes: every known section's size is what the counts demand (META at least its 1.0 size; IMAG
+// not empty).
+seam_result check_section_sizes(const Header& header, const Sections& sections, seam_diagnostic* d);
+
+// Step 7, indices: every triangle index < vertex_count, every assignment < corner_count.
+seam_result check_indices(const Header& header, const Sections& sections, seam_diagnostic* d);
+
+// Step 7, values: positions, corners and the QPOS box finite (the box's max >= min), UVs and stagger keys
+// in [0, 1].
+seam_result check_values(const Header& header, const Sections& sections, seam_diagnostic* d);
+
+// Step 7, META: fills the metadata fields of *info (objective, weights, seed, image size, options, names);
+// the image size must be at least 1 x 1.
+seam_result read_meta(const Section& meta, seam_info* info, seam_diagnostic* d);
+
+// QPOS: decodes the 2 * vertex_count quantised positions (flat, then target) into a new buffer from
+// `allocator` (*positions; the caller frees it, also on failure); a position that decodes to a non-finite
+// value (a box too large for float) is SEAM_ERROR_MALFORMED.
+seam_result decode_quantized(const Header& header, const Section& qpos, const Allocator& allocator, float** positions,
+                             seam_diagnostic* d);
+
+// The box of the flat and target positions together.
+void compute_bounds(const float* flat, const float* target, uint32_t vertex_count, float bounds_min[3], float bounds_max[3]);
+
+}  // namespace seam_runtime::reader
+
+#endif
