@@ -37,6 +37,8 @@ add_executable(seamless-bake src/cli/bake_main.cpp)
 target_link_libraries(seamless-bake PRIVATE seamless_bake_core CLI11::CLI11)
 
 # Benchmarks (not run by ctest): scripts/bench runs it and docs/BENCHMARKS.md records its output.
-add_executable(seamless-vap-bench bench/vap_bench.cpp)
-target_link_libraries(seamless-vap-bench PRIVATE seamless_bake_core)
-target_compile_definitions(seamless-vap-bench PRIVATE SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+if(SEAMLESS_BUILD_BENCHMARKS)
+  add_executable(seamless-vap-bench bench/vap_bench.cpp)
+  target_link_libraries(seamless-vap-bench PRIVATE seamless_bake_core)
+  target_compile_definitions(seamless-vap-bench PRIVATE SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()

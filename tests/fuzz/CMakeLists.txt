@@ -3,7 +3,7 @@
 #   point (seam_reader_fuzz.cpp compiled in) and checks bad/MANIFEST.txt; with the offline tool also the
 #   generator seam_fuzz_make_fixtures, and a test that the committed files are what it writes.
 # - With SEAMLESS_FUZZ=ON and clang: the libFuzzer binary seam_reader_fuzz (scripts/fuzz builds and runs it).
-option(SEAMLESS_FUZZ "Build the libFuzzer target seam_reader_fuzz (clang only)" OFF)
+option(SEAMLESS_FUZZ "Build the libFuzzer targets seam_reader_fuzz, bake_inputs_fuzz, image_header_fuzz (clang only)" OFF)
 
 add_executable(seam_fuzz_replay_tests seam_fuzz_replay_test.cpp seam_reader_fuzz.cpp)
 target_link_libraries(seam_fuzz_replay_tests PRIVATE seamless::runtime GTest::gtest_main)
@@ -30,6 +30,16 @@ if(TARGET seamless_bake_core)
   gtest_discover_tests(bake_inputs_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
 endif()
 
+# The baker's image path (header checks before any decode): replayed always, fuzzed with SEAMLESS_FUZZ.
+if(TARGET seamless_bake_core)
+  add_executable(image_header_replay_tests image_header_replay_test.cpp image_header_fuzz.cpp)
+  target_link_libraries(image_header_replay_tests PRIVATE seamless_bake_core GTest::gtest_main)
+  target_compile_definitions(image_header_replay_tests PRIVATE IMAGE_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/image_corpus")
+  gtest_discover_tests(image_header_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
+  add_executable(image_fuzz_make_seeds make_image_seeds.cpp)
+  target_link_libraries(image_fuzz_make_seeds PRIVATE seamless_bake_core)
+endif()
+
 if(SEAMLESS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(WARNING "SEAMLESS_FUZZ needs clang (libFuzzer); seam_reader_fuzz is not built with ${CMAKE_CXX_COMPILER_ID}")
@@ -49,5 +59,11 @@ if(SEAMLESS_FUZZ)
     target_link_libraries(bake_inputs_fuzz PRIVATE seamless_bake_core)
     target_compile_options(bake_inputs_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
     target_link_options(bake_inputs_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+    add_executable(image_header_fuzz image_header_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_header.cpp
+                                     ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
+    target_include_directories(image_header_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/offline_tool/src)
+    target_link_libraries(image_header_fuzz PRIVATE seamless_bake_core)
+    target_compile_options(image_header_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+    target_link_options(image_header_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
   endif()
 endif()

@@ -31,6 +31,8 @@ endif()
 
 
 # Not a test: prints the per-frame costs quoted in docs/runtime.md.
-add_executable(runtime_bench runtime_bench.cpp)
-target_link_libraries(runtime_bench PRIVATE seamless_bake_core seamless::platform)
-target_include_directories(runtime_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+if(SEAMLESS_BUILD_BENCHMARKS)
+  add_executable(runtime_bench runtime_bench.cpp)
+  target_link_libraries(runtime_bench PRIVATE seamless_bake_core seamless::platform)
+  target_include_directories(runtime_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+endif()
