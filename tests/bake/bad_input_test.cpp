@@ -3,6 +3,7 @@
 // left behind, and, for the memory limits, a peak memory that shows nothing large was allocated.
 #include "bake_process.h"
 #include "prism_case.h"
+#include "test_dir.h"
 #include "seamless/seamless.h"
 
 #include <gtest/gtest.h>
@@ -221,9 +222,7 @@ void PrintTo(const BadInput& c, std::ostream* out) { *out << c.name; }
 class BakeBadInput : public ::testing::TestWithParam<BadInput> {
 protected:
     void SetUp() override {
-        work_.dir = fs::temp_directory_path() / ("seamless_bad_input_" + GetParam().name);
-        fs::remove_all(work_.dir);
-        fs::create_directories(work_.dir);
+        work_.dir = seamless::testing::fresh_test_dir("bad_input_" + GetParam().name);
     }
     void TearDown() override { fs::remove_all(work_.dir); }
     Workspace work_;

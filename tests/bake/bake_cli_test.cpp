@@ -2,7 +2,9 @@
 // recomputation of vap.md, read-back of the .seam, determinism, and every bad input with its exit code,
 // its message and no output file.
 #include "io/obj_mesh.h"
+#include "bake_process.h"
 #include "prism_case.h"
+#include "test_dir.h"
 #include "seamless/seamless.h"
 
 #include <gtest/gtest.h>
@@ -39,9 +41,7 @@ class BakeTest : public ::testing::Test {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / (std::string("seamless_bake_") + info->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = seamless::testing::fresh_test_dir(std::string("bake_") + info->name());
     }
     void TearDown() override { fs::remove_all(dir_); }
 
@@ -339,8 +339,10 @@ TEST_F(BakeTest, CtrlCStopsTheSearchAndWritesTheBestFound) {
               static_cast<char*>(nullptr));
         _exit(127);
     }
-    // Wait until the search is under way (greedy is instant; the first full evaluations take a while).
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    // Wait until the bake catches Ctrl-C (however slow its start, e.g. under the sanitizers), then a little
+    // longer so that the search is under way (greedy is instant; the first full evaluations take a while).
+    ASSERT_TRUE(seamless::testing::wait_until_catching(child, SIGINT));
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
     ASSERT_EQ(kill(child, SIGINT), 0);
     int status = 0;
     ASSERT_EQ(waitpid(child, &status, 0), child);

@@ -3,6 +3,7 @@
 // unnamed-temporary route (O_TMPFILE) and the named fallback (SEAMLESS_TEMPORARY=named). The bake stops
 // itself at the chosen point (SEAMLESS_TEST_STOP_AT, io/atomic_file.h), is signalled, then continued.
 #include "bake_process.h"
+#include "test_dir.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "seamless/seamless.h"
@@ -28,10 +29,8 @@ const std::string kCrossObj = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross
 class KillTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               (std::string("seamless_kill_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = seamless::testing::fresh_test_dir(std::string("kill_") +
+                                                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
     }
     void TearDown() override { fs::remove_all(dir_); }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }

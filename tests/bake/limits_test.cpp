@@ -5,6 +5,7 @@
 #include "cli/exit_codes.h"
 #include "io/image_header.h"
 #include "io/input_error.h"
+#include "test_dir.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -35,10 +36,8 @@ const std::string kCrossPng = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross
 class LimitsTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / (std::string("seamless_limits_") +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = seamless::testing::fresh_test_dir(std::string("limits_") +
+                                                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
     }
     void TearDown() override { fs::remove_all(dir_); }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }

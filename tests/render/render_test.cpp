@@ -5,6 +5,7 @@
 #include "seam_samples.h"
 #include "render_fixture.h"
 #include "seam_test_assets.h"
+#include "test_dir.h"
 #include "io/seam_writer.h"
 #include "seamless/seamless.hpp"
 
@@ -242,9 +243,7 @@ ImageMatch match_image(const seam_asset* asset, const std::string& png, uint32_t
 class FlatFrame : public RenderTest {};
 
 std::string temp_dir(const char* name) {
-    const std::string dir = (std::filesystem::temp_directory_path() / name).string();
-    std::filesystem::create_directories(dir);
-    return dir;
+    return seamless::testing::fresh_test_dir(name, /*remove_at_exit=*/true).string();
 }
 
 // Thresholds, for transitions baked by the real pipeline (detected corners, greedy + ls-best): silhouette

@@ -2,6 +2,7 @@
 // and platform's render_contact_sheet creating its own context (none is current in this process).
 #include "prism_case.h"
 #include "seam_test_assets.h"
+#include "test_dir.h"
 #include "seamless_platform/headless_gl.h"
 #include "seamless_platform/preview.h"
 
@@ -41,10 +42,8 @@ PlayResult run(const std::string& arguments) {
 class SeamlessPlay : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("seamless_play_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = seamless::testing::fresh_test_dir("play_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()),
+                                                 /*remove_at_exit=*/true);
         seam_ = (dir_ / "cross.seam").string();
         baked_seam(cross_png(), cross_obj(), seam_);  // the real pipeline, image embedded
     }

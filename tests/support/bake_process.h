@@ -73,6 +73,18 @@ inline ChildRun run_child(const std::string& exe, const std::vector<std::string>
     return finish_child(start_child(exe, args, err_path, options), err_path);
 }
 
+// Waits until the child catches `sig` (its handler is installed: /proc/PID/status, SigCgt), up to 60 s.
+inline bool wait_until_catching(pid_t pid, int sig) {
+    for (int attempt = 0; attempt < 6000; ++attempt) {
+        std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+        std::string line;
+        while (std::getline(status, line))
+            if (line.rfind("SigCgt:", 0) == 0 && (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1) & 1)) return true;
+        usleep(10000);
+    }
+    return false;
+}
+
 // Waits until the child has stopped itself (SIGSTOP); false if it ended instead.
 inline bool wait_until_stopped(pid_t pid) {
     int status = 0;
