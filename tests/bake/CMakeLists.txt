@@ -1,9 +1,16 @@
-# seamless-bake end to end: real files in, real files out, exit codes and messages (offline_tool/README.md).
-add_executable(bake_tests bake_cli_test.cpp bad_input_test.cpp limits_test.cpp kill_test.cpp ../support/prism_case.cpp)
-target_include_directories(bake_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(bake_tests PRIVATE seamless_bake_core GTest::gtest_main)
-target_compile_definitions(bake_tests PRIVATE
-  SEAMLESS_BAKE_EXE="$<TARGET_FILE:seamless-bake>"
-  SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
-add_dependencies(bake_tests seamless-bake)
-gtest_discover_tests(bake_tests DISCOVERY_TIMEOUT 60)
+# seamless-bake end to end: real files in, real files out, exit codes and messages (offline_tool/README.md,
+# docs/errors.md). Three executables, so that ctest runs them side by side (each spawns many bakes).
+function(seamless_bake_test_executable name)
+  add_executable(${name} ${ARGN} ../support/prism_case.cpp)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+  target_link_libraries(${name} PRIVATE seamless_bake_core GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SEAMLESS_BAKE_EXE="$<TARGET_FILE:seamless-bake>"
+    SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  add_dependencies(${name} seamless-bake)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+seamless_bake_test_executable(bake_tests bake_cli_test.cpp)
+seamless_bake_test_executable(bake_bad_input_tests bad_input_test.cpp limits_test.cpp)  # every bad input, the limits
+seamless_bake_test_executable(bake_kill_tests kill_test.cpp)                            # nothing left behind

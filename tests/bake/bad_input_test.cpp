@@ -60,7 +60,7 @@ struct BadInput {
     int exit_code;
     std::string file;                   // must appear in the message ("" for usage errors)
     std::vector<std::string> messages;  // each must appear in the message
-    long max_peak_rss_kib = 0;          // when > 0: the bake's peak memory stays below it
+    long max_peak_rss_kib = 0;          // when > 0: the bake's peak memory stays below it (not under ASan)
     std::string output = "out.seam";    // the -o path inside the workspace
 };
 
@@ -244,7 +244,7 @@ TEST_P(BakeBadInput, ExitCodeMessageAndNoOutput) {
         EXPECT_NE(run.err.find("seamless-bake: "), std::string::npos) << run.err;  // (libpng may speak first)
         EXPECT_NE(run.err.find(c.file), std::string::npos) << "the message names the file: " << run.err;
         for (const std::string& m : c.messages) EXPECT_NE(run.err.find(m), std::string::npos) << m << "\n" << run.err;
-        if (c.max_peak_rss_kib > 0) {
+        if (c.max_peak_rss_kib > 0 && !seamless::testing::kUnderAddressSanitizer) {
             EXPECT_LT(run.peak_rss_kib, c.max_peak_rss_kib) << "peak memory, KiB";
         }
         EXPECT_FALSE(fs::exists(report));

@@ -18,14 +18,6 @@
 #include <string>
 #include <vector>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define SEAMLESS_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SEAMLESS_UNDER_ASAN 1
-#endif
-#endif
-
 namespace fs = std::filesystem;
 using namespace seamless::bake;
 

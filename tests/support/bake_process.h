@@ -16,7 +16,21 @@
 #include <utility>
 #include <vector>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define SEAMLESS_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SEAMLESS_UNDER_ASAN 1
+#endif
+#endif
+
 namespace seamless::testing {
+
+#ifdef SEAMLESS_UNDER_ASAN
+constexpr bool kUnderAddressSanitizer = true;  // memory measurements mean nothing there (shadow memory)
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
 
 struct ChildRun {
     int exit_code = -1;     // -1 when ended by a signal
