@@ -50,6 +50,8 @@ find_package(nlohmann_json REQUIRED)
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
   src/bake/fidelity.cpp
+  src/bake/memory_budget.cpp
+  src/cli/exit_codes.cpp
   src/bake/report.cpp
   src/io/atomic_file.cpp
   src/io/contour_corners.cpp
@@ -58,6 +60,7 @@ add_library(seamless_bake_core STATIC
   src/io/gltf_mesh.cpp
   src/io/gltf_writer.cpp
   src/io/image_corners.cpp
+  src/io/image_header.cpp
   src/io/mesh_input.cpp
   src/io/obj_mesh.cpp
   src/io/tinygltf_impl.cpp
@@ -74,9 +77,11 @@ target_link_libraries(seamless-bake PRIVATE seamless_bake_core CLI11::CLI11)
 add_executable(seamless::bake ALIAS seamless-bake)
 
 # Benchmarks (not run by ctest): scripts/bench runs it and docs/BENCHMARKS.md records its output.
-add_executable(seamless-vap-bench bench/vap_bench.cpp)
-target_link_libraries(seamless-vap-bench PRIVATE seamless_bake_core)
-target_compile_definitions(seamless-vap-bench PRIVATE SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+if(SEAMLESS_BUILD_BENCHMARKS)
+  add_executable(seamless-vap-bench bench/vap_bench.cpp)
+  target_link_libraries(seamless-vap-bench PRIVATE seamless_bake_core)
+  target_compile_definitions(seamless-vap-bench PRIVATE SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()
 
 # Test-case maker: a mesh's silhouette as a flat icon (docs/BENCHMARKS.md, tests).
 add_executable(seamless-silhouette tools/silhouette.cpp)

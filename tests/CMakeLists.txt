@@ -14,6 +14,14 @@ else()
   find_package(GTest REQUIRED)
 endif()
 include(GoogleTest)
+# Under the sanitizers every process start costs about a second (ASan's set-up, the instrumented code), so
+# there each GoogleTest executable is one ctest test running all its cases in one process (scripts/sanitize)
+# instead of one test per case.
+if(SEAMLESS_SANITIZE)
+  function(gtest_discover_tests target)
+    add_test(NAME ${target} COMMAND ${target})
+  endfunction()
+endif()
 
 # Test support that needs only the standard library and the .seam writer.
 add_library(seamless_test_support STATIC support/prism_mesh.cpp)

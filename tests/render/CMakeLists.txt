@@ -9,8 +9,10 @@ target_include_directories(seamless_render_test_assets PUBLIC ${CMAKE_CURRENT_SO
 target_link_libraries(seamless_render_test_assets PUBLIC seamless_rt_test_assets seamless_test_prism_case
   seamless::platform PRIVATE seamless_bake_core)
 
-add_executable(render_tests render_test.cpp)
+add_executable(render_tests render_test.cpp exact_frames_test.cpp)
 target_link_libraries(render_tests PRIVATE seamless_render_test_assets GTest::gtest_main)
+# The renderer's GL-free creation steps are tested on their own through its private header.
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(seamless_play_tests seamless_play_test.cpp)

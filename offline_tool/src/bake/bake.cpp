@@ -20,13 +20,18 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 namespace seamless::bake {
 
 namespace {
 
-constexpr double kMaxGainTableBytes = 4.0 * (1ull << 30);  // 4 GiB
+uint64_t mesh_file_bytes(const std::string& path) {
+    std::error_code error;
+    const uintmax_t bytes = std::filesystem::file_size(path, error);
+    return error ? 0 : static_cast<uint64_t>(bytes);
+}
 
 vap::SearchResult run_algorithm(const std::string& name, const vap::Instance& instance, const vap::Assignment& start,
                                 const vap::SearchContext& context, const BakeOptions& options) {
@@ -71,33 +76,31 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
 }
 
 // Renders the contact sheet of the encoded transition through the runtime and the headless platform,
-// exactly as a device would play it, into a temporary next to the preview path.
-std::unique_ptr<AtomicFile> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam,
-                                           const std::string& label) {
+// exactly as a device would play it, with a strip under the frames that names the result and its figures,
+// into PNG bytes.
+std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam, const std::string& label) {
     seam_asset* asset = nullptr;
     seam_diagnostic diagnostic;
     if (seam_asset_load_memory(seam.data(), seam.size(), nullptr, &asset, &diagnostic) != SEAM_OK)
         throw std::logic_error(std::string("the encoded transition does not load: ") + diagnostic.message);
-    auto file = std::make_unique<AtomicFile>(options.preview_path);
     platform::SheetOptions sheet;
     sheet.frames = options.preview_frames;
     sheet.frame.width = sheet.frame.height = options.preview_size;
     std::string error;
-    const bool ok = platform::render_contact_sheet(asset, file->temporary_path(), sheet, &error);
+    std::vector<uint8_t> png;
+    const bool ok = platform::render_contact_sheet_png(asset, sheet, &png, &error);
     seam_asset_free(asset);
     if (!ok) throw OutputError(options.preview_path, "cannot render the preview: " + error);
-    // A strip under the frames names the result and its figures.
-    const cv::Mat rendered = cv::imread(file->temporary_path(), cv::IMREAD_UNCHANGED);
+    const cv::Mat rendered = cv::imdecode(png, cv::IMREAD_UNCHANGED);
     if (rendered.empty()) throw OutputError(options.preview_path, "cannot read back the rendered preview");
-    const double font_scale = 0.4;
     const int strip = 18;
     cv::Mat labelled(rendered.rows + strip, rendered.cols, rendered.type(), cv::Scalar::all(255));
     rendered.copyTo(labelled(cv::Rect(0, 0, rendered.cols, rendered.rows)));
-    cv::putText(labelled, label, cv::Point(4, rendered.rows + strip - 5), cv::FONT_HERSHEY_SIMPLEX, font_scale,
+    cv::putText(labelled, label, cv::Point(4, rendered.rows + strip - 5), cv::FONT_HERSHEY_SIMPLEX, 0.4,
                 cv::Scalar(0, 0, 0, 255), 1, cv::LINE_AA);
-    std::vector<uint8_t> png;
+    png.clear();
     if (!cv::imencode(".png", labelled, png)) throw OutputError(options.preview_path, "cannot encode the labelled preview");
-    return std::make_unique<AtomicFile>(options.preview_path, png);
+    return png;
 }
 
 // What a user should know before trusting the output: results that look worse than greedy's.
@@ -129,7 +132,11 @@ BakeOutcome bake(const BakeOptions& given) {
         options.instance.up = *mesh.natural_up;  // the format defines it: no trial of the other axes
         options.auto_up = false;
     }
-    const LoadedImage image = load_image(options.image_path);
+    const LoadedImage image = load_image(options.image_path, options.limits);
+    if (options.embed_image && image.format != ImageFormat::Png && image.format != ImageFormat::Jpeg)
+        throw InputError(options.image_path, std::string("--embed-image stores PNG or JPEG images only (the runtime "
+                                                         "decodes those); this one is ") +
+                                                 image_format_name(image.format));
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
     const CornerDetection detection = from_file ? CornerDetection{} : detect_corners(image, options.corners);
@@ -145,13 +152,21 @@ BakeOutcome bake(const BakeOptions& given) {
     if (corners.size() / 2 > SEAM_MAX_CORNERS)
         throw InputError(corner_source, "more than " + std::to_string(SEAM_MAX_CORNERS) + " corners");
 
-    // The gain table holds m x n doubles; refuse what cannot fit rather than fail half-way.
-    const double table_bytes = static_cast<double>(mesh.vertex_count()) * static_cast<double>(corners.size() / 2) * 8;
-    if (options.evaluator == vap::EvaluatorKind::GainTable && table_bytes > kMaxGainTableBytes)
-        throw InputError(corner_source, std::to_string(corners.size() / 2) + " corners for " +
-                                            std::to_string(mesh.vertex_count()) + " vertices need a " +
-                                            std::to_string(static_cast<long long>(table_bytes / (1 << 20))) +
-                                            " MiB gain table; use fewer corners (--max-corners)");
+    // The solver's tables are the bake's largest allocations: refuse what exceeds the limit before any.
+    BakeSize size;
+    size.vertices = mesh.vertex_count();
+    size.corners = corners.size() / 2;
+    size.image_pixels = static_cast<uint64_t>(image.width) * static_cast<uint64_t>(image.height);
+    size.image_file_bytes = image.file_bytes.size();
+    size.mesh_file_bytes = mesh_file_bytes(options.mesh_path);
+    size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
+                      std::any_of(options.algorithms.begin(), options.algorithms.end(),
+                                  [](const std::string& name) { return name != "greedy"; });
+    if (!options.preview_path.empty()) {
+        size.preview_frames = static_cast<uint64_t>(options.preview_frames);
+        size.preview_size = static_cast<uint64_t>(options.preview_size);
+    }
+    check_solver_tables(predict_bake_memory(size), size, options.limits, corner_source);
 
     // The fidelity model: the image's foreground on the working grid, the mesh's triangles.
     const Foreground foreground = image_foreground(image, options.coverage_size);
@@ -240,7 +255,7 @@ BakeOutcome bake(const BakeOptions& given) {
         char label[160];
         std::snprintf(label, sizeof label, "%s   f = %.5f   IoU %.4f   PSNR %.1f dB   (t = 0 .. 1)", best.algorithm.c_str(),
                       best.value.f, outcome.fidelity[outcome.best].iou, outcome.fidelity[outcome.best].psnr);
-        preview_file = render_preview(options, seam, label);
+        preview_file = std::make_unique<AtomicFile>(options.preview_path, render_preview(options, seam, label));
     }
     std::unique_ptr<AtomicFile> gltf_file, gltf_bin_file;
     if (!options.gltf_path.empty()) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "bake/fidelity.h"
+#include "bake/memory_budget.h"
 #include "io/image_corners.h"
 #include "seamless/seamless.h"
 #include "vap/algorithm_table.h"
@@ -46,6 +47,7 @@ struct BakeOptions {
     seam_easing gltf_easing = seam_easing_linear();  // the glTF's weight animation
     std::string gltf_easing_name = "linear";
     double gltf_duration_seconds = 1.0;
+    MemoryLimits limits;           // --max-image-pixels, --max-table-memory
     const std::atomic<bool>* interrupt = nullptr;
     // Progress: algorithm, seconds elapsed, the time limit (0: none), best searched F, IoU of the current state.
     std::function<void(const std::string&, double, double, double, double)> progress;
@@ -86,7 +88,9 @@ struct BakeOutcome {
     CornerDetection detection;  // what the detector did (method "file" in the report when --corners)
 };
 
-// Throws InputError (bad input: exit 1), OutputError (exit 3). Writes the outputs atomically, all or none.
+// Throws InputError (bad input: exit 1), OutputError (exit 3); anything else is a bug (exit 4) or, for
+// std::bad_alloc, the machine lacking the memory predict_bake_memory() asks for (exit 5). Writes the
+// outputs atomically, all or none.
 BakeOutcome bake(const BakeOptions& options);
 
 }  // namespace seamless::bake

@@ -2,6 +2,9 @@
 // image's regions (contour_corners.h), or Shi-Tomasi / Harris for photographic ones, all sub-pixel.
 #pragma once
 
+#include "bake/memory_budget.h"
+#include "io/image_header.h"
+
 #include <opencv2/core.hpp>
 
 #include <cstdint>
@@ -13,14 +16,17 @@ namespace seamless::bake {
 struct LoadedImage {
     std::string path;
     int width = 0, height = 0;
+    ImageFormat format = ImageFormat::Png;  // from the header
     std::vector<uint8_t> file_bytes;  // the file as read, for --embed-image
     cv::Mat gray;                     // 8-bit luminance, a transparent background composited away
     cv::Mat pixels;                   // the decoded image, 8-bit, 1, 3 (BGR) or 4 (BGRA) channels
     cv::Mat colour;                   // 8-bit BGR (1 channel for grey images), composited like gray
 };
 
-// Throws InputError for a missing file or one OpenCV cannot decode.
-LoadedImage load_image(const std::string& path);
+// Throws InputError for a missing file, one above max_image_file_bytes(limits), an unknown format or bad
+// header (image_header.h), more pixels than limits.max_image_pixels (checked before decoding), or one
+// OpenCV cannot decode.
+LoadedImage load_image(const std::string& path, const MemoryLimits& limits = MemoryLimits{});
 
 enum class Detector { Auto, Contour, ShiTomasi, Harris };
 
