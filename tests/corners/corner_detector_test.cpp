@@ -306,6 +306,19 @@ TEST_F(CornerTest, TransparentBackground) {
     EXPECT_TRUE(m.exact == 10 && m.found == 10) << m.describe();
 }
 
+TEST_F(CornerTest, AGradientFillIsOneRegion) {
+    // A square whose fill runs from dark to light (1.4 levels per pixel) on a flat background: the flood
+    // fill cuts it into bands, which make one region again; its four corners, no band outlines.
+    cv::Mat image(160, 160, CV_8UC3, cv::Scalar(245, 245, 245));
+    for (int y = 30; y < 130; ++y)
+        for (int x = 30; x < 130; ++x) image.at<cv::Vec3b>(y, x) = cv::Vec3b(200, 60 + (x - 30) * 1.4, 40 + (y - 30) * 0.5);
+    drawn::Drawing square = single(160, {{{29.5, 29.5}, {129.5, 29.5}, {129.5, 129.5}, {29.5, 129.5}}});
+    const bake::CornerDetection d = detect(image);
+    EXPECT_EQ(d.method, bake::Detector::Contour);
+    const Match m = match(square, true, points(d.corners));
+    EXPECT_TRUE(m.exact == 4 && m.found == 4) << m.describe();
+}
+
 // --- Curves -------------------------------------------------------------------------------------------
 
 TEST_F(CornerTest, RoundedRectanglesGiveCornersOnTheirArcsOnly) {

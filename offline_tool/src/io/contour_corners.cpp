@@ -1,12 +1,14 @@
 // contour_corners.cpp: see contour_corners.h. Regions come from cv::floodFill, outlines from
-// cv::findContours, polygons from cv::approxPolyDP and edge lines from cv::fitLine; what is written here
-// is the glue: the coverage of a region at anti-aliased pixels, the edge points on either side of each
-// vertex, and the merging of vertices that approxPolyDP leaves on a pixel staircase.
+// cv::findContours and polygons from cv::approxPolyDP. Written here, because OpenCV has no such thing: the
+// coverage of a region at anti-aliased pixels, the sub-pixel edge points, line fits that know how a pixel
+// edge point is uncertain (cv::fitLine takes no weights and knows no staircase), and the merging of the
+// vertices that approxPolyDP leaves on a staircase.
 #include "io/contour_corners.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <unordered_map>
 
@@ -16,9 +18,8 @@ namespace {
 // An edge counts as straight when every one of its edge points lies within this of its fitted line: a
 // hard-edged (staircase) line's crossing points lie within 0.5 px of it, an anti-aliased one's closer.
 constexpr double kStraightResidual = 0.8;
-// An edge is a straight line (its vertices the intersections of lines) when every point lies within this
-// of its line along the pixel axis it was found on: half a pixel on a hard edge, plus the fit's error. An
-// arc's chord (approxPolyDP's sagitta up to kOutlineTolerance) misses by more at its ends and middle.
+// Two sides also fit one line (Ring::merge_staircase_vertices) when every point lies within this of it
+// along the pixel axis it was found on: half a pixel on a staircase, plus the fit's error.
 constexpr double kStraightAxisResidual = 0.65;
 // Edge points this close to a polygon vertex (its pixel centre) belong to the corner, not to an edge.
 constexpr double kCornerTrim = 1.5;
@@ -213,6 +214,7 @@ public:
         const size_t hard = static_cast<size_t>(std::count_if(points_.begin(), points_.end(), [](const EdgePoint& e) { return e.hard; }));
         cv::approxPolyDP(outline, approx, 2 * hard >= points_.size() ? kHardOutlineTolerance : kOutlineTolerance, true);
         const int n = static_cast<int>(outline.size());
+        if (approx.size() < 3) return;
         int pos = 0;
         while (pos < n && outline[pos] != approx[0]) ++pos;
         if (pos == n) return;
@@ -367,14 +369,18 @@ private:
 
 // The coverage of region `r` over `box`: 1 on its pixels, 0 on other flat regions' pixels, and on mixed
 // pixels within 2 px of it the position of the pixel's colour between the colour of a flat neighbour
-// (the one that explains it best) and the region's colour.
+// (the one that explains it best) and the region's colour there; 1 when no other flat region is near.
 cv::Mat region_coverage(const cv::Mat& image, const ColourRegions& regions, int r, const cv::Rect& box) {
     const int channels = image.channels();
     cv::Mat own = regions.labels(box) == r;
     cv::Mat near;
     cv::dilate(own, near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5)));
     cv::Mat alpha(box.size(), CV_32F, cv::Scalar(0));
-    const cv::Vec3d cr = regions.colours[r];
+    auto colour_at = [&](int x, int y) {
+        cv::Vec3d c(0, 0, 0);
+        for (int k = 0; k < channels; ++k) c[k] = image.ptr<uint8_t>(y)[x * channels + k];
+        return c;
+    };
     for (int y = 0; y < box.height; ++y)
         for (int x = 0; x < box.width; ++x) {
             const int gx = box.x + x, gy = box.y + y;
@@ -384,16 +390,25 @@ cv::Mat region_coverage(const cv::Mat& image, const ColourRegions& regions, int 
                 continue;
             }
             if (regions.flat[label] || !near.at<uint8_t>(y, x)) continue;
-            cv::Vec3d c(0, 0, 0);
-            for (int k = 0; k < channels; ++k) c[k] = image.ptr<uint8_t>(gy)[gx * channels + k];
-            double best_error = INFINITY, best_alpha = 0;
+            const cv::Vec3d c = colour_at(gx, gy);
+            // The region's colour here (a region can be a gradient): its nearest pixel's in the window.
+            cv::Vec3d cr(0, 0, 0);
+            int nearest = INT_MAX;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) {
+                    const int nx = gx + dx, ny = gy + dy;
+                    if (nx < 0 || ny < 0 || nx >= image.cols || ny >= image.rows || dx * dx + dy * dy >= nearest) continue;
+                    if (regions.labels.at<int>(ny, nx) == r) nearest = dx * dx + dy * dy, cr = colour_at(nx, ny);
+                }
+            // With no other flat region nearby it is noise (or a band of a gradient too thin to be flat) in r.
+            double best_error = INFINITY, best_alpha = 1;
             for (int dy = -2; dy <= 2; ++dy)
                 for (int dx = -2; dx <= 2; ++dx) {
                     const int nx = gx + dx, ny = gy + dy;
                     if (nx < 0 || ny < 0 || nx >= image.cols || ny >= image.rows) continue;
                     const int other = regions.labels.at<int>(ny, nx);
                     if (other == r || !regions.flat[other]) continue;
-                    const cv::Vec3d cb = regions.colours[other];
+                    const cv::Vec3d cb = colour_at(nx, ny);
                     const cv::Vec3d span = cr - cb;
                     const double length2 = span.dot(span);
                     if (length2 <= 0) continue;
@@ -405,6 +420,52 @@ cv::Mat region_coverage(const cv::Mat& image, const ColourRegions& regions, int 
             alpha.at<float>(y, x) = static_cast<float>(best_alpha);
         }
     return alpha;
+}
+
+// A gradient comes out of the flood fill as bands kColourTolerance apart, each flat; bands whose touching
+// pixels differ by at most kGradientStep per channel are one region (an edge worth an outline steps by
+// more), and so are two across a band too thin to be flat (2 kGradientStep). Flat regions only: the 1-px
+// strips along an anti-aliased edge, which can ramp smoothly from one side's colour to the other's, are not.
+void merge_gradient_steps(const cv::Mat& image, ColourRegions* regions) {
+    const int w = image.cols, h = image.rows, channels = image.channels();
+    std::vector<int> parent(regions->areas.size());
+    for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+    auto find = [&](int a) {
+        while (parent[a] != a) a = parent[a] = parent[parent[a]];
+        return a;
+    };
+    bool merged = false;
+    auto consider = [&](int x0, int y0, int x1, int y1, int step) {
+        const int a = regions->labels.at<int>(y0, x0), b = regions->labels.at<int>(y1, x1);
+        if (a == b || !regions->flat[a] || !regions->flat[b]) return;
+        const uint8_t *p = image.ptr<uint8_t>(y0) + x0 * channels, *q = image.ptr<uint8_t>(y1) + x1 * channels;
+        for (int k = 0; k < channels; ++k)
+            if (std::abs(int(p[k]) - int(q[k])) > step) return;
+        const int ra = find(a), rb = find(b);
+        if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb), merged = true;
+    };
+    // Neighbours, and pixels two apart across a pixel of no flat region (a band too thin to be flat).
+    auto thin = [&](int x, int y) { return !regions->flat[regions->labels.at<int>(y, x)]; };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (x + 1 < w) consider(x, y, x + 1, y, kGradientStep);
+            if (y + 1 < h) consider(x, y, x, y + 1, kGradientStep);
+            if (x + 2 < w && thin(x + 1, y)) consider(x, y, x + 2, y, 2 * kGradientStep);
+            if (y + 2 < h && thin(x, y + 1)) consider(x, y, x, y + 2, 2 * kGradientStep);
+        }
+    if (!merged) return;
+    for (int y = 0; y < h; ++y) {
+        int* label = regions->labels.ptr<int>(y);
+        for (int x = 0; x < w; ++x) label[x] = find(label[x]);
+    }
+    for (size_t i = 0; i < parent.size(); ++i) {
+        const int root = find(static_cast<int>(i));
+        if (root == static_cast<int>(i)) continue;
+        regions->areas[root] += regions->areas[i];
+        regions->boxes[root] |= regions->boxes[i];
+        regions->areas[i] = 0;
+        regions->flat[i] = false;
+    }
 }
 
 }  // namespace
@@ -473,6 +534,7 @@ ColourRegions segment_colour_regions(const cv::Mat& image) {
         if (regions.flat[r]) flat_pixels += regions.areas[r];
     }
     regions.flat_share = flat_pixels / (double(w) * h);
+    merge_gradient_steps(image, &regions);
     return regions;
 }
 

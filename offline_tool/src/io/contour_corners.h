@@ -12,10 +12,12 @@ namespace seamless::bake {
 // The image cut into colour regions: 4-connected pixels within kColourTolerance (per channel) of the
 // region's first pixel in reading order (cv::floodFill, fixed range). A region is "flat" when it has
 // at least kMinRegionArea pixels and one pixel whose 8 neighbours are all in it; the other regions are
-// the mixed pixels of anti-aliased edges and noise, and belong to no outline.
+// the mixed pixels of anti-aliased edges and noise, and belong to no outline. Flat regions whose touching
+// pixels differ by at most kGradientStep per channel are then one (the bands of a gradient); the merged
+// ones keep the first one's index (the others' areas become 0).
 struct ColourRegions {
     cv::Mat labels;                         // CV_32S, region index per pixel
-    std::vector<cv::Vec3d> colours;         // per region (1-channel images use [0])
+    std::vector<cv::Vec3d> colours;         // per region, its first pixel's (1-channel images use [0])
     std::vector<int> areas;                 // pixels per region
     std::vector<bool> flat;                 // per region
     std::vector<cv::Rect> boxes;            // per region, its pixels' bounding box
@@ -24,6 +26,7 @@ struct ColourRegions {
 
 constexpr int kColourTolerance = 3;
 constexpr int kMinRegionArea = 4;
+constexpr int kGradientStep = 6;
 
 // `image` is 8-bit with 1 or 3 channels.
 ColourRegions segment_colour_regions(const cv::Mat& image);
