@@ -39,7 +39,8 @@ class BakeTest : public ::testing::Test {
 protected:
     void SetUp() override {
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / (std::string("seamless_bake_") + info->name());
+        // The pid: other checkouts on the machine may run the same test at the same time.
+        dir_ = fs::temp_directory_path() / (std::string("seamless_bake_") + info->name() + "_" + std::to_string(getpid()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
