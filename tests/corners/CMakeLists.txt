@@ -1,4 +1,7 @@
 # Corner detection against drawings with known vertices (issue 7): contour, auto, Shi-Tomasi limits.
+if(NOT TARGET seamless_bake_core)
+  return()
+endif()
 find_package(CLI11 REQUIRED)
 
 add_executable(corner_tests corner_detector_test.cpp map_case_test.cpp)

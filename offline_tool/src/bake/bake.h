@@ -4,7 +4,7 @@
 
 #include "bake/fidelity.h"
 #include "io/image_corners.h"
-#include "vap/algorithms.h"
+#include "vap/algorithm_table.h"
 
 #include <atomic>
 #include <functional>
@@ -27,7 +27,7 @@ struct BakeOptions {
     vap::InstanceOptions instance = default_instance_options();
     bool auto_up = true;           // try the view axes z, y, x and keep the one whose greedy flat state covers best
     int coverage_size = kDefaultCoverageSize;
-    std::vector<std::string> algorithms{"greedy", "ls-best"};  // run in this order; each starts from greedy
+    std::vector<std::string> algorithms = vap::default_algorithm_names();  // run in this order; each starts from greedy
     vap::EvaluatorKind evaluator = vap::EvaluatorKind::GainTable;  // Full: --eval full
     int threads = 0;               // 0: all cores
     double time_limit_seconds = 0; // per algorithm; 0: none
@@ -75,9 +75,6 @@ struct BakeOutcome {
     int image_width = 0, image_height = 0;
     CornerDetection detection;  // what the detector did (method "file" in the report when --corners)
 };
-
-// The algorithm names --algo takes, in the order `all` runs them.
-const std::vector<std::string>& algorithm_names();
 
 // Throws InputError (bad input: exit 1), OutputError (exit 3). Writes the outputs atomically, all or none.
 BakeOutcome bake(const BakeOptions& options);
