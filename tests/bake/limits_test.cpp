@@ -177,22 +177,32 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     BakeSize size;
     size.vertices = 1000;
     size.corners = 300;
+    size.candidates = 300;
     size.gain_table = true;
     const MemoryBudget budget = predict_bake_memory(size);
     EXPECT_EQ(budget.corner_pairs, 300u * 300u * 8u);
-    EXPECT_EQ(budget.gain_table, 1000u * 300u * 16u);
-    EXPECT_EQ(budget.solver_tables(), 300u * 300u * 8u + 1000u * 300u * 16u);
+    EXPECT_EQ(budget.gain_table, 1000u * 300u * 16u + 1000u * 8u);
+    EXPECT_EQ(budget.solver_tables(), 300u * 300u * 8u + 1000u * 300u * 16u + 1000u * 8u);
+    size.fidelity = true;  // the cached pixel changes: 17 bytes an entry more
+    EXPECT_EQ(predict_bake_memory(size).gain_table, 1000u * 300u * 33u + 1000u * 8u);
+    size.fidelity = false;
+    size.corners = 3000;  // above 2,048 corners the corner table is not kept
+    size.candidates = 32;
+    EXPECT_EQ(predict_bake_memory(size).corner_pairs, 0u);
+    EXPECT_EQ(predict_bake_memory(size).gain_table, 1000u * 32u * 16u + 1000u * 8u);
     size.gain_table = false;
     EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
     size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around
     EXPECT_EQ(predict_bake_memory(size).peak(), ~0ull);
-    // The limit: 4 GiB admits 23,170 corners on a small mesh, not 23,171 (8 n^2 bytes).
+    // The limit, 1 MiB here: 63 corners on 1,000 vertices fit (31,752 + 1,008,000 + 8,000 bytes), 64 do not.
     MemoryLimits limits;
+    limits.max_table_bytes = 1u << 20;
     BakeSize small;
-    small.vertices = 24;
-    small.corners = 23170;
+    small.vertices = 1000;
+    small.gain_table = true;
+    small.corners = small.candidates = 63;
     EXPECT_NO_THROW(check_solver_tables(predict_bake_memory(small), small, limits, "c.json"));
-    small.corners = 23171;
+    small.corners = small.candidates = 64;
     EXPECT_THROW(check_solver_tables(predict_bake_memory(small), small, limits, "c.json"), InputError);
 }
 

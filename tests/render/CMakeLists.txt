@@ -10,7 +10,8 @@ target_link_libraries(seamless_render_test_assets PUBLIC seamless_rt_test_assets
   seamless::platform PRIVATE seamless_bake_core)
 
 add_executable(render_tests render_test.cpp exact_frames_test.cpp)
-target_link_libraries(render_tests PRIVATE seamless_render_test_assets GTest::gtest_main)
+target_link_libraries(render_tests PRIVATE seamless_render_test_assets seamless_bake_core GTest::gtest_main)
+target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 # The renderer's GL-free creation steps are tested on their own through its private header.
 target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)

@@ -14,7 +14,6 @@
 
 namespace {
 
-using seamless::rt_testing::cross_obj;
 using seamless::rt_testing::cross_png;
 
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
@@ -43,7 +42,7 @@ TEST(NonFiniteFrames, EaseMapsNaNAndInfinitiesToTheEnds) {
 
 TEST(NonFiniteFrames, TheCpuPathsGiveThePromisedPositions) {
     const std::vector<uint8_t> bytes =
-        seamless::rt_testing::ideal_prism_seam(cross_png(), cross_obj(), 256, seamless::rt_testing::IdealSeamOptions());
+        seamless::rt_testing::ideal_prism_seam(cross_png(), seamless::rt_testing::cross_mesh(), 256, seamless::rt_testing::IdealSeamOptions());
     seam_asset* asset = nullptr;
     ASSERT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr), SEAM_OK);
     seam_info info;

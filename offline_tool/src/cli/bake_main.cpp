@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     uint64_t max_table_mib = options.limits.max_table_bytes >> 20;
     app.add_option("--max-table-memory", max_table_mib,
-                   "MiB the solver's corner-distance and gain tables may take together (8 n^2 + 16 m n bytes)")
+                   "MiB the solver's corner-distance and gain tables may take together (docs/errors.md, Memory)")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40))
         ->capture_default_str();
     bool quiet = false;
@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
     if (!options.gltf_path.empty()) {
         if (!bake::is_gltf_path(options.gltf_path)) {
             std::cerr << "seamless-bake: --gltf needs a .glb or .gltf path\n";
-            return kBadUsage;
+            return bake::kExitBadUsage;
         }
         const std::string bin = bake::is_gltf_json_path(options.gltf_path)
                                     ? std::filesystem::path(options.gltf_path).replace_extension(".bin").string()
@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
         for (const std::string& other : {options.output_path, options.report_path, options.preview_path})
             if (!other.empty() && (other == options.gltf_path || other == bin)) {
                 std::cerr << "seamless-bake: --gltf would overwrite " << other << "\n";
-                return kBadUsage;
+                return bake::kExitBadUsage;
             }
     }
     options.evaluator = eval == "full" ? vap::EvaluatorKind::Full : vap::EvaluatorKind::GainTable;

@@ -24,6 +24,14 @@ Vec3 view_coordinates(UpAxis up, double x, double y, double z) {
     return {x, y, z};
 }
 
+int candidate_count_for(int n, int requested, bool fidelity_searched) {
+    const int k = requested > 0          ? requested
+                  : fidelity_searched    ? kFidelityCandidates
+                  : n <= kFullNeighbourhoodCorners ? n
+                                                   : kDefaultCandidates;
+    return std::min(std::max(k, 2), n);
+}
+
 Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& mesh_positions,
                    const InstanceOptions& options, std::shared_ptr<const CoverageModel> coverage)
     : options_(options), corners_(std::move(corners_xy)), coverage_(std::move(coverage)) {
@@ -98,12 +106,7 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
 
     // The neighbourhood: every corner, or each vertex's k nearest by |v_i - g(c)| (the flat-plane
     // distance plus a constant depth), ties to the lowest index, so the greedy corner is always first.
-    const bool fidelity_searched = coverage_ && options.w3 > 0;
-    k_ = options.candidates > 0           ? options.candidates
-         : fidelity_searched              ? kFidelityCandidates
-         : n_ <= kFullNeighbourhoodCorners ? n_
-                                           : kDefaultCandidates;
-    k_ = std::min(std::max(k_, 2), n_);
+    k_ = candidate_count_for(n_, options.candidates, coverage_ && options.w3 > 0);
     if (full_neighbourhood()) {
         all_corners_.resize(n_);
         for (int c = 0; c < n_; ++c) all_corners_[c] = c;

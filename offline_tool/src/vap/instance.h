@@ -30,6 +30,8 @@ Vec3 view_coordinates(UpAxis up, double x, double y, double z);
 constexpr int kFullNeighbourhoodCorners = 256;
 constexpr int kDefaultCandidates = 32;
 constexpr int kFidelityCandidates = 16;
+// k for n corners: `requested` when > 0, else the default above; always in [2, n].
+int candidate_count_for(int n, int requested, bool fidelity_searched);
 
 struct Vec3 {
     double x = 0, y = 0, z = 0;
@@ -90,7 +92,7 @@ public:
     }
     // Row p of a over every q: the table's row, or `scratch` filled with it.
     const double* corner_pair_row(int p, std::vector<double>& scratch) const;
-    static constexpr int kCornerTableMax = 2048;
+    static constexpr int kCornerTableMax = 2048;  // above it the n x n table is not kept
 
     // The neighbourhood: the corners vertex i may move to, nearest to its own position in the flat
     // plane first (ties: lowest index). candidate_count() == corner_count() is the thesis' N(A).
