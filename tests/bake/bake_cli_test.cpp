@@ -352,7 +352,8 @@ TEST_F(BakeTest, CtrlCStopsTheSearchAndWritesTheBestFound) {
     EXPECT_TRUE(r["interrupted"].get<bool>());
     ASSERT_EQ(r["results"].size(), 2u);  // ils never started
     EXPECT_EQ(r["results"][1]["stop_reason"], "interrupted");
-    EXPECT_LE(r["results"][1]["objective"].get<double>(), r["results"][0]["objective"].get<double>());
+    // What the search minimises (F, docs/vap.md) is no worse than the greedy start.
+    EXPECT_LE(r["results"][1]["searched"].get<double>(), r["results"][0]["searched"].get<double>());
     seam_asset* asset = nullptr;
     EXPECT_EQ(seam_asset_load_file(out.c_str(), nullptr, &asset, nullptr), SEAM_OK);
     seam_asset_free(asset);

@@ -156,14 +156,6 @@ BakeOutcome bake(const BakeOptions& given) {
     BakeSize size;
     size.vertices = mesh.vertex_count();
     size.corners = corners.size() / 2;
-    size.fidelity = options.instance.w3 > 0;
-    {
-        const double longest = std::max(image.width, image.height);
-        const double scale = std::min<double>(options.coverage_size, longest) / longest;
-        size.coverage_pixels = static_cast<uint64_t>((image.width * scale + 1) * (image.height * scale + 1));
-    }
-    size.candidates = static_cast<uint64_t>(
-        vap::candidate_count_for(static_cast<int>(size.corners), options.instance.candidates, size.fidelity));
     size.image_pixels = static_cast<uint64_t>(image.width) * static_cast<uint64_t>(image.height);
     size.image_file_bytes = image.file_bytes.size();
     size.mesh_file_bytes = mesh_file_bytes(options.mesh_path);

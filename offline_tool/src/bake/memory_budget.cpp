@@ -3,8 +3,6 @@
 // rounded up; the tables are exact.
 #include "bake/memory_budget.h"
 
-#include "vap/instance.h"
-
 #include "io/input_error.h"
 
 #include <algorithm>
@@ -39,12 +37,8 @@ uint64_t MemoryBudget::peak() const {
 
 MemoryBudget predict_bake_memory(const BakeSize& size) {
     MemoryBudget budget;
-    budget.corner_pairs = size.corners <= static_cast<uint64_t>(vap::Instance::kCornerTableMax)
-                              ? mul(mul(size.corners, size.corners), sizeof(double))
-                              : 0;
-    const uint64_t per_entry = 2 * sizeof(double) + (size.fidelity ? sizeof(vap::CoverageChange) + 1 : 0);
-    budget.gain_table =
-        size.gain_table ? add(mul(mul(size.vertices, size.candidates), per_entry), mul(size.vertices, sizeof(double))) : 0;
+    budget.corner_pairs = mul(mul(size.corners, size.corners), sizeof(double));
+    budget.gain_table = size.gain_table ? mul(mul(size.vertices, size.corners), 2 * sizeof(double)) : 0;
     budget.image_decode = mul(size.image_pixels, kDecodeBytesPerPixel);
     if (size.preview_frames > 0) {
         const uint64_t frame = mul(mul(size.preview_size, size.preview_size), 4);
@@ -55,9 +49,6 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     resident = add(resident, mul(size.image_pixels, kGreyBytesPerPixel));
     resident = add(resident, mul(size.mesh_file_bytes, kMeshTextCopies));
     resident = add(resident, mul(size.vertices, kBytesPerVertex));
-    // The working grid: its mask and colour, and two pixel-count states (an evaluator's and a measurement's),
-    // each counts, row prefixes and summed-area tables.
-    resident = add(resident, mul(size.coverage_pixels, 64));
     budget.resident = resident;
     return budget;
 }
@@ -70,7 +61,7 @@ void check_solver_tables(const MemoryBudget& budget, const BakeSize& size, const
     std::string tables = "the " + std::to_string(size.corners) + " x " + std::to_string(size.corners) +
                          " corner-distance table (" + mib(budget.corner_pairs) + ")";
     if (budget.gain_table > 0)
-        tables += " and the " + std::to_string(size.vertices) + " x " + std::to_string(size.candidates) +
+        tables += " and the " + std::to_string(size.vertices) + " x " + std::to_string(size.corners) +
                   " gain and snap tables (" + mib(budget.gain_table) + ")";
     throw InputError(corner_source, std::to_string(size.corners) + " corners for " + std::to_string(size.vertices) +
                                         " vertices: " + tables + " need " + mib(budget.solver_tables()) +

@@ -17,12 +17,9 @@ struct MemoryLimits {
 struct BakeSize {
     uint64_t vertices = 0;          // m
     uint64_t corners = 0;           // n
-    uint64_t candidates = 0;        // k, the corners each vertex may move to (vap::candidate_count_for)
-    bool fidelity = false;          // f3 is searched: the gain table caches each move's pixel change
     uint64_t image_pixels = 0;      // width x height, from the image's header
     uint64_t image_file_bytes = 0;  // the image file, kept for --embed-image
     uint64_t mesh_file_bytes = 0;   // the OBJ text
-    uint64_t coverage_pixels = 0;   // the fidelity term's working grid (docs/vap.md), width x height
     bool gain_table = false;        // a search that keeps the gain table runs (ls-first, ls-best, ils, sa)
     uint64_t preview_frames = 0;    // --preview: frames of preview_size^2 pixels (0: no preview)
     uint64_t preview_size = 0;
@@ -30,9 +27,8 @@ struct BakeSize {
 
 // Bytes, each part saturating at UINT64_MAX instead of wrapping.
 struct MemoryBudget {
-    uint64_t corner_pairs = 0;  // the instance's n x n corner-distance table: 8 n^2, kept up to 2,048 corners
-    uint64_t gain_table = 0;    // the gain table D and the snap table, m x k doubles each, D[i][A_i] (8 m), and with
-                                // f3 the cached pixel changes (17 m k): 16 m k + 8 m (+ 17 m k); 0 without it
+    uint64_t corner_pairs = 0;  // the instance's n x n corner-distance table: 8 n^2
+    uint64_t gain_table = 0;    // the gain table D and the snap table, m x n doubles each: 16 m n (0 without it)
     uint64_t image_decode = 0;  // decoding, grey conversion and corner detection, freed before the searches
     uint64_t preview = 0;       // --preview after the searches: the GL context, the sheet and its PNG
     uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, grey image, mesh

@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     uint64_t max_table_mib = options.limits.max_table_bytes >> 20;
     app.add_option("--max-table-memory", max_table_mib,
-                   "MiB the solver's corner-distance and gain tables may take together (docs/errors.md, Memory)")
+                   "MiB the solver's corner-distance and gain tables may take together (8 n^2 + 16 m n bytes)")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40))
         ->capture_default_str();
     bool quiet = false;
