@@ -45,8 +45,11 @@ function(seamless_runtime_target name kind sources output)
   if("${kind}" STREQUAL "SHARED")
     set_target_properties(${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
     target_link_libraries(${name} PRIVATE m)
-    # Every symbol a shared runtime needs from elsewhere is named at link time.
-    target_link_options(${name} PRIVATE LINKER:--no-undefined)
+    # Every symbol a shared runtime needs from elsewhere is named at link time (not under the sanitizers:
+    # their runtime is linked into the executables only, so a sanitized library has undefined references).
+    if(NOT SEAMLESS_SANITIZE)
+      target_link_options(${name} PRIVATE LINKER:--no-undefined)
+    endif()
   endif()
 endfunction()
 
