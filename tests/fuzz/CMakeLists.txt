@@ -44,7 +44,8 @@ if(SEAMLESS_FUZZ)
     set(SEAM_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
     # The reader is compiled into the target itself, instrumented for coverage and sanitised (the
     # project's runtime library is built without -fsanitize=fuzzer).
-    add_executable(seam_reader_fuzz seam_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/seam_reader.cpp)
+    add_executable(seam_reader_fuzz seam_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/seam_reader.cpp
+                                    ${PROJECT_SOURCE_DIR}/runtime/src/crc32.cpp)
     target_include_directories(seam_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src)
     target_compile_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS} -fno-exceptions -fno-rtti)
     target_link_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})

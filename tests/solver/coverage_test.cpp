@@ -44,6 +44,67 @@ std::shared_ptr<const CoverageModel> random_model(const std::vector<double>& cor
     return std::make_shared<const CoverageModel>(corners, m, indices, target);
 }
 
+// The same triangles over a foreground that is exactly the coverage of `cover`: near that assignment
+// only a few pixels are empty foreground or covered background, the case the pixel-by-pixel bounds
+// of the best-move scan are for.
+std::shared_ptr<const CoverageModel> model_covered_by(const CoverageModel& model, const std::vector<double>& corners, int m,
+                                                      const Assignment& cover) {
+    CoverageTarget target = model.target();
+    const Coverage coverage(model, cover);
+    for (size_t p = 0; p < target.foreground.size(); ++p) target.foreground[p] = coverage.counts()[p] > 0;
+    std::vector<uint32_t> indices;
+    for (int t = 0; t < model.triangle_count(); ++t) indices.insert(indices.end(), model.triangle(t), model.triangle(t) + 3);
+    return std::make_shared<const CoverageModel>(corners, m, indices, target);
+}
+
+// The pixels counted one by one against rasterising from scratch: what a move newly covers of the
+// empty foreground, and the covered background only a vertex's fan covers.
+TEST(Coverage, PixelByPixelCountsMatchRasterising) {
+    const int m = 30, n = 12;
+    const auto problem = random_problem(m, n, 21);
+    const auto base = random_model(problem.corners, m, 60, 1.0, 5);
+    Assignment a = random_assignment(m, n, 6);
+    const auto model = model_covered_by(*base, problem.corners, m, a);
+    std::mt19937 rng(3);
+    for (int k = 0; k < 4; ++k) a[rng() % m] = static_cast<int>(rng() % n);  // near the cover, not on it
+    Coverage coverage(*model, a);
+    const double W = model->width(), H = model->height();
+    int counted_some = 0;
+    for (int k = 0; k < 400; ++k) {
+        const int i = static_cast<int>(rng() % m), q = static_cast<int>(rng() % n);
+        Assignment moved = a;
+        moved[i] = q;
+        const Coverage after(*model, moved);
+        // Without vertex i's triangles: what the rest covers.
+        std::vector<uint32_t> others;
+        for (int t = 0; t < model->triangle_count(); ++t) {
+            const uint32_t* v = model->triangle(t);
+            if (v[0] != uint32_t(i) && v[1] != uint32_t(i) && v[2] != uint32_t(i)) others.insert(others.end(), v, v + 3);
+        }
+        const CoverageModel rest_model(problem.corners, m, others, model->target());
+        const Coverage rest(rest_model, a);
+        int64_t newly = 0, only = 0;
+        for (size_t p = 0; p < coverage.counts().size(); ++p) {
+            const bool fg = model->foreground(p);
+            newly += fg && coverage.counts()[p] == 0 && after.counts()[p] > 0;
+            only += !fg && coverage.counts()[p] > 0 && rest.counts()[p] == 0;
+        }
+        const int64_t got_newly = coverage.newly_covered_foreground(a, i, q, -1, W + 1, -1, H + 1, 1 << 20);
+        const int64_t got_only = coverage.only_covered_background(a, i, -1, W + 1, -1, H + 1, 1 << 20);
+        ASSERT_EQ(got_newly, newly) << "move " << k;
+        ASSERT_EQ(got_only, only) << "move " << k;
+        counted_some += newly > 0 || only > 0;
+        if (newly > 0) {  // over the limit
+            EXPECT_EQ(coverage.newly_covered_foreground(a, i, q, -1, W + 1, -1, H + 1, 0), -1);
+        }
+        if (rng() % 4 == 0) {
+            coverage.apply(a, i, q);
+            a = moved;
+        }
+    }
+    EXPECT_GT(counted_some, 20);  // the cases are not all empty
+}
+
 TEST(Coverage, ChangeEqualsRasterisingFromScratch) {
     const auto problem = random_problem(30, 12, 11);
     const auto model = random_model(problem.corners, 30, 60, 1.5, 3);
@@ -135,6 +196,50 @@ INSTANTIATE_TEST_SUITE_P(Kinds, FidelityMatchesFull,
                                            Case{60, 40, 8, 1, EvaluatorKind::Direct},
                                            Case{60, 40, 8, 2, EvaluatorKind::GainTable},
                                            Case{20, 9, 0, 1, EvaluatorKind::Full}));
+
+// Near a good cover the scan prices few entries and bounds the rest (the pixel-by-pixel counts, the
+// cached parts of bounds): its best move must still be the best of a full scan, move after move.
+TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
+    const int m = 30, n = 12;
+    const auto problem = random_problem(m, n, 33);
+    for (const int candidates : {0, 6}) {
+        InstanceOptions options;
+        options.w3 = 0.7;
+        options.candidates = candidates;
+        const auto base = random_model(problem.corners, m, 2 * m, 0.5, 8);
+        const Instance probe(problem.corners, problem.positions, options, base);
+        Assignment current = greedy_assignment(probe);
+        const Instance instance(problem.corners, problem.positions, options, model_covered_by(*base, problem.corners, m, current));
+        std::mt19937 rng(5);
+        for (int k = 0; k < 3; ++k) current[rng() % m] = static_cast<int>(rng() % n);
+        auto evaluator = make_evaluator(EvaluatorKind::GainTable, instance, current, nullptr);
+        const int k = instance.candidate_count();
+        for (int step = 0; step < 60; ++step) {
+            const double F = evaluate(instance, current).searched;
+            Move expected;
+            for (int v = 0; v < m; ++v)
+                for (int s = 0; s < k; ++s) {
+                    const int corner = instance.candidates(v)[s];
+                    if (corner == current[v]) continue;
+                    Assignment a = current;
+                    a[v] = corner;
+                    const double d = evaluate(instance, a).searched - F;
+                    if (d < expected.delta - 1e-12) expected = {v, corner, d};
+                }
+            const Move best = evaluator->best_move();
+            ASSERT_NEAR(best.delta, expected.delta, 1e-9) << "candidates " << candidates << ", step " << step;
+            // Take the best move while it improves, then random ones, so the scan sees both kinds of state.
+            int i = best.vertex, q = best.corner;
+            if (best.delta >= 0 || step % 3 == 2) {
+                i = static_cast<int>(rng() % m);
+                q = instance.candidates(i)[rng() % k];
+            }
+            if (q == current[i]) continue;
+            evaluator->apply(i, q);
+            current[i] = q;
+        }
+    }
+}
 
 TEST(Fidelity, W3ZeroIsTheThesisObjective) {
     const auto problem = random_problem(25, 10, 3);

@@ -54,6 +54,7 @@ Coverage::Coverage(const CoverageModel& model, const Assignment& assignment)
     for (int t = 0; t < model.triangle_count(); ++t) raster(assignment, t, -1, -1, +1, &box, nullptr);
     empty_fg_.resize(static_cast<size_t>(model.width() + 1) * model.height());
     empty_bg_.resize(empty_fg_.size());
+    covered_bg_.resize(empty_fg_.size());
     update_empty_prefix(0, model.height() - 1);
     empty_fg_sat_.assign(static_cast<size_t>(model.width() + 1) * (model.height() + 1), 0);
     covered_bg_sat_.assign(empty_fg_sat_.size(), 0);
@@ -85,9 +86,7 @@ int64_t Coverage::in_box(const std::vector<int32_t>& sat, double x0, double x1, 
     const int c1 = std::min(model_.width() - 1, static_cast<int>(std::floor(x1 - 0.5)));
     const int r0 = std::max(0, static_cast<int>(std::ceil(y0 - 0.5)));
     const int r1 = std::min(model_.height() - 1, static_cast<int>(std::floor(y1 - 0.5)));
-    if (c0 > c1 || r0 > r1) return 0;
-    const size_t w = static_cast<size_t>(model_.width()) + 1;
-    return int64_t(sat[(r1 + 1) * w + c1 + 1]) - sat[r0 * w + c1 + 1] - sat[(r1 + 1) * w + c0] + sat[r0 * w + c0];
+    return c0 > c1 || r0 > r1 ? 0 : in_cells(sat, c0, c1, r0, r1);
 }
 
 double Coverage::f3_after(CoverageChange change) const {
@@ -233,11 +232,13 @@ void Coverage::update_empty_prefix(int row0, int row1) {
         const size_t base = static_cast<size_t>(row) * width;
         int32_t* fg = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
         int32_t* bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
-        fg[0] = bg[0] = 0;
+        int32_t* covered_bg = &covered_bg_[static_cast<size_t>(row) * (width + 1)];
+        fg[0] = bg[0] = covered_bg[0] = 0;
         for (int col = 0; col < width; ++col) {
             const bool empty = counts_[base + col] == 0, f = model_.foreground(base + col);
             fg[col + 1] = fg[col] + (empty && f);
             bg[col + 1] = bg[col] + (empty && !f);
+            covered_bg[col + 1] = covered_bg[col] + (!empty && !f);
         }
     }
 }
@@ -264,8 +265,8 @@ void Coverage::prepare_fan(const Assignment& assignment, int vertex, Pricer& pri
         for (int row = g.row0; row <= g.row1; ++row) {
             int col0, col1;
             if (!row_span(g, row, width, &col0, &col1)) continue;
-            uint32_t* mult = &pricer.multiplicity[static_cast<size_t>(row - box.y0) * bw - box.x0];
-            for (int col = col0; col <= col1; ++col) ++mult[col];
+            uint32_t* mult = &pricer.multiplicity[static_cast<size_t>(row - box.y0) * bw];
+            for (int col = col0; col <= col1; ++col) ++mult[col - box.x0];
         }
     }
     pricer.only_fg_prefix.resize(static_cast<size_t>(bw + 1) * bh);
@@ -289,7 +290,7 @@ void Coverage::prepare_fan(const Assignment& assignment, int vertex, Pricer& pri
 CoverageChange Coverage::change(const Assignment& assignment, int vertex, int corner, Pricer& pricer) const {
     // After the move a pixel outside the old fan is newly covered when it was empty and the new fan
     // holds it; a pixel only the old fan covered is lost unless the new fan holds it.
-    if (pricer.vertex != vertex || pricer.version != version_) prepare_fan(assignment, vertex, pricer);
+    only_covered_by(assignment, vertex, pricer);
     const int width = model_.width();
     GridTriangle fan[64];
     std::vector<GridTriangle> fan_heap;
@@ -336,6 +337,79 @@ CoverageChange Coverage::change(const Assignment& assignment, int vertex, int co
         }
     }
     return {gained_fg - (pricer.only_fg - kept_fg), gained_bg - (pricer.only_bg - kept_bg)};
+}
+
+int64_t Coverage::in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const {
+    const size_t w = static_cast<size_t>(model_.width()) + 1;
+    return int64_t(sat[(r1 + 1) * w + c1 + 1]) - sat[r0 * w + c1 + 1] - sat[(r1 + 1) * w + c0] + sat[r0 * w + c0];
+}
+
+template <typename Fn>
+bool Coverage::for_each_counted(const std::vector<int32_t>& prefix, const std::vector<int32_t>& sat, double x0,
+                                double x1, double y0, double y1, int limit, Fn&& fn) const {
+    const int width = model_.width();
+    const int c0 = std::max(0, static_cast<int>(std::ceil(x0 - 0.5)));
+    const int c1 = std::min(width - 1, static_cast<int>(std::floor(x1 - 0.5)));
+    const int r0 = std::max(0, static_cast<int>(std::ceil(y0 - 0.5)));
+    const int r1 = std::min(model_.height() - 1, static_cast<int>(std::floor(y1 - 0.5)));
+    if (c0 > c1 || r0 > r1) return true;
+    if (in_cells(sat, c0, c1, r0, r1) > limit) return false;
+    // Halve the rows, skipping halves the table says hold nothing, down to single rows; there the counted
+    // pixels are where the row's prefix steps up.
+    const auto rows = [&](const auto& self, int top, int bottom) -> void {
+        if (in_cells(sat, c0, c1, top, bottom) == 0) return;
+        if (top < bottom) {
+            const int middle = top + (bottom - top) / 2;
+            self(self, top, middle);
+            self(self, middle + 1, bottom);
+            return;
+        }
+        const int32_t* p = &prefix[static_cast<size_t>(top) * (width + 1)];
+        for (int32_t have = p[c0]; have < p[c1 + 1]; ++have)
+            fn(static_cast<int>(std::upper_bound(p + c0, p + c1 + 2, have) - p) - 1, top);
+    };
+    rows(rows, r0, r1);
+    return true;
+}
+
+int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
+                                           double y0, double y1, int limit) const {
+    GridTriangle fan[64];
+    const int count = static_cast<int>(model_.incident_end(vertex) - model_.incident_begin(vertex));
+    if (count > 64) return -1;
+    for (int k = 0; k < count; ++k) fan[k] = grid_triangle(model_, assignment, model_.incident_begin(vertex)[k], vertex, corner);
+    int64_t covered = 0;
+    const bool few = for_each_counted(empty_fg_, empty_fg_sat_, x0, x1, y0, y1, limit, [&](int col, int row) {
+        for (int k = 0; k < count; ++k) {
+            int col0, col1;
+            if (row >= fan[k].row0 && row <= fan[k].row1 && row_span(fan[k], row, model_.width(), &col0, &col1) &&
+                col >= col0 && col <= col1) {
+                ++covered;
+                return;
+            }
+        }
+    });
+    return few ? covered : -1;
+}
+
+int64_t Coverage::only_covered_background(const Assignment& assignment, int vertex, double x0, double x1, double y0,
+                                          double y1, int limit) const {
+    GridTriangle fan[64];
+    const int count = static_cast<int>(model_.incident_end(vertex) - model_.incident_begin(vertex));
+    if (count > 64) return -1;
+    for (int k = 0; k < count; ++k) fan[k] = grid_triangle(model_, assignment, model_.incident_begin(vertex)[k], -1, -1);
+    int64_t only = 0;
+    const int width = model_.width();
+    const bool few = for_each_counted(covered_bg_, covered_bg_sat_, x0, x1, y0, y1, limit, [&](int col, int row) {
+        uint32_t multiplicity = 0;
+        for (int k = 0; k < count; ++k) {
+            int col0, col1;
+            multiplicity += row >= fan[k].row0 && row <= fan[k].row1 && row_span(fan[k], row, width, &col0, &col1) &&
+                            col >= col0 && col <= col1;
+        }
+        only += multiplicity > 0 && counts_[static_cast<size_t>(row) * width + col] == multiplicity;
+    });
+    return few ? only : -1;
 }
 
 Coverage::Changed Coverage::apply(const Assignment& assignment, int vertex, int corner) {

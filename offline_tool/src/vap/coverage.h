@@ -88,6 +88,20 @@ public:
     CoverageChange change(const Assignment& assignment, int vertex, int corner) {
         return change(assignment, vertex, corner, pricer_);
     }
+    // The pixels only `vertex`'s fan covers as assigned (foreground, background), what any move of it
+    // may uncover at most; `pricer` is prepared for the vertex if it is not already.
+    CoverageChange only_covered_by(const Assignment& assignment, int vertex, Pricer& pricer) const {
+        if (pricer.vertex != vertex || pricer.version != version_) prepare_fan(assignment, vertex, pricer);
+        return {pricer.only_fg, pricer.only_bg};
+    }
+    // Exact counts found pixel by pixel where few pixels qualify, for bounding a move without a
+    // rasterisation; -1 when the grid box [x0, x1] x [y0, y1] holds more than `limit` candidates.
+    // The empty foreground pixels the fan of `vertex` moved to `corner` would cover:
+    int64_t newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
+                                     double y0, double y1, int limit) const;
+    // The covered background pixels only the fan of `vertex` (as assigned) covers:
+    int64_t only_covered_background(const Assignment& assignment, int vertex, double x0, double x1, double y0,
+                                    double y1, int limit) const;
     // Where an accepted move changed the counts, by level: level 0 holds the pixels that became covered
     // or uncovered, level l > 0 those whose lower count (before or after) lies in [2^(l-1), 2^l)
     // (the last level: all above). A pixel whose counts stayed above c cannot change which pixels
@@ -122,6 +136,12 @@ private:
     void update_empty_prefix(int row0, int row1);
     void update_tables(int row0);  // the summed-area tables from row0 down
     int64_t in_box(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1) const;
+    int64_t in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const;  // inclusive, clipped
+    // The pixels of grid box [x0, x1] x [y0, y1] counted by the row prefix sums `prefix` (and by the
+    // summed-area table `sat`), to `fn(col, row)`; false, with no call, when there are more than `limit`.
+    template <typename Fn>
+    bool for_each_counted(const std::vector<int32_t>& prefix, const std::vector<int32_t>& sat, double x0, double x1,
+                          double y0, double y1, int limit, Fn&& fn) const;
 
     const CoverageModel& model_;
     std::vector<uint32_t> counts_;
@@ -130,7 +150,7 @@ private:
     // change() without touching the counts: per row, prefix counts of the uncovered pixels (foreground,
     // background), so that a span's gain is two subtractions; the pricer holds, for the vertex being
     // priced, prefix counts over its fan's box of the pixels only its fan covers (what a move may uncover).
-    std::vector<int32_t> empty_fg_, empty_bg_;  // (width + 1) per row
+    std::vector<int32_t> empty_fg_, empty_bg_, covered_bg_;  // (width + 1) per row
     std::vector<int32_t> empty_fg_sat_, covered_bg_sat_;  // (width + 1) x (height + 1)
     uint64_t version_ = 0;                      // bumped by apply(): invalidates the pricers' fans
     Pricer pricer_;

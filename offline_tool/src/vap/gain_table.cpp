@@ -57,7 +57,9 @@ public:
         }, static_cast<size_t>(m) * m * k_);
         if (fidelity_on()) {
             cache_.resize(static_cast<size_t>(m) * k_);
-            cache_valid_.assign(static_cast<size_t>(m) * k_, 0);
+            cache_state_.assign(static_cast<size_t>(m) * k_, kStale);
+            only_background_.resize(m);
+            only_known_.assign(m, 0);
         }
     }
 
@@ -99,6 +101,7 @@ public:
         const double pair_weight = instance_.pair_weight(), snap_weight = instance_.snap_weight();
         const bool fidelity = fidelity_on();
         const double w3 = instance_.w3(), current_f3 = fidelity ? coverage_->f3() : 0.0;
+        const double most_f3_gain = w3 * current_f3;  // f3 >= 0
         const int part_count = pool_ ? pool_->size() : 1;
         parts_.assign(part_count, Ranked{});
         pending_.resize(part_count);
@@ -117,7 +120,7 @@ public:
                 const double snap_rest = snap_sum_ - instance_.snap_distance(static_cast<int>(i), p);
                 const double pair_here = full_ ? row[p] : own_[i];
                 FanBounds bounds;
-                if (fidelity) bounds = fan_bounds(static_cast<int>(i));
+                bool have_bounds = false;
                 for (int s = 0; s < k_; ++s) {
                     const int q = cand[s];
                     if (q == p) continue;
@@ -130,12 +133,18 @@ public:
                         continue;
                     }
                     const size_t e = i * k_ + s;
-                    if (cache_valid_[e]) {
+                    if (d - most_f3_gain > best.delta) continue;  // not even with f3 at 0
+                    if (cache_state_[e] == kExact) {
                         const Ranked exact{d + w3 * (coverage_->f3_after(cache_[e]) - current_f3), entry.vertex, s, d};
                         if (exact.before(best)) best = exact;
-                    } else {
-                        pending.push_back({d + w3 * (f3_lower_bound(bounds, q) - current_f3), entry.vertex, s, d});
+                        continue;
                     }
+                    if (!have_bounds) bounds = fan_bounds(static_cast<int>(i)), have_bounds = true;
+                    const double f3_bound = cache_state_[e] == kGainKnown
+                                                ? coverage_->f3_after({cache_[e].intersection, -bounds.uncover})
+                                                : f3_lower_bound(bounds, q);
+                    const Ranked bound{d + w3 * (f3_bound - current_f3), entry.vertex, s, d};
+                    if (!(bound.delta > best.delta)) pending.push_back(bound);  // else it cannot beat this part's best
                 }
             }
             parts_[part] = best;
@@ -149,18 +158,25 @@ public:
         for (const Ranked& part : parts_)
             if (part.before(best)) best = part;
         if (fidelity) {
-            // Price exactly the stale entries whose bound could beat the best, in scan order (one vertex's
-            // candidates share the preparation of its old fan); the best only falls as they are priced.
+            // The stale entries whose bound could beat the best, lowest bound first, until the next bound is
+            // above the best found (the best only falls): each is bounded again, tighter, and priced
+            // exactly if that bound still could win.
+            candidates_.clear();
             for (const std::vector<Ranked>& pending : pending_)
-                for (const Ranked& bound : pending) {
-                    if (bound.delta > best.delta) continue;
-                    const size_t e = static_cast<size_t>(bound.vertex) * k_ + bound.slot;
-                    cache_[e] = coverage_->change(assignment_, bound.vertex, instance_.candidates(bound.vertex)[bound.slot]);
-                    cache_valid_[e] = 1;
-                    const Ranked exact{bound.thesis + w3 * (coverage_->f3_after(cache_[e]) - current_f3), bound.vertex,
-                                       bound.slot, bound.thesis};
-                    if (exact.before(best)) best = exact;
-                }
+                for (const Ranked& bound : pending)
+                    if (!(bound.delta > best.delta)) candidates_.push_back(bound);
+            std::sort(candidates_.begin(), candidates_.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
+            for (const Ranked& bound : candidates_) {
+                if (bound.delta > best.delta) break;
+                const int i = bound.vertex, q = instance_.candidates(i)[bound.slot];
+                Coverage::Pricer& pricer = pricer_for(i);
+                const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
+                if (bound.thesis + w3 * (f3_tighter_bound(i, bound.slot, pricer) - current_f3) > best.delta) continue;
+                cache_[e] = coverage_->change(assignment_, i, q, pricer);
+                cache_state_[e] = kExact;
+                const Ranked exact{bound.thesis + w3 * (coverage_->f3_after(cache_[e]) - current_f3), i, bound.slot, bound.thesis};
+                if (exact.before(best)) best = exact;
+            }
         }
         if (best.vertex < 0) return Move{};
         return {best.vertex, instance_.candidates(best.vertex)[best.slot], best.delta};
@@ -194,10 +210,12 @@ private:
         }
     };
 
-    // What bounds a move of vertex i whatever its corner: its neighbours' box and its old fan's box.
+    // What bounds a move of vertex i whatever its corner: the box of its neighbours' corners (where its
+    // new fan lies, with the new corner), its old fan's box, and the most background it can uncover.
     struct FanBounds {
         double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;  // the neighbours' corners
-        int64_t covered_background = 0;  // covered background pixels in the old fan's box: the most it can uncover
+        double old_x0 = 0, old_x1 = 0, old_y0 = 0, old_y1 = 0;                 // and the old corner
+        int64_t uncover = 0;  // exact when known (only_background_), else the covered background in the old box
     };
     FanBounds fan_bounds(int i) const {
         const CoverageModel& model = *instance_.coverage();
@@ -208,19 +226,48 @@ private:
             b.y0 = std::min(b.y0, model.corner_gy(c)), b.y1 = std::max(b.y1, model.corner_gy(c));
         }
         const int p = assignment_[i];
-        b.covered_background = coverage_->covered_background_in(
-            std::min(b.x0, model.corner_gx(p)), std::max(b.x1, model.corner_gx(p)), std::min(b.y0, model.corner_gy(p)),
-            std::max(b.y1, model.corner_gy(p)));
+        b.old_x0 = std::min(b.x0, model.corner_gx(p)), b.old_x1 = std::max(b.x1, model.corner_gx(p));
+        b.old_y0 = std::min(b.y0, model.corner_gy(p)), b.old_y1 = std::max(b.y1, model.corner_gy(p));
+        b.uncover = only_known_[i] ? only_background_[i]
+                                   : coverage_->covered_background_in(b.old_x0, b.old_x1, b.old_y0, b.old_y1);
         return b;
     }
     // f3 after the move can be no lower than with every empty foreground pixel of the new fan's box
-    // covered and every covered background pixel of the old fan's box uncovered.
+    // covered and the most background the move can uncover uncovered.
     double f3_lower_bound(const FanBounds& b, int corner) const {
         const CoverageModel& model = *instance_.coverage();
         const double cx = model.corner_gx(corner), cy = model.corner_gy(corner);
         const int64_t gain = coverage_->empty_foreground_in(std::min(b.x0, cx), std::max(b.x1, cx), std::min(b.y0, cy),
                                                             std::max(b.y1, cy));
-        return coverage_->f3_after({gain, -b.covered_background});
+        return coverage_->f3_after({gain, -b.uncover});
+    }
+    // The same bound from exact counts where they are cheap: the background only vertex i's fan covers
+    // (kept until its row goes), and the empty foreground the new fan covers, found pixel by pixel when
+    // its box holds at most kFewPixels of them.
+    static constexpr int kFewPixels = 64;
+    double f3_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
+        if (!only_known_[i]) {
+            const FanBounds b = fan_bounds(i);
+            int64_t only = coverage_->only_covered_background(assignment_, i, b.old_x0, b.old_x1, b.old_y0, b.old_y1, kFewPixels);
+            if (only < 0) only = coverage_->only_covered_by(assignment_, i, pricer).background;
+            only_background_[i] = only;
+            only_known_[i] = 1;
+        }
+        const FanBounds b = fan_bounds(i);
+        const size_t e = static_cast<size_t>(i) * k_ + slot;
+        if (cache_state_[e] == kStale) {
+            const CoverageModel& model = *instance_.coverage();
+            const int corner = instance_.candidates(i)[slot];
+            const double cx = model.corner_gx(corner), cy = model.corner_gy(corner);
+            const double x0 = std::min(b.x0, cx), x1 = std::max(b.x1, cx), y0 = std::min(b.y0, cy), y1 = std::max(b.y1, cy);
+            int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, x0, x1, y0, y1, kFewPixels);
+            if (gain < 0) gain = coverage_->empty_foreground_in(x0, x1, y0, y1);
+            // Valid as long as the entry: it reads the neighbours' corners and which pixels are empty in
+            // the new fan's box.
+            cache_[e].intersection = gain;
+            cache_state_[e] = kGainKnown;
+        }
+        return coverage_->f3_after({cache_[e].intersection, -b.uncover});
     }
 
     // After `moved` moved: its own and its neighbours' rows change shape. Otherwise an entry (i, c) reads
@@ -230,7 +277,10 @@ private:
     // covered or uncovered.
     void invalidate_after_move(int moved) {
         const CoverageModel& model = *instance_.coverage();
-        const auto drop_row = [&](int i) { std::fill_n(&cache_valid_[static_cast<size_t>(i) * k_], k_, 0); };
+        const auto drop_row = [&](int i) {
+            std::fill_n(&cache_state_[static_cast<size_t>(i) * k_], k_, kStale);
+            only_known_[i] = 0;
+        };
         drop_row(moved);
         for (const int32_t* j = model.neighbours_begin(moved); j != model.neighbours_end(moved); ++j) drop_row(*j);
         const Coverage::Box covered = last_change_.by_level[0];
@@ -258,11 +308,11 @@ private:
                 continue;
             }
             const int32_t* cand = instance_.candidates(i);
-            uint8_t* valid = &cache_valid_[static_cast<size_t>(i) * k_];
+            uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
             for (int s = 0; s < k_; ++s) {
-                if (!valid[s]) continue;
+                if (state[s] == kStale) continue;
                 const double cx = model.corner_gx(cand[s]), cy = model.corner_gy(cand[s]);
-                if (meets(std::min(x0, cx), std::max(x1, cx), std::min(y0, cy), std::max(y1, cy), covered)) valid[s] = 0;
+                if (meets(std::min(x0, cx), std::max(x1, cx), std::min(y0, cy), std::max(y1, cy), covered)) state[s] = kStale;
             }
         }
     }
@@ -286,10 +336,33 @@ private:
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
     std::vector<CoverageChange> cache_;  // m x k: f3's pixel changes of each move, when w3 > 0
-    std::vector<uint8_t> cache_valid_;
+    // Per entry: what cache_ holds. kExact: the move's pixel change; kGainKnown: in `intersection`, the
+    // exact empty foreground the new fan would cover (a bound's part); kStale: nothing.
+    enum : uint8_t { kStale, kGainKnown, kExact };
+    std::vector<uint8_t> cache_state_;
     std::vector<Ranked> parts_;
     std::vector<std::vector<Ranked>> pending_;  // per part: stale entries and their bounds, in scan order
     std::vector<double> scratch_new_, scratch_old_;
+    std::vector<Ranked> candidates_;            // best_move's stale entries that could win
+    std::vector<int64_t> only_background_;      // per vertex: the background only its fan covers, while its row is valid
+    std::vector<uint8_t> only_known_;
+    // The last few vertices' old fans, prepared for pricing; the least recently used one is reused.
+    static constexpr int kPricers = 8;
+    Coverage::Pricer pricers_[kPricers];
+    uint64_t pricer_used_[kPricers] = {};
+    uint64_t pricer_clock_ = 0;
+    Coverage::Pricer& pricer_for(int vertex) {
+        int pick = 0;
+        for (int k = 0; k < kPricers; ++k) {
+            if (pricers_[k].vertex == vertex) {
+                pick = k;
+                break;
+            }
+            if (pricer_used_[k] < pricer_used_[pick]) pick = k;
+        }
+        pricer_used_[pick] = ++pricer_clock_;
+        return pricers_[pick];
+    }
 };
 
 }  // namespace
