@@ -423,3 +423,21 @@ TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
         EXPECT_EQ(report["best"]["index"].get<size_t>(), lowest);
     }
 }
+
+// The time limit covers the whole bake: spent before the searches start (here in reading the inputs and
+// detecting corners), every search returns the greedy start with time_limit, and the bake still writes it.
+TEST_F(BakeTest, TimeLimitSpentInSetUpReturnsTheGreedyStart) {
+    const BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("t.seam") + " --report " + path("t.json") +
+                                 " --time-limit 0.0001 --algo greedy --algo ls-first --algo ls-best --algo sa --algo ils -q");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json results = read_json(path("t.json"))["results"];
+    ASSERT_EQ(results.size(), 5u);
+    for (size_t k = 1; k < results.size(); ++k) {
+        EXPECT_EQ(results[k]["stop_reason"], "time_limit") << results[k]["algorithm"];
+        EXPECT_EQ(results[k]["iterations"], 0) << results[k]["algorithm"];
+        EXPECT_EQ(results[k]["searched"], results[0]["searched"]) << results[k]["algorithm"];
+    }
+    seam_asset* asset = nullptr;
+    EXPECT_EQ(seam_asset_load_file(path("t.seam").c_str(), nullptr, &asset, nullptr), SEAM_OK);
+    seam_asset_free(asset);
+}

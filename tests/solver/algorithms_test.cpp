@@ -52,6 +52,16 @@ TEST(Greedy, EachVertexTakesTheNearestMappedCorner) {
     EXPECT_EQ(r.stop_reason, StopReason::Constructed);
 }
 
+TEST(Greedy, WithCandidateListsTakesTheSameCorners) {
+    const auto p = random_problem(300, 200, 8);
+    InstanceOptions lists;
+    lists.candidates = 5;
+    const Instance full(p.corners, p.positions, InstanceOptions{}), listed(p.corners, p.positions, lists);
+    ASSERT_TRUE(full.full_neighbourhood());
+    ASSERT_FALSE(listed.full_neighbourhood());
+    EXPECT_EQ(greedy_assignment(listed), greedy_assignment(full));
+}
+
 TEST(LocalSearchBest, EndsAtATrueLocalOptimum) {
     for (unsigned seed = 1; seed <= 4; ++seed) {
         Fixture fx(25, 7, seed);
@@ -212,6 +222,36 @@ TEST(Limits, TimeLimitStopsAFullEvaluationScanMidway) {
     EXPECT_EQ(r.iterations, 0u);
     EXPECT_GT(r.moves_evaluated, 0u);
     EXPECT_LT(r.moves_evaluated, 800u * 29u);  // stopped inside the first scan
+}
+
+// A deadline already past (the bake's time limit spent in set-up): every algorithm returns its start at
+// once with time_limit, building no table.
+TEST(Limits, ADeadlinePassedBeforeTheStartReturnsTheStart) {
+    Fixture fx(60, 12, 5);
+    const Assignment start = greedy_assignment(fx.instance);
+    SearchContext late = fx.context;
+    late.limits.deadline = std::chrono::steady_clock::now();
+    for (const SearchResult& s : {local_search_best(fx.instance, start, late), local_search_first(fx.instance, start, late),
+                                  simulated_annealing(fx.instance, start, late, {}),
+                                  iterated_local_search(fx.instance, start, late, {})}) {
+        EXPECT_EQ(s.stop_reason, StopReason::TimeLimit) << s.algorithm;
+        EXPECT_EQ(s.assignment, start) << s.algorithm;
+        EXPECT_EQ(s.iterations, 0u) << s.algorithm;
+    }
+}
+
+// The gain table's build asks `stop` between blocks of rows and gives up (null) when told to.
+TEST(Limits, AStopDuringTheTableBuildEndsIt) {
+    const auto p = random_problem(3000, 40, 2);
+    const Instance instance(p.corners, p.positions, InstanceOptions{});
+    const Assignment start = greedy_assignment(instance);
+    int asked = 0;
+    const std::function<bool()> stop_at_third = [&] { return ++asked >= 3; };
+    EXPECT_EQ(make_evaluator(EvaluatorKind::GainTable, instance, start, nullptr, &stop_at_third), nullptr);
+    EXPECT_EQ(asked, 3);
+    const std::function<bool()> never = [] { return false; };
+    asked = 0;
+    EXPECT_NE(make_evaluator(EvaluatorKind::GainTable, instance, start, nullptr, &never), nullptr);
 }
 
 TEST(IteratedLocalSearch, StopsAfterPatienceRoundsWithoutImprovement) {

@@ -1,5 +1,7 @@
 // The goal function on tiny cases computed by hand from vap.md eqs. 4.1-4.4 and 4.2.
+#include "random_instance.h"
 #include "vap/objective.h"
+#include "vap/thread_pool.h"
 
 #include <gtest/gtest.h>
 
@@ -135,3 +137,19 @@ TEST(Objective, OneVertexHasNoPairs) {
 }
 
 }  // namespace
+
+// The O(m^2) sum split over threads: bit for bit the single-threaded value, whatever the pool's size.
+TEST(Objective, ThreadsGiveTheSameSumBitForBit) {
+    const auto p = seamless::testing::random_problem(1500, 40, 12);
+    const Instance instance(p.corners, p.positions, InstanceOptions{});
+    const Assignment a = seamless::testing::random_assignment(1500, 40, 3);
+    const ObjectiveValue alone = evaluate(instance, a);
+    EXPECT_GT(alone.f1, 0.0);
+    for (int threads : {2, 3, 8}) {
+        ThreadPool pool(threads);
+        const ObjectiveValue split = evaluate(instance, a, &pool);
+        EXPECT_EQ(split.f1, alone.f1) << threads << " threads";
+        EXPECT_EQ(split.f, alone.f) << threads << " threads";
+        EXPECT_EQ(pair_sum(instance, a, &pool), alone.f1) << threads << " threads";
+    }
+}

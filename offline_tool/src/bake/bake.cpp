@@ -19,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -123,10 +124,42 @@ void add_warnings(const BakeOptions& options, BakeOutcome* outcome) {
     }
 }
 
+// The bake's one time limit over every phase: each algorithm gets an equal share of what is left when
+// it starts (what one leaves unused goes to those after it), and the progress line names the phase.
+class BakeClock {
+    using Clock = std::chrono::steady_clock;
+
+public:
+    explicit BakeClock(const BakeOptions& options) : options_(options), start_(Clock::now()) {}
+    double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+    // Past the time limit, or interrupted.
+    bool stopped() const {
+        if (options_.interrupt && options_.interrupt->load(std::memory_order_relaxed)) return true;
+        return options_.time_limit_seconds > 0 && elapsed() >= options_.time_limit_seconds;
+    }
+    // The deadline of the next of `runs` algorithms left (max(): no limit).
+    Clock::time_point share(size_t runs) const {
+        if (!(options_.time_limit_seconds > 0)) return Clock::time_point::max();
+        const auto end = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.time_limit_seconds));
+        const auto now = Clock::now();
+        if (now >= end) return end;
+        return now + (end - now) / static_cast<Clock::rep>(std::max<size_t>(runs, 1));
+    }
+    void phase(const char* name) const {
+        if (options_.progress) options_.progress(name, elapsed(), options_.time_limit_seconds, kNoValue, kNoValue);
+    }
+
+private:
+    const BakeOptions& options_;
+    Clock::time_point start_;
+};
+
 }  // namespace
 
 BakeOutcome bake(const BakeOptions& given) {
     BakeOptions options = given;
+    const BakeClock clock(options);
+    clock.phase("reading the mesh");
     const Mesh mesh = load_mesh(options.mesh_path);
     if (options.up_from_mesh && mesh.natural_up) {
         options.instance.up = *mesh.natural_up;  // the format defines it: no trial of the other axes
@@ -139,6 +172,7 @@ BakeOutcome bake(const BakeOptions& given) {
                                                  image_format_name(image.format));
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
+    if (!from_file) clock.phase("detecting corners");
     const CornerDetection detection = from_file ? CornerDetection{} : detect_corners(image, options.corners);
     const std::vector<double> corners =
         from_file ? load_corners_json(options.corners_path, image.width, image.height) : detection.corners;
@@ -169,6 +203,7 @@ BakeOutcome bake(const BakeOptions& given) {
     check_solver_tables(predict_bake_memory(size), size, options.limits, corner_source);
 
     // The fidelity model: the image's foreground on the working grid, the mesh's triangles.
+    clock.phase("setting up");
     const Foreground foreground = image_foreground(image, options.coverage_size);
     const auto coverage = std::make_shared<const vap::CoverageModel>(corners, static_cast<int>(mesh.vertex_count()),
                                                                      mesh.indices, foreground.target);
@@ -186,7 +221,9 @@ BakeOutcome bake(const BakeOptions& given) {
     std::unique_ptr<vap::Instance> instance;
     if (options.auto_up) {
         // Each view axis's greedy flat state; the first of the best coverage wins (z, then y, then x).
+        // Past the time limit (or on Ctrl-C) the axes not yet tried are left out.
         for (vap::UpAxis up : {vap::UpAxis::Z, vap::UpAxis::Y, vap::UpAxis::X}) {
+            if (instance && clock.stopped()) break;
             auto trial = make_instance(up);
             const double iou = vap::Coverage(*coverage, vap::greedy_assignment(*trial)).iou();
             outcome.view_trials.push_back({up, iou});
@@ -217,17 +254,18 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.image_height = image.height;
     outcome.detection = detection;
     outcome.detection.corners.clear();  // the instance holds them
-    for (const std::string& name : options.algorithms) {
+    for (size_t k = 0; k < options.algorithms.size(); ++k) {
+        const std::string& name = options.algorithms[k];
         vap::SearchContext context;
         context.evaluator = options.evaluator;
         context.pool = &pool;
         context.seed = options.seed;
-        context.limits.time_limit_seconds = options.time_limit_seconds;
+        context.limits.deadline = clock.share(options.algorithms.size() - k);
         context.limits.iteration_limit = options.iteration_limit;
         context.limits.interrupt = options.interrupt;
         if (options.progress)
-            context.limits.progress = [&](double elapsed, double best_f, double iou) {
-                options.progress(name, elapsed, options.time_limit_seconds, best_f, iou);
+            context.limits.progress = [&](double, double best_f, double iou) {
+                options.progress(name, clock.elapsed(), options.time_limit_seconds, best_f, iou);
             };
         outcome.results.push_back(run_algorithm(name, *instance, start, context, options));
         outcome.fidelity.push_back(

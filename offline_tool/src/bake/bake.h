@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ namespace seamless::bake {
 
 // The default weight of the fidelity term f3 (docs/vap.md; how it was chosen: docs/BENCHMARKS.md).
 constexpr double kDefaultW3 = 0.5;
+// The progress callback's best F and IoU while no search runs yet.
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
 struct BakeOptions {
     std::string image_path, mesh_path, output_path;
@@ -33,7 +36,7 @@ struct BakeOptions {
     std::vector<std::string> algorithms = vap::default_algorithm_names();  // run in this order; each starts from greedy
     vap::EvaluatorKind evaluator = vap::EvaluatorKind::GainTable;  // Full: --eval full
     int threads = 0;               // 0: all cores
-    double time_limit_seconds = 0; // per algorithm; 0: none
+    double time_limit_seconds = 0; // the whole bake (every phase; the algorithms share what is left); 0: none
     uint64_t iteration_limit = 0;
     uint64_t seed = 1;
     vap::AnnealingOptions annealing;
@@ -49,7 +52,8 @@ struct BakeOptions {
     double gltf_duration_seconds = 1.0;
     MemoryLimits limits;           // --max-image-pixels, --max-table-memory
     const std::atomic<bool>* interrupt = nullptr;
-    // Progress: algorithm, seconds elapsed, the time limit (0: none), best searched F, IoU of the current state.
+    // Progress: algorithm or phase, seconds since the bake began, the time limit (0: none), best searched F
+    // and IoU of the current state (both kNoValue while a phase runs before the searches).
     std::function<void(const std::string&, double, double, double, double)> progress;
 
     static vap::InstanceOptions default_instance_options() {

@@ -11,6 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <cstdio>
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
     app.add_option("--algo", algorithms,
                    algorithm_help + "or " + kAllAlgorithms + "; repeatable (default: " + default_help + ")")
         ->check(CLI::IsMember(algorithm_choices));
-    app.add_option("--time-limit", options.time_limit_seconds, "seconds per algorithm (0: none)")
+    app.add_option("--time-limit", options.time_limit_seconds, "seconds for the whole bake: corner detection, set-up and the searches, which share what is left (0: none)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--max-iterations", options.iteration_limit, "iterations per algorithm (0: none)");
     app.add_option("--seed", options.seed, "random seed (sa, ils)");
@@ -216,7 +217,12 @@ int main(int argc, char** argv) {
     const bool live = !quiet && isatty(STDERR_FILENO);
     if (live) {
         options.progress = [](const std::string& algorithm, double elapsed, double limit, double best, double iou) {
-            if (limit > 0)
+            if (std::isnan(best)) {  // a phase before the searches
+                if (limit > 0)
+                    std::fprintf(stderr, "\r\033[K%s  %.1f s / %.0f s", algorithm.c_str(), elapsed, limit);
+                else
+                    std::fprintf(stderr, "\r\033[K%s  %.1f s", algorithm.c_str(), elapsed);
+            } else if (limit > 0)
                 std::fprintf(stderr, "\r\033[K%s  %.1f s / %.0f s  best F = %.7f  IoU %.4f", algorithm.c_str(), elapsed,
                              limit, best, iou);
             else

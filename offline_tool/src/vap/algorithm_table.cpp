@@ -8,8 +8,8 @@ namespace seamless::vap {
 const std::vector<AlgorithmEntry>& algorithm_table() {
     static const std::vector<AlgorithmEntry> table{
         {AlgorithmId::Greedy, "greedy", "each vertex to its nearest corner (the start of every search)", false,
-         [](const Instance& instance, const Assignment&, const SearchContext&, const AlgorithmOptions&) {
-             return run_greedy(instance);
+         [](const Instance& instance, const Assignment&, const SearchContext& context, const AlgorithmOptions&) {
+             return run_greedy(instance, context.pool);
          }},
         {AlgorithmId::LsFirst, "ls-first", "local search, first improvement", true,
          [](const Instance& instance, const Assignment& start, const SearchContext& context, const AlgorithmOptions&) {

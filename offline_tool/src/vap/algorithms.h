@@ -8,7 +8,7 @@ namespace seamless::vap {
 
 // Section 4.4: each vertex takes the corner c minimising |v_i - g(c)| (ties: lowest index).
 Assignment greedy_assignment(const Instance& instance);
-SearchResult run_greedy(const Instance& instance);
+SearchResult run_greedy(const Instance& instance, ThreadPool* pool = nullptr);  // pool: for the objective's sum
 
 // LS first improvement: scans (vertex, corner) cyclically in order from where the last move was taken;
 // stops after a full cycle of m (n - 1) neighbours without an improving one (local_optimum).

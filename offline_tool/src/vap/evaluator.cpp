@@ -10,7 +10,7 @@
 
 namespace seamless::vap {
 
-Evaluator::Evaluator(const Instance& instance, Assignment start)
+Evaluator::Evaluator(const Instance& instance, Assignment start, ThreadPool* pool)
     : instance_(instance), assignment_(std::move(start)) {
     const int n = instance.corner_count();
     assert(static_cast<int>(assignment_.size()) == instance.vertex_count());
@@ -25,7 +25,7 @@ Evaluator::Evaluator(const Instance& instance, Assignment start)
         snap_sum_ += instance.snap_distance(i, assignment_[i]);
     }
     find_largest_used();
-    f1_ = evaluate(instance, assignment_).f1;
+    f1_ = pair_sum(instance, assignment_, pool);
     if (instance.coverage()) coverage_ = std::make_unique<Coverage>(*instance.coverage(), assignment_);
 }
 
@@ -132,7 +132,7 @@ private:
 // A proposal's delta in O(m): only the pairs (vertex, j) change in eq. 4.1.
 class DirectEvaluator final : public Evaluator {
 public:
-    DirectEvaluator(const Instance& instance, Assignment start) : Evaluator(instance, std::move(start)) {}
+    DirectEvaluator(const Instance& instance, Assignment start, ThreadPool* pool) : Evaluator(instance, std::move(start), pool) {}
     double delta(int vertex, int corner) override {
         ++moves_evaluated_;
         const int p = assignment_[vertex];
@@ -166,11 +166,11 @@ private:
 }  // namespace
 
 std::unique_ptr<Evaluator> make_evaluator(EvaluatorKind kind, const Instance& instance, Assignment start,
-                                          ThreadPool* pool) {
+                                          ThreadPool* pool, const std::function<bool()>* stop) {
     switch (kind) {
         case EvaluatorKind::Full: return std::make_unique<FullEvaluator>(instance, std::move(start));
-        case EvaluatorKind::Direct: return std::make_unique<DirectEvaluator>(instance, std::move(start));
-        case EvaluatorKind::GainTable: return make_gain_table_evaluator(instance, std::move(start), pool);
+        case EvaluatorKind::Direct: return std::make_unique<DirectEvaluator>(instance, std::move(start), pool);
+        case EvaluatorKind::GainTable: return make_gain_table_evaluator(instance, std::move(start), pool, stop);
     }
     return nullptr;
 }

@@ -52,7 +52,7 @@ public:
     uint64_t moves_evaluated() const { return moves_evaluated_; }
 
 protected:
-    Evaluator(const Instance& instance, Assignment start);
+    Evaluator(const Instance& instance, Assignment start, ThreadPool* pool = nullptr);  // pool: for f1's sum
     // w3 times f3's change when `vertex` moves to `corner` (0 when w3 is 0 or there is no model).
     double fidelity_delta(int vertex, int corner);
     double fidelity_part() const;  // w3 f3 of the current assignment
@@ -81,7 +81,9 @@ private:
     void find_largest_used();
 };
 
+// The evaluator of `kind` at `start`. `stop` (optional, called from this thread between parts of the
+// gain table's O(m^2 k) build) ends the build early: then the result is null.
 std::unique_ptr<Evaluator> make_evaluator(EvaluatorKind kind, const Instance& instance, Assignment start,
-                                          ThreadPool* pool);
+                                          ThreadPool* pool, const std::function<bool()>* stop = nullptr);
 
 }  // namespace seamless::vap

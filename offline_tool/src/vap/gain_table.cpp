@@ -22,11 +22,13 @@ namespace {
 
 // Below this many table entries a pass runs on the calling thread: waking workers costs more.
 constexpr size_t kParallelEntries = 16384;
+// The build asks whether to stop after about this many pair terms (some milliseconds).
+constexpr size_t kBuildBlock = size_t(1) << 23;
 
 class GainTableEvaluator final : public Evaluator {
 public:
-    GainTableEvaluator(const Instance& instance, Assignment start, ThreadPool* pool)
-        : Evaluator(instance, std::move(start)), pool_(pool), n_(instance.corner_count()), k_(instance.candidate_count()),
+    GainTableEvaluator(const Instance& instance, Assignment start, ThreadPool* pool, const std::function<bool()>* stop)
+        : Evaluator(instance, std::move(start), pool), pool_(pool), n_(instance.corner_count()), k_(instance.candidate_count()),
           full_(instance.full_neighbourhood()) {
         const int m = instance.vertex_count();
         table_.assign(static_cast<size_t>(m) * k_, 0.0);
@@ -36,7 +38,30 @@ public:
             for (int s = 0; s < k_; ++s) snap_[static_cast<size_t>(i) * k_ + s] = instance.snap_distance(i, cand[s]);
         }
         if (!full_) own_.assign(m, 0.0);
-        for_rows([this, m](int i) {
+        // The build, O(m^2 k), in blocks of rows of about kBuildBlock terms, `stop` asked between blocks.
+        const size_t row_terms = static_cast<size_t>(m) * (full_ ? n_ : k_ + 1);
+        const int block = static_cast<int>(std::clamp<size_t>(kBuildBlock / std::max<size_t>(row_terms, 1), 1, m));
+        for (int first = 0; first < m && !stopped_; first += block) {
+            if (stop && (*stop)()) {
+                stopped_ = true;
+                break;
+            }
+            build_rows(first, std::min(m, first + block));
+        }
+        if (fidelity_on()) {
+            cache_.resize(static_cast<size_t>(m) * k_);
+            cache_state_.assign(static_cast<size_t>(m) * k_, kStale);
+            only_background_.resize(m);
+            only_known_.assign(m, 0);
+        }
+    }
+
+    bool stopped() const { return stopped_; }
+
+    // D's rows [first, last) from the start assignment.
+    void build_rows(int first, int last) {
+        const int m = instance_.vertex_count();
+        const auto row_of = [this, m](int i) {
             double* row = &table_[static_cast<size_t>(i) * k_];
             const int32_t* cand = instance_.candidates(i);
             double own = 0;
@@ -54,13 +79,15 @@ public:
                 }
             }
             if (!full_) own_[i] = own;
-        }, static_cast<size_t>(m) * m * k_);
-        if (fidelity_on()) {
-            cache_.resize(static_cast<size_t>(m) * k_);
-            cache_state_.assign(static_cast<size_t>(m) * k_, kStale);
-            only_background_.resize(m);
-            only_known_.assign(m, 0);
+        };
+        const size_t work = static_cast<size_t>(last - first) * m * k_;
+        if (!pool_ || work < kParallelEntries) {
+            for (int i = first; i < last; ++i) row_of(i);
+            return;
         }
+        pool_->parallel_for(static_cast<size_t>(last - first), [&](size_t begin, size_t end, int) {
+            for (size_t i = begin; i < end; ++i) row_of(first + static_cast<int>(i));
+        });
     }
 
     double delta(int vertex, int corner) override {
@@ -332,6 +359,7 @@ private:
     ThreadPool* pool_;
     int n_, k_;
     bool full_;
+    bool stopped_ = false;
     std::vector<double> table_;  // m x k
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
@@ -367,8 +395,11 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Evaluator> make_gain_table_evaluator(const Instance& instance, Assignment start, ThreadPool* pool) {
-    return std::make_unique<GainTableEvaluator>(instance, std::move(start), pool);
+std::unique_ptr<Evaluator> make_gain_table_evaluator(const Instance& instance, Assignment start, ThreadPool* pool,
+                                                     const std::function<bool()>* stop) {
+    auto evaluator = std::make_unique<GainTableEvaluator>(instance, std::move(start), pool, stop);
+    if (evaluator->stopped()) return nullptr;
+    return evaluator;
 }
 
 }  // namespace seamless::vap

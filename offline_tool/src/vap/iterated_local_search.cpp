@@ -10,13 +10,19 @@ namespace seamless::vap {
 SearchResult iterated_local_search(const Instance& instance, const Assignment& start, const SearchContext& context,
                                    const IteratedLocalSearchOptions& options) {
     SearchClock clock(context.limits);
-    auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
+    StopReason reason;
+    auto evaluator = start_evaluator(context.evaluator, instance, start, context.pool, clock, &reason);
+    if (!evaluator) {
+        SearchResult result;
+        finish_result(instance, algorithm_name(AlgorithmId::Ils), start, clock, 0, 0, reason, &result, context.pool);
+        return result;
+    }
     Random random(context.seed);
     const int m = instance.vertex_count();
     const int kick = 10 + m / 100;
 
     uint64_t steps = 0, rounds = 0;
-    StopReason reason = descend_best(*evaluator, clock, &steps, &rounds);
+    reason = descend_best(*evaluator, clock, &steps, &rounds);
     Assignment best = evaluator->assignment();
     double best_f = evaluator->objective();
     int without_improvement = 0;
@@ -44,7 +50,7 @@ SearchResult iterated_local_search(const Instance& instance, const Assignment& s
         clock.report(best_f, evaluator->iou());
     }
     SearchResult result;
-    finish_result(instance, algorithm_name(AlgorithmId::Ils), best, clock, rounds, evaluator->moves_evaluated(), reason, &result);
+    finish_result(instance, algorithm_name(AlgorithmId::Ils), best, clock, rounds, evaluator->moves_evaluated(), reason, &result, context.pool);
     return result;
 }
 

@@ -7,15 +7,22 @@ namespace seamless::vap {
 
 void finish_result(const Instance& instance, const char* algorithm, const Assignment& assignment,
                    const SearchClock& clock, uint64_t iterations, uint64_t moves_evaluated, StopReason reason,
-                   SearchResult* result) {
+                   SearchResult* result, ThreadPool* pool) {
     result->algorithm = algorithm;
     result->assignment = assignment;
-    result->value = evaluate(instance, assignment);
+    result->value = evaluate(instance, assignment, pool);
     result->seconds = clock.elapsed();
     result->iterations = iterations;
     result->moves_evaluated = moves_evaluated;
     result->stop_reason = reason;
     result->neighbourhood = neighbourhood_size(instance);
+}
+
+std::unique_ptr<Evaluator> start_evaluator(EvaluatorKind kind, const Instance& instance, const Assignment& start,
+                                           ThreadPool* pool, SearchClock& clock, StopReason* reason) {
+    if (clock.should_stop(0, reason)) return nullptr;
+    const std::function<bool()> stop = [&] { return clock.should_stop(0, reason); };
+    return make_evaluator(kind, instance, start, pool, &stop);
 }
 
 StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations) {
@@ -35,24 +42,34 @@ StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* step
 
 SearchResult local_search_best(const Instance& instance, const Assignment& start, const SearchContext& context) {
     SearchClock clock(context.limits);
-    auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
-    uint64_t steps = 0;
-    const StopReason reason = descend_best(*evaluator, clock, &steps, &steps);
     SearchResult result;
+    StopReason reason;
+    auto evaluator = start_evaluator(context.evaluator, instance, start, context.pool, clock, &reason);
+    if (!evaluator) {
+        finish_result(instance, algorithm_name(AlgorithmId::LsBest), start, clock, 0, 0, reason, &result, context.pool);
+        return result;
+    }
+    uint64_t steps = 0;
+    reason = descend_best(*evaluator, clock, &steps, &steps);
     finish_result(instance, algorithm_name(AlgorithmId::LsBest), evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
-                  &result);
+                  &result, context.pool);
     return result;
 }
 
 SearchResult local_search_first(const Instance& instance, const Assignment& start, const SearchContext& context) {
     SearchClock clock(context.limits);
-    auto evaluator = make_evaluator(context.evaluator, instance, start, context.pool);
+    SearchResult result;
+    StopReason reason = StopReason::LocalOptimum;
+    auto evaluator = start_evaluator(context.evaluator, instance, start, context.pool, clock, &reason);
+    if (!evaluator) {
+        finish_result(instance, algorithm_name(AlgorithmId::LsFirst), start, clock, 0, 0, reason, &result, context.pool);
+        return result;
+    }
     const int m = instance.vertex_count(), k = instance.candidate_count();
     const uint64_t neighbourhood = neighbourhood_size(instance);
     const uint64_t interval = clock_interval(context.evaluator);
     uint64_t steps = 0, since_improvement = 0, proposals = 0;
     int vertex = 0, slot = 0;
-    StopReason reason = StopReason::LocalOptimum;
     while (since_improvement < neighbourhood) {
         if (proposals++ % interval == 0 && clock.should_stop(steps, &reason)) break;
         const int corner = instance.candidates(vertex)[slot];
@@ -70,9 +87,8 @@ SearchResult local_search_first(const Instance& instance, const Assignment& star
             if (++vertex == m) vertex = 0;
         }
     }
-    SearchResult result;
     finish_result(instance, algorithm_name(AlgorithmId::LsFirst), evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
-                  &result);
+                  &result, context.pool);
     return result;
 }
 

@@ -34,9 +34,14 @@ Move random_neighbour(const Instance& instance, const Assignment& assignment, Ra
 // the moves taken, across calls; the iteration limit is checked against *iterations (ILS counts rounds).
 StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations);
 
+// The run's evaluator, built under the run's limits (make_evaluator's `stop`): null, with *reason set,
+// when a limit has passed already or stops the build.
+std::unique_ptr<Evaluator> start_evaluator(EvaluatorKind kind, const Instance& instance, const Assignment& start,
+                                           ThreadPool* pool, SearchClock& clock, StopReason* reason);
+
 // Fills the parts of `result` every algorithm shares, re-evaluating `assignment` in full.
 void finish_result(const Instance& instance, const char* algorithm, const Assignment& assignment,
                    const SearchClock& clock, uint64_t iterations, uint64_t moves_evaluated, StopReason reason,
-                   SearchResult* result);
+                   SearchResult* result, ThreadPool* pool);
 
 }  // namespace seamless::vap

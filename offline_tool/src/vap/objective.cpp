@@ -1,8 +1,11 @@
 // objective.cpp: eqs. 4.1, 4.3, 4.4 of vap.md and f3 of docs/vap.md, term by term.
 #include "vap/objective.h"
 
+#include "vap/thread_pool.h"
+
 #include <algorithm>
 #include <cassert>
+#include <vector>
 
 namespace seamless::vap {
 
@@ -12,17 +15,43 @@ double used_corner_radius(const Instance& instance, const Assignment& assignment
     return radius;
 }
 
-ObjectiveValue evaluate(const Instance& instance, const Assignment& assignment) {
+double pair_sum(const Instance& instance, const Assignment& assignment, ThreadPool* pool) {
     const int m = instance.vertex_count();
     assert(static_cast<int>(assignment.size()) == m);
+    // Row sums, added in row order: the same total whichever thread summed which row.
+    std::vector<double> rows(m, 0.0);
+    const auto sum_rows = [&](size_t begin, size_t end, int) {
+        for (size_t i = begin; i < end; ++i) {
+            const int c = assignment[i];
+            double sum = 0;
+            for (int j = static_cast<int>(i) + 1; j < m; ++j)
+                sum += pair_term(instance.corner_pair(c, assignment[j]), instance.vertex_pair(static_cast<int>(i), j));
+            rows[i] = sum;
+        }
+    };
+    // Rows shrink with i: blocks of rows are taken from both ends in turn (0, last, 1, last - 1, ...), so
+    // that each thread's contiguous part holds long and short rows alike.
+    constexpr size_t kBlock = 64;
+    const size_t blocks = (static_cast<size_t>(m) + kBlock - 1) / kBlock;
+    const auto by_blocks = [&](size_t begin, size_t end, int part) {
+        for (size_t v = begin; v < end; ++v) {
+            const size_t b = v % 2 == 0 ? v / 2 : blocks - 1 - v / 2;
+            sum_rows(b * kBlock, std::min<size_t>(m, (b + 1) * kBlock), part);
+        }
+    };
+    if (pool && static_cast<size_t>(m) * m > (size_t(1) << 20))
+        pool->parallel_for(blocks, by_blocks);
+    else
+        by_blocks(0, blocks, 0);
+    double total = 0;
+    for (double r : rows) total += r;
+    return total;
+}
+
+ObjectiveValue evaluate(const Instance& instance, const Assignment& assignment, ThreadPool* pool) {
+    const int m = instance.vertex_count();
     ObjectiveValue value;
-    std::vector<double> scratch;
-    for (int i = 0; i < m; ++i) {
-        const double* row = instance.corner_pair_row(assignment[i], scratch);
-        double sum = 0;
-        for (int j = i + 1; j < m; ++j) sum += pair_term(row[assignment[j]], instance.vertex_pair(i, j));
-        value.f1 += sum;
-    }
+    value.f1 = pair_sum(instance, assignment, pool);
     const double radius = used_corner_radius(instance, assignment);
     if (radius > 0) {
         double snap = 0;

@@ -14,8 +14,13 @@ struct ObjectiveValue {
     double searched = 0;  // F = f + w3 f3, what the searches minimise (= f when w3 = 0)
 };
 
-// `assignment` must hold vertex_count() entries in [0, corner_count()).
-ObjectiveValue evaluate(const Instance& instance, const Assignment& assignment);
+class ThreadPool;
+
+// `assignment` must hold vertex_count() entries in [0, corner_count()). `pool` (optional) splits the
+// O(m^2) sum of eq. 4.1; the result is the same bit for bit whatever the number of threads.
+ObjectiveValue evaluate(const Instance& instance, const Assignment& assignment, ThreadPool* pool = nullptr);
+// The raw sum of eq. 4.1 alone (ObjectiveValue::f1).
+double pair_sum(const Instance& instance, const Assignment& assignment, ThreadPool* pool = nullptr);
 
 // R of eq. 4.3: the largest |g(c_{A_k}) - v_l|^2 over the used corners.
 double used_corner_radius(const Instance& instance, const Assignment& assignment);

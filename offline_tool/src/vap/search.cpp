@@ -32,7 +32,8 @@ bool SearchClock::should_stop(uint64_t iterations, StopReason* reason) {
         *reason = StopReason::IterationLimit;
         return true;
     }
-    if (limits_.time_limit_seconds > 0 && elapsed() >= limits_.time_limit_seconds) {
+    if ((limits_.time_limit_seconds > 0 && elapsed() >= limits_.time_limit_seconds) ||
+        (limits_.deadline != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= limits_.deadline)) {
         *reason = StopReason::TimeLimit;
         return true;
     }

@@ -19,7 +19,10 @@ enum class StopReason { Constructed, LocalOptimum, ScheduleEnd, NoImprovement, I
 const char* stop_reason_name(StopReason reason);  // the report's "stop_reason" strings
 
 struct SearchLimits {
-    double time_limit_seconds = 0;              // 0: none
+    double time_limit_seconds = 0;              // 0: none; counted from the run's start
+    // A hard end set by the caller (the bake's one time limit over all its phases); max(): none. A run
+    // stops at the earlier of the two, also while it builds its tables.
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
     uint64_t iteration_limit = 0;               // 0: none (iterations as each algorithm counts them)
     const std::atomic<bool>* interrupt = nullptr;  // set (e.g. by SIGINT) to stop with the best found
     // Called at most ten times a second with the seconds elapsed, the best searched objective F so far

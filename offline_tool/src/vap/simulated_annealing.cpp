@@ -85,15 +85,17 @@ SearchResult simulated_annealing(const Instance& instance, const Assignment& sta
         if (step % interval == 0) clock.report(best_f, evaluator->iou());
         if (may_switch && kind == EvaluatorKind::Direct && (step + 1) % kWindow == 0) {
             if (window_accepted * static_cast<uint64_t>(k) < kWindow) {
+                auto table = start_evaluator(EvaluatorKind::GainTable, instance, evaluator->assignment(), context.pool, clock, &reason);
+                if (!table) break;  // a limit came during the build: stop with the best so far
                 moves_before_switch = evaluator->moves_evaluated();
                 kind = EvaluatorKind::GainTable;
-                evaluator = make_evaluator(kind, instance, evaluator->assignment(), context.pool);
+                evaluator = std::move(table);
             }
             window_accepted = 0;
         }
     }
     SearchResult result;
-    finish_result(instance, algorithm_name(AlgorithmId::Sa), best, clock, step, moves_before_switch + evaluator->moves_evaluated(), reason, &result);
+    finish_result(instance, algorithm_name(AlgorithmId::Sa), best, clock, step, moves_before_switch + evaluator->moves_evaluated(), reason, &result, context.pool);
     return result;
 }
 
