@@ -40,6 +40,11 @@ if(TARGET seamless_bake_core)
 endif()
 
 foreach(suite format solver bake corners gltf runtime render fuzz consumer)
+  # The consumer projects build against the installed package without the sanitizers' flags: they test
+  # the packaging, in the plain build only.
+  if(suite STREQUAL "consumer" AND SEAMLESS_SANITIZE)
+    continue()
+  endif()
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")
     add_subdirectory(${suite})
   endif()

@@ -194,12 +194,12 @@ const std::vector<BadInput>& bad_inputs() {
         // 3,000 corners: a 69 MiB corner-distance table, above a 16 MiB limit: refused before it is made.
         {"corners_tables_above_the_limit",
          [](const Workspace& w) {
-             return std::vector<std::string>{kCrossPng, kCrossObj, "--corners", w.write("c.json", corners_json(3000)),
+             return std::vector<std::string>{kCrossPng, kCrossObj, "--corners", w.write("c.json", corners_json(2000)),
                                              "--max-table-memory", "16"};
          },
          1, "c.json",
-         {"3000 corners for 24 vertices", "3000 x 3000 corner-distance table (69 MiB)", "24 x 3000 gain and snap tables (2 MiB)",
-          "above the limit of 16 MiB", "--max-table-memory"},
+         {"2000 corners for 24 vertices", "2000 x 2000 corner-distance table (31 MiB) twice", "the gain tables (1 MiB)",
+          "need 69 MiB", "above the limit of 16 MiB", "--max-table-memory"},
          100 * 1024},
         // --- the command line ---
         {"usage_max_image_pixels_zero", [](const Workspace&) { return std::vector<std::string>{kCrossPng, kCrossObj, "--max-image-pixels", "0"}; },

@@ -6,6 +6,7 @@
 #include "io/image_header.h"
 #include "io/input_error.h"
 #include "test_dir.h"
+#include "vap/instance.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -104,9 +105,7 @@ TEST_F(LimitsTest, BigEndianAndLargeSidesReadExactly) {
 
 // The prediction is an upper bound of the measured peak, and not a loose one: within a factor 1.6, on
 // cases where each part dominates in turn.
-// Disabled: predict_bake_memory() still counts the n x n and m x n tables, which the candidate-list solver no
-// longer allocates (branch wt-harden, a3536b3, adapts it; not merged yet). Re-enable with that change.
-TEST_F(LimitsTest, DISABLED_PredictedPeakBoundsTheMeasuredPeak) {
+TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
 #ifdef SEAMLESS_UNDER_ASAN
     GTEST_SKIP() << "the prediction is for the release build; AddressSanitizer's shadow memory and quarantine add to it";
 #endif
@@ -118,8 +117,9 @@ TEST_F(LimitsTest, DISABLED_PredictedPeakBoundsTheMeasuredPeak) {
         uint64_t preview_frames = 0, preview_size = 0;
     };
     const std::vector<Case> cases = {
-        {"corner_table", 24, 3500, 0, "greedy"},      // 98 MB corner-distance table
-        {"gain_table", 700, 1200, 0, "ls-best"},      // 13 MB gain tables + 12 MB corner table
+        {"corner_table", 24, 2000, 0, "greedy"},      // 32 MB corner-distance table, twice while --up auto tries
+        {"gain_table", 8000, 200, 0, "ls-best"},      // 53 MB of gain tables over the full neighbourhood
+        {"candidate_lists", 12000, 3000, 0, "ls-best"},  // candidate lists and their gain tables
         {"image", 24, 0, 3000, "greedy"},             // 9 megapixels decoded and searched for corners
         {"preview", 24, 0, 0, "greedy", 16, 512},     // --preview: a GL context and 16 frames of 512^2 pixels
     };
@@ -166,13 +166,41 @@ TEST_F(LimitsTest, DISABLED_PredictedPeakBoundsTheMeasuredPeak) {
         size.image_file_bytes = fs::file_size(image);
         size.mesh_file_bytes = fs::file_size(path(c.name + ".obj"));
         size.gain_table = c.algorithm != "greedy";
+        size.candidates = static_cast<uint64_t>(seamless::vap::candidate_count_for(static_cast<int>(size.corners), 0, true));
+        size.grid_pixels = static_cast<uint64_t>(std::min(side, 512)) * std::min(side, 512);
+        size.fidelity = true;
+        size.instances = 2;
         size.preview_frames = c.preview_frames;
         size.preview_size = c.preview_size;
         const double predicted = static_cast<double>(predict_bake_memory(size).peak());
         const double measured = static_cast<double>(run.peak_rss_kib) * 1024;
-        EXPECT_GE(predicted, measured) << c.name;
+        EXPECT_GE(predicted, measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
         EXPECT_LE(predicted, 1.6 * measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
     }
+}
+
+// Limits that admit more than the machine has: the allocation fails for real and the bake says so with
+// its own exit code, writing nothing. Here a 36-megapixel image (under the 64 Mi pixel limit) in 1 GiB of
+// address space: its image phase needs about 2.6 GB.
+TEST_F(LimitsTest, RealOutOfMemoryIsExitCodeFive) {
+#ifdef SEAMLESS_UNDER_ASAN
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space; RLIMIT_AS cannot be used under it";
+#else
+    const int side = 6000;
+    cv::Mat drawn(side, side, CV_8UC3, cv::Scalar(255, 255, 255));
+    drawn(cv::Rect(side / 3, side / 8, side / 3, side * 3 / 4)).setTo(cv::Scalar(20, 80, 200));
+    ASSERT_TRUE(cv::imwrite(path("big.png"), drawn));
+    std::ofstream obj(path("m.obj"));
+    obj << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
+    obj.close();
+    seamless::testing::ChildOptions options;
+    options.address_space_limit = 1ull << 30;
+    const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, {path("big.png"), path("m.obj"), "-o", path("o.seam"), "-q"},
+                                                  path("stderr.txt"), options);
+    EXPECT_EQ(run.exit_code, kExitOutOfMemory) << run.err;
+    EXPECT_NE(run.err.find("seamless-bake: out of memory"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(path("o.seam")));
+#endif
 }
 
 TEST(MemoryBudget, TablesAreExactAndSaturate) {
@@ -180,22 +208,40 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     size.vertices = 1000;
     size.corners = 300;
     size.gain_table = true;
-    const MemoryBudget budget = predict_bake_memory(size);
+    const MemoryBudget budget = predict_bake_memory(size);  // the thesis' full neighbourhood, no fidelity
     EXPECT_EQ(budget.corner_pairs, 300u * 300u * 8u);
+    EXPECT_EQ(budget.candidate_lists, 0u);
     EXPECT_EQ(budget.gain_table, 1000u * 300u * 16u);
     EXPECT_EQ(budget.solver_tables(), 300u * 300u * 8u + 1000u * 300u * 16u);
+    // Candidate lists and the fidelity term: m k of everything, the corner table only up to 2,048 corners.
+    BakeSize lists = size;
+    lists.corners = 5000;
+    lists.candidates = 16;
+    lists.fidelity = true;
+    lists.grid_pixels = 512 * 384;
+    lists.instances = 2;
+    const MemoryBudget listed = predict_bake_memory(lists);
+    EXPECT_EQ(listed.corner_pairs, 0u);
+    EXPECT_EQ(listed.candidate_lists, 1000u * 16u * 4u);
+    EXPECT_EQ(listed.gain_table, 1000u * 16u * (16u + 17u) + 1000u * 17u);
+    EXPECT_EQ(listed.coverage, 512u * 384u * (24u + 96u));
+    EXPECT_EQ(listed.solver_tables(), 2 * listed.candidate_lists + listed.gain_table + listed.coverage);
     size.gain_table = false;
     EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
     size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around
     EXPECT_EQ(predict_bake_memory(size).peak(), ~0ull);
-    // The limit: 4 GiB admits 23,170 corners on a small mesh, not 23,171 (8 n^2 bytes).
+    // The limit: 4 GiB of gain tables over the full neighbourhood admits 16,777,216 vertex-corner pairs
+    // (16 B each), not one more.
     MemoryLimits limits;
-    BakeSize small;
-    small.vertices = 24;
-    small.corners = 23170;
-    EXPECT_NO_THROW(check_solver_tables(predict_bake_memory(small), small, limits, "c.json"));
-    small.corners = 23171;
-    EXPECT_THROW(check_solver_tables(predict_bake_memory(small), small, limits, "c.json"), InputError);
+    BakeSize big;
+    big.vertices = 65536;
+    big.corners = 256;
+    big.gain_table = true;
+    const uint64_t corner_table = 256u * 256u * 8u;
+    limits.max_table_bytes = 65536ull * 256u * 16u + corner_table;
+    EXPECT_NO_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"));
+    big.vertices = 65537;
+    EXPECT_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"), InputError);
 }
 
 TEST(ExitCodes, EveryKindOfFailureHasItsCode) {

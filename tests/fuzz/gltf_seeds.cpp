@@ -64,7 +64,10 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> gltf_seeds() {
         std::vector<float> split;
         for (uint32_t i : cross_triangles) split.insert(split.end(), {cross[3 * i], cross[3 * i + 1], cross[3 * i + 2]});
         GltfBuilder b;
-        b.scene({b.node(b.mesh(b.positions(split), b.indices(iota(static_cast<uint32_t>(split.size() / 3)), kUnsignedByte)))});
+        // One statement each: the order of a call's arguments is unspecified, and it decides the accessors' order.
+        const int indices = b.indices(iota(static_cast<uint32_t>(split.size() / 3)), kUnsignedByte);
+        const int positions = b.positions(split);
+        b.scene({b.node(b.mesh(positions, indices))});
         seeds.emplace_back("cross_split.gltf", gltf_text(b));
     }
     {  // a strip (UNSIGNED_SHORT) and a fan (UNSIGNED_INT) in one mesh
@@ -122,7 +125,9 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> gltf_seeds() {
     }
     {  // an index outside the vertices
         GltfBuilder b;
-        b.scene({b.node(b.mesh(b.positions(triangle), b.indices({0, 1, 7}, kUnsignedShort)))});
+        const int indices = b.indices({0, 1, 7}, kUnsignedShort);
+        const int positions = b.positions(triangle);
+        b.scene({b.node(b.mesh(positions, indices))});
         seeds.emplace_back("bad_index.glb", b.glb());
     }
     {  // a NaN position

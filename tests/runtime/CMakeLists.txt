@@ -36,8 +36,11 @@ if(TARGET seamless::platform)
   target_link_libraries(runtime_bench PRIVATE seamless_test_support seamless::platform)
 endif()
 
-# The shared libraries export the C API and nothing else.
-add_test(NAME runtime.shared_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
-         "-DLIBRARIES=$<TARGET_FILE:seamless_runtime_shared>;$<TARGET_FILE:seamless_runtime_gles_shared>"
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
-set_tests_properties(runtime.shared_exports PROPERTIES LABELS runtime)
+# The shared libraries export the C API and nothing else (in the plain build: the sanitizers add their
+# own exported symbols, such as UBSan's type descriptors).
+if(NOT SEAMLESS_SANITIZE)
+  add_test(NAME runtime.shared_exports COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+           "-DLIBRARIES=$<TARGET_FILE:seamless_runtime_shared>;$<TARGET_FILE:seamless_runtime_gles_shared>"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
+  set_tests_properties(runtime.shared_exports PROPERTIES LABELS runtime)
+endif()

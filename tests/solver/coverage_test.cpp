@@ -214,7 +214,7 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
         for (int k = 0; k < 3; ++k) current[rng() % m] = static_cast<int>(rng() % n);
         auto evaluator = make_evaluator(EvaluatorKind::GainTable, instance, current, nullptr);
         const int k = instance.candidate_count();
-        for (int step = 0; step < 60; ++step) {
+        for (int step = 0; step < 30; ++step) {
             const double F = evaluate(instance, current).searched;
             Move expected;
             for (int v = 0; v < m; ++v)

@@ -196,6 +196,12 @@ BakeOutcome bake(const BakeOptions& given) {
     size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
                       std::any_of(options.algorithms.begin(), options.algorithms.end(),
                                   [](const std::string& name) { return name != "greedy"; });
+    size.candidates = static_cast<uint64_t>(
+        vap::candidate_count_for(static_cast<int>(size.corners), options.instance.candidates, options.instance.w3 > 0));
+    const GridSize grid = working_grid(image.width, image.height, options.coverage_size);
+    size.grid_pixels = static_cast<uint64_t>(grid.width) * static_cast<uint64_t>(grid.height);
+    size.fidelity = options.instance.w3 > 0;
+    size.instances = options.auto_up ? 2 : 1;
     if (!options.preview_path.empty()) {
         size.preview_frames = static_cast<uint64_t>(options.preview_frames);
         size.preview_size = static_cast<uint64_t>(options.preview_size);

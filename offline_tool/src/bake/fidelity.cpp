@@ -28,6 +28,15 @@ cv::Vec3b border_colour(const cv::Mat& bgr) {
 
 }  // namespace
 
+GridSize working_grid(int image_width, int image_height, int grid_size) {
+    GridSize grid;
+    const int longest = std::max(image_width, image_height);
+    grid.scale = static_cast<double>(std::min(grid_size, longest)) / longest;
+    grid.width = std::max(1, static_cast<int>(std::lround(image_width * grid.scale)));
+    grid.height = std::max(1, static_cast<int>(std::lround(image_height * grid.scale)));
+    return grid;
+}
+
 Foreground image_foreground(const LoadedImage& image, int grid_size) {
     const cv::Mat& pixels = image.pixels;
     cv::Mat bgr, mask;  // mask: 1.0 foreground, 0.0 background, full resolution
@@ -59,10 +68,9 @@ Foreground image_foreground(const LoadedImage& image, int grid_size) {
         mask.setTo(0.0f, largest <= static_cast<float>(kBackgroundTolerance));
     }
 
-    const int longest = std::max(image.width, image.height);
-    const double scale = static_cast<double>(std::min(grid_size, longest)) / longest;
-    const int width = std::max(1, static_cast<int>(std::lround(image.width * scale)));
-    const int height = std::max(1, static_cast<int>(std::lround(image.height * scale)));
+    const GridSize grid = working_grid(image.width, image.height, grid_size);
+    const double scale = grid.scale;
+    const int width = grid.width, height = grid.height;
     const int interpolation = cv::INTER_AREA;
     cv::Mat grid_mask;
     cv::resize(mask, grid_mask, cv::Size(width, height), 0, 0, interpolation);

@@ -22,6 +22,11 @@ constexpr int kDefaultCoverageSize = 512;
 // anti-aliased edge pixel counts by how much of it the shape covers). Area-averaged onto a grid whose
 // longest side is min(`grid_size`, the image's); a grid pixel is foreground when its coverage is >= 1/2.
 constexpr int kBackgroundTolerance = 32;
+struct GridSize {
+    int width = 1, height = 1;
+    double scale = 1;  // grid pixels per image pixel
+};
+GridSize working_grid(int image_width, int image_height, int grid_size);
 struct Foreground {
     vap::CoverageTarget target;
     cv::Mat colour;            // the image on the same grid, 8-bit BGR, for the PSNR

@@ -18,9 +18,15 @@ uint64_t mul(uint64_t a, uint64_t b) { return a != 0 && b > kSaturated / a ? kSa
 uint64_t add(uint64_t a, uint64_t b) { return b > kSaturated - a ? kSaturated : a + b; }
 
 constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stacks
+constexpr uint64_t kCornerTableMax = 2048;       // vap::Instance keeps the corner table up to this many corners
+constexpr uint64_t kCachedChangeBytes = 17;      // a pixel change (2 x 8 B) and its state byte; per vertex the same
+constexpr uint64_t kCoverageBytesPerPixel = 24;  // counts 4, three row prefix sums 12, two summed-area tables 8
+constexpr uint64_t kFanBuffersBytesPerPixel = 8 * 12;  // 8 prepared fans, each up to the grid: counts and two prefixes
 constexpr uint64_t kGlContextBytes = 96ull << 20;  // the preview's headless EGL context (Mesa llvmpipe)
 constexpr uint64_t kPreviewSheetCopies = 3;        // the sheet's pixels, the PNG encoder's filtered rows, the PNG
 constexpr uint64_t kDecodeBytesPerPixel = 40;    // decoded planes (<= 8 B), 8-bit copy, compositing, detection
+constexpr uint64_t kForegroundBytesPerPixel = 72;  // the foreground mask at full size: colour planes, differences,
+                                                   // their 3 x 3 maxima and float copies (bake/fidelity.cpp)
 constexpr uint64_t kGreyBytesPerPixel = 1;       // the 8-bit grey image kept for the whole bake
 constexpr uint64_t kMeshTextCopies = 3;          // the OBJ text, tinyobjloader's stream copy, its line buffers
 constexpr uint64_t kBytesPerVertex = 256;        // tinyobjloader, Mesh, the instance, results, .seam contents
@@ -29,7 +35,9 @@ std::string mib(uint64_t bytes) { return std::to_string((bytes + (1u << 20) - 1)
 
 }  // namespace
 
-uint64_t MemoryBudget::solver_tables() const { return add(corner_pairs, gain_table); }
+uint64_t MemoryBudget::solver_tables() const {
+    return add(mul(instances, add(corner_pairs, candidate_lists)), add(gain_table, coverage));
+}
 
 uint64_t MemoryBudget::peak() const {
     return add(resident, std::max({image_decode, solver_tables(), add(corner_pairs, preview)}));
@@ -37,9 +45,18 @@ uint64_t MemoryBudget::peak() const {
 
 MemoryBudget predict_bake_memory(const BakeSize& size) {
     MemoryBudget budget;
-    budget.corner_pairs = mul(mul(size.corners, size.corners), sizeof(double));
-    budget.gain_table = size.gain_table ? mul(mul(size.vertices, size.corners), 2 * sizeof(double)) : 0;
-    budget.image_decode = mul(size.image_pixels, kDecodeBytesPerPixel);
+    const uint64_t n = size.corners, m = size.vertices;
+    const uint64_t k = size.candidates == 0 || size.candidates > n ? n : size.candidates;
+    budget.instances = std::max<uint64_t>(size.instances, 1);
+    budget.corner_pairs = n <= kCornerTableMax ? mul(mul(n, n), sizeof(double)) : 0;
+    budget.candidate_lists = k < n ? mul(mul(m, k), sizeof(int32_t)) : 0;
+    if (size.gain_table) {
+        budget.gain_table = mul(mul(m, k), 2 * sizeof(double));
+        if (size.fidelity) budget.gain_table = add(budget.gain_table, add(mul(mul(m, k), kCachedChangeBytes), mul(m, kCachedChangeBytes)));
+    }
+    budget.coverage = mul(size.grid_pixels, kCoverageBytesPerPixel);
+    if (size.fidelity && size.gain_table) budget.coverage = add(budget.coverage, mul(size.grid_pixels, kFanBuffersBytesPerPixel));
+    budget.image_decode = mul(size.image_pixels, std::max(kDecodeBytesPerPixel, kForegroundBytesPerPixel));
     if (size.preview_frames > 0) {
         const uint64_t frame = mul(mul(size.preview_size, size.preview_size), 4);
         budget.preview = add(kGlContextBytes, add(mul(mul(frame, size.preview_frames), kPreviewSheetCopies), mul(frame, 3)));
@@ -58,11 +75,13 @@ uint64_t max_image_file_bytes(const MemoryLimits& limits) { return add(mul(limit
 void check_solver_tables(const MemoryBudget& budget, const BakeSize& size, const MemoryLimits& limits,
                          const std::string& corner_source) {
     if (budget.solver_tables() <= limits.max_table_bytes) return;
-    std::string tables = "the " + std::to_string(size.corners) + " x " + std::to_string(size.corners) +
-                         " corner-distance table (" + mib(budget.corner_pairs) + ")";
-    if (budget.gain_table > 0)
-        tables += " and the " + std::to_string(size.vertices) + " x " + std::to_string(size.corners) +
-                  " gain and snap tables (" + mib(budget.gain_table) + ")";
+    std::string tables = budget.corner_pairs > 0 ? "the " + std::to_string(size.corners) + " x " +
+                                                       std::to_string(size.corners) + " corner-distance table (" +
+                                                       mib(budget.corner_pairs) + ")"
+                                                 : "the candidate lists (" + mib(budget.candidate_lists) + ")";
+    if (budget.instances > 1) tables += " twice (--up auto tries the view axes two at a time)";
+    if (budget.gain_table > 0) tables += ", the gain tables (" + mib(budget.gain_table) + ")";
+    if (budget.coverage > 0) tables += ", the coverage grid (" + mib(budget.coverage) + ")";
     throw InputError(corner_source, std::to_string(size.corners) + " corners for " + std::to_string(size.vertices) +
                                         " vertices: " + tables + " need " + mib(budget.solver_tables()) +
                                         ", above the limit of " + mib(limits.max_table_bytes) +

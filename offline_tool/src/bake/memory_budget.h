@@ -20,6 +20,10 @@ struct BakeSize {
     uint64_t image_pixels = 0;      // width x height, from the image's header
     uint64_t image_file_bytes = 0;  // the image file, kept for --embed-image
     uint64_t mesh_file_bytes = 0;   // the OBJ text
+    uint64_t candidates = 0;        // k, each vertex's candidate corners (n: the full neighbourhood; 0: n)
+    uint64_t grid_pixels = 0;       // the fidelity term's working grid (0: none)
+    bool fidelity = false;          // w3 > 0: the searches price coverage changes
+    uint64_t instances = 1;         // instances alive at once: 2 while --up auto tries the axes
     bool gain_table = false;        // a search that keeps the gain table runs (ls-first, ls-best, ils, sa)
     uint64_t preview_frames = 0;    // --preview: frames of preview_size^2 pixels (0: no preview)
     uint64_t preview_size = 0;
@@ -27,12 +31,17 @@ struct BakeSize {
 
 // Bytes, each part saturating at UINT64_MAX instead of wrapping.
 struct MemoryBudget {
-    uint64_t corner_pairs = 0;  // the instance's n x n corner-distance table: 8 n^2
-    uint64_t gain_table = 0;    // the gain table D and the snap table, m x n doubles each: 16 m n (0 without it)
-    uint64_t image_decode = 0;  // decoding, grey conversion and corner detection, freed before the searches
+    uint64_t corner_pairs = 0;  // per instance: the n x n corner-distance table, 8 n^2 up to 2,048 corners, else 0
+    uint64_t candidate_lists = 0;  // per instance: m x k corner indices, 4 m k (0 with the full neighbourhood)
+    uint64_t gain_table = 0;    // D and the snap table, m x k doubles each, and with fidelity the cached pixel
+                                // changes (17 B each) and per-vertex parts: 16 m k (+ 17 m k + 17 m); 0 without it
+    uint64_t coverage = 0;      // the flat state's pixel counts, prefix sums and summed-area tables (24 B a grid
+                                // pixel), and with fidelity the best-move scan's fan buffers (8 of 12 B a pixel)
+    uint64_t image_decode = 0;  // decoding, corner detection, then the foreground mask; freed before the searches
     uint64_t preview = 0;       // --preview after the searches: the GL context, the sheet and its PNG
     uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, grey image, mesh
-    uint64_t solver_tables() const;
+    uint64_t instances = 1;
+    uint64_t solver_tables() const;  // instances x (corner_pairs + candidate_lists) + gain_table + coverage
     uint64_t peak() const;      // resident + max(image_decode, solver_tables(), corner_pairs + preview)
 };
 

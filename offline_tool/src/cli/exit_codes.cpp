@@ -3,11 +3,15 @@
 
 #include "io/input_error.h"
 
+#include <opencv2/core.hpp>
+
 #include <new>
 
 namespace seamless::bake {
 
 int exit_code_for_exception(std::exception_ptr error, std::string* message) {
+    const char* kOutOfMemory = "out of memory: this machine cannot give the bake the memory it needs (docs/errors.md, "
+                               "\"Memory\", predicts it; fewer corners or a smaller image need less)";
     const char* kPleaseReport =
         "\nThis is a bug in seamless-bake, not a problem with the inputs: please report it with the command line "
         "and the input files.";
@@ -20,9 +24,15 @@ int exit_code_for_exception(std::exception_ptr error, std::string* message) {
         *message = e.what();
         return kExitOutputFailed;
     } catch (const std::bad_alloc&) {
-        *message = "out of memory: this machine cannot give the bake the memory it needs (docs/errors.md, "
-                   "\"Memory\", predicts it; fewer corners or a smaller image need less)";
+        *message = kOutOfMemory;
         return kExitOutOfMemory;
+    } catch (const cv::Exception& e) {  // OpenCV reports a failed allocation as its own error code
+        if (e.code == cv::Error::StsNoMem) {
+            *message = kOutOfMemory;
+            return kExitOutOfMemory;
+        }
+        *message = std::string("internal error: ") + e.what() + kPleaseReport;
+        return kExitInternalError;
     } catch (const std::exception& e) {
         *message = std::string("internal error: ") + e.what() + kPleaseReport;
         return kExitInternalError;
