@@ -140,6 +140,11 @@ TEST_F(BakeTest, CrossExampleBakesAndReadsBack) {
     ASSERT_EQ(report["results"].size(), 5u);
     const char* reasons[] = {"constructed", "local_optimum", "local_optimum", "schedule_end", "no_improvement"};
     for (size_t k = 0; k < 5; ++k) EXPECT_EQ(report["results"][k]["stop_reason"], reasons[k]);
+    // The peak memory, measured and predicted (docs/errors.md, "Memory"): a process of some MiB, below the
+    // prediction (LimitsTest.PredictedPeakBoundsTheMeasuredPeak checks how close, in the release build).
+    const uint64_t peak = report["memory"]["peak_bytes"], predicted = report["memory"]["predicted_peak_bytes"];
+    EXPECT_GT(peak, 4u << 20);
+    EXPECT_GT(predicted, 64u << 20);
 
     seam_asset* asset = nullptr;
     seam_diagnostic d;

@@ -17,6 +17,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -206,7 +207,8 @@ BakeOutcome bake(const BakeOptions& given) {
         size.preview_frames = static_cast<uint64_t>(options.preview_frames);
         size.preview_size = static_cast<uint64_t>(options.preview_size);
     }
-    check_solver_tables(predict_bake_memory(size), size, options.limits, corner_source);
+    const MemoryBudget budget = predict_bake_memory(size);
+    check_solver_tables(budget, size, options.limits, corner_source);
 
     // The fidelity model: the image's foreground on the working grid, the mesh's triangles.
     clock.phase("setting up");
@@ -283,6 +285,9 @@ BakeOutcome bake(const BakeOptions& given) {
     }
     for (size_t k = 1; k < outcome.results.size(); ++k)
         if (outcome.results[k].value.searched < outcome.results[outcome.best].value.searched) outcome.best = k;
+    outcome.predicted_peak_bytes = budget.peak();
+    rusage usage{};
+    if (getrusage(RUSAGE_SELF, &usage) == 0) outcome.peak_bytes = static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // KiB on Linux
     add_warnings(options, &outcome);
 
     const vap::SearchResult& best = outcome.results[outcome.best];

@@ -90,6 +90,8 @@ struct BakeOutcome {
     size_t welded_vertices = 0, unused_vertices = 0;  // glTF input (Mesh)
     int image_width = 0, image_height = 0;
     CornerDetection detection;  // what the detector did (method "file" in the report when --corners)
+    uint64_t predicted_peak_bytes = 0;  // predict_bake_memory() before any large allocation
+    uint64_t peak_bytes = 0;            // the process's peak resident memory once the searches are done
 };
 
 // Throws InputError (bad input: exit 1), OutputError (exit 3); anything else is a bug (exit 4) or, for

@@ -75,6 +75,8 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                            {"assignment", r.assignment}});
     }
     report["results"] = results;
+    // The whole process's peak resident memory after the searches (getrusage), and docs/errors.md's prediction.
+    report["memory"] = {{"peak_bytes", outcome.peak_bytes}, {"predicted_peak_bytes", outcome.predicted_peak_bytes}};
     const vap::SearchResult& best = outcome.results[outcome.best];
     report["best"] = {{"algorithm", best.algorithm},
                       {"objective", best.value.f},
