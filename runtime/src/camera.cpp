@@ -81,7 +81,7 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
             lo[a] = fminf(lo[a], flat[i * 3 + a]);
             hi[a] = fmaxf(hi[a], flat[i * 3 + a]);
         }
-    int h = info.up_y ? 1 : 2;
+    int h = info.up_axis;
     for (int a = 0; a < 3; ++a)
         if (hi[a] - lo[a] < hi[h] - lo[h]) h = a;
     out->axis_h = h;

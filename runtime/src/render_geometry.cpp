@@ -77,7 +77,7 @@ void build_render_vertices(const seam_asset* asset, const float* keys, const Ren
     const float* uvs = seam_asset_uvs(asset);
     const uint32_t* indices = seam_asset_indices(asset);
     const uint32_t m = info.vertex_count, triangles = info.triangle_count;
-    const int up_axis = info.up_y ? 1 : 2;
+    const int up_axis = info.up_axis;
     if (plan.smooth) {
         memset(normal_scratch, 0, sizeof(float) * 3 * static_cast<size_t>(m));
         for (uint32_t t = 0; t < triangles; ++t) {

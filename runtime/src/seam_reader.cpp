@@ -279,6 +279,9 @@ seam_result read_meta(const Section& section, seam_info* info, seam_diagnostic* 
     const uint32_t options = read_u32(meta + 56);
     info->flip_y = (options & SEAM_META_FLIP_Y) != 0;
     info->up_y = (options & SEAM_META_UP_Y) != 0;
+    if (info->up_y && (options & SEAM_META_UP_X))
+        return fail(d, SEAM_ERROR_MALFORMED, "META section: both the X and the Y view flags are set");
+    info->up_axis = (options & SEAM_META_UP_X) ? 0 : info->up_y ? 1 : 2;
     copy_name(info->algorithm, meta + 64);
     copy_name(info->tool_version, meta + 80);
     if (info->image_width < 1 || info->image_height < 1)

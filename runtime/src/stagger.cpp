@@ -26,7 +26,7 @@ extern "C" seam_result seam_stagger_keys(const seam_asset* asset, const seam_sta
             break;
         }
         case SEAM_STAGGER_HEIGHT: {
-            const int axis = info.up_y ? 1 : 2;
+            const int axis = info.up_axis;
             for (uint32_t i = 0; i < m; ++i) out_keys[i] = target[i * 3 + axis];
             break;
         }

@@ -165,7 +165,7 @@ SeamContents prism() {
     c.seed = 7;
     c.image_width = 64;
     c.image_height = 64;
-    c.up_y = true;
+    c.up_axis = 1;
     c.algorithm = "ils";
     c.tool_version = "0.1.0";
     return c;

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace {
@@ -321,7 +323,7 @@ TEST(Camera, AYUpMeshIsFramedAlongY) {
     c.assignment.assign(seam_asset_assignment(src), seam_asset_assignment(src) + m);
     c.corners.assign(seam_asset_corners(src), seam_asset_corners(src) + info.corner_count * 2);
     c.image_width = c.image_height = 256;
-    c.up_y = true;
+    c.up_axis = 1;
     seam_asset_free(src);
     const std::vector<uint8_t> yup = seamless::bake::encode_seam(c);
     seam_asset* asset = nullptr;
@@ -352,6 +354,61 @@ TEST(Camera, AYUpMeshIsFramedAlongY) {
     ASSERT_EQ(seam_stagger_keys(asset, &desc, keys.data(), nullptr), SEAM_OK);
     for (uint32_t i = 0; i < m; ++i) EXPECT_EQ(keys[i], target[i * 3 + 1] / 0.5f) << "height is y for --up y";
     seam_asset_free(asset);
+}
+
+}  // namespace
+
+namespace {
+
+// META's view flags: a mesh seen from +X (--up x) staggers by its x, and says so in up_axis; a file with
+// both the X and the Y flag is refused.
+TEST(ViewAxis, AnXViewFileStaggersAlongX) {
+    seamless::bake::SeamContents c;
+    c.flat = {0, 0, 0, 0, 1, 0, 0, 0, 1};
+    c.target = {3, 0, 0, 1, 1, 0, 2, 0, 1};  // heights along x: 3, 1, 2
+    c.uvs = {0, 0, 1, 0, 0, 1};
+    c.indices = {0, 1, 2};
+    c.assignment = {0, 1, 2};
+    c.corners = {0, 0, 255, 0, 0, 255};
+    c.image_width = c.image_height = 256;
+    for (int axis : {0, 1, 2}) {
+        c.up_axis = axis;
+        const std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
+        seam_asset* asset = nullptr;
+        ASSERT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr), SEAM_OK);
+        seam_info info;
+        seam_asset_get_info(asset, &info);
+        EXPECT_EQ(info.up_axis, axis);
+        EXPECT_EQ(info.up_y, axis == 1);
+        seam_stagger_desc desc{};
+        desc.source = SEAM_STAGGER_HEIGHT;
+        float keys[3];
+        ASSERT_EQ(seam_stagger_keys(asset, &desc, keys, nullptr), SEAM_OK);
+        if (axis == 0) {
+            EXPECT_FLOAT_EQ(keys[0], 1.0f);
+            EXPECT_FLOAT_EQ(keys[1], 0.0f);
+            EXPECT_FLOAT_EQ(keys[2], 0.5f);
+        } else if (axis == 2) {
+            EXPECT_FLOAT_EQ(keys[2], 1.0f);
+        }
+        seam_asset_free(asset);
+    }
+    // Both flags: patch META's options word (offset 56 of its payload) and fix the checksum.
+    c.up_axis = 1;
+    std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
+    const uint8_t tag[4] = {'M', 'E', 'T', 'A'};
+    size_t at = 0;
+    for (size_t k = 0; k + 4 <= bytes.size(); ++k)
+        if (std::equal(tag, tag + 4, bytes.begin() + static_cast<long>(k))) at = k;
+    ASSERT_GT(at, 0u);
+    bytes[at + 8 + 56] |= 4;  // section header: tag, size; then the payload
+    uint32_t crc = seam_crc32(0, bytes.data(), 36);
+    crc = seam_crc32(crc, bytes.data() + 40, bytes.size() - 40);
+    for (int k = 0; k < 4; ++k) bytes[36 + k] = static_cast<uint8_t>(crc >> (8 * k));
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    EXPECT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, &d), SEAM_ERROR_MALFORMED);
+    EXPECT_NE(std::string(d.message).find("both the X and the Y view flags"), std::string::npos) << d.message;
 }
 
 }  // namespace

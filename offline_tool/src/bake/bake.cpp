@@ -70,7 +70,7 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
     c.image_width = static_cast<uint32_t>(image.width);
     c.image_height = static_cast<uint32_t>(image.height);
     c.flip_y = options.instance.flip_y;
-    c.up_y = instance.options().up == vap::UpAxis::Y;
+    c.up_axis = instance.options().up == vap::UpAxis::X ? 0 : instance.options().up == vap::UpAxis::Y ? 1 : 2;
     c.algorithm = best.algorithm;
     c.tool_version = SEAMLESS_VERSION;
     c.quantize = options.quantize;

@@ -124,7 +124,7 @@ std::vector<uint8_t> encode_seam(const SeamContents& c) {
         w.u64(c.seed);
         w.u32(c.image_width);
         w.u32(c.image_height);
-        w.u32((c.flip_y ? SEAM_META_FLIP_Y : 0u) | (c.up_y ? SEAM_META_UP_Y : 0u));
+        w.u32((c.flip_y ? SEAM_META_FLIP_Y : 0u) | (c.up_axis == 1 ? SEAM_META_UP_Y : 0u) | (c.up_axis == 0 ? SEAM_META_UP_X : 0u));
         w.u32(0);
         w.name(c.algorithm);
         w.name(c.tool_version);

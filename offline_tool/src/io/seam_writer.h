@@ -21,7 +21,8 @@ struct SeamContents {
     double objective = 0, f1 = 0, f2 = 0, w1 = 0.5, w2 = 0.5;
     uint64_t seed = 0;
     uint32_t image_width = 1, image_height = 1;
-    bool flip_y = true, up_y = false;
+    bool flip_y = true;
+    int up_axis = 2;                // seen along 0 x, 1 y, 2 z (META's view flags)
     std::string algorithm;     // at most 16 characters kept
     std::string tool_version;  // at most 16 characters kept
     bool quantize = false;     // QPOS instead of FLAT + TRGT

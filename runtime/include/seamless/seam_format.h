@@ -42,6 +42,7 @@ enum {
 /* META options bits */
 #define SEAM_META_FLIP_Y (1u << 0)
 #define SEAM_META_UP_Y (1u << 1)
+#define SEAM_META_UP_X (1u << 2) /* never with SEAM_META_UP_Y; neither: Z */
 
 #define SEAM_TAG_FLAT SEAM_FOURCC('F', 'L', 'A', 'T')
 #define SEAM_TAG_TRGT SEAM_FOURCC('T', 'R', 'G', 'T')

@@ -102,6 +102,7 @@ typedef struct seam_info {
     uint32_t vertex_count, triangle_count, corner_count;
     uint32_t image_width, image_height;
     int quantized, has_image, has_stagger, flip_y, up_y, borrowed;
+    int up_axis; /* the axis the mesh was seen along, its height: 0 x, 1 y (up_y), 2 z */
     double objective, f1, f2, w1, w2;
     uint64_t seed;
     char algorithm[17];
