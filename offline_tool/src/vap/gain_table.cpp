@@ -53,6 +53,14 @@ public:
             cache_state_.assign(static_cast<size_t>(m) * k_, kStale);
             only_background_.resize(m);
             only_known_.assign(m, 0);
+            neighbour_box_.resize(m);
+            candidate_box_.resize(m);
+            for (int i = 0; i < m; ++i) {
+                update_neighbour_box(i);
+                const CoverageModel& model = *instance.coverage();
+                Box& b = candidate_box_[i];
+                for (int s = 0; s < k_; ++s) b.add(model.corner_gx(instance.candidates(i)[s]), model.corner_gy(instance.candidates(i)[s]));
+            }
         }
     }
 
@@ -148,6 +156,7 @@ public:
                 const double pair_here = full_ ? row[p] : own_[i];
                 FanBounds bounds;
                 bool have_bounds = false;
+                double row_floor = 0;
                 for (int s = 0; s < k_; ++s) {
                     const int q = cand[s];
                     if (q == p) continue;
@@ -166,7 +175,15 @@ public:
                         if (exact.before(best)) best = exact;
                         continue;
                     }
-                    if (!have_bounds) bounds = fan_bounds(static_cast<int>(i)), have_bounds = true;
+                    if (!have_bounds) {
+                        // Once a row: no move of vertex i can take f3 below row_floor (the empty foreground
+                        // of the box of its neighbours and all its candidates covered, `uncover` uncovered).
+                        bounds = fan_bounds(static_cast<int>(i)), have_bounds = true;
+                        const Box reach = neighbour_box_[i].with(candidate_box_[i]);
+                        row_floor = w3 * (coverage_->f3_after({coverage_->empty_foreground_in(reach.x0, reach.x1, reach.y0, reach.y1),
+                                                               -bounds.uncover}) - current_f3);
+                    }
+                    if (d + row_floor > best.delta) continue;
                     const double f3_bound = cache_state_[e] == kGainKnown
                                                 ? coverage_->f3_after({cache_[e].intersection, -bounds.uncover})
                                                 : f3_lower_bound(bounds, q);
@@ -237,6 +254,30 @@ private:
         }
     };
 
+    // A box of grid coordinates.
+    struct Box {
+        double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+        void add(double x, double y) { x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y); }
+        Box with(double x, double y) const {
+            Box b = *this;
+            b.add(x, y);
+            return b;
+        }
+        Box with(const Box& o) const {
+            Box b = *this;
+            b.add(o.x0, o.y0);
+            b.add(o.x1, o.y1);
+            return b;
+        }
+    };
+    void update_neighbour_box(int i) {
+        const CoverageModel& model = *instance_.coverage();
+        Box b;
+        for (const int32_t* j = model.neighbours_begin(i); j != model.neighbours_end(i); ++j)
+            b.add(model.corner_gx(assignment_[*j]), model.corner_gy(assignment_[*j]));
+        neighbour_box_[i] = b;
+    }
+
     // What bounds a move of vertex i whatever its corner: the box of its neighbours' corners (where its
     // new fan lies, with the new corner), its old fan's box, and the most background it can uncover.
     struct FanBounds {
@@ -247,11 +288,8 @@ private:
     FanBounds fan_bounds(int i) const {
         const CoverageModel& model = *instance_.coverage();
         FanBounds b;
-        for (const int32_t* j = model.neighbours_begin(i); j != model.neighbours_end(i); ++j) {
-            const int c = assignment_[*j];
-            b.x0 = std::min(b.x0, model.corner_gx(c)), b.x1 = std::max(b.x1, model.corner_gx(c));
-            b.y0 = std::min(b.y0, model.corner_gy(c)), b.y1 = std::max(b.y1, model.corner_gy(c));
-        }
+        const Box& around = neighbour_box_[i];
+        b.x0 = around.x0, b.x1 = around.x1, b.y0 = around.y0, b.y1 = around.y1;
         const int p = assignment_[i];
         b.old_x0 = std::min(b.x0, model.corner_gx(p)), b.old_x1 = std::max(b.x1, model.corner_gx(p));
         b.old_y0 = std::min(b.y0, model.corner_gy(p)), b.old_y1 = std::max(b.y1, model.corner_gy(p));
@@ -309,7 +347,10 @@ private:
             only_known_[i] = 0;
         };
         drop_row(moved);
-        for (const int32_t* j = model.neighbours_begin(moved); j != model.neighbours_end(moved); ++j) drop_row(*j);
+        for (const int32_t* j = model.neighbours_begin(moved); j != model.neighbours_end(moved); ++j) {
+            drop_row(*j);
+            update_neighbour_box(*j);  // they see the moved vertex's new corner
+        }
         const Coverage::Box covered = last_change_.by_level[0];
         const Coverage::Box all = last_change_.up_to(~0u);
         if (all.x0 > all.x1) return;
@@ -320,14 +361,8 @@ private:
         const int m = instance_.vertex_count();
         for (int i = 0; i < m; ++i) {
             if (model.neighbours_begin(i) == model.neighbours_end(i)) continue;  // no triangle: never changes
-            double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;  // the neighbours' box
-            for (const int32_t* j = model.neighbours_begin(i); j != model.neighbours_end(i); ++j) {
-                const int c = assignment_[*j];
-                x0 = std::min(x0, model.corner_gx(c));
-                x1 = std::max(x1, model.corner_gx(c));
-                y0 = std::min(y0, model.corner_gy(c));
-                y1 = std::max(y1, model.corner_gy(c));
-            }
+            const Box& around = neighbour_box_[i];
+            const double x0 = around.x0, x1 = around.x1, y0 = around.y0, y1 = around.y1;
             const double px = model.corner_gx(assignment_[i]), py = model.corner_gy(assignment_[i]);
             const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
             if (meets(std::min(x0, px), std::max(x1, px), std::min(y0, py), std::max(y1, py), last_change_.up_to(fan_size))) {
@@ -374,6 +409,8 @@ private:
     std::vector<Ranked> candidates_;            // best_move's stale entries that could win
     std::vector<int64_t> only_background_;      // per vertex: the background only its fan covers, while its row is valid
     std::vector<uint8_t> only_known_;
+    std::vector<Box> neighbour_box_;            // per vertex: its neighbours' corners, kept up to date
+    std::vector<Box> candidate_box_;            // per vertex: its candidate corners (fixed)
     // The last few vertices' old fans, prepared for pricing; the least recently used one is reused.
     static constexpr int kPricers = 8;
     Coverage::Pricer pricers_[kPricers];
