@@ -254,19 +254,13 @@ private:
         }
     };
 
-    // A box of grid coordinates.
+    // A box of grid coordinates; empty (x0 > x1) until a point is added.
     struct Box {
         double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
         void add(double x, double y) { x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y); }
-        Box with(double x, double y) const {
+        Box with(const Box& o) const {  // the union
             Box b = *this;
-            b.add(x, y);
-            return b;
-        }
-        Box with(const Box& o) const {
-            Box b = *this;
-            b.add(o.x0, o.y0);
-            b.add(o.x1, o.y1);
+            if (o.x0 <= o.x1) b.add(o.x0, o.y0), b.add(o.x1, o.y1);
             return b;
         }
     };
@@ -313,7 +307,10 @@ private:
     double f3_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
         if (!only_known_[i]) {
             const FanBounds b = fan_bounds(i);
-            int64_t only = coverage_->only_covered_background(assignment_, i, b.old_x0, b.old_x1, b.old_y0, b.old_y1, kFewPixels);
+            // Pixel by pixel costs about what 16 pixels of the old fan's box cost when rasterised in full.
+            const double area = std::max(0.0, b.old_x1 - b.old_x0 + 1) * std::max(0.0, b.old_y1 - b.old_y0 + 1);
+            const int limit = static_cast<int>(std::clamp(area / 16, double(kFewPixels), double(1 << 20)));
+            int64_t only = coverage_->only_covered_background(assignment_, i, b.old_x0, b.old_x1, b.old_y0, b.old_y1, limit);
             if (only < 0) only = coverage_->only_covered_by(assignment_, i, pricer).background;
             only_background_[i] = only;
             only_known_[i] = 1;
