@@ -37,6 +37,16 @@ if(TARGET seamless_bake_core)
   target_link_libraries(image_fuzz_make_seeds PRIVATE seamless_bake_core)
 endif()
 
+# A libFuzzer target of the baker's input code: the given sources compiled in, on the bake core, with
+# the caller's SEAM_FUZZ_FLAGS.
+function(seamless_baker_fuzz_target name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/offline_tool/src)
+  target_link_libraries(${name} PRIVATE seamless_bake_core)
+  target_compile_options(${name} PRIVATE ${SEAM_FUZZ_FLAGS})
+  target_link_options(${name} PRIVATE ${SEAM_FUZZ_FLAGS})
+endfunction()
+
 if(SEAMLESS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(WARNING "SEAMLESS_FUZZ needs clang (libFuzzer); seam_reader_fuzz is not built with ${CMAKE_CXX_COMPILER_ID}")
@@ -51,18 +61,10 @@ if(SEAMLESS_FUZZ)
     target_link_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
     # The baker's loaders, compiled into the target for coverage (their objects take precedence over the
     # bake core's copies); OpenCV, tinyobjloader and nlohmann-json come from the bake core's interface.
-    add_executable(bake_inputs_fuzz bake_inputs_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/obj_mesh.cpp
-                                    ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
-    target_include_directories(bake_inputs_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/offline_tool/src)
-    target_link_libraries(bake_inputs_fuzz PRIVATE seamless_bake_core)
-    target_compile_options(bake_inputs_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
-    target_link_options(bake_inputs_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
-    add_executable(image_header_fuzz image_header_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_header.cpp
-                                     ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
-    target_include_directories(image_header_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/offline_tool/src)
-    target_link_libraries(image_header_fuzz PRIVATE seamless_bake_core)
-    target_compile_options(image_header_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
-    target_link_options(image_header_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+    seamless_baker_fuzz_target(bake_inputs_fuzz bake_inputs_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/obj_mesh.cpp
+                                                ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
+    seamless_baker_fuzz_target(image_header_fuzz image_header_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_header.cpp
+                                                 ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
   endif()
 endif()
 
@@ -84,11 +86,8 @@ if(SEAMLESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND TARGET seamless_b
   find_package(draco REQUIRED)
   # The glTF loader and tinygltf compiled into the target for coverage (they take precedence over the
   # bake core's copies); meshoptimizer and Draco are linked as they are.
-  add_executable(gltf_input_fuzz gltf_input_fuzz.cpp
+  seamless_baker_fuzz_target(gltf_input_fuzz gltf_input_fuzz.cpp
     ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_mesh.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_accessors.cpp
     ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_draco.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/tinygltf_impl.cpp)
-  target_include_directories(gltf_input_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/offline_tool/src)
-  target_link_libraries(gltf_input_fuzz PRIVATE seamless_bake_core meshoptimizer::meshoptimizer draco::draco)
-  target_compile_options(gltf_input_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
-  target_link_options(gltf_input_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+  target_link_libraries(gltf_input_fuzz PRIVATE meshoptimizer::meshoptimizer draco::draco)
 endif()

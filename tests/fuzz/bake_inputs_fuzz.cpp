@@ -3,6 +3,7 @@
 // (offline_tool/src/io/image_corners.cpp). The first byte picks the parser (odd: OBJ, even: JSON); the rest
 // is written to a file, since both loaders take paths. Bad input must end as an InputError; any other
 // exception, a crash or a broken contract of the result is a finding.
+#include "fuzz_scratch.h"
 #include "io/image_corners.h"
 #include "io/input_error.h"
 #include "io/obj_mesh.h"
@@ -12,24 +13,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-#include <unistd.h>
 
 namespace {
-
-char g_scratch[] = "/tmp/seamless_bake_fuzz_XXXXXX";
-
-// One scratch file per process, removed at exit.
-const char* scratch_path() {
-    static const bool made = [] {
-        const int fd = mkstemp(g_scratch);
-        if (fd < 0) std::abort();
-        close(fd);
-        std::atexit([] { unlink(g_scratch); });
-        return true;
-    }();
-    (void)made;
-    return g_scratch;
-}
 
 void check(bool ok) {
     if (!ok) std::abort();
@@ -39,7 +24,7 @@ void check(bool ok) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size < 1) return 0;
-    const std::string path = scratch_path();
+    const std::string path = fuzz_scratch_path();
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (!file) std::abort();
     if (size > 1) std::fwrite(data + 1, 1, size - 1, file);

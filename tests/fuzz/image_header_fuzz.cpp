@@ -5,6 +5,7 @@
 // that reads gives sides >= 1; load_image ends in an InputError or an image of the header's size within the
 // limit, and never decodes an image the header check refused (libFuzzer's -malloc_limit_mb catches a
 // decoder allocating for pixels the check did not see). A broken contract aborts.
+#include "fuzz_scratch.h"
 #include "io/image_corners.h"
 #include "io/image_header.h"
 #include "io/input_error.h"
@@ -14,24 +15,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
-#include <unistd.h>
 
 namespace {
-
-char g_scratch[] = "/tmp/seamless_image_fuzz_XXXXXX";
-
-// One scratch file per process, removed at exit.
-const char* scratch_path() {
-    static const bool made = [] {
-        const int fd = mkstemp(g_scratch);
-        if (fd < 0) std::abort();
-        close(fd);
-        std::atexit([] { unlink(g_scratch); });
-        return true;
-    }();
-    (void)made;
-    return g_scratch;
-}
 
 void check(bool ok, const char* what) {
     if (ok) return;
@@ -53,14 +38,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::free(copy);
     check(readable ? header.width >= 1 && header.height >= 1 : !problem.empty(), "header sides or problem");
 
-    std::FILE* file = std::fopen(scratch_path(), "wb");
+    std::FILE* file = std::fopen(fuzz_scratch_path(), "wb");
     if (!file) std::abort();
     if (size) std::fwrite(data, 1, size, file);
     std::fclose(file);
     MemoryLimits limits;
     limits.max_image_pixels = kMaxPixels;
     try {
-        const LoadedImage image = load_image(scratch_path(), limits);
+        const LoadedImage image = load_image(fuzz_scratch_path(), limits);
         check(readable, "an image loaded although its header does not read");
         check(static_cast<uint64_t>(image.width) == header.width && static_cast<uint64_t>(image.height) == header.height,
               "decoded size differs from the header's");

@@ -57,6 +57,22 @@ std::shared_ptr<const CoverageModel> model_covered_by(const CoverageModel& model
     return std::make_shared<const CoverageModel>(corners, m, indices, target);
 }
 
+// The lowest ΔF over every candidate move of `current`, each re-evaluated in full: the oracle of best_move.
+Move best_move_by_full_scan(const Instance& instance, const Assignment& current) {
+    const double F = evaluate(instance, current).searched;
+    Move best;
+    for (int v = 0; v < instance.vertex_count(); ++v)
+        for (int s = 0; s < instance.candidate_count(); ++s) {
+            const int corner = instance.candidates(v)[s];
+            if (corner == current[v]) continue;
+            Assignment a = current;
+            a[v] = corner;
+            const double d = evaluate(instance, a).searched - F;
+            if (d < best.delta - 1e-12) best = {v, corner, d};
+        }
+    return best;
+}
+
 // The pixels counted one by one against rasterising from scratch: what a move newly covers of the
 // empty foreground, and the covered background only a vertex's fan covers.
 TEST(Coverage, PixelByPixelCountsMatchRasterising) {
@@ -175,16 +191,7 @@ TEST_P(FidelityMatchesFull, AfterThousandsOfRandomMoves) {
         }
         if (step % 250 == 0) {  // the best-move scan (with its cache) against a scan of delta()
             const Move best = evaluator->best_move();
-            Move expected;
-            for (int v = 0; v < c.m; ++v)
-                for (int s = 0; s < k; ++s) {
-                    const int corner = instance.candidates(v)[s];
-                    if (corner == current[v]) continue;
-                    Assignment a = current;
-                    a[v] = corner;
-                    const double d = evaluate(instance, a).searched - F;
-                    if (d < expected.delta - 1e-12) expected = {v, corner, d};
-                }
+            const Move expected = best_move_by_full_scan(instance, current);
             ASSERT_NEAR(best.delta, expected.delta, 1e-9) << "scan at move " << step;
         }
     }
@@ -215,17 +222,7 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
         auto evaluator = make_evaluator(EvaluatorKind::GainTable, instance, current, nullptr);
         const int k = instance.candidate_count();
         for (int step = 0; step < 30; ++step) {
-            const double F = evaluate(instance, current).searched;
-            Move expected;
-            for (int v = 0; v < m; ++v)
-                for (int s = 0; s < k; ++s) {
-                    const int corner = instance.candidates(v)[s];
-                    if (corner == current[v]) continue;
-                    Assignment a = current;
-                    a[v] = corner;
-                    const double d = evaluate(instance, a).searched - F;
-                    if (d < expected.delta - 1e-12) expected = {v, corner, d};
-                }
+            const Move expected = best_move_by_full_scan(instance, current);
             const Move best = evaluator->best_move();
             ASSERT_NEAR(best.delta, expected.delta, 1e-9) << "candidates " << candidates << ", step " << step;
             // Take the best move while it improves, then random ones, so the scan sees both kinds of state.

@@ -4,6 +4,7 @@
 #include "bake/memory_budget.h"
 
 #include "io/input_error.h"
+#include "vap/instance.h"
 
 #include <algorithm>
 #include <limits>
@@ -18,7 +19,6 @@ uint64_t mul(uint64_t a, uint64_t b) { return a != 0 && b > kSaturated / a ? kSa
 uint64_t add(uint64_t a, uint64_t b) { return b > kSaturated - a ? kSaturated : a + b; }
 
 constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stacks
-constexpr uint64_t kCornerTableMax = 2048;       // vap::Instance keeps the corner table up to this many corners
 constexpr uint64_t kCachedChangeBytes = 17;      // a pixel change (2 x 8 B) and its state byte; per vertex the same
 constexpr uint64_t kCoverageBytesPerPixel = 24;  // counts 4, three row prefix sums 12, two summed-area tables 8
 constexpr uint64_t kFanBuffersBytesPerPixel = 8 * 12;  // 8 prepared fans, each up to the grid: counts and two prefixes
@@ -48,7 +48,7 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     const uint64_t n = size.corners, m = size.vertices;
     const uint64_t k = size.candidates == 0 || size.candidates > n ? n : size.candidates;
     budget.instances = std::max<uint64_t>(size.instances, 1);
-    budget.corner_pairs = n <= kCornerTableMax ? mul(mul(n, n), sizeof(double)) : 0;
+    budget.corner_pairs = n <= uint64_t(vap::Instance::kCornerTableMax) ? mul(mul(n, n), sizeof(double)) : 0;
     budget.candidate_lists = k < n ? mul(mul(m, k), sizeof(int32_t)) : 0;
     if (size.gain_table) {
         budget.gain_table = mul(mul(m, k), 2 * sizeof(double));

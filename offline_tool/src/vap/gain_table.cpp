@@ -57,9 +57,7 @@ public:
             candidate_box_.resize(m);
             for (int i = 0; i < m; ++i) {
                 update_neighbour_box(i);
-                const CoverageModel& model = *instance.coverage();
-                Box& b = candidate_box_[i];
-                for (int s = 0; s < k_; ++s) b.add(model.corner_gx(instance.candidates(i)[s]), model.corner_gy(instance.candidates(i)[s]));
+                for (int s = 0; s < k_; ++s) candidate_box_[i] = with_corner(candidate_box_[i], instance.candidates(i)[s]);
             }
         }
     }
@@ -180,13 +178,12 @@ public:
                         // of the box of its neighbours and all its candidates covered, `uncover` uncovered).
                         bounds = fan_bounds(static_cast<int>(i)), have_bounds = true;
                         const Box reach = neighbour_box_[i].with(candidate_box_[i]);
-                        row_floor = w3 * (coverage_->f3_after({coverage_->empty_foreground_in(reach.x0, reach.x1, reach.y0, reach.y1),
-                                                               -bounds.uncover}) - current_f3);
+                        row_floor = w3 * (coverage_->f3_after({empty_foreground_in(reach), -bounds.uncover}) - current_f3);
                     }
                     if (d + row_floor > best.delta) continue;
                     const double f3_bound = cache_state_[e] == kGainKnown
                                                 ? coverage_->f3_after({cache_[e].intersection, -bounds.uncover})
-                                                : f3_lower_bound(bounds, q);
+                                                : f3_lower_bound(static_cast<int>(i), bounds, q);
                     const Ranked bound{d + w3 * (f3_bound - current_f3), entry.vertex, s, d};
                     if (!(bound.delta > best.delta)) pending.push_back(bound);  // else it cannot beat this part's best
                 }
@@ -258,72 +255,70 @@ private:
     struct Box {
         double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
         void add(double x, double y) { x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y); }
+        Box with(double x, double y) const {
+            Box b = *this;
+            b.add(x, y);
+            return b;
+        }
         Box with(const Box& o) const {  // the union
             Box b = *this;
             if (o.x0 <= o.x1) b.add(o.x0, o.y0), b.add(o.x1, o.y1);
             return b;
         }
     };
+    // `box` with corner c's grid point in it.
+    Box with_corner(const Box& box, int c) const {
+        const CoverageModel& model = *instance_.coverage();
+        return box.with(model.corner_gx(c), model.corner_gy(c));
+    }
+    int64_t empty_foreground_in(const Box& b) const { return coverage_->empty_foreground_in(b.x0, b.x1, b.y0, b.y1); }
     void update_neighbour_box(int i) {
         const CoverageModel& model = *instance_.coverage();
         Box b;
-        for (const int32_t* j = model.neighbours_begin(i); j != model.neighbours_end(i); ++j)
-            b.add(model.corner_gx(assignment_[*j]), model.corner_gy(assignment_[*j]));
+        for (const int32_t* j = model.neighbours_begin(i); j != model.neighbours_end(i); ++j) b = with_corner(b, assignment_[*j]);
         neighbour_box_[i] = b;
     }
 
-    // What bounds a move of vertex i whatever its corner: the box of its neighbours' corners (where its
-    // new fan lies, with the new corner), its old fan's box, and the most background it can uncover.
+    // What bounds a move of vertex i whatever its corner: its old fan's box and the most background it can
+    // uncover. (Its new fan lies in the box of neighbour_box_[i] and the new corner.)
     struct FanBounds {
-        double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;  // the neighbours' corners
-        double old_x0 = 0, old_x1 = 0, old_y0 = 0, old_y1 = 0;                 // and the old corner
+        Box old;              // the neighbours' corners and the old corner: the old fan's box
         int64_t uncover = 0;  // exact when known (only_background_), else the covered background in the old box
     };
     FanBounds fan_bounds(int i) const {
-        const CoverageModel& model = *instance_.coverage();
         FanBounds b;
-        const Box& around = neighbour_box_[i];
-        b.x0 = around.x0, b.x1 = around.x1, b.y0 = around.y0, b.y1 = around.y1;
-        const int p = assignment_[i];
-        b.old_x0 = std::min(b.x0, model.corner_gx(p)), b.old_x1 = std::max(b.x1, model.corner_gx(p));
-        b.old_y0 = std::min(b.y0, model.corner_gy(p)), b.old_y1 = std::max(b.y1, model.corner_gy(p));
+        b.old = with_corner(neighbour_box_[i], assignment_[i]);
         b.uncover = only_known_[i] ? only_background_[i]
-                                   : coverage_->covered_background_in(b.old_x0, b.old_x1, b.old_y0, b.old_y1);
+                                   : coverage_->covered_background_in(b.old.x0, b.old.x1, b.old.y0, b.old.y1);
         return b;
     }
-    // f3 after the move can be no lower than with every empty foreground pixel of the new fan's box
-    // covered and the most background the move can uncover uncovered.
-    double f3_lower_bound(const FanBounds& b, int corner) const {
-        const CoverageModel& model = *instance_.coverage();
-        const double cx = model.corner_gx(corner), cy = model.corner_gy(corner);
-        const int64_t gain = coverage_->empty_foreground_in(std::min(b.x0, cx), std::max(b.x1, cx), std::min(b.y0, cy),
-                                                            std::max(b.y1, cy));
-        return coverage_->f3_after({gain, -b.uncover});
+    // f3 after the move can be no lower than with every empty foreground pixel of the new fan's box (the
+    // neighbours' corners and `corner`) covered and the most background the move can uncover uncovered.
+    double f3_lower_bound(int i, const FanBounds& b, int corner) const {
+        return coverage_->f3_after({empty_foreground_in(with_corner(neighbour_box_[i], corner)), -b.uncover});
     }
     // The same bound from exact counts where they are cheap: the background only vertex i's fan covers
     // (kept until its row goes), and the empty foreground the new fan covers, found pixel by pixel when
     // its box holds at most kFewPixels of them.
     static constexpr int kFewPixels = 64;
     double f3_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
+        FanBounds b = fan_bounds(i);
         if (!only_known_[i]) {
-            const FanBounds b = fan_bounds(i);
             // Pixel by pixel costs about what 16 pixels of the old fan's box cost when rasterised in full.
-            const double area = std::max(0.0, b.old_x1 - b.old_x0 + 1) * std::max(0.0, b.old_y1 - b.old_y0 + 1);
+            const Box& old = b.old;
+            const double area = std::max(0.0, old.x1 - old.x0 + 1) * std::max(0.0, old.y1 - old.y0 + 1);
             const int limit = static_cast<int>(std::clamp(area / 16, double(kFewPixels), double(1 << 20)));
-            int64_t only = coverage_->only_covered_background(assignment_, i, b.old_x0, b.old_x1, b.old_y0, b.old_y1, limit);
+            int64_t only = coverage_->only_covered_background(assignment_, i, old.x0, old.x1, old.y0, old.y1, limit);
             if (only < 0) only = coverage_->only_covered_by(assignment_, i, pricer).background;
-            only_background_[i] = only;
+            only_background_[i] = b.uncover = only;
             only_known_[i] = 1;
         }
-        const FanBounds b = fan_bounds(i);
         const size_t e = static_cast<size_t>(i) * k_ + slot;
         if (cache_state_[e] == kStale) {
-            const CoverageModel& model = *instance_.coverage();
             const int corner = instance_.candidates(i)[slot];
-            const double cx = model.corner_gx(corner), cy = model.corner_gy(corner);
-            const double x0 = std::min(b.x0, cx), x1 = std::max(b.x1, cx), y0 = std::min(b.y0, cy), y1 = std::max(b.y1, cy);
-            int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, x0, x1, y0, y1, kFewPixels);
-            if (gain < 0) gain = coverage_->empty_foreground_in(x0, x1, y0, y1);
+            const Box fan = with_corner(neighbour_box_[i], corner);
+            int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, fan.x0, fan.x1, fan.y0, fan.y1, kFewPixels);
+            if (gain < 0) gain = empty_foreground_in(fan);
             // Valid as long as the entry: it reads the neighbours' corners and which pixels are empty in
             // the new fan's box.
             cache_[e].intersection = gain;
@@ -351,18 +346,16 @@ private:
         const Coverage::Box covered = last_change_.by_level[0];
         const Coverage::Box all = last_change_.up_to(~0u);
         if (all.x0 > all.x1) return;
-        const auto meets = [](double x0, double x1, double y0, double y1, const Coverage::Box& box) {
-            return box.x0 <= box.x1 && std::floor(x0) <= box.x1 && std::ceil(x1) >= box.x0 && std::floor(y0) <= box.y1 &&
-                   std::ceil(y1) >= box.y0;
+        const auto meets = [](const Box& b, const Coverage::Box& box) {
+            return box.x0 <= box.x1 && std::floor(b.x0) <= box.x1 && std::ceil(b.x1) >= box.x0 && std::floor(b.y0) <= box.y1 &&
+                   std::ceil(b.y1) >= box.y0;
         };
         const int m = instance_.vertex_count();
         for (int i = 0; i < m; ++i) {
             if (model.neighbours_begin(i) == model.neighbours_end(i)) continue;  // no triangle: never changes
             const Box& around = neighbour_box_[i];
-            const double x0 = around.x0, x1 = around.x1, y0 = around.y0, y1 = around.y1;
-            const double px = model.corner_gx(assignment_[i]), py = model.corner_gy(assignment_[i]);
             const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
-            if (meets(std::min(x0, px), std::max(x1, px), std::min(y0, py), std::max(y1, py), last_change_.up_to(fan_size))) {
+            if (meets(with_corner(around, assignment_[i]), last_change_.up_to(fan_size))) {
                 drop_row(i);
                 continue;
             }
@@ -370,8 +363,7 @@ private:
             uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
             for (int s = 0; s < k_; ++s) {
                 if (state[s] == kStale) continue;
-                const double cx = model.corner_gx(cand[s]), cy = model.corner_gy(cand[s]);
-                if (meets(std::min(x0, cx), std::max(x1, cx), std::min(y0, cy), std::max(y1, cy), covered)) state[s] = kStale;
+                if (meets(with_corner(around, cand[s]), covered)) state[s] = kStale;
             }
         }
     }
