@@ -24,6 +24,7 @@ add_library(seamless_vap STATIC
   src/vap/coverage.cpp
   src/vap/evaluator.cpp
   src/vap/gain_table.cpp
+  src/vap/row_kernels.cpp
   src/vap/thread_pool.cpp
   src/vap/search.cpp
   src/vap/greedy.cpp
@@ -31,6 +32,9 @@ add_library(seamless_vap STATIC
   src/vap/simulated_annealing.cpp
   src/vap/iterated_local_search.cpp
 )
+# Without trapping math the compiler may compute both sides of a select, so the row loops vectorise; no
+# result changes (row_kernels.h).
+set_source_files_properties(src/vap/row_kernels.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_include_directories(seamless_vap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(seamless_vap PUBLIC Threads::Threads)
 

@@ -205,9 +205,10 @@ INSTANTIATE_TEST_SUITE_P(Kinds, FidelityMatchesFull,
                                            Case{20, 9, 0, 1, EvaluatorKind::Full}));
 
 // Near a good cover the scan prices few entries and bounds the rest (the pixel-by-pixel counts, the
-// cached parts of bounds): its best move must still be the best of a full scan, move after move.
+// cached parts of bounds): its best move must still be the best of a full scan, move after move, and the
+// same move when two threads price the stale entries in batches.
 TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
-    const int m = 30, n = 12;
+    const int m = 60, n = 12;
     const auto problem = random_problem(m, n, 33);
     for (const int candidates : {0, 6}) {
         InstanceOptions options;
@@ -220,11 +221,17 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
         std::mt19937 rng(5);
         for (int k = 0; k < 3; ++k) current[rng() % m] = static_cast<int>(rng() % n);
         auto evaluator = make_evaluator(EvaluatorKind::GainTable, instance, current, nullptr);
+        ThreadPool two(2);
+        auto split = make_evaluator(EvaluatorKind::GainTable, instance, current, &two);
         const int k = instance.candidate_count();
         for (int step = 0; step < 30; ++step) {
             const Move expected = best_move_by_full_scan(instance, current);
             const Move best = evaluator->best_move();
             ASSERT_NEAR(best.delta, expected.delta, 1e-9) << "candidates " << candidates << ", step " << step;
+            const Move best_split = split->best_move();
+            ASSERT_EQ(best_split.vertex, best.vertex) << "candidates " << candidates << ", step " << step;
+            ASSERT_EQ(best_split.corner, best.corner);
+            ASSERT_EQ(best_split.delta, best.delta);
             // Take the best move while it improves, then random ones, so the scan sees both kinds of state.
             int i = best.vertex, q = best.corner;
             if (best.delta >= 0 || step % 3 == 2) {
@@ -233,6 +240,7 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
             }
             if (q == current[i]) continue;
             evaluator->apply(i, q);
+            split->apply(i, q);
             current[i] = q;
         }
     }

@@ -10,6 +10,7 @@
 // entries whose fan (old or new) reaches into the box of pixels the move touched.
 #include "vap/gain_table.h"
 
+#include "vap/row_kernels.h"
 #include "vap/thread_pool.h"
 
 #include <algorithm>
@@ -72,15 +73,20 @@ public:
             const int32_t* cand = instance_.candidates(i);
             double own = 0;
             std::vector<double> scratch;  // a's rows when the instance has no corner table
+            const bool has_table = instance_.has_corner_table();
             for (int j = 0; j < m; ++j) {
                 if (j == i) continue;
                 const double b = instance_.vertex_pair(i, j);
                 if (full_) {
-                    const double* a = instance_.corner_pair_row(assignment_[j], scratch);
-                    for (int c = 0; c < n_; ++c) row[c] += pair_term(a[c], b);
+                    add_pair_terms(row, instance_.corner_pair_row(assignment_[j], scratch), b, n_);
                 } else {
                     const int aj = assignment_[j];
-                    for (int s = 0; s < k_; ++s) row[s] += pair_term(instance_.corner_pair(cand[s], aj), b);
+                    if (has_table) {  // a is symmetric bit for bit: row A_j, column cand[s]
+                        const double* a = instance_.corner_pair_row(aj, scratch);
+                        add_pair_terms_at(row, cand, a, b, k_);
+                    } else {
+                        for (int s = 0; s < k_; ++s) row[s] += pair_term(instance_.corner_pair(cand[s], aj), b);
+                    }
                     own += pair_term(instance_.corner_pair(assignment_[i], aj), b);
                 }
             }
@@ -107,20 +113,19 @@ public:
         const int p = assignment_[vertex];
         const double own_new = pair_value(vertex, corner);
         const double delta_f1 = own_new - pair_value(vertex, p);
-        const double* a_new = full_ ? instance_.corner_pair_row(corner, scratch_new_) : nullptr;
-        const double* a_old = full_ ? instance_.corner_pair_row(p, scratch_old_) : nullptr;
+        // a(c, q) = a(q, c) bit for bit, so rows `corner` and p of a give every column.
+        const double* a_new = instance_.corner_pair_row(corner, scratch_new_);
+        const double* a_old = instance_.corner_pair_row(p, scratch_old_);
         for_rows([&](int i) {
             if (i == vertex) return;
             const double b = instance_.vertex_pair(i, vertex);
             double* row = &table_[static_cast<size_t>(i) * k_];
             if (full_) {
-                for (int c = 0; c < n_; ++c) row[c] += pair_term(a_new[c], b) - pair_term(a_old[c], b);
+                add_pair_changes(row, a_new, a_old, b, n_);
             } else {
-                const int32_t* cand = instance_.candidates(i);
-                for (int s = 0; s < k_; ++s)
-                    row[s] += pair_term(instance_.corner_pair(cand[s], corner), b) - pair_term(instance_.corner_pair(cand[s], p), b);
+                add_pair_changes_at(row, instance_.candidates(i), a_new, a_old, b, k_);
                 const int ai = assignment_[i];
-                own_[i] += pair_term(instance_.corner_pair(ai, corner), b) - pair_term(instance_.corner_pair(ai, p), b);
+                own_[i] += pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
             }
         }, table_.size());
         commit(vertex, corner, delta_f1);
@@ -138,34 +143,39 @@ public:
         const int part_count = pool_ ? pool_->size() : 1;
         parts_.assign(part_count, Ranked{});
         pending_.resize(part_count);
-        // Bit for bit the arithmetic of delta(), with what depends only on the row hoisted out of the loop.
-        // With f3, an entry whose cached pixel change is stale gets a lower bound instead (pending).
+        row_deltas_.resize(part_count);
+        // Bit for bit the arithmetic of delta() (move_deltas), with what depends only on the row hoisted out
+        // of the loop. With f3, an entry whose cached pixel change is stale gets a lower bound instead (pending).
         const auto scan = [&](size_t begin, size_t end, int part) {
             Ranked best;
             std::vector<Ranked>& pending = pending_[part];
             pending.clear();
+            std::vector<double>& deltas = row_deltas_[part];
+            deltas.resize(k_);
             for (size_t i = begin; i < end; ++i) {
                 const int p = assignment_[i];
                 const double* row = &table_[i * k_];
-                const double* snap = &snap_[i * k_];
                 const int32_t* cand = instance_.candidates(static_cast<int>(i));
-                const double radius_left = radius_without(p);
-                const double snap_rest = snap_sum_ - instance_.snap_distance(static_cast<int>(i), p);
-                const double pair_here = full_ ? row[p] : own_[i];
+                const RowDeltas shared{row, &snap_[i * k_], full_ ? nullptr : cand, instance_.corner_radii(),
+                                       radius_without(p), snap_sum_ - instance_.snap_distance(static_cast<int>(i), p),
+                                       full_ ? row[p] : own_[i], pair_weight, snap_weight, current_snap};
+                move_deltas(shared, deltas.data(), k_);
+                if (!fidelity) {  // the first lowest in scan order, as Ranked::before orders ties
+                    const int here = full_ ? p : -1;  // with candidate lists p's slot is found below
+                    if (here >= 0) deltas[here] = std::numeric_limits<double>::infinity();
+                    if (!(lowest(deltas.data(), k_) < best.delta)) continue;
+                    for (int s = 0; s < k_; ++s)
+                        if (deltas[s] < best.delta && cand[s] != p) best = {deltas[s], static_cast<int>(i), s, deltas[s]};
+                    continue;
+                }
                 FanBounds bounds;
                 bool have_bounds = false;
                 double row_floor = 0;
                 for (int s = 0; s < k_; ++s) {
                     const int q = cand[s];
                     if (q == p) continue;
-                    const double r = std::max(radius_left, instance_.corner_radius(q));
-                    const double snap_part = r > 0 ? snap_weight * ((snap_rest + snap[s]) / r) : 0.0;
-                    const double d = pair_weight * (row[s] - pair_here) + snap_part - current_snap;
+                    const double d = deltas[s];
                     const Ranked entry{d, static_cast<int>(i), s, d};
-                    if (!fidelity) {
-                        if (entry.before(best)) best = entry;
-                        continue;
-                    }
                     const size_t e = i * k_ + s;
                     if (d - most_f3_gain > best.delta) continue;  // not even with f3 at 0
                     if (cache_state_[e] == kExact) {
@@ -201,22 +211,45 @@ public:
         if (fidelity) {
             // The stale entries whose bound could beat the best, lowest bound first, until the next bound is
             // above the best found (the best only falls): each is bounded again, tighter, and priced
-            // exactly if that bound still could win.
+            // exactly if that bound still could win. They go in batches, each batch split over the threads
+            // by vertex (a vertex's bookkeeping stays with one thread); a thread prunes by the best at the
+            // batch's start and its own best since, both no lower than the final best, so the batches find
+            // what one pass in order finds.
             candidates_.clear();
             for (const std::vector<Ranked>& pending : pending_)
                 for (const Ranked& bound : pending)
                     if (!(bound.delta > best.delta)) candidates_.push_back(bound);
             std::sort(candidates_.begin(), candidates_.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
-            for (const Ranked& bound : candidates_) {
-                if (bound.delta > best.delta) break;
-                const int i = bound.vertex, q = instance_.candidates(i)[bound.slot];
-                Coverage::Pricer& pricer = pricer_for(i);
-                const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
-                if (bound.thesis + w3 * (f3_tighter_bound(i, bound.slot, pricer) - current_f3) > best.delta) continue;
-                cache_[e] = coverage_->change(assignment_, i, q, pricer);
-                cache_state_[e] = kExact;
-                const Ranked exact{bound.thesis + w3 * (coverage_->f3_after(cache_[e]) - current_f3), i, bound.slot, bound.thesis};
-                if (exact.before(best)) best = exact;
+            pricing_.resize(part_count);
+            size_t batch = kFirstPricingBatch;
+            for (size_t next = 0; next < candidates_.size() && !(candidates_[next].delta > best.delta);) {
+                size_t last = std::min(candidates_.size(), next + batch);
+                while (last > next && candidates_[last - 1].delta > best.delta) --last;
+                const auto price = [&, next, last](size_t, size_t, int part) {
+                    Ranked local = best;
+                    for (size_t c = next; c < last; ++c) {
+                        const Ranked& bound = candidates_[c];
+                        if (bound.vertex % part_count != part || bound.delta > local.delta) continue;
+                        const int i = bound.vertex, q = instance_.candidates(i)[bound.slot];
+                        Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
+                        const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
+                        if (bound.thesis + w3 * (f3_tighter_bound(i, bound.slot, pricer) - current_f3) > local.delta) continue;
+                        cache_[e] = coverage_->change(assignment_, i, q, pricer);
+                        cache_state_[e] = kExact;
+                        const Ranked exact{bound.thesis + w3 * (coverage_->f3_after(cache_[e]) - current_f3), i, bound.slot,
+                                           bound.thesis};
+                        if (exact.before(local)) local = exact;
+                    }
+                    pricing_[part].best = local;
+                };
+                if (pool_ && part_count > 1 && last - next >= kParallelPricing)
+                    pool_->parallel_for(static_cast<size_t>(part_count), price);
+                else
+                    for (int part = 0; part < part_count; ++part) price(0, 0, part);
+                for (const PricingPart& part : pricing_)
+                    if (part.best.before(best)) best = part.best;
+                next = last;
+                batch = std::min(batch * 2, kLastPricingBatch);
             }
         }
         if (best.vertex < 0) return Move{};
@@ -394,29 +427,38 @@ private:
     std::vector<uint8_t> cache_state_;
     std::vector<Ranked> parts_;
     std::vector<std::vector<Ranked>> pending_;  // per part: stale entries and their bounds, in scan order
+    std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<Ranked> candidates_;            // best_move's stale entries that could win
     std::vector<int64_t> only_background_;      // per vertex: the background only its fan covers, while its row is valid
     std::vector<uint8_t> only_known_;
     std::vector<Box> neighbour_box_;            // per vertex: its neighbours' corners, kept up to date
     std::vector<Box> candidate_box_;            // per vertex: its candidate corners (fixed)
-    // The last few vertices' old fans, prepared for pricing; the least recently used one is reused.
-    static constexpr int kPricers = 8;
-    Coverage::Pricer pricers_[kPricers];
-    uint64_t pricer_used_[kPricers] = {};
-    uint64_t pricer_clock_ = 0;
-    Coverage::Pricer& pricer_for(int vertex) {
-        int pick = 0;
-        for (int k = 0; k < kPricers; ++k) {
-            if (pricers_[k].vertex == vertex) {
-                pick = k;
-                break;
+    // Per thread of the pricing: its best, and the last few vertices' old fans prepared for pricing (the
+    // least recently used one is reused).
+    struct PricingPart {
+        Ranked best;
+        static constexpr int kPricers = 8;
+        Coverage::Pricer pricers[kPricers];
+        uint64_t used[kPricers] = {};
+        uint64_t clock = 0;
+        Coverage::Pricer& for_vertex(int vertex) {
+            int pick = 0;
+            for (int k = 0; k < kPricers; ++k) {
+                if (pricers[k].vertex == vertex) {
+                    pick = k;
+                    break;
+                }
+                if (used[k] < used[pick]) pick = k;
             }
-            if (pricer_used_[k] < pricer_used_[pick]) pick = k;
+            used[pick] = ++clock;
+            return pricers[pick];
         }
-        pricer_used_[pick] = ++pricer_clock_;
-        return pricers_[pick];
-    }
+    };
+    std::vector<PricingPart> pricing_;
+    // Pricing batches grow from the first size to the last: the first holds the likely winners, and a
+    // batch below kParallelPricing entries is not worth waking the threads for.
+    static constexpr size_t kFirstPricingBatch = 8, kLastPricingBatch = 1024, kParallelPricing = 16;
 };
 
 }  // namespace

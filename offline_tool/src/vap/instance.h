@@ -53,10 +53,11 @@ public:
     Part part;
 };
 
-// The term of eq. 4.1: h(a, b) = |a - b| / max(a, b), h(0, 0) = 0.
+// The term of eq. 4.1 for a, b >= 0: h(a, b) = |a - b| / max(a, b), h(0, 0) = 0. Written without a branch
+// (0 / 1 when both are 0) so that loops over it vectorise.
 inline double pair_term(double a, double b) {
     const double largest = a > b ? a : b;
-    return largest > 0 ? std::fabs(a - b) / largest : 0.0;
+    return std::fabs(a - b) / (largest > 0 ? largest : 1.0);
 }
 
 class Instance {
@@ -93,6 +94,7 @@ public:
     // Row p of a over every q: the table's row, or `scratch` filled with it.
     const double* corner_pair_row(int p, std::vector<double>& scratch) const;
     static constexpr int kCornerTableMax = 2048;  // above it the n x n table is not kept
+    bool has_corner_table() const { return !corner_pairs_.empty(); }
 
     // The neighbourhood: the corners vertex i may move to, nearest to its own position in the flat
     // plane first (ties: lowest index). candidate_count() == corner_count() is the thesis' N(A).
@@ -108,6 +110,7 @@ public:
     }
     // max_l |g(c) - v_l|^2: R (eq. 4.3) is the largest of these over the used corners.
     double corner_radius(int c) const { return corner_radius_[c]; }
+    const double* corner_radii() const { return corner_radius_.data(); }  // n of them
 
     Vec3 vertex_view(int i) const { return {vx_[i], vy_[i], vz_[i]}; }
     Vec3 mapped_corner_view(int c) const { return {gx_[c], gy_[c], gz_[c]}; }

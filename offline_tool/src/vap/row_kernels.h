@@ -1,0 +1,37 @@
+// row_kernels.h: the gain table's inner loops over one row (gain_table.cpp), written so that the compiler
+// vectorises them. Each entry gets exactly the arithmetic of the scalar expression it replaces, in the
+// same order, so results are bit for bit the same whatever the vector width. On x86-64 each kernel is
+// also compiled for AVX2 and picked at load time (GCC/clang target_clones); elsewhere it is plain C++.
+#pragma once
+
+#include <cstdint>
+
+namespace seamless::vap {
+
+// row[c] += h(a[c], b) for c < n (h: pair_term, instance.h).
+void add_pair_terms(double* row, const double* a, double b, int n);
+// row[s] += h(a[cand[s]], b) for s < k.
+void add_pair_terms_at(double* row, const int32_t* cand, const double* a, double b, int k);
+// row[c] += h(a_new[c], b) - h(a_old[c], b) for c < n.
+void add_pair_changes(double* row, const double* a_new, const double* a_old, double b, int n);
+// row[s] += h(a_new[cand[s]], b) - h(a_old[cand[s]], b) for s < k.
+void add_pair_changes_at(double* row, const int32_t* cand, const double* a_new, const double* a_old, double b, int k);
+
+// What a row's move deltas share (GainTableEvaluator::best_move; Evaluator::snap_part_after).
+struct RowDeltas {
+    const double* table_row;  // D[i][s]
+    const double* snap;       // |v_i - g(cand[s])|^2
+    const int32_t* cand;      // the row's candidates; NULL: the full neighbourhood (cand[s] = s)
+    const double* radius;     // every corner's radius, by corner
+    double radius_left;       // R without vertex i's corner
+    double snap_rest;         // the f2 numerator without vertex i's term
+    double pair_here;         // D[i][A_i]
+    double pair_weight, snap_weight, current_snap;
+};
+// delta[s] = f's change when vertex i moves to cand[s], for s < k (delta() of the gain table, bit for bit).
+void move_deltas(const RowDeltas& row, double* delta, int k);
+
+// The lowest of values[0 .. k), +infinity when k is 0. Values must not be NaN.
+double lowest(const double* values, int k);
+
+}  // namespace seamless::vap
