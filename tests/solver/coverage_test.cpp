@@ -1,5 +1,5 @@
 // The fidelity term f3 (docs/vap.md, "The fidelity term"): incremental pixel counts against rasterising
-// from scratch, and every evaluator's delta of F = f + w3 f3 against full re-evaluation, after a thousand
+// from scratch, and every evaluator's delta of F = f + w3 (f3 + 1000 f4) against full re-evaluation, after a thousand
 // random moves, with the full neighbourhood and with candidate lists.
 #include "random_instance.h"
 #include "vap/algorithms.h"
@@ -125,20 +125,28 @@ TEST(Coverage, ChangeEqualsRasterisingFromScratch) {
     const auto problem = random_problem(30, 12, 11);
     const auto model = random_model(problem.corners, 30, 60, 1.5, 3);
     Assignment a = random_assignment(30, 12, 5);
-    Coverage coverage(*model, a);
+    // A budget below the start's uncovered foreground, so that the cover guard f4 is often above 0.
+    const int64_t budget = Coverage(*model, a).uncovered_after({}) - 20;
+    Coverage coverage(*model, a, budget);
     std::mt19937 rng(9);
+    int guarded = 0;
     for (int k = 0; k < 1500; ++k) {
         const int i = static_cast<int>(rng() % 30), q = static_cast<int>(rng() % 12);
         Assignment moved = a;
         moved[i] = q;
-        const double expected = Coverage::evaluate(*model, moved);
-        ASSERT_NEAR(coverage.f3_after(coverage.change(a, i, q)), expected, 1e-12) << "move " << k;
+        const Coverage::Value expected = Coverage::evaluate(*model, moved, budget);
+        const CoverageChange change = coverage.change(a, i, q);
+        ASSERT_NEAR(coverage.f3_after(change), expected.f3, 1e-12) << "move " << k;
+        ASSERT_NEAR(coverage.f4_after(change), expected.f4, 1e-12) << "move " << k;
+        guarded += expected.f4 > 0;
         if (rng() % 3 == 0) {
             coverage.apply(a, i, q);
             a = moved;
-            ASSERT_NEAR(coverage.f3(), expected, 1e-12) << "after move " << k;
+            ASSERT_NEAR(coverage.f3(), expected.f3, 1e-12) << "after move " << k;
+            ASSERT_NEAR(coverage.f4(), expected.f4, 1e-12) << "after move " << k;
         }
     }
+    EXPECT_GT(guarded, 100);  // the guard was tested, not only its zero
 }
 
 TEST(Coverage, SimpleShapesGiveTheirIoU) {

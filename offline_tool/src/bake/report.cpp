@@ -62,6 +62,7 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                            {"f1", r.value.f1},
                            {"f2", r.value.f2},
                            {"f3", r.value.f3},
+                           {"f4", r.value.f4},
                            {"searched", r.value.searched},
                            {"iou", fidelity.iou},
                            {"psnr", fidelity.psnr},

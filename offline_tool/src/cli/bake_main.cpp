@@ -260,7 +260,10 @@ int main(int argc, char** argv) {
                              outcome.fidelity[k].iou, outcome.fidelity[k].psnr, r.seconds,
                              vap::stop_reason_name(r.stop_reason));
             }
-            std::fprintf(stderr, "* the lowest F = f + %g f3 (f3 = 1 - IoU): the result written\n", options.instance.w3);
+            std::fprintf(stderr,
+                         "* the lowest F = f + %g (f3 + %g f4) (f3 = 1 - IoU, f4: foreground uncovered beyond greedy's): "
+                         "the result written\n",
+                         options.instance.w3, vap::kCoverGuardWeight);
             for (const std::string& warning : outcome.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
             std::fprintf(stderr, "wrote %s", options.output_path.c_str());
             if (!options.report_path.empty()) std::fprintf(stderr, ", %s", options.report_path.c_str());

@@ -15,7 +15,7 @@ namespace seamless::bake {
 struct GltfTransition {
     const SeamContents* seam = nullptr;  // flat, target, uvs, indices and metadata, as the .seam stores them
     vap::UpAxis up = vap::UpAxis::Z;     // the view axis: the flat state's normal points along it
-    double w3 = 0, f3 = 0, searched = 0;  // the fidelity term's weight and value, F = f + w3 f3 (docs/vap.md)
+    double w3 = 0, f3 = 0, searched = 0;  // the fidelity term's weight and value, the searched F (docs/vap.md)
     std::vector<uint8_t> image;          // the image file's bytes (any format OpenCV reads; PNG and JPEG kept as is)
     seam_easing easing = seam_easing_linear();  // sampled into the morph weight animation
     std::string easing_name = "linear";         // recorded in extras

@@ -6,8 +6,7 @@
 
 namespace seamless::vap {
 
-// Section 4.4: each vertex takes the corner c minimising |v_i - g(c)| (ties: lowest index).
-Assignment greedy_assignment(const Instance& instance);
+// greedy_assignment (instance.h): section 4.4's start.
 SearchResult run_greedy(const Instance& instance, ThreadPool* pool = nullptr);  // pool: for the objective's sum
 
 // LS first improvement: scans (vertex, corner) cyclically in order from where the last move was taken;

@@ -48,8 +48,8 @@ CoverageModel::CoverageModel(const std::vector<double>& corners_xy, int vertex_c
     }
 }
 
-Coverage::Coverage(const CoverageModel& model, const Assignment& assignment)
-    : model_(model), counts_(static_cast<size_t>(model.width()) * model.height(), 0) {
+Coverage::Coverage(const CoverageModel& model, const Assignment& assignment, int64_t uncovered_budget)
+    : model_(model), uncovered_budget_(uncovered_budget), counts_(static_cast<size_t>(model.width()) * model.height(), 0) {
     Box box{0, 0, -1, -1};
     for (int t = 0; t < model.triangle_count(); ++t) raster(assignment, t, -1, -1, +1, &box, nullptr);
     empty_fg_.resize(static_cast<size_t>(model.width() + 1) * model.height());
@@ -93,6 +93,13 @@ double Coverage::f3_after(CoverageChange change) const {
     const int64_t intersection = totals_.intersection + change.intersection;
     const int64_t union_size = model_.foreground_count() + totals_.background + change.background;
     return union_size > 0 ? 1.0 - static_cast<double>(intersection) / static_cast<double>(union_size) : 0.0;
+}
+
+double Coverage::f4_after(CoverageChange change) const {
+    const int64_t excess = uncovered_after(change) - uncovered_budget_;  // budget INT64_MAX: never above 0
+    return excess > 0 && model_.foreground_count() > 0
+               ? static_cast<double>(excess) / static_cast<double>(model_.foreground_count())
+               : 0.0;
 }
 
 namespace {
@@ -426,8 +433,9 @@ Coverage::Changed Coverage::apply(const Assignment& assignment, int vertex, int 
     return changed;
 }
 
-double Coverage::evaluate(const CoverageModel& model, const Assignment& assignment) {
-    return Coverage(model, assignment).f3();
+Coverage::Value Coverage::evaluate(const CoverageModel& model, const Assignment& assignment, int64_t uncovered_budget) {
+    const Coverage coverage(model, assignment, uncovered_budget);
+    return {coverage.f3(), coverage.f4()};
 }
 
 }  // namespace seamless::vap

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace seamless::vap {
@@ -55,6 +56,12 @@ private:
     std::vector<int32_t> neighbour_start_, neighbours_;
 };
 
+// The cover guard f4 (docs/vap.md, "The cover guard"): the foreground a flat state leaves uncovered beyond
+// a budget (the greedy start's), over |F|; the searched objective weighs it kCoverGuardWeight times f3's
+// weight, so that no search leaves more of the image uncovered than greedy does for anything f or f3 gains.
+constexpr double kCoverGuardWeight = 1000;
+constexpr int64_t kNoUncoveredBudget = INT64_MAX;  // no guard: f4 is 0
+
 // A change of the two pixel counts f3 depends on.
 struct CoverageChange {
     int64_t intersection = 0;  // |F ∩ C|
@@ -63,11 +70,20 @@ struct CoverageChange {
 
 class Coverage {
 public:
-    Coverage(const CoverageModel& model, const Assignment& assignment);
+    // `uncovered_budget`: the uncovered foreground pixels f4 allows.
+    Coverage(const CoverageModel& model, const Assignment& assignment, int64_t uncovered_budget = kNoUncoveredBudget);
 
     double f3() const { return f3_after({}); }
     double iou() const { return 1.0 - f3(); }
     double f3_after(CoverageChange change) const;
+    int64_t uncovered_after(CoverageChange change) const {  // |F \ C|
+        return model_.foreground_count() - totals_.intersection - change.intersection;
+    }
+    double f4_after(CoverageChange change) const;
+    double f4() const { return f4_after({}); }
+    // What w3 weighs: f3 + kCoverGuardWeight f4. Both parts fall as `intersection` rises and neither rises
+    // as `background` falls, so a change that overstates the one and understates the other bounds it below.
+    double fidelity_after(CoverageChange change) const { return f3_after(change) + kCoverGuardWeight * f4_after(change); }
     // A grid box {x0, y0, x1, y1}, inclusive; x0 > x1 when empty.
     struct Box {
         int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
@@ -122,8 +138,11 @@ public:
     }
     const CoverageModel& model() const { return model_; }
 
-    // f3 of `assignment` rasterised from scratch: the oracle.
-    static double evaluate(const CoverageModel& model, const Assignment& assignment);
+    // f3 and f4 of `assignment` rasterised from scratch: the oracle.
+    struct Value {
+        double f3 = 0, f4 = 0;
+    };
+    static Value evaluate(const CoverageModel& model, const Assignment& assignment, int64_t uncovered_budget = kNoUncoveredBudget);
 
 private:
     // Adds `sign` (+1 or -1) to every pixel centre inside triangle t with vertex `moved` at `corner`
@@ -144,6 +163,7 @@ private:
                           double y0, double y1, int limit, Fn&& fn) const;
 
     const CoverageModel& model_;
+    int64_t uncovered_budget_;
     std::vector<uint32_t> counts_;
     CoverageChange totals_;
 

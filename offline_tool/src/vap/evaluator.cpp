@@ -26,17 +26,18 @@ Evaluator::Evaluator(const Instance& instance, Assignment start, ThreadPool* poo
     }
     find_largest_used();
     f1_ = pair_sum(instance, assignment_, pool);
-    if (instance.coverage()) coverage_ = std::make_unique<Coverage>(*instance.coverage(), assignment_);
+    if (instance.coverage())
+        coverage_ = std::make_unique<Coverage>(*instance.coverage(), assignment_, instance.uncovered_budget());
 }
 
 Evaluator::~Evaluator() = default;
 
 double Evaluator::fidelity_delta(int vertex, int corner) {
     if (!coverage_ || instance_.w3() == 0) return 0.0;
-    return instance_.w3() * (coverage_->f3_after(coverage_->change(assignment_, vertex, corner)) - coverage_->f3());
+    return instance_.w3() * (coverage_->fidelity_after(coverage_->change(assignment_, vertex, corner)) - coverage_->fidelity_after({}));
 }
 
-double Evaluator::fidelity_part() const { return coverage_ ? instance_.w3() * coverage_->f3() : 0.0; }
+double Evaluator::fidelity_part() const { return coverage_ ? instance_.w3() * coverage_->fidelity_after({}) : 0.0; }
 
 double Evaluator::iou() const { return coverage_ ? coverage_->iou() : 1.0; }
 

@@ -1,12 +1,13 @@
 // evaluator.h: how a search prices its moves. A move sets one vertex's corner to one of its candidates
 // (the neighbourhood of docs/vap.md: the thesis' N(A), eq. 4.5, or candidate lists of k corners). Moves are
-// priced in the searched objective F = f + w3 f3. Three evaluators give the same numbers at different costs:
+// priced in the searched objective F = f + w3 (f3 + kCoverGuardWeight f4) (objective.h). Three evaluators
+// give the same numbers at different costs:
 //   Full       every proposal by full re-evaluation, O(m^2) plus a full rasterisation: the oracle and the
 //              --eval full baseline;
 //   Direct     a proposal's delta in O(m), an accepted move in O(m);
 //   GainTable  D[i][s] = sum_{j != i} h(a(cand_i[s], A_j), b_ij) kept up to date: a proposal in O(1), a
 //              best-improvement scan in O(m k), an accepted move in O(m k), building it O(m^2 k).
-// f3's part of a move re-rasterises the moved vertex's triangles (coverage.h); the gain table also caches
+// The fidelity part of a move (f3, f4) re-rasterises the moved vertex's triangles (coverage.h); the gain table also caches
 // it per candidate until a move changes pixels near it. f2's normaliser R (eq. 4.3) depends on which
 // corners are used; the base class keeps it in O(n) per move.
 #pragma once
@@ -45,7 +46,7 @@ public:
     // and returns a Move with vertex -1 once it says true.
     virtual Move best_move(const std::function<bool()>* stop = nullptr);
 
-    double objective() const;  // F = f + w3 f3 of the current assignment
+    double objective() const;  // F of the current assignment
     double iou() const;        // 1 - f3 of the current assignment (1 without a coverage model)
     const Assignment& assignment() const { return assignment_; }
     const Instance& instance() const { return instance_; }
@@ -53,9 +54,10 @@ public:
 
 protected:
     Evaluator(const Instance& instance, Assignment start, ThreadPool* pool = nullptr);  // pool: for f1's sum
-    // w3 times f3's change when `vertex` moves to `corner` (0 when w3 is 0 or there is no model).
+    // w3 times the change of f3 + kCoverGuardWeight f4 when `vertex` moves to `corner` (0 when w3 is 0 or
+    // there is no model).
     double fidelity_delta(int vertex, int corner);
-    double fidelity_part() const;  // w3 f3 of the current assignment
+    double fidelity_part() const;  // w3 (f3 + kCoverGuardWeight f4) of the current assignment
     // The f2 part of f after moving vertex i from corner p to q (p may equal q: no move).
     double snap_part_after(int i, int p, int q) const;
     double snap_part() const;

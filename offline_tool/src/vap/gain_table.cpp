@@ -138,8 +138,9 @@ public:
         const double current_snap = snap_part();
         const double pair_weight = instance_.pair_weight(), snap_weight = instance_.snap_weight();
         const bool fidelity = fidelity_on();
-        const double w3 = instance_.w3(), current_f3 = fidelity ? coverage_->f3() : 0.0;
-        const double most_f3_gain = w3 * current_f3;  // f3 >= 0
+        // The fidelity values here are f3 + kCoverGuardWeight f4 (Coverage::fidelity_after).
+        const double w3 = instance_.w3(), current_fidelity = fidelity ? coverage_->fidelity_after({}) : 0.0;
+        const double most_fidelity_gain = w3 * current_fidelity;  // f3, f4 >= 0
         const int part_count = pool_ ? pool_->size() : 1;
         parts_.assign(part_count, Ranked{});
         pending_.resize(part_count);
@@ -177,24 +178,24 @@ public:
                     const double d = deltas[s];
                     const Ranked entry{d, static_cast<int>(i), s, d};
                     const size_t e = i * k_ + s;
-                    if (d - most_f3_gain > best.delta) continue;  // not even with f3 at 0
+                    if (d - most_fidelity_gain > best.delta) continue;  // not even with f3 and f4 at 0
                     if (cache_state_[e] == kExact) {
-                        const Ranked exact{d + w3 * (coverage_->f3_after(cache_[e]) - current_f3), entry.vertex, s, d};
+                        const Ranked exact{d + w3 * (coverage_->fidelity_after(cache_[e]) - current_fidelity), entry.vertex, s, d};
                         if (exact.before(best)) best = exact;
                         continue;
                     }
                     if (!have_bounds) {
-                        // Once a row: no move of vertex i can take f3 below row_floor (the empty foreground
+                        // Once a row: no move of vertex i can take f3 + f4's part below row_floor (the empty foreground
                         // of the box of its neighbours and all its candidates covered, `uncover` uncovered).
                         bounds = fan_bounds(static_cast<int>(i)), have_bounds = true;
                         const Box reach = neighbour_box_[i].with(candidate_box_[i]);
-                        row_floor = w3 * (coverage_->f3_after({empty_foreground_in(reach), -bounds.uncover}) - current_f3);
+                        row_floor = w3 * (coverage_->fidelity_after({empty_foreground_in(reach), -bounds.uncover}) - current_fidelity);
                     }
                     if (d + row_floor > best.delta) continue;
-                    const double f3_bound = cache_state_[e] == kGainKnown
-                                                ? coverage_->f3_after({cache_[e].intersection, -bounds.uncover})
-                                                : f3_lower_bound(static_cast<int>(i), bounds, q);
-                    const Ranked bound{d + w3 * (f3_bound - current_f3), entry.vertex, s, d};
+                    const double fidelity_bound = cache_state_[e] == kGainKnown
+                                                ? coverage_->fidelity_after({cache_[e].intersection, -bounds.uncover})
+                                                : fidelity_lower_bound(static_cast<int>(i), bounds, q);
+                    const Ranked bound{d + w3 * (fidelity_bound - current_fidelity), entry.vertex, s, d};
                     if (!(bound.delta > best.delta)) pending.push_back(bound);  // else it cannot beat this part's best
                 }
             }
@@ -233,10 +234,10 @@ public:
                         const int i = bound.vertex, q = instance_.candidates(i)[bound.slot];
                         Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
                         const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
-                        if (bound.thesis + w3 * (f3_tighter_bound(i, bound.slot, pricer) - current_f3) > local.delta) continue;
+                        if (bound.thesis + w3 * (fidelity_tighter_bound(i, bound.slot, pricer) - current_fidelity) > local.delta) continue;
                         cache_[e] = coverage_->change(assignment_, i, q, pricer);
                         cache_state_[e] = kExact;
-                        const Ranked exact{bound.thesis + w3 * (coverage_->f3_after(cache_[e]) - current_f3), i, bound.slot,
+                        const Ranked exact{bound.thesis + w3 * (coverage_->fidelity_after(cache_[e]) - current_fidelity), i, bound.slot,
                                            bound.thesis};
                         if (exact.before(local)) local = exact;
                     }
@@ -325,16 +326,16 @@ private:
                                    : coverage_->covered_background_in(b.old.x0, b.old.x1, b.old.y0, b.old.y1);
         return b;
     }
-    // f3 after the move can be no lower than with every empty foreground pixel of the new fan's box (the
+    // f3 + f4's part after the move can be no lower than with every empty foreground pixel of the new fan's box (the
     // neighbours' corners and `corner`) covered and the most background the move can uncover uncovered.
-    double f3_lower_bound(int i, const FanBounds& b, int corner) const {
-        return coverage_->f3_after({empty_foreground_in(with_corner(neighbour_box_[i], corner)), -b.uncover});
+    double fidelity_lower_bound(int i, const FanBounds& b, int corner) const {
+        return coverage_->fidelity_after({empty_foreground_in(with_corner(neighbour_box_[i], corner)), -b.uncover});
     }
     // The same bound from exact counts where they are cheap: the background only vertex i's fan covers
     // (kept until its row goes), and the empty foreground the new fan covers, found pixel by pixel when
     // its box holds at most kFewPixels of them.
     static constexpr int kFewPixels = 64;
-    double f3_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
+    double fidelity_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
         FanBounds b = fan_bounds(i);
         if (!only_known_[i]) {
             // Pixel by pixel costs about what 16 pixels of the old fan's box cost when rasterised in full.
@@ -357,7 +358,7 @@ private:
             cache_[e].intersection = gain;
             cache_state_[e] = kGainKnown;
         }
-        return coverage_->f3_after({cache_[e].intersection, -b.uncover});
+        return coverage_->fidelity_after({cache_[e].intersection, -b.uncover});
     }
 
     // After `moved` moved: its own and its neighbours' rows change shape. Otherwise an entry (i, c) reads

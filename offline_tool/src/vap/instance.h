@@ -75,6 +75,9 @@ public:
     double w2() const { return 1.0 - options_.w1; }
     double w3() const { return coverage_ ? options_.w3 : 0.0; }
     const CoverageModel* coverage() const { return coverage_.get(); }
+    // The cover guard's budget (coverage.h, f4): the foreground the greedy assignment leaves uncovered, when
+    // f3 is searched; else kNoUncoveredBudget.
+    int64_t uncovered_budget() const { return uncovered_budget_; }
 
     // Weights of eq. 4.4: f = pair_weight * f1 + snap_weight * f2.
     double pair_weight() const { return pair_weight_; }
@@ -136,6 +139,11 @@ private:
     std::vector<double> corner_radius_;
     double dc_ = 0, dv_ = 0, inv_dv_ = 0;
     double pair_weight_ = 0, snap_weight_ = 0;
+    int64_t uncovered_budget_ = kNoUncoveredBudget;
 };
+
+// Section 4.4's start: each vertex takes the corner c minimising |v_i - g(c)| (ties: lowest index);
+// greedy.cpp.
+Assignment greedy_assignment(const Instance& instance);
 
 }  // namespace seamless::vap

@@ -59,8 +59,11 @@ ObjectiveValue evaluate(const Instance& instance, const Assignment& assignment, 
         value.f2 = snap / radius;
     }
     value.f = instance.pair_weight() * value.f1 + instance.snap_weight() * value.f2;
-    if (instance.coverage()) value.f3 = Coverage::evaluate(*instance.coverage(), assignment);
-    value.searched = value.f + instance.w3() * value.f3;
+    if (instance.coverage()) {
+        const Coverage::Value fidelity = Coverage::evaluate(*instance.coverage(), assignment, instance.uncovered_budget());
+        value.f3 = fidelity.f3, value.f4 = fidelity.f4;
+    }
+    value.searched = value.f + instance.w3() * (value.f3 + kCoverGuardWeight * value.f4);
     return value;
 }
 

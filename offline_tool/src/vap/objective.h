@@ -11,7 +11,8 @@ struct ObjectiveValue {
     double f2 = 0;  // eq. 4.3, the raw sum, in [0, m]
     double f = 0;   // eq. 4.4, in [0, 1]: the thesis' objective
     double f3 = 0;  // docs/vap.md: 1 - IoU of the flat state's coverage and the foreground; 0 without a model
-    double searched = 0;  // F = f + w3 f3, what the searches minimise (= f when w3 = 0)
+    double f4 = 0;  // docs/vap.md: the foreground uncovered beyond the greedy start's, over |F| (coverage.h)
+    double searched = 0;  // F = f + w3 (f3 + kCoverGuardWeight f4), what the searches minimise (= f when w3 = 0)
 };
 
 class ThreadPool;
