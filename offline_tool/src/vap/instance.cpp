@@ -122,7 +122,7 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
 
     pair_weight_ = m_ > 1 ? 2.0 * options.w1 / (static_cast<double>(m_) * (m_ - 1)) : 0.0;
     snap_weight_ = (1.0 - options.w1) / m_;
-    if (w3() > 0) uncovered_budget_ = Coverage(*coverage_, greedy_assignment(*this)).uncovered_after({});
+    if (coverage_) uncovered_budget_ = Coverage(*coverage_, greedy_assignment(*this)).uncovered_after({});
 }
 
 const double* Instance::corner_pair_row(int p, std::vector<double>& scratch) const {

@@ -75,8 +75,8 @@ public:
     double w2() const { return 1.0 - options_.w1; }
     double w3() const { return coverage_ ? options_.w3 : 0.0; }
     const CoverageModel* coverage() const { return coverage_.get(); }
-    // The cover guard's budget (coverage.h, f4): the foreground the greedy assignment leaves uncovered, when
-    // f3 is searched; else kNoUncoveredBudget.
+    // The cover guard's budget (coverage.h, f4): the foreground the greedy assignment leaves uncovered, with
+    // a coverage model; else kNoUncoveredBudget.
     int64_t uncovered_budget() const { return uncovered_budget_; }
 
     // Weights of eq. 4.4: f = pair_weight * f1 + snap_weight * f2.
