@@ -216,7 +216,7 @@ INSTANTIATE_TEST_SUITE_P(Kinds, FidelityMatchesFull,
 // cached parts of bounds): its best move must still be the best of a full scan, move after move, and the
 // same move when two threads price the stale entries in batches.
 TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
-    const int m = 60, n = 12;
+    const int m = 60, n = 12, kSteps = 30;
     const auto problem = random_problem(m, n, 33);
     for (const int candidates : {0, 6}) {
         InstanceOptions options;
@@ -232,7 +232,7 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
         ThreadPool two(2);
         auto split = make_evaluator(EvaluatorKind::GainTable, instance, current, &two);
         const int k = instance.candidate_count();
-        for (int step = 0; step < 30; ++step) {
+        for (int step = 0; step < kSteps; ++step) {
             const Move expected = best_move_by_full_scan(instance, current);
             const Move best = evaluator->best_move();
             ASSERT_NEAR(best.delta, expected.delta, 1e-9) << "candidates " << candidates << ", step " << step;
@@ -251,6 +251,39 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
             split->apply(i, q);
             current[i] = q;
         }
+    }
+}
+
+// The gain table's caches (exact pixel changes, the exact parts of bounds) against pricing afresh, after
+// every move of a walk that mixes best moves (which fill the caches) with random ones (which change
+// counts everywhere): any invalidation rule that keeps an entry its move changed shows here.
+TEST(Fidelity, CachedPixelChangesStayExactAfterEveryMove) {
+    const int m = 60, n = 12;
+    const auto problem = random_problem(m, n, 71);
+    for (const int candidates : {0, 6}) {
+        InstanceOptions options;
+        options.w3 = 0.7;
+        options.candidates = candidates;
+        const Instance instance(problem.corners, problem.positions, options, random_model(problem.corners, m, 3 * m, 1.0, 12));
+        Assignment current = greedy_assignment(instance);
+        auto evaluator = make_evaluator(EvaluatorKind::GainTable, instance, current, nullptr);
+        std::mt19937 rng(23);
+        const int k = instance.candidate_count();
+        int64_t checked_moves = 0;
+        for (int step = 0; step < 400; ++step) {
+            const Move best = evaluator->best_move();
+            int i = best.vertex, q = best.corner;
+            if (best.delta >= 0 || step % 2) {
+                i = static_cast<int>(rng() % m);
+                q = instance.candidates(i)[rng() % k];
+            }
+            if (q == current[i]) continue;
+            evaluator->apply(i, q);
+            current[i] = q;
+            ASSERT_EQ(evaluator->cache_mismatches(), 0) << "candidates " << candidates << ", after move " << step;
+            ++checked_moves;
+        }
+        EXPECT_GT(checked_moves, 300);
     }
 }
 

@@ -45,6 +45,9 @@ public:
     // When `stop` is given, the scan asks it between proposals (the Full evaluator's scan can take hours)
     // and returns a Move with vertex -1 once it says true.
     virtual Move best_move(const std::function<bool()>* stop = nullptr);
+    // A self-check for tests: how many cached pixel changes (or parts of bounds) differ from pricing the
+    // move afresh; 0 for evaluators without a cache. Costs a pricing per cached entry.
+    virtual int64_t cache_mismatches() { return 0; }
 
     double objective() const;  // F of the current assignment
     double iou() const;        // 1 - f3 of the current assignment (1 without a coverage model)

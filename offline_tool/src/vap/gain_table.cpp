@@ -257,6 +257,30 @@ public:
         return {best.vertex, instance_.candidates(best.vertex)[best.slot], best.delta};
     }
 
+    int64_t cache_mismatches() override {
+        if (!fidelity_on()) return 0;
+        int64_t wrong = 0;
+        Coverage::Pricer pricer;
+        const int m = instance_.vertex_count();
+        for (int i = 0; i < m; ++i) {
+            if (only_known_[i] && only_background_[i] != coverage_->only_covered_by(assignment_, i, pricer).background) ++wrong;
+            for (int s = 0; s < k_; ++s) {
+                const size_t e = static_cast<size_t>(i) * k_ + s;
+                const int q = instance_.candidates(i)[s];
+                if (cache_state_[e] == kExact) {
+                    const CoverageChange fresh = coverage_->change(assignment_, i, q, pricer);
+                    wrong += fresh.intersection != cache_[e].intersection || fresh.background != cache_[e].background;
+                } else if (cache_state_[e] == kGainKnown) {  // a bound's part: never below the exact count
+                    const Box fan = with_corner(neighbour_box_[i], q);
+                    const int64_t exact = coverage_->newly_covered_foreground(assignment_, i, q, fan.x0, fan.x1, fan.y0, fan.y1,
+                                                                              std::numeric_limits<int>::max());
+                    wrong += exact >= 0 && cache_[e].intersection < exact;
+                }
+            }
+        }
+        return wrong;
+    }
+
 private:
     bool fidelity_on() const { return coverage_ && instance_.w3() > 0; }
 
@@ -361,11 +385,12 @@ private:
         return coverage_->fidelity_after({cache_[e].intersection, -b.uncover});
     }
 
-    // After `moved` moved: its own and its neighbours' rows change shape. Otherwise an entry (i, c) reads
-    // the counts in i's old fan (which pixels only it covers: a count equal to its own, at most its fan's
-    // size) and which pixels are empty in its new fan: a row goes when its old fan's box meets counts
-    // changed at or below its fan's size, an entry when its new fan's box meets the pixels that became
-    // covered or uncovered.
+    // After `moved` moved: its own and its neighbours' rows change shape. Otherwise an exact entry (i, c)
+    // reads the counts in i's old fan (which pixels only it covers: a count equal to its own, at most its
+    // fan's size) and which pixels are empty in its new fan; a kGainKnown entry only the latter. So a row's
+    // exact entries (and its only_background_) go when its old fan's box meets counts changed at or below
+    // its fan's size, and any entry when its new fan's box meets the pixels that became covered or
+    // uncovered.
     void invalidate_after_move(int moved) {
         const CoverageModel& model = *instance_.coverage();
         const auto drop_row = [&](int i) {
@@ -389,15 +414,13 @@ private:
             if (model.neighbours_begin(i) == model.neighbours_end(i)) continue;  // no triangle: never changes
             const Box& around = neighbour_box_[i];
             const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
-            if (meets(with_corner(around, assignment_[i]), last_change_.up_to(fan_size))) {
-                drop_row(i);
-                continue;
-            }
+            const bool counts_changed = meets(with_corner(around, assignment_[i]), last_change_.up_to(fan_size));
+            if (counts_changed) only_known_[i] = 0;
             const int32_t* cand = instance_.candidates(i);
             uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
             for (int s = 0; s < k_; ++s) {
                 if (state[s] == kStale) continue;
-                if (meets(with_corner(around, cand[s]), covered)) state[s] = kStale;
+                if ((counts_changed && state[s] == kExact) || meets(with_corner(around, cand[s]), covered)) state[s] = kStale;
             }
         }
     }
