@@ -34,7 +34,8 @@ Evaluator::~Evaluator() = default;
 
 double Evaluator::fidelity_delta(int vertex, int corner) {
     if (!coverage_ || instance_.w3() == 0) return 0.0;
-    return instance_.w3() * (coverage_->fidelity_after(coverage_->change(assignment_, vertex, corner)) - coverage_->fidelity_after({}));
+    const CoverageChange change = coverage_->change(assignment_, vertex, corner);
+    return instance_.w3() * (coverage_->fidelity_after(change) - coverage_->fidelity_after({}));
 }
 
 double Evaluator::fidelity_part() const { return coverage_ ? instance_.w3() * coverage_->fidelity_after({}) : 0.0; }

@@ -141,6 +141,7 @@ public:
         // The fidelity values here are f3 + kCoverGuardWeight f4 (Coverage::fidelity_after).
         const double w3 = instance_.w3(), current_fidelity = fidelity ? coverage_->fidelity_after({}) : 0.0;
         const double most_fidelity_gain = w3 * current_fidelity;  // f3, f4 >= 0
+        const auto fidelity_change = [&](double fidelity_after) { return w3 * (fidelity_after - current_fidelity); };
         const int part_count = pool_ ? pool_->size() : 1;
         parts_.assign(part_count, Ranked{});
         pending_.resize(part_count);
@@ -180,22 +181,23 @@ public:
                     const size_t e = i * k_ + s;
                     if (d - most_fidelity_gain > best.delta) continue;  // not even with f3 and f4 at 0
                     if (cache_state_[e] == kExact) {
-                        const Ranked exact{d + w3 * (coverage_->fidelity_after(cache_[e]) - current_fidelity), entry.vertex, s, d};
+                        const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), entry.vertex, s, d};
                         if (exact.before(best)) best = exact;
                         continue;
                     }
                     if (!have_bounds) {
-                        // Once a row: no move of vertex i can take f3 + f4's part below row_floor (the empty foreground
-                        // of the box of its neighbours and all its candidates covered, `uncover` uncovered).
+                        // Once a row: no move of vertex i can take f3 + f4's part below row_floor (the empty
+                        // foreground of the box of its neighbours and all its candidates covered, `uncover`
+                        // uncovered).
                         bounds = fan_bounds(static_cast<int>(i)), have_bounds = true;
                         const Box reach = neighbour_box_[i].with(candidate_box_[i]);
-                        row_floor = w3 * (coverage_->fidelity_after({empty_foreground_in(reach), -bounds.uncover}) - current_fidelity);
+                        row_floor = fidelity_change(coverage_->fidelity_after({empty_foreground_in(reach), -bounds.uncover}));
                     }
                     if (d + row_floor > best.delta) continue;
                     const double fidelity_bound = cache_state_[e] == kGainKnown
-                                                ? coverage_->fidelity_after({cache_[e].intersection, -bounds.uncover})
-                                                : fidelity_lower_bound(static_cast<int>(i), bounds, q);
-                    const Ranked bound{d + w3 * (fidelity_bound - current_fidelity), entry.vertex, s, d};
+                                                      ? coverage_->fidelity_after({cache_[e].intersection, -bounds.uncover})
+                                                      : fidelity_lower_bound(static_cast<int>(i), bounds, q);
+                    const Ranked bound{d + fidelity_change(fidelity_bound), entry.vertex, s, d};
                     if (!(bound.delta > best.delta)) pending.push_back(bound);  // else it cannot beat this part's best
                 }
             }
@@ -234,10 +236,10 @@ public:
                         const int i = bound.vertex, q = instance_.candidates(i)[bound.slot];
                         Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
                         const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
-                        if (bound.thesis + w3 * (fidelity_tighter_bound(i, bound.slot, pricer) - current_fidelity) > local.delta) continue;
+                        if (bound.thesis + fidelity_change(fidelity_tighter_bound(i, bound.slot, pricer)) > local.delta) continue;
                         cache_[e] = coverage_->change(assignment_, i, q, pricer);
                         cache_state_[e] = kExact;
-                        const Ranked exact{bound.thesis + w3 * (coverage_->fidelity_after(cache_[e]) - current_fidelity), i, bound.slot,
+                        const Ranked exact{bound.thesis + fidelity_change(coverage_->fidelity_after(cache_[e])), i, bound.slot,
                                            bound.thesis};
                         if (exact.before(local)) local = exact;
                     }
@@ -350,8 +352,9 @@ private:
                                    : coverage_->covered_background_in(b.old.x0, b.old.x1, b.old.y0, b.old.y1);
         return b;
     }
-    // f3 + f4's part after the move can be no lower than with every empty foreground pixel of the new fan's box (the
-    // neighbours' corners and `corner`) covered and the most background the move can uncover uncovered.
+    // f3 + f4's part after the move can be no lower than with every empty foreground pixel of the new fan's
+    // box (the neighbours' corners and `corner`) covered and the most background the move can uncover
+    // uncovered.
     double fidelity_lower_bound(int i, const FanBounds& b, int corner) const {
         return coverage_->fidelity_after({empty_foreground_in(with_corner(neighbour_box_[i], corner)), -b.uncover});
     }
