@@ -213,19 +213,23 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     EXPECT_EQ(budget.candidate_lists, 0u);
     EXPECT_EQ(budget.gain_table, 1000u * 300u * 16u);
     EXPECT_EQ(budget.solver_tables(), 300u * 300u * 8u + 1000u * 300u * 16u);
-    // Candidate lists and the fidelity term: m k of everything, the corner table only up to 2,048 corners.
+    // Candidate lists and the fidelity term: m k of everything, the corner table only up to 2,048 corners;
+    // per thread the build's by-corner runs ((n + 1)(k + 1) doubles, at most 2^18) and 8 prepared fans.
     BakeSize lists = size;
     lists.corners = 5000;
     lists.candidates = 16;
     lists.fidelity = true;
     lists.grid_pixels = 512 * 384;
     lists.instances = 2;
+    lists.threads = 2;
     const MemoryBudget listed = predict_bake_memory(lists);
     EXPECT_EQ(listed.corner_pairs, 0u);
     EXPECT_EQ(listed.candidate_lists, 1000u * 16u * 4u);
-    EXPECT_EQ(listed.gain_table, 1000u * 16u * (16u + 17u) + 1000u * 17u);
-    EXPECT_EQ(listed.coverage, 512u * 384u * (24u + 96u));
+    EXPECT_EQ(listed.gain_table, 1000u * 16u * (16u + 17u) + 1000u * 17u + 2u * 5001u * 17u * 8u);
+    EXPECT_EQ(listed.coverage, 512u * 384u * (24u + 2u * 96u));
     EXPECT_EQ(listed.solver_tables(), 2 * listed.candidate_lists + listed.gain_table + listed.coverage);
+    lists.corners = 60000;  // the runs stop at 2^18 doubles a thread
+    EXPECT_EQ(predict_bake_memory(lists).gain_table, 1000u * 16u * (16u + 17u) + 1000u * 17u + 2u * (1u << 18) * 8u);
     size.gain_table = false;
     EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
     size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around

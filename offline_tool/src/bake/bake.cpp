@@ -203,6 +203,7 @@ BakeOutcome bake(const BakeOptions& given) {
     size.grid_pixels = static_cast<uint64_t>(grid.width) * static_cast<uint64_t>(grid.height);
     size.fidelity = options.instance.w3 > 0;
     size.instances = options.auto_up ? 2 : 1;
+    size.threads = static_cast<uint64_t>(options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
     if (!options.preview_path.empty()) {
         size.preview_frames = static_cast<uint64_t>(options.preview_frames);
         size.preview_size = static_cast<uint64_t>(options.preview_size);

@@ -4,6 +4,7 @@
 #include "bake/memory_budget.h"
 
 #include "io/input_error.h"
+#include "vap/gain_table.h"
 #include "vap/instance.h"
 
 #include <algorithm>
@@ -21,7 +22,8 @@ uint64_t add(uint64_t a, uint64_t b) { return b > kSaturated - a ? kSaturated : 
 constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stacks
 constexpr uint64_t kCachedChangeBytes = 17;      // a pixel change (2 x 8 B) and its state byte; per vertex the same
 constexpr uint64_t kCoverageBytesPerPixel = 24;  // counts 4, three row prefix sums 12, two summed-area tables 8
-constexpr uint64_t kFanBuffersBytesPerPixel = 8 * 12;  // 8 prepared fans, each up to the grid: counts and two prefixes
+// Each pricing thread's prepared fans, each up to the grid: counts and two prefixes.
+constexpr uint64_t kFanBuffersBytesPerPixel = vap::kPricersPerThread * 12;
 constexpr uint64_t kGlContextBytes = 96ull << 20;  // the preview's headless EGL context (Mesa llvmpipe)
 constexpr uint64_t kPreviewSheetCopies = 3;        // the sheet's pixels, the PNG encoder's filtered rows, the PNG
 constexpr uint64_t kDecodeBytesPerPixel = 40;    // decoded planes (<= 8 B), 8-bit copy, compositing, detection
@@ -47,15 +49,21 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     MemoryBudget budget;
     const uint64_t n = size.corners, m = size.vertices;
     const uint64_t k = size.candidates == 0 || size.candidates > n ? n : size.candidates;
+    const uint64_t threads = std::max<uint64_t>(size.threads, 1);
     budget.instances = std::max<uint64_t>(size.instances, 1);
     budget.corner_pairs = n <= uint64_t(vap::Instance::kCornerTableMax) ? mul(mul(n, n), sizeof(double)) : 0;
     budget.candidate_lists = k < n ? mul(mul(m, k), sizeof(int32_t)) : 0;
     if (size.gain_table) {
         budget.gain_table = mul(mul(m, k), 2 * sizeof(double));
         if (size.fidelity) budget.gain_table = add(budget.gain_table, add(mul(mul(m, k), kCachedChangeBytes), mul(m, kCachedChangeBytes)));
+        if (k < n) {  // each thread's by-corner runs of the build
+            const uint64_t runs = std::min<uint64_t>(mul(n + 1, k + 1), vap::kGainTableBuildRunsMax);
+            budget.gain_table = add(budget.gain_table, mul(threads, mul(runs, sizeof(double))));
+        }
     }
     budget.coverage = mul(size.grid_pixels, kCoverageBytesPerPixel);
-    if (size.fidelity && size.gain_table) budget.coverage = add(budget.coverage, mul(size.grid_pixels, kFanBuffersBytesPerPixel));
+    if (size.fidelity && size.gain_table)
+        budget.coverage = add(budget.coverage, mul(threads, mul(size.grid_pixels, kFanBuffersBytesPerPixel)));
     budget.image_decode = mul(size.image_pixels, std::max(kDecodeBytesPerPixel, kForegroundBytesPerPixel));
     if (size.preview_frames > 0) {
         const uint64_t frame = mul(mul(size.preview_size, size.preview_size), 4);

@@ -25,6 +25,7 @@ struct BakeSize {
     bool fidelity = false;          // w3 > 0: the searches price coverage changes
     uint64_t instances = 1;         // instances alive at once: 2 while --up auto tries the axes
     bool gain_table = false;        // a search that keeps the gain table runs (ls-first, ls-best, ils, sa)
+    uint64_t threads = 1;           // the solver's threads: each has its own build runs and prepared fans
     uint64_t preview_frames = 0;    // --preview: frames of preview_size^2 pixels (0: no preview)
     uint64_t preview_size = 0;
 };

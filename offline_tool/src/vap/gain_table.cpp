@@ -65,40 +65,58 @@ public:
 
     bool stopped() const { return stopped_; }
 
-    // D's rows [first, last) from the start assignment.
+    // D's rows [first, last) from the start assignment. With candidate lists a row first lays out
+    // a(cand_i[s], c) for every corner c (n runs of k + 1: the candidates, then A_i), so that each vertex j
+    // adds one contiguous run, in the plain loop's order (the same sums bit for bit); above kByCornerMax
+    // entries (gain_table.h) it reads a pair by pair instead.
     void build_rows(int first, int last) {
         const int m = instance_.vertex_count();
-        const auto row_of = [this, m](int i) {
+        const int width = k_ + 1;
+        const bool by_corner = !full_ && static_cast<size_t>(n_ + 1) * width <= kGainTableBuildRunsMax;
+        const int parts = pool_ ? pool_->size() : 1;
+        build_scratch_.resize(parts);
+        const auto row_of = [&](int i, int part) {
             double* row = &table_[static_cast<size_t>(i) * k_];
             const int32_t* cand = instance_.candidates(i);
+            std::vector<double>& scratch = build_scratch_[part];
+            if (full_) {
+                for (int j = 0; j < m; ++j)
+                    if (j != i) add_pair_terms(row, instance_.corner_pair_row(assignment_[j], scratch), instance_.vertex_pair(i, j), n_);
+                return;
+            }
+            if (by_corner) {
+                scratch.resize(static_cast<size_t>(n_ + 1) * width);
+                double* runs = scratch.data();
+                double* sums = runs + static_cast<size_t>(n_) * width;  // D[i][cand[s]], then D[i][A_i]
+                for (int c = 0; c < n_; ++c) {
+                    double* run = runs + static_cast<size_t>(c) * width;
+                    for (int s = 0; s < k_; ++s) run[s] = instance_.corner_pair(cand[s], c);
+                    run[k_] = instance_.corner_pair(assignment_[i], c);
+                }
+                std::fill_n(sums, width, 0.0);
+                for (int j = 0; j < m; ++j)
+                    if (j != i) add_pair_terms(sums, runs + static_cast<size_t>(assignment_[j]) * width, instance_.vertex_pair(i, j), width);
+                std::copy_n(sums, k_, row);
+                own_[i] = sums[k_];
+                return;
+            }
             double own = 0;
-            std::vector<double> scratch;  // a's rows when the instance has no corner table
-            const bool has_table = instance_.has_corner_table();
             for (int j = 0; j < m; ++j) {
                 if (j == i) continue;
                 const double b = instance_.vertex_pair(i, j);
-                if (full_) {
-                    add_pair_terms(row, instance_.corner_pair_row(assignment_[j], scratch), b, n_);
-                } else {
-                    const int aj = assignment_[j];
-                    if (has_table) {  // a is symmetric bit for bit: row A_j, column cand[s]
-                        const double* a = instance_.corner_pair_row(aj, scratch);
-                        add_pair_terms_at(row, cand, a, b, k_);
-                    } else {
-                        for (int s = 0; s < k_; ++s) row[s] += pair_term(instance_.corner_pair(cand[s], aj), b);
-                    }
-                    own += pair_term(instance_.corner_pair(assignment_[i], aj), b);
-                }
+                const int aj = assignment_[j];
+                for (int s = 0; s < k_; ++s) row[s] += pair_term(instance_.corner_pair(cand[s], aj), b);
+                own += pair_term(instance_.corner_pair(assignment_[i], aj), b);
             }
-            if (!full_) own_[i] = own;
+            own_[i] = own;
         };
         const size_t work = static_cast<size_t>(last - first) * m * k_;
         if (!pool_ || work < kParallelEntries) {
-            for (int i = first; i < last; ++i) row_of(i);
+            for (int i = first; i < last; ++i) row_of(i, 0);
             return;
         }
-        pool_->parallel_for(static_cast<size_t>(last - first), [&](size_t begin, size_t end, int) {
-            for (size_t i = begin; i < end; ++i) row_of(first + static_cast<int>(i));
+        pool_->parallel_for(static_cast<size_t>(last - first), [&](size_t begin, size_t end, int part) {
+            for (size_t i = begin; i < end; ++i) row_of(first + static_cast<int>(i), part);
         });
     }
 
@@ -456,6 +474,7 @@ private:
     std::vector<std::vector<Ranked>> pending_;  // per part: stale entries and their bounds, in scan order
     std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
     std::vector<double> scratch_new_, scratch_old_;
+    std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
     std::vector<Ranked> candidates_;            // best_move's stale entries that could win
     std::vector<int64_t> only_background_;      // per vertex: the background only its fan covers, while its row is valid
     std::vector<uint8_t> only_known_;
@@ -465,7 +484,7 @@ private:
     // least recently used one is reused).
     struct PricingPart {
         Ranked best;
-        static constexpr int kPricers = 8;
+        static constexpr int kPricers = kPricersPerThread;
         Coverage::Pricer pricers[kPricers];
         uint64_t used[kPricers] = {};
         uint64_t clock = 0;

@@ -1,9 +1,18 @@
-// gain_table.h: the gain-table evaluator (see evaluator.h). Memory: m * n doubles.
+// gain_table.h: the gain-table evaluator (see evaluator.h). Memory: m x k doubles twice, and with f3 the cached
+// pixel changes (docs/errors.md, "Memory").
 #pragma once
 
 #include "vap/evaluator.h"
 
+#include <cstddef>
+
 namespace seamless::vap {
+
+// With candidate lists the build lays each row's corner pairs out by corner, (n + 1)(k + 1) doubles a
+// thread, when that is at most this many (2 MiB); above, it reads them pair by pair.
+constexpr size_t kGainTableBuildRunsMax = size_t(1) << 18;
+// Each pricing thread keeps this many prepared fans (Coverage::Pricer).
+constexpr int kPricersPerThread = 8;
 
 // pool may be NULL (single-threaded). Building the table costs O(m^2 n), split over the pool's threads.
 // Null when `stop` (optional) returns true during the build (make_evaluator).

@@ -10,8 +10,6 @@ namespace seamless::vap {
 
 // row[c] += h(a[c], b) for c < n (h: pair_term, instance.h).
 void add_pair_terms(double* row, const double* a, double b, int n);
-// row[s] += h(a[cand[s]], b) for s < k.
-void add_pair_terms_at(double* row, const int32_t* cand, const double* a, double b, int k);
 // row[c] += h(a_new[c], b) - h(a_old[c], b) for c < n.
 void add_pair_changes(double* row, const double* a_new, const double* a_old, double b, int n);
 // row[s] += h(a_new[cand[s]], b) - h(a_old[cand[s]], b) for s < k.
