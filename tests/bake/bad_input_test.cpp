@@ -191,11 +191,12 @@ const std::vector<BadInput>& bad_inputs() {
              return std::vector<std::string>{kCrossPng, kCrossObj, "--corners", w.write("c.json", corners_json(65537))};
          },
          1, "c.json", {"more than 65536 corners"}},
-        // 3,000 corners: a 69 MiB corner-distance table, above a 16 MiB limit: refused before it is made.
+        // 2,000 corners: a 31 MiB corner-distance table twice, above a 16 MiB limit: refused before it is made.
+        // One thread, so that the fan buffers in the message (one set a thread) do not follow the machine.
         {"corners_tables_above_the_limit",
          [](const Workspace& w) {
              return std::vector<std::string>{kCrossPng, kCrossObj, "--corners", w.write("c.json", corners_json(2000)),
-                                             "--max-table-memory", "16"};
+                                             "--max-table-memory", "16", "--threads", "1"};
          },
          1, "c.json",
          {"2000 corners for 24 vertices", "2000 x 2000 corner-distance table (31 MiB) twice", "the gain tables (1 MiB)",

@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
     double w1 = options.instance.w1;
     app.add_option("--w1", w1, "weight of f1 (distance coherence); w2 = 1 - w1")->check(CLI::Range(0.0, 1.0));
     app.add_option("--w3", options.instance.w3,
-                   "weight of f3 = 1 - IoU of the flat state and the image's foreground (0: the thesis' objective)")
+                   "weight of f3 = 1 - IoU of the flat state and the image's foreground, and of the cover guard f4 "
+                   "(0: the thesis' objective)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--coverage-size", options.coverage_size, "longest side of the grid f3 and IoU are measured on")
         ->check(CLI::Range(16, 4096));

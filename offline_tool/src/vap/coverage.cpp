@@ -96,7 +96,7 @@ double Coverage::f3_after(CoverageChange change) const {
 }
 
 double Coverage::f4_after(CoverageChange change) const {
-    const int64_t excess = uncovered_after(change) - uncovered_budget_;  // budget INT64_MAX: never above 0
+    const int64_t excess = uncovered_after(change) - uncovered_budget_;  // no budget: never above 0
     return excess > 0 && model_.foreground_count() > 0
                ? static_cast<double>(excess) / static_cast<double>(model_.foreground_count())
                : 0.0;

@@ -60,7 +60,7 @@ private:
 // a budget (the greedy start's), over |F|; the searched objective weighs it kCoverGuardWeight times f3's
 // weight, so that no search leaves more of the image uncovered than greedy does for anything f or f3 gains.
 constexpr double kCoverGuardWeight = 1000;
-constexpr int64_t kNoUncoveredBudget = INT64_MAX;  // no guard: f4 is 0
+constexpr int64_t kNoUncoveredBudget = std::numeric_limits<int64_t>::max();  // no guard: f4 is 0
 
 // A change of the two pixel counts f3 depends on.
 struct CoverageChange {
