@@ -394,8 +394,8 @@ TEST_F(BakeTest, HelpAndVersion) {
 }  // namespace
 
 // docs/vap.md, "The fidelity term": every result carries the figures; the written result is the lowest F
-// and looks no worse than greedy (IoU within 0.002); --w3 0 is the thesis' objective; --up auto sees a
-// Z-extruded prism from +z.
+// and looks no worse than greedy (IoU within 0.002, no foreground left uncovered beyond greedy's: f4 = 0);
+// --w3 0 is the thesis' objective; --up auto sees a Z-extruded prism from +z.
 TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
     const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(240, 7, 0.5, 0.2), 240, 0.5,
                                                           dir_.string(), "star7");
@@ -416,7 +416,9 @@ TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
         for (size_t k = 0; k < results.size(); ++k) {
             const json& r = results[k];
             EXPECT_NEAR(r["f3"].get<double>(), 1.0 - r["iou"].get<double>(), 1e-12);
-            EXPECT_NEAR(r["searched"].get<double>(), r["objective"].get<double>() + weight * r["f3"].get<double>(), 1e-12);
+            EXPECT_GE(r["f4"].get<double>(), 0.0);
+            EXPECT_NEAR(r["searched"].get<double>(),
+                        r["objective"].get<double>() + weight * (r["f3"].get<double>() + 1000 * r["f4"].get<double>()), 1e-12);
             EXPECT_GT(r["psnr"].get<double>(), 10.0);
             EXPECT_GE(r["largest_corner_load"].get<int>(), 1);
             EXPECT_GE(r["flipped_triangles"].get<int>(), 0);
@@ -426,6 +428,10 @@ TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
             }
         }
         EXPECT_EQ(report["best"]["index"].get<size_t>(), lowest);
+        EXPECT_EQ(results[0]["f4"].get<double>(), 0.0);  // greedy is the guard's budget
+        if (weight > 0) {
+            EXPECT_EQ(results[lowest]["f4"].get<double>(), 0.0);
+        }
     }
 }
 
