@@ -1,6 +1,6 @@
-// The fidelity term f3 (docs/vap.md, "The fidelity term"): incremental pixel counts against rasterising
-// from scratch, and every evaluator's delta of F = f + w3 (f3 + 1000 f4) against full re-evaluation, after a thousand
-// random moves, with the full neighbourhood and with candidate lists.
+// The fidelity term f3 and the cover guard f4 (docs/vap.md, "The fidelity term"): incremental pixel counts
+// against rasterising from scratch, and every evaluator's delta of F = f + w3 (f3 + 1000 f4) against full
+// re-evaluation, after a thousand random moves, with the full neighbourhood and with candidate lists.
 #include "random_instance.h"
 #include "vap/algorithms.h"
 #include "vap/coverage.h"
