@@ -1,7 +1,8 @@
 // row_kernels.h: the gain table's inner loops over one row (gain_table.cpp), written so that the compiler
 // vectorises them. Each entry gets exactly the arithmetic of the scalar expression it replaces, in the
 // same order, so results are bit for bit the same whatever the vector width. On x86-64 each kernel is
-// also compiled for AVX2 and picked at load time (GCC/clang target_clones); elsewhere it is plain C++.
+// also compiled for AVX2 and picked at load time (GCC/clang target_clones; not under ASan); elsewhere it
+// is plain C++. GCC or clang is needed either way: lowest() uses their vector types.
 #pragma once
 
 #include <cstdint>
