@@ -67,8 +67,8 @@ public:
 
     // D's rows [first, last) from the start assignment. With candidate lists a row first lays out
     // a(cand_i[s], c) for every corner c (n runs of k + 1: the candidates, then A_i), so that each vertex j
-    // adds one contiguous run, in the plain loop's order (the same sums bit for bit); above kByCornerMax
-    // entries (gain_table.h) it reads a pair by pair instead.
+    // adds one contiguous run, in the plain loop's order (the same sums bit for bit); above
+    // kGainTableBuildRunsMax entries (gain_table.h) it reads a pair by pair instead.
     void build_rows(int first, int last) {
         const int m = instance_.vertex_count();
         const int width = k_ + 1;
@@ -181,8 +181,7 @@ public:
                                        full_ ? row[p] : own_[i], pair_weight, snap_weight, current_snap};
                 move_deltas(shared, deltas.data(), k_);
                 if (!fidelity) {  // the first lowest in scan order, as Ranked::before orders ties
-                    const int here = full_ ? p : -1;  // with candidate lists p's slot is found below
-                    if (here >= 0) deltas[here] = std::numeric_limits<double>::infinity();
+                    if (full_) deltas[p] = std::numeric_limits<double>::infinity();  // else cand[s] != p below
                     if (!(lowest(deltas.data(), k_) < best.delta)) continue;
                     for (int s = 0; s < k_; ++s)
                         if (deltas[s] < best.delta && cand[s] != p) best = {deltas[s], static_cast<int>(i), s, deltas[s]};
@@ -484,13 +483,12 @@ private:
     // least recently used one is reused).
     struct PricingPart {
         Ranked best;
-        static constexpr int kPricers = kPricersPerThread;
-        Coverage::Pricer pricers[kPricers];
-        uint64_t used[kPricers] = {};
+        Coverage::Pricer pricers[kPricersPerThread];
+        uint64_t used[kPricersPerThread] = {};
         uint64_t clock = 0;
         Coverage::Pricer& for_vertex(int vertex) {
             int pick = 0;
-            for (int k = 0; k < kPricers; ++k) {
+            for (int k = 0; k < kPricersPerThread; ++k) {
                 if (pricers[k].vertex == vertex) {
                     pick = k;
                     break;

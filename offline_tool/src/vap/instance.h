@@ -97,7 +97,6 @@ public:
     // Row p of a over every q: the table's row, or `scratch` filled with it.
     const double* corner_pair_row(int p, std::vector<double>& scratch) const;
     static constexpr int kCornerTableMax = 2048;  // above it the n x n table is not kept
-    bool has_corner_table() const { return !corner_pairs_.empty(); }
 
     // The neighbourhood: the corners vertex i may move to, nearest to its own position in the flat
     // plane first (ties: lowest index). candidate_count() == corner_count() is the thesis' N(A).
