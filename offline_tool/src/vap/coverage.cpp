@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace seamless::vap {
 
@@ -59,6 +60,15 @@ Coverage::Coverage(const CoverageModel& model, const Assignment& assignment, int
     empty_fg_sat_.assign(static_cast<size_t>(model.width() + 1) * (model.height() + 1), 0);
     covered_bg_sat_.assign(empty_fg_sat_.size(), 0);
     update_tables(0);
+    background_sat_.assign(empty_fg_sat_.size(), 0);
+    const size_t w = static_cast<size_t>(model.width()) + 1;
+    for (int row = 0; row < model.height(); ++row) {
+        int32_t in_row = 0;
+        for (int col = 0; col < model.width(); ++col) {
+            in_row += !model.foreground(static_cast<size_t>(row) * model.width() + col);
+            background_sat_[(row + 1) * w + col + 1] = background_sat_[row * w + col + 1] + in_row;
+        }
+    }
 }
 
 void Coverage::update_tables(int row0) {
@@ -100,6 +110,20 @@ double Coverage::f4_after(CoverageChange change) const {
     return excess > 0 && model_.foreground_count() > 0
                ? static_cast<double>(excess) / static_cast<double>(model_.foreground_count())
                : 0.0;
+}
+
+Coverage::FidelityLine Coverage::fidelity_line(int64_t uncover) const {
+    FidelityLine line;
+    const int64_t union_size = model_.foreground_count() + totals_.background - uncover;
+    if (union_size > 0) {  // f3_after: 1 - (I + gain) / union_size
+        line.constant = 1.0 - static_cast<double>(totals_.intersection) / static_cast<double>(union_size);
+        line.per_pixel = 1.0 / static_cast<double>(union_size);
+    }
+    if (model_.foreground_count() > 0) {  // kCoverGuardWeight f4_after: the uncovered foreground beyond the budget
+        line.guard = kCoverGuardWeight / static_cast<double>(model_.foreground_count());
+        line.excess = static_cast<double>(model_.foreground_count() - totals_.intersection) - static_cast<double>(uncovered_budget_);
+    }
+    return line;
 }
 
 namespace {
@@ -152,6 +176,39 @@ inline bool row_span(const GridTriangle& g, int row, int width, int* col0, int* 
     *col1 = std::min(width - 1, static_cast<int>(std::floor(right - 0.5)));
     return *col0 <= *col1;
 }
+
+// The triangles of `vertex`'s fan on the grid, the vertex at `corner` (or as assigned when moved is -1),
+// and the rows and grid x they may reach.
+class GridFan {
+public:
+    GridFan(const CoverageModel& model, const Assignment& assignment, int vertex, int moved, int corner)
+        : count_(static_cast<int>(model.incident_end(vertex) - model.incident_begin(vertex))) {
+        if (count_ > kOnStack) heap_.resize(count_);
+        tris_ = count_ > kOnStack ? heap_.data() : local_;
+        for (int k = 0; k < count_; ++k) {
+            GridTriangle& g = tris_[k];
+            g = grid_triangle(model, assignment, model.incident_begin(vertex)[k], moved, corner);
+            if (g.row0 > g.row1) continue;
+            row0 = std::min(row0, g.row0), row1 = std::max(row1, g.row1);
+            x0 = std::min({x0, g.x[0], g.x[1], g.x[2]}), x1 = std::max({x1, g.x[0], g.x[1], g.x[2]});
+        }
+    }
+    GridFan(const GridFan&) = delete;
+    GridFan& operator=(const GridFan&) = delete;
+    int size() const { return count_; }
+    const GridTriangle& operator[](int k) const { return tris_[k]; }
+    bool reaches(int row, int k) const { return row >= tris_[k].row0 && row <= tris_[k].row1; }
+
+    int row0 = std::numeric_limits<int>::max(), row1 = -1;  // row0 > row1: covers nothing
+    double x0 = HUGE_VAL, x1 = -HUGE_VAL;
+
+private:
+    static constexpr int kOnStack = 64;
+    int count_;
+    GridTriangle local_[kOnStack];
+    std::vector<GridTriangle> heap_;
+    GridTriangle* tris_;
+};
 
 void grow(Coverage::Box* box, int col0, int col1, int row) {
     if (box->x0 > box->x1) {
@@ -250,105 +307,115 @@ void Coverage::update_empty_prefix(int row0, int row1) {
     }
 }
 
-void Coverage::prepare_fan(const Assignment& assignment, int vertex, Pricer& pricer) const {
+void Coverage::prepare_fan(const Assignment& assignment, int vertex, Pricer& pricer, uint64_t fan_version) const {
     pricer.vertex = vertex;
-    pricer.version = version_;
+    pricer.version = fan_version;
+    pricer.only_fg_pixels.clear();
+    pricer.only_bg_pixels.clear();
+    const GridFan fan(model_, assignment, vertex, -1, -1);
     const int width = model_.width();
-    Box box{0, 0, -1, -1};
-    for (const int32_t* t = model_.incident_begin(vertex); t != model_.incident_end(vertex); ++t) {
-        const GridTriangle g = grid_triangle(model_, assignment, *t, -1, -1);
-        for (int row = g.row0; row <= g.row1; ++row) {
+    std::vector<std::pair<int, int>>& ends = pricer.spans;
+    for (int row = fan.row0; row <= fan.row1; ++row) {
+        // The row's runs of one multiplicity (how many of the fan's triangles hold the pixel), from the
+        // spans' ends: +1 at a span's first column, -1 past its last. A pixel only the fan covers is one
+        // whose count equals its multiplicity.
+        ends.clear();
+        for (int k = 0; k < fan.size(); ++k) {
             int col0, col1;
-            if (row_span(g, row, width, &col0, &col1)) grow(&box, col0, col1, row);
+            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1)) ends.emplace_back(col0, 1), ends.emplace_back(col1 + 1, -1);
+        }
+        std::sort(ends.begin(), ends.end());
+        const size_t base = static_cast<size_t>(row) * width;
+        const uint32_t* count = &counts_[base];
+        int multiplicity = 0;
+        for (size_t e = 0; e + 1 < ends.size(); ++e) {
+            multiplicity += ends[e].second;
+            const int a = ends[e].first, b = ends[e + 1].first;  // the run [a, b)
+            if (multiplicity <= 0 || a >= b) continue;
+            const uint32_t own = static_cast<uint32_t>(multiplicity);
+            bool any = false;
+            for (int x = a; x < b; ++x) any |= count[x] == own;
+            if (!any) continue;
+            for (int x = a; x < b; ++x)
+                if (count[x] == own) (model_.foreground(base + x) ? pricer.only_fg_pixels : pricer.only_bg_pixels).emplace_back(row, x);
         }
     }
-    pricer.box = box;
-    pricer.only_fg = pricer.only_bg = 0;
-    if (box.x0 > box.x1) return;
-    const int bw = box.x1 - box.x0 + 1, bh = box.y1 - box.y0 + 1;
-    pricer.multiplicity.assign(static_cast<size_t>(bw) * bh, 0);
-    for (const int32_t* t = model_.incident_begin(vertex); t != model_.incident_end(vertex); ++t) {
-        const GridTriangle g = grid_triangle(model_, assignment, *t, -1, -1);
-        for (int row = g.row0; row <= g.row1; ++row) {
-            int col0, col1;
-            if (!row_span(g, row, width, &col0, &col1)) continue;
-            uint32_t* mult = &pricer.multiplicity[static_cast<size_t>(row - box.y0) * bw];
-            for (int col = col0; col <= col1; ++col) ++mult[col - box.x0];
-        }
-    }
-    pricer.only_fg_prefix.resize(static_cast<size_t>(bw + 1) * bh);
-    pricer.only_bg_prefix.resize(static_cast<size_t>(bw + 1) * bh);
-    for (int r = 0; r < bh; ++r) {
-        const size_t base = static_cast<size_t>(box.y0 + r) * width + box.x0;
-        const uint32_t* mult = &pricer.multiplicity[static_cast<size_t>(r) * bw];
-        int32_t* fg = &pricer.only_fg_prefix[static_cast<size_t>(r) * (bw + 1)];
-        int32_t* bg = &pricer.only_bg_prefix[static_cast<size_t>(r) * (bw + 1)];
-        fg[0] = bg[0] = 0;
-        for (int x = 0; x < bw; ++x) {
-            const bool only = mult[x] > 0 && counts_[base + x] == mult[x], f = model_.foreground(base + x);
-            fg[x + 1] = fg[x] + (only && f);
-            bg[x + 1] = bg[x] + (only && !f);
-        }
-        pricer.only_fg += fg[bw];
-        pricer.only_bg += bg[bw];
-    }
+    pricer.only_fg = static_cast<int64_t>(pricer.only_fg_pixels.size());
+    pricer.only_bg = static_cast<int64_t>(pricer.only_bg_pixels.size());
 }
 
-CoverageChange Coverage::change(const Assignment& assignment, int vertex, int corner, Pricer& pricer) const {
+namespace {
+
+// change() halves its rows down to blocks of fewer than this many, priced row by row.
+constexpr int kRowsPricedDirectly = 4;
+
+// How many of `pixels` (row-major (row, col)) lie in row `row`, columns [left, right].
+int64_t pixels_in_span(const std::vector<std::pair<int, int>>& pixels, int row, int left, int right) {
+    if (pixels.empty()) return 0;
+    const auto first = std::lower_bound(pixels.begin(), pixels.end(), std::make_pair(row, left));
+    return std::upper_bound(first, pixels.end(), std::make_pair(row, right)) - first;
+}
+
+}  // namespace
+
+CoverageChange Coverage::change(const Assignment& assignment, int vertex, int corner, Pricer& pricer,
+                                uint64_t fan_version, CoverageChange* gained) const {
     // After the move a pixel outside the old fan is newly covered when it was empty and the new fan
     // holds it; a pixel only the old fan covered is lost unless the new fan holds it.
-    only_covered_by(assignment, vertex, pricer);
+    only_covered_by(assignment, vertex, pricer, fan_version);
+    const GridFan fan(model_, assignment, vertex, vertex, corner);
     const int width = model_.width();
-    GridTriangle fan[64];
-    std::vector<GridTriangle> fan_heap;
-    const int count = static_cast<int>(model_.incident_end(vertex) - model_.incident_begin(vertex));
-    GridTriangle* tris = fan;
-    if (count > 64) {
-        fan_heap.resize(count);
-        tris = fan_heap.data();
-    }
-    int row0 = model_.height(), row1 = -1;
-    for (int k = 0; k < count; ++k) {
-        tris[k] = grid_triangle(model_, assignment, model_.incident_begin(vertex)[k], vertex, corner);
-        if (tris[k].row0 <= tris[k].row1) row0 = std::min(row0, tris[k].row0), row1 = std::max(row1, tris[k].row1);
-    }
     int64_t gained_fg = 0, gained_bg = 0, kept_fg = 0, kept_bg = 0;
-    const int bw = pricer.box.x1 - pricer.box.x0 + 1;
-    for (int row = row0; row <= row1; ++row) {
+    const auto price_row = [&](int row) {
         pricer.spans.clear();
-        for (int k = 0; k < count; ++k) {
+        for (int k = 0; k < fan.size(); ++k) {
             int col0, col1;
-            if (row >= tris[k].row0 && row <= tris[k].row1 && row_span(tris[k], row, width, &col0, &col1))
-                pricer.spans.emplace_back(col0, col1);
+            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1)) pricer.spans.emplace_back(col0, col1);
         }
-        if (pricer.spans.empty()) continue;
+        if (pricer.spans.empty()) return;
         std::sort(pricer.spans.begin(), pricer.spans.end());
         const int32_t* empty_fg = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
         const int32_t* empty_bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
-        const bool in_box = row >= pricer.box.y0 && row <= pricer.box.y1;
-        const int32_t* only_fg = in_box ? &pricer.only_fg_prefix[static_cast<size_t>(row - pricer.box.y0) * (bw + 1)] : nullptr;
-        const int32_t* only_bg = in_box ? &pricer.only_bg_prefix[static_cast<size_t>(row - pricer.box.y0) * (bw + 1)] : nullptr;
         size_t k = 0;
         while (k < pricer.spans.size()) {
             int left = pricer.spans[k].first, right = pricer.spans[k].second;
             for (++k; k < pricer.spans.size() && pricer.spans[k].first <= right + 1; ++k) right = std::max(right, pricer.spans[k].second);
             gained_fg += empty_fg[right + 1] - empty_fg[left];
             gained_bg += empty_bg[right + 1] - empty_bg[left];
-            if (in_box) {
-                const int a = std::max(left, pricer.box.x0) - pricer.box.x0, b = std::min(right, pricer.box.x1) - pricer.box.x0;
-                if (a <= b) {
-                    kept_fg += only_fg[b + 1] - only_fg[a];
-                    kept_bg += only_bg[b + 1] - only_bg[a];
-                }
-            }
+            kept_fg += pixels_in_span(pricer.only_fg_pixels, row, left, right);
+            kept_bg += pixels_in_span(pricer.only_bg_pixels, row, left, right);
         }
+    };
+    const int c0 = std::max(0, static_cast<int>(std::ceil(fan.x0 - 0.5)));
+    const int c1 = std::min(width - 1, static_cast<int>(std::floor(fan.x1 - 0.5)));
+    if (pricer.only_fg + pricer.only_bg > 0) {
+        for (int row = fan.row0; row <= fan.row1; ++row) price_row(row);
+    } else if (c0 <= c1 && fan.row0 <= fan.row1) {
+        // Nothing to keep: only rows with empty pixels in the fan's columns can gain, found in halves.
+        const auto rows = [&](const auto& self, int top, int bottom) -> void {
+            if (empty_in_cells(c0, c1, top, bottom) == 0) return;
+            if (bottom - top < kRowsPricedDirectly) {
+                for (int row = top; row <= bottom; ++row) price_row(row);
+                return;
+            }
+            const int middle = top + (bottom - top) / 2;
+            self(self, top, middle);
+            self(self, middle + 1, bottom);
+        };
+        rows(rows, fan.row0, fan.row1);
     }
+    if (gained) *gained = {gained_fg, gained_bg};
     return {gained_fg - (pricer.only_fg - kept_fg), gained_bg - (pricer.only_bg - kept_bg)};
 }
 
 int64_t Coverage::in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const {
     const size_t w = static_cast<size_t>(model_.width()) + 1;
     return int64_t(sat[(r1 + 1) * w + c1 + 1]) - sat[r0 * w + c1 + 1] - sat[(r1 + 1) * w + c0] + sat[r0 * w + c0];
+}
+
+int64_t Coverage::empty_in_cells(int c0, int c1, int r0, int r1) const {
+    return in_cells(empty_fg_sat_, c0, c1, r0, r1) + in_cells(background_sat_, c0, c1, r0, r1) -
+           in_cells(covered_bg_sat_, c0, c1, r0, r1);
 }
 
 template <typename Fn>

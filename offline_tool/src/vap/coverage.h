@@ -84,6 +84,12 @@ public:
     // What w3 weighs: f3 + kCoverGuardWeight f4. Both parts fall as `intersection` rises and neither rises
     // as `background` falls, so a change that overstates the one and understates the other bounds it below.
     double fidelity_after(CoverageChange change) const { return f3_after(change) + kCoverGuardWeight * f4_after(change); }
+    // fidelity_after({gain, -uncover}) as a function of gain >= 0: constant - per_pixel * gain +
+    // guard * max(0, excess - gain), equal to it up to rounding (a few ulps of its terms).
+    struct FidelityLine {
+        double constant = 0, per_pixel = 0, guard = 0, excess = 0;
+    };
+    FidelityLine fidelity_line(int64_t uncover) const;
     // A grid box {x0, y0, x1, y1}, inclusive; x0 > x1 when empty.
     struct Box {
         int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
@@ -92,23 +98,35 @@ public:
     struct Pricer {
         int vertex = -1;
         uint64_t version = ~0ull;
-        Box box;  // the vertex's old fan
         int64_t only_fg = 0, only_bg = 0;
-        std::vector<int32_t> only_fg_prefix, only_bg_prefix;  // (box width + 1) per box row
-        std::vector<uint32_t> multiplicity;                  // the fan's own cover count over its box
-        std::vector<std::pair<int, int>> spans;              // one row's spans
+        // The pixels only the vertex's old fan covers, foreground and background, as (row, col) in
+        // row-major order: few, since a flat state's triangles overlap.
+        std::vector<std::pair<int, int>> only_fg_pixels, only_bg_pixels;
+        std::vector<std::pair<int, int>> spans;  // one row's spans (or the ends of its runs)
     };
     // How the counts change if `vertex` moves to `corner` under `assignment` (the current one); the
-    // counts are not touched, so threads may price at once, each with its own pricer.
-    CoverageChange change(const Assignment& assignment, int vertex, int corner, Pricer& pricer) const;
+    // counts are not touched, so threads may price at once, each with its own pricer. The pricer is
+    // prepared for the vertex's old fan unless it already is under `fan_version`: the caller's name for
+    // the state of that fan and of the counts over it (a caller that tracks which moves change them can
+    // keep a pricer across moves). Without it, any apply() makes the pricer stale. `gained` (optional)
+    // receives the part from pixels that were empty, what the move gives when the old fan covers no pixel
+    // alone; it reads only which pixels under the new fan are empty.
+    CoverageChange change(const Assignment& assignment, int vertex, int corner, Pricer& pricer, uint64_t fan_version,
+                          CoverageChange* gained = nullptr) const;
+    CoverageChange change(const Assignment& assignment, int vertex, int corner, Pricer& pricer) const {
+        return change(assignment, vertex, corner, pricer, version_);
+    }
     CoverageChange change(const Assignment& assignment, int vertex, int corner) {
         return change(assignment, vertex, corner, pricer_);
     }
     // The pixels only `vertex`'s fan covers as assigned (foreground, background), what any move of it
-    // may uncover at most; `pricer` is prepared for the vertex if it is not already.
-    CoverageChange only_covered_by(const Assignment& assignment, int vertex, Pricer& pricer) const {
-        if (pricer.vertex != vertex || pricer.version != version_) prepare_fan(assignment, vertex, pricer);
+    // may uncover at most; `pricer` is prepared as for change().
+    CoverageChange only_covered_by(const Assignment& assignment, int vertex, Pricer& pricer, uint64_t fan_version) const {
+        if (pricer.vertex != vertex || pricer.version != fan_version) prepare_fan(assignment, vertex, pricer, fan_version);
         return {pricer.only_fg, pricer.only_bg};
+    }
+    CoverageChange only_covered_by(const Assignment& assignment, int vertex, Pricer& pricer) const {
+        return only_covered_by(assignment, vertex, pricer, version_);
     }
     // Exact counts found pixel by pixel where few pixels qualify, for bounding a move without a
     // rasterisation; -1 when the grid box [x0, x1] x [y0, y1] holds more than `limit` candidates.
@@ -151,11 +169,12 @@ private:
     void raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Changed* changed);
     void raster_fan(const Assignment& assignment, int vertex, int corner, int sign, Box* box, Changed* changed);
     // The old fan of `vertex` (its triangles as assigned): which of its pixels only it covers.
-    void prepare_fan(const Assignment& assignment, int vertex, Pricer& pricer) const;
+    void prepare_fan(const Assignment& assignment, int vertex, Pricer& pricer, uint64_t fan_version) const;
     void update_empty_prefix(int row0, int row1);
     void update_tables(int row0);  // the summed-area tables from row0 down
     int64_t in_box(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1) const;
     int64_t in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const;  // inclusive, clipped
+    int64_t empty_in_cells(int c0, int c1, int r0, int r1) const;  // empty pixels, foreground or not
     // The pixels of grid box [x0, x1] x [y0, y1] counted by the row prefix sums `prefix` (and by the
     // summed-area table `sat`), to `fn(col, row)`; false, with no call, when there are more than `limit`.
     template <typename Fn>
@@ -168,10 +187,12 @@ private:
     CoverageChange totals_;
 
     // change() without touching the counts: per row, prefix counts of the uncovered pixels (foreground,
-    // background), so that a span's gain is two subtractions; the pricer holds, for the vertex being
-    // priced, prefix counts over its fan's box of the pixels only its fan covers (what a move may uncover).
+    // background), so that a span's gain is two subtractions, and summed-area tables to skip the rows
+    // without any; the pricer holds, for the vertex being priced, the pixels only its fan covers (what a
+    // move may uncover).
     std::vector<int32_t> empty_fg_, empty_bg_, covered_bg_;  // (width + 1) per row
     std::vector<int32_t> empty_fg_sat_, covered_bg_sat_;  // (width + 1) x (height + 1)
+    std::vector<int32_t> background_sat_;                 // the same for the background: fixed
     uint64_t version_ = 0;                      // bumped by apply(): invalidates the pricers' fans
     Pricer pricer_;
 };

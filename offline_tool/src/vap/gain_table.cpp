@@ -5,9 +5,11 @@
 // beside them. Rows are independent, so they are split over the thread pool; each entry sees the same
 // additions in the same order whatever the number of threads.
 //
-// With w3 > 0 each entry also caches the change of f3's pixel counts its move would make; a commit
-// invalidates the entries whose pixels it may have changed: the moved vertex's neighbours' rows, and the
-// entries whose fan (old or new) reaches into the box of pixels the move touched.
+// With w3 > 0 each entry also holds what it knows of the change of f3's pixel counts its move would make:
+// the exact change, or an upper bound on the foreground it would newly cover; each row holds a bound on the
+// background any of its moves could uncover. A commit refreshes the entries and rows whose pixels it may
+// have changed: the moved vertex's and its neighbours' rows, and the entries whose fan (old or new) reaches
+// into the box of pixels the move touched. So the scan prices a row's moves from these bounds alone.
 #include "vap/gain_table.h"
 
 #include "vap/row_kernels.h"
@@ -51,14 +53,17 @@ public:
         }
         if (fidelity_on()) {
             cache_.resize(static_cast<size_t>(m) * k_);
-            cache_state_.assign(static_cast<size_t>(m) * k_, kStale);
+            cache_gain_.resize(static_cast<size_t>(m) * k_);
+            cache_state_.assign(static_cast<size_t>(m) * k_, kBoxBound);
             only_background_.resize(m);
             only_known_.assign(m, 0);
+            only_empty_.assign(m, 0);
+            row_uncover_most_.resize(m);
+            fan_version_.resize(m);
             neighbour_box_.resize(m);
-            candidate_box_.resize(m);
             for (int i = 0; i < m; ++i) {
                 update_neighbour_box(i);
-                for (int s = 0; s < k_; ++s) candidate_box_[i] = with_corner(candidate_box_[i], instance.candidates(i)[s]);
+                bound_row(i);
             }
         }
     }
@@ -158,12 +163,15 @@ public:
         const bool fidelity = fidelity_on();
         // The fidelity values here are f3 + kCoverGuardWeight f4 (Coverage::fidelity_after).
         const double w3 = instance_.w3(), current_fidelity = fidelity ? coverage_->fidelity_after({}) : 0.0;
-        const double most_fidelity_gain = w3 * current_fidelity;  // f3, f4 >= 0
         const auto fidelity_change = [&](double fidelity_after) { return w3 * (fidelity_after - current_fidelity); };
         const int part_count = pool_ ? pool_->size() : 1;
         parts_.assign(part_count, Ranked{});
         pending_.resize(part_count);
         row_deltas_.resize(part_count);
+        row_floors_.resize(part_count);
+        // Rounding slack for the vectorised floors (fidelity_floors: a few ulps of terms below w3 (1 +
+        // kCoverGuardWeight)); the entries within it are bounded exactly below.
+        const double floor_slack = 1e-12 * (1 + w3 * (1 + kCoverGuardWeight));
         // Bit for bit the arithmetic of delta() (move_deltas), with what depends only on the row hoisted out
         // of the loop. With f3, an entry whose cached pixel change is stale gets a lower bound instead (pending).
         const auto scan = [&](size_t begin, size_t end, int part) {
@@ -172,6 +180,8 @@ public:
             pending.clear();
             std::vector<double>& deltas = row_deltas_[part];
             deltas.resize(k_);
+            std::vector<double>& floors = row_floors_[part];
+            floors.resize(k_);
             for (size_t i = begin; i < end; ++i) {
                 const int p = assignment_[i];
                 const double* row = &table_[i * k_];
@@ -187,34 +197,31 @@ public:
                         if (deltas[s] < best.delta && cand[s] != p) best = {deltas[s], static_cast<int>(i), s, deltas[s]};
                     continue;
                 }
-                FanBounds bounds;
-                bool have_bounds = false;
-                double row_floor = 0;
+                // No move (i, s) takes f3 + f4's part below what it gives with its bound on the foreground
+                // it newly covers (cache_gain_) covered and the most background any move of vertex i
+                // uncovers (row_uncover_most_) uncovered: floors[s], vectorised, then exactly for the few
+                // within reach of the best.
+                const int64_t uncover = row_uncover_most_[i];
+                const Coverage::FidelityLine line = coverage_->fidelity_line(uncover);
+                const RowFloors row_floors{w3 * (line.constant - current_fidelity), w3 * line.per_pixel, w3 * line.guard, line.excess};
+                fidelity_floors(deltas.data(), &cache_gain_[i * k_], row_floors, floors.data(), k_);
+                if (full_) {
+                    floors[p] = std::numeric_limits<double>::infinity();
+                } else {
+                    for (int s = 0; s < k_; ++s)
+                        if (cand[s] == p) floors[s] = std::numeric_limits<double>::infinity();
+                }
+                if (lowest(floors.data(), k_) > best.delta + floor_slack) continue;
                 for (int s = 0; s < k_; ++s) {
-                    const int q = cand[s];
-                    if (q == p) continue;
+                    if (cand[s] == p || floors[s] > best.delta + floor_slack) continue;
                     const double d = deltas[s];
-                    const Ranked entry{d, static_cast<int>(i), s, d};
                     const size_t e = i * k_ + s;
-                    if (d - most_fidelity_gain > best.delta) continue;  // not even with f3 and f4 at 0
-                    if (cache_state_[e] == kExact) {
-                        const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), entry.vertex, s, d};
+                    if (exact_known(static_cast<int>(i), e)) {
+                        const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), static_cast<int>(i), s, d};
                         if (exact.before(best)) best = exact;
                         continue;
                     }
-                    if (!have_bounds) {
-                        // Once a row: no move of vertex i can take f3 + f4's part below row_floor (the empty
-                        // foreground of the box of its neighbours and all its candidates covered, `uncover`
-                        // uncovered).
-                        bounds = fan_bounds(static_cast<int>(i)), have_bounds = true;
-                        const Box reach = neighbour_box_[i].with(candidate_box_[i]);
-                        row_floor = fidelity_change(coverage_->fidelity_after({empty_foreground_in(reach), -bounds.uncover}));
-                    }
-                    if (d + row_floor > best.delta) continue;
-                    const double fidelity_bound = cache_state_[e] == kGainKnown
-                                                      ? coverage_->fidelity_after({cache_[e].intersection, -bounds.uncover})
-                                                      : fidelity_lower_bound(static_cast<int>(i), bounds, q);
-                    const Ranked bound{d + fidelity_change(fidelity_bound), entry.vertex, s, d};
+                    const Ranked bound{d + fidelity_change(fidelity_bound(static_cast<int>(i), e)), static_cast<int>(i), s, d};
                     if (!(bound.delta > best.delta)) pending.push_back(bound);  // else it cannot beat this part's best
                 }
             }
@@ -254,8 +261,15 @@ public:
                         Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
                         const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
                         if (bound.thesis + fidelity_change(fidelity_tighter_bound(i, bound.slot, pricer)) > local.delta) continue;
-                        cache_[e] = coverage_->change(assignment_, i, q, pricer);
-                        cache_state_[e] = kExact;
+                        if (!exact_known(i, e)) {
+                            CoverageChange gained;
+                            const CoverageChange change = coverage_->change(assignment_, i, q, pricer, fan_version_[i], &gained);
+                            learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
+                            if (only_empty_[i])
+                                hold(e, gained, kGained);
+                            else
+                                hold(e, change, kExact);
+                        }
                         const Ranked exact{bound.thesis + fidelity_change(coverage_->fidelity_after(cache_[e])), i, bound.slot,
                                            bound.thesis};
                         if (exact.before(local)) local = exact;
@@ -282,18 +296,27 @@ public:
         Coverage::Pricer pricer;
         const int m = instance_.vertex_count();
         for (int i = 0; i < m; ++i) {
-            if (only_known_[i] && only_background_[i] != coverage_->only_covered_by(assignment_, i, pricer).background) ++wrong;
+            const CoverageChange alone = coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]);
+            const int64_t only = alone.background;
+            if (only_known_[i] && only_background_[i] != only) ++wrong;
+            if (only_empty_[i] && (alone.intersection != 0 || alone.background != 0)) ++wrong;
+            wrong += row_uncover_most_[i] != (only_known_[i] ? only : uncover_box_bound(i));
             for (int s = 0; s < k_; ++s) {
                 const size_t e = static_cast<size_t>(i) * k_ + s;
                 const int q = instance_.candidates(i)[s];
-                if (cache_state_[e] == kExact) {
-                    const CoverageChange fresh = coverage_->change(assignment_, i, q, pricer);
-                    wrong += fresh.intersection != cache_[e].intersection || fresh.background != cache_[e].background;
+                const Box fan = with_corner(neighbour_box_[i], q);
+                wrong += cache_gain_[e] != static_cast<double>(cache_[e].intersection);
+                if (cache_state_[e] == kExact || cache_state_[e] == kGained) {
+                    CoverageChange gained;
+                    const CoverageChange fresh = coverage_->change(assignment_, i, q, pricer, fan_version_[i], &gained);
+                    const CoverageChange& want = cache_state_[e] == kExact ? fresh : gained;
+                    wrong += want.intersection != cache_[e].intersection || want.background != cache_[e].background;
                 } else if (cache_state_[e] == kGainKnown) {  // a bound's part: never below the exact count
-                    const Box fan = with_corner(neighbour_box_[i], q);
                     const int64_t exact = coverage_->newly_covered_foreground(assignment_, i, q, fan.x0, fan.x1, fan.y0, fan.y1,
                                                                               std::numeric_limits<int>::max());
                     wrong += exact >= 0 && cache_[e].intersection < exact;
+                } else {
+                    wrong += cache_[e].intersection != gain_box_bound(i, q);
                 }
             }
         }
@@ -337,11 +360,6 @@ private:
             b.add(x, y);
             return b;
         }
-        Box with(const Box& o) const {  // the union
-            Box b = *this;
-            if (o.x0 <= o.x1) b.add(o.x0, o.y0), b.add(o.x1, o.y1);
-            return b;
-        }
     };
     // `box` with corner c's grid point in it.
     Box with_corner(const Box& box, int c) const {
@@ -356,71 +374,96 @@ private:
         neighbour_box_[i] = b;
     }
 
-    // What bounds a move of vertex i whatever its corner: its old fan's box and the most background it can
-    // uncover. (Its new fan lies in the box of neighbour_box_[i] and the new corner.)
-    struct FanBounds {
-        Box old;              // the neighbours' corners and the old corner: the old fan's box
-        int64_t uncover = 0;  // exact when known (only_background_), else the covered background in the old box
-    };
-    FanBounds fan_bounds(int i) const {
-        FanBounds b;
-        b.old = with_corner(neighbour_box_[i], assignment_[i]);
-        b.uncover = only_known_[i] ? only_background_[i]
-                                   : coverage_->covered_background_in(b.old.x0, b.old.x1, b.old.y0, b.old.y1);
-        return b;
+    // The box of vertex i's fan as assigned: its neighbours' corners and its own. (A move's new fan lies in
+    // the box of neighbour_box_[i] and the new corner.)
+    Box old_fan_box(int i) const { return with_corner(neighbour_box_[i], assignment_[i]); }
+    // Whether cache_[e] (of vertex i's row) is the move's exact pixel change.
+    bool exact_known(int i, size_t e) const {
+        return cache_state_[e] == kExact || (cache_state_[e] == kGained && only_empty_[i]);
     }
-    // f3 + f4's part after the move can be no lower than with every empty foreground pixel of the new fan's
-    // box (the neighbours' corners and `corner`) covered and the most background the move can uncover
-    // uncovered.
-    double fidelity_lower_bound(int i, const FanBounds& b, int corner) const {
-        return coverage_->fidelity_after({empty_foreground_in(with_corner(neighbour_box_[i], corner)), -b.uncover});
+    // What f3 + f4's part can be no lower than after move e: its `intersection` at most, and its
+    // `background` less the most the row can uncover at least (exact where exact_known).
+    double fidelity_bound(int i, size_t e) const {
+        const CoverageChange& c = cache_[e];
+        return exact_known(i, e) ? coverage_->fidelity_after(c)
+                                 : coverage_->fidelity_after({c.intersection, c.background - row_uncover_most_[i]});
     }
-    // The same bound from exact counts where they are cheap: the background only vertex i's fan covers
-    // (kept until its row goes), and the empty foreground the new fan covers, found pixel by pixel when
-    // its box holds at most kFewPixels of them.
+    // The pixels vertex i's old fan covers alone, found by a pricer: exact until bound_uncover(i).
+    void learn_only(int i, CoverageChange alone) {
+        only_background_[i] = row_uncover_most_[i] = alone.background;
+        only_known_[i] = 1;
+        only_empty_[i] = alone.intersection == 0 && alone.background == 0;
+    }
+    bool has_fan(int i) const {
+        const CoverageModel& model = *instance_.coverage();
+        return model.incident_begin(i) != model.incident_end(i);
+    }
+    // The most foreground vertex i's move to `corner` can newly cover: the empty foreground in its new
+    // fan's box. Valid until the neighbours move or a pixel of that box becomes covered or uncovered.
+    int64_t gain_box_bound(int i, int corner) const {
+        return has_fan(i) ? empty_foreground_in(with_corner(neighbour_box_[i], corner)) : 0;
+    }
+    // The most background a move of vertex i can uncover: the covered background in its old fan's box.
+    // Valid until a count in that box changes (only_background_ too, which replaces it once known).
+    int64_t uncover_box_bound(int i) const {
+        const Box old = old_fan_box(i);
+        return has_fan(i) ? coverage_->covered_background_in(old.x0, old.x1, old.y0, old.y1) : 0;
+    }
+    void hold(size_t e, CoverageChange change, uint8_t state) {
+        cache_[e] = change;
+        cache_gain_[e] = static_cast<double>(change.intersection);
+        cache_state_[e] = state;
+    }
+    void bound_entry(int i, int s) { hold(static_cast<size_t>(i) * k_ + s, {gain_box_bound(i, instance_.candidates(i)[s]), 0}, kBoxBound); }
+    void bound_uncover(int i) {  // also where vertex i's old fan or the counts that matter to it change
+        row_uncover_most_[i] = uncover_box_bound(i);
+        only_known_[i] = only_empty_[i] = 0;
+        fan_version_[i] = ++fan_clock_;
+    }
+    void bound_row(int i) {
+        for (int s = 0; s < k_; ++s) bound_entry(i, s);
+        bound_uncover(i);
+    }
+    // Entry (i, s)'s bound made tighter from exact counts where they are cheap: the background only vertex
+    // i's fan covers (kept until its old fan's counts change), and the empty foreground the new fan covers,
+    // found pixel by pixel when its box holds at most kFewPixels of them.
     static constexpr int kFewPixels = 64;
     double fidelity_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
-        FanBounds b = fan_bounds(i);
         if (!only_known_[i]) {
             // Pixel by pixel costs about what 16 pixels of the old fan's box cost when rasterised in full.
-            const Box& old = b.old;
+            const Box old = old_fan_box(i);
             const double area = std::max(0.0, old.x1 - old.x0 + 1) * std::max(0.0, old.y1 - old.y0 + 1);
             const int limit = static_cast<int>(std::clamp(area / 16, double(kFewPixels), double(1 << 20)));
-            int64_t only = coverage_->only_covered_background(assignment_, i, old.x0, old.x1, old.y0, old.y1, limit);
-            if (only < 0) only = coverage_->only_covered_by(assignment_, i, pricer).background;
-            only_background_[i] = b.uncover = only;
-            only_known_[i] = 1;
+            const int64_t only = coverage_->only_covered_background(assignment_, i, old.x0, old.x1, old.y0, old.y1, limit);
+            if (only >= 0) {
+                only_background_[i] = row_uncover_most_[i] = only;
+                only_known_[i] = 1;
+            } else {
+                learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
+            }
         }
         const size_t e = static_cast<size_t>(i) * k_ + slot;
-        if (cache_state_[e] == kStale) {
+        if (cache_state_[e] == kBoxBound) {
             const int corner = instance_.candidates(i)[slot];
             const Box fan = with_corner(neighbour_box_[i], corner);
-            int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, fan.x0, fan.x1, fan.y0, fan.y1, kFewPixels);
-            if (gain < 0) gain = empty_foreground_in(fan);
-            // Valid as long as the entry: it reads the neighbours' corners and which pixels are empty in
-            // the new fan's box.
-            cache_[e].intersection = gain;
-            cache_state_[e] = kGainKnown;
+            const int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, fan.x0, fan.x1, fan.y0, fan.y1, kFewPixels);
+            if (gain >= 0) hold(e, {gain, 0}, kGainKnown);  // valid as long as the box bound it replaces
         }
-        return coverage_->fidelity_after({cache_[e].intersection, -b.uncover});
+        return fidelity_bound(i, e);
     }
 
-    // After `moved` moved: its own and its neighbours' rows change shape. Otherwise an exact entry (i, c)
-    // reads the counts in i's old fan (which pixels only it covers: a count equal to its own, at most its
-    // fan's size) and which pixels are empty in its new fan; a kGainKnown entry only the latter. So a row's
-    // exact entries (and its only_background_) go when its old fan's box meets counts changed at or below
-    // its fan's size, and any entry when its new fan's box meets the pixels that became covered or
-    // uncovered.
+    // After `moved` moved: its own and its neighbours' rows change shape, and are bounded afresh.
+    // Otherwise an exact entry (i, c) reads the counts in i's old fan (which pixels only it covers: a count
+    // equal to its own, at most its fan's size) and which pixels are empty in its new fan; a bound's entry
+    // only the latter, the row's uncover bound only the former. So a row's exact entries and its uncover
+    // bound go when its old fan's box meets counts changed at or below its fan's size, and any entry when
+    // its new fan's box meets the pixels that became covered or uncovered; what goes is bounded afresh.
     void invalidate_after_move(int moved) {
         const CoverageModel& model = *instance_.coverage();
-        const auto drop_row = [&](int i) {
-            std::fill_n(&cache_state_[static_cast<size_t>(i) * k_], k_, kStale);
-            only_known_[i] = 0;
-        };
-        drop_row(moved);
+        bound_row(moved);
         for (const int32_t* j = model.neighbours_begin(moved); j != model.neighbours_end(moved); ++j) {
-            drop_row(*j);
             update_neighbour_box(*j);  // they see the moved vertex's new corner
+            bound_row(*j);
         }
         const Coverage::Box covered = last_change_.by_level[0];
         const Coverage::Box all = last_change_.up_to(~0u);
@@ -435,13 +478,11 @@ private:
             const Box& around = neighbour_box_[i];
             const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
             const bool counts_changed = meets(with_corner(around, assignment_[i]), last_change_.up_to(fan_size));
-            if (counts_changed) only_known_[i] = 0;
+            if (counts_changed) bound_uncover(i);
             const int32_t* cand = instance_.candidates(i);
-            uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
-            for (int s = 0; s < k_; ++s) {
-                if (state[s] == kStale) continue;
-                if ((counts_changed && state[s] == kExact) || meets(with_corner(around, cand[s]), covered)) state[s] = kStale;
-            }
+            const uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
+            for (int s = 0; s < k_; ++s)
+                if ((counts_changed && state[s] == kExact) || meets(with_corner(around, cand[s]), covered)) bound_entry(i, s);
         }
     }
 
@@ -465,20 +506,32 @@ private:
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
     std::vector<CoverageChange> cache_;  // m x k: f3's pixel changes of each move, when w3 > 0
-    // Per entry: what cache_ holds. kExact: the move's pixel change; kGainKnown: in `intersection`, the
-    // exact empty foreground the new fan would cover (a bound's part); kStale: nothing.
-    enum : uint8_t { kStale, kGainKnown, kExact };
+    std::vector<double> cache_gain_;     // m x k: cache_'s `intersection`, for the vectorised floors
+    // Per entry: what cache_ holds. kExact: the move's pixel change. kGained: the change from the pixels
+    // under the new fan that are empty (Coverage::change's `gained`): the move's change while the old fan
+    // covers no pixel alone (only_empty_), and it outlives changes of the counts over the old fan.
+    // Otherwise, in `intersection`, a bound on the foreground the move would newly cover: kBoxBound the
+    // empty foreground in its new fan's box, kGainKnown the exact count.
+    enum : uint8_t { kBoxBound, kGainKnown, kGained, kExact };
     std::vector<uint8_t> cache_state_;
     std::vector<Ranked> parts_;
     std::vector<std::vector<Ranked>> pending_;  // per part: stale entries and their bounds, in scan order
     std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
+    std::vector<std::vector<double>> row_floors_;  // per part: the row's floors (fidelity_floors)
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
     std::vector<Ranked> candidates_;            // best_move's stale entries that could win
     std::vector<int64_t> only_background_;      // per vertex: the background only its fan covers, while its row is valid
     std::vector<uint8_t> only_known_;
+    std::vector<uint8_t> only_empty_;           // per vertex: its fan is known to cover no pixel alone
+    // Per vertex: at least what any of its moves can uncover (only_background_ when known, else the
+    // covered background in the old fan's box).
+    std::vector<int64_t> row_uncover_most_;
+    // Per vertex: names the state of its old fan and the counts that matter to it (Coverage::change's
+    // fan_version), renamed whenever bound_uncover() runs, so pricers outlive the moves that leave it.
+    std::vector<uint64_t> fan_version_;
+    uint64_t fan_clock_ = 0;
     std::vector<Box> neighbour_box_;            // per vertex: its neighbours' corners, kept up to date
-    std::vector<Box> candidate_box_;            // per vertex: its candidate corners (fixed)
     // Per thread of the pricing: its best, and the last few vertices' old fans prepared for pricing (the
     // least recently used one is reused).
     struct PricingPart {

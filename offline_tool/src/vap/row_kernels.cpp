@@ -55,6 +55,16 @@ void move_deltas(const RowDeltas& row, double* __restrict delta, int k) {
 }
 
 SEAMLESS_VECTOR_CLONES
+void fidelity_floors(const double* __restrict delta, const double* __restrict gain, const RowFloors& row,
+                     double* __restrict floor, int k) {
+    const double base = row.base, per_pixel = row.per_pixel, guard = row.guard, excess = row.excess;
+    for (int s = 0; s < k; ++s) {
+        const double short_of = excess - gain[s];
+        floor[s] = delta[s] + base - per_pixel * gain[s] + guard * (short_of > 0 ? short_of : 0.0);
+    }
+}
+
+SEAMLESS_VECTOR_CLONES
 double lowest(const double* __restrict values, int k) {
     // Four running minima (a min is exact, so the order does not matter), in GCC/clang vector types.
     typedef double Lanes __attribute__((vector_size(32)));
