@@ -172,10 +172,36 @@ public:
         // Rounding slack for the vectorised floors (fidelity_floors: a few ulps of terms below w3 (1 +
         // kCoverGuardWeight)); the entries within it are bounded exactly below.
         const double floor_slack = 1e-12 * (1 + w3 * (1 + kCoverGuardWeight));
-        // Bit for bit the arithmetic of delta() (move_deltas), with what depends only on the row hoisted out
-        // of the loop. With f3, an entry whose cached pixel change is stale gets a lower bound instead (pending).
+        // Row i's f deltas, bit for bit the arithmetic of delta() (move_deltas), with what depends only on
+        // the row hoisted out of the loop.
+        const auto thesis_deltas = [&](size_t i, double* deltas) {
+            const int p = assignment_[i];
+            const double* row = &table_[i * k_];
+            const RowDeltas shared{row, &snap_[i * k_], full_ ? nullptr : instance_.candidates(static_cast<int>(i)),
+                                   instance_.corner_radii(), radius_without(p),
+                                   snap_sum_ - instance_.snap_distance(static_cast<int>(i), p), full_ ? row[p] : own_[i],
+                                   pair_weight, snap_weight, current_snap};
+            move_deltas(shared, deltas, k_);
+        };
+        // With f3, the scan starts from the best of the last scan's likeliest moves whose pixel change is
+        // still known (seeds_): a real move's exact delta, so pruning by it keeps what a scan from nothing finds.
+        Ranked seed;
+        if (fidelity) {
+            row_deltas_.resize(std::max(part_count, 1));
+            std::vector<double>& deltas = row_deltas_[0];
+            deltas.resize(k_);
+            for (const auto& [i, s] : seeds_) {
+                const size_t e = static_cast<size_t>(i) * k_ + s;
+                if (instance_.candidates(i)[s] == assignment_[i] || !exact_known(i, e)) continue;
+                thesis_deltas(static_cast<size_t>(i), deltas.data());
+                const double d = deltas[s];
+                const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), i, s, d};
+                if (exact.before(seed)) seed = exact;
+            }
+        }
+        // With f3, an entry whose pixel change is not known gets a lower bound instead (pending).
         const auto scan = [&](size_t begin, size_t end, int part) {
-            Ranked best;
+            Ranked best = seed;
             std::vector<Ranked>& pending = pending_[part];
             pending.clear();
             std::vector<double>& deltas = row_deltas_[part];
@@ -184,12 +210,8 @@ public:
             floors.resize(k_);
             for (size_t i = begin; i < end; ++i) {
                 const int p = assignment_[i];
-                const double* row = &table_[i * k_];
                 const int32_t* cand = instance_.candidates(static_cast<int>(i));
-                const RowDeltas shared{row, &snap_[i * k_], full_ ? nullptr : cand, instance_.corner_radii(),
-                                       radius_without(p), snap_sum_ - instance_.snap_distance(static_cast<int>(i), p),
-                                       full_ ? row[p] : own_[i], pair_weight, snap_weight, current_snap};
-                move_deltas(shared, deltas.data(), k_);
+                thesis_deltas(i, deltas.data());
                 if (!fidelity) {  // the first lowest in scan order, as Ranked::before orders ties
                     if (full_) deltas[p] = std::numeric_limits<double>::infinity();  // else cand[s] != p below
                     if (!(lowest(deltas.data(), k_) < best.delta)) continue;
@@ -284,6 +306,14 @@ public:
                     if (part.best.before(best)) best = part.best;
                 next = last;
                 batch = std::min(batch * 2, kLastPricingBatch);
+            }
+        }
+        if (fidelity) {  // the next scan's seeds: the likeliest moves after this one, now priced
+            seeds_.clear();
+            for (const Ranked& c : candidates_) {
+                if (seeds_.size() == kSeeds) break;
+                if (c.vertex != best.vertex && exact_known(c.vertex, static_cast<size_t>(c.vertex) * k_ + c.slot))
+                    seeds_.emplace_back(c.vertex, c.slot);
             }
         }
         if (best.vertex < 0) return Move{};
@@ -521,6 +551,8 @@ private:
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
     std::vector<Ranked> candidates_;            // best_move's stale entries that could win
+    static constexpr size_t kSeeds = 8;
+    std::vector<std::pair<int, int>> seeds_;    // (vertex, slot): the last scan's likeliest moves
     std::vector<int64_t> only_background_;      // per vertex: the background only its fan covers, while its row is valid
     std::vector<uint8_t> only_known_;
     std::vector<uint8_t> only_empty_;           // per vertex: its fan is known to cover no pixel alone
