@@ -1,7 +1,35 @@
 // thread_pool.cpp: see thread_pool.h.
 #include "vap/thread_pool.h"
 
+#include <chrono>
+
 namespace seamless::vap {
+namespace {
+
+// A search calls parallel_for several times per move, some microseconds apart: a thread that waits spins
+// this long before it sleeps, since waking a sleeping thread costs more than most of those gaps.
+constexpr auto kSpin = std::chrono::microseconds(100);
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    asm volatile("yield");
+#endif
+}
+
+// Spins until `done()` or kSpin has passed; true when done.
+template <typename Done>
+bool spin_until(Done&& done) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (int round = 0;; ++round) {
+        if (done()) return true;
+        cpu_relax();
+        if ((round & 63) == 63 && std::chrono::steady_clock::now() > until) return done();
+    }
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int threads) {
     if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
@@ -13,6 +41,7 @@ ThreadPool::~ThreadPool() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stopping_ = true;
+        generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     for (std::thread& t : workers_) t.join();
@@ -29,34 +58,40 @@ void ThreadPool::parallel_for(size_t count, const std::function<void(size_t, siz
         std::lock_guard<std::mutex> lock(mutex_);
         body_ = &body;
         count_ = count;
-        pending_ = static_cast<int>(workers_.size());
-        ++generation_;
+        pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+        generation_.fetch_add(1, std::memory_order_release);  // publishes body_ and count_ to spinning workers
     }
     wake_.notify_all();
     body(0, count / parts, 0);
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [this] { return pending_ == 0; });
+    if (!spin_until([this] { return pending_.load(std::memory_order_acquire) == 0; })) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
+    }
     body_ = nullptr;
 }
 
 void ThreadPool::worker_loop(int part) {
     unsigned long seen = 0;
     for (;;) {
+        const auto fresh = [&] { return generation_.load(std::memory_order_acquire) != seen; };
+        if (!spin_until(fresh)) {
+            std::unique_lock<std::mutex> lock(mutex_);
+            wake_.wait(lock, fresh);
+        }
         const std::function<void(size_t, size_t, int)>* body;
         size_t count;
         {
-            std::unique_lock<std::mutex> lock(mutex_);
-            wake_.wait(lock, [&] { return stopping_ || generation_ != seen; });
+            std::lock_guard<std::mutex> lock(mutex_);
             if (stopping_) return;
-            seen = generation_;
+            seen = generation_.load(std::memory_order_relaxed);
             body = body_;
             count = count_;
         }
         const size_t parts = static_cast<size_t>(size());
         (*body)(count * part / parts, count * (part + 1) / parts, part);
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            if (--pending_ == 0) done_.notify_one();
+        if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+            std::lock_guard<std::mutex> lock(mutex_);  // so a caller between its check and its wait hears it
+            done_.notify_one();
         }
     }
 }

@@ -3,6 +3,7 @@
 // reduction is order-independent (a minimum with index tie-breaks).
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -34,8 +35,8 @@ private:
     std::condition_variable wake_, done_;
     const std::function<void(size_t, size_t, int)>* body_ = nullptr;
     size_t count_ = 0;
-    unsigned long generation_ = 0;
-    int pending_ = 0;
+    std::atomic<unsigned long> generation_{0};  // bumped per parallel_for (and to stop), under mutex_
+    std::atomic<int> pending_{0};               // workers still running the current body
     bool stopping_ = false;
 };
 
