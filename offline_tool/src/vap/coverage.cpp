@@ -112,18 +112,15 @@ double Coverage::f4_after(CoverageChange change) const {
                : 0.0;
 }
 
-Coverage::FidelityLine Coverage::fidelity_line(int64_t uncover) const {
-    FidelityLine line;
-    const int64_t union_size = model_.foreground_count() + totals_.background - uncover;
-    if (union_size > 0) {  // f3_after: 1 - (I + gain) / union_size
-        line.constant = 1.0 - static_cast<double>(totals_.intersection) / static_cast<double>(union_size);
-        line.per_pixel = 1.0 / static_cast<double>(union_size);
+Coverage::FidelityTerms Coverage::fidelity_terms(int64_t uncover) const {
+    FidelityTerms terms;  // as f3_after and f4_after
+    terms.intersection = static_cast<double>(totals_.intersection);
+    terms.union_left = static_cast<double>(model_.foreground_count() + totals_.background - uncover);
+    if (model_.foreground_count() > 0) {
+        terms.guard = kCoverGuardWeight / static_cast<double>(model_.foreground_count());
+        terms.excess = static_cast<double>(model_.foreground_count() - totals_.intersection) - static_cast<double>(uncovered_budget_);
     }
-    if (model_.foreground_count() > 0) {  // kCoverGuardWeight f4_after: the uncovered foreground beyond the budget
-        line.guard = kCoverGuardWeight / static_cast<double>(model_.foreground_count());
-        line.excess = static_cast<double>(model_.foreground_count() - totals_.intersection) - static_cast<double>(uncovered_budget_);
-    }
-    return line;
+    return terms;
 }
 
 namespace {

@@ -84,12 +84,13 @@ public:
     // What w3 weighs: f3 + kCoverGuardWeight f4. Both parts fall as `intersection` rises and neither rises
     // as `background` falls, so a change that overstates the one and understates the other bounds it below.
     double fidelity_after(CoverageChange change) const { return f3_after(change) + kCoverGuardWeight * f4_after(change); }
-    // fidelity_after({gain, -uncover}) as a function of gain >= 0: constant - per_pixel * gain +
-    // guard * max(0, excess - gain), equal to it up to rounding (a few ulps of its terms).
-    struct FidelityLine {
-        double constant = 0, per_pixel = 0, guard = 0, excess = 0;
+    // fidelity_after({gain, background - uncover}) for gain, background >= 0 is, up to rounding,
+    // (union_left + background > 0 ? 1 - (intersection + gain) / (union_left + background) : 0)
+    //     + guard * max(0, excess - gain).
+    struct FidelityTerms {
+        double intersection = 0, union_left = 0, guard = 0, excess = 0;
     };
-    FidelityLine fidelity_line(int64_t uncover) const;
+    FidelityTerms fidelity_terms(int64_t uncover) const;
     // A grid box {x0, y0, x1, y1}, inclusive; x0 > x1 when empty.
     struct Box {
         int x0 = 0, y0 = 0, x1 = -1, y1 = -1;

@@ -54,6 +54,7 @@ public:
         if (fidelity_on()) {
             cache_.resize(static_cast<size_t>(m) * k_);
             cache_gain_.resize(static_cast<size_t>(m) * k_);
+            cache_background_.resize(static_cast<size_t>(m) * k_);
             cache_state_.assign(static_cast<size_t>(m) * k_, kBoxBound);
             only_background_.resize(m);
             only_known_.assign(m, 0);
@@ -170,8 +171,9 @@ public:
         row_deltas_.resize(part_count);
         row_floors_.resize(part_count);
         // Rounding slack for the vectorised floors (fidelity_floors: a few ulps of terms below w3 (1 +
-        // kCoverGuardWeight)); the entries within it are bounded exactly below.
+        // kCoverGuardWeight)): a floor less the slack bounds the move's delta below.
         const double floor_slack = 1e-12 * (1 + w3 * (1 + kCoverGuardWeight));
+        if (fidelity) row_lowest_.resize(m);
         // Row i's f deltas, bit for bit the arithmetic of delta() (move_deltas), with what depends only on
         // the row hoisted out of the loop.
         const auto thesis_deltas = [&](size_t i, double* deltas) {
@@ -199,11 +201,22 @@ public:
                 if (exact.before(seed)) seed = exact;
             }
         }
-        // With f3, an entry whose pixel change is not known gets a lower bound instead (pending).
+        // Row i's floors (fidelity_floors), +infinity where the move would not move.
+        const auto row_floors = [&](size_t i, const double* deltas, double* floors) {
+            const Coverage::FidelityTerms terms = coverage_->fidelity_terms(row_uncover_most_[i]);
+            const RowFloors row{w3, current_fidelity, terms.intersection, terms.union_left, terms.guard, terms.excess};
+            fidelity_floors(deltas, &cache_gain_[i * k_], &cache_background_[i * k_], row, floors, k_);
+            const int p = assignment_[i];
+            if (full_) {
+                floors[p] = std::numeric_limits<double>::infinity();
+            } else {
+                const int32_t* cand = instance_.candidates(static_cast<int>(i));
+                for (int s = 0; s < k_; ++s)
+                    if (cand[s] == p) floors[s] = std::numeric_limits<double>::infinity();
+            }
+        };
         const auto scan = [&](size_t begin, size_t end, int part) {
             Ranked best = seed;
-            std::vector<Ranked>& pending = pending_[part];
-            pending.clear();
             std::vector<double>& deltas = row_deltas_[part];
             deltas.resize(k_);
             std::vector<double>& floors = row_floors_[part];
@@ -219,32 +232,21 @@ public:
                         if (deltas[s] < best.delta && cand[s] != p) best = {deltas[s], static_cast<int>(i), s, deltas[s]};
                     continue;
                 }
-                // No move (i, s) takes f3 + f4's part below what it gives with its bound on the foreground
-                // it newly covers (cache_gain_) covered and the most background any move of vertex i
-                // uncovers (row_uncover_most_) uncovered: floors[s], vectorised, then exactly for the few
-                // within reach of the best.
-                const int64_t uncover = row_uncover_most_[i];
-                const Coverage::FidelityLine line = coverage_->fidelity_line(uncover);
-                const RowFloors row_floors{w3 * (line.constant - current_fidelity), w3 * line.per_pixel, w3 * line.guard, line.excess};
-                fidelity_floors(deltas.data(), &cache_gain_[i * k_], row_floors, floors.data(), k_);
-                if (full_) {
-                    floors[p] = std::numeric_limits<double>::infinity();
-                } else {
-                    for (int s = 0; s < k_; ++s)
-                        if (cand[s] == p) floors[s] = std::numeric_limits<double>::infinity();
-                }
-                if (lowest(floors.data(), k_) > best.delta + floor_slack) continue;
+                // Pass 1: no move (i, s) changes F by less than floors[s] (its bounds on the foreground it
+                // newly covers and the background it covers, cache_gain_ and cache_background_, with the
+                // most background any move of vertex i uncovers, row_uncover_most_, uncovered). The moves
+                // whose exact change is known and whose floor is within reach of the best are priced
+                // exactly; the rest wait for pass 2, which needs only the row's lowest floor.
+                row_floors(i, deltas.data(), floors.data());
+                const double low = lowest(floors.data(), k_);
+                row_lowest_[i] = low;
+                if (low > best.delta + floor_slack) continue;
                 for (int s = 0; s < k_; ++s) {
-                    if (cand[s] == p || floors[s] > best.delta + floor_slack) continue;
-                    const double d = deltas[s];
                     const size_t e = i * k_ + s;
-                    if (exact_known(static_cast<int>(i), e)) {
-                        const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), static_cast<int>(i), s, d};
-                        if (exact.before(best)) best = exact;
-                        continue;
-                    }
-                    const Ranked bound{d + fidelity_change(fidelity_bound(static_cast<int>(i), e)), static_cast<int>(i), s, d};
-                    if (!(bound.delta > best.delta)) pending.push_back(bound);  // else it cannot beat this part's best
+                    if (floors[s] > best.delta + floor_slack || !exact_known(static_cast<int>(i), e)) continue;
+                    const double d = deltas[s];
+                    const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), static_cast<int>(i), s, d};
+                    if (exact.before(best)) best = exact;
                 }
             }
             parts_[part] = best;
@@ -264,6 +266,32 @@ public:
             // by vertex (a vertex's bookkeeping stays with one thread); a thread prunes by the best at the
             // batch's start and its own best since, both no lower than the final best, so the batches find
             // what one pass in order finds.
+            // Pass 2: the rows whose lowest floor is within reach of the best of pass 1 give their moves
+            // whose exact change is not known and whose floor is within reach, each with its floor less
+            // the slack as its bound.
+            const auto gather = [&](size_t begin, size_t end, int part) {
+                std::vector<Ranked>& pending = pending_[part];
+                pending.clear();
+                std::vector<double>& deltas = row_deltas_[part];
+                std::vector<double>& floors = row_floors_[part];
+                deltas.resize(k_);
+                floors.resize(k_);
+                for (size_t i = begin; i < end; ++i) {
+                    if (row_lowest_[i] > best.delta + floor_slack) continue;
+                    thesis_deltas(i, deltas.data());
+                    row_floors(i, deltas.data(), floors.data());
+                    for (int s = 0; s < k_; ++s) {
+                        if (floors[s] > best.delta + floor_slack || exact_known(static_cast<int>(i), i * k_ + s)) continue;
+                        // Field by field into place: a Ranked built on the stack and copied stalls on its loads.
+                        Ranked& entry = pending.emplace_back();
+                        entry.delta = floors[s] - floor_slack, entry.vertex = static_cast<int>(i), entry.slot = s, entry.thesis = deltas[s];
+                    }
+                }
+            };
+            if (pool_ && part_count > 1)
+                pool_->parallel_for(static_cast<size_t>(m), gather, kParallelEntries / std::max(k_, 1));
+            else
+                gather(0, static_cast<size_t>(m), 0);
             candidates_.clear();
             for (const std::vector<Ranked>& pending : pending_)
                 for (const Ranked& bound : pending)
@@ -336,6 +364,7 @@ public:
                 const int q = instance_.candidates(i)[s];
                 const Box fan = with_corner(neighbour_box_[i], q);
                 wrong += cache_gain_[e] != static_cast<double>(cache_[e].intersection);
+                wrong += cache_background_[e] != (cache_state_[e] == kGained ? static_cast<double>(cache_[e].background) : 0.0);
                 if (cache_state_[e] == kExact || cache_state_[e] == kGained) {
                     CoverageChange gained;
                     const CoverageChange fresh = coverage_->change(assignment_, i, q, pricer, fan_version_[i], &gained);
@@ -442,6 +471,7 @@ private:
     void hold(size_t e, CoverageChange change, uint8_t state) {
         cache_[e] = change;
         cache_gain_[e] = static_cast<double>(change.intersection);
+        cache_background_[e] = state == kGained ? static_cast<double>(change.background) : 0.0;  // else >= -uncover
         cache_state_[e] = state;
     }
     void bound_entry(int i, int s) { hold(static_cast<size_t>(i) * k_ + s, {gain_box_bound(i, instance_.candidates(i)[s]), 0}, kBoxBound); }
@@ -536,7 +566,9 @@ private:
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
     std::vector<CoverageChange> cache_;  // m x k: f3's pixel changes of each move, when w3 > 0
-    std::vector<double> cache_gain_;     // m x k: cache_'s `intersection`, for the vectorised floors
+    // m x k, for the vectorised floors: cache_'s `intersection`, and a background change no lower than
+    // the move's plus the row's uncover (kGained: the gained background; else 0).
+    std::vector<double> cache_gain_, cache_background_;
     // Per entry: what cache_ holds. kExact: the move's pixel change. kGained: the change from the pixels
     // under the new fan that are empty (Coverage::change's `gained`): the move's change while the old fan
     // covers no pixel alone (only_empty_), and it outlives changes of the counts over the old fan.
@@ -545,9 +577,10 @@ private:
     enum : uint8_t { kBoxBound, kGainKnown, kGained, kExact };
     std::vector<uint8_t> cache_state_;
     std::vector<Ranked> parts_;
-    std::vector<std::vector<Ranked>> pending_;  // per part: stale entries and their bounds, in scan order
+    std::vector<std::vector<Ranked>> pending_;  // per part: pass 2's moves and their bounds, in scan order
     std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
     std::vector<std::vector<double>> row_floors_;  // per part: the row's floors (fidelity_floors)
+    std::vector<double> row_lowest_;               // per vertex: its row's lowest floor in this scan
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
     std::vector<Ranked> candidates_;            // best_move's stale entries that could win

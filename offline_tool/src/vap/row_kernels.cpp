@@ -55,12 +55,15 @@ void move_deltas(const RowDeltas& row, double* __restrict delta, int k) {
 }
 
 SEAMLESS_VECTOR_CLONES
-void fidelity_floors(const double* __restrict delta, const double* __restrict gain, const RowFloors& row,
-                     double* __restrict floor, int k) {
-    const double base = row.base, per_pixel = row.per_pixel, guard = row.guard, excess = row.excess;
+void fidelity_floors(const double* __restrict delta, const double* __restrict gain, const double* __restrict background,
+                     const RowFloors& row, double* __restrict floor, int k) {
+    const double w3 = row.w3, current = row.current, intersection = row.intersection, union_left = row.union_left;
+    const double guard = row.guard, excess = row.excess;
     for (int s = 0; s < k; ++s) {
+        const double union_size = union_left + background[s];
+        const double f3 = union_size > 0 ? 1.0 - (intersection + gain[s]) / (union_size > 0 ? union_size : 1.0) : 0.0;
         const double short_of = excess - gain[s];
-        floor[s] = delta[s] + base - per_pixel * gain[s] + guard * (short_of > 0 ? short_of : 0.0);
+        floor[s] = delta[s] + w3 * (f3 + guard * (short_of > 0 ? short_of : 0.0) - current);
     }
 }
 

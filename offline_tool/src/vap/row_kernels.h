@@ -30,13 +30,16 @@ struct RowDeltas {
 // delta[s] = f's change when vertex i moves to cand[s], for s < k (delta() of the gain table, bit for bit).
 void move_deltas(const RowDeltas& row, double* delta, int k);
 
-// floor[s] = delta[s] + base - per_pixel * gain[s] + guard * max(0, excess - gain[s]) for s < k: each move's
-// change of f plus a bound on its change of w3 (f3 + kCoverGuardWeight f4), affine in the foreground it
-// may newly cover (Coverage::fidelity_line), for a scan to skip the moves that cannot win.
+// floor[s] = delta[s] + w3 (fidelity - current) for s < k, where fidelity is f3 + kCoverGuardWeight f4
+// after a change of `gain[s]` in the intersection and `background[s]` less the row's uncover in the
+// background (Coverage::fidelity_terms gives the rest): each move's change of F bounded below, up to
+// rounding, for a scan to skip the moves that cannot win.
 struct RowFloors {
-    double base, per_pixel, guard, excess;
+    double w3, current;                            // w3, and f3 + kCoverGuardWeight f4 now
+    double intersection, union_left, guard, excess;  // Coverage::FidelityTerms
 };
-void fidelity_floors(const double* delta, const double* gain, const RowFloors& row, double* floor, int k);
+void fidelity_floors(const double* delta, const double* gain, const double* background, const RowFloors& row,
+                     double* floor, int k);
 
 // The lowest of values[0 .. k), +infinity when k is 0. Values must not be NaN.
 double lowest(const double* values, int k);
