@@ -200,7 +200,7 @@ const std::vector<BadInput>& bad_inputs() {
          },
          1, "c.json",
          {"2000 corners for 24 vertices", "2000 x 2000 corner-distance table (31 MiB) twice", "the gain tables (1 MiB)",
-          "need 69 MiB", "above the limit of 16 MiB", "--max-table-memory"},
+          "need 68 MiB", "above the limit of 16 MiB", "--max-table-memory"},
          100 * 1024},
         // --- the command line ---
         {"usage_max_image_pixels_zero", [](const Workspace&) { return std::vector<std::string>{kCrossPng, kCrossObj, "--max-image-pixels", "0"}; },

@@ -20,10 +20,13 @@ uint64_t mul(uint64_t a, uint64_t b) { return a != 0 && b > kSaturated / a ? kSa
 uint64_t add(uint64_t a, uint64_t b) { return b > kSaturated - a ? kSaturated : a + b; }
 
 constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stacks
-constexpr uint64_t kCachedChangeBytes = 17;      // a pixel change (2 x 8 B) and its state byte; per vertex the same
-constexpr uint64_t kCoverageBytesPerPixel = 24;  // counts 4, three row prefix sums 12, two summed-area tables 8
-// Each pricing thread's prepared fans, each up to the grid: counts and two prefixes.
-constexpr uint64_t kFanBuffersBytesPerPixel = vap::kPricersPerThread * 12;
+// Per gain-table entry with w3 > 0: its pixel change (2 x 8 B), state byte and the floors' two doubles.
+constexpr uint64_t kCachedChangeBytes = 33;
+// Per vertex with w3 > 0: its fan's box (32 B), uncover bounds, fan version, flags and lowest floor.
+constexpr uint64_t kRowStateBytes = 72;
+constexpr uint64_t kCoverageBytesPerPixel = 28;  // counts 4, three row prefix sums 12, three summed-area tables 12
+// Each pricing thread's prepared fans: the pixels each covers alone as (row, col), up to the grid.
+constexpr uint64_t kFanBuffersBytesPerPixel = vap::kPricersPerThread * 8;
 constexpr uint64_t kGlContextBytes = 96ull << 20;  // the preview's headless EGL context (Mesa llvmpipe)
 constexpr uint64_t kPreviewSheetCopies = 3;        // the sheet's pixels, the PNG encoder's filtered rows, the PNG
 constexpr uint64_t kDecodeBytesPerPixel = 40;    // decoded planes (<= 8 B), 8-bit copy, compositing, detection
@@ -55,7 +58,7 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     budget.candidate_lists = k < n ? mul(mul(m, k), sizeof(int32_t)) : 0;
     if (size.gain_table) {
         budget.gain_table = mul(mul(m, k), 2 * sizeof(double));
-        if (size.fidelity) budget.gain_table = add(budget.gain_table, add(mul(mul(m, k), kCachedChangeBytes), mul(m, kCachedChangeBytes)));
+        if (size.fidelity) budget.gain_table = add(budget.gain_table, add(mul(mul(m, k), kCachedChangeBytes), mul(m, kRowStateBytes)));
         if (k < n) {  // each thread's by-corner runs of the build
             const uint64_t runs = std::min<uint64_t>(mul(n + 1, k + 1), vap::kGainTableBuildRunsMax);
             budget.gain_table = add(budget.gain_table, mul(threads, mul(runs, sizeof(double))));
