@@ -326,6 +326,62 @@ TEST_F(BakeTest, UnwritableOutputIsExitCodeThreeAndLeavesNothing) {
     EXPECT_NE(run.err.find("no/such/dir/out.seam"), std::string::npos) << run.err;
 }
 
+// An output on an input's path, or two outputs on one path, are refused before anything is written, however
+// the path is spelt; a glTF's external buffer counts as an input once the mesh is read (exit 3 then).
+TEST_F(BakeTest, NoOutputOverwritesAnInputOrAnotherOutput) {
+    fs::copy_file(kCrossPng, path("img.png"));
+    fs::copy_file(kCrossObj, path("mesh.obj"));
+    // A one-triangle glTF whose buffer is another file's: b.gltf reads a.bin.
+    {
+        const float xyz[9] = {0, 0, 0, 1, 0, 0, 1, 1, 0};
+        const uint16_t idx[4] = {0, 1, 2, 0};
+        std::ofstream bin(path("a.bin"), std::ios::binary);
+        bin.write(reinterpret_cast<const char*>(xyz), sizeof xyz);
+        bin.write(reinterpret_cast<const char*>(idx), sizeof idx);
+    }
+    write("b.gltf", R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "a.bin", "byteLength": 44}],
+        "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                      {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}], "nodes": [{"mesh": 0}],
+        "scenes": [{"nodes": [0]}], "scene": 0})");
+    const auto snapshot = [&] {
+        std::vector<std::pair<std::string, std::string>> files;
+        for (const auto& entry : fs::directory_iterator(dir_)) {
+            if (entry.path().filename() == "stderr.txt") continue;
+            std::ifstream in(entry.path(), std::ios::binary);
+            files.emplace_back(entry.path().filename().string(), std::string(std::istreambuf_iterator<char>(in), {}));
+        }
+        std::sort(files.begin(), files.end());
+        return files;
+    };
+    const auto before = snapshot();
+    const std::string img = path("img.png"), mesh = path("mesh.obj");
+    struct Case {
+        std::string args;
+        int exit_code;
+        std::string message;
+    };
+    const Case cases[] = {
+        {img + " " + mesh + " -o " + img, 2, "-o " + img + " would overwrite the input image"},
+        {img + " " + mesh + " -o " + (dir_ / "." / "mesh.obj").string(), 2, "would overwrite the input mesh"},
+        {img + " " + mesh + " -o " + path("x.seam") + " --report " + img, 2, "--report " + img + " would overwrite the input image"},
+        {img + " " + mesh + " -o " + path("x.seam") + " --preview " + mesh, 2, "would overwrite the input mesh"},
+        {img + " " + mesh + " -o " + path("a.seam") + " --report " + path("a.seam"), 2, "would overwrite -o " + path("a.seam")},
+        {img + " " + mesh + " -o " + path("x.seam") + " --report " + path("c.json") + " --preview " + path("sub/../c.json"), 2,
+         "--preview " + path("sub/../c.json") + " would overwrite --report " + path("c.json")},
+        {img + " " + mesh + " -o " + path("x.seam") + " --gltf " + path("m.gltf") + " --report " + path("m.bin"), 2,
+         "--gltf's buffer " + path("m.bin") + " would overwrite --report"},
+        {img + " " + path("b.gltf") + " -o " + path("a.bin"), 3, "-o " + path("a.bin") + " would overwrite a file the input mesh reads"},
+    };
+    for (const Case& c : cases) {
+        const BakeRun run = run_bake(c.args + " -q");
+        EXPECT_EQ(run.exit_code, c.exit_code) << c.args << "\n" << run.err;
+        EXPECT_NE(run.err.find(c.message), std::string::npos) << c.args << "\n" << run.err;
+        EXPECT_EQ(snapshot(), before) << c.args;  // nothing written, nothing changed
+    }
+}
+
 TEST_F(BakeTest, CtrlCStopsTheSearchAndWritesTheBestFound) {
     // A search that would run for minutes: full re-evaluation of a 900-vertex grid.
     std::string obj;

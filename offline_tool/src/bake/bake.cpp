@@ -155,13 +155,48 @@ private:
     Clock::time_point start_;
 };
 
+// Whether a and b name one file: the same existing file, or the same normal form.
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code error;
+    if (std::filesystem::equivalent(a, b, error)) return true;
+    const std::filesystem::path x = std::filesystem::weakly_canonical(a, error);
+    if (error) return false;
+    const std::filesystem::path y = std::filesystem::weakly_canonical(b, error);
+    return !error && x == y;
+}
+
 }  // namespace
+
+std::string output_conflict(const BakeOptions& options, const std::vector<std::string>& mesh_side_files) {
+    struct Named {
+        std::string what, path;
+    };
+    std::vector<Named> outputs = {{"-o", options.output_path}, {"--report", options.report_path},
+                                  {"--preview", options.preview_path}, {"--gltf", options.gltf_path}};
+    if (!options.gltf_path.empty() && is_gltf_json_path(options.gltf_path))
+        outputs.push_back({"--gltf's buffer", std::filesystem::path(options.gltf_path).replace_extension(".bin").string()});
+    std::vector<Named> inputs = {{"the input image", options.image_path}, {"the input mesh", options.mesh_path},
+                                 {"the corners file", options.corners_path}};
+    for (const std::string& side : mesh_side_files) inputs.push_back({"a file the input mesh reads", side});
+    for (size_t k = 0; k < outputs.size(); ++k) {
+        const Named& out = outputs[k];
+        if (out.path.empty()) continue;
+        for (const Named& in : inputs)
+            if (!in.path.empty() && same_file(out.path, in.path)) return out.what + " " + out.path + " would overwrite " + in.what;
+        for (size_t j = 0; j < k; ++j)
+            if (!outputs[j].path.empty() && same_file(out.path, outputs[j].path))
+                return out.what + " " + out.path + " would overwrite " + outputs[j].what + " " + outputs[j].path;
+    }
+    return {};
+}
 
 BakeOutcome bake(const BakeOptions& given) {
     BakeOptions options = given;
     const BakeClock clock(options);
     clock.phase("reading the mesh");
     const Mesh mesh = load_mesh(options.mesh_path);
+    if (const std::string conflict = output_conflict(options, mesh.side_files); !conflict.empty())
+        throw OutputError(options.output_path, conflict + "; nothing was written");
     if (options.up_from_mesh && mesh.natural_up) {
         options.instance.up = *mesh.natural_up;  // the format defines it: no trial of the other axes
         options.auto_up = false;

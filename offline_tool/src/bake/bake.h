@@ -94,6 +94,12 @@ struct BakeOutcome {
     uint64_t peak_bytes = 0;            // the process's peak resident memory once the searches are done
 };
 
+// The first output of `options` that would overwrite an input (the image, the mesh and `mesh_side_files`,
+// the corners file) or another output, as a message ("--report a.seam would overwrite -o a.seam"); empty
+// when none does. Paths are compared as files: through links, and by their normal form when they do not
+// exist yet. The CLI refuses such a command (exit 2); bake() checks it too, once it knows the side files.
+std::string output_conflict(const BakeOptions& options, const std::vector<std::string>& mesh_side_files = {});
+
 // Throws InputError (bad input: exit 1), OutputError (exit 3); anything else is a bug (exit 4) or, for
 // std::bad_alloc, the machine lacking the memory predict_bake_memory() asks for (exit 5). Writes the
 // outputs atomically, all or none.

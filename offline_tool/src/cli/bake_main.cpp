@@ -189,14 +189,10 @@ int main(int argc, char** argv) {
             std::cerr << "seamless-bake: --gltf needs a .glb or .gltf path\n";
             return bake::kExitBadUsage;
         }
-        const std::string bin = bake::is_gltf_json_path(options.gltf_path)
-                                    ? std::filesystem::path(options.gltf_path).replace_extension(".bin").string()
-                                    : std::string();
-        for (const std::string& other : {options.output_path, options.report_path, options.preview_path})
-            if (!other.empty() && (other == options.gltf_path || other == bin)) {
-                std::cerr << "seamless-bake: --gltf would overwrite " << other << "\n";
-                return bake::kExitBadUsage;
-            }
+    }
+    if (const std::string conflict = bake::output_conflict(options); !conflict.empty()) {
+        std::cerr << "seamless-bake: " << conflict << "\n";
+        return bake::kExitBadUsage;
     }
     options.evaluator = eval == "full" ? vap::EvaluatorKind::Full : vap::EvaluatorKind::GainTable;
     if (!algorithms.empty()) {

@@ -66,12 +66,15 @@ bool read_whole_file(const std::string& file, std::vector<unsigned char>* out, s
     return true;
 }
 
-// tinygltf's file access: no path expansion, no writing, the same size cap as the main file.
-tinygltf::FsCallbacks file_callbacks() {
+// tinygltf's file access: no path expansion, no writing, the same size cap as the main file; each file
+// read is added to `read`.
+tinygltf::FsCallbacks file_callbacks(std::vector<std::string>* read) {
     tinygltf::FsCallbacks fs{};
+    fs.user_data = read;
     fs.FileExists = [](const std::string& file, void*) { return std::filesystem::is_regular_file(file); };
     fs.ExpandFilePath = [](const std::string& file, void*) { return file; };
-    fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* error, const std::string& file, void*) {
+    fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* error, const std::string& file, void* read) {
+        static_cast<std::vector<std::string>*>(read)->push_back(file);
         std::string message;
         const bool ok = read_whole_file(file, out, &message);
         if (!ok && error) *error += message + "\n";
@@ -154,7 +157,8 @@ bool adapt_glb(std::vector<unsigned char>* bytes) {
     return true;
 }
 
-tinygltf::Model parse_gltf(const std::string& path) {
+// `side_files` receives the other files the model was read from.
+tinygltf::Model parse_gltf(const std::string& path, std::vector<std::string>* side_files) {
     std::vector<unsigned char> bytes;
     std::string error;
     if (!read_whole_file(path, &bytes, &error)) throw InputError(path, "cannot read the mesh file (" + error + ")");
@@ -168,7 +172,7 @@ tinygltf::Model parse_gltf(const std::string& path) {
     if (bytes.size() > kMaxFileBytes) throw InputError(path, "larger than 2 GiB");
 
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks(file_callbacks());
+    loader.SetFsCallbacks(file_callbacks(side_files));
     loader.SetImageLoader([](tinygltf::Image*, int, std::string*, std::string*, int, int, const unsigned char*, int,
                              void*) { return true; },  // images are not part of the geometry
                           nullptr);
@@ -390,10 +394,12 @@ PrimitiveGeometry primitive_geometry(const tinygltf::Primitive& primitive, int m
 }
 
 Mesh load_checked(const std::string& path) {
-    const tinygltf::Model model = parse_gltf(path);
+    std::vector<std::string> side_files;
+    const tinygltf::Model model = parse_gltf(path, &side_files);
     AccessorReader reader(model, path);
     Mesh mesh;
     mesh.natural_up = vap::UpAxis::Y;
+    mesh.side_files = std::move(side_files);
     size_t triangle_primitives = 0, other_primitives = 0;
     for (const Placement& placement : placements(model, path)) {
         const int mesh_index = model.nodes[static_cast<size_t>(placement.node)].mesh;

@@ -19,6 +19,7 @@ struct Mesh {
     std::optional<vap::UpAxis> natural_up;
     size_t welded_vertices = 0;  // glTF: vertices merged into an equal position of the same primitive
     size_t unused_vertices = 0;  // glTF: vertices no triangle refers to (dropped)
+    std::vector<std::string> side_files;  // glTF: the other files it was read from (external buffers)
     size_t vertex_count() const { return positions.size() / 3; }
     size_t triangle_count() const { return indices.size() / 3; }
 };
