@@ -65,6 +65,7 @@ add_library(seamless_bake_core STATIC
   src/io/gltf_writer.cpp
   src/io/image_corners.cpp
   src/io/image_header.cpp
+  src/io/input_error.cpp
   src/io/mesh_input.cpp
   src/io/obj_mesh.cpp
   src/io/tinygltf_impl.cpp

@@ -107,6 +107,19 @@ const std::vector<BadInput>& bad_inputs() {
         {"obj_all_vertices_coincide", [](const Workspace& w) { return obj_case(w, "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"); },
          1, "mesh.obj", {"degenerate problem", "all mesh vertices coincide"}},
         // --- the image ---
+        {"image_is_a_directory", [](const Workspace& w) { fs::create_directory(w.path("dir.png")); return std::vector<std::string>{w.path("dir.png"), kCrossObj}; }, 1,
+         "dir.png", {"is a directory, not an image file"}},
+        {"mesh_is_a_directory", [](const Workspace& w) { fs::create_directory(w.path("dir.obj")); return std::vector<std::string>{kCrossPng, w.path("dir.obj")}; }, 1,
+         "dir.obj", {"is a directory, not a mesh file"}},
+        {"corners_is_a_directory", [](const Workspace& w) { fs::create_directory(w.path("dir.json")); return std::vector<std::string>{kCrossPng, kCrossObj, "--corners", w.path("dir.json")}; }, 1,
+         "dir.json", {"is a directory, not a corners file"}},
+        // 2 x 2 pixels: too small for the sub-pixel window, refined with a smaller one (no OpenCV assertion)
+        {"image_two_pixels_wide", [](const Workspace& w) {
+             cv::Mat tiny(2, 2, CV_8UC1, cv::Scalar(0));
+             tiny.at<uint8_t>(0, 0) = 255;
+             cv::imwrite(w.path("tiny.png"), tiny);
+             return std::vector<std::string>{w.path("tiny.png"), kCrossObj, "--detector", "shi-tomasi"};
+         }, 1, "tiny.png", {"corner(s); at least 2 distinct corners are needed"}},
         {"image_missing", [](const Workspace& w) { return std::vector<std::string>{w.path("missing.png"), kCrossObj}; }, 1,
          "missing.png", {"cannot open the image file"}},
         {"image_empty", [](const Workspace& w) { return std::vector<std::string>{w.write("empty.png", ""), kCrossObj}; }, 1,

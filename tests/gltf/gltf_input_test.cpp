@@ -364,6 +364,11 @@ TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
              b.scene({b.node(b.mesh(b.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, -inf, 0}, kFloat, "VEC3"), -1))});
              b.write(f, GltfStorage::Glb);
          }},
+        {"scaled_beyond_float.glb", "beyond the float range a .seam file stores", [&](const std::string& f) {
+             GltfBuilder b;  // finite floats a node scale of 1e39 takes past what a .seam stores
+             b.scene({b.node(b.mesh(triangle(b), -1), {{"scale", {1e39, 1e39, 1e39}}})});
+             b.write(f, GltfStorage::Glb);
+         }},
         {"instancing.glb", "requires the glTF extension EXT_mesh_gpu_instancing", [&](const std::string& f) {
              GltfBuilder b;
              b.scene({b.node(b.mesh(triangle(b), -1))});

@@ -80,11 +80,17 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
 // Renders the contact sheet of the encoded transition through the runtime and the headless platform,
 // exactly as a device would play it, with a strip under the frames that names the result and its figures,
 // into PNG bytes.
-std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam, const std::string& label) {
+// The encoded transition as the runtime loads it; a file the runtime refuses is a bug of the baker's checks.
+seam_asset* load_encoded(const std::vector<uint8_t>& seam) {
     seam_asset* asset = nullptr;
     seam_diagnostic diagnostic;
     if (seam_asset_load_memory(seam.data(), seam.size(), nullptr, &asset, &diagnostic) != SEAM_OK)
         throw std::logic_error(std::string("the encoded transition does not load: ") + diagnostic.message);
+    return asset;
+}
+
+std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam, const std::string& label) {
+    seam_asset* asset = load_encoded(seam);
     platform::SheetOptions sheet;
     sheet.frames = options.preview_frames;
     sheet.frame.width = sheet.frame.height = options.preview_size;
@@ -329,6 +335,7 @@ BakeOutcome bake(const BakeOptions& given) {
     const vap::SearchResult& best = outcome.results[outcome.best];
     const SeamContents contents = transition_contents(options, *instance, mesh, image, best);
     const std::vector<uint8_t> seam = encode_seam(contents);
+    seam_asset_free(load_encoded(seam));  // never write a file the runtime would refuse
     AtomicFile seam_file(options.output_path, seam);
     std::unique_ptr<AtomicFile> report_file;
     if (!options.report_path.empty()) {

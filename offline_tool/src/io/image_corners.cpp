@@ -18,6 +18,7 @@
 namespace seamless::bake {
 
 LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
+    refuse_directory(path, "an image file");
     std::ifstream file(path, std::ios::binary | std::ios::ate);
     if (!file) throw InputError(path, "cannot open the image file");
     const std::streamoff length = file.tellg();
@@ -156,9 +157,11 @@ void detect_features(const cv::Mat& gray, const CornerOptions& options, CornerDe
         out->bound_by = DetectionLimit::MinDistance;
     else
         out->bound_by = DetectionLimit::Quality;
-    if (!found.empty()) {
+    // cornerSubPix needs a side of at least 2 window + 5 pixels: a smaller window on tiny images, none below.
+    const int window = std::min(5, (std::min(padded.cols, padded.rows) - 5) / 2);
+    if (!found.empty() && window >= 1) {
         const cv::TermCriteria criteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001);
-        cv::cornerSubPix(padded, found, cv::Size(5, 5), cv::Size(-1, -1), criteria);
+        cv::cornerSubPix(padded, found, cv::Size(window, window), cv::Size(-1, -1), criteria);
     }
     for (const cv::Point2f& p : found) {
         out->corners.push_back(static_cast<double>(p.x) - pad);
@@ -191,6 +194,7 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
 }
 
 std::vector<double> load_corners_json(const std::string& path, int image_width, int image_height) {
+    refuse_directory(path, "a corners file");
     std::ifstream file(path);
     if (!file) throw InputError(path, "cannot open the corners file");
     nlohmann::json json;

@@ -13,6 +13,10 @@ public:
         : std::runtime_error(file.empty() ? problem : file + ": " + problem) {}
 };
 
+// Throws InputError when `path` names a directory (which opens as a stream on Linux, then fails to read):
+// "is a directory, not <a file of this kind>".
+void refuse_directory(const std::string& path, const std::string& kind);
+
 // Writing an output failed (exit code 3); nothing at the output path was changed.
 class OutputError : public std::runtime_error {
 public:

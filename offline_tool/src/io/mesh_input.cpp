@@ -1,6 +1,8 @@
 // mesh_input.cpp: the loader dispatch of mesh_input.h.
 #include "io/mesh_input.h"
 
+#include "io/input_error.h"
+
 #include "io/gltf_mesh.h"
 
 #include <algorithm>
@@ -20,6 +22,9 @@ bool ends_with_lowercase(const std::string& path, const std::string& suffix) {
 
 bool is_gltf_path(const std::string& path) { return ends_with_lowercase(path, ".gltf") || ends_with_lowercase(path, ".glb"); }
 
-Mesh load_mesh(const std::string& path) { return is_gltf_path(path) ? load_gltf_mesh(path) : load_obj_mesh(path); }
+Mesh load_mesh(const std::string& path) {
+    refuse_directory(path, "a mesh file");
+    return is_gltf_path(path) ? load_gltf_mesh(path) : load_obj_mesh(path);
+}
 
 }  // namespace seamless::bake
