@@ -326,6 +326,23 @@ TEST_F(BakeTest, UnwritableOutputIsExitCodeThreeAndLeavesNothing) {
     EXPECT_NE(run.err.find("no/such/dir/out.seam"), std::string::npos) << run.err;
 }
 
+// The Cross saved as a JPEG: flat-coloured, but the ringing at its edges leaves the contour detector no
+// polygon; auto takes Shi-Tomasi instead, says so, and the bake succeeds with the cross's corners.
+TEST_F(BakeTest, AutoDetectorFallsBackWhenAJpegsOutlinesGiveNoPolygon) {
+    const cv::Mat cross = cv::imread(kCrossPng, cv::IMREAD_COLOR);
+    ASSERT_FALSE(cross.empty());
+    ASSERT_TRUE(cv::imwrite(path("cross.jpg"), cross, {cv::IMWRITE_JPEG_QUALITY, 90}));
+    const BakeRun run = run_bake(path("cross.jpg") + " " + kCrossObj + " -o " + path("c.seam") + " --report " + path("c.json") +
+                                 " --algo greedy");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.err.find("--detector auto"), std::string::npos) << run.err;
+    const json report = json::parse(std::ifstream(path("c.json")));
+    const json& detector = report["options"]["detector"];
+    EXPECT_EQ(detector["method"], "shi-tomasi") << detector.dump();
+    EXPECT_LT(detector["contour_vertices"].get<int>(), 3);
+    EXPECT_GE(report["inputs"]["corner_count"].get<int>(), 12);
+}
+
 // An output on an input's path, or two outputs on one path, are refused before anything is written, however
 // the path is spelt; a glTF's external buffer counts as an input once the mesh is read (exit 3 then).
 TEST_F(BakeTest, NoOutputOverwritesAnInputOrAnotherOutput) {

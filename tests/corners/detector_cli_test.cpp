@@ -138,10 +138,17 @@ TEST_F(DetectorCliTest, BadDetectorIsBadUsageAndHelpShowsTheDefaults) {
 TEST_F(DetectorCliTest, AnImageWithoutOutlinesIsBadInputWithAHint) {
     const drawn::Drawing plain{64, 64, {120, 80, 40}, {}};  // one colour, no shape
     drawn::write_drawing(plain, false, dir_.string(), "plain");
-    const ToolRun r = run(SEAMLESS_BAKE_EXE, path("plain.png") + " " + path("map.obj") + " -o " + path("plain.seam"));
+    // The contour detector alone hints at the other; auto has tried it already (it falls back).
+    const ToolRun r = run(SEAMLESS_BAKE_EXE, path("plain.png") + " " + path("map.obj") + " -o " + path("plain.seam") + " --detector contour");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find("plain.png: found 0 corner(s)"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("try --detector shi-tomasi"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("plain.seam")));
+    const ToolRun automatic = run(SEAMLESS_BAKE_EXE, path("plain.png") + " " + path("map.obj") + " -o " + path("plain.seam"));
+    EXPECT_EQ(automatic.exit_code, 1);
+    EXPECT_NE(automatic.err.find("plain.png: found 0 corner(s)"), std::string::npos) << automatic.err;
+    EXPECT_NE(automatic.err.find("so shi-tomasi instead"), std::string::npos) << automatic.err;
+    EXPECT_NE(automatic.err.find("try a lower --quality"), std::string::npos) << automatic.err;
     EXPECT_FALSE(fs::exists(path("plain.seam")));
 }
 

@@ -224,6 +224,9 @@ BakeOutcome bake(const BakeOptions& given) {
                                             (from_file ? ""
                                              : detection.method == Detector::Contour
                                                  ? " (the contour detector found no more outline vertices; try --detector shi-tomasi or give --corners FILE.json)"
+                                             : detection.contour_vertices >= 0
+                                                 ? " (--detector auto: the outlines gave " + std::to_string(detection.contour_vertices) +
+                                                       " vertices, so shi-tomasi instead; try a lower --quality or give --corners FILE.json)"
                                                  : " (try a lower --quality or give --corners FILE.json)"));
     if (corners.size() / 2 > SEAM_MAX_CORNERS)
         throw InputError(corner_source, "more than " + std::to_string(SEAM_MAX_CORNERS) + " corners");

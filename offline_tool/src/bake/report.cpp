@@ -26,6 +26,7 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                      {"flat_share", detection.flat_share >= 0 ? json(detection.flat_share) : json(nullptr)},
                      {"bound_by", from_file ? json(nullptr) : json(detection_limit_name(detection.bound_by))},
                      {"candidates", from_file ? json(nullptr) : json(detection.candidates)},
+                     {"contour_vertices", detection.contour_vertices >= 0 ? json(detection.contour_vertices) : json(nullptr)},
                      {"max_corners", options.corners.max_corners},
                      {"quality", options.corners.quality},
                      {"min_distance", options.corners.min_distance}};

@@ -36,6 +36,11 @@ void print_detection_note(const seamless::bake::CornerOptions& options, const se
     using seamless::bake::DetectionLimit;
     const seamless::bake::CornerDetection& d = outcome.detection;
     const char* method = seamless::bake::detector_name(d.method);
+    if (d.contour_vertices >= 0)
+        std::fprintf(stderr,
+                     "note: --detector auto: the image is flat-coloured (flat share %.2f) but its outlines gave %d "
+                     "vertices, too few for a polygon (JPEG artefacts at the edges?); shi-tomasi instead\n",
+                     d.flat_share, d.contour_vertices);
     if (d.bound_by == DetectionLimit::MaxCorners && d.method == seamless::bake::Detector::Contour)
         std::fprintf(stderr, "note: %d outline vertices; --max-corners %d kept the sharpest\n", d.candidates,
                      options.max_corners);

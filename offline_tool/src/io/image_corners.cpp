@@ -182,10 +182,15 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
     detection.method = options.detector;
     if (options.detector == Detector::Auto)
         detection.method = regions->flat_share >= kFlatShareForContour ? Detector::Contour : Detector::ShiTomasi;
-    if (detection.method == Detector::Contour)
-        detect_contour(colour, *regions, options, &detection);
-    else
-        detect_features(image.gray, options, &detection);
+    if (detection.method == Detector::Contour) detect_contour(colour, *regions, options, &detection);
+    // Auto falls back when the outlines give no polygon (a flat logo saved as JPEG: ringing at every edge).
+    if (options.detector == Detector::Auto && detection.method == Detector::Contour &&
+        detection.corners.size() / 2 < kFewestContourCorners) {
+        detection.contour_vertices = static_cast<int>(detection.corners.size() / 2);
+        detection.corners.clear();
+        detection.method = Detector::ShiTomasi;
+    }
+    if (detection.method != Detector::Contour) detect_features(image.gray, options, &detection);
     for (size_t i = 0; i < detection.corners.size(); i += 2) {
         detection.corners[i] = std::clamp(detection.corners[i], 0.0, static_cast<double>(image.width - 1));
         detection.corners[i + 1] = std::clamp(detection.corners[i + 1], 0.0, static_cast<double>(image.height - 1));

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <string>
+#include <cstddef>
 #include <vector>
 
 namespace seamless::bake {
@@ -43,6 +44,8 @@ const char* detector_name(Detector detector);
 // regions (contour_corners.h: ColourRegions::flat_share), else Shi-Tomasi. Anti-aliased UI art scores
 // about 0.8 to 1, photographs well under 0.5.
 constexpr double kFlatShareForContour = 0.5;
+// Auto takes Shi-Tomasi after all when the contour detector finds fewer outline vertices than a polygon has.
+constexpr size_t kFewestContourCorners = 3;
 
 struct CornerOptions {
     Detector detector = Detector::Auto;
@@ -66,6 +69,7 @@ struct CornerDetection {
     double flat_share = -1;        // measured for auto and contour, else -1
     DetectionLimit bound_by = DetectionLimit::Outlines;
     int candidates = 0;            // Shi-Tomasi/Harris: local maxima above --quality; contour: outline vertices
+    int contour_vertices = -1;     // auto that fell back to Shi-Tomasi: what the contour detector found
 };
 
 // Contour: outline vertices, sharpest first when capped, else ring by ring. Shi-Tomasi/Harris: strongest
