@@ -22,6 +22,7 @@
 #include <chrono>
 #include <csignal>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -341,6 +342,32 @@ TEST_F(BakeTest, AutoDetectorFallsBackWhenAJpegsOutlinesGiveNoPolygon) {
     EXPECT_EQ(detector["method"], "shi-tomasi") << detector.dump();
     EXPECT_LT(detector["contour_vertices"].get<int>(), 3);
     EXPECT_GE(report["inputs"]["corner_count"].get<int>(), 12);
+}
+
+// An output that is a link replaces the link's target and keeps the link; one that is a FIFO (or a device
+// such as /dev/null) is written through, and stays what it was.
+TEST_F(BakeTest, OutputsThroughALinkOrIntoAFifo) {
+    write("target.seam", "old");
+    fs::create_symlink(path("target.seam"), path("link.seam"));
+    BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("link.seam") + " --algo greedy -q");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(fs::is_symlink(path("link.seam")));
+    std::ifstream target(path("target.seam"), std::ios::binary);
+    const std::string seam{std::istreambuf_iterator<char>(target), {}};
+    EXPECT_EQ(seam.substr(0, 4), "SEAM");
+
+    ASSERT_EQ(mkfifo(path("pipe").c_str(), 0644), 0);
+    std::string piped;
+    std::thread reader([&] {
+        std::ifstream in(path("pipe"), std::ios::binary);
+        piped.assign(std::istreambuf_iterator<char>(in), {});
+    });
+    run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("pipe") + " --report " + path("pipe.json") + " --algo greedy -q");
+    reader.join();
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(fs::is_fifo(path("pipe")));
+    EXPECT_EQ(piped, seam);  // the same bake, byte for byte
+    EXPECT_TRUE(fs::exists(path("pipe.json")));
 }
 
 // An output on an input's path, or two outputs on one path, are refused before anything is written, however

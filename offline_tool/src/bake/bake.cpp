@@ -186,7 +186,12 @@ std::string output_conflict(const BakeOptions& options, const std::vector<std::s
     for (const std::string& side : mesh_side_files) inputs.push_back({"a file the input mesh reads", side});
     for (size_t k = 0; k < outputs.size(); ++k) {
         const Named& out = outputs[k];
-        if (out.path.empty()) continue;
+        std::error_code error;
+        const std::filesystem::file_status status = std::filesystem::status(out.path, error);
+        // A device or FIFO (-o /dev/null) is written through, never replaced (atomic_file.h): no conflict.
+        if (out.path.empty() || std::filesystem::is_character_file(status) || std::filesystem::is_block_file(status) ||
+            std::filesystem::is_fifo(status))
+            continue;
         for (const Named& in : inputs)
             if (!in.path.empty() && same_file(out.path, in.path)) return out.what + " " + out.path + " would overwrite " + in.what;
         for (size_t j = 0; j < k; ++j)

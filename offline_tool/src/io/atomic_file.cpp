@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <dirent.h>
+#include <filesystem>
+#include <system_error>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -122,6 +124,18 @@ void AtomicFile::create_named_temporary() {
 }
 
 AtomicFile::AtomicFile(const std::string& path, const std::vector<uint8_t>& bytes) : path_(path) {
+    struct stat st;
+    if (lstat(path_.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+        std::error_code error;
+        const std::filesystem::path target = std::filesystem::weakly_canonical(path_, error);
+        if (error) output_error(path_, "cannot follow the link", error.value());
+        path_ = target.string();
+    }
+    if (stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+        special_ = true;
+        bytes_ = bytes;
+        return;
+    }
     remove_stale_temporaries(path_);
 #ifdef O_TMPFILE
     if (!named_temporaries_forced() && access("/proc/self/fd", X_OK) == 0) {
@@ -149,6 +163,15 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::commit() {
+    if (special_) {
+        const int fd = open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd < 0) output_error(path_, "cannot open", errno);
+        const int error = write_all(fd, bytes_);
+        close(fd);
+        if (error) output_error(path_, "cannot write", error);
+        committed_ = true;
+        return;
+    }
     if (unnamed_) {
         const std::string source = proc_fd_path(fd_);
         if (linkat(AT_FDCWD, source.c_str(), AT_FDCWD, path_.c_str(), AT_SYMLINK_FOLLOW) == 0) {

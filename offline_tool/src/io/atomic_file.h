@@ -18,6 +18,10 @@ namespace seamless::bake {
 // between linkat and rename); every writer holds an flock on its temporary, and the next AtomicFile for the
 // same path removes the temporaries of `path` nobody holds.
 //
+// A `path` that is a symbolic link names its target: the target is replaced, the link stays. A `path` that
+// is neither a regular file nor a directory (a device such as /dev/null, a FIFO) is written through by
+// commit(), not replaced: atomicity means nothing there, and replacing /dev/null would break the system.
+//
 // Fault injection for the kill tests (tests/bake): SEAMLESS_TEST_STOP_AT=created|writing|written|linked
 // makes the first AtomicFile of the process stop itself (SIGSTOP) after creating its temporary, half-way
 // through the write, after the fsync, or between linkat and rename (only when replacing a file).
@@ -36,6 +40,8 @@ private:
     std::string path_, named_;  // named_: the named temporary, once one exists
     int fd_ = -1;
     bool unnamed_ = false, committed_ = false;
+    bool special_ = false;        // path_ is a device or FIFO: commit() writes bytes_ through it
+    std::vector<uint8_t> bytes_;
 };
 
 // Removes the named temporaries of `path` (PATH.tmp-*) whose writer has died; returns how many.
