@@ -18,9 +18,10 @@ inline void cpu_relax() {
 #endif
 }
 
-// Spins until `done()` or kSpin has passed; true when done.
+// Spins until `done()` or kSpin has passed; true when done. Never spins when `allowed` is false.
 template <typename Done>
-bool spin_until(Done&& done) {
+bool spin_until(bool allowed, Done&& done) {
+    if (!allowed) return done();
     const auto until = std::chrono::steady_clock::now() + kSpin;
     for (int round = 0;; ++round) {
         if (done()) return true;
@@ -32,8 +33,10 @@ bool spin_until(Done&& done) {
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
-    if (threads <= 0) threads = static_cast<int>(std::thread::hardware_concurrency());
+    const int cores = static_cast<int>(std::thread::hardware_concurrency());
+    if (threads <= 0) threads = cores;
     if (threads <= 0) threads = 1;
+    spin_ = threads <= cores;  // more threads than cores: a spinning thread would hold up the one it waits for
     for (int part = 1; part < threads; ++part) workers_.emplace_back([this, part] { worker_loop(part); });
 }
 
@@ -63,7 +66,7 @@ void ThreadPool::parallel_for(size_t count, const std::function<void(size_t, siz
     }
     wake_.notify_all();
     body(0, count / parts, 0);
-    if (!spin_until([this] { return pending_.load(std::memory_order_acquire) == 0; })) {
+    if (!spin_until(spin_, [this] { return pending_.load(std::memory_order_acquire) == 0; })) {
         std::unique_lock<std::mutex> lock(mutex_);
         done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
     }
@@ -74,7 +77,7 @@ void ThreadPool::worker_loop(int part) {
     unsigned long seen = 0;
     for (;;) {
         const auto fresh = [&] { return generation_.load(std::memory_order_acquire) != seen; };
-        if (!spin_until(fresh)) {
+        if (!spin_until(spin_, fresh)) {
             std::unique_lock<std::mutex> lock(mutex_);
             wake_.wait(lock, fresh);
         }

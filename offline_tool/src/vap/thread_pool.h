@@ -38,6 +38,7 @@ private:
     std::atomic<unsigned long> generation_{0};  // bumped per parallel_for (and to stop), under mutex_
     std::atomic<int> pending_{0};               // workers still running the current body
     bool stopping_ = false;
+    bool spin_ = true;  // waiting threads spin before they sleep (not with more threads than cores)
 };
 
 }  // namespace seamless::vap
