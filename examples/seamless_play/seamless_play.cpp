@@ -13,6 +13,7 @@
 #include "seamless_platform/preview.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -40,7 +41,7 @@ bool parse_float(const char* text, float* out) {
     char* end = nullptr;
     errno = 0;
     const float v = strtof(text, &end);
-    if (errno || end == text || *end != '\0') return false;
+    if (errno || end == text || *end != '\0' || !std::isfinite(v)) return false;  // no nan or inf anywhere
     *out = v;
     return true;
 }

@@ -214,6 +214,11 @@ TEST_F(SeamlessPlay, BadUsageIsExit2) {
     EXPECT_EQ(run(seam_ + " --size 0x5").code, 2);
     EXPECT_EQ(run(seam_ + " --bogus").code, 2);
     EXPECT_EQ(run(seam_ + " --ease wobble").code, 2);
+    EXPECT_EQ(run(seam_ + " --ease bezier:nan,0,0,1").code, 2);
+    EXPECT_EQ(run(seam_ + " --ease bezier:inf,0,0,1").code, 2);
+    EXPECT_EQ(run(seam_ + " --ease bezier:1.5,0,0,1").code, 2);
+    EXPECT_EQ(run(seam_ + " --tilt nan").code, 2);
+    EXPECT_EQ(run(seam_ + " --tilt inf").code, 2);
     EXPECT_EQ(run(seam_ + " " + seam_).code, 2);
     EXPECT_EQ(run("--help").code, 0);
 }

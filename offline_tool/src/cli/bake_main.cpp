@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
     app.add_option("--gltf-ease", options.gltf_easing_name, "the easing of the glTF's animation: " SEAMLESS_EASING_NAMES)
         ->check([](const std::string& name) {
             seam_easing easing;
-            return seamless::platform::parse_easing_name(name, &easing) ? std::string() : "unknown easing '" + name + "'";
+            return seamless::platform::parse_easing_name(name, &easing) ? std::string() : "not an easing: '" + name + "' (" SEAMLESS_EASING_NAMES "; a bezier's points finite, x1 and x2 in [0, 1])";
         });
     app.add_option("--gltf-duration", options.gltf_duration_seconds, "seconds of the glTF's animation")
         ->check(CLI::Range(1e-3, 3600.0));

@@ -4,6 +4,7 @@
 
 #include "seamless/seamless.h"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -12,7 +13,8 @@
 
 namespace seamless::platform {
 
-// Sets *out to the easing `name` stands for; false (and *out unchanged) for an unknown name.
+// Sets *out to the easing `name` stands for; false (and *out unchanged) for an unknown name, or a bezier
+// with a non-finite control point or x1 or x2 outside [0, 1].
 inline bool parse_easing_name(const std::string& name, seam_easing* out) {
     if (name == "linear") *out = seam_easing_linear();
     else if (name == "smoothstep") *out = seam_easing_smoothstep();
@@ -25,6 +27,9 @@ inline bool parse_easing_name(const std::string& name, seam_easing* out) {
         float p[4];
         char tail = 0;
         if (std::sscanf(name.c_str() + 7, "%f,%f,%f,%f%c", &p[0], &p[1], &p[2], &p[3], &tail) != 4) return false;
+        for (const float v : p)
+            if (!std::isfinite(v)) return false;
+        if (p[0] < 0 || p[0] > 1 || p[2] < 0 || p[2] > 1) return false;  // as CSS: x1, x2 in [0, 1]
         *out = seam_easing_cubic_bezier(p[0], p[1], p[2], p[3]);
     } else return false;
     return true;
