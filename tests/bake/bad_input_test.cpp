@@ -203,7 +203,7 @@ const std::vector<BadInput>& bad_inputs() {
          [](const Workspace& w) {
              return std::vector<std::string>{kCrossPng, kCrossObj, "--corners", w.write("c.json", corners_json(65537))};
          },
-         1, "c.json", {"more than 65536 corners"}},
+         1, "c.json", {"65537 corners, more than the 65536 a .seam file holds"}},
         // 2,000 corners: a 31 MiB corner-distance table twice, above a 16 MiB limit: refused before it is made.
         // One thread, so that the fan buffers in the message (one set a thread) do not follow the machine.
         {"corners_tables_above_the_limit",

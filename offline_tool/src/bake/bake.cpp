@@ -234,7 +234,11 @@ BakeOutcome bake(const BakeOptions& given) {
                                                        " vertices, so shi-tomasi instead; try a lower --quality or give --corners FILE.json)"
                                                  : " (try a lower --quality or give --corners FILE.json)"));
     if (corners.size() / 2 > SEAM_MAX_CORNERS)
-        throw InputError(corner_source, "more than " + std::to_string(SEAM_MAX_CORNERS) + " corners");
+        throw InputError(corner_source, std::to_string(corners.size() / 2) + " corners, more than the " +
+                                            std::to_string(SEAM_MAX_CORNERS) + " a .seam file holds" +
+                                            (from_file ? std::string()
+                                                       : " (--max-corners " + std::to_string(SEAM_MAX_CORNERS) +
+                                                             " keeps the strongest; a larger --min-distance gives fewer)"));
 
     // The solver's tables are the bake's largest allocations: refuse what exceeds the limit before any.
     BakeSize size;
