@@ -383,8 +383,10 @@ CoverageChange Coverage::change(const Assignment& assignment, int vertex, int co
             kept_bg += pixels_in_span(pricer.only_bg_pixels, row, left, right);
         }
     };
-    const int c0 = std::max(0, static_cast<int>(std::ceil(fan.x0 - 0.5)));
-    const int c1 = std::min(width - 1, static_cast<int>(std::floor(fan.x1 - 0.5)));
+    // The columns whose pixel centres the fan's x range holds (clamped before the conversion: an empty
+    // fan's range is +inf to -inf).
+    const int c0 = static_cast<int>(std::clamp(std::ceil(fan.x0 - 0.5), 0.0, static_cast<double>(width)));
+    const int c1 = static_cast<int>(std::clamp(std::floor(fan.x1 - 0.5), -1.0, static_cast<double>(width - 1)));
     if (pricer.only_fg + pricer.only_bg > 0) {
         for (int row = fan.row0; row <= fan.row1; ++row) price_row(row);
     } else if (c0 <= c1 && fan.row0 <= fan.row1) {
