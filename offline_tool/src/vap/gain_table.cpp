@@ -260,12 +260,6 @@ public:
         for (const Ranked& part : parts_)
             if (part.before(best)) best = part;
         if (fidelity) {
-            // The stale entries whose bound could beat the best, lowest bound first, until the next bound is
-            // above the best found (the best only falls): each is bounded again, tighter, and priced
-            // exactly if that bound still could win. They go in batches, each batch split over the threads
-            // by vertex (a vertex's bookkeeping stays with one thread); a thread prunes by the best at the
-            // batch's start and its own best since, both no lower than the final best, so the batches find
-            // what one pass in order finds.
             // Pass 2: the rows whose lowest floor is within reach of the best of pass 1 give their moves
             // whose exact change is not known and whose floor is within reach, each with its floor less
             // the slack as its bound.
@@ -292,6 +286,12 @@ public:
                 pool_->parallel_for(static_cast<size_t>(m), gather, kParallelEntries / std::max(k_, 1));
             else
                 gather(0, static_cast<size_t>(m), 0);
+            // Then the gathered moves whose bound could beat the best, lowest bound first, until the next
+            // bound is above the best found (the best only falls): each is bounded again, tighter, and
+            // priced exactly if that bound still could win. They go in batches, each batch split over the
+            // threads by vertex (a vertex's bookkeeping stays with one thread); a thread prunes by the best
+            // at the batch's start and its own best since, both no lower than the final best, so the
+            // batches find what one pass in order finds.
             candidates_.clear();
             for (const std::vector<Ranked>& pending : pending_)
                 for (const Ranked& bound : pending)
