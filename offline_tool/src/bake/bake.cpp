@@ -77,9 +77,6 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
     return c;
 }
 
-// Renders the contact sheet of the encoded transition through the runtime and the headless platform,
-// exactly as a device would play it, with a strip under the frames that names the result and its figures,
-// into PNG bytes.
 // The encoded transition as the runtime loads it; a file the runtime refuses is a bug of the baker's checks.
 seam_asset* load_encoded(const std::vector<uint8_t>& seam) {
     seam_asset* asset = nullptr;
@@ -89,6 +86,9 @@ seam_asset* load_encoded(const std::vector<uint8_t>& seam) {
     return asset;
 }
 
+// Renders the contact sheet of the encoded transition through the runtime and the headless platform,
+// exactly as a device would play it, with a strip under the frames that names the result and its figures,
+// into PNG bytes.
 std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam, const std::string& label) {
     seam_asset* asset = load_encoded(seam);
     platform::SheetOptions sheet;
