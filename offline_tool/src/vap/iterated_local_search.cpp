@@ -36,7 +36,7 @@ SearchResult iterated_local_search(const Instance& instance, const Assignment& s
             const Move move = random_neighbour(instance, evaluator->assignment(), random);
             evaluator->apply(move.vertex, move.corner);
         }
-        reason = descend_best(*evaluator, clock, &steps, &rounds);
+        reason = descend_best(*evaluator, clock, &steps, &rounds, &best_f);
         ++rounds;
         if (evaluator->objective() < best_f - kMinImprovement) {
             best = evaluator->assignment();

@@ -25,7 +25,8 @@ std::unique_ptr<Evaluator> start_evaluator(EvaluatorKind kind, const Instance& i
     return make_evaluator(kind, instance, start, pool, &stop);
 }
 
-StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations) {
+StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations,
+                        const double* best_so_far) {
     StopReason reason;
     bool stopped = false;
     const std::function<bool()> stop = [&] { return stopped = clock.should_stop(*iterations, &reason); };
@@ -36,7 +37,8 @@ StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* step
         if (!(move.delta < -kMinImprovement)) return StopReason::LocalOptimum;
         evaluator.apply(move.vertex, move.corner);
         ++*steps;
-        clock.report(evaluator.objective(), evaluator.iou());
+        const double now = evaluator.objective();
+        clock.report(best_so_far && *best_so_far < now ? *best_so_far : now, evaluator.iou());
     }
 }
 

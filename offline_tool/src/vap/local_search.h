@@ -32,7 +32,9 @@ Move random_neighbour(const Instance& instance, const Assignment& assignment, Ra
 
 // Takes best-improvement moves until none improves (LocalOptimum) or a limit stops it. `steps` counts
 // the moves taken, across calls; the iteration limit is checked against *iterations (ILS counts rounds).
-StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations);
+// The progress line shows the current F, or `best_so_far` when that is lower (ILS: the best of the rounds).
+StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* steps, const uint64_t* iterations,
+                        const double* best_so_far = nullptr);
 
 // The run's evaluator, built under the run's limits (make_evaluator's `stop`): null, with *reason set,
 // when a limit has passed already or stops the build.
