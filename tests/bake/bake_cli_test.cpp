@@ -356,14 +356,16 @@ TEST_F(BakeTest, OutputsThroughALinkOrIntoAFifo) {
     const std::string seam{std::istreambuf_iterator<char>(target), {}};
     EXPECT_EQ(seam.substr(0, 4), "SEAM");
 
+    // Held open both ways, the FIFO takes the bake's write at once (the file is far below a pipe's buffer)
+    // and reads back without blocking; a bake that replaced it would leave nothing to read, not a hang.
     ASSERT_EQ(mkfifo(path("pipe").c_str(), 0644), 0);
-    std::string piped;
-    std::thread reader([&] {
-        std::ifstream in(path("pipe"), std::ios::binary);
-        piped.assign(std::istreambuf_iterator<char>(in), {});
-    });
+    const int pipe_fd = open(path("pipe").c_str(), O_RDWR | O_NONBLOCK);
+    ASSERT_GE(pipe_fd, 0);
     run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("pipe") + " --report " + path("pipe.json") + " --algo greedy -q");
-    reader.join();
+    std::string piped;
+    char chunk[4096];
+    for (ssize_t got; (got = read(pipe_fd, chunk, sizeof chunk)) > 0;) piped.append(chunk, static_cast<size_t>(got));
+    close(pipe_fd);
     EXPECT_EQ(run.exit_code, 0) << run.err;
     EXPECT_TRUE(fs::is_fifo(path("pipe")));
     EXPECT_EQ(piped, seam);  // the same bake, byte for byte

@@ -22,7 +22,7 @@ uint64_t add(uint64_t a, uint64_t b) { return b > kSaturated - a ? kSaturated : 
 constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stacks
 // Per gain-table entry with w3 > 0: its pixel change (2 x 8 B), state byte and the floors' two doubles.
 constexpr uint64_t kCachedChangeBytes = 33;
-// Per vertex with w3 > 0: its fan's box (32 B), uncover bounds, fan version, flags and lowest floor.
+// Per vertex with w3 > 0: its fan's box (32 B), uncover bound, fan version, flags and lowest floor (rounded up).
 constexpr uint64_t kRowStateBytes = 72;
 constexpr uint64_t kCoverageBytesPerPixel = 28;  // counts 4, three row prefix sums 12, three summed-area tables 12
 // Each pricing thread's prepared fans: the pixels each covers alone as (row, col), up to the grid.

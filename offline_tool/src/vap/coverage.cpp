@@ -447,16 +447,12 @@ bool Coverage::for_each_counted(const std::vector<int32_t>& prefix, const std::v
 
 int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
                                            double y0, double y1, int limit) const {
-    GridTriangle fan[64];
-    const int count = static_cast<int>(model_.incident_end(vertex) - model_.incident_begin(vertex));
-    if (count > 64) return -1;
-    for (int k = 0; k < count; ++k) fan[k] = grid_triangle(model_, assignment, model_.incident_begin(vertex)[k], vertex, corner);
+    const GridFan fan(model_, assignment, vertex, vertex, corner);
     int64_t covered = 0;
     const bool few = for_each_counted(empty_fg_, empty_fg_sat_, x0, x1, y0, y1, limit, [&](int col, int row) {
-        for (int k = 0; k < count; ++k) {
+        for (int k = 0; k < fan.size(); ++k) {
             int col0, col1;
-            if (row >= fan[k].row0 && row <= fan[k].row1 && row_span(fan[k], row, model_.width(), &col0, &col1) &&
-                col >= col0 && col <= col1) {
+            if (fan.reaches(row, k) && row_span(fan[k], row, model_.width(), &col0, &col1) && col >= col0 && col <= col1) {
                 ++covered;
                 return;
             }
@@ -467,18 +463,14 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
 
 int64_t Coverage::only_covered_background(const Assignment& assignment, int vertex, double x0, double x1, double y0,
                                           double y1, int limit) const {
-    GridTriangle fan[64];
-    const int count = static_cast<int>(model_.incident_end(vertex) - model_.incident_begin(vertex));
-    if (count > 64) return -1;
-    for (int k = 0; k < count; ++k) fan[k] = grid_triangle(model_, assignment, model_.incident_begin(vertex)[k], -1, -1);
+    const GridFan fan(model_, assignment, vertex, -1, -1);
     int64_t only = 0;
     const int width = model_.width();
     const bool few = for_each_counted(covered_bg_, covered_bg_sat_, x0, x1, y0, y1, limit, [&](int col, int row) {
         uint32_t multiplicity = 0;
-        for (int k = 0; k < count; ++k) {
+        for (int k = 0; k < fan.size(); ++k) {
             int col0, col1;
-            multiplicity += row >= fan[k].row0 && row <= fan[k].row1 && row_span(fan[k], row, width, &col0, &col1) &&
-                            col >= col0 && col <= col1;
+            multiplicity += fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1) && col >= col0 && col <= col1;
         }
         only += multiplicity > 0 && counts_[static_cast<size_t>(row) * width + col] == multiplicity;
     });

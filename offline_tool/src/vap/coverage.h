@@ -114,20 +114,14 @@ public:
     // alone; it reads only which pixels under the new fan are empty.
     CoverageChange change(const Assignment& assignment, int vertex, int corner, Pricer& pricer, uint64_t fan_version,
                           CoverageChange* gained = nullptr) const;
-    CoverageChange change(const Assignment& assignment, int vertex, int corner, Pricer& pricer) const {
-        return change(assignment, vertex, corner, pricer, version_);
-    }
     CoverageChange change(const Assignment& assignment, int vertex, int corner) {
-        return change(assignment, vertex, corner, pricer_);
+        return change(assignment, vertex, corner, pricer_, version_);
     }
     // The pixels only `vertex`'s fan covers as assigned (foreground, background), what any move of it
     // may uncover at most; `pricer` is prepared as for change().
     CoverageChange only_covered_by(const Assignment& assignment, int vertex, Pricer& pricer, uint64_t fan_version) const {
         if (pricer.vertex != vertex || pricer.version != fan_version) prepare_fan(assignment, vertex, pricer, fan_version);
         return {pricer.only_fg, pricer.only_bg};
-    }
-    CoverageChange only_covered_by(const Assignment& assignment, int vertex, Pricer& pricer) const {
-        return only_covered_by(assignment, vertex, pricer, version_);
     }
     // Exact counts found pixel by pixel where few pixels qualify, for bounding a move without a
     // rasterisation; -1 when the grid box [x0, x1] x [y0, y1] holds more than `limit` candidates.

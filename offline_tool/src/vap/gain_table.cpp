@@ -16,7 +16,6 @@
 #include "vap/thread_pool.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -56,7 +55,6 @@ public:
             cache_gain_.resize(static_cast<size_t>(m) * k_);
             cache_background_.resize(static_cast<size_t>(m) * k_);
             cache_state_.assign(static_cast<size_t>(m) * k_, kBoxBound);
-            only_background_.resize(m);
             only_known_.assign(m, 0);
             only_empty_.assign(m, 0);
             row_uncover_most_.resize(m);
@@ -189,7 +187,6 @@ public:
         // still known (seeds_): a real move's exact delta, so pruning by it keeps what a scan from nothing finds.
         Ranked seed;
         if (fidelity) {
-            row_deltas_.resize(std::max(part_count, 1));
             std::vector<double>& deltas = row_deltas_[0];
             deltas.resize(k_);
             for (const auto& [i, s] : seeds_) {
@@ -355,10 +352,8 @@ public:
         const int m = instance_.vertex_count();
         for (int i = 0; i < m; ++i) {
             const CoverageChange alone = coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]);
-            const int64_t only = alone.background;
-            if (only_known_[i] && only_background_[i] != only) ++wrong;
             if (only_empty_[i] && (alone.intersection != 0 || alone.background != 0)) ++wrong;
-            wrong += row_uncover_most_[i] != (only_known_[i] ? only : uncover_box_bound(i));
+            wrong += row_uncover_most_[i] != (only_known_[i] ? alone.background : uncover_box_bound(i));
             for (int s = 0; s < k_; ++s) {
                 const size_t e = static_cast<size_t>(i) * k_ + s;
                 const int q = instance_.candidates(i)[s];
@@ -449,7 +444,7 @@ private:
     }
     // The pixels vertex i's old fan covers alone, found by a pricer: exact until bound_uncover(i).
     void learn_only(int i, CoverageChange alone) {
-        only_background_[i] = row_uncover_most_[i] = alone.background;
+        row_uncover_most_[i] = alone.background;
         only_known_[i] = 1;
         only_empty_[i] = alone.intersection == 0 && alone.background == 0;
     }
@@ -463,7 +458,7 @@ private:
         return has_fan(i) ? empty_foreground_in(with_corner(neighbour_box_[i], corner)) : 0;
     }
     // The most background a move of vertex i can uncover: the covered background in its old fan's box.
-    // Valid until a count in that box changes (only_background_ too, which replaces it once known).
+    // Valid until a count in that box changes (as is the exact count that replaces it once known).
     int64_t uncover_box_bound(int i) const {
         const Box old = old_fan_box(i);
         return has_fan(i) ? coverage_->covered_background_in(old.x0, old.x1, old.y0, old.y1) : 0;
@@ -496,7 +491,7 @@ private:
             const int limit = static_cast<int>(std::clamp(area / 16, double(kFewPixels), double(1 << 20)));
             const int64_t only = coverage_->only_covered_background(assignment_, i, old.x0, old.x1, old.y0, old.y1, limit);
             if (only >= 0) {
-                only_background_[i] = row_uncover_most_[i] = only;
+                row_uncover_most_[i] = only;
                 only_known_[i] = 1;
             } else {
                 learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
@@ -583,15 +578,14 @@ private:
     std::vector<double> row_lowest_;               // per vertex: its row's lowest floor in this scan
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
-    std::vector<Ranked> candidates_;            // best_move's stale entries that could win
+    std::vector<Ranked> candidates_;            // best_move's pass-2 moves that could win, sorted by bound
     static constexpr size_t kSeeds = 8;
     std::vector<std::pair<int, int>> seeds_;    // (vertex, slot): the last scan's likeliest moves
-    std::vector<int64_t> only_background_;      // per vertex: the background only its fan covers, while its row is valid
+    // Per vertex: at least what any of its moves can uncover: exactly the background only its fan covers
+    // when only_known_, else the covered background in its old fan's box.
+    std::vector<int64_t> row_uncover_most_;
     std::vector<uint8_t> only_known_;
     std::vector<uint8_t> only_empty_;           // per vertex: its fan is known to cover no pixel alone
-    // Per vertex: at least what any of its moves can uncover (only_background_ when known, else the
-    // covered background in the old fan's box).
-    std::vector<int64_t> row_uncover_most_;
     // Per vertex: names the state of its old fan and the counts that matter to it (Coverage::change's
     // fan_version), renamed whenever bound_uncover() runs, so pricers outlive the moves that leave it.
     std::vector<uint64_t> fan_version_;
