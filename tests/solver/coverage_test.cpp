@@ -254,6 +254,53 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
     }
 }
 
+// The lazy scan (gain_table.cpp) bounds a row by its lowest move when it was last evaluated, less what the
+// moves since can have changed, and evaluates it only when that bound could win. Along a long walk of best
+// moves (rows stay unevaluated for hundreds of moves), with and without f3, with the full neighbourhood
+// and with candidate lists, and with more corners than fit so that R changes, its best move must be the
+// best of a scan that prices every move afresh (the Direct evaluator's), at every step.
+TEST(GainTable, LazyScanFindsTheBestMoveAlongALongWalk) {
+    const int m = 50, kSteps = 300;
+    for (const int n : {12, 60}) {
+        const auto problem = random_problem(m, n, 41u + n);
+        const auto model = random_model(problem.corners, m, 2 * m, 1.0, 13);
+        for (const double w3 : {0.0, 0.7}) {
+            for (const int candidates : {0, 6}) {
+                InstanceOptions options;
+                options.w3 = w3;
+                options.candidates = candidates;
+                const Instance instance(problem.corners, problem.positions, options, model);
+                Assignment start = random_assignment(m, n, 3u + n);
+                ThreadPool two(2);
+                auto table = make_evaluator(EvaluatorKind::GainTable, instance, start, &two);
+                auto direct = make_evaluator(EvaluatorKind::Direct, instance, start, nullptr);
+                std::mt19937 rng(9);
+                const int k = instance.candidate_count();
+                int best_moves = 0;
+                for (int step = 0; step < kSteps; ++step) {
+                    const Move best = table->best_move();
+                    if (w3 == 0 || step % 3 == 0) {  // the oracle with f3 rasterises every move: every third step
+                        const Move expected = direct->best_move();
+                        ASSERT_NEAR(best.delta, expected.delta, 1e-9)
+                            << "n " << n << ", w3 " << w3 << ", candidates " << candidates << ", step " << step;
+                    }
+                    int i = best.vertex, q = best.corner;
+                    if (best.delta < 0) {
+                        ++best_moves;
+                    } else {  // a local optimum: a random move to walk on
+                        i = static_cast<int>(rng() % m);
+                        q = instance.candidates(i)[rng() % k];
+                        if (q == table->assignment()[i]) continue;
+                    }
+                    table->apply(i, q);
+                    direct->apply(i, q);
+                }
+                EXPECT_GT(best_moves, kSteps / 2);
+            }
+        }
+    }
+}
+
 // The gain table's caches (exact pixel changes, the exact parts of bounds) against pricing afresh, after
 // every move of a walk that mixes best moves (which fill the caches) with random ones (which change
 // counts everywhere): any invalidation rule that keeps an entry its move changed shows here.

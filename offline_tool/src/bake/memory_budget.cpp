@@ -24,6 +24,9 @@ constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stac
 constexpr uint64_t kCachedChangeBytes = 33;
 // Per vertex with w3 > 0: its fan's box (32 B), uncover bound, fan version, flags and lowest floor (rounded up).
 constexpr uint64_t kRowStateBytes = 72;
+// Per vertex, the lazy scan's: its row's lowest then, the move count then, its drift since, the f2 parts'
+// travel and slope (8 B each), and its place in the list of rows a scan evaluates (rounded up).
+constexpr uint64_t kScanRowBytes = 48;
 constexpr uint64_t kCoverageBytesPerPixel = 28;  // counts 4, three row prefix sums 12, three summed-area tables 12
 // Each pricing thread's prepared fans: the pixels each covers alone as (row, col), up to the grid.
 constexpr uint64_t kFanBuffersBytesPerPixel = vap::kPricersPerThread * 8;
@@ -57,7 +60,7 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     budget.corner_pairs = n <= uint64_t(vap::Instance::kCornerTableMax) ? mul(mul(n, n), sizeof(double)) : 0;
     budget.candidate_lists = k < n ? mul(mul(m, k), sizeof(int32_t)) : 0;
     if (size.gain_table) {
-        budget.gain_table = mul(mul(m, k), 2 * sizeof(double));
+        budget.gain_table = add(mul(mul(m, k), 2 * sizeof(double)), mul(m, kScanRowBytes));
         if (size.fidelity) budget.gain_table = add(budget.gain_table, add(mul(mul(m, k), kCachedChangeBytes), mul(m, kRowStateBytes)));
         if (k < n) {  // each thread's by-corner runs of the build
             const uint64_t runs = std::min<uint64_t>(mul(n + 1, k + 1), vap::kGainTableBuildRunsMax);

@@ -73,6 +73,7 @@ public:
     // `uncovered_budget`: the uncovered foreground pixels f4 allows.
     Coverage(const CoverageModel& model, const Assignment& assignment, int64_t uncovered_budget = kNoUncoveredBudget);
 
+    CoverageChange totals() const { return totals_; }  // |F ∩ C| and |C \ F| now
     double f3() const { return f3_after({}); }
     double iou() const { return 1.0 - f3(); }
     double f3_after(CoverageChange change) const;

@@ -63,6 +63,11 @@ double Evaluator::radius_without(int p) const {
     return radius();
 }
 
+uint64_t Evaluator::radius_state() const {
+    const bool alone = use_count_[by_radius_[largest_used_]] == 1;
+    return (static_cast<uint64_t>(largest_used_ + 1) << 33) | (static_cast<uint64_t>(second_used_ + 1) << 1) | alone;
+}
+
 double Evaluator::snap_part() const {
     const double r = radius();
     return r > 0 ? instance_.snap_weight() * (snap_sum_ / r) : 0.0;

@@ -69,6 +69,9 @@ protected:
 
     double radius() const;
     double radius_without(int p) const;  // R if the vertex leaving corner p were the last to use it
+    // Names what radius() and radius_without() depend on (the largest and second largest used corners,
+    // and whether the largest has one vertex): while it stays the same, so do they, for every corner.
+    uint64_t radius_state() const;
 
     const Instance& instance_;
     Assignment assignment_;

@@ -10,6 +10,11 @@
 // background any of its moves could uncover. A commit refreshes the entries and rows whose pixels it may
 // have changed: the moved vertex's and its neighbours' rows, and the entries whose fan (old or new) reaches
 // into the box of pixels the move touched. So the scan prices a row's moves from these bounds alone.
+//
+// The scan is lazy: a row keeps the lowest delta (or floor) it had when a scan last evaluated it, and a
+// later scan bounds the row by it less what the moves since can have changed (row_bound), evaluating it
+// only when that bound could win. The table itself is kept up to date at every move, so whatever a scan
+// evaluates is what an eager scan computes, bit for bit.
 #include "vap/gain_table.h"
 
 #include "vap/row_kernels.h"
@@ -40,6 +45,11 @@ public:
             for (int s = 0; s < k_; ++s) snap_[static_cast<size_t>(i) * k_ + s] = instance.snap_distance(i, cand[s]);
         }
         if (!full_) own_.assign(m, 0.0);
+        row_low_.assign(m, -std::numeric_limits<double>::infinity());
+        row_drift_.resize(m);
+        row_seen_.resize(m);
+        row_travel_.resize(m);
+        row_snap_slope_.resize(m);
         // The build, O(m^2 k), in blocks of rows of about kBuildBlock terms, `stop` asked between blocks.
         const size_t row_terms = static_cast<size_t>(m) * (full_ ? n_ : k_ + 1);
         const int block = static_cast<int>(std::clamp<size_t>(kBuildBlock / std::max<size_t>(row_terms, 1), 1, m));
@@ -138,19 +148,30 @@ public:
         // a(c, q) = a(q, c) bit for bit, so rows `corner` and p of a give every column.
         const double* a_new = instance_.corner_pair_row(corner, scratch_new_);
         const double* a_old = instance_.corner_pair_row(p, scratch_old_);
-        for_rows([&](int i) {
+        // Each row's moves' f1 parts change by its changes less its own corner's: row_drift_ adds the most
+        // any of them fell.
+        for_rows([&](int i, int part) {
             if (i == vertex) return;
             const double b = instance_.vertex_pair(i, vertex);
             double* row = &table_[static_cast<size_t>(i) * k_];
+            double* change = update_scratch_[part].data();
+            const int ai = assignment_[i];
+            double own_change;
             if (full_) {
-                add_pair_changes(row, a_new, a_old, b, n_);
+                add_pair_changes(row, change, a_new, a_old, b, n_);
+                own_change = change[ai];
             } else {
-                add_pair_changes_at(row, instance_.candidates(i), a_new, a_old, b, k_);
-                const int ai = assignment_[i];
-                own_[i] += pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
+                add_pair_changes_at(row, change, instance_.candidates(i), a_new, a_old, b, k_);
+                own_change = pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
+                own_[i] += own_change;
             }
+            row_drift_[i] += own_change - lowest(change, k_);
         }, table_.size());
+        const double snap_before = snap_sum_;
         commit(vertex, corner, delta_f1);
+        snap_travel_ += std::fabs(snap_sum_ - snap_before);
+        ++moves_;
+        forget_row(vertex);
         if (!full_) own_[vertex] = own_new;
         if (fidelity_on()) invalidate_after_move(vertex);
     }
@@ -165,6 +186,7 @@ public:
         const auto fidelity_change = [&](double fidelity_after) { return w3 * (fidelity_after - current_fidelity); };
         const int part_count = pool_ ? pool_->size() : 1;
         parts_.assign(part_count, Ranked{});
+        runners_.assign(part_count, Runners{});  // a part may not run (parallel_for runs small counts inline)
         pending_.resize(part_count);
         row_deltas_.resize(part_count);
         row_floors_.resize(part_count);
@@ -172,6 +194,41 @@ public:
         // kCoverGuardWeight)): a floor less the slack bounds the move's delta below.
         const double floor_slack = 1e-12 * (1 + w3 * (1 + kCoverGuardWeight));
         if (fidelity) row_lowest_.resize(m);
+        // The lazy scan's bounds hold while R's corners and f3's totals stay as they were.
+        const CoverageChange totals = coverage_ ? coverage_->totals() : CoverageChange{};
+        if (radius_state() != seen_radius_state_ || totals.intersection != seen_totals_.intersection ||
+            totals.background != seen_totals_.background) {
+            std::fill(row_low_.begin(), row_low_.end(), -std::numeric_limits<double>::infinity());
+            seen_radius_state_ = radius_state();
+            seen_totals_ = totals;
+        }
+        const double radius_now = radius();
+        const double inverse_radius = radius_now > 0 ? 1.0 / radius_now : 0.0;
+        // Row i's lowest then, less what can have changed since: its moves' f1 parts fell by no more than
+        // pair_weight row_drift_ (apply), and a move's f2 part changes by snap_weight (1/r - 1/R) per unit
+        // of the f2 numerator (snap_part_after), at most the row's slope; with rounding slack for each
+        // move's additions (terms below 1). -infinity for a forgotten row.
+        const double moves = static_cast<double>(moves_);
+        const auto row_bound = [&](size_t i) {
+            return row_low_[i] - pair_weight * row_drift_[i] - snap_weight * row_snap_slope_[i] * (snap_travel_ - row_travel_[i]) -
+                   kStaleSlack * (1 + 1e-3 * (moves - row_seen_[i]));
+        };
+        // Keeps row i's lowest (the move to its own corner already excluded) and what the bound needs.
+        const auto remember_row = [&](size_t i, double low) {
+            const int32_t* cand = instance_.candidates(static_cast<int>(i));
+            const double left = radius_without(assignment_[i]);
+            const double* radii = instance_.corner_radii();
+            double slope = 0;
+            for (int s = 0; s < k_; ++s) {
+                const double r = std::max(left, radii[full_ ? s : cand[s]]);
+                slope = std::max(slope, std::fabs((r > 0 ? 1.0 / r : 0.0) - inverse_radius));
+            }
+            row_low_[i] = low;
+            row_drift_[i] = 0;
+            row_seen_[i] = moves;
+            row_travel_[i] = snap_travel_;
+            row_snap_slope_[i] = slope;
+        };
         // Row i's f deltas, bit for bit the arithmetic of delta() (move_deltas), with what depends only on
         // the row hoisted out of the loop.
         const auto thesis_deltas = [&](size_t i, double* deltas) {
@@ -183,19 +240,34 @@ public:
                                    pair_weight, snap_weight, current_snap};
             move_deltas(shared, deltas, k_);
         };
-        // With f3, the scan starts from the best of the last scan's likeliest moves whose pixel change is
-        // still known (seeds_): a real move's exact delta, so pruning by it keeps what a scan from nothing finds.
+        // With f3, the scan starts from the best of the last scan's best moves but the one made (seeds_),
+        // priced exactly: a real move's exact delta, so pruning by it keeps what a scan from nothing finds.
         Ranked seed;
+        Runners seed_runners;  // the seeds again, as the next scan's seeds when nothing better is priced
+        pricing_.resize(part_count);
+        for (PricingPart& part : pricing_) part.runners.count = 0;
         if (fidelity) {
             std::vector<double>& deltas = row_deltas_[0];
             deltas.resize(k_);
             for (const auto& [i, s] : seeds_) {
                 const size_t e = static_cast<size_t>(i) * k_ + s;
-                if (instance_.candidates(i)[s] == assignment_[i] || !exact_known(i, e)) continue;
+                if (instance_.candidates(i)[s] == assignment_[i]) continue;
+                if (!exact_known(i, e)) price_exactly(i, s, pricing_[0].for_vertex(i));
                 thesis_deltas(static_cast<size_t>(i), deltas.data());
                 const double d = deltas[s];
                 const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), i, s, d};
                 if (exact.before(seed)) seed = exact;
+                seed_runners.offer(exact);
+            }
+        } else {  // without f3, from the best move of each of the last scan's likeliest rows (seed_rows_)
+            std::vector<double>& deltas = row_deltas_[0];
+            deltas.resize(k_);
+            for (const int i : seed_rows_) {
+                thesis_deltas(static_cast<size_t>(i), deltas.data());
+                exclude_own_corner(i, deltas.data());
+                remember_row(static_cast<size_t>(i), lowest(deltas.data(), k_));
+                for (int s = 0; s < k_; ++s)
+                    if (Ranked exact{deltas[s], i, s, deltas[s]}; exact.before(seed)) seed = exact;
             }
         }
         // Row i's floors (fidelity_floors), +infinity where the move would not move.
@@ -203,32 +275,40 @@ public:
             const Coverage::FidelityTerms terms = coverage_->fidelity_terms(row_uncover_most_[i]);
             const RowFloors row{w3, current_fidelity, terms.intersection, terms.union_left, terms.guard, terms.excess};
             fidelity_floors(deltas, &cache_gain_[i * k_], &cache_background_[i * k_], row, floors, k_);
-            const int p = assignment_[i];
-            if (full_) {
-                floors[p] = std::numeric_limits<double>::infinity();
-            } else {
-                const int32_t* cand = instance_.candidates(static_cast<int>(i));
-                for (int s = 0; s < k_; ++s)
-                    if (cand[s] == p) floors[s] = std::numeric_limits<double>::infinity();
-            }
+            exclude_own_corner(static_cast<int>(i), floors);
         };
-        const auto scan = [&](size_t begin, size_t end, int part) {
+        // The rows whose bound could beat the seed, in order; the others cannot win.
+        rows_.clear();
+        const double reach = seed.delta + (fidelity ? floor_slack : 0.0);
+        for (int i = 0; i < m; ++i)
+            if (!(row_bound(i) > reach)) rows_.push_back(i);
+        const auto scan = [&](size_t first, size_t last, int part) {
             Ranked best = seed;
             std::vector<double>& deltas = row_deltas_[part];
             deltas.resize(k_);
             std::vector<double>& floors = row_floors_[part];
             floors.resize(k_);
-            for (size_t i = begin; i < end; ++i) {
-                const int p = assignment_[i];
-                const int32_t* cand = instance_.candidates(static_cast<int>(i));
-                thesis_deltas(i, deltas.data());
-                if (!fidelity) {  // the first lowest in scan order, as Ranked::before orders ties
-                    if (full_) deltas[p] = std::numeric_limits<double>::infinity();  // else cand[s] != p below
-                    if (!(lowest(deltas.data(), k_) < best.delta)) continue;
+            Runners& runners = runners_[part];
+            for (size_t r = first; r < last; ++r) {
+                const size_t i = rows_[r];
+                const double stale = row_bound(i);
+                if (!fidelity) {  // ties go as Ranked::before orders them (a seed may come from a later row)
+                    if (stale > best.delta) continue;
+                    thesis_deltas(i, deltas.data());
+                    exclude_own_corner(static_cast<int>(i), deltas.data());
+                    const double low = lowest(deltas.data(), k_);
+                    remember_row(i, low);
+                    runners.offer({low, static_cast<int>(i), 0, low});
+                    if (low > best.delta) continue;
                     for (int s = 0; s < k_; ++s)
-                        if (deltas[s] < best.delta && cand[s] != p) best = {deltas[s], static_cast<int>(i), s, deltas[s]};
+                        if (const Ranked move{deltas[s], static_cast<int>(i), s, deltas[s]}; move.before(best)) best = move;
                     continue;
                 }
+                if (stale > best.delta + floor_slack) {
+                    row_lowest_[i] = stale;
+                    continue;
+                }
+                thesis_deltas(i, deltas.data());
                 // Pass 1: no move (i, s) changes F by less than floors[s] (its bounds on the foreground it
                 // newly covers and the background it covers, cache_gain_ and cache_background_, with the
                 // most background any move of vertex i uncovers, row_uncover_most_, uncovered). The moves
@@ -237,6 +317,7 @@ public:
                 row_floors(i, deltas.data(), floors.data());
                 const double low = lowest(floors.data(), k_);
                 row_lowest_[i] = low;
+                remember_row(i, low);
                 if (low > best.delta + floor_slack) continue;
                 for (int s = 0; s < k_; ++s) {
                     const size_t e = i * k_ + s;
@@ -244,30 +325,39 @@ public:
                     const double d = deltas[s];
                     const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), static_cast<int>(i), s, d};
                     if (exact.before(best)) best = exact;
+                    runners.offer(exact);
                 }
             }
             parts_[part] = best;
         };
         if (pool_ && part_count > 1)
-            pool_->parallel_for(static_cast<size_t>(m), scan, kParallelEntries / std::max(k_, 1));
+            pool_->parallel_for(rows_.size(), scan, kParallelEntries / std::max(k_, 1));
         else
-            scan(0, static_cast<size_t>(m), 0);
+            scan(0, rows_.size(), 0);
         moves_evaluated_ += static_cast<uint64_t>(m) * (k_ - 1);
         Ranked best;
         for (const Ranked& part : parts_)
             if (part.before(best)) best = part;
+        if (!fidelity) {  // the next scan's seed rows: the rows with the lowest moves but the winner's
+            std::vector<Ranked> rows;
+            for (const Runners& runners : runners_) rows.insert(rows.end(), runners.best, runners.best + runners.count);
+            std::sort(rows.begin(), rows.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
+            seed_rows_.clear();
+            for (const Ranked& row : rows)
+                if (row.vertex != best.vertex && seed_rows_.size() < kSeeds) seed_rows_.push_back(row.vertex);
+        }
         if (fidelity) {
             // Pass 2: the rows whose lowest floor is within reach of the best of pass 1 give their moves
             // whose exact change is not known and whose floor is within reach, each with its floor less
             // the slack as its bound.
-            const auto gather = [&](size_t begin, size_t end, int part) {
+            const auto gather = [&](size_t first, size_t last, int part) {
                 std::vector<Ranked>& pending = pending_[part];
-                pending.clear();
                 std::vector<double>& deltas = row_deltas_[part];
                 std::vector<double>& floors = row_floors_[part];
                 deltas.resize(k_);
                 floors.resize(k_);
-                for (size_t i = begin; i < end; ++i) {
+                for (size_t r = first; r < last; ++r) {
+                    const size_t i = rows_[r];
                     if (row_lowest_[i] > best.delta + floor_slack) continue;
                     thesis_deltas(i, deltas.data());
                     row_floors(i, deltas.data(), floors.data());
@@ -279,10 +369,11 @@ public:
                     }
                 }
             };
+            for (std::vector<Ranked>& pending : pending_) pending.clear();
             if (pool_ && part_count > 1)
-                pool_->parallel_for(static_cast<size_t>(m), gather, kParallelEntries / std::max(k_, 1));
+                pool_->parallel_for(rows_.size(), gather, kParallelEntries / std::max(k_, 1));
             else
-                gather(0, static_cast<size_t>(m), 0);
+                gather(0, rows_.size(), 0);
             // Then the gathered moves whose bound could beat the best, lowest bound first, until the next
             // bound is above the best found (the best only falls): each is bounded again, tighter, and
             // priced exactly if that bound still could win. They go in batches, each batch split over the
@@ -294,7 +385,6 @@ public:
                 for (const Ranked& bound : pending)
                     if (!(bound.delta > best.delta)) candidates_.push_back(bound);
             std::sort(candidates_.begin(), candidates_.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
-            pricing_.resize(part_count);
             size_t batch = kFirstPricingBatch;
             for (size_t next = 0; next < candidates_.size() && !(candidates_[next].delta > best.delta);) {
                 size_t last = std::min(candidates_.size(), next + batch);
@@ -304,22 +394,15 @@ public:
                     for (size_t c = next; c < last; ++c) {
                         const Ranked& bound = candidates_[c];
                         if (bound.vertex % part_count != part || bound.delta > local.delta) continue;
-                        const int i = bound.vertex, q = instance_.candidates(i)[bound.slot];
+                        const int i = bound.vertex;
                         Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
                         const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
                         if (bound.thesis + fidelity_change(fidelity_tighter_bound(i, bound.slot, pricer)) > local.delta) continue;
-                        if (!exact_known(i, e)) {
-                            CoverageChange gained;
-                            const CoverageChange change = coverage_->change(assignment_, i, q, pricer, fan_version_[i], &gained);
-                            learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
-                            if (only_empty_[i])
-                                hold(e, gained, kGained);
-                            else
-                                hold(e, change, kExact);
-                        }
+                        if (!exact_known(i, e)) price_exactly(i, bound.slot, pricer);
                         const Ranked exact{bound.thesis + fidelity_change(coverage_->fidelity_after(cache_[e])), i, bound.slot,
                                            bound.thesis};
                         if (exact.before(local)) local = exact;
+                        pricing_[part].runners.offer(exact);
                     }
                     pricing_[part].best = local;
                 };
@@ -333,12 +416,16 @@ public:
                 batch = std::min(batch * 2, kLastPricingBatch);
             }
         }
-        if (fidelity) {  // the next scan's seeds: the likeliest moves after this one, now priced
+        if (fidelity) {  // the next scan's seeds: the best priced moves but the winner's row
+            std::vector<Ranked> moves;
+            for (const PricingPart& part : pricing_) moves.insert(moves.end(), part.runners.best, part.runners.best + part.runners.count);
+            for (const Runners& part : runners_) moves.insert(moves.end(), part.best, part.best + part.count);
+            moves.insert(moves.end(), seed_runners.best, seed_runners.best + seed_runners.count);
+            std::sort(moves.begin(), moves.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
             seeds_.clear();
-            for (const Ranked& c : candidates_) {
-                if (seeds_.size() == kSeeds) break;
-                if (c.vertex != best.vertex && exact_known(c.vertex, static_cast<size_t>(c.vertex) * k_ + c.slot))
-                    seeds_.emplace_back(c.vertex, c.slot);
+            for (const Ranked& move : moves) {
+                const bool taken = std::any_of(seeds_.begin(), seeds_.end(), [&](const auto& seed) { return seed.first == move.vertex; });
+                if (move.vertex != best.vertex && !taken && seeds_.size() < kSeeds) seeds_.emplace_back(move.vertex, move.slot);
             }
         }
         if (best.vertex < 0) return Move{};
@@ -380,6 +467,21 @@ public:
 private:
     bool fidelity_on() const { return coverage_ && instance_.w3() > 0; }
 
+    // The next scan evaluates row i afresh (its move, or a looser bound of its own, can lower its lowest
+    // by more than row_bound allows). Tighter bounds and exact prices only raise a row's floors.
+    void forget_row(int i) { row_low_[i] = -std::numeric_limits<double>::infinity(); }
+    // values[s] = +infinity where row i's slot s is its own corner (no move).
+    void exclude_own_corner(int i, double* values) const {
+        const int p = assignment_[i];
+        if (full_) {
+            values[p] = std::numeric_limits<double>::infinity();
+            return;
+        }
+        const int32_t* cand = instance_.candidates(i);
+        for (int s = 0; s < k_; ++s)
+            if (cand[s] == p) values[s] = std::numeric_limits<double>::infinity();
+    }
+
     // D[i][c] for vertex i's candidate c, or D[i][A_i]; computed in O(m) for a corner off the list.
     double pair_value(int i, int c) {
         const double* row = &table_[static_cast<size_t>(i) * k_];
@@ -402,6 +504,29 @@ private:
         bool before(const Ranked& o) const {
             if (delta != o.delta) return delta < o.delta;
             return vertex != o.vertex ? (o.vertex < 0 || (vertex >= 0 && vertex < o.vertex)) : slot < o.slot;
+        }
+    };
+
+    // The kSeeds lowest of what is offered, in order (the next scan's seeds).
+    static constexpr int kSeeds = 8;
+    struct Runners {
+        Ranked best[kSeeds];
+        int count = 0;
+        double worst() const { return count < kSeeds ? std::numeric_limits<double>::infinity() : best[count - 1].delta; }
+        void offer(const Ranked& r) {  // one per vertex, its lowest
+            if (!(r.delta < worst())) return;
+            int at = 0;
+            while (at < count && best[at].vertex != r.vertex) ++at;
+            if (at < count) {
+                if (!r.before(best[at])) return;
+            } else {
+                at = count < kSeeds ? count++ : kSeeds - 1;
+            }
+            while (at > 0 && r.before(best[at - 1])) {
+                best[at] = best[at - 1];
+                --at;
+            }
+            best[at] = r;
         }
     };
 
@@ -469,8 +594,12 @@ private:
         cache_background_[e] = state == kGained ? static_cast<double>(change.background) : 0.0;  // else >= -uncover
         cache_state_[e] = state;
     }
-    void bound_entry(int i, int s) { hold(static_cast<size_t>(i) * k_ + s, {gain_box_bound(i, instance_.candidates(i)[s]), 0}, kBoxBound); }
+    void bound_entry(int i, int s) {
+        hold(static_cast<size_t>(i) * k_ + s, {gain_box_bound(i, instance_.candidates(i)[s]), 0}, kBoxBound);
+        forget_row(i);  // a box bound may be below what the row's floors had
+    }
     void bound_uncover(int i) {  // also where vertex i's old fan or the counts that matter to it change
+        forget_row(i);
         row_uncover_most_[i] = uncover_box_bound(i);
         only_known_[i] = only_empty_[i] = 0;
         fan_version_[i] = ++fan_clock_;
@@ -507,6 +636,18 @@ private:
         return fidelity_bound(i, e);
     }
 
+    // Entry (i, slot) priced exactly (its state kExact, or kGained where vertex i's old fan covers no pixel alone).
+    void price_exactly(int i, int slot, Coverage::Pricer& pricer) {
+        const size_t e = static_cast<size_t>(i) * k_ + slot;
+        CoverageChange gained;
+        const CoverageChange change = coverage_->change(assignment_, i, instance_.candidates(i)[slot], pricer, fan_version_[i], &gained);
+        learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
+        if (only_empty_[i])
+            hold(e, gained, kGained);
+        else
+            hold(e, change, kExact);
+    }
+
     // After `moved` moved: its own and its neighbours' rows change shape, and are bounded afresh.
     // Otherwise an exact entry (i, c) reads the counts in i's old fan (which pixels only it covers: a count
     // equal to its own, at most its fan's size) and which pixels are empty in its new fan; a bound's entry
@@ -541,15 +682,18 @@ private:
         }
     }
 
+    // fn(i, part) for every row i, split over the pool's threads (part: the thread's, < update_scratch_.size()).
     template <typename RowFn>
     void for_rows(RowFn&& fn, size_t work) {
         const int m = instance_.vertex_count();
+        update_scratch_.resize(pool_ ? pool_->size() : 1);
+        for (std::vector<double>& scratch : update_scratch_) scratch.resize(k_);
         if (!pool_ || work < kParallelEntries) {
-            for (int i = 0; i < m; ++i) fn(i);
+            for (int i = 0; i < m; ++i) fn(i, 0);
             return;
         }
-        pool_->parallel_for(static_cast<size_t>(m), [&](size_t begin, size_t end, int) {
-            for (size_t i = begin; i < end; ++i) fn(static_cast<int>(i));
+        pool_->parallel_for(static_cast<size_t>(m), [&](size_t begin, size_t end, int part) {
+            for (size_t i = begin; i < end; ++i) fn(static_cast<int>(i), part);
         });
     }
 
@@ -575,11 +719,25 @@ private:
     std::vector<std::vector<Ranked>> pending_;  // per part: pass 2's moves and their bounds, in scan order
     std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
     std::vector<std::vector<double>> row_floors_;  // per part: the row's floors (fidelity_floors)
-    std::vector<double> row_lowest_;               // per vertex: its row's lowest floor in this scan
+    std::vector<double> row_lowest_;               // per vertex: its row's lowest floor in this scan (or a bound)
+    // The lazy scan (row_bound), per vertex: the lowest delta (with f3: floor) of its moves when a scan last
+    // evaluated its row, and moves_, snap_travel_ and the most |1/r - 1/R| of its moves (snap_part_after) then.
+    static constexpr double kStaleSlack = 1e-12;  // rounding: the deltas are sums of terms below 1
+    std::vector<double> row_low_;  // -infinity: forgotten, to evaluate
+    std::vector<double> row_seen_, row_travel_, row_snap_slope_;
+    std::vector<double> row_drift_;  // per vertex: the sum over the moves since of the most its f1 parts fell (D units)
+    std::vector<std::vector<double>> update_scratch_;  // per thread of apply: a row's changes
+    uint64_t moves_ = 0;                           // accepted moves
+    double snap_travel_ = 0;                       // the sum of |change of snap_sum_| over them
+    uint64_t seen_radius_state_ = ~uint64_t(0);    // radius_state() and f3's totals the bounds were kept under
+    CoverageChange seen_totals_{-1, -1};
+    // Per part of the scan: without f3 its rows with the lowest moves (row, slot 0), with f3 its best exact moves.
+    std::vector<Runners> runners_;
+    std::vector<int> seed_rows_;
+    std::vector<int32_t> rows_;  // best_move: the rows it evaluates
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
     std::vector<Ranked> candidates_;            // best_move's pass-2 moves that could win, sorted by bound
-    static constexpr size_t kSeeds = 8;
     std::vector<std::pair<int, int>> seeds_;    // (vertex, slot): the last scan's likeliest moves
     // Per vertex: at least what any of its moves can uncover: exactly the background only its fan covers
     // when only_known_, else the covered background in its old fan's box.
@@ -595,6 +753,7 @@ private:
     // least recently used one is reused).
     struct PricingPart {
         Ranked best;
+        Runners runners;  // its best exact prices
         Coverage::Pricer pricers[kPricersPerThread];
         uint64_t used[kPricersPerThread] = {};
         uint64_t clock = 0;
