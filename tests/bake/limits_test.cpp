@@ -212,7 +212,7 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     EXPECT_EQ(budget.corner_pairs, 300u * 300u * 8u);
     EXPECT_EQ(budget.candidate_lists, 0u);
     EXPECT_EQ(budget.gain_table, 1000u * 300u * 16u + 1000u * 48u);
-    EXPECT_EQ(budget.solver_tables(), 300u * 300u * 8u + 1000u * 300u * 16u);
+    EXPECT_EQ(budget.solver_tables(), 300u * 300u * 8u + 1000u * 300u * 16u + 1000u * 48u);
     // Candidate lists and the fidelity term: m k of everything, the corner table only up to 2,048 corners;
     // per thread the build's by-corner runs ((n + 1)(k + 1) doubles, at most 2^18) and 8 prepared fans.
     BakeSize lists = size;
@@ -234,15 +234,15 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
     size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around
     EXPECT_EQ(predict_bake_memory(size).peak(), ~0ull);
-    // The limit: 4 GiB of gain tables over the full neighbourhood admits 16,777,216 vertex-corner pairs
-    // (16 B each), not one more.
+    // The limit: 256 MiB of gain tables over the full neighbourhood admits 65,536 vertices of 256 corners
+    // (16 B a pair, 48 B a row), not one more.
     MemoryLimits limits;
     BakeSize big;
     big.vertices = 65536;
     big.corners = 256;
     big.gain_table = true;
     const uint64_t corner_table = 256u * 256u * 8u;
-    limits.max_table_bytes = 65536ull * 256u * 16u + corner_table;
+    limits.max_table_bytes = 65536ull * (256u * 16u + 48u) + corner_table;
     EXPECT_NO_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"));
     big.vertices = 65537;
     EXPECT_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"), InputError);
