@@ -6,7 +6,8 @@
 //              --eval full baseline;
 //   Direct     a proposal's delta in O(m), an accepted move in O(m);
 //   GainTable  D[i][s] = sum_{j != i} h(a(cand_i[s], A_j), b_ij) kept up to date: a proposal in O(1), a
-//              best-improvement scan in O(m k), an accepted move in O(m k), building it O(m^2 k).
+//              best-improvement scan in O(m) plus O(k) for each row that could win (gain_table.cpp), an
+//              accepted move in O(m k), building it O(m^2 k).
 // The fidelity part of a move (f3, f4) re-rasterises the moved vertex's triangles (coverage.h); the gain table also caches
 // it per candidate until a move changes pixels near it. f2's normaliser R (eq. 4.3) depends on which
 // corners are used; the base class keeps it in O(n) per move.
