@@ -70,6 +70,7 @@ public:
             row_uncover_most_.resize(m);
             fan_version_.resize(m);
             neighbour_box_.resize(m);
+            reach_box_.resize(m);
             for (int i = 0; i < m; ++i) {
                 update_neighbour_box(i);
                 bound_row(i);
@@ -551,6 +552,8 @@ private:
         Box b;
         for (const int32_t* j = model.neighbours_begin(i); j != model.neighbours_end(i); ++j) b = with_corner(b, assignment_[*j]);
         neighbour_box_[i] = b;
+        for (const int32_t* c = instance_.candidates(i); c != instance_.candidates(i) + k_; ++c) b = with_corner(b, *c);
+        reach_box_[i] = b;
     }
 
     // The box of vertex i's fan as assigned: its neighbours' corners and its own. (A move's new fan lies in
@@ -675,6 +678,7 @@ private:
             const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
             const bool counts_changed = meets(with_corner(around, assignment_[i]), last_change_.up_to(fan_size));
             if (counts_changed) bound_uncover(i);
+            else if (!meets(reach_box_[i], covered)) continue;  // no new fan's box meets it either
             const int32_t* cand = instance_.candidates(i);
             const uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
             for (int s = 0; s < k_; ++s)
@@ -749,6 +753,7 @@ private:
     std::vector<uint64_t> fan_version_;
     uint64_t fan_clock_ = 0;
     std::vector<Box> neighbour_box_;            // per vertex: its neighbours' corners, kept up to date
+    std::vector<Box> reach_box_;                // per vertex: neighbour_box_ with all its candidates: every new fan's box
     // Per thread of the pricing: its best, and the last few vertices' old fans prepared for pricing (the
     // least recently used one is reused).
     struct PricingPart {
