@@ -150,21 +150,24 @@ public:
         const double* a_new = instance_.corner_pair_row(corner, scratch_new_);
         const double* a_old = instance_.corner_pair_row(p, scratch_old_);
         // Each row's moves' f1 parts change by its changes less its own corner's: row_drift_ adds the most
-        // any of them fell.
+        // any of them fell, once a scan has run (before, every row is forgotten; searches that only
+        // propose moves never pay for it).
         for_rows([&](int i, int part) {
             if (i == vertex) return;
             const double b = instance_.vertex_pair(i, vertex);
             double* row = &table_[static_cast<size_t>(i) * k_];
-            double* change = update_scratch_[part].data();
+            double* change = scanned_ ? update_scratch_[part].data() : nullptr;
             const int ai = assignment_[i];
             double own_change;
             if (full_) {
                 add_pair_changes(row, change, a_new, a_old, b, n_);
+                if (!change) return;
                 own_change = change[ai];
             } else {
                 add_pair_changes_at(row, change, instance_.candidates(i), a_new, a_old, b, k_);
                 own_change = pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
                 own_[i] += own_change;
+                if (!change) return;
             }
             row_drift_[i] += own_change - lowest(change, k_);
         }, table_.size());
@@ -186,6 +189,7 @@ public:
         const double w3 = instance_.w3(), current_fidelity = fidelity ? coverage_->fidelity_after({}) : 0.0;
         const auto fidelity_change = [&](double fidelity_after) { return w3 * (fidelity_after - current_fidelity); };
         const int part_count = pool_ ? pool_->size() : 1;
+        scanned_ = true;
         parts_.assign(part_count, Ranked{});
         runners_.assign(part_count, Runners{});  // a part may not run (parallel_for runs small counts inline)
         pending_.resize(part_count);
@@ -732,6 +736,7 @@ private:
     std::vector<double> row_drift_;  // per vertex: the sum over the moves since of the most its f1 parts fell (D units)
     std::vector<std::vector<double>> update_scratch_;  // per thread of apply: a row's changes
     uint64_t moves_ = 0;                           // accepted moves
+    bool scanned_ = false;                         // best_move has run: apply keeps row_drift_
     double snap_travel_ = 0;                       // the sum of |change of snap_sum_| over them
     uint64_t seen_radius_state_ = ~uint64_t(0);    // radius_state() and f3's totals the bounds were kept under
     CoverageChange seen_totals_{-1, -1};

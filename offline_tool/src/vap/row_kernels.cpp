@@ -23,6 +23,10 @@ void add_pair_terms(double* __restrict row, const double* __restrict a, double b
 SEAMLESS_VECTOR_CLONES
 void add_pair_changes(double* __restrict row, double* __restrict change, const double* __restrict a_new,
                       const double* __restrict a_old, double b, int n) {
+    if (!change) {
+        for (int c = 0; c < n; ++c) row[c] += pair_term(a_new[c], b) - pair_term(a_old[c], b);
+        return;
+    }
     for (int c = 0; c < n; ++c) {
         change[c] = pair_term(a_new[c], b) - pair_term(a_old[c], b);
         row[c] += change[c];
@@ -32,6 +36,10 @@ void add_pair_changes(double* __restrict row, double* __restrict change, const d
 SEAMLESS_VECTOR_CLONES
 void add_pair_changes_at(double* __restrict row, double* __restrict change, const int32_t* __restrict cand,
                          const double* __restrict a_new, const double* __restrict a_old, double b, int k) {
+    if (!change) {
+        for (int s = 0; s < k; ++s) row[s] += pair_term(a_new[cand[s]], b) - pair_term(a_old[cand[s]], b);
+        return;
+    }
     for (int s = 0; s < k; ++s) {
         change[s] = pair_term(a_new[cand[s]], b) - pair_term(a_old[cand[s]], b);
         row[s] += change[s];
