@@ -1,11 +1,14 @@
 // The in-memory Cross of the runtime's tests (tests/support/prism_mesh.h) is examples/cross/cross.obj as
-// the baker loads it, and every prism case's in-memory mesh is its OBJ's.
+// the baker loads it, every prism case's in-memory mesh is its OBJ's, and comments in an OBJ are comments.
 #include "io/obj_mesh.h"
+#include "io/input_error.h"
 #include "prism_case.h"
+#include "test_dir.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace {
 
@@ -27,6 +30,30 @@ TEST(PrismMesh, APrismCaseMeshIsItsObj) {
                                                           dir, "star");
     expect_same_mesh(seamless::bake::load_obj_mesh(star.mesh_path), star.mesh, 1e-5);  // the OBJ has 6 digits
     std::filesystem::remove_all(dir);
+}
+
+// A `#` after a record's numbers starts a comment (the face used to be refused: "face index '#' is not an
+// integer"); the mesh is the same as without the comments, and an error still names its line.
+TEST(ObjMesh, TrailingCommentsAreComments) {
+    const std::filesystem::path dir = seamless::testing::fresh_test_dir("obj_comments", true);
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream((dir / name).string(), std::ios::binary) << text;
+        return (dir / name).string();
+    };
+    const std::string plain = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
+    const std::string commented = "# a square\nv 0 0 0 # origin\nv 1 0 0#x\r\nv 1 1 0\nv 0 1 0\n"
+                                  "f 1 2 3 # the first half\n  f 1 3 4\t#\n";
+    const seamless::bake::Mesh a = seamless::bake::load_obj_mesh(write("plain.obj", plain));
+    const seamless::bake::Mesh b = seamless::bake::load_obj_mesh(write("commented.obj", commented));
+    EXPECT_EQ(a.positions, b.positions);
+    EXPECT_EQ(a.indices, b.indices);
+    EXPECT_EQ(b.indices.size(), 6u);
+    try {
+        seamless::bake::load_obj_mesh(write("bad.obj", commented + "f 1 2 5 # past the end\n"));
+        ADD_FAILURE() << "a face past the vertex list was accepted";
+    } catch (const seamless::bake::InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("line 8: face index '5'"), std::string::npos) << error.what();
+    }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // refuses what tinyobjloader would read as a silently different mesh (or read out of bounds), naming the
 // line: a vertex with fewer than three numbers or a non-finite one, a face with fewer than three vertices,
 // a face index that is not an integer, is 0, does not fit in 32 bits, or lies outside the vertex list.
+// A `#` on a `v` or `f` record starts a comment to the line's end, as on a line of its own.
 #include "io/obj_mesh.h"
 
 #include "io/input_error.h"
@@ -9,6 +10,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cfloat>
 #include <cmath>
@@ -143,6 +145,21 @@ uint32_t resolve_face_index(const std::string& word, size_t line_number, size_t 
 
 bool is_record(const char* record, char keyword) { return record[0] == keyword && is_space(record[1]); }
 
+// Blanks what follows a `#` on every `v` and `f` record (tinyobjloader would read a face's comment as
+// more vertex references), keeping every other byte where it was, so line numbers stay.
+void blank_trailing_comments(std::string& text) {
+    size_t at = 0;
+    while (at < text.size()) {
+        size_t end = at;
+        while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
+        size_t first = at;
+        while (first < end && is_space(text[first])) ++first;
+        if (end - first >= 2 && (text[first] == 'v' || text[first] == 'f') && is_space(text[first + 1]))
+            std::fill(std::find(text.begin() + first, text.begin() + end, '#'), text.begin() + end, ' ');
+        at = end + 1;
+    }
+}
+
 struct ObjCensus {
     size_t vertices = 0, triangles = 0;  // triangles: what triangulating every face as a fan gives
 };
@@ -181,9 +198,10 @@ ObjCensus check_obj_records(const std::string& text, const std::string& path) {
 Mesh load_obj_mesh(const std::string& path) {
     std::ifstream file(path, std::ios::binary);
     if (!file) throw InputError(path, "cannot open the mesh file");
-    const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+    std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
     if (file.bad()) throw InputError(path, "cannot read the mesh file");
     file.close();
+    blank_trailing_comments(text);
     const ObjCensus census = check_obj_records(text, path);
     if (census.vertices == 0) throw InputError(path, "the mesh has no vertices ('v' records)");
 
