@@ -78,6 +78,8 @@ int main(int argc, char** argv) {
         } else if (arg == "--sheet") {
             if (!has_value) return usage("--sheet needs a PNG path");
             sheet = value();
+            if (seamless::platform::names_another_image_format(sheet))
+                return usage("--sheet: the contact sheet is written as PNG; give it a .png name");
         } else if (arg == "--ease") {
             if (!has_value || !seamless::platform::parse_easing_name(value(), &preview.easing)) return usage("--ease: unknown easing");
         } else if (arg == "--stagger") {

@@ -2,6 +2,8 @@
 // implementations here are static to this file, so they never clash with the runtime's or a host's.
 #include "seamless_platform/headless_gl.h"
 
+#include <cctype>
+
 #pragma GCC diagnostic ignored "-Wunused-function"
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #define STB_IMAGE_WRITE_STATIC
@@ -23,6 +25,16 @@ bool write_png(const std::string& path, int width, int height, const uint8_t* rg
         return false;
     }
     return true;
+}
+
+bool names_another_image_format(const std::string& path) {
+    const size_t dot = path.find_last_of("./");
+    if (dot == std::string::npos || path[dot] != '.') return false;
+    std::string extension = path.substr(dot + 1);
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* other : {"jpg", "jpeg", "bmp", "gif", "tga", "tif", "tiff", "webp"})
+        if (extension == other) return true;
+    return false;
 }
 
 bool encode_png(int width, int height, const uint8_t* rgba, std::vector<uint8_t>* png, std::string* error) {

@@ -299,6 +299,7 @@ TEST_F(BakeTest, BadInputsGiveTheirExitCodeAMessageAndNoOutput) {
         {kCrossPng + " " + kCrossObj + " --algo magic", 2, "", "algo"},
         {kCrossPng + " " + kCrossObj + " --no-such-option", 2, "", "no-such-option"},
         {kCrossPng, 2, "", "mesh"},
+        {kCrossPng + " " + kCrossObj + " --preview " + path("sheet.jpg"), 2, "sheet.jpg", "written as PNG"},
     };
     for (const Case& c : cases) {
         for (bool existing : {false, true}) {

@@ -220,6 +220,8 @@ TEST_F(SeamlessPlay, BadUsageIsExit2) {
     EXPECT_EQ(run(seam_ + " --tilt nan").code, 2);
     EXPECT_EQ(run(seam_ + " --tilt inf").code, 2);
     EXPECT_EQ(run(seam_ + " " + seam_).code, 2);
+    EXPECT_EQ(run(seam_ + " --sheet " + (dir_ / "sheet.JPG").string()).code, 2);  // PNG bytes only
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "sheet.JPG"));
     EXPECT_EQ(run("--help").code, 0);
 }
 

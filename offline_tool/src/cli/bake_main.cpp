@@ -8,6 +8,7 @@
 #include "io/gltf_writer.h"
 #include "io/mesh_input.h"
 #include "seamless_platform/easing_name.h"
+#include "seamless_platform/headless_gl.h"
 
 #include <CLI/CLI.hpp>
 
@@ -194,6 +195,11 @@ int main(int argc, char** argv) {
             std::cerr << "seamless-bake: --gltf needs a .glb or .gltf path\n";
             return bake::kExitBadUsage;
         }
+    }
+    if (!options.preview_path.empty() && platform::names_another_image_format(options.preview_path)) {
+        std::cerr << "seamless-bake: --preview " << options.preview_path
+                  << ": the preview sheet is written as PNG; give it a .png name\n";
+        return bake::kExitBadUsage;
     }
     if (const std::string conflict = bake::output_conflict(options); !conflict.empty()) {
         std::cerr << "seamless-bake: " << conflict << "\n";

@@ -74,6 +74,9 @@ private:
 
 // RGBA8 rows top first. false and a message naming the path on failure.
 bool write_png(const std::string& path, int width, int height, const uint8_t* rgba, std::string* error);
+// Whether `path` ends in another image format's extension (.jpg, .jpeg, .bmp, .gif, .tga, .tif, .tiff,
+// .webp, any case): the tools write PNG bytes only, and refuse such a name rather than mislabel the file.
+bool names_another_image_format(const std::string& path);
 // The same PNG into *png (replaced), for writers that put bytes in place themselves.
 bool encode_png(int width, int height, const uint8_t* rgba, std::vector<uint8_t>* png, std::string* error);
 // Decodes any PNG/JPEG file to RGBA8 rows top first.
