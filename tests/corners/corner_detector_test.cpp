@@ -4,6 +4,7 @@
 // (issue 7, part 1). Images go through real PNG files and load_image, as the baker reads them.
 #include "io/contour_corners.h"
 #include "io/image_corners.h"
+#include "io/input_error.h"
 #include "map_case.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <unistd.h>
@@ -152,6 +154,21 @@ bake::CornerOptions contour() {
 }
 
 // --- Polygons -----------------------------------------------------------------------------------------
+
+// A corners file's corners lie in the image's pixel frame: [-0.5, W - 0.5] x [-0.5, H - 0.5], pixel centres at
+// integers; half a pixel beyond either edge is outside.
+TEST_F(CornerTest, ACornersFileCoversExactlyTheImagesPixels) {
+    const auto load = [&](const std::string& corners) {
+        const std::string file = (dir_ / ("c" + std::to_string(count_++) + ".json")).string();
+        std::ofstream(file) << "{\"corners\": [[3, 3], " << corners << "]}";
+        return bake::load_corners_json(file, 256, 128);
+    };
+    EXPECT_EQ(load("[-0.5, -0.5]")[2], -0.5);
+    EXPECT_EQ(load("[255.5, 127.5]")[2], 255.5);
+    EXPECT_EQ(load("[-0.4, 0]")[2], -0.4);  // inside pixel 0
+    for (const char* outside : {"[256, 4]", "[4, 128]", "[-0.51, 4]", "[4, -0.6]", "[255.51, 4]"})
+        EXPECT_THROW(load(outside), bake::InputError) << outside;
+}
 
 TEST_F(CornerTest, PlainFivePointStarGivesExactlyItsTenCorners) {
     for (const bool aa : {false, true}) {

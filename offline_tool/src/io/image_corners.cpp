@@ -216,9 +216,13 @@ std::vector<double> load_corners_json(const std::string& path, int image_width, 
         if (!entry.is_array() || entry.size() != 2 || !entry[0].is_number() || !entry[1].is_number())
             throw InputError(path, "corner " + std::to_string(index) + " is not a pair of numbers [x, y]");
         const double x = entry[0].get<double>(), y = entry[1].get<double>();
-        if (!std::isfinite(x) || !std::isfinite(y) || x < 0 || y < 0 || x > image_width || y > image_height)
+        // Pixel (i, j) is the unit square centred on (i, j) (docs/vap.md), so the image is [-1/2, W - 1/2]
+        // x [-1/2, H - 1/2], where the texture coordinate (c + 1/2) / size spans [0, 1].
+        const auto outside = [](double v, int size) { return !std::isfinite(v) || v < -0.5 || v > size - 0.5; };
+        if (outside(x, image_width) || outside(y, image_height))
             throw InputError(path, "corner " + std::to_string(index) + " lies outside the " + std::to_string(image_width) +
-                                       "x" + std::to_string(image_height) + " image");
+                                       "x" + std::to_string(image_height) + " image ([-0.5, " + std::to_string(image_width) +
+                                       " - 0.5] x [-0.5, " + std::to_string(image_height) + " - 0.5], pixel centres at integers)");
         corners.push_back(x);
         corners.push_back(y);
         ++index;
