@@ -21,3 +21,7 @@ target_link_libraries(seamless_play_tests PRIVATE seamless_render_test_assets GT
 target_compile_definitions(seamless_play_tests PRIVATE SEAMLESS_PLAY_EXE="$<TARGET_FILE:seamless-play>")
 add_dependencies(seamless_play_tests seamless-play)
 gtest_discover_tests(seamless_play_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(contact_sheet_tests contact_sheet_test.cpp)
+target_link_libraries(contact_sheet_tests PRIVATE seamless_render_test_assets GTest::gtest_main)
+gtest_discover_tests(contact_sheet_tests DISCOVERY_TIMEOUT 60)

@@ -1,11 +1,10 @@
-// seamless-play end to end (examples/seamless_play): real files in, PNGs out, exit codes and messages;
-// and platform's render_contact_sheet creating its own context (none is current in this process).
+// seamless-play end to end (examples/seamless_play): real files in, PNGs out, exit codes and messages.
+// Nothing here draws in this process (contact_sheet_test.cpp does).
 #include "prism_case.h"
 #include "baked_seam.h"
 #include "seam_test_assets.h"
 #include "test_dir.h"
 #include "seamless_platform/headless_gl.h"
-#include "seamless_platform/preview.h"
 
 #include <gtest/gtest.h>
 
@@ -223,36 +222,6 @@ TEST_F(SeamlessPlay, BadUsageIsExit2) {
     EXPECT_EQ(run(seam_ + " --sheet " + (dir_ / "sheet.JPG").string()).code, 2);  // PNG bytes only
     EXPECT_FALSE(std::filesystem::exists(dir_ / "sheet.JPG"));
     EXPECT_EQ(run("--help").code, 0);
-}
-
-TEST_F(SeamlessPlay, ContactSheetFunctionMakesItsOwnContext) {
-    seam_asset* asset = nullptr;
-    ASSERT_EQ(seam_asset_load_file(seam_.c_str(), nullptr, &asset, nullptr), SEAM_OK);
-    seamless::platform::SheetOptions o;
-    o.frames = 6;
-    o.columns = 3;
-    o.frame.width = 80;
-    o.frame.height = 60;
-    const std::string sheet = (dir_ / "preview.png").string();
-    std::string error;
-    ASSERT_TRUE(seamless::platform::render_contact_sheet(asset, sheet, o, &error)) << error;
-    int w = 0, h = 0;
-    std::vector<uint8_t> rgba;
-    ASSERT_TRUE(seamless::platform::read_image_rgba(sheet, &w, &h, &rgba, &error)) << error;
-    EXPECT_EQ(w, 3 * 80 + 4 * 4);
-    EXPECT_EQ(h, 2 * 60 + 3 * 4);
-    EXPECT_FALSE(seamless::platform::render_contact_sheet(asset, (dir_ / "no/such/dir/x.png").string(), o, &error));
-    EXPECT_NE(error.find("x.png"), std::string::npos) << error;
-    seam_asset_free(asset);
-    // From a path, as seamless-bake --preview calls it.
-    const std::string from_path = (dir_ / "from_path.png").string();
-    ASSERT_TRUE(seamless::platform::render_contact_sheet(seam_, from_path, o, &error)) << error;
-    std::vector<uint8_t> again;
-    ASSERT_TRUE(seamless::platform::read_image_rgba(from_path, &w, &h, &again, &error));
-    EXPECT_TRUE(again == rgba) << "same asset, same sheet";
-    const std::string missing = (dir_ / "missing.seam").string();
-    EXPECT_FALSE(seamless::platform::render_contact_sheet(missing, from_path, o, &error));
-    EXPECT_NE(error.find(missing), std::string::npos) << error;
 }
 
 }  // namespace
