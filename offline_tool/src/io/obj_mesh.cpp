@@ -29,9 +29,9 @@ namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t'; }
 
-// Calls visit(line_number, record) for every line, split as tinyobjloader splits them ("\n", "\r\n" or
-// "\r"), the record starting after the leading blanks and ending at the line's end or its first NUL (where
-// tinyobjloader's C-string parsing stops).
+// Calls visit(line_number, record, offset) for every line, split as tinyobjloader splits them ("\n",
+// "\r\n" or "\r"), the record starting after the leading blanks (at `offset` in `text`) and ending at the
+// line's end or its first NUL (where tinyobjloader's C-string parsing stops).
 template <typename Visit>
 void for_each_line(const std::string& text, Visit visit) {
     size_t line_number = 0, at = 0;
@@ -44,7 +44,7 @@ void for_each_line(const std::string& text, Visit visit) {
         if (nul != std::string::npos) line.resize(nul);
         size_t first = 0;
         while (first < line.size() && is_space(line[first])) ++first;
-        visit(line_number, line.c_str() + first);
+        visit(line_number, line.c_str() + first, at + first);
         at = end;
         if (at < text.size()) at += text[at] == '\r' && at + 1 < text.size() && text[at + 1] == '\n' ? 2 : 1;
     }
@@ -148,16 +148,11 @@ bool is_record(const char* record, char keyword) { return record[0] == keyword &
 // Blanks what follows a `#` on every `v` and `f` record (tinyobjloader would read a face's comment as
 // more vertex references), keeping every other byte where it was, so line numbers stay.
 void blank_trailing_comments(std::string& text) {
-    size_t at = 0;
-    while (at < text.size()) {
-        size_t end = at;
-        while (end < text.size() && text[end] != '\n' && text[end] != '\r') ++end;
-        size_t first = at;
-        while (first < end && is_space(text[first])) ++first;
-        if (end - first >= 2 && (text[first] == 'v' || text[first] == 'f') && is_space(text[first + 1]))
-            std::fill(std::find(text.begin() + first, text.begin() + end, '#'), text.begin() + end, ' ');
-        at = end + 1;
-    }
+    for_each_line(text, [&](size_t, const char* record, size_t offset) {
+        if (!is_record(record, 'v') && !is_record(record, 'f')) return;
+        if (const char* hash = std::strchr(record, '#'))  // within this line: the same bytes, so `text` may change
+            std::fill_n(text.begin() + offset + (hash - record), std::strlen(hash), ' ');
+    });
 }
 
 struct ObjCensus {
@@ -169,13 +164,13 @@ struct ObjCensus {
 ObjCensus check_obj_records(const std::string& text, const std::string& path) {
     ObjCensus census;
     size_t total = 0;
-    for_each_line(text, [&](size_t, const char* record) {
+    for_each_line(text, [&](size_t, const char* record, size_t) {
         if (is_record(record, 'v')) ++total;
     });
     if (total > SEAM_MAX_VERTICES)
         throw InputError(path, "the mesh has " + std::to_string(total) + " vertices, at most " +
                                    std::to_string(SEAM_MAX_VERTICES) + " are supported");
-    for_each_line(text, [&](size_t line_number, const char* record) {
+    for_each_line(text, [&](size_t line_number, const char* record, size_t) {
         if (is_record(record, 'v')) {
             check_vertex_record(record, line_number, ++census.vertices, path);
         } else if (is_record(record, 'f')) {

@@ -48,6 +48,7 @@ public:
         row_low_.assign(m, -std::numeric_limits<double>::infinity());
         row_drift_.resize(m);
         row_seen_.resize(m);
+        update_scratch_.assign(pool ? pool->size() : 1, std::vector<double>(k_));
         row_travel_.resize(m);
         row_snap_slope_.resize(m);
         // The build, O(m^2 k), in blocks of rows of about kBuildBlock terms, `stop` asked between blocks.
@@ -264,10 +265,11 @@ public:
                 if (exact.before(seed)) seed = exact;
                 seed_runners.offer(exact);
             }
-        } else {  // without f3, from the best move of each of the last scan's likeliest rows (seed_rows_)
+        } else {  // without f3, from the best move of each of the last scan's likeliest rows (seeds_' vertices)
             std::vector<double>& deltas = row_deltas_[0];
             deltas.resize(k_);
-            for (const int i : seed_rows_) {
+            for (const std::pair<int, int>& row : seeds_) {
+                const int i = row.first;
                 thesis_deltas(static_cast<size_t>(i), deltas.data());
                 exclude_own_corner(i, deltas.data());
                 remember_row(static_cast<size_t>(i), lowest(deltas.data(), k_));
@@ -343,14 +345,6 @@ public:
         Ranked best;
         for (const Ranked& part : parts_)
             if (part.before(best)) best = part;
-        if (!fidelity) {  // the next scan's seed rows: the rows with the lowest moves but the winner's
-            std::vector<Ranked> rows;
-            for (const Runners& runners : runners_) rows.insert(rows.end(), runners.best, runners.best + runners.count);
-            std::sort(rows.begin(), rows.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
-            seed_rows_.clear();
-            for (const Ranked& row : rows)
-                if (row.vertex != best.vertex && seed_rows_.size() < kSeeds) seed_rows_.push_back(row.vertex);
-        }
         if (fidelity) {
             // Pass 2: the rows whose lowest floor is within reach of the best of pass 1 give their moves
             // whose exact change is not known and whose floor is within reach, each with its floor less
@@ -421,17 +415,18 @@ public:
                 batch = std::min(batch * 2, kLastPricingBatch);
             }
         }
-        if (fidelity) {  // the next scan's seeds: the best priced moves but the winner's row
-            std::vector<Ranked> moves;
-            for (const PricingPart& part : pricing_) moves.insert(moves.end(), part.runners.best, part.runners.best + part.runners.count);
-            for (const Runners& part : runners_) moves.insert(moves.end(), part.best, part.best + part.count);
-            moves.insert(moves.end(), seed_runners.best, seed_runners.best + seed_runners.count);
-            std::sort(moves.begin(), moves.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
-            seeds_.clear();
-            for (const Ranked& move : moves) {
-                const bool taken = std::any_of(seeds_.begin(), seeds_.end(), [&](const auto& seed) { return seed.first == move.vertex; });
-                if (move.vertex != best.vertex && !taken && seeds_.size() < kSeeds) seeds_.emplace_back(move.vertex, move.slot);
-            }
+        // The next scan's seeds: the lowest of what this one offered (without f3 the rows with the lowest
+        // moves; with f3 the best exact moves), one per vertex, but the winner's.
+        offered_.clear();
+        const auto offer_all = [&](const Runners& runners) { offered_.insert(offered_.end(), runners.best, runners.best + runners.count); };
+        for (const Runners& part : runners_) offer_all(part);
+        for (const PricingPart& part : pricing_) offer_all(part.runners);
+        offer_all(seed_runners);
+        std::sort(offered_.begin(), offered_.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
+        seeds_.clear();
+        for (const Ranked& move : offered_) {
+            const bool taken = std::any_of(seeds_.begin(), seeds_.end(), [&](const auto& seed) { return seed.first == move.vertex; });
+            if (move.vertex != best.vertex && !taken && seeds_.size() < kSeeds) seeds_.emplace_back(move.vertex, move.slot);
         }
         if (best.vertex < 0) return Move{};
         return {best.vertex, instance_.candidates(best.vertex)[best.slot], best.delta};
@@ -690,12 +685,10 @@ private:
         }
     }
 
-    // fn(i, part) for every row i, split over the pool's threads (part: the thread's, < update_scratch_.size()).
+    // fn(i, part) for every row i, split over the pool's threads (part: the thread's, < the pool's size).
     template <typename RowFn>
     void for_rows(RowFn&& fn, size_t work) {
         const int m = instance_.vertex_count();
-        update_scratch_.resize(pool_ ? pool_->size() : 1);
-        for (std::vector<double>& scratch : update_scratch_) scratch.resize(k_);
         if (!pool_ || work < kParallelEntries) {
             for (int i = 0; i < m; ++i) fn(i, 0);
             return;
@@ -742,12 +735,12 @@ private:
     CoverageChange seen_totals_{-1, -1};
     // Per part of the scan: without f3 its rows with the lowest moves (row, slot 0), with f3 its best exact moves.
     std::vector<Runners> runners_;
-    std::vector<int> seed_rows_;
     std::vector<int32_t> rows_;  // best_move: the rows it evaluates
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
     std::vector<Ranked> candidates_;            // best_move's pass-2 moves that could win, sorted by bound
-    std::vector<std::pair<int, int>> seeds_;    // (vertex, slot): the last scan's likeliest moves
+    std::vector<std::pair<int, int>> seeds_;    // (vertex, slot): the last scan's likeliest moves (without f3: rows)
+    std::vector<Ranked> offered_;               // best_move: what it offers as the next scan's seeds
     // Per vertex: at least what any of its moves can uncover: exactly the background only its fan covers
     // when only_known_, else the covered background in its old fan's box.
     std::vector<int64_t> row_uncover_most_;
