@@ -76,7 +76,7 @@ const uint32_t kKnownTags[kSectionKinds] = {SEAM_TAG_FLAT, SEAM_TAG_TRGT, SEAM_T
 
 // Checks that a float array (read through memcpy, so any alignment) is finite and, when asked, in [lo, hi].
 bool floats_ok(const uint8_t* p, uint64_t count, bool ranged, float lo, float hi, uint64_t* bad_index) {
-    *bad_index = ranged ? seam_runtime::first_bad_float<true>(p, count, lo, hi) : seam_runtime::first_bad_float<false>(p, count);
+    *bad_index = seam_runtime::first_bad_float(p, count, ranged ? seam_runtime::FloatCheck(lo, hi) : seam_runtime::FloatCheck());
     return *bad_index == count;
 }
 
