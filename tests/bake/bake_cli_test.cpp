@@ -487,6 +487,56 @@ TEST_F(BakeTest, PreviewRendersAContactSheetThroughHeadlessEgl) {
     }
 }
 
+// docs/vap.md, "The flat state": the flat state is the image's layout at one scale on both axes, so a
+// wide image (a 300 x 100 px bar) and a cube (a square footprint) give a flat state of the bar's aspect and
+// of the footprint's area, and the runtime's image fit is a similarity: t = 1 draws the cube square (with
+// g's two scales the cube was drawn three times as wide as tall).
+TEST_F(BakeTest, AWideImageKeepsItsAspectAndTheMeshItsShape) {
+    cv::Mat bar(160, 400, CV_8UC3, cv::Scalar(255, 255, 255));
+    bar(cv::Rect(50, 30, 300, 100)).setTo(cv::Scalar(40, 90, 200));
+    ASSERT_TRUE(cv::imwrite(path("bar.png"), bar));
+    const std::string cube = write("cube.obj",
+                                   "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                   "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                                   "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+    const BakeRun run = run_bake(path("bar.png") + " " + cube + " -o " + path("bar.seam") + " --up z -q");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    ASSERT_EQ(seam_asset_load_file(path("bar.seam").c_str(), nullptr, &asset, &d), SEAM_OK) << d.message;
+    const float* flat = seam_asset_flat_positions(asset);
+    float lo[2] = {flat[0], flat[1]}, hi[2] = {flat[0], flat[1]};
+    for (int i = 0; i < 8; ++i)
+        for (int a = 0; a < 2; ++a) lo[a] = std::min(lo[a], flat[i * 3 + a]), hi[a] = std::max(hi[a], flat[i * 3 + a]);
+    const double width = hi[0] - lo[0], height = hi[1] - lo[1];
+    EXPECT_NEAR(width / height, 3.0, 0.03) << width << " x " << height;  // the bar: 300 x 100 px
+    EXPECT_NEAR(width * height, 1.0, 1e-4);                                          // the cube's footprint
+    EXPECT_NEAR(0.5 * (lo[0] + hi[0]), 0.5, 1e-5);                                   // centred on it
+    EXPECT_NEAR(0.5 * (lo[1] + hi[1]), 0.5, 1e-5);
+    seam_image_fit fit;
+    ASSERT_EQ(seam_image_fit_compute(asset, &fit, nullptr), SEAM_OK);
+    EXPECT_NEAR(fit.to_pixels[0][0], -fit.to_pixels[1][1], 1e-6 * fit.pixels_per_unit);  // y flipped, same scale
+    EXPECT_NEAR(fit.to_pixels[0][1], 0.0, 1e-6 * fit.pixels_per_unit);
+    EXPECT_NEAR(fit.to_pixels[1][0], 0.0, 1e-6 * fit.pixels_per_unit);
+    seam_asset_free(asset);
+}
+
+// A mesh whose vertices all lie on one line still has a flat state with area (it is the image's layout),
+// so t = 0 shows the image (g maps every corner onto the line: the flat state drew nothing).
+TEST_F(BakeTest, ACollinearMeshStillShowsTheImageAtTheStart) {
+    const std::string line = write("line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3\nf 2 3 4\n");
+    const BakeRun run = run_bake(kCrossPng + " " + line + " -o " + path("line.seam") + " --up z -q");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    ASSERT_EQ(seam_asset_load_file(path("line.seam").c_str(), nullptr, &asset, &d), SEAM_OK) << d.message;
+    const float* flat = seam_asset_flat_positions(asset);
+    float lo_y = flat[1], hi_y = flat[1];
+    for (int i = 0; i < 4; ++i) lo_y = std::min(lo_y, flat[i * 3 + 1]), hi_y = std::max(hi_y, flat[i * 3 + 1]);
+    seam_asset_free(asset);
+    EXPECT_GT(hi_y - lo_y, 0.1);  // the cross's corners span 3 units across when its width maps onto 0..3
+}
+
 TEST_F(BakeTest, HelpAndVersion) {
     const BakeRun help = run_bake("--help");
     EXPECT_EQ(help.exit_code, 0);

@@ -50,7 +50,7 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
     c.uvs.reserve(static_cast<size_t>(m) * 2);
     for (int i = 0; i < m; ++i) {
         const int corner = best.assignment[i];
-        const vap::Vec3 flat = instance.mapped_corner_mesh(corner);
+        const vap::Vec3 flat = instance.flat_corner_mesh(corner);
         c.flat.insert(c.flat.end(), {static_cast<float>(flat.x), static_cast<float>(flat.y), static_cast<float>(flat.z)});
         // Pixel centres sit at integer coordinates (OpenCV's convention), texel centres at (k + 0.5) / size.
         c.uvs.push_back(std::clamp(static_cast<float>((instance.corner_x(corner) + 0.5) / image.width), 0.0f, 1.0f));

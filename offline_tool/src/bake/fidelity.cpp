@@ -116,9 +116,9 @@ FidelityMetrics measure_fidelity(const vap::Instance& instance, const vap::Cover
     for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
         const vap::Vec3 a = instance.vertex_view(triangles[t]), b = instance.vertex_view(triangles[t + 1]),
                         c = instance.vertex_view(triangles[t + 2]);
-        const vap::Vec3 fa = instance.mapped_corner_view(assignment[triangles[t]]),
-                        fb = instance.mapped_corner_view(assignment[triangles[t + 1]]),
-                        fc = instance.mapped_corner_view(assignment[triangles[t + 2]]);
+        const vap::Vec3 fa = instance.flat_corner_view(assignment[triangles[t]]),
+                        fb = instance.flat_corner_view(assignment[triangles[t + 1]]),
+                        fc = instance.flat_corner_view(assignment[triangles[t + 2]]);
         const double projected = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
         const double flat = (fb.x - fa.x) * (fc.y - fa.y) - (fc.x - fa.x) * (fb.y - fa.y);
         if (projected * flat < 0) ++metrics.flipped_triangles;

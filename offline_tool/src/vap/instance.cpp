@@ -100,6 +100,16 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
         gy_[c] = (dy > ay && my1 > my0) ? my0 + fy / (dy - ay) * (my1 - my0) : 0.5 * (my0 + my1);
     }
 
+    // The written flat state: one scale for both axes, the geometric mean of g's two (so the layout has the
+    // area of the mesh's box), or g's one scale where the other box side is degenerate, or the ratio of the
+    // diameters where both are; the corners' box centred on the mesh's.
+    const double sx = (dx > ax && mx1 > mx0) ? (mx1 - mx0) / (dx - ax) : 0.0;
+    const double sy = (dy > ay && my1 > my0) ? (my1 - my0) / (dy - ay) : 0.0;
+    layout_scale_ = sx > 0 && sy > 0 ? std::sqrt(sx * sy) : sx > 0 ? sx : sy > 0 ? sy : std::sqrt(dv_ / dc_);
+    const double flip = options.flip_y ? -1.0 : 1.0;
+    layout_x_ = 0.5 * (mx0 + mx1) - layout_scale_ * 0.5 * (ax + dx);
+    layout_y_ = 0.5 * (my0 + my1) - flip * layout_scale_ * 0.5 * (ay + dy);
+
     corner_radius_.assign(n_, 0.0);
     for (int c = 0; c < n_; ++c)
         for (int l = 0; l < m_; ++l) corner_radius_[c] = std::max(corner_radius_[c], snap_distance(l, c));
@@ -132,11 +142,16 @@ const double* Instance::corner_pair_row(int p, std::vector<double>& scratch) con
     return scratch.data();
 }
 
-Vec3 Instance::mapped_corner_mesh(int c) const {
+Vec3 Instance::flat_corner_view(int c) const {
+    const double flip = options_.flip_y ? -1.0 : 1.0;
+    return {layout_x_ + layout_scale_ * corner_x(c), layout_y_ + flip * layout_scale_ * corner_y(c), gz_[c]};
+}
+
+Vec3 Instance::view_to_mesh(Vec3 v) const {
     switch (options_.up) {
-        case UpAxis::Z: return {gx_[c], gy_[c], gz_[c]};
-        case UpAxis::Y: return {gx_[c], gz_[c], -gy_[c]};  // view (x, -z, y) back to mesh (x, y, z)
-        case UpAxis::X: return {gz_[c], gx_[c], gy_[c]};   // view (y, z, x) back to mesh (x, y, z)
+        case UpAxis::Z: return v;
+        case UpAxis::Y: return {v.x, v.z, -v.y};  // view (x, -z, y) back to mesh (x, y, z)
+        case UpAxis::X: return {v.z, v.x, v.y};   // view (y, z, x) back to mesh (x, y, z)
     }
     return {};
 }

@@ -116,8 +116,14 @@ public:
 
     Vec3 vertex_view(int i) const { return {vx_[i], vy_[i], vz_[i]}; }
     Vec3 mapped_corner_view(int c) const { return {gx_[c], gy_[c], gz_[c]}; }
+    // Where corner c sits in the written flat state (docs/vap.md, "The flat state"): the corners laid out
+    // as in the image, by one scale on both axes, centred on g's box; g itself is that only when the
+    // corners' box and the mesh's have one aspect. View and mesh coordinates.
+    Vec3 flat_corner_view(int c) const;
+    Vec3 flat_corner_mesh(int c) const { return view_to_mesh(flat_corner_view(c)); }
     // g(c) in the mesh file's coordinates (the inverse of the --up view choice).
-    Vec3 mapped_corner_mesh(int c) const;
+    Vec3 mapped_corner_mesh(int c) const { return view_to_mesh(mapped_corner_view(c)); }
+    Vec3 view_to_mesh(Vec3 view) const;  // the inverse of the --up view choice
     double corner_x(int c) const { return corners_[2 * static_cast<size_t>(c)]; }
     double corner_y(int c) const { return corners_[2 * static_cast<size_t>(c) + 1]; }
     const std::vector<double>& corners() const { return corners_; }
@@ -130,6 +136,7 @@ private:
     std::vector<double> corners_;
     std::vector<double> vx_, vy_, vz_;  // view coordinates: screen-right, screen-up, depth
     std::vector<double> gx_, gy_, gz_;  // g(c) in view coordinates
+    double layout_scale_ = 0, layout_x_ = 0, layout_y_ = 0;  // flat_corner_view: scale, then the offsets
     std::vector<double> corner_pairs_;  // n x n, normalised by Dc; empty above kCornerTableMax
     std::shared_ptr<const CoverageModel> coverage_;
     int k_ = 0;
