@@ -6,10 +6,19 @@
 #include <GLES3/gl3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 
 namespace seamless::platform {
+namespace {
+
+// PreviewOptions::contrast_background: the least luminance difference (of 1) kept between the mesh's colour
+// and the background; the default grey mesh on white differs by 0.2.
+constexpr float kLeastLuminanceContrast = 0.15f;
+constexpr uint8_t kWhite[4] = {255, 255, 255, 255};
+
+}  // namespace
 
 PreviewRenderer::~PreviewRenderer() {
     seam_renderer_destroy(renderer_);
@@ -43,6 +52,18 @@ bool PreviewRenderer::init(const seam_asset* asset, const PreviewOptions& option
         return false;
     }
     seam_image_fit_compute(asset, &fit_, nullptr);
+    if (options.contrast_background) {
+        // Relative luminance (Rec. 709 weights) of the mesh colour and of the background: too close, and
+        // the image's flat state and the lit mesh vanish into it.
+        float mesh[4];
+        seam_renderer_mesh_color(renderer_, mesh);
+        const auto luminance = [](float r, float g, float b) { return 0.2126f * r + 0.7152f * g + 0.0722f * b; };
+        const uint8_t* bg = options_.background;
+        const float mesh_light = luminance(mesh[0], mesh[1], mesh[2]);
+        const float bg_light = luminance(bg[0] / 255.0f, bg[1] / 255.0f, bg[2] / 255.0f);
+        if (std::fabs(mesh_light - bg_light) < kLeastLuminanceContrast)
+            memcpy(options_.background, mesh_light > 0.5f ? kContrastBackground : kWhite, sizeof options_.background);
+    }
 
     GLint previous = 0;
     glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous);
@@ -140,7 +161,7 @@ bool render_sheet_pixels(const seam_asset* asset, const SheetOptions& options, s
         sheet_w = columns * fw + (columns + 1) * gap;
         sheet_h = rows * fh + (rows + 1) * gap;
         sheet->resize(static_cast<size_t>(sheet_w) * static_cast<size_t>(sheet_h) * 4);
-        for (size_t i = 0; i < sheet->size(); i += 4) memcpy(&(*sheet)[i], options.frame.background, 4);
+        for (size_t i = 0; i < sheet->size(); i += 4) memcpy(&(*sheet)[i], preview.options().background, 4);
         std::vector<uint8_t> frame;
         for (int i = 0; i < options.frames && ok; ++i) {
             const float t = static_cast<float>(i) / static_cast<float>(options.frames - 1);

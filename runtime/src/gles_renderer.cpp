@@ -524,6 +524,11 @@ int seam_renderer_gles_version(const seam_renderer* r) {
     return r->gles;
 }
 
+void seam_renderer_mesh_color(const seam_renderer* r, float out_rgba[4]) {
+    assert(r && out_rgba);
+    memcpy(out_rgba, r->color, sizeof r->color);
+}
+
 seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const seam_camera* camera) {
     assert(r && frame && camera);
     const bool restore = !(r->flags & SEAM_RENDER_NO_STATE_RESTORE);

@@ -176,6 +176,36 @@ TEST_F(SeamlessPlay, AnUnseenCaseBakedByThePipelineShowsImageMorphAndMesh) {
     EXPECT_GT(*hi - *lo, 60) << "faces at different angles get different light";
 }
 
+// A white logo on a transparent background (the flat state white, the mesh tinted white) is drawn on a dark
+// background, not on white where it vanished; the cross (orange) keeps white.
+TEST_F(SeamlessPlay, ALightLogoIsDrawnOnADarkBackground) {
+    std::vector<uint8_t> logo(160 * 160 * 4, 0);
+    for (int y = 40; y < 120; ++y)
+        for (int x = 40; x < 120; ++x) std::fill_n(&logo[(static_cast<size_t>(y) * 160 + x) * 4], 4, uint8_t{255});
+    const std::string png = (dir_ / "white_logo.png").string(), seam = (dir_ / "white_logo.seam").string();
+    std::string error;
+    ASSERT_TRUE(seamless::platform::write_png(png, 160, 160, logo.data(), &error)) << error;
+    baked_seam(png, cross_obj(), seam);
+    const auto light = [](const std::vector<uint8_t>& frame, int x, int y) {
+        const uint8_t* p = &frame[(static_cast<size_t>(y) * 160 + x) * 4];
+        return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    };
+    for (const std::string& file : {seam, seam_}) {
+        const fs::path out = dir_ / fs::path(file).stem();
+        const PlayResult r = run(file + " --t 0 --size 160x160 -o " + out.string());
+        ASSERT_EQ(r.code, 0) << r.output;
+        int w = 0, h = 0;
+        std::vector<uint8_t> frame;
+        ASSERT_TRUE(seamless::platform::read_image_rgba((out / "frame_000_t0.000.png").string(), &w, &h, &frame, &error)) << error;
+        if (file == seam) {
+            EXPECT_LT(light(frame, 4, 4), 80) << "the background contrasts with the white logo";
+            EXPECT_GT(light(frame, 80, 80), 240) << "the logo itself";
+        } else {
+            EXPECT_GT(light(frame, 4, 4), 254) << "the orange cross keeps the white background";
+        }
+    }
+}
+
 TEST_F(SeamlessPlay, FramesAndSheet) {
     const fs::path out = dir_ / "frames", sheet = dir_ / "sheet.png";
     const PlayResult r = run(seam_ + " --frames 5 --size 64x48 --ease ease-in-out --stagger height -o " + out.string() +

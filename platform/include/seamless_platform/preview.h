@@ -21,7 +21,12 @@ struct PreviewOptions {
     uint32_t render_flags = SEAM_RENDER_TINT_FROM_IMAGE | SEAM_RENDER_ALPHA_BLEND;  // SEAM_RENDER_*
     float crossfade_span = 0.0f;    // with SEAM_RENDER_CROSSFADE in render_flags; 0: the renderer's default
     uint8_t background[4] = {255, 255, 255, 255};
+    // When the mesh's colour (the image's mean inside the shape, with SEAM_RENDER_TINT_FROM_IMAGE) is as
+    // light as the background, kContrastBackground instead: a white logo stays visible (PreviewRenderer
+    // ::options() has the one chosen).
+    bool contrast_background = true;
 };
+constexpr uint8_t kContrastBackground[4] = {48, 48, 52, 255};
 
 // The camera of a preview frame at progress t: the image fitted to the frame, tilted and widened as the
 // eased t grows (PreviewRenderer::render draws with it; other renderers can match its frames with it).

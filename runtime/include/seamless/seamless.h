@@ -350,6 +350,9 @@ SEAM_API seam_result seam_renderer_draw(seam_renderer* renderer, const seam_fram
 SEAM_API seam_result seam_renderer_capture_positions(seam_renderer* renderer, const seam_frame* frame, float* out_xyz);
 /* 3 when the renderer uses GLES 3 features (VAO, 32-bit indices, transform feedback), else 2. */
 SEAM_API int seam_renderer_gles_version(const seam_renderer* renderer);
+/* The lit mesh's colour, RGBA in [0, 1]: base_color (or its default), or with SEAM_RENDER_TINT_FROM_IMAGE
+ * the image's mean inside the shape. A host can pick a background that contrasts with it. */
+SEAM_API void seam_renderer_mesh_color(const seam_renderer* renderer, float out_rgba[4]);
 
 #ifdef __cplusplus
 }
