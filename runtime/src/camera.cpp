@@ -73,13 +73,13 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
     memcpy(out->bounds_max, info.bounds_max, sizeof out->bounds_max);
 
     // The height axis: the one along which the flat state is thinnest (it is planar); ties go to the
-    // baker's up axis.
-    float lo[3], hi[3];
+    // baker's up axis. In double: a float extent of a mesh near FLT_MAX overflows.
+    double lo[3], hi[3];
     for (int a = 0; a < 3; ++a) lo[a] = hi[a] = flat[a];
     for (uint32_t i = 0; i < m; ++i)
         for (int a = 0; a < 3; ++a) {
-            lo[a] = fminf(lo[a], flat[i * 3 + a]);
-            hi[a] = fmaxf(hi[a], flat[i * 3 + a]);
+            lo[a] = fmin(lo[a], flat[i * 3 + a]);
+            hi[a] = fmax(hi[a], flat[i * 3 + a]);
         }
     int h = info.up_axis;
     for (int a = 0; a < 3; ++a)
@@ -89,11 +89,15 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
     out->axis_v = h == 2 ? 1 : 2;
     const int au = out->axis_u, av = out->axis_v;
 
-    // Least squares pixel = A (x, y, 1) over the vertices.
+    // Least squares pixel = A (x, y, 1) over the vertices, in coordinates centred on the flat box and
+    // scaled by its larger side, so that the singularity test is relative at any mesh scale (a 1e-9 cube
+    // and a 1e30 one fit as a unit one does).
+    const double mid_u = 0.5 * (lo[au] + hi[au]), mid_v = 0.5 * (lo[av] + hi[av]);
+    const double side = fmax(hi[au] - lo[au], hi[av] - lo[av]), unit = side > 0 ? side : 1.0;
     double ata[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, atx[3] = {0, 0, 0}, aty[3] = {0, 0, 0};
     double height_sum = 0;
     for (uint32_t i = 0; i < m; ++i) {
-        const double row[3] = {flat[i * 3 + au], flat[i * 3 + av], 1.0};
+        const double row[3] = {(flat[i * 3 + au] - mid_u) / unit, (flat[i * 3 + av] - mid_v) / unit, 1.0};
         const double px = static_cast<double>(uv[i * 2]) * info.image_width;
         const double py = static_cast<double>(uv[i * 2 + 1]) * info.image_height;
         for (int r = 0; r < 3; ++r) {
@@ -105,9 +109,17 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
     }
     out->flat_height = height_sum / m;
     double cx[3], cy[3];
-    if (!solve3(ata, atx, cx) || !solve3(ata, aty, cy)) {
-        // Degenerate (collinear UVs or positions): map the flat bounds onto the image, y flipped.
-        const double w = fmax(hi[au] - lo[au], 1e-6), hh = fmax(hi[av] - lo[av], 1e-6);
+    if (solve3(ata, atx, cx) && solve3(ata, aty, cy)) {
+        // Back from the centred, scaled coordinates to the mesh's.
+        double* const both[2] = {cx, cy};
+        for (double* c : both) {
+            c[0] /= unit, c[1] /= unit;
+            c[2] -= c[0] * mid_u + c[1] * mid_v;
+        }
+    } else {
+        // Degenerate (collinear UVs or positions): map the flat bounds onto the image, y flipped; a
+        // side of zero length takes the other's.
+        const double w = hi[au] - lo[au] > 0 ? hi[au] - lo[au] : unit, hh = hi[av] - lo[av] > 0 ? hi[av] - lo[av] : unit;
         cx[0] = info.image_width / w, cx[1] = 0, cx[2] = -lo[au] * cx[0];
         cy[0] = 0, cy[1] = -(info.image_height / hh), cy[2] = info.image_height - lo[av] * cy[1];
     }

@@ -91,7 +91,10 @@ const std::vector<BadInput>& bad_inputs() {
         {"obj_vertex_nan", [](const Workspace& w) { return obj_case(w, "v 0 0 0\nv nan 1 0\nv 1 1 0\nf 1 2 3\n"); }, 1,
          "mesh.obj", {"line 2: vertex 2 has a non-finite coordinate ('nan')"}},
         {"obj_vertex_beyond_float", [](const Workspace& w) { return obj_case(w, "v 0 0 0\nv 1e39 1 0\nv 1 1 0\nf 1 2 3\n"); },
-         1, "mesh.obj", {"line 2: vertex 2", "beyond the float range"}},
+         1, "mesh.obj", {"line 2: vertex 2", "beyond +-1e36", "('1e39')"}},
+        // Finite floats, but a 3e38 mesh cannot be drawn (the renderer's matrices would leave the normal floats).
+        {"obj_vertex_beyond_drawable", [](const Workspace& w) { return obj_case(w, "v 0 0 0\nv -3e38 1 0\nv 1 1 0\nf 1 2 3\n"); },
+         1, "mesh.obj", {"line 2: vertex 2", "beyond +-1e36, the largest coordinate the renderer can draw", "scale the mesh down"}},
         {"obj_index_past_the_end", [](const Workspace& w) { return obj_case(w, kTriangle + "f 1 2 7\n"); }, 1, "mesh.obj",
          {"line 4: face index '7' refers to vertex 7; the file has 3 vertices"}},
         {"obj_relative_index_before_the_first",

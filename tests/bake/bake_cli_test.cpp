@@ -521,6 +521,30 @@ TEST_F(BakeTest, AWideImageKeepsItsAspectAndTheMeshItsShape) {
     seam_asset_free(asset);
 }
 
+// The runtime's image fit is relative to the mesh's size: a cube of side 2e-9 maps every flat vertex onto
+// its texture coordinate's pixel as a unit cube does (an absolute 1e-6 in the fit drew nothing).
+TEST_F(BakeTest, ATinyMeshFitsTheImageAsAUnitOneDoes) {
+    const std::string cube = write("tiny.obj",
+                                   "v 0 0 0\nv 2e-9 0 0\nv 2e-9 2e-9 0\nv 0 2e-9 0\nv 0 0 2e-9\nv 2e-9 0 2e-9\nv 2e-9 2e-9 2e-9\n"
+                                   "v 0 2e-9 2e-9\nf 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"
+                                   "f 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n");
+    const BakeRun run = run_bake(kCrossPng + " " + cube + " -o " + path("tiny.seam") + " --up z -q");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    ASSERT_EQ(seam_asset_load_file(path("tiny.seam").c_str(), nullptr, &asset, &d), SEAM_OK) << d.message;
+    seam_image_fit fit;
+    ASSERT_EQ(seam_image_fit_compute(asset, &fit, nullptr), SEAM_OK);
+    const float* flat = seam_asset_flat_positions(asset);
+    const float* uv = seam_asset_uvs(asset);
+    for (int i = 0; i < 8; ++i) {
+        const double x = flat[i * 3 + fit.axis_u], y = flat[i * 3 + fit.axis_v];
+        EXPECT_NEAR(fit.to_pixels[0][0] * x + fit.to_pixels[0][1] * y + fit.to_pixels[0][2], uv[i * 2] * 256.0, 0.01) << i;
+        EXPECT_NEAR(fit.to_pixels[1][0] * x + fit.to_pixels[1][1] * y + fit.to_pixels[1][2], uv[i * 2 + 1] * 256.0, 0.01) << i;
+    }
+    seam_asset_free(asset);
+}
+
 // A mesh whose vertices all lie on one line still has a flat state with area (it is the image's layout),
 // so t = 0 shows the image (g maps every corner onto the line: the flat state drew nothing).
 TEST_F(BakeTest, ACollinearMeshStillShowsTheImageAtTheStart) {

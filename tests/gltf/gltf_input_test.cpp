@@ -364,8 +364,8 @@ TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
              b.scene({b.node(b.mesh(b.accessor(std::vector<float>{0, 0, 0, 1, 0, 0, 0, -inf, 0}, kFloat, "VEC3"), -1))});
              b.write(f, GltfStorage::Glb);
          }},
-        {"scaled_beyond_float.glb", "beyond the float range a .seam file stores", [&](const std::string& f) {
-             GltfBuilder b;  // finite floats a node scale of 1e39 takes past what a .seam stores
+        {"scaled_beyond_float.glb", "beyond +-1e36, the largest coordinate the renderer can draw", [&](const std::string& f) {
+             GltfBuilder b;  // finite floats a node scale of 1e39 takes past what the renderer can draw
              b.scene({b.node(b.mesh(triangle(b), -1), {{"scale", {1e39, 1e39, 1e39}}})});
              b.write(f, GltfStorage::Glb);
          }},

@@ -11,7 +11,6 @@
 
 #include <array>
 #include <cctype>
-#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -354,9 +353,9 @@ void append_primitive(Mesh* mesh, const PrimitiveGeometry& g, const Mat4& world,
                                        std::to_string(SEAM_MAX_VERTICES) + " are supported");
         for (int row = 0; row < 3; ++row) {
             const double v = world[row] * x + world[4 + row] * y + world[8 + row] * z + world[12 + row];
-            if (!std::isfinite(v) || std::fabs(v) > FLT_MAX)
-                throw InputError(path, what + ": the node transform makes position " + std::to_string(k) +
-                                           " non-finite or beyond the float range a .seam file stores");
+            if (!std::isfinite(v) || std::fabs(v) > kLargestCoordinate)
+                throw InputError(path, what + ": the node transform makes position " + std::to_string(k) + " non-finite or " +
+                                           kLargestCoordinateText);
             mesh->positions.push_back(v);
         }
     }

@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -87,7 +86,7 @@ bool is_decimal_number(const std::string& word) {
 
 std::string at_line(size_t line_number) { return "line " + std::to_string(line_number) + ": "; }
 
-// A `v` record: at least three decimal numbers, each finite and within float range (what a .seam stores).
+// A `v` record: at least three decimal numbers, each finite and within kLargestCoordinate.
 // Further numbers (w, or a vertex colour) are tinyobjloader's business.
 void check_vertex_record(const char* record, size_t line_number, size_t vertex, const std::string& path) {
     const std::vector<std::string> words = words_after_keyword(record, 1);
@@ -103,9 +102,8 @@ void check_vertex_record(const char* record, size_t line_number, size_t vertex, 
                 throw InputError(path, where + "has a non-finite coordinate ('" + word + "')");
             throw InputError(path, where + "has a coordinate that is not a decimal number ('" + word + "')");
         }
-        if (!std::isfinite(value) || std::fabs(value) > FLT_MAX)
-            throw InputError(path, where + "has a non-finite coordinate ('" + word +
-                                       "' is beyond the float range a .seam file stores)");
+        if (!std::isfinite(value) || std::fabs(value) > kLargestCoordinate)
+            throw InputError(path, where + "has a coordinate " + kLargestCoordinateText + " ('" + word + "'); scale the mesh down");
     }
 }
 

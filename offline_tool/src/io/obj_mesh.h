@@ -10,6 +10,13 @@
 
 namespace seamless::bake {
 
+// The largest coordinate magnitude a mesh may have (OBJ and glTF alike): the renderer's float matrices
+// scale by about 1 / the mesh's extent, which beyond this leaves the normal floats (a 1e38 cube drew
+// nothing); below FLT_MAX, so a .seam file stores every accepted coordinate.
+constexpr double kLargestCoordinate = 1e36;
+// How an error message names that limit.
+inline const char* kLargestCoordinateText = "beyond +-1e36, the largest coordinate the renderer can draw";
+
 struct Mesh {
     // x y z per vertex (what vap.md calls V): an OBJ's `v` records in file order, a glTF's welded vertices
     // (gltf_mesh.h).
@@ -25,7 +32,7 @@ struct Mesh {
 };
 
 // Loads `path`. Throws InputError (naming the path) for a missing or unreadable file, a parse error, no
-// vertices, a non-finite coordinate, a face index outside the vertex list, or more vertices than a .seam
+// vertices, a non-finite coordinate or one beyond kLargestCoordinate, a face index outside the vertex list, or more vertices than a .seam
 // file holds.
 Mesh load_obj_mesh(const std::string& path);
 
