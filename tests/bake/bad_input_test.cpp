@@ -33,6 +33,11 @@ struct Workspace {
     }
 };
 
+std::string read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
 std::string be32(uint32_t v) {
     return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
 }
@@ -159,7 +164,21 @@ const std::vector<BadInput>& bad_inputs() {
          1, "big.png", {"above the 16777224 read for --max-image-pixels 1"}},
         {"image_data_missing",
          [](const Workspace& w) { return std::vector<std::string>{w.write("nodata.png", png_header_only(64, 64)), kCrossObj}; },
-         1, "nodata.png", {"not an image OpenCV can decode (the header says PNG, 64x64)"}},
+         1, "nodata.png", {"PNG: the file ends after 33 bytes, before its IEND chunk: truncated?"}},
+        // A PNG cut short, or with a damaged critical chunk, is refused by the chunk walk before libpng prints
+        // its own "libpng error: ..." line.
+        {"image_png_truncated",
+         [](const Workspace& w) {
+             return std::vector<std::string>{w.write("cut.png", read_file(kCrossPng).substr(0, 1000)), kCrossObj};
+         },
+         1, "cut.png", {"PNG: the file ends inside chunk", "(IDAT)", "truncated?"}},
+        {"image_png_damaged",
+         [](const Workspace& w) {
+             std::string png = read_file(kCrossPng);
+             png[png.find("IDAT") + 40] ^= 0x5A;
+             return std::vector<std::string>{w.write("damaged.png", png), kCrossObj};
+         },
+         1, "damaged.png", {"(IDAT)", "fails its CRC check: the file is damaged"}},
         {"image_embedded_not_png_or_jpeg",
          [](const Workspace& w) {
              const cv::Mat cross = cv::imread(kCrossPng, cv::IMREAD_COLOR);
@@ -258,7 +277,7 @@ TEST_P(BakeBadInput, ExitCodeMessageAndNoOutput) {
         for (const char* a : {"-o", out.c_str(), "--report", report.c_str(), "-q"}) args.push_back(a);
         const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, args, work_.path("stderr.txt"));
         EXPECT_EQ(run.exit_code, c.exit_code) << run.err;
-        EXPECT_NE(run.err.find("seamless-bake: "), std::string::npos) << run.err;  // (libpng may speak first)
+        EXPECT_EQ(run.err.rfind("seamless-bake: ", 0), 0u) << "the baker speaks first (no decoder's line): " << run.err;
         EXPECT_NE(run.err.find(c.file), std::string::npos) << "the message names the file: " << run.err;
         for (const std::string& m : c.messages) EXPECT_NE(run.err.find(m), std::string::npos) << m << "\n" << run.err;
         if (c.max_peak_rss_kib > 0 && !seamless::testing::kUnderAddressSanitizer) {

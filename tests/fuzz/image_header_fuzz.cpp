@@ -1,6 +1,6 @@
 // image_header_fuzz.cpp: the fuzz target of the baker's image path (offline_tool/src/io/image_header.cpp and
 // load_image in image_corners.cpp): the header checks that run before any decode. Each input is read by
-// read_image_header from the end of its own heap block (a read past the input is an ASan error), then
+// read_image_header (and a PNG by check_png_chunks) from the end of its own heap block (a read past the input is an ASan error), then
 // written to a scratch file and loaded by load_image with a limit of 2^14 pixels. The contracts: a header
 // that reads gives sides >= 1; load_image ends in an InputError or an image of the header's size within the
 // limit, and never decodes an image the header check refused (libFuzzer's -malloc_limit_mb catches a
@@ -35,6 +35,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     ImageHeader header;
     std::string problem;
     const bool readable = read_image_header(copy, size, &header, &problem);
+    if (readable && header.format == ImageFormat::Png) {
+        std::string chunk_problem;
+        check(check_png_chunks(copy, size, &chunk_problem) || !chunk_problem.empty(), "a refused PNG has no problem");
+    }
     std::free(copy);
     check(readable ? header.width >= 1 && header.height >= 1 : !problem.empty(), "header sides or problem");
 

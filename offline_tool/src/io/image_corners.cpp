@@ -47,6 +47,8 @@ LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
                                    " = " + std::to_string(header.pixels()) + " pixels, above the limit of " +
                                    std::to_string(limits.max_image_pixels) + " (--max-image-pixels raises it)");
     image.format = header.format;
+    if (header.format == ImageFormat::Png && !check_png_chunks(image.file_bytes.data(), image.file_bytes.size(), &problem))
+        throw InputError(path, problem);
     cv::Mat decoded;
     try {
         decoded = cv::imdecode(image.file_bytes, cv::IMREAD_UNCHANGED);

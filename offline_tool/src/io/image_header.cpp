@@ -3,6 +3,8 @@
 // sizes the decoded image by, so that the size checked here is the size a decode allocates for.
 #include "io/image_header.h"
 
+#include "seamless/seamless.h"  // seam_crc32: PNG's CRC is the same CRC-32
+
 #include <cctype>
 
 namespace seamless::bake {
@@ -153,6 +155,33 @@ const char* image_format_name(ImageFormat format) {
         case ImageFormat::Pnm: return "PNM";
     }
     return "?";
+}
+
+bool check_png_chunks(const uint8_t* bytes, size_t size, std::string* problem) {
+    const Bytes b{bytes, size};
+    size_t at = 8;  // past the signature
+    for (int index = 1;; ++index) {
+        if (!b.has(at, 8))
+            return fail(problem, "PNG: the file ends after " + std::to_string(at) + " bytes, before its IEND chunk: truncated?");
+        const uint32_t length = b.be32(at);
+        char type[5] = {0, 0, 0, 0, 0};
+        for (int k = 0; k < 4; ++k) {
+            const uint8_t c = bytes[at + 4 + k];
+            type[k] = std::isalpha(c) ? static_cast<char>(c) : '?';
+        }
+        const std::string name = "chunk " + std::to_string(index) + " (" + type + ") at byte " + std::to_string(at);
+        if (length > 0x7fffffffu) return fail(problem, "PNG: " + name + " declares " + std::to_string(length) + " bytes (at most 2^31 - 1)");
+        if (!b.has(at + 8, static_cast<size_t>(length) + 4))
+            return fail(problem, "PNG: the file ends inside " + name + ", which needs " + std::to_string(length + 12u) +
+                                     " bytes of the " + std::to_string(size - at) + " left: truncated?");
+        // A critical chunk's (upper-case first letter) CRC, as libpng checks it; a damaged ancillary one
+        // libpng skips, and so the check does.
+        const bool critical = std::isupper(static_cast<unsigned char>(type[0])) != 0;
+        if (critical && seam_crc32(0, bytes + at + 4, static_cast<size_t>(length) + 4) != b.be32(at + 8 + length))
+            return fail(problem, "PNG: " + name + " fails its CRC check: the file is damaged");
+        if (std::string(type) == "IEND") return true;
+        at += 12 + static_cast<size_t>(length);
+    }
 }
 
 bool read_image_header(const uint8_t* bytes, size_t size, ImageHeader* header, std::string* problem) {

@@ -26,4 +26,10 @@ struct ImageHeader {
 // format, a header cut short, or a side of 0. Safe for any bytes: every read is bounds-checked.
 bool read_image_header(const uint8_t* bytes, size_t size, ImageHeader* header, std::string* problem);
 
+// A whole PNG file's chunk structure: each chunk inside the file, the critical ones with a matching CRC
+// (as libpng), up to IEND. Returns
+// false with the problem (e.g. "PNG: the file ends inside chunk 2 (IDAT) at byte 33, which needs 3346 bytes
+// of the 967 left: truncated?") so that a damaged file is refused by name before libpng prints its own line.
+bool check_png_chunks(const uint8_t* bytes, size_t size, std::string* problem);
+
 }  // namespace seamless::bake
