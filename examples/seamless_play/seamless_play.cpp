@@ -129,6 +129,14 @@ int main(int argc, char** argv) {
         fprintf(stderr, "seamless-play: cannot load %s: %s (%s)\n", input.c_str(), seam_result_string(loaded), d.message);
         return 1;
     }
+    seam_info info;
+    seam_asset_get_info(asset, &info);
+    if (preview.stagger_source == SEAM_STAGGER_FILE && !info.has_stagger) {  // the file's fault, not the renderer's
+        fprintf(stderr, "seamless-play: %s has no STAG section (per-vertex stagger keys): --stagger file needs a file "
+                        "baked with them; --stagger height or distance computes keys\n", input.c_str());
+        seam_asset_free(asset);
+        return 1;
+    }
     std::string error;
     int status = 0;
     {
@@ -144,7 +152,10 @@ int main(int argc, char** argv) {
             const int columns = static_cast<int>(times.size()) < 8 ? static_cast<int>(times.size()) : 8;
             const int rows = (static_cast<int>(times.size()) + columns - 1) / columns;
             const int sheet_w = columns * width + (columns + 1) * gap, sheet_h = rows * height + (rows + 1) * gap;
-            if (!sheet.empty()) sheet_pixels.assign(static_cast<size_t>(sheet_w) * sheet_h * 4, 255);
+            if (!sheet.empty()) {  // the gaps in the frames' background (PreviewOptions::contrast_background)
+                sheet_pixels.resize(static_cast<size_t>(sheet_w) * sheet_h * 4);
+                for (size_t i = 0; i < sheet_pixels.size(); i += 4) memcpy(&sheet_pixels[i], renderer.options().background, 4);
+            }
             for (size_t k = 0; k < times.size() && status == 0; ++k) {
                 char name[64];
                 snprintf(name, sizeof name, "frame_%03zu_t%.3f.png", k, static_cast<double>(times[k]));

@@ -234,6 +234,10 @@ TEST_F(SeamlessPlay, AFileItCannotLoadIsExit1NamingTheFile) {
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.output.find(truncated), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+    // --stagger file on a file without STAG keys is the file's shortfall (1), not a render failure (3).
+    r = run(seam_ + " --stagger file --stagger-amount 0.5 -o " + (dir_ / "o").string());
+    EXPECT_EQ(r.code, 1) << r.output;
+    EXPECT_NE(r.output.find(seam_ + " has no STAG section"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "o")) << "nothing written";
 }
 
