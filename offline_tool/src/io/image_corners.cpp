@@ -3,6 +3,7 @@
 
 #include "io/contour_corners.h"
 #include "io/image_header.h"
+#include "io/mesh_input.h"
 #include "io/input_error.h"
 
 #include <nlohmann/json.hpp>
@@ -40,8 +41,10 @@ LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
         throw InputError(path, "cannot read the image file");
     ImageHeader header;
     std::string problem;
-    if (!read_image_header(image.file_bytes.data(), image.file_bytes.size(), &header, &problem))
+    if (!read_image_header(image.file_bytes.data(), image.file_bytes.size(), &header, &problem)) {
+        if (is_mesh_path(path)) problem += " (this looks like a mesh: the image comes first, seamless-bake IMAGE MESH -o OUT.seam)";
         throw InputError(path, problem);
+    }
     if (header.pixels() > limits.max_image_pixels)
         throw InputError(path, "the image is " + std::to_string(header.width) + "x" + std::to_string(header.height) +
                                    " = " + std::to_string(header.pixels()) + " pixels, above the limit of " +

@@ -4,26 +4,29 @@
 #include "io/input_error.h"
 
 #include "io/gltf_mesh.h"
+#include "io/image_header.h"
 
-#include <algorithm>
-#include <cctype>
+#include <cstring>
+#include <fstream>
+#include <vector>
 
 namespace seamless::bake {
 
-namespace {
-
-bool ends_with_lowercase(const std::string& path, const std::string& suffix) {
-    if (path.size() < suffix.size()) return false;
-    return std::equal(suffix.begin(), suffix.end(), path.end() - static_cast<std::ptrdiff_t>(suffix.size()),
-                      [](char s, char p) { return s == std::tolower(static_cast<unsigned char>(p)); });
-}
-
-}  // namespace
-
-bool is_gltf_path(const std::string& path) { return ends_with_lowercase(path, ".gltf") || ends_with_lowercase(path, ".glb"); }
-
 Mesh load_mesh(const std::string& path) {
     refuse_directory(path, "a mesh file");
+    // An image or a transition file where the mesh belongs (the arguments swapped, most likely) is named
+    // for what it is; the OBJ reader would only say it has no vertices.
+    std::vector<uint8_t> start(64 * 1024);
+    std::ifstream file(path, std::ios::binary);
+    file.read(reinterpret_cast<char*>(start.data()), static_cast<std::streamsize>(start.size()));
+    start.resize(static_cast<size_t>(file.gcount()));
+    ImageHeader header;
+    std::string problem;
+    if (read_image_header(start.data(), start.size(), &header, &problem))
+        throw InputError(path, std::string("this is a ") + image_format_name(header.format) +
+                                   " image, not a mesh: the image comes first (seamless-bake IMAGE MESH -o OUT.seam)");
+    if (start.size() >= 4 && std::memcmp(start.data(), "SEAM", 4) == 0)
+        throw InputError(path, "this is a .seam transition file, not a mesh (seamless-bake IMAGE MESH -o OUT.seam)");
     return is_gltf_path(path) ? load_gltf_mesh(path) : load_obj_mesh(path);
 }
 
