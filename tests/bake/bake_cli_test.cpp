@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <array>
@@ -249,6 +250,31 @@ TEST_F(BakeTest, TransparentBackgroundCountsAsBackground) {
                   .exit_code,
               0);
     EXPECT_EQ(read_json(path("t.json"))["corners"].size(), 12u);
+}
+
+// docs/vap.md, "The foreground F": an alpha channel of one value (an opaque RGBA export) says nothing, so the
+// colours decide as for RGB (the whole image counted as foreground: greedy's IoU was 0.445); an alpha that
+// varies counts from its least to its largest value (a faint cross of alpha 20 on 10 had IoU 0).
+TEST_F(BakeTest, AnAlphaChannelCountsOnlyWhenItVaries) {
+    const cv::Mat rgb = cv::imread(kCrossPng, cv::IMREAD_COLOR);
+    ASSERT_FALSE(rgb.empty());
+    cv::Mat opaque, faint;
+    cv::cvtColor(rgb, opaque, cv::COLOR_BGR2BGRA);
+    faint = opaque.clone();
+    for (int y = 0; y < faint.rows; ++y)
+        for (int x = 0; x < faint.cols; ++x) {
+            const cv::Vec3b c = rgb.at<cv::Vec3b>(y, x);
+            faint.at<cv::Vec4b>(y, x)[3] = (c[0] < 200 || c[1] < 200 || c[2] < 200) ? 20 : 10;  // the cross, faintly
+        }
+    ASSERT_TRUE(cv::imwrite(path("opaque.png"), opaque));
+    ASSERT_TRUE(cv::imwrite(path("faint.png"), faint));
+    for (const std::string name : {"opaque", "faint"}) {
+        const BakeRun run = run_bake(path(name + ".png") + " " + kCrossObj + " -o " + path(name + ".seam") + " --report " +
+                                     path(name + ".json") + " -q");
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        const json report = read_json(path(name + ".json"));
+        EXPECT_GT(report["results"][0]["iou"].get<double>(), 0.95) << name;  // greedy puts the cross on the cross
+    }
 }
 
 TEST_F(BakeTest, CornersFromAFile) {

@@ -41,15 +41,24 @@ Foreground image_foreground(const LoadedImage& image, int grid_size) {
     const cv::Mat& pixels = image.pixels;
     cv::Mat bgr, mask;  // mask: 1.0 foreground, 0.0 background, full resolution
     Foreground result;
+    // The alpha channel says what the shape is when it varies: coverage is alpha from its least to its
+    // largest value (a faint icon of alpha 10 on 20 has a shape too). One alpha for every pixel (an opaque
+    // RGBA PNG, a common export) says nothing, and the colour rule below decides, as for RGB.
+    double least_alpha = 0, largest_alpha = 0;
+    std::vector<cv::Mat> planes;
     if (pixels.channels() == 4) {
-        cv::cvtColor(pixels, bgr, cv::COLOR_BGRA2BGR);
-        std::vector<cv::Mat> planes;
         cv::split(pixels, planes);
-        planes[3].convertTo(mask, CV_32F, 1.0 / 255);  // coverage: alpha
+        cv::minMaxLoc(planes[3], &least_alpha, &largest_alpha);
+    }
+    if (pixels.channels() == 4 && largest_alpha > least_alpha) {
+        cv::cvtColor(pixels, bgr, cv::COLOR_BGRA2BGR);
+        planes[3].convertTo(mask, CV_32F, 1.0 / (largest_alpha - least_alpha), -least_alpha / (largest_alpha - least_alpha));
         result.background = cv::Vec3b(0, 0, 0);
     } else {
         if (pixels.channels() == 1)
             cv::cvtColor(pixels, bgr, cv::COLOR_GRAY2BGR);
+        else if (pixels.channels() == 4)
+            cv::cvtColor(pixels, bgr, cv::COLOR_BGRA2BGR);
         else
             bgr = pixels;
         result.background = border_colour(bgr);
