@@ -571,6 +571,22 @@ TEST_F(BakeTest, ATinyMeshFitsTheImageAsAUnitOneDoes) {
     seam_asset_free(asset);
 }
 
+// A vertex no face uses is kept (the thesis counts it) but named in a warning, on stderr and in the report;
+// the Cross has none.
+TEST_F(BakeTest, AVertexNoFaceUsesIsNamedInAWarning) {
+    std::ifstream in(kCrossObj);
+    const std::string stray = write("stray.obj", std::string(std::istreambuf_iterator<char>(in), {}) + "v 40 40 40\n");
+    const BakeRun run = run_bake(kCrossPng + " " + stray + " -o " + path("s.seam") + " --report " + path("s.json"));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::string text = "1 of the mesh's 25 vertices is used by no face";
+    EXPECT_NE(run.err.find("warning: " + text), std::string::npos) << run.err;
+    const json warnings = read_json(path("s.json"))["warnings"];
+    ASSERT_EQ(warnings.size(), 1u) << warnings.dump();
+    EXPECT_EQ(warnings[0].get<std::string>().rfind(text, 0), 0u) << warnings.dump();
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("c.seam") + " --report " + path("c.json") + " -q").exit_code, 0);
+    EXPECT_TRUE(read_json(path("c.json"))["warnings"].empty());
+}
+
 // A mesh whose vertices all lie on one line still has a flat state with area (it is the image's layout),
 // so t = 0 shows the image (g maps every corner onto the line: the flat state drew nothing).
 TEST_F(BakeTest, ACollinearMeshStillShowsTheImageAtTheStart) {

@@ -111,8 +111,17 @@ std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vecto
     return png;
 }
 
-// What a user should know before trusting the output: results that look worse than greedy's.
-void add_warnings(const BakeOptions& options, BakeOutcome* outcome) {
+// What a user should know before trusting the output: vertices no face uses (an OBJ keeps them, as the
+// thesis counts them), results that look worse than greedy's.
+void add_warnings(const BakeOptions& options, const Mesh& mesh, BakeOutcome* outcome) {
+    std::vector<char> used(mesh.vertex_count(), 0);
+    for (uint32_t index : mesh.indices) used[index] = 1;
+    const size_t faceless = static_cast<size_t>(std::count(used.begin(), used.end(), 0));
+    if (faceless > 0)
+        outcome->warnings.push_back(std::to_string(faceless) + " of the mesh's " + std::to_string(mesh.vertex_count()) +
+                                    (faceless == 1 ? " vertices is" : " vertices are") +
+                                    " used by no face: matched and written but drawn nowhere, and widening the mesh's box "
+                                    "(the flat layout, R, the camera); remove them if they are strays");
     const std::string greedy_name = vap::algorithm_name(vap::AlgorithmId::Greedy);
     const auto greedy = std::find_if(outcome->results.begin(), outcome->results.end(),
                                      [&](const vap::SearchResult& r) { return r.algorithm == greedy_name; });
@@ -342,7 +351,7 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.predicted_peak_bytes = budget.peak();
     rusage usage{};
     if (getrusage(RUSAGE_SELF, &usage) == 0) outcome.peak_bytes = static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // KiB on Linux
-    add_warnings(options, &outcome);
+    add_warnings(options, mesh, &outcome);
 
     const vap::SearchResult& best = outcome.results[outcome.best];
     const SeamContents contents = transition_contents(options, *instance, mesh, image, best);
