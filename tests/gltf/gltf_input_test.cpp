@@ -402,11 +402,23 @@ TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
              b.scene({b.node(-1)});
              b.write(f, GltfStorage::Glb);
          }},
-        {"missing_bin.gltf", "not a readable glTF", [&](const std::string& f) {
+        {"missing_bin.gltf", "a file the glTF refers to cannot be read: File not found : missing_bin.bin", [&](const std::string& f) {
              GltfBuilder b;
              b.scene({b.node(b.mesh(triangle(b), -1))});
              b.write(f, GltfStorage::ExternalBin);
              fs::remove(fs::path(f).replace_extension(".bin"));
+         }},
+        {"version_1.glb", "asset.version is '1.0': seamless-bake reads glTF 2.0", [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(triangle(b), -1))});
+             b.doc["asset"]["version"] = "1.0";
+             b.write(f, GltfStorage::Glb);
+         }},
+        {"triangles_not_multiple_of_3.glb", "mesh 0 primitive 0: TRIANGLES with 4 indices, not a multiple of 3",
+         [&](const std::string& f) {
+             GltfBuilder b;
+             b.scene({b.node(b.mesh(triangle(b), b.indices({0, 1, 2, 0}, kUnsignedShort)))});
+             b.write(f, GltfStorage::Glb);
          }},
         {"not_json.gltf", "not a readable glTF JSON file", [&](const std::string& f) { std::ofstream(f) << "{ this is not json"; }},
         {"truncated.glb", "not a readable glTF binary", [&](const std::string& f) {

@@ -185,9 +185,16 @@ tinygltf::Model parse_gltf(const std::string& path, std::vector<std::string>* si
                                                          static_cast<unsigned int>(bytes.size()), base_dir)
                            : loader.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
                                                         static_cast<unsigned int>(bytes.size()), base_dir);
-    if (!ok)
+    if (!ok) {
+        // A file it refers to (a buffer) that cannot be read is not the glTF's own syntax.
+        if (error.find("File not found") != std::string::npos || error.find("Failed to load external") != std::string::npos)
+            throw InputError(path, "a file the glTF refers to cannot be read: " + one_line(error));
         throw InputError(path, std::string("not a readable glTF ") + (binary ? "binary (.glb)" : "JSON") +
                                    " file: " + (error.empty() ? std::string("parse error") : one_line(error)));
+    }
+    // glTF 1.0 parses here too but means other things (its meshes, techniques and buffers differ).
+    if (model.asset.version.rfind("2.", 0) != 0)
+        throw InputError(path, "asset.version is '" + model.asset.version + "': seamless-bake reads glTF 2.0 (convert the file)");
     for (const std::string& name : model.extensionsRequired)
         if (!extension_supported(name))
             throw InputError(path, "the file requires the glTF extension " + name + ", which seamless-bake does not support");
@@ -390,6 +397,10 @@ PrimitiveGeometry primitive_geometry(const tinygltf::Primitive& primitive, int m
         sequence.resize(count);
         for (size_t k = 0; k < count; ++k) sequence[k] = static_cast<uint32_t>(k);
     }
+    // glTF 2.0 (3.7.2.1): a TRIANGLES primitive's count is a multiple of 3; a remainder would be dropped unseen.
+    if (mode == TINYGLTF_MODE_TRIANGLES && sequence.size() % 3 != 0)
+        throw InputError(path, what + ": TRIANGLES with " + std::to_string(sequence.size()) + (primitive.indices >= 0 ? " indices" : " vertices") +
+                                   ", not a multiple of 3");
     g.triangles = triangles_of(mode, sequence);
     return g;
 }
