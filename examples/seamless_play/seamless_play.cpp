@@ -41,8 +41,10 @@ bool parse_float(const char* text, float* out) {
     char* end = nullptr;
     errno = 0;
     const float v = strtof(text, &end);
-    if (errno || end == text || *end != '\0' || !std::isfinite(v)) return false;  // no nan or inf anywhere
-    *out = v;
+    // No nan or inf anywhere, nor a value beyond float; one below the smallest float (1e-320) is its
+    // nearest float, as any other number. -0 is 0 (frame names read "t0.000", not "t-0.000").
+    if ((errno == ERANGE && std::fabs(v) > 1.0f) || end == text || *end != '\0' || !std::isfinite(v)) return false;
+    *out = v + 0.0f;
     return true;
 }
 

@@ -241,6 +241,17 @@ TEST_F(SeamlessPlay, AFileItCannotLoadIsExit1NamingTheFile) {
     EXPECT_FALSE(fs::exists(dir_ / "o")) << "nothing written";
 }
 
+// --t -0 is t = 0 (its frame is named t0.000, not t-0.000), and a number below the smallest float is its
+// nearest float, 0, as any other number is; beyond float it is refused.
+TEST_F(SeamlessPlay, SignedZeroAndTinyTimesAreZero) {
+    const fs::path out = dir_ / "zero";
+    const PlayResult r = run(seam_ + " --t -0 --t 1e-320 --size 32x32 -o " + out.string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out / "frame_000_t0.000.png")) << r.output;
+    EXPECT_TRUE(fs::exists(out / "frame_001_t0.000.png")) << r.output;
+    EXPECT_EQ(run(seam_ + " --t 1e40 -o " + out.string()).code, 2);
+}
+
 TEST_F(SeamlessPlay, BadUsageIsExit2) {
     EXPECT_EQ(run("").code, 2);
     EXPECT_EQ(run(seam_ + " --t 2").code, 2);
