@@ -42,7 +42,7 @@ Foreground image_foreground(const LoadedImage& image, int grid_size) {
     cv::Mat bgr, mask;  // mask: 1.0 foreground, 0.0 background, full resolution
     Foreground result;
     // The alpha channel says what the shape is when it varies: coverage is alpha from its least to its
-    // largest value (a faint icon of alpha 10 on 20 has a shape too). One alpha for every pixel (an opaque
+    // largest value (a faint icon of alpha 20 on 10 has a shape too). One alpha for every pixel (an opaque
     // RGBA PNG, a common export) says nothing, and the colour rule below decides, as for RGB.
     double least_alpha = 0, largest_alpha = 0;
     std::vector<cv::Mat> planes;

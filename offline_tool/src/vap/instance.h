@@ -117,7 +117,7 @@ public:
     Vec3 vertex_view(int i) const { return {vx_[i], vy_[i], vz_[i]}; }
     Vec3 mapped_corner_view(int c) const { return {gx_[c], gy_[c], gz_[c]}; }
     // Where corner c sits in the written flat state (docs/vap.md, "The flat state"): the corners laid out
-    // as in the image, by one scale on both axes, centred on g's box; g itself is that only when the
+    // as in the image, by one scale on both axes, centred on the mesh's box; g itself is that only when the
     // corners' box and the mesh's have one aspect. View and mesh coordinates.
     Vec3 flat_corner_view(int c) const;
     Vec3 flat_corner_mesh(int c) const { return view_to_mesh(flat_corner_view(c)); }
