@@ -354,21 +354,31 @@ TEST_F(BakeTest, UnwritableOutputIsExitCodeThreeAndLeavesNothing) {
     EXPECT_NE(run.err.find("no/such/dir/out.seam"), std::string::npos) << run.err;
 }
 
-// The Cross saved as a JPEG: flat-coloured, but the ringing at its edges leaves the contour detector no
-// polygon; auto takes Shi-Tomasi instead, says so, and the bake succeeds with the cross's corners.
-TEST_F(BakeTest, AutoDetectorFallsBackWhenAJpegsOutlinesGiveNoPolygon) {
+// A flat logo saved as JPEG rings at every edge; the outlines are read through mean-shift filtering
+// (image_corners.cpp), so auto keeps the contour detector and the Cross at quality 90 and 30 gives its 12
+// vertices within 0.5 px of the PNG's (it gave 0 outline vertices, and auto fell back to Shi-Tomasi).
+TEST_F(BakeTest, AJpegsOutlinesGiveItsVertices) {
     const cv::Mat cross = cv::imread(kCrossPng, cv::IMREAD_COLOR);
     ASSERT_FALSE(cross.empty());
-    ASSERT_TRUE(cv::imwrite(path("cross.jpg"), cross, {cv::IMWRITE_JPEG_QUALITY, 90}));
-    const BakeRun run = run_bake(path("cross.jpg") + " " + kCrossObj + " -o " + path("c.seam") + " --report " + path("c.json") +
-                                 " --algo greedy");
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_NE(run.err.find("--detector auto"), std::string::npos) << run.err;
-    const json report = json::parse(std::ifstream(path("c.json")));
-    const json& detector = report["options"]["detector"];
-    EXPECT_EQ(detector["method"], "shi-tomasi") << detector.dump();
-    EXPECT_LT(detector["contour_vertices"].get<int>(), 3);
-    EXPECT_GE(report["inputs"]["corner_count"].get<int>(), 12);
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("p.seam") + " --report " + path("p.json") + " --algo greedy -q").exit_code, 0);
+    const json lossless = read_json(path("p.json"))["corners"];
+    ASSERT_EQ(lossless.size(), 12u);
+    for (int quality : {90, 30}) {
+        const std::string jpeg = path("cross" + std::to_string(quality) + ".jpg");
+        ASSERT_TRUE(cv::imwrite(jpeg, cross, {cv::IMWRITE_JPEG_QUALITY, quality}));
+        const BakeRun run = run_bake(jpeg + " " + kCrossObj + " -o " + path("c.seam") + " --report " + path("c.json") + " --algo greedy -q");
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        const json report = read_json(path("c.json"));
+        EXPECT_EQ(report["options"]["detector"]["method"], "contour") << quality;
+        const json& corners = report["corners"];
+        ASSERT_EQ(corners.size(), 12u) << quality << ": " << corners.dump();
+        for (const json& want : lossless) {
+            double nearest = 1e9;
+            for (const json& got : corners)
+                nearest = std::min(nearest, std::hypot(got[0].get<double>() - want[0].get<double>(), got[1].get<double>() - want[1].get<double>()));
+            EXPECT_LT(nearest, 0.5) << quality << ": " << want.dump();
+        }
+    }
 }
 
 // An output that is a link replaces the link's target and keeps the link; one that is a FIFO (or a device

@@ -1,5 +1,5 @@
 // seamless-corner-bench: the corner detector on a generated map (tests/support/map_case.h) as the baker
-// runs it (PNG file -> load_image -> detect_corners), against the map's true vertices: how many found
+// runs it (PNG, or with --jpeg a JPEG, file -> load_image -> detect_corners), against the map's true vertices: how many found
 // within 0.5 px / 1.5 px, spurious corners, and the time per phase (median of --repeat runs). Not run by
 // ctest; docs/BENCHMARKS.md records its output.
 #include "io/contour_corners.h"
@@ -33,18 +33,21 @@ int main(int argc, char** argv) {
     drawn::MapOptions options;
     options.buildings = 1600;
     options.size = 1024;
-    int repeat = 5;
+    int repeat = 5, jpeg_quality = 0;
     CLI::App app{"seamless-corner-bench: the contour corner detector on a generated map"};
     app.add_option("--buildings", options.buildings)->capture_default_str();
     app.add_option("--size", options.size)->capture_default_str();
     app.add_option("--seed", options.seed)->capture_default_str();
     app.add_flag("--aa", options.antialias, "anti-aliased edges");
     app.add_option("--repeat", repeat, "runs to take the median of")->check(CLI::Range(1, 100))->capture_default_str();
+    app.add_option("--jpeg", jpeg_quality, "save the map as a JPEG of this quality (1-100) instead of a PNG")->check(CLI::Range(1, 100));
     CLI11_PARSE(app, argc, argv);
 
     const drawn::MapCase map = drawn::make_map_case(options);
-    const std::string file = (std::filesystem::temp_directory_path() / ("seamless_corner_bench_" + std::to_string(getpid()) + ".png")).string();
-    if (!cv::imwrite(file, drawn::render_drawing(map.drawing, options.antialias))) {
+    const std::string file = (std::filesystem::temp_directory_path() /
+                              ("seamless_corner_bench_" + std::to_string(getpid()) + (jpeg_quality ? ".jpg" : ".png"))).string();
+    const std::vector<int> parameters = jpeg_quality ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, jpeg_quality} : std::vector<int>{};
+    if (!cv::imwrite(file, drawn::render_drawing(map.drawing, options.antialias), parameters)) {
         std::fprintf(stderr, "cannot write %s\n", file.c_str());
         return 1;
     }
@@ -84,8 +87,9 @@ int main(int argc, char** argv) {
         if (best <= 1.5) ++near, used[index] = true;
     }
     const long spurious = std::count(used.begin(), used.end(), false);
-    std::printf("map: %d buildings, %d px, seed %u, %s; %zu true corners\n", options.buildings, options.size, options.seed,
-                options.antialias ? "anti-aliased" : "hard edges", truth.size());
+    std::printf("map: %d buildings, %d px, seed %u, %s, %s; %zu true corners\n", options.buildings, options.size, options.seed,
+                options.antialias ? "anti-aliased" : "hard edges",
+                jpeg_quality ? ("JPEG quality " + std::to_string(jpeg_quality)).c_str() : "PNG", truth.size());
     std::printf("detector %s (flat share %.3f): %zu corners; %d within 0.5 px (%.2f %%), %d within 1.5 px, %ld spurious, "
                 "worst %.3f px\n",
                 bake::detector_name(detection.method), detection.flat_share, used.size(), exact, 100.0 * exact / truth.size(),

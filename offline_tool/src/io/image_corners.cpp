@@ -174,13 +174,31 @@ void detect_features(const cv::Mat& gray, const CornerOptions& options, CornerDe
     }
 }
 
+// A JPEG rings at every edge: its flat regions' borders fray into specks, which the outlines turn into
+// spurious vertices (a 10-point star at quality 90 gave 87). Mean-shift filtering flattens the ringing and
+// keeps the edges; with these radii (px, and RGB distance) the Cross saved at qualities 10 to 95 gives its
+// 12 vertices within 0.5 px of the PNG's, the star from quality 75 its 10 within 0.1 px (docs/BENCHMARKS.md).
+// The outline detector and auto's flat share read the filtered image (a JPEG map's share is 0.44 unfiltered:
+// auto took Shi-Tomasi, and 80 % of the vertices); the feature detectors read the file's pixels.
+constexpr double kJpegSpatialRadius = 6, kJpegColourRadius = 48;
+cv::Mat without_ringing(const LoadedImage& image) {
+    const cv::Mat& colour = image.colour.empty() ? image.gray : image.colour;
+    cv::Mat bgr, filtered;
+    if (colour.channels() == 1) cv::cvtColor(colour, bgr, cv::COLOR_GRAY2BGR);
+    else bgr = colour;
+    cv::pyrMeanShiftFiltering(bgr, filtered, kJpegSpatialRadius, kJpegColourRadius);
+    if (colour.channels() == 1) cv::cvtColor(filtered, filtered, cv::COLOR_BGR2GRAY);
+    return filtered;
+}
+
 }  // namespace
 
 CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& options) {
     CornerDetection detection;
-    const cv::Mat& colour = image.colour.empty() ? image.gray : image.colour;
     std::optional<ColourRegions> regions;
+    cv::Mat colour;
     if (options.detector == Detector::Auto || options.detector == Detector::Contour) {
+        colour = image.format == ImageFormat::Jpeg ? without_ringing(image) : image.colour.empty() ? image.gray : image.colour;
         regions = segment_colour_regions(colour);
         detection.flat_share = regions->flat_share;
     }
