@@ -40,7 +40,15 @@ constexpr uint64_t kGreyBytesPerPixel = 1;       // the 8-bit grey image kept fo
 constexpr uint64_t kMeshTextCopies = 3;          // the OBJ text, tinyobjloader's stream copy, its line buffers
 constexpr uint64_t kBytesPerVertex = 256;        // tinyobjloader, Mesh, the instance, results, .seam contents
 
-std::string mib(uint64_t bytes) { return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB"; }
+// A size as a person reads it: bytes below 1 KiB, else KiB or MiB to one decimal (rounded up, so that the
+// parts never look smaller than they are).
+std::string size_text(uint64_t bytes) {
+    if (bytes < 1024) return std::to_string(bytes) + " B";
+    const bool kib = bytes < (1ull << 20);
+    const uint64_t unit = kib ? 1024 : 1ull << 20;
+    const uint64_t tenths = (bytes * 10 + unit - 1) / unit;  // no overflow below 1.8e18 bytes
+    return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + (kib ? " KiB" : " MiB");
+}
 
 }  // namespace
 
@@ -90,17 +98,33 @@ uint64_t max_image_file_bytes(const MemoryLimits& limits) { return add(mul(limit
 void check_solver_tables(const MemoryBudget& budget, const BakeSize& size, const MemoryLimits& limits,
                          const std::string& corner_source) {
     if (budget.solver_tables() <= limits.max_table_bytes) return;
-    std::string tables = budget.corner_pairs > 0 ? "the " + std::to_string(size.corners) + " x " +
-                                                       std::to_string(size.corners) + " corner-distance table (" +
-                                                       mib(budget.corner_pairs) + ")"
-                                                 : "the candidate lists (" + mib(budget.candidate_lists) + ")";
-    if (budget.instances > 1) tables += " twice (--up auto tries the view axes two at a time)";
-    if (budget.gain_table > 0) tables += ", the gain tables (" + mib(budget.gain_table) + ")";
-    if (budget.coverage > 0) tables += ", the coverage grid (" + mib(budget.coverage) + ")";
+    // Every part of solver_tables(), so that they add up to the total; the advice names the largest's knob.
+    struct Part {
+        std::string what;
+        uint64_t bytes;
+        const char* knob;
+    };
+    const bool twice = budget.instances > 1;
+    const std::string per_instance = twice ? " x2" : "";
+    const Part parts[] = {
+        {"the " + std::to_string(size.corners) + " x " + std::to_string(size.corners) + " corner-distance table" + per_instance,
+         mul(budget.instances, budget.corner_pairs), "fewer corners (--max-corners)"},
+        {"the candidate lists" + per_instance, mul(budget.instances, budget.candidate_lists), "fewer --candidates"},
+        {"the gain tables", budget.gain_table, "fewer --candidates or corners"},
+        {"the coverage grid", budget.coverage, "a smaller --coverage-size"},
+    };
+    std::string tables;
+    const Part* largest = &parts[0];
+    for (const Part& part : parts) {
+        if (part.bytes == 0) continue;
+        tables += (tables.empty() ? "" : ", ") + part.what + " (" + size_text(part.bytes) + ")";
+        if (part.bytes > largest->bytes) largest = &part;
+    }
     throw InputError(corner_source, std::to_string(size.corners) + " corners for " + std::to_string(size.vertices) +
-                                        " vertices: " + tables + " need " + mib(budget.solver_tables()) +
-                                        ", above the limit of " + mib(limits.max_table_bytes) +
-                                        " (--max-table-memory raises it; fewer corners, e.g. --max-corners, lower it)");
+                                        " vertices: " + tables + (twice ? " (x2: --up auto tries two view axes at a time)" : "") +
+                                        " need " + size_text(budget.solver_tables()) +
+                                        ", above the limit of " + size_text(limits.max_table_bytes) +
+                                        " (--max-table-memory raises it; " + largest->knob + " lowers the largest part)");
 }
 
 }  // namespace seamless::bake
