@@ -435,6 +435,13 @@ seam_result seam_asset_load_file(const char* path, const seam_load_options* opti
     if (!file) return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot open: %s", path, strerror(errno));
     const seam_load_options defaults = {nullptr, 0};
     const seam_runtime::Allocator allocator = seam_runtime::Allocator::from((options ? options : &defaults)->allocator);
+    // A byte read first: a directory opens as a stream on some systems (its "size" LONG_MAX) but cannot be read.
+    errno = 0;
+    if (fgetc(file) == EOF && ferror(file)) {
+        const int error = errno;
+        fclose(file);
+        return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot read: %s", path, error ? strerror(error) : "read error");
+    }
     long length = -1;
     if (fseek(file, 0, SEEK_END) == 0) length = ftell(file);
     if (length < 0 || fseek(file, 0, SEEK_SET) != 0) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -314,6 +315,14 @@ TEST(SeamFormat, LoadFileNamesThePath) {
     EXPECT_EQ(seam_asset_load_file("/nonexistent/x.seam", nullptr, &asset, &d), SEAM_ERROR_IO);
     EXPECT_NE(std::string(d.message).find("/nonexistent/x.seam"), std::string::npos);
     EXPECT_EQ(asset, nullptr);
+    // A directory opens as a stream here but cannot be read: an i/o error naming it (it was "out of memory:
+    // cannot allocate 9223372036854775807 bytes", its size read as LONG_MAX).
+    const std::string dir = ::testing::TempDir() + "seamless_dir.seam";
+    std::filesystem::create_directories(dir);
+    EXPECT_EQ(seam_asset_load_file(dir.c_str(), nullptr, &asset, &d), SEAM_ERROR_IO);
+    EXPECT_NE(std::string(d.message).find(dir + ": cannot read"), std::string::npos) << d.message;
+    EXPECT_EQ(asset, nullptr);
+    std::filesystem::remove(dir);
 }
 
 TEST(SeamFormat, ResultStringsAreDistinct) {
