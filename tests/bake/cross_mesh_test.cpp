@@ -56,4 +56,25 @@ TEST(ObjMesh, TrailingCommentsAreComments) {
     }
 }
 
+// A triangle that repeats a vertex has no area in any state and is dropped, as a zero-area polygon is
+// (`f 1 1 2` and `f 4 4 4` used to be kept while `f 1 2 3 1 2 3` was dropped); a mesh of nothing else is
+// refused.
+TEST(ObjMesh, TrianglesThatRepeatAVertexAreDropped) {
+    const std::filesystem::path dir = seamless::testing::fresh_test_dir("obj_degenerate", true);
+    const auto write = [&](const std::string& name, const std::string& text) {
+        std::ofstream((dir / name).string(), std::ios::binary) << text;
+        return (dir / name).string();
+    };
+    const seamless::bake::Mesh mesh =
+        seamless::bake::load_obj_mesh(write("some.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 1 1 2\nf 4 4 4\n"));
+    EXPECT_EQ(mesh.indices, (std::vector<uint32_t>{0, 1, 2}));
+    EXPECT_EQ(mesh.vertex_count(), 4u);  // the vertices stay, as the thesis counts them
+    try {
+        seamless::bake::load_obj_mesh(write("none.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 1 2\nf 3 3 3\n"));
+        ADD_FAILURE() << "a mesh of degenerate triangles was accepted";
+    } catch (const seamless::bake::InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("every face is degenerate"), std::string::npos) << error.what();
+    }
+}
+
 }  // namespace

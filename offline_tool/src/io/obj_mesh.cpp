@@ -231,17 +231,22 @@ Mesh load_obj_mesh(const std::string& path) {
             if (corners != 3)
                 throw std::logic_error("OBJ reading: tinyobjloader returned a face of " + std::to_string(corners) +
                                        " vertices from " + path + " after triangulation");
+            uint32_t triangle[3];
             for (unsigned k = 0; k < 3; ++k) {
                 const int index = indices[at + k].vertex_index;
                 if (index < 0 || static_cast<size_t>(index) >= count)
                     throw std::logic_error("OBJ reading: tinyobjloader returned vertex index " + std::to_string(index) +
                                            " from " + path + ", which the strict pass did not see");
-                mesh.indices.push_back(static_cast<uint32_t>(index));
+                triangle[k] = static_cast<uint32_t>(index);
             }
             at += 3;
+            // A triangle that repeats a vertex has no area in any state: dropped, as tinyobjloader drops a
+            // polygon of zero area and the glTF reader a triangle welded into a line.
+            if (triangle[0] == triangle[1] || triangle[1] == triangle[2] || triangle[0] == triangle[2]) continue;
+            mesh.indices.insert(mesh.indices.end(), triangle, triangle + 3);
         }
     }
-    // Polygons that tinyobjloader's triangulation drops (zero area) can leave nothing to draw.
+    // Dropped polygons and triangles (zero area) can leave nothing to draw.
     if (mesh.triangle_count() == 0)
         throw InputError(path, census.triangles == 0
                                    ? "the mesh has no triangles (no 'f' record with 3 or more vertices)"
