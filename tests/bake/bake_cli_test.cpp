@@ -381,6 +381,17 @@ TEST_F(BakeTest, AJpegsOutlinesGiveItsVertices) {
     }
 }
 
+// A mesh read from a pipe (a FIFO, or `<(generator)` in a shell) bakes as the file does: the check for a
+// swapped argument reads only regular files, since a pipe's bytes read there would be gone for the loader.
+TEST_F(BakeTest, AMeshFromAPipeBakes) {
+    ASSERT_EQ(mkfifo(path("mesh.obj").c_str(), 0644), 0);
+    const BakeRun run = run_bake("-q " + kCrossPng + " " + path("mesh.obj") + " -o " + path("p.seam") + " & cat " + kCrossObj +
+                                 " > " + path("mesh.obj") + "; wait $!");
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q").exit_code, 0);
+    EXPECT_EQ(read_bytes(path("p.seam")), read_bytes(path("f.seam"))) << "the same file as from the OBJ itself";
+}
+
 // An output that is a link replaces the link's target and keeps the link; one that is a FIFO (or a device
 // such as /dev/null) is written through, and stays what it was.
 TEST_F(BakeTest, OutputsThroughALinkOrIntoAFifo) {

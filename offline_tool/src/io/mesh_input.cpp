@@ -7,6 +7,7 @@
 #include "io/image_header.h"
 
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -15,11 +16,16 @@ namespace seamless::bake {
 Mesh load_mesh(const std::string& path) {
     refuse_directory(path, "a mesh file");
     // An image or a transition file where the mesh belongs (the arguments swapped, most likely) is named
-    // for what it is; the OBJ reader would only say it has no vertices.
-    std::vector<uint8_t> start(64 * 1024);
-    std::ifstream file(path, std::ios::binary);
-    file.read(reinterpret_cast<char*>(start.data()), static_cast<std::streamsize>(start.size()));
-    start.resize(static_cast<size_t>(file.gcount()));
+    // for what it is; the OBJ reader would only say it has no vertices. Regular files only: a pipe's bytes
+    // read here would be gone for the loader.
+    std::error_code error;
+    std::vector<uint8_t> start;
+    if (std::filesystem::is_regular_file(path, error)) {
+        start.resize(64 * 1024);
+        std::ifstream file(path, std::ios::binary);
+        file.read(reinterpret_cast<char*>(start.data()), static_cast<std::streamsize>(start.size()));
+        start.resize(static_cast<size_t>(file.gcount()));
+    }
     ImageHeader header;
     std::string problem;
     if (read_image_header(start.data(), start.size(), &header, &problem))
