@@ -384,10 +384,13 @@ TEST_F(BakeTest, AJpegsOutlinesGiveItsVertices) {
 // A mesh read from a pipe (a FIFO, or `<(generator)` in a shell) bakes as the file does: the check for a
 // swapped argument reads only regular files, since a pipe's bytes read there would be gone for the loader.
 TEST_F(BakeTest, AMeshFromAPipeBakes) {
+    // (With the pipe's bytes read twice, the loader reopened the FIFO and waited for a writer for ever: the
+    // timeout makes that a failure, exit 124.)
     ASSERT_EQ(mkfifo(path("mesh.obj").c_str(), 0644), 0);
-    const BakeRun run = run_bake("-q " + kCrossPng + " " + path("mesh.obj") + " -o " + path("p.seam") + " & cat " + kCrossObj +
-                                 " > " + path("mesh.obj") + "; wait $!");
-    EXPECT_EQ(run.exit_code, 0) << run.err;
+    const std::string bake = "timeout 60 " + std::string(SEAMLESS_BAKE_EXE) + " -q " + kCrossPng + " " + path("mesh.obj") +
+                             " -o " + path("p.seam");
+    const int status = std::system((bake + " & cat " + kCrossObj + " > " + path("mesh.obj") + "; wait $!").c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
     ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q").exit_code, 0);
     EXPECT_EQ(read_bytes(path("p.seam")), read_bytes(path("f.seam"))) << "the same file as from the OBJ itself";
 }
