@@ -176,13 +176,13 @@ void detect_features(const cv::Mat& gray, const CornerOptions& options, CornerDe
 
 // A JPEG rings at every edge: its flat regions' borders fray into specks, which the outlines turn into
 // spurious vertices (a 10-point star at quality 90 gave 87). Mean-shift filtering flattens the ringing and
-// keeps the edges; with these radii (px, and RGB distance) the Cross saved at qualities 10 to 95 gives its
-// 12 vertices within 0.5 px of the PNG's, the star from quality 75 its 10 within 0.1 px (docs/BENCHMARKS.md).
-// The outline detector and auto's flat share read the filtered image (a JPEG map's share is 0.44 unfiltered:
-// auto took Shi-Tomasi, and 80 % of the vertices); the feature detectors read the file's pixels.
+// keeps the edges; with these radii (px, and RGB distance) the Cross saved at quality 90 or 30 gives its 12
+// vertices within 0.5 px of the PNG's (BakeTest.AJpegsOutlinesGiveItsVertices), a JPEG map 96-98 % of its
+// vertices (docs/BENCHMARKS.md, seamless-corner-bench --jpeg). The outline detector and auto's flat share
+// read the filtered pixels (a JPEG map's share is 0.44 unfiltered: auto took Shi-Tomasi, and 80 % of the
+// vertices); the feature detectors read the file's.
 constexpr double kJpegSpatialRadius = 6, kJpegColourRadius = 48;
-cv::Mat without_ringing(const LoadedImage& image) {
-    const cv::Mat& colour = image.colour.empty() ? image.gray : image.colour;
+cv::Mat without_ringing(const cv::Mat& colour) {
     cv::Mat bgr, filtered;
     if (colour.channels() == 1) cv::cvtColor(colour, bgr, cv::COLOR_GRAY2BGR);
     else bgr = colour;
@@ -196,9 +196,10 @@ cv::Mat without_ringing(const LoadedImage& image) {
 CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& options) {
     CornerDetection detection;
     std::optional<ColourRegions> regions;
+    const cv::Mat& pixels = image.colour.empty() ? image.gray : image.colour;
     cv::Mat colour;
     if (options.detector == Detector::Auto || options.detector == Detector::Contour) {
-        colour = image.format == ImageFormat::Jpeg ? without_ringing(image) : image.colour.empty() ? image.gray : image.colour;
+        colour = image.format == ImageFormat::Jpeg ? without_ringing(pixels) : pixels;
         regions = segment_colour_regions(colour);
         detection.flat_share = regions->flat_share;
     }
