@@ -360,8 +360,18 @@ public:
                     if (row_lowest_[i] > best.delta + floor_slack) continue;
                     thesis_deltas(i, deltas.data());
                     row_floors(i, deltas.data(), floors.data());
+                    // A row whose floors count on uncovering background it may share with other fans learns
+                    // what it alone covers first: once per row, where each of its entries would meet it.
+                    // Pass 1 priced the entries exact before it; one it makes exact (kGained, now that the
+                    // fan is known to cover no pixel alone) is gathered, its floor now its price.
+                    const bool exact_gained = only_empty_[i];  // exact_known as pass 1 saw it
+                    if (!only_known_[i] && row_uncover_most_[i] > 0) {
+                        learn_uncover(static_cast<int>(i), pricing_[part].for_vertex(static_cast<int>(i)));
+                        row_floors(i, deltas.data(), floors.data());
+                    }
+                    const uint8_t* state = &cache_state_[i * k_];
                     for (int s = 0; s < k_; ++s) {
-                        if (floors[s] > best.delta + floor_slack || exact_known(static_cast<int>(i), i * k_ + s)) continue;
+                        if (floors[s] > best.delta + floor_slack || exact_given(state[s], exact_gained)) continue;
                         // Field by field into place: a Ranked built on the stack and copied stalls on its loads.
                         Ranked& entry = pending.emplace_back();
                         entry.delta = floors[s] - floor_slack, entry.vertex = static_cast<int>(i), entry.slot = s, entry.thesis = deltas[s];
@@ -559,9 +569,8 @@ private:
     // the box of neighbour_box_[i] and the new corner.)
     Box old_fan_box(int i) const { return with_corner(neighbour_box_[i], assignment_[i]); }
     // Whether cache_[e] (of vertex i's row) is the move's exact pixel change.
-    bool exact_known(int i, size_t e) const {
-        return cache_state_[e] == kExact || (cache_state_[e] == kGained && only_empty_[i]);
-    }
+    bool exact_known(int i, size_t e) const { return exact_given(cache_state_[e], only_empty_[i]); }
+    static bool exact_given(uint8_t state, bool only_empty) { return state == kExact || (state == kGained && only_empty); }
     // What f3 + f4's part can be no lower than after move e: its `intersection` at most, and its
     // `background` less the most the row can uncover at least (exact where exact_known).
     double fidelity_bound(int i, size_t e) const {
@@ -610,24 +619,28 @@ private:
         for (int s = 0; s < k_; ++s) bound_entry(i, s);
         bound_uncover(i);
     }
+    // Row i's uncover bound made exact, the background only vertex i's fan covers (only_known_), if it is not:
+    // pixel by pixel where that costs less than rasterising the old fan in full (about 16 pixels of its box
+    // for one pixel), else through `pricer`. Only raises the row's floors.
+    void learn_uncover(int i, Coverage::Pricer& pricer) {
+        if (only_known_[i]) return;
+        const Box old = old_fan_box(i);
+        const double area = std::max(0.0, old.x1 - old.x0 + 1) * std::max(0.0, old.y1 - old.y0 + 1);
+        const int limit = static_cast<int>(std::clamp(area / 16, double(kFewPixels), double(1 << 20)));
+        const int64_t only = coverage_->only_covered_background(assignment_, i, old.x0, old.x1, old.y0, old.y1, limit);
+        if (only >= 0) {
+            row_uncover_most_[i] = only;
+            only_known_[i] = 1;
+        } else {
+            learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
+        }
+    }
     // Entry (i, s)'s bound made tighter from exact counts where they are cheap: the background only vertex
     // i's fan covers (kept until its old fan's counts change), and the empty foreground the new fan covers,
     // found pixel by pixel when its box holds at most kFewPixels of them.
     static constexpr int kFewPixels = 64;
     double fidelity_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
-        if (!only_known_[i]) {
-            // Pixel by pixel costs about what 16 pixels of the old fan's box cost when rasterised in full.
-            const Box old = old_fan_box(i);
-            const double area = std::max(0.0, old.x1 - old.x0 + 1) * std::max(0.0, old.y1 - old.y0 + 1);
-            const int limit = static_cast<int>(std::clamp(area / 16, double(kFewPixels), double(1 << 20)));
-            const int64_t only = coverage_->only_covered_background(assignment_, i, old.x0, old.x1, old.y0, old.y1, limit);
-            if (only >= 0) {
-                row_uncover_most_[i] = only;
-                only_known_[i] = 1;
-            } else {
-                learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
-            }
-        }
+        learn_uncover(i, pricer);
         const size_t e = static_cast<size_t>(i) * k_ + slot;
         if (cache_state_[e] == kBoxBound) {
             const int corner = instance_.candidates(i)[slot];
