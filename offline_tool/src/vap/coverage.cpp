@@ -418,8 +418,8 @@ int64_t Coverage::empty_in_cells(int c0, int c1, int r0, int r1) const {
 }
 
 template <typename Fn>
-bool Coverage::for_each_counted(const std::vector<int32_t>& prefix, const std::vector<int32_t>& sat, double x0,
-                                double x1, double y0, double y1, int limit, Fn&& fn) const {
+bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1, int limit,
+                                    Fn&& fn) const {
     const int width = model_.width();
     const int c0 = std::max(0, static_cast<int>(std::ceil(x0 - 0.5)));
     const int c1 = std::min(width - 1, static_cast<int>(std::floor(x1 - 0.5)));
@@ -427,8 +427,7 @@ bool Coverage::for_each_counted(const std::vector<int32_t>& prefix, const std::v
     const int r1 = std::min(model_.height() - 1, static_cast<int>(std::floor(y1 - 0.5)));
     if (c0 > c1 || r0 > r1) return true;
     if (in_cells(sat, c0, c1, r0, r1) > limit) return false;
-    // Halve the rows, skipping halves the table says hold nothing, down to single rows; there the counted
-    // pixels are where the row's prefix steps up.
+    // Halve the rows, skipping halves the table says hold nothing, down to single rows.
     const auto rows = [&](const auto& self, int top, int bottom) -> void {
         if (in_cells(sat, c0, c1, top, bottom) == 0) return;
         if (top < bottom) {
@@ -437,25 +436,52 @@ bool Coverage::for_each_counted(const std::vector<int32_t>& prefix, const std::v
             self(self, middle + 1, bottom);
             return;
         }
-        const int32_t* p = &prefix[static_cast<size_t>(top) * (width + 1)];
-        for (int32_t have = p[c0]; have < p[c1 + 1]; ++have)
-            fn(static_cast<int>(std::upper_bound(p + c0, p + c1 + 2, have) - p) - 1, top);
+        fn(top, c0, c1);
     };
     rows(rows, r0, r1);
     return true;
 }
 
+template <typename Fn>
+bool Coverage::for_each_counted(const std::vector<int32_t>& prefix, const std::vector<int32_t>& sat, double x0,
+                                double x1, double y0, double y1, int limit, Fn&& fn) const {
+    const int width = model_.width();
+    return for_each_counted_row(sat, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
+        // The counted pixels are where the row's prefix steps up.
+        const int32_t* p = &prefix[static_cast<size_t>(row) * (width + 1)];
+        for (int32_t have = p[c0]; have < p[c1 + 1]; ++have)
+            fn(static_cast<int>(std::upper_bound(p + c0, p + c1 + 2, have) - p) - 1, row);
+    });
+}
+
 int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
                                            double y0, double y1, int limit) const {
     const GridFan fan(model_, assignment, vertex, vertex, corner);
+    const int width = model_.width();
+    // Per row, the fan's spans within the box, merged, counted by the row's empty-foreground prefix: the
+    // cost of a row is its triangles', whatever the number of empty pixels in it.
+    std::vector<std::pair<int, int>> heap_spans;
+    std::pair<int, int> local_spans[32];
+    std::pair<int, int>* spans = local_spans;
+    if (fan.size() > 32) {
+        heap_spans.resize(fan.size());
+        spans = heap_spans.data();
+    }
     int64_t covered = 0;
-    const bool few = for_each_counted(empty_fg_, empty_fg_sat_, x0, x1, y0, y1, limit, [&](int col, int row) {
+    const bool few = for_each_counted_row(empty_fg_sat_, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
+        int count = 0;
         for (int k = 0; k < fan.size(); ++k) {
             int col0, col1;
-            if (fan.reaches(row, k) && row_span(fan[k], row, model_.width(), &col0, &col1) && col >= col0 && col <= col1) {
-                ++covered;
-                return;
-            }
+            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1) && col0 <= c1 && col1 >= c0)
+                spans[count++] = {std::max(col0, c0), std::min(col1, c1)};
+        }
+        std::sort(spans, spans + count);
+        const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
+        for (int s = 0; s < count;) {
+            const int left = spans[s].first;
+            int right = spans[s].second;
+            for (++s; s < count && spans[s].first <= right + 1; ++s) right = std::max(right, spans[s].second);
+            covered += p[right + 1] - p[left];
         }
     });
     return few ? covered : -1;

@@ -124,9 +124,10 @@ public:
         if (pricer.vertex != vertex || pricer.version != fan_version) prepare_fan(assignment, vertex, pricer, fan_version);
         return {pricer.only_fg, pricer.only_bg};
     }
-    // Exact counts found pixel by pixel where few pixels qualify, for bounding a move without a
-    // rasterisation; -1 when the grid box [x0, x1] x [y0, y1] holds more than `limit` candidates.
-    // The empty foreground pixels the fan of `vertex` moved to `corner` would cover:
+    // Exact counts within the grid box [x0, x1] x [y0, y1], for bounding a move without a rasterisation;
+    // -1 when the box holds more than `limit` candidates.
+    // The empty foreground pixels the fan of `vertex` moved to `corner` would cover, row by row over the
+    // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds):
     int64_t newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
                                      double y0, double y1, int limit) const;
     // The covered background pixels only the fan of `vertex` (as assigned) covers:
@@ -171,8 +172,13 @@ private:
     int64_t in_box(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1) const;
     int64_t in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const;  // inclusive, clipped
     int64_t empty_in_cells(int c0, int c1, int r0, int r1) const;  // empty pixels, foreground or not
-    // The pixels of grid box [x0, x1] x [y0, y1] counted by the row prefix sums `prefix` (and by the
-    // summed-area table `sat`), to `fn(col, row)`; false, with no call, when there are more than `limit`.
+    // The rows of grid box [x0, x1] x [y0, y1] that hold pixels counted by the summed-area table `sat`, to
+    // `fn(row, c0, c1)` with the box's columns [c0, c1]; false, with no call, when the box holds more than
+    // `limit` of them.
+    template <typename Fn>
+    bool for_each_counted_row(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1, int limit,
+                              Fn&& fn) const;
+    // As for_each_counted_row, each counted pixel to `fn(col, row)`, found by the row prefix sums `prefix`.
     template <typename Fn>
     bool for_each_counted(const std::vector<int32_t>& prefix, const std::vector<int32_t>& sat, double x0, double x1,
                           double y0, double y1, int limit, Fn&& fn) const;

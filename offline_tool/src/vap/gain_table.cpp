@@ -635,17 +635,18 @@ private:
             learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
         }
     }
-    // Entry (i, s)'s bound made tighter from exact counts where they are cheap: the background only vertex
-    // i's fan covers (kept until its old fan's counts change), and the empty foreground the new fan covers,
-    // found pixel by pixel when its box holds at most kFewPixels of them.
-    static constexpr int kFewPixels = 64;
+    // Entry (i, s)'s bound made tighter from exact counts cheaper than its price: the background only
+    // vertex i's fan covers (learn_uncover, kept until its old fan's counts change), and the empty
+    // foreground the new fan covers (counted row by row over the rows of its box that hold any).
+    static constexpr int kFewPixels = 64;  // learn_uncover counts pixel by pixel up to at least this many
     double fidelity_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
         learn_uncover(i, pricer);
         const size_t e = static_cast<size_t>(i) * k_ + slot;
         if (cache_state_[e] == kBoxBound) {
             const int corner = instance_.candidates(i)[slot];
             const Box fan = with_corner(neighbour_box_[i], corner);
-            const int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, fan.x0, fan.x1, fan.y0, fan.y1, kFewPixels);
+            const int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, fan.x0, fan.x1, fan.y0, fan.y1,
+                                                                      std::numeric_limits<int>::max());
             if (gain >= 0) hold(e, {gain, 0}, kGainKnown);  // valid as long as the box bound it replaces
         }
         return fidelity_bound(i, e);
