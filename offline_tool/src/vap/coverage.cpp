@@ -469,14 +469,19 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
     }
     int64_t covered = 0;
     const bool few = for_each_counted_row(empty_fg_sat_, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
+        const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
         int count = 0;
+        int64_t upper = 0;  // the spans' counts with their overlaps counted twice: 0 for most rows
         for (int k = 0; k < fan.size(); ++k) {
             int col0, col1;
-            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1) && col0 <= c1 && col1 >= c0)
-                spans[count++] = {std::max(col0, c0), std::min(col1, c1)};
+            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1) && col0 <= c1 && col1 >= c0) {
+                spans[count] = {std::max(col0, c0), std::min(col1, c1)};
+                upper += p[spans[count].second + 1] - p[spans[count].first];
+                ++count;
+            }
         }
+        if (upper == 0) return;
         std::sort(spans, spans + count);
-        const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
         for (int s = 0; s < count;) {
             const int left = spans[s].first;
             int right = spans[s].second;
