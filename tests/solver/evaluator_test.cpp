@@ -18,7 +18,6 @@ namespace {
 struct Case {
     int m, n, threads;
     EvaluatorKind kind;
-    int candidates = 0;  // InstanceOptions::candidates; 0: the default
 };
 
 class IncrementalMatchesFull : public ::testing::TestWithParam<Case> {};
@@ -26,9 +25,7 @@ class IncrementalMatchesFull : public ::testing::TestWithParam<Case> {};
 TEST_P(IncrementalMatchesFull, AfterThousandsOfRandomMoves) {
     const Case c = GetParam();
     const auto problem = random_problem(c.m, c.n, 1000u + c.m * 7u + c.n);
-    InstanceOptions options;
-    if (c.candidates > 0) options.candidates = c.candidates;
-    const Instance instance(problem.corners, problem.positions, options);
+    const Instance instance(problem.corners, problem.positions, InstanceOptions{});
     ThreadPool pool(c.threads);
     Assignment current = random_assignment(c.m, c.n, 77u + c.m);
     auto evaluator = make_evaluator(c.kind, instance, current, &pool);
@@ -60,9 +57,7 @@ INSTANTIATE_TEST_SUITE_P(Sizes, IncrementalMatchesFull,
                                            Case{6, 14, 1, EvaluatorKind::GainTable},  // more corners than vertices: R moves a lot
                                            Case{40, 9, 1, EvaluatorKind::Direct}, Case{40, 9, 2, EvaluatorKind::GainTable},
                                            Case{200, 100, 2, EvaluatorKind::GainTable},  // past the parallel threshold
-                                           Case{200, 100, 1, EvaluatorKind::Direct},
-                                           // many rows to a candidate list: apply gathers a once a list
-                                           Case{800, 30, 2, EvaluatorKind::GainTable, 4}));
+                                           Case{200, 100, 1, EvaluatorKind::Direct}));
 
 TEST(GainTable, BestMoveEqualsTheFullScan) {
     for (unsigned seed = 0; seed < 5; ++seed) {

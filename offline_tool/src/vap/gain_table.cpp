@@ -44,10 +44,7 @@ public:
             const int32_t* cand = instance.candidates(i);
             for (int s = 0; s < k_; ++s) snap_[static_cast<size_t>(i) * k_ + s] = instance.snap_distance(i, cand[s]);
         }
-        if (!full_) {
-            own_.assign(m, 0.0);
-            index_candidate_lists();
-        }
+        if (!full_) own_.assign(m, 0.0);
         row_low_.assign(m, -std::numeric_limits<double>::infinity());
         row_drift_.resize(m);
         row_seen_.resize(m);
@@ -83,33 +80,6 @@ public:
     }
 
     bool stopped() const { return stopped_; }
-
-    // row_list_[i]: which of the distinct candidate lists (in slot order) row i has, list_corners_ those
-    // lists. Real meshes have few (the cup: 1,910 for 10,112 rows), so apply gathers a's values once a
-    // list and each row reads its list's run in order; both stay empty when there are more than m / 2.
-    void index_candidate_lists() {
-        const int m = instance_.vertex_count();
-        std::vector<int32_t> order(m);
-        for (int i = 0; i < m; ++i) order[i] = i;
-        const auto list = [&](int i) { return instance_.candidates(i); };
-        std::sort(order.begin(), order.end(), [&](int a, int b) {
-            return std::lexicographical_compare(list(a), list(a) + k_, list(b), list(b) + k_);
-        });
-        row_list_.resize(m);
-        for (int r = 0; r < m; ++r) {
-            const int i = order[r];
-            if (r == 0 || !std::equal(list(i), list(i) + k_, list(order[r - 1])))
-                list_corners_.insert(list_corners_.end(), list(i), list(i) + k_);
-            row_list_[i] = static_cast<int32_t>(list_corners_.size() / k_ - 1);
-        }
-        if (list_corners_.size() / k_ > static_cast<size_t>(m) / 2) {  // too many to be worth gathering apart
-            row_list_.clear();
-            list_corners_.clear();
-            return;
-        }
-        list_new_.resize(list_corners_.size());
-        list_old_.resize(list_corners_.size());
-    }
 
     // D's rows [first, last) from the start assignment. With candidate lists a row first lays out
     // a(cand_i[s], c) for every corner c (n runs of k + 1: the candidates, then A_i), so that each vertex j
@@ -180,11 +150,6 @@ public:
         // a(c, q) = a(q, c) bit for bit, so rows `corner` and p of a give every column.
         const double* a_new = instance_.corner_pair_row(corner, scratch_new_);
         const double* a_old = instance_.corner_pair_row(p, scratch_old_);
-        // Each distinct candidate list's a(c, q) and a(c, p), gathered once for all its rows.
-        for (size_t e = 0; e < list_corners_.size(); ++e) {
-            list_new_[e] = a_new[list_corners_[e]];
-            list_old_[e] = a_old[list_corners_[e]];
-        }
         // Each row's moves' f1 parts change by its changes less its own corner's: row_drift_ adds the most
         // any of them fell, once a scan has run (before, every row is forgotten; searches that only
         // propose moves never pay for it).
@@ -200,12 +165,7 @@ public:
                 if (!change) return;
                 own_change = change[ai];
             } else {
-                if (row_list_.empty()) {
-                    add_pair_changes_at(row, change, instance_.candidates(i), a_new, a_old, b, k_);
-                } else {
-                    const size_t list = static_cast<size_t>(row_list_[i]) * k_;
-                    add_pair_changes(row, change, &list_new_[list], &list_old_[list], b, k_);
-                }
+                add_pair_changes_at(row, change, instance_.candidates(i), a_new, a_old, b, k_);
                 own_change = pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
                 own_[i] += own_change;
                 if (!change) return;
@@ -759,8 +719,6 @@ private:
     std::vector<double> table_;  // m x k
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
-    std::vector<int32_t> row_list_, list_corners_;  // with candidate lists: index_candidate_lists()
-    std::vector<double> list_new_, list_old_;        // apply: a(c, q) and a(c, p) over list_corners_
     std::vector<CoverageChange> cache_;  // m x k: f3's pixel changes of each move, when w3 > 0
     // m x k, for the vectorised floors: cache_'s `intersection`, and a background change no lower than
     // the move's plus the row's uncover (kGained: the gained background; else 0).
