@@ -621,7 +621,8 @@ private:
     }
     // Row i's uncover bound made exact, the background only vertex i's fan covers (only_known_), if it is not:
     // pixel by pixel where that costs less than rasterising the old fan in full (about 16 pixels of its box
-    // for one pixel), else through `pricer`. Only raises the row's floors.
+    // for one pixel, and at least kFewPixels), else through `pricer`. Only raises the row's floors.
+    static constexpr int kFewPixels = 64;
     void learn_uncover(int i, Coverage::Pricer& pricer) {
         if (only_known_[i]) return;
         const Box old = old_fan_box(i);
@@ -638,7 +639,6 @@ private:
     // Entry (i, s)'s bound made tighter from exact counts cheaper than its price: the background only
     // vertex i's fan covers (learn_uncover, kept until its old fan's counts change), and the empty
     // foreground the new fan covers (counted row by row over the rows of its box that hold any).
-    static constexpr int kFewPixels = 64;  // learn_uncover counts pixel by pixel up to at least this many
     double fidelity_tighter_bound(int i, int slot, Coverage::Pricer& pricer) {
         learn_uncover(i, pricer);
         const size_t e = static_cast<size_t>(i) * k_ + slot;
