@@ -218,6 +218,36 @@ void grow(Coverage::Box* box, int col0, int col1, int row) {
     box->y1 = std::max(box->y1, row);
 }
 
+// Room for a fan's spans on one row, one a triangle: on the stack for most fans.
+class RowSpans {
+public:
+    explicit RowSpans(int triangles) {
+        if (triangles > kOnStack) heap_.resize(triangles);
+        spans_ = triangles > kOnStack ? heap_.data() : local_;
+    }
+    RowSpans(const RowSpans&) = delete;
+    RowSpans& operator=(const RowSpans&) = delete;
+    // The spans of `fan`'s triangles on `row` that meet columns [c0, c1], clipped to them; their count.
+    int collect(const GridFan& fan, int row, int width, int c0, int c1) {
+        count_ = 0;
+        for (int k = 0; k < fan.size(); ++k) {
+            int col0, col1;
+            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1) && col0 <= c1 && col1 >= c0)
+                spans_[count_++] = {std::max(col0, c0), std::min(col1, c1)};
+        }
+        return count_;
+    }
+    std::pair<int, int>* begin() { return spans_; }
+    std::pair<int, int>* end() { return spans_ + count_; }
+
+private:
+    static constexpr int kOnStack = 32;
+    std::pair<int, int> local_[kOnStack];
+    std::vector<std::pair<int, int>> heap_;
+    std::pair<int, int>* spans_;
+    int count_ = 0;
+};
+
 }  // namespace
 
 // The level of a pixel's change: 0 when its count went from or to 0, else 1 + floor(log2 of the lower of
@@ -442,50 +472,26 @@ bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, 
     return true;
 }
 
-template <typename Fn>
-bool Coverage::for_each_counted(const std::vector<int32_t>& prefix, const std::vector<int32_t>& sat, double x0,
-                                double x1, double y0, double y1, int limit, Fn&& fn) const {
-    const int width = model_.width();
-    return for_each_counted_row(sat, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
-        // The counted pixels are where the row's prefix steps up.
-        const int32_t* p = &prefix[static_cast<size_t>(row) * (width + 1)];
-        for (int32_t have = p[c0]; have < p[c1 + 1]; ++have)
-            fn(static_cast<int>(std::upper_bound(p + c0, p + c1 + 2, have) - p) - 1, row);
-    });
-}
-
 int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
                                            double y0, double y1, int limit) const {
     const GridFan fan(model_, assignment, vertex, vertex, corner);
     const int width = model_.width();
     // Per row, the fan's spans within the box, merged, counted by the row's empty-foreground prefix: the
     // cost of a row is its triangles', whatever the number of empty pixels in it.
-    std::vector<std::pair<int, int>> heap_spans;
-    std::pair<int, int> local_spans[32];
-    std::pair<int, int>* spans = local_spans;
-    if (fan.size() > 32) {
-        heap_spans.resize(fan.size());
-        spans = heap_spans.data();
-    }
+    RowSpans spans(fan.size());
     int64_t covered = 0;
     const bool few = for_each_counted_row(empty_fg_sat_, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
         const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
-        int count = 0;
+        const int count = spans.collect(fan, row, width, c0, c1);
         int64_t upper = 0;  // the spans' counts with their overlaps counted twice: 0 for most rows
-        for (int k = 0; k < fan.size(); ++k) {
-            int col0, col1;
-            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1) && col0 <= c1 && col1 >= c0) {
-                spans[count] = {std::max(col0, c0), std::min(col1, c1)};
-                upper += p[spans[count].second + 1] - p[spans[count].first];
-                ++count;
-            }
-        }
+        for (const auto& [left, right] : spans) upper += p[right + 1] - p[left];
         if (upper == 0) return;
-        std::sort(spans, spans + count);
+        std::pair<int, int>* const first = spans.begin();
+        std::sort(first, first + count);
         for (int s = 0; s < count;) {
-            const int left = spans[s].first;
-            int right = spans[s].second;
-            for (++s; s < count && spans[s].first <= right + 1; ++s) right = std::max(right, spans[s].second);
+            const int left = first[s].first;
+            int right = first[s].second;
+            for (++s; s < count && first[s].first <= right + 1; ++s) right = std::max(right, first[s].second);
             covered += p[right + 1] - p[left];
         }
     });
@@ -497,13 +503,17 @@ int64_t Coverage::only_covered_background(const Assignment& assignment, int vert
     const GridFan fan(model_, assignment, vertex, -1, -1);
     int64_t only = 0;
     const int width = model_.width();
-    const bool few = for_each_counted(covered_bg_, covered_bg_sat_, x0, x1, y0, y1, limit, [&](int col, int row) {
-        uint32_t multiplicity = 0;
-        for (int k = 0; k < fan.size(); ++k) {
-            int col0, col1;
-            multiplicity += fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1) && col >= col0 && col <= col1;
+    // Per row, the fan's spans once, then each covered background pixel's multiplicity from them.
+    RowSpans spans(fan.size());
+    const bool few = for_each_counted_row(covered_bg_sat_, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
+        if (spans.collect(fan, row, width, c0, c1) == 0) return;
+        const int32_t* p = &covered_bg_[static_cast<size_t>(row) * (width + 1)];
+        for (int32_t have = p[c0]; have < p[c1 + 1]; ++have) {  // the counted pixels: where the prefix steps up
+            const int col = static_cast<int>(std::upper_bound(p + c0, p + c1 + 2, have) - p) - 1;
+            uint32_t multiplicity = 0;
+            for (const auto& [left, right] : spans) multiplicity += left <= col && col <= right;
+            only += multiplicity > 0 && counts_[static_cast<size_t>(row) * width + col] == multiplicity;
         }
-        only += multiplicity > 0 && counts_[static_cast<size_t>(row) * width + col] == multiplicity;
     });
     return few ? only : -1;
 }

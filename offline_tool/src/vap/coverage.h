@@ -178,10 +178,6 @@ private:
     template <typename Fn>
     bool for_each_counted_row(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1, int limit,
                               Fn&& fn) const;
-    // As for_each_counted_row, each counted pixel to `fn(col, row)`, found by the row prefix sums `prefix`.
-    template <typename Fn>
-    bool for_each_counted(const std::vector<int32_t>& prefix, const std::vector<int32_t>& sat, double x0, double x1,
-                          double y0, double y1, int limit, Fn&& fn) const;
 
     const CoverageModel& model_;
     int64_t uncovered_budget_;
