@@ -482,16 +482,15 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
     int64_t covered = 0;
     const bool few = for_each_counted_row(empty_fg_sat_, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
         const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
-        const int count = spans.collect(fan, row, width, c0, c1);
+        spans.collect(fan, row, width, c0, c1);
         int64_t upper = 0;  // the spans' counts with their overlaps counted twice: 0 for most rows
         for (const auto& [left, right] : spans) upper += p[right + 1] - p[left];
         if (upper == 0) return;
-        std::pair<int, int>* const first = spans.begin();
-        std::sort(first, first + count);
-        for (int s = 0; s < count;) {
-            const int left = first[s].first;
-            int right = first[s].second;
-            for (++s; s < count && first[s].first <= right + 1; ++s) right = std::max(right, first[s].second);
+        std::sort(spans.begin(), spans.end());
+        for (const std::pair<int, int>* span = spans.begin(); span != spans.end();) {  // merged runs, counted once
+            const int left = span->first;
+            int right = span->second;
+            for (++span; span != spans.end() && span->first <= right + 1; ++span) right = std::max(right, span->second);
             covered += p[right + 1] - p[left];
         }
     });
