@@ -175,19 +175,27 @@ inline bool row_span(const GridTriangle& g, int row, int width, int* col0, int* 
 }
 
 // The triangles of `vertex`'s fan on the grid, the vertex at `corner` (or as assigned when moved is -1),
-// and the rows and grid x they may reach.
+// and the rows and grid box they may reach. With `with` >= 0, only the fan's triangles that also use
+// vertex `with`; the others cover nothing.
 class GridFan {
 public:
-    GridFan(const CoverageModel& model, const Assignment& assignment, int vertex, int moved, int corner)
+    GridFan(const CoverageModel& model, const Assignment& assignment, int vertex, int moved, int corner, int with = -1)
         : count_(static_cast<int>(model.incident_end(vertex) - model.incident_begin(vertex))) {
         if (count_ > kOnStack) heap_.resize(count_);
         tris_ = count_ > kOnStack ? heap_.data() : local_;
         for (int k = 0; k < count_; ++k) {
             GridTriangle& g = tris_[k];
-            g = grid_triangle(model, assignment, model.incident_begin(vertex)[k], moved, corner);
+            const int t = model.incident_begin(vertex)[k];
+            const uint32_t* v = model.triangle(t);
+            if (with >= 0 && static_cast<int>(v[0]) != with && static_cast<int>(v[1]) != with && static_cast<int>(v[2]) != with) {
+                g.row0 = 0, g.row1 = -1;
+                continue;
+            }
+            g = grid_triangle(model, assignment, t, moved, corner);
             if (g.row0 > g.row1) continue;
             row0 = std::min(row0, g.row0), row1 = std::max(row1, g.row1);
             x0 = std::min({x0, g.x[0], g.x[1], g.x[2]}), x1 = std::max({x1, g.x[0], g.x[1], g.x[2]});
+            y0 = std::min({y0, g.y[0], g.y[1], g.y[2]}), y1 = std::max({y1, g.y[0], g.y[1], g.y[2]});
         }
     }
     GridFan(const GridFan&) = delete;
@@ -197,7 +205,7 @@ public:
     bool reaches(int row, int k) const { return row >= tris_[k].row0 && row <= tris_[k].row1; }
 
     int row0 = std::numeric_limits<int>::max(), row1 = -1;  // row0 > row1: covers nothing
-    double x0 = HUGE_VAL, x1 = -HUGE_VAL;
+    double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
 
 private:
     static constexpr int kOnStack = 64;
@@ -269,6 +277,7 @@ void Coverage::raster(const Assignment& assignment, int t, int moved, int corner
         uint32_t* count = &counts_[base];
         int first[kLevels], last[kLevels];  // per level, the span of this row's changes
         for (int l = 0; l < kLevels; ++l) first[l] = width, last[l] = -1;
+        int first_emptied = width, last_emptied = -1;  // of foreground pixels that became empty
         for (int col = col0; col <= col1; ++col) {
             uint32_t lower;
             if (sign > 0) {
@@ -279,10 +288,12 @@ void Coverage::raster(const Assignment& assignment, int t, int moved, int corner
             }
             if (lower == 0) {
                 const int64_t step = sign > 0 ? 1 : -1;
-                if (model_.foreground(base + col))
+                if (model_.foreground(base + col)) {
                     totals_.intersection += step;
-                else
+                    if (sign < 0) first_emptied = std::min(first_emptied, col), last_emptied = col;
+                } else {
                     totals_.background += step;
+                }
             }
             if (changed) {
                 const int l = change_level(lower);
@@ -290,9 +301,11 @@ void Coverage::raster(const Assignment& assignment, int t, int moved, int corner
                 last[l] = col;
             }
         }
-        if (changed)
+        if (changed) {
             for (int l = 0; l < kLevels; ++l)
                 if (first[l] <= last[l]) grow(&changed->by_level[l], first[l], last[l], row);
+            if (first_emptied <= last_emptied) grow(&changed->emptied_foreground, first_emptied, last_emptied, row);
+        }
     }
 }
 
@@ -473,8 +486,11 @@ bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, 
 }
 
 int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
-                                           double y0, double y1, int limit) const {
-    const GridFan fan(model_, assignment, vertex, vertex, corner);
+                                           double y0, double y1, int limit, int with) const {
+    const GridFan fan(model_, assignment, vertex, vertex, corner, with);
+    if (fan.row0 > fan.row1) return 0;
+    // Pixels outside the triangles' own box are in none of them.
+    x0 = std::max(x0, fan.x0), x1 = std::min(x1, fan.x1), y0 = std::max(y0, fan.y0), y1 = std::min(y1, fan.y1);
     const int width = model_.width();
     // Per row, the fan's spans within the box, merged, counted by the row's empty-foreground prefix: the
     // cost of a row is its triangles', whatever the number of empty pixels in it.

@@ -127,9 +127,10 @@ public:
     // Exact counts within the grid box [x0, x1] x [y0, y1], for bounding a move without a rasterisation;
     // -1 when the box holds more than `limit` candidates.
     // The empty foreground pixels the fan of `vertex` moved to `corner` would cover, row by row over the
-    // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds):
+    // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds); with
+    // `with` >= 0, those that the fan's triangles using vertex `with` cover:
     int64_t newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
-                                     double y0, double y1, int limit) const;
+                                     double y0, double y1, int limit, int with = -1) const;
     // The covered background pixels only the fan of `vertex` (as assigned) covers:
     int64_t only_covered_background(const Assignment& assignment, int vertex, double x0, double x1, double y0,
                                     double y1, int limit) const;
@@ -137,9 +138,12 @@ public:
     // or uncovered, level l > 0 those whose lower count (before or after) lies in [2^(l-1), 2^l)
     // (the last level: all above). A pixel whose counts stayed above c cannot change which pixels
     // a fan of at most c triangles covers alone.
+    // `emptied_foreground`, within level 0, holds the foreground pixels that became empty: the only
+    // change that can raise the empty foreground a fan could newly cover.
     static constexpr int kLevels = 8;
     struct Changed {
         Box by_level[kLevels];
+        Box emptied_foreground;
         Box up_to(uint32_t count) const;  // the union of the levels of counts up to `count`
     };
     // Moves `vertex` to `corner`; `assignment` is the state before the move.

@@ -619,6 +619,25 @@ private:
         for (int s = 0; s < k_; ++s) bound_entry(i, s);
         bound_uncover(i);
     }
+    // Vertex i's neighbour `moved` moved: only i's triangles that use it changed. An entry known to cover
+    // no empty foreground still covers none with its other triangles (where no foreground pixel became
+    // empty: invalidate_after_move checks after), so its count is that of the changed triangles alone;
+    // every other entry is bounded afresh.
+    void neighbour_moved(int i, int moved) {
+        const int32_t* cand = instance_.candidates(i);
+        for (int s = 0; s < k_; ++s) {
+            const size_t e = static_cast<size_t>(i) * k_ + s;
+            if (cache_state_[e] != kGainKnown || cache_[e].intersection != 0) {
+                bound_entry(i, s);
+                continue;
+            }
+            const Box fan = with_corner(neighbour_box_[i], cand[s]);
+            hold(e, {coverage_->newly_covered_foreground(assignment_, i, cand[s], fan.x0, fan.x1, fan.y0, fan.y1,
+                                                          std::numeric_limits<int>::max(), moved), 0},
+                 kGainKnown);
+        }
+        bound_uncover(i);
+    }
     // Row i's uncover bound made exact, the background only vertex i's fan covers (only_known_), if it is not:
     // pixel by pixel where that costs less than rasterising the old fan in full (about 16 pixels of its box
     // for one pixel, and at least kFewPixels), else through `pricer`. Only raises the row's floors.
@@ -672,12 +691,16 @@ private:
     // its new fan's box meets the pixels that became covered or uncovered; what goes is bounded afresh.
     void invalidate_after_move(int moved) {
         const CoverageModel& model = *instance_.coverage();
-        bound_row(moved);
+        // The moved vertex's new fans keep their shapes (its neighbours stayed): only its old fan changed.
+        bound_uncover(moved);
+        for (int s = 0; s < k_; ++s)
+            if (cache_state_[static_cast<size_t>(moved) * k_ + s] == kExact) bound_entry(moved, s);
         for (const int32_t* j = model.neighbours_begin(moved); j != model.neighbours_end(moved); ++j) {
             update_neighbour_box(*j);  // they see the moved vertex's new corner
-            bound_row(*j);
+            neighbour_moved(*j, moved);
         }
         const Coverage::Box covered = last_change_.by_level[0];
+        const Coverage::Box emptied = last_change_.emptied_foreground;
         const Coverage::Box all = last_change_.up_to(~0u);
         if (all.x0 > all.x1) return;
         const auto meets = [](const Box& b, const Coverage::Box& box) {
@@ -694,8 +717,15 @@ private:
             else if (!meets(reach_box_[i], covered)) continue;  // no new fan's box meets it either
             const int32_t* cand = instance_.candidates(i);
             const uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
-            for (int s = 0; s < k_; ++s)
-                if ((counts_changed && state[s] == kExact) || meets(with_corner(around, cand[s]), covered)) bound_entry(i, s);
+            for (int s = 0; s < k_; ++s) {
+                if (counts_changed && state[s] == kExact) {
+                    bound_entry(i, s);
+                    continue;
+                }
+                const Box fan = with_corner(around, cand[s]);
+                // A known gain stays an upper bound while no foreground pixel of its box became empty.
+                if (meets(fan, covered) && (state[s] != kGainKnown || meets(fan, emptied))) bound_entry(i, s);
+            }
         }
     }
 
