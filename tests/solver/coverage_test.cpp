@@ -44,6 +44,19 @@ std::shared_ptr<const CoverageModel> random_model(const std::vector<double>& cor
     return std::make_shared<const CoverageModel>(corners, m, indices, target);
 }
 
+// The same foreground under a mesh shaped like a real one: the vertices in a side x side grid, two
+// triangles a cell, so that each vertex's fan shares its edges with its neighbours' fans.
+std::shared_ptr<const CoverageModel> grid_model(const std::vector<double>& corners, int side) {
+    const auto any = random_model(corners, side * side, 0, 1.0, 0);
+    std::vector<uint32_t> indices;
+    for (int y = 0; y + 1 < side; ++y)
+        for (int x = 0; x + 1 < side; ++x) {
+            const uint32_t a = y * side + x, b = a + 1, c = a + side, d = c + 1;
+            indices.insert(indices.end(), {a, b, d, a, d, c});
+        }
+    return std::make_shared<const CoverageModel>(corners, side * side, indices, any->target());
+}
+
 // The same triangles over a foreground that is exactly the coverage of `cover`: near that assignment
 // only a few pixels are empty foreground or covered background, the case the pixel-by-pixel bounds
 // of the best-move scan are for.
@@ -304,14 +317,18 @@ TEST(GainTable, LazyScanFindsTheBestMoveAlongALongWalk) {
 // The gain table's caches (exact pixel changes, the exact parts of bounds) against pricing afresh, after
 // every move of a walk that mixes best moves (which fill the caches) with random ones (which change
 // counts everywhere): any invalidation rule that keeps an entry its move changed shows here.
+// Over a foreground that a random assignment covers exactly too, where most moves' gains are known to be
+// 0 and a neighbour's move is what can make one of them cover an empty pixel.
 TEST(Fidelity, CachedPixelChangesStayExactAfterEveryMove) {
-    const int m = 60, n = 12;
+    const int m = 64, n = 12;
     const auto problem = random_problem(m, n, 71);
-    for (const int candidates : {0, 6}) {
+    const auto scattered = random_model(problem.corners, m, 3 * m, 1.0, 12);
+    const auto grid = grid_model(problem.corners, 8);
+    for (const auto& [candidates, model] : {std::pair{0, scattered}, std::pair{6, scattered}, std::pair{0, grid}, std::pair{6, grid}}) {
         InstanceOptions options;
         options.w3 = 0.7;
         options.candidates = candidates;
-        const Instance instance(problem.corners, problem.positions, options, random_model(problem.corners, m, 3 * m, 1.0, 12));
+        const Instance instance(problem.corners, problem.positions, options, model);
         Assignment current = greedy_assignment(instance);
         auto evaluator = make_evaluator(EvaluatorKind::GainTable, instance, current, nullptr);
         std::mt19937 rng(23);

@@ -45,6 +45,11 @@ public:
             for (int s = 0; s < k_; ++s) snap_[static_cast<size_t>(i) * k_ + s] = instance.snap_distance(i, cand[s]);
         }
         if (!full_) own_.assign(m, 0.0);
+        inverse_radii_.resize(n_);
+        for (int c = 0; c < n_; ++c) {
+            const double r = instance.corner_radius(c);
+            inverse_radii_[c] = r > 0 ? 1.0 / r : std::numeric_limits<double>::infinity();
+        }
         row_low_.assign(m, -std::numeric_limits<double>::infinity());
         row_drift_.resize(m);
         row_seen_.resize(m);
@@ -223,11 +228,12 @@ public:
         const auto remember_row = [&](size_t i, double low) {
             const int32_t* cand = instance_.candidates(static_cast<int>(i));
             const double left = radius_without(assignment_[i]);
-            const double* radii = instance_.corner_radii();
+            const double inverse_left = left > 0 ? 1.0 / left : std::numeric_limits<double>::infinity();
             double slope = 0;
             for (int s = 0; s < k_; ++s) {
-                const double r = std::max(left, radii[full_ ? s : cand[s]]);
-                slope = std::max(slope, std::fabs((r > 0 ? 1.0 / r : 0.0) - inverse_radius));
+                // 1 / max(left, r_c) as min(1 / left, 1 / r_c): the same value, division being monotonic.
+                const double inverse = std::min(inverse_left, inverse_radii_[full_ ? s : cand[s]]);
+                slope = std::max(slope, std::fabs((inverse < std::numeric_limits<double>::infinity() ? inverse : 0.0) - inverse_radius));
             }
             row_low_[i] = low;
             row_drift_[i] = 0;
@@ -393,9 +399,19 @@ public:
             for (const std::vector<Ranked>& pending : pending_)
                 for (const Ranked& bound : pending)
                     if (!(bound.delta > best.delta)) candidates_.push_back(bound);
-            std::sort(candidates_.begin(), candidates_.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
+            // Sorted only as far as the batches reach (most scans stop within the first few): the lowest
+            // `end` of them in order, the rest after them in any order.
+            const auto before = [](const Ranked& a, const Ranked& b) { return a.before(b); };
+            size_t sorted = 0;
+            const auto sort_to = [&](size_t end) {
+                if (end <= sorted) return;
+                if (end < candidates_.size()) std::nth_element(candidates_.begin() + sorted, candidates_.begin() + end, candidates_.end(), before);
+                std::sort(candidates_.begin() + sorted, candidates_.begin() + end, before);
+                sorted = end;
+            };
             size_t batch = kFirstPricingBatch;
-            for (size_t next = 0; next < candidates_.size() && !(candidates_[next].delta > best.delta);) {
+            for (size_t next = 0; sort_to(std::min(candidates_.size(), next + batch)), next < candidates_.size() &&
+                                  !(candidates_[next].delta > best.delta);) {
                 size_t last = std::min(candidates_.size(), next + batch);
                 while (last > next && candidates_[last - 1].delta > best.delta) --last;
                 const auto price = [&, next, last](size_t, size_t, int part) {
@@ -462,10 +478,9 @@ public:
                     const CoverageChange fresh = coverage_->change(assignment_, i, q, pricer, fan_version_[i], &gained);
                     const CoverageChange& want = cache_state_[e] == kExact ? fresh : gained;
                     wrong += want.intersection != cache_[e].intersection || want.background != cache_[e].background;
-                } else if (cache_state_[e] == kGainKnown) {  // a bound's part: never below the exact count
-                    const int64_t exact = coverage_->newly_covered_foreground(assignment_, i, q, fan.x0, fan.x1, fan.y0, fan.y1,
-                                                                              std::numeric_limits<int>::max());
-                    wrong += exact >= 0 && cache_[e].intersection < exact;
+                } else if (cache_state_[e] == kGainKnown) {  // a bound's part, exact
+                    wrong += cache_[e].intersection != coverage_->newly_covered_foreground(assignment_, i, q, fan.x0, fan.x1, fan.y0,
+                                                                                           fan.y1, std::numeric_limits<int>::max());
                 } else {
                     wrong += cache_[e].intersection != gain_box_bound(i, q);
                 }
@@ -620,21 +635,23 @@ private:
         bound_uncover(i);
     }
     // Vertex i's neighbour `moved` moved: only i's triangles that use it changed. An entry known to cover
-    // no empty foreground still covers none with its other triangles (where no foreground pixel became
-    // empty: invalidate_after_move checks after), so its count is that of the changed triangles alone;
-    // every other entry is bounded afresh.
+    // no empty foreground covers none with its other triangles still (where no foreground pixel became
+    // empty: invalidate_after_move checks after), so it stays 0 when the box of the changed triangles
+    // holds no empty foreground either; every other entry is bounded afresh.
     void neighbour_moved(int i, int moved) {
+        const CoverageModel& model = *instance_.coverage();
+        Box changed;
+        for (const int32_t* t = model.incident_begin(i); t != model.incident_end(i); ++t) {
+            const uint32_t* v = model.triangle(*t);
+            if (static_cast<int>(v[0]) != moved && static_cast<int>(v[1]) != moved && static_cast<int>(v[2]) != moved) continue;
+            for (int k = 0; k < 3; ++k)
+                if (static_cast<int>(v[k]) != i) changed = with_corner(changed, assignment_[v[k]]);
+        }
         const int32_t* cand = instance_.candidates(i);
         for (int s = 0; s < k_; ++s) {
             const size_t e = static_cast<size_t>(i) * k_ + s;
-            if (cache_state_[e] != kGainKnown || cache_[e].intersection != 0) {
+            if (!(cache_state_[e] == kGainKnown && cache_[e].intersection == 0 && empty_foreground_in(with_corner(changed, cand[s])) == 0))
                 bound_entry(i, s);
-                continue;
-            }
-            const Box fan = with_corner(neighbour_box_[i], cand[s]);
-            hold(e, {coverage_->newly_covered_foreground(assignment_, i, cand[s], fan.x0, fan.x1, fan.y0, fan.y1,
-                                                          std::numeric_limits<int>::max(), moved), 0},
-                 kGainKnown);
         }
         bound_uncover(i);
     }
@@ -723,8 +740,9 @@ private:
                     continue;
                 }
                 const Box fan = with_corner(around, cand[s]);
-                // A known gain stays an upper bound while no foreground pixel of its box became empty.
-                if (meets(fan, covered) && (state[s] != kGainKnown || meets(fan, emptied))) bound_entry(i, s);
+                // A gain known to be 0 stays 0 while no foreground pixel of its box becomes empty.
+                const bool stays_zero = state[s] == kGainKnown && cache_[static_cast<size_t>(i) * k_ + s].intersection == 0 && !meets(fan, emptied);
+                if (meets(fan, covered) && !stays_zero) bound_entry(i, s);
             }
         }
     }
@@ -749,6 +767,9 @@ private:
     std::vector<double> table_;  // m x k
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
+    // 1 / corner_radius(c), +infinity for 0 (a radius is at least Dv / 4 for any vertex to exist, so the
+    // division never overflows): remember_row's slopes without a division an entry.
+    std::vector<double> inverse_radii_;
     std::vector<CoverageChange> cache_;  // m x k: f3's pixel changes of each move, when w3 > 0
     // m x k, for the vectorised floors: cache_'s `intersection`, and a background change no lower than
     // the move's plus the row's uncover (kGained: the gained background; else 0).
