@@ -9,9 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 
 using namespace seamless::vap;
 using seamless::testing::random_assignment;
@@ -44,17 +46,20 @@ std::shared_ptr<const CoverageModel> random_model(const std::vector<double>& cor
     return std::make_shared<const CoverageModel>(corners, m, indices, target);
 }
 
-// The same foreground under a mesh shaped like a real one: the vertices in a side x side grid, two
+// The same foreground (or, `everywhere`, a foreground of every pixel, so that a move changes no
+// background count) under a mesh shaped like a real one: the vertices in a side x side grid, two
 // triangles a cell, so that each vertex's fan shares its edges with its neighbours' fans.
-std::shared_ptr<const CoverageModel> grid_model(const std::vector<double>& corners, int side) {
+std::shared_ptr<const CoverageModel> grid_model(const std::vector<double>& corners, int side, bool everywhere = false) {
     const auto any = random_model(corners, side * side, 0, 1.0, 0);
+    CoverageTarget target = any->target();
+    if (everywhere) std::fill(target.foreground.begin(), target.foreground.end(), 1);
     std::vector<uint32_t> indices;
     for (int y = 0; y + 1 < side; ++y)
         for (int x = 0; x + 1 < side; ++x) {
             const uint32_t a = y * side + x, b = a + 1, c = a + side, d = c + 1;
             indices.insert(indices.end(), {a, b, d, a, d, c});
         }
-    return std::make_shared<const CoverageModel>(corners, side * side, indices, any->target());
+    return std::make_shared<const CoverageModel>(corners, side * side, indices, std::move(target));
 }
 
 // The same triangles over a foreground that is exactly the coverage of `cover`: near that assignment
@@ -267,6 +272,37 @@ TEST(Fidelity, BestMoveNearAGoodCoverIsTheFullScansBest) {
     }
 }
 
+// Walks `steps` moves from `start`, the gain table's best while it improves, else a random move, and
+// checks the table's best against the Direct evaluator's scan (with f3 every third step: the oracle
+// rasterises every move). Returns how many of the moves were best moves.
+int walk_checking_best_moves(const Instance& instance, const Assignment& start, int steps, const std::string& label) {
+    ThreadPool two(2);
+    auto table = make_evaluator(EvaluatorKind::GainTable, instance, start, &two);
+    auto direct = make_evaluator(EvaluatorKind::Direct, instance, start, nullptr);
+    std::mt19937 rng(9);
+    const int m = instance.vertex_count(), k = instance.candidate_count();
+    int best_moves = 0;
+    for (int step = 0; step < steps; ++step) {
+        const Move best = table->best_move();
+        if (instance.w3() == 0 || step % 3 == 0) {
+            const Move expected = direct->best_move();
+            EXPECT_NEAR(best.delta, expected.delta, 1e-9) << label << ", step " << step;
+            if (std::fabs(best.delta - expected.delta) > 1e-9) return best_moves;
+        }
+        int i = best.vertex, q = best.corner;
+        if (best.delta < 0) {
+            ++best_moves;
+        } else {  // a local optimum: a random move to walk on
+            i = static_cast<int>(rng() % m);
+            q = instance.candidates(i)[rng() % k];
+            if (q == table->assignment()[i]) continue;
+        }
+        table->apply(i, q);
+        direct->apply(i, q);
+    }
+    return best_moves;
+}
+
 // The lazy scan (gain_table.cpp) bounds a row by its lowest move when it was last evaluated, less what the
 // moves since can have changed, and evaluates it only when that bound could win. Along a long walk of best
 // moves (rows stay unevaluated for hundreds of moves), with and without f3, with the full neighbourhood
@@ -283,34 +319,27 @@ TEST(GainTable, LazyScanFindsTheBestMoveAlongALongWalk) {
                 options.w3 = w3;
                 options.candidates = candidates;
                 const Instance instance(problem.corners, problem.positions, options, model);
-                Assignment start = random_assignment(m, n, 3u + n);
-                ThreadPool two(2);
-                auto table = make_evaluator(EvaluatorKind::GainTable, instance, start, &two);
-                auto direct = make_evaluator(EvaluatorKind::Direct, instance, start, nullptr);
-                std::mt19937 rng(9);
-                const int k = instance.candidate_count();
-                int best_moves = 0;
-                for (int step = 0; step < kSteps; ++step) {
-                    const Move best = table->best_move();
-                    if (w3 == 0 || step % 3 == 0) {  // the oracle with f3 rasterises every move: every third step
-                        const Move expected = direct->best_move();
-                        ASSERT_NEAR(best.delta, expected.delta, 1e-9)
-                            << "n " << n << ", w3 " << w3 << ", candidates " << candidates << ", step " << step;
-                    }
-                    int i = best.vertex, q = best.corner;
-                    if (best.delta < 0) {
-                        ++best_moves;
-                    } else {  // a local optimum: a random move to walk on
-                        i = static_cast<int>(rng() % m);
-                        q = instance.candidates(i)[rng() % k];
-                        if (q == table->assignment()[i]) continue;
-                    }
-                    table->apply(i, q);
-                    direct->apply(i, q);
-                }
-                EXPECT_GT(best_moves, kSteps / 2);
+                const std::string label = "n " + std::to_string(n) + ", w3 " + std::to_string(w3) + ", candidates " +
+                                          std::to_string(candidates);
+                EXPECT_GT(walk_checking_best_moves(instance, random_assignment(m, n, 3u + n), kSteps, label), kSteps / 2) << label;
             }
         }
+    }
+}
+
+// The same on a mesh shaped like a real one (grid_model), where neighbouring fans share edges, so that a
+// move changes the counts its neighbours' bounds and pricers rest on.
+TEST(GainTable, LazyScanFindsTheBestMoveOnAGridMesh) {
+    const int side = 7, m = side * side, n = 12, kSteps = 300;
+    const auto problem = random_problem(m, n, 57);
+    const auto model = grid_model(problem.corners, side);
+    for (const int candidates : {0, 6}) {
+        InstanceOptions options;
+        options.w3 = 0.7;
+        options.candidates = candidates;
+        const Instance instance(problem.corners, problem.positions, options, model);
+        const std::string label = "grid, candidates " + std::to_string(candidates);
+        EXPECT_GT(walk_checking_best_moves(instance, greedy_assignment(instance), kSteps, label), kSteps / 3) << label;
     }
 }
 
@@ -323,8 +352,9 @@ TEST(Fidelity, CachedPixelChangesStayExactAfterEveryMove) {
     const int m = 64, n = 12;
     const auto problem = random_problem(m, n, 71);
     const auto scattered = random_model(problem.corners, m, 3 * m, 1.0, 12);
-    const auto grid = grid_model(problem.corners, 8);
-    for (const auto& [candidates, model] : {std::pair{0, scattered}, std::pair{6, scattered}, std::pair{0, grid}, std::pair{6, grid}}) {
+    const auto grid = grid_model(problem.corners, 8), filled = grid_model(problem.corners, 8, true);
+    for (const auto& [candidates, model] : {std::pair{0, scattered}, std::pair{6, scattered}, std::pair{0, grid}, std::pair{6, grid},
+                                            std::pair{0, filled}, std::pair{6, filled}}) {
         InstanceOptions options;
         options.w3 = 0.7;
         options.candidates = candidates;

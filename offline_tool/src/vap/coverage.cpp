@@ -277,6 +277,8 @@ void Coverage::raster(const Assignment& assignment, int t, int moved, int corner
         uint32_t* count = &counts_[base];
         int first[kLevels], last[kLevels];  // per level, the span of this row's changes
         for (int l = 0; l < kLevels; ++l) first[l] = width, last[l] = -1;
+        int first_background[kLevels], last_background[kLevels];  // the same for the background alone
+        for (int l = 0; l < kLevels; ++l) first_background[l] = width, last_background[l] = -1;
         int first_emptied = width, last_emptied = -1;  // of foreground pixels that became empty
         for (int col = col0; col <= col1; ++col) {
             uint32_t lower;
@@ -299,11 +301,15 @@ void Coverage::raster(const Assignment& assignment, int t, int moved, int corner
                 const int l = change_level(lower);
                 first[l] = std::min(first[l], col);
                 last[l] = col;
+                if (!model_.foreground(base + col)) first_background[l] = std::min(first_background[l], col), last_background[l] = col;
             }
         }
         if (changed) {
-            for (int l = 0; l < kLevels; ++l)
+            for (int l = 0; l < kLevels; ++l) {
                 if (first[l] <= last[l]) grow(&changed->by_level[l], first[l], last[l], row);
+                if (first_background[l] <= last_background[l])
+                    grow(&changed->background_by_level[l], first_background[l], last_background[l], row);
+            }
             if (first_emptied <= last_emptied) grow(&changed->emptied_foreground, first_emptied, last_emptied, row);
         }
     }
@@ -314,11 +320,11 @@ void Coverage::raster_fan(const Assignment& assignment, int vertex, int corner, 
         raster(assignment, *t, vertex, corner, sign, box, changed);
 }
 
-Coverage::Box Coverage::Changed::up_to(uint32_t count) const {
+Coverage::Box Coverage::Changed::union_up_to(const Box* levels, uint32_t count) {
     Box box;
     const int top = change_level(count);
     for (int l = 0; l <= top; ++l) {
-        const Box& b = by_level[l];
+        const Box& b = levels[l];
         if (b.x0 > b.x1) continue;
         if (box.x0 > box.x1) {
             box = b;

@@ -138,13 +138,18 @@ public:
     // or uncovered, level l > 0 those whose lower count (before or after) lies in [2^(l-1), 2^l)
     // (the last level: all above). A pixel whose counts stayed above c cannot change which pixels
     // a fan of at most c triangles covers alone.
-    // `emptied_foreground`, within level 0, holds the foreground pixels that became empty: the only
-    // change that can raise the empty foreground a fan could newly cover.
+    // `background_by_level` holds the background pixels of each level alone (what the background only
+    // a fan covers depends on); `emptied_foreground`, within level 0, the foreground pixels that became
+    // empty: the only change that can raise the empty foreground a fan could newly cover.
     static constexpr int kLevels = 8;
     struct Changed {
         Box by_level[kLevels];
+        Box background_by_level[kLevels];
         Box emptied_foreground;
-        Box up_to(uint32_t count) const;  // the union of the levels of counts up to `count`
+        // The union of the levels of counts up to `count`, of every pixel or of the background's.
+        Box up_to(uint32_t count) const { return union_up_to(by_level, count); }
+        Box background_up_to(uint32_t count) const { return union_up_to(background_by_level, count); }
+        static Box union_up_to(const Box* levels, uint32_t count);
     };
     // Moves `vertex` to `corner`; `assignment` is the state before the move.
     Changed apply(const Assignment& assignment, int vertex, int corner);

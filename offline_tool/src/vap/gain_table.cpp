@@ -164,18 +164,18 @@ public:
             double* row = &table_[static_cast<size_t>(i) * k_];
             double* change = scanned_ ? update_scratch_[part].data() : nullptr;
             const int ai = assignment_[i];
-            double own_change;
+            double own_change, lowest_change;
             if (full_) {
-                add_pair_changes(row, change, a_new, a_old, b, n_);
+                lowest_change = add_pair_changes(row, change, a_new, a_old, b, n_);
                 if (!change) return;
                 own_change = change[ai];
             } else {
-                add_pair_changes_at(row, change, instance_.candidates(i), a_new, a_old, b, k_);
+                lowest_change = add_pair_changes_at(row, change, instance_.candidates(i), a_new, a_old, b, k_);
                 own_change = pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
                 own_[i] += own_change;
                 if (!change) return;
             }
-            row_drift_[i] += own_change - lowest(change, k_);
+            row_drift_[i] += own_change - lowest_change;
         }, table_.size());
         const double snap_before = snap_sum_;
         commit(vertex, corner, delta_f1);
@@ -630,6 +630,13 @@ private:
         only_known_[i] = only_empty_[i] = 0;
         fan_version_[i] = ++fan_clock_;
     }
+    // Only foreground counts that matter to vertex i's old fan changed: the background only it covers
+    // stays (row_uncover_most_), but not which foreground only it covers (only_empty_, the pricers).
+    void foreground_counts_changed(int i) {
+        forget_row(i);
+        only_empty_[i] = 0;
+        fan_version_[i] = ++fan_clock_;
+    }
     void bound_row(int i) {
         for (int s = 0; s < k_; ++s) bound_entry(i, s);
         bound_uncover(i);
@@ -729,8 +736,12 @@ private:
             if (model.neighbours_begin(i) == model.neighbours_end(i)) continue;  // no triangle: never changes
             const Box& around = neighbour_box_[i];
             const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
-            const bool counts_changed = meets(with_corner(around, assignment_[i]), last_change_.up_to(fan_size));
-            if (counts_changed) bound_uncover(i);
+            const Box old_fan = with_corner(around, assignment_[i]);
+            const bool counts_changed = meets(old_fan, last_change_.up_to(fan_size));
+            if (counts_changed && meets(old_fan, last_change_.background_up_to(fan_size)))
+                bound_uncover(i);
+            else if (counts_changed)
+                foreground_counts_changed(i);
             else if (!meets(reach_box_[i], covered)) continue;  // no new fan's box meets it either
             const int32_t* cand = instance_.candidates(i);
             const uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];

@@ -15,35 +15,58 @@ namespace seamless::vap {
 #define SEAMLESS_VECTOR_CLONES
 #endif
 
+namespace {
+
+// The lowest of values[0 .. k): four running minima (a min is exact, so the order does not matter), in
+// GCC/clang vector types; inlined into each kernel's clone.
+inline double lowest_of(const double* __restrict values, int k) {
+    typedef double Lanes __attribute__((vector_size(32)));
+    const double inf = std::numeric_limits<double>::infinity();
+    Lanes low = {inf, inf, inf, inf};
+    int s = 0;
+    for (; s + 4 <= k; s += 4) {
+        Lanes v;
+        std::memcpy(&v, values + s, sizeof v);
+        low = v < low ? v : low;
+    }
+    double result = std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
+    for (; s < k; ++s) result = std::min(result, values[s]);
+    return result;
+}
+
+}  // namespace
+
 SEAMLESS_VECTOR_CLONES
 void add_pair_terms(double* __restrict row, const double* __restrict a, double b, int n) {
     for (int c = 0; c < n; ++c) row[c] += pair_term(a[c], b);
 }
 
 SEAMLESS_VECTOR_CLONES
-void add_pair_changes(double* __restrict row, double* __restrict change, const double* __restrict a_new,
-                      const double* __restrict a_old, double b, int n) {
+double add_pair_changes(double* __restrict row, double* __restrict change, const double* __restrict a_new,
+                        const double* __restrict a_old, double b, int n) {
     if (!change) {
         for (int c = 0; c < n; ++c) row[c] += pair_term(a_new[c], b) - pair_term(a_old[c], b);
-        return;
+        return 0;
     }
     for (int c = 0; c < n; ++c) {
         change[c] = pair_term(a_new[c], b) - pair_term(a_old[c], b);
         row[c] += change[c];
     }
+    return lowest_of(change, n);
 }
 
 SEAMLESS_VECTOR_CLONES
-void add_pair_changes_at(double* __restrict row, double* __restrict change, const int32_t* __restrict cand,
-                         const double* __restrict a_new, const double* __restrict a_old, double b, int k) {
+double add_pair_changes_at(double* __restrict row, double* __restrict change, const int32_t* __restrict cand,
+                           const double* __restrict a_new, const double* __restrict a_old, double b, int k) {
     if (!change) {
         for (int s = 0; s < k; ++s) row[s] += pair_term(a_new[cand[s]], b) - pair_term(a_old[cand[s]], b);
-        return;
+        return 0;
     }
     for (int s = 0; s < k; ++s) {
         change[s] = pair_term(a_new[cand[s]], b) - pair_term(a_old[cand[s]], b);
         row[s] += change[s];
     }
+    return lowest_of(change, k);
 }
 
 SEAMLESS_VECTOR_CLONES
@@ -82,20 +105,6 @@ void fidelity_floors(const double* __restrict delta, const double* __restrict ga
 }
 
 SEAMLESS_VECTOR_CLONES
-double lowest(const double* __restrict values, int k) {
-    // Four running minima (a min is exact, so the order does not matter), in GCC/clang vector types.
-    typedef double Lanes __attribute__((vector_size(32)));
-    const double inf = std::numeric_limits<double>::infinity();
-    Lanes low = {inf, inf, inf, inf};
-    int s = 0;
-    for (; s + 4 <= k; s += 4) {
-        Lanes v;
-        std::memcpy(&v, values + s, sizeof v);
-        low = v < low ? v : low;
-    }
-    double result = std::min(std::min(low[0], low[1]), std::min(low[2], low[3]));
-    for (; s < k; ++s) result = std::min(result, values[s]);
-    return result;
-}
+double lowest(const double* __restrict values, int k) { return lowest_of(values, k); }
 
 }  // namespace seamless::vap

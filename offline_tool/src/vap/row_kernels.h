@@ -11,11 +11,12 @@ namespace seamless::vap {
 
 // row[c] += h(a[c], b) for c < n (h: pair_term, instance.h).
 void add_pair_terms(double* row, const double* a, double b, int n);
-// change[c] = h(a_new[c], b) - h(a_old[c], b) and row[c] += change[c] for c < n (change may be NULL).
-void add_pair_changes(double* row, double* change, const double* a_new, const double* a_old, double b, int n);
-// change[s] = h(a_new[cand[s]], b) - h(a_old[cand[s]], b) and row[s] += change[s] for s < k (change may be NULL).
-void add_pair_changes_at(double* row, double* change, const int32_t* cand, const double* a_new, const double* a_old, double b,
-                         int k);
+// change[c] = h(a_new[c], b) - h(a_old[c], b) and row[c] += change[c] for c < n; returns the lowest
+// change (lowest(change, n)), or 0 without a change buffer (change NULL: the row alone is updated).
+double add_pair_changes(double* row, double* change, const double* a_new, const double* a_old, double b, int n);
+// The same over the row's candidates: change[s] = h(a_new[cand[s]], b) - h(a_old[cand[s]], b), s < k.
+double add_pair_changes_at(double* row, double* change, const int32_t* cand, const double* a_new, const double* a_old,
+                           double b, int k);
 
 // What a row's move deltas share (GainTableEvaluator::best_move; Evaluator::snap_part_after).
 struct RowDeltas {
