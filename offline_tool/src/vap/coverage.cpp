@@ -258,14 +258,6 @@ private:
 
 }  // namespace
 
-// The level of a pixel's change: 0 when its count went from or to 0, else 1 + floor(log2 of the lower of
-// the two counts), at most Coverage::kLevels - 1.
-inline int change_level(uint32_t lower) {
-    if (lower == 0) return 0;
-    const int level = 32 - __builtin_clz(lower);
-    return level < Coverage::kLevels ? level : Coverage::kLevels - 1;
-}
-
 void Coverage::raster(const Assignment& assignment, int t, int moved, int corner, int sign, Box* box, Changed* changed) {
     const GridTriangle g = grid_triangle(model_, assignment, t, moved, corner);
     const int width = model_.width();
@@ -298,7 +290,7 @@ void Coverage::raster(const Assignment& assignment, int t, int moved, int corner
                 }
             }
             if (changed) {
-                const int l = change_level(lower);
+                const int l = level_of(lower);
                 first[l] = std::min(first[l], col);
                 last[l] = col;
                 if (!model_.foreground(base + col)) first_background[l] = std::min(first_background[l], col), last_background[l] = col;
@@ -320,21 +312,26 @@ void Coverage::raster_fan(const Assignment& assignment, int vertex, int corner, 
         raster(assignment, *t, vertex, corner, sign, box, changed);
 }
 
-Coverage::Box Coverage::Changed::union_up_to(const Box* levels, uint32_t count) {
-    Box box;
-    const int top = change_level(count);
-    for (int l = 0; l <= top; ++l) {
-        const Box& b = levels[l];
-        if (b.x0 > b.x1) continue;
-        if (box.x0 > box.x1) {
-            box = b;
-        } else {
-            box.x0 = std::min(box.x0, b.x0), box.x1 = std::max(box.x1, b.x1);
-            box.y0 = std::min(box.y0, b.y0), box.y1 = std::max(box.y1, b.y1);
+namespace {
+
+// cumulative[l] = the union of levels[0 .. l].
+void unions_by_level(const Coverage::Box* levels, Coverage::Box* cumulative) {
+    Coverage::Box box;
+    for (int l = 0; l < Coverage::kLevels; ++l) {
+        const Coverage::Box& b = levels[l];
+        if (b.x0 <= b.x1) {
+            if (box.x0 > box.x1) {
+                box = b;
+            } else {
+                box.x0 = std::min(box.x0, b.x0), box.x1 = std::max(box.x1, b.x1);
+                box.y0 = std::min(box.y0, b.y0), box.y1 = std::max(box.y1, b.y1);
+            }
         }
+        cumulative[l] = box;
     }
-    return box;
 }
+
+}  // namespace
 
 void Coverage::update_empty_prefix(int row0, int row1) {
     const int width = model_.width();
@@ -544,6 +541,8 @@ Coverage::Changed Coverage::apply(const Assignment& assignment, int vertex, int 
     Box box;
     raster_fan(assignment, vertex, assignment[vertex], -1, &box, &changed);
     raster_fan(assignment, vertex, corner, +1, &box, &changed);
+    unions_by_level(changed.by_level, changed.up_to_level);
+    unions_by_level(changed.background_by_level, changed.background_up_to_level);
     const Box& covered = changed.by_level[0];
     if (covered.x0 <= covered.x1) {
         update_empty_prefix(covered.y0, covered.y1);

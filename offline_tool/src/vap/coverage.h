@@ -142,14 +142,21 @@ public:
     // a fan covers depends on); `emptied_foreground`, within level 0, the foreground pixels that became
     // empty: the only change that can raise the empty foreground a fan could newly cover.
     static constexpr int kLevels = 8;
+    // The level of a count: 0 for 0, else 1 + floor(log2 count), at most kLevels - 1.
+    static int level_of(uint32_t count) {
+        if (count == 0) return 0;
+        const int level = 32 - __builtin_clz(count);
+        return level < kLevels ? level : kLevels - 1;
+    }
     struct Changed {
         Box by_level[kLevels];
         Box background_by_level[kLevels];
         Box emptied_foreground;
-        // The union of the levels of counts up to `count`, of every pixel or of the background's.
-        Box up_to(uint32_t count) const { return union_up_to(by_level, count); }
-        Box background_up_to(uint32_t count) const { return union_up_to(background_by_level, count); }
-        static Box union_up_to(const Box* levels, uint32_t count);
+        // The union of the levels of counts up to `count`, of every pixel or of the background's (once
+        // apply() has filled the unions by level).
+        Box up_to(uint32_t count) const { return up_to_level[level_of(count)]; }
+        Box background_up_to(uint32_t count) const { return background_up_to_level[level_of(count)]; }
+        Box up_to_level[kLevels], background_up_to_level[kLevels];
     };
     // Moves `vertex` to `corner`; `assignment` is the state before the move.
     Changed apply(const Assignment& assignment, int vertex, int corner);

@@ -155,10 +155,19 @@ public:
         // a(c, q) = a(q, c) bit for bit, so rows `corner` and p of a give every column.
         const double* a_new = instance_.corner_pair_row(corner, scratch_new_);
         const double* a_old = instance_.corner_pair_row(p, scratch_old_);
+        const double snap_before = snap_sum_;
+        commit(vertex, corner, delta_f1);  // the rows below read only the other vertices' corners
+        snap_travel_ += std::fabs(snap_sum_ - snap_before);
+        ++moves_;
+        forget_row(vertex);
+        if (!full_) own_[vertex] = own_new;
+        const bool invalidate_rows = fidelity_on() && invalidate_moved(vertex);
         // Each row's moves' f1 parts change by its changes less its own corner's: row_drift_ adds the most
         // any of them fell, once a scan has run (before, every row is forgotten; searches that only
-        // propose moves never pay for it).
+        // propose moves never pay for it). In the same pass, the row's f3 caches the move's pixel changes
+        // may have made stale go (invalidate_row).
         for_rows([&](int i, int part) {
+            if (invalidate_rows) invalidate_row(i);
             if (i == vertex) return;
             const double b = instance_.vertex_pair(i, vertex);
             double* row = &table_[static_cast<size_t>(i) * k_];
@@ -177,13 +186,6 @@ public:
             }
             row_drift_[i] += own_change - lowest_change;
         }, table_.size());
-        const double snap_before = snap_sum_;
-        commit(vertex, corner, delta_f1);
-        snap_travel_ += std::fabs(snap_sum_ - snap_before);
-        ++moves_;
-        forget_row(vertex);
-        if (!full_) own_[vertex] = own_new;
-        if (fidelity_on()) invalidate_after_move(vertex);
     }
 
     Move best_move(const std::function<bool()>*) override {  // O(m k): no need to stop mid-scan
@@ -628,14 +630,14 @@ private:
         forget_row(i);
         row_uncover_most_[i] = uncover_box_bound(i);
         only_known_[i] = only_empty_[i] = 0;
-        fan_version_[i] = ++fan_clock_;
+        ++fan_version_[i];
     }
     // Only foreground counts that matter to vertex i's old fan changed: the background only it covers
     // stays (row_uncover_most_), but not which foreground only it covers (only_empty_, the pricers).
     void foreground_counts_changed(int i) {
         forget_row(i);
         only_empty_[i] = 0;
-        fan_version_[i] = ++fan_clock_;
+        ++fan_version_[i];
     }
     void bound_row(int i) {
         for (int s = 0; s < k_; ++s) bound_entry(i, s);
@@ -643,7 +645,7 @@ private:
     }
     // Vertex i's neighbour `moved` moved: only i's triangles that use it changed. An entry known to cover
     // no empty foreground covers none with its other triangles still (where no foreground pixel became
-    // empty: invalidate_after_move checks after), so it stays 0 when the box of the changed triangles
+    // empty: invalidate_row checks after), so it stays 0 when the box of the changed triangles
     // holds no empty foreground either; every other entry is bounded afresh.
     void neighbour_moved(int i, int moved) {
         const CoverageModel& model = *instance_.coverage();
@@ -707,13 +709,16 @@ private:
             hold(e, change, kExact);
     }
 
-    // After `moved` moved: its own and its neighbours' rows change shape, and are bounded afresh.
-    // Otherwise an exact entry (i, c) reads the counts in i's old fan (which pixels only it covers: a count
-    // equal to its own, at most its fan's size) and which pixels are empty in its new fan; a bound's entry
-    // only the latter, the row's uncover bound only the former. So a row's exact entries and its uncover
-    // bound go when its old fan's box meets counts changed at or below its fan's size, and any entry when
-    // its new fan's box meets the pixels that became covered or uncovered; what goes is bounded afresh.
-    void invalidate_after_move(int moved) {
+    // What a move makes stale in the f3 caches. The moved vertex's old fan changed, and its neighbours'
+    // fans change shape (neighbour_moved). Otherwise an exact entry (i, c) reads the counts in i's old fan
+    // (which pixels only it covers: a count equal to its own, at most its fan's size) and which pixels are
+    // empty in its new fan; a bound's entry only the latter, the row's uncover bound only the former's
+    // background. So a row's exact entries and what it knows its fan covers alone go when its old fan's
+    // box meets counts changed at or below its fan's size (its uncover bound only for background counts),
+    // and any entry when its new fan's box meets the pixels that became covered or uncovered; what goes is
+    // bounded afresh. First the moved vertex's and its neighbours' rows (invalidate_moved: true when the
+    // move changed counts at all), then every row (invalidate_row, in apply's pass over the rows).
+    bool invalidate_moved(int moved) {
         const CoverageModel& model = *instance_.coverage();
         // The moved vertex's new fans keep their shapes (its neighbours stayed): only its old fan changed.
         bound_uncover(moved);
@@ -723,38 +728,39 @@ private:
             update_neighbour_box(*j);  // they see the moved vertex's new corner
             neighbour_moved(*j, moved);
         }
-        const Coverage::Box covered = last_change_.by_level[0];
-        const Coverage::Box emptied = last_change_.emptied_foreground;
         const Coverage::Box all = last_change_.up_to(~0u);
-        if (all.x0 > all.x1) return;
+        return all.x0 <= all.x1;
+    }
+    void invalidate_row(int i) {  // touches row i's state only, so rows may go in parallel
+        const CoverageModel& model = *instance_.coverage();
+        if (model.neighbours_begin(i) == model.neighbours_end(i)) return;  // no triangle: never changes
+        const Coverage::Box& covered = last_change_.by_level[0];
         const auto meets = [](const Box& b, const Coverage::Box& box) {
             return box.x0 <= box.x1 && std::floor(b.x0) <= box.x1 && std::ceil(b.x1) >= box.x0 && std::floor(b.y0) <= box.y1 &&
                    std::ceil(b.y1) >= box.y0;
         };
-        const int m = instance_.vertex_count();
-        for (int i = 0; i < m; ++i) {
-            if (model.neighbours_begin(i) == model.neighbours_end(i)) continue;  // no triangle: never changes
-            const Box& around = neighbour_box_[i];
-            const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
-            const Box old_fan = with_corner(around, assignment_[i]);
-            const bool counts_changed = meets(old_fan, last_change_.up_to(fan_size));
-            if (counts_changed && meets(old_fan, last_change_.background_up_to(fan_size)))
-                bound_uncover(i);
-            else if (counts_changed)
-                foreground_counts_changed(i);
-            else if (!meets(reach_box_[i], covered)) continue;  // no new fan's box meets it either
-            const int32_t* cand = instance_.candidates(i);
-            const uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
-            for (int s = 0; s < k_; ++s) {
-                if (counts_changed && state[s] == kExact) {
-                    bound_entry(i, s);
-                    continue;
-                }
-                const Box fan = with_corner(around, cand[s]);
-                // A gain known to be 0 stays 0 while no foreground pixel of its box becomes empty.
-                const bool stays_zero = state[s] == kGainKnown && cache_[static_cast<size_t>(i) * k_ + s].intersection == 0 && !meets(fan, emptied);
-                if (meets(fan, covered) && !stays_zero) bound_entry(i, s);
+        const Box& around = neighbour_box_[i];
+        const uint32_t fan_size = static_cast<uint32_t>(model.incident_end(i) - model.incident_begin(i));
+        const Box old_fan = with_corner(around, assignment_[i]);
+        const bool counts_changed = meets(old_fan, last_change_.up_to(fan_size));
+        if (counts_changed && meets(old_fan, last_change_.background_up_to(fan_size)))
+            bound_uncover(i);
+        else if (counts_changed)
+            foreground_counts_changed(i);
+        else if (!meets(reach_box_[i], covered))
+            return;  // no new fan's box meets it either
+        const int32_t* cand = instance_.candidates(i);
+        const uint8_t* state = &cache_state_[static_cast<size_t>(i) * k_];
+        for (int s = 0; s < k_; ++s) {
+            if (counts_changed && state[s] == kExact) {
+                bound_entry(i, s);
+                continue;
             }
+            const Box fan = with_corner(around, cand[s]);
+            // A gain known to be 0 stays 0 while no foreground pixel of its box becomes empty.
+            const bool stays_zero = state[s] == kGainKnown && cache_[static_cast<size_t>(i) * k_ + s].intersection == 0 &&
+                                    !meets(fan, last_change_.emptied_foreground);
+            if (meets(fan, covered) && !stays_zero) bound_entry(i, s);
         }
     }
 
@@ -823,9 +829,8 @@ private:
     std::vector<uint8_t> only_known_;
     std::vector<uint8_t> only_empty_;           // per vertex: its fan is known to cover no pixel alone
     // Per vertex: names the state of its old fan and the counts that matter to it (Coverage::change's
-    // fan_version), renamed whenever bound_uncover() runs, so pricers outlive the moves that leave it.
+    // fan_version), counted up whenever what it names changes, so pricers outlive the moves that leave it.
     std::vector<uint64_t> fan_version_;
-    uint64_t fan_clock_ = 0;
     std::vector<Box> neighbour_box_;            // per vertex: its neighbours' corners, kept up to date
     std::vector<Box> reach_box_;                // per vertex: neighbour_box_ with all its candidates: every new fan's box
     // Per thread of the pricing: its best, and the last few vertices' old fans prepared for pricing (the
