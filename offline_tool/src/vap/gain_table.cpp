@@ -206,7 +206,13 @@ public:
         // Rounding slack for the vectorised floors (fidelity_floors: a few ulps of terms below w3 (1 +
         // kCoverGuardWeight)): a floor less the slack bounds the move's delta below.
         const double floor_slack = 1e-12 * (1 + w3 * (1 + kCoverGuardWeight));
-        if (fidelity) row_lowest_.resize(m);
+        if (fidelity) {
+            row_lowest_.resize(m);
+            kept_deltas_.resize(static_cast<size_t>(m) * k_);
+            kept_floors_.resize(static_cast<size_t>(m) * k_);
+            kept_scan_.resize(m, 0);
+            ++scans_;
+        }
         // The lazy scan's bounds hold while R's corners and f3's totals stay as they were.
         const CoverageChange totals = coverage_ ? coverage_->totals() : CoverageChange{};
         if (radius_state() != seen_radius_state_ || totals.intersection != seen_totals_.intersection ||
@@ -334,6 +340,9 @@ public:
                 row_lowest_[i] = low;
                 remember_row(i, low);
                 if (low > best.delta + floor_slack) continue;
+                std::copy_n(deltas.data(), k_, &kept_deltas_[i * k_]);  // for pass 2, which may need the row
+                std::copy_n(floors.data(), k_, &kept_floors_[i * k_]);
+                kept_scan_[i] = scans_;
                 for (int s = 0; s < k_; ++s) {
                     const size_t e = i * k_ + s;
                     if (floors[s] > best.delta + floor_slack || !exact_known(static_cast<int>(i), e)) continue;
@@ -366,8 +375,16 @@ public:
                 for (size_t r = first; r < last; ++r) {
                     const size_t i = rows_[r];
                     if (row_lowest_[i] > best.delta + floor_slack) continue;
-                    thesis_deltas(i, deltas.data());
-                    row_floors(i, deltas.data(), floors.data());
+                    // Pass 1 kept the row's deltas and floors (every row within reach of the best here was
+                    // within reach of its part's best there).
+                    double* row_deltas = deltas.data();
+                    double* row_floor = floors.data();
+                    if (kept_scan_[i] == scans_) {
+                        row_deltas = &kept_deltas_[i * k_], row_floor = &kept_floors_[i * k_];
+                    } else {
+                        thesis_deltas(i, row_deltas);
+                        row_floors(i, row_deltas, row_floor);
+                    }
                     // A row whose floors count on uncovering background it may share with other fans learns
                     // what it alone covers first: once per row, where each of its entries would meet it.
                     // Pass 1 priced the entries exact before it; one it makes exact (kGained, now that the
@@ -375,14 +392,15 @@ public:
                     const bool exact_gained = only_empty_[i];  // exact_known as pass 1 saw it
                     if (!only_known_[i] && row_uncover_most_[i] > 0) {
                         learn_uncover(static_cast<int>(i), pricing_[part].for_vertex(static_cast<int>(i)));
-                        row_floors(i, deltas.data(), floors.data());
+                        row_floors(i, row_deltas, row_floor);
                     }
                     const uint8_t* state = &cache_state_[i * k_];
                     for (int s = 0; s < k_; ++s) {
-                        if (floors[s] > best.delta + floor_slack || exact_given(state[s], exact_gained)) continue;
+                        if (row_floor[s] > best.delta + floor_slack || exact_given(state[s], exact_gained)) continue;
                         // Field by field into place: a Ranked built on the stack and copied stalls on its loads.
                         Ranked& entry = pending.emplace_back();
-                        entry.delta = floors[s] - floor_slack, entry.vertex = static_cast<int>(i), entry.slot = s, entry.thesis = deltas[s];
+                        entry.delta = row_floor[s] - floor_slack, entry.vertex = static_cast<int>(i), entry.slot = s,
+                        entry.thesis = row_deltas[s];
                     }
                 }
             };
@@ -803,6 +821,10 @@ private:
     std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
     std::vector<std::vector<double>> row_floors_;  // per part: the row's floors (fidelity_floors)
     std::vector<double> row_lowest_;               // per vertex: its row's lowest floor in this scan (or a bound)
+    // m x k: the deltas and floors pass 1 computed for the rows within reach, in the scan kept_scan_ names.
+    std::vector<double> kept_deltas_, kept_floors_;
+    std::vector<uint64_t> kept_scan_;
+    uint64_t scans_ = 0;  // scans with f3 so far
     // The lazy scan (row_bound), per vertex: the lowest delta (with f3: floor) of its moves when a scan last
     // evaluated its row, and moves_, snap_travel_ and the most |1/r - 1/R| of its moves (snap_part_after) then.
     static constexpr double kStaleSlack = 1e-12;  // rounding: the deltas are sums of terms below 1
