@@ -77,6 +77,7 @@ public:
             fan_version_.resize(m);
             neighbour_box_.resize(m);
             reach_box_.resize(m);
+            touch_box_.resize(m);
             for (int i = 0; i < m; ++i) {
                 update_neighbour_box(i);
                 bound_row(i);
@@ -598,6 +599,14 @@ private:
         neighbour_box_[i] = b;
         for (const int32_t* c = instance_.candidates(i); c != instance_.candidates(i) + k_; ++c) b = with_corner(b, *c);
         reach_box_[i] = b;
+        update_touch_box(i);
+    }
+    // touch_box_[i]: the grid cells of reach_box_[i] with vertex i's own corner, rounded out as meets()
+    // rounds, so that a change outside it concerns none of row i's fans.
+    void update_touch_box(int i) {
+        const Box b = with_corner(reach_box_[i], assignment_[i]);
+        touch_box_[i] = b.x0 > b.x1 ? Coverage::Box{} : Coverage::Box{static_cast<int>(std::floor(b.x0)), static_cast<int>(std::floor(b.y0)),
+                                                                   static_cast<int>(std::ceil(b.x1)), static_cast<int>(std::ceil(b.y1))};
     }
 
     // The box of vertex i's fan as assigned: its neighbours' corners and its own. (A move's new fan lies in
@@ -739,6 +748,7 @@ private:
     bool invalidate_moved(int moved) {
         const CoverageModel& model = *instance_.coverage();
         // The moved vertex's new fans keep their shapes (its neighbours stayed): only its old fan changed.
+        update_touch_box(moved);
         bound_uncover(moved);
         for (int s = 0; s < k_; ++s)
             if (cache_state_[static_cast<size_t>(moved) * k_ + s] == kExact) bound_entry(moved, s);
@@ -750,6 +760,8 @@ private:
         return all.x0 <= all.x1;
     }
     void invalidate_row(int i) {  // touches row i's state only, so rows may go in parallel
+        const Coverage::Box& touch = touch_box_[i], &all = last_change_.up_to_level[Coverage::kLevels - 1];
+        if (touch.x0 > all.x1 || touch.x1 < all.x0 || touch.y0 > all.y1 || touch.y1 < all.y0) return;  // most rows
         const CoverageModel& model = *instance_.coverage();
         if (model.neighbours_begin(i) == model.neighbours_end(i)) return;  // no triangle: never changes
         const Coverage::Box& covered = last_change_.by_level[0];
@@ -855,6 +867,7 @@ private:
     std::vector<uint64_t> fan_version_;
     std::vector<Box> neighbour_box_;            // per vertex: its neighbours' corners, kept up to date
     std::vector<Box> reach_box_;                // per vertex: neighbour_box_ with all its candidates: every new fan's box
+    std::vector<Coverage::Box> touch_box_;      // per vertex: update_touch_box
     // Per thread of the pricing: its best, and the last few vertices' old fans prepared for pricing (the
     // least recently used one is reused).
     struct PricingPart {
