@@ -787,10 +787,11 @@ private:
                 continue;
             }
             const Box fan = with_corner(around, cand[s]);
+            if (!meets(fan, covered)) continue;
             // A gain known to be 0 stays 0 while no foreground pixel of its box becomes empty.
-            const bool stays_zero = state[s] == kGainKnown && cache_[static_cast<size_t>(i) * k_ + s].intersection == 0 &&
-                                    !meets(fan, last_change_.emptied_foreground);
-            if (meets(fan, covered) && !stays_zero) bound_entry(i, s);
+            const bool stays_zero = state[s] == kGainKnown && !meets(fan, last_change_.emptied_foreground) &&
+                                    cache_[static_cast<size_t>(i) * k_ + s].intersection == 0;
+            if (!stays_zero) bound_entry(i, s);
         }
     }
 
