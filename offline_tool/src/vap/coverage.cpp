@@ -175,23 +175,16 @@ inline bool row_span(const GridTriangle& g, int row, int width, int* col0, int* 
 }
 
 // The triangles of `vertex`'s fan on the grid, the vertex at `corner` (or as assigned when moved is -1),
-// and the rows and grid box they may reach. With `with` >= 0, only the fan's triangles that also use
-// vertex `with`; the others cover nothing.
+// and the rows and grid box they may reach.
 class GridFan {
 public:
-    GridFan(const CoverageModel& model, const Assignment& assignment, int vertex, int moved, int corner, int with = -1)
+    GridFan(const CoverageModel& model, const Assignment& assignment, int vertex, int moved, int corner)
         : count_(static_cast<int>(model.incident_end(vertex) - model.incident_begin(vertex))) {
         if (count_ > kOnStack) heap_.resize(count_);
         tris_ = count_ > kOnStack ? heap_.data() : local_;
         for (int k = 0; k < count_; ++k) {
             GridTriangle& g = tris_[k];
-            const int t = model.incident_begin(vertex)[k];
-            const uint32_t* v = model.triangle(t);
-            if (with >= 0 && static_cast<int>(v[0]) != with && static_cast<int>(v[1]) != with && static_cast<int>(v[2]) != with) {
-                g.row0 = 0, g.row1 = -1;
-                continue;
-            }
-            g = grid_triangle(model, assignment, t, moved, corner);
+            g = grid_triangle(model, assignment, model.incident_begin(vertex)[k], moved, corner);
             if (g.row0 > g.row1) continue;
             row0 = std::min(row0, g.row0), row1 = std::max(row1, g.row1);
             x0 = std::min({x0, g.x[0], g.x[1], g.x[2]}), x1 = std::max({x1, g.x[0], g.x[1], g.x[2]});
@@ -489,8 +482,8 @@ bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, 
 }
 
 int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
-                                           double y0, double y1, int limit, int with) const {
-    const GridFan fan(model_, assignment, vertex, vertex, corner, with);
+                                           double y0, double y1, int limit) const {
+    const GridFan fan(model_, assignment, vertex, vertex, corner);
     if (fan.row0 > fan.row1) return 0;
     // Pixels outside the triangles' own box are in none of them.
     x0 = std::max(x0, fan.x0), x1 = std::min(x1, fan.x1), y0 = std::max(y0, fan.y0), y1 = std::min(y1, fan.y1);

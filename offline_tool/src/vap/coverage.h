@@ -127,10 +127,9 @@ public:
     // Exact counts within the grid box [x0, x1] x [y0, y1], for bounding a move without a rasterisation;
     // -1 when the box holds more than `limit` candidates.
     // The empty foreground pixels the fan of `vertex` moved to `corner` would cover, row by row over the
-    // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds); with
-    // `with` >= 0, those that the fan's triangles using vertex `with` cover:
+    // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds):
     int64_t newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
-                                     double y0, double y1, int limit, int with = -1) const;
+                                     double y0, double y1, int limit) const;
     // The covered background pixels only the fan of `vertex` (as assigned) covers:
     int64_t only_covered_background(const Assignment& assignment, int vertex, double x0, double x1, double y0,
                                     double y1, int limit) const;

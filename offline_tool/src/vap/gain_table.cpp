@@ -431,9 +431,10 @@ public:
                 sorted = end;
             };
             size_t batch = kFirstPricingBatch;
-            for (size_t next = 0; sort_to(std::min(candidates_.size(), next + batch)), next < candidates_.size() &&
-                                  !(candidates_[next].delta > best.delta);) {
+            for (size_t next = 0;;) {
                 size_t last = std::min(candidates_.size(), next + batch);
+                sort_to(last);
+                if (next == last || candidates_[next].delta > best.delta) break;
                 while (last > next && candidates_[last - 1].delta > best.delta) --last;
                 const auto price = [&, next, last](size_t, size_t, int part) {
                     Ranked local = best;
@@ -815,8 +816,9 @@ private:
     std::vector<double> table_;  // m x k
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
-    // 1 / corner_radius(c), +infinity for 0 (a radius is at least Dv / 4 for any vertex to exist, so the
-    // division never overflows): remember_row's slopes without a division an entry.
+    // 1 / corner_radius(c), +infinity for 0: remember_row's slopes without a division an entry. (A radius
+    // is at least Dv / 4, the farthest vertex from any point being half the diameter away or more, so the
+    // division does not overflow for any instance.)
     std::vector<double> inverse_radii_;
     std::vector<CoverageChange> cache_;  // m x k: f3's pixel changes of each move, when w3 > 0
     // m x k, for the vectorised floors: cache_'s `intersection`, and a background change no lower than
