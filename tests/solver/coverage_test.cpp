@@ -345,9 +345,10 @@ TEST(GainTable, LazyScanFindsTheBestMoveOnAGridMesh) {
 
 // The gain table's caches (exact pixel changes, the exact parts of bounds) against pricing afresh, after
 // every move of a walk that mixes best moves (which fill the caches) with random ones (which change
-// counts everywhere): any invalidation rule that keeps an entry its move changed shows here.
-// Over a foreground that a random assignment covers exactly too, where most moves' gains are known to be
-// 0 and a neighbour's move is what can make one of them cover an empty pixel.
+// counts everywhere): any invalidation rule that keeps an entry its move changed shows here. On random
+// triangles; on a grid mesh (grid_model), where most moves are known to cover no empty foreground and a
+// neighbour's move is what can make one of them cover some; and on that mesh over a foreground of every
+// pixel, where a move changes foreground counts only.
 TEST(Fidelity, CachedPixelChangesStayExactAfterEveryMove) {
     const int m = 64, n = 12;
     const auto problem = random_problem(m, n, 71);
