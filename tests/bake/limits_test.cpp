@@ -225,11 +225,11 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     const MemoryBudget listed = predict_bake_memory(lists);
     EXPECT_EQ(listed.corner_pairs, 0u);
     EXPECT_EQ(listed.candidate_lists, 1000u * 16u * 4u);
-    EXPECT_EQ(listed.gain_table, 1000u * 16u * (16u + 49u) + 1000u * (48u + 112u) + 2u * 5001u * 17u * 8u);
+    EXPECT_EQ(listed.gain_table, 1000u * 16u * (16u + 49u) + 1000u * (48u + 120u) + 2u * 5001u * 17u * 8u);
     EXPECT_EQ(listed.coverage, 512u * 384u * (28u + 2u * 64u));
     EXPECT_EQ(listed.solver_tables(), 2 * listed.candidate_lists + listed.gain_table + listed.coverage);
     lists.corners = 60000;  // the runs stop at 2^18 doubles a thread
-    EXPECT_EQ(predict_bake_memory(lists).gain_table, 1000u * 16u * (16u + 49u) + 1000u * (48u + 112u) + 2u * (1u << 18) * 8u);
+    EXPECT_EQ(predict_bake_memory(lists).gain_table, 1000u * 16u * (16u + 49u) + 1000u * (48u + 120u) + 2u * (1u << 18) * 8u);
     size.gain_table = false;
     EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
     size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around

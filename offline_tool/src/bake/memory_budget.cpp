@@ -23,9 +23,10 @@ constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stac
 // Per gain-table entry with w3 > 0: its pixel change (2 x 8 B), state byte, the floors' two doubles, and
 // the delta and floor a scan's first pass keeps for its second.
 constexpr uint64_t kCachedChangeBytes = 49;
-// Per vertex with w3 > 0: its fan's box and the box of every new fan (32 B each), uncover bound, fan version,
-// flags, lowest floor and the scan its kept deltas are of (rounded up).
-constexpr uint64_t kRowStateBytes = 112;
+// Per vertex with w3 > 0: its fan's box and the box of every new fan (32 B each), the grid cells they
+// touch (16 B), uncover bound, fan version, flags, lowest floor and the scan its kept deltas are of
+// (rounded up).
+constexpr uint64_t kRowStateBytes = 120;
 // Per vertex, the lazy scan's: its row's lowest then, the move count then, its drift since, the f2 parts'
 // travel and slope (8 B each), and its place in the list of rows a scan evaluates (rounded up).
 constexpr uint64_t kScanRowBytes = 48;

@@ -21,6 +21,7 @@
 #include "vap/thread_pool.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -369,23 +370,14 @@ public:
             // the slack as its bound.
             const auto gather = [&](size_t first, size_t last, int part) {
                 std::vector<Ranked>& pending = pending_[part];
-                std::vector<double>& deltas = row_deltas_[part];
-                std::vector<double>& floors = row_floors_[part];
-                deltas.resize(k_);
-                floors.resize(k_);
                 for (size_t r = first; r < last; ++r) {
                     const size_t i = rows_[r];
                     if (row_lowest_[i] > best.delta + floor_slack) continue;
-                    // Pass 1 kept the row's deltas and floors (every row within reach of the best here was
-                    // within reach of its part's best there).
-                    double* row_deltas = deltas.data();
-                    double* row_floor = floors.data();
-                    if (kept_scan_[i] == scans_) {
-                        row_deltas = &kept_deltas_[i * k_], row_floor = &kept_floors_[i * k_];
-                    } else {
-                        thesis_deltas(i, row_deltas);
-                        row_floors(i, row_deltas, row_floor);
-                    }
+                    // Pass 1 kept the row's deltas and floors: every row within reach of the best here was
+                    // within reach of its part's best there.
+                    assert(kept_scan_[i] == scans_);
+                    double* row_deltas = &kept_deltas_[i * k_];
+                    double* row_floor = &kept_floors_[i * k_];
                     // A row whose floors count on uncovering background it may share with other fans learns
                     // what it alone covers first: once per row, where each of its entries would meet it.
                     // Pass 1 priced the entries exact before it; one it makes exact (kGained, now that the
