@@ -30,6 +30,18 @@ namespace {
 
 // Below this many table entries a pass runs on the calling thread: waking workers costs more.
 constexpr size_t kParallelEntries = 16384;
+// The scan's passes run on the calling thread below this many rows to evaluate (a row costs about as
+// much as a thousand entries of apply's pass).
+constexpr size_t kParallelScanRows = 64;
+// No cache line is written by two threads: per-thread records are aligned to it and per-thread buffers
+// reach this far beyond what they hold (with two threads sharing a line of their buffers, the second
+// thread's half of apply's pass took a third longer than the first's).
+constexpr size_t kCacheLine = 64;
+constexpr int kBufferPad = static_cast<int>(kCacheLine / sizeof(double));
+template <typename T>
+struct alignas(kCacheLine) OnItsOwnLine {
+    T value;
+};
 // The build asks whether to stop after about this many pair terms (some milliseconds).
 constexpr size_t kBuildBlock = size_t(1) << 23;
 
@@ -54,7 +66,7 @@ public:
         row_low_.assign(m, -std::numeric_limits<double>::infinity());
         row_drift_.resize(m);
         row_seen_.resize(m);
-        update_scratch_.assign(pool ? pool->size() : 1, std::vector<double>(k_));
+        update_scratch_.assign(pool ? pool->size() : 1, std::vector<double>(k_ + kBufferPad));
         row_travel_.resize(m);
         row_snap_slope_.resize(m);
         // The build, O(m^2 k), in blocks of rows of about kBuildBlock terms, `stop` asked between blocks.
@@ -200,7 +212,7 @@ public:
         const auto fidelity_change = [&](double fidelity_after) { return w3 * (fidelity_after - current_fidelity); };
         const int part_count = pool_ ? pool_->size() : 1;
         scanned_ = true;
-        parts_.assign(part_count, Ranked{});
+        parts_.assign(part_count, {});
         runners_.assign(part_count, Runners{});  // a part may not run (parallel_for runs small counts inline)
         pending_.resize(part_count);
         row_deltas_.resize(part_count);
@@ -270,7 +282,7 @@ public:
         for (PricingPart& part : pricing_) part.runners.count = 0;
         if (fidelity) {
             std::vector<double>& deltas = row_deltas_[0];
-            deltas.resize(k_);
+            deltas.resize(k_ + kBufferPad);
             for (const auto& [i, s] : seeds_) {
                 const size_t e = static_cast<size_t>(i) * k_ + s;
                 if (instance_.candidates(i)[s] == assignment_[i]) continue;
@@ -283,7 +295,7 @@ public:
             }
         } else {  // without f3, from the best move of each of the last scan's likeliest rows (seeds_' vertices)
             std::vector<double>& deltas = row_deltas_[0];
-            deltas.resize(k_);
+            deltas.resize(k_ + kBufferPad);
             for (const std::pair<int, int>& row : seeds_) {
                 const int i = row.first;
                 thesis_deltas(static_cast<size_t>(i), deltas.data());
@@ -308,9 +320,9 @@ public:
         const auto scan = [&](size_t first, size_t last, int part) {
             Ranked best = seed;
             std::vector<double>& deltas = row_deltas_[part];
-            deltas.resize(k_);
+            deltas.resize(k_ + kBufferPad);
             std::vector<double>& floors = row_floors_[part];
-            floors.resize(k_);
+            floors.resize(k_ + kBufferPad);
             Runners& runners = runners_[part];
             for (size_t r = first; r < last; ++r) {
                 const size_t i = rows_[r];
@@ -354,16 +366,16 @@ public:
                     runners.offer(exact);
                 }
             }
-            parts_[part] = best;
+            parts_[part].value = best;
         };
         if (pool_ && part_count > 1)
-            pool_->parallel_for(rows_.size(), scan, kParallelEntries / std::max(k_, 1));
+            pool_->parallel_for(rows_.size(), scan, kParallelScanRows);
         else
             scan(0, rows_.size(), 0);
         moves_evaluated_ += static_cast<uint64_t>(m) * (k_ - 1);
         Ranked best;
-        for (const Ranked& part : parts_)
-            if (part.before(best)) best = part;
+        for (const OnItsOwnLine<Ranked>& part : parts_)
+            if (part.value.before(best)) best = part.value;
         if (fidelity) {
             // Pass 2: the rows whose lowest floor is within reach of the best of pass 1 give their moves
             // whose exact change is not known and whose floor is within reach, each with its floor less
@@ -399,7 +411,7 @@ public:
             };
             for (std::vector<Ranked>& pending : pending_) pending.clear();
             if (pool_ && part_count > 1)
-                pool_->parallel_for(rows_.size(), gather, kParallelEntries / std::max(k_, 1));
+                pool_->parallel_for(rows_.size(), gather, kParallelScanRows);
             else
                 gather(0, rows_.size(), 0);
             // Then the gathered moves whose bound could beat the best, lowest bound first, until the next
@@ -548,7 +560,7 @@ private:
 
     // The kSeeds lowest of what is offered, in order (the next scan's seeds).
     static constexpr int kSeeds = 8;
-    struct Runners {
+    struct alignas(kCacheLine) Runners {
         Ranked best[kSeeds];
         int count = 0;
         double worst() const { return count < kSeeds ? std::numeric_limits<double>::infinity() : best[count - 1].delta; }
@@ -823,7 +835,7 @@ private:
     // empty foreground in its new fan's box, kGainKnown the exact count.
     enum : uint8_t { kBoxBound, kGainKnown, kGained, kExact };
     std::vector<uint8_t> cache_state_;
-    std::vector<Ranked> parts_;
+    std::vector<OnItsOwnLine<Ranked>> parts_;
     std::vector<std::vector<Ranked>> pending_;  // per part: pass 2's moves and their bounds, in scan order
     std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
     std::vector<std::vector<double>> row_floors_;  // per part: the row's floors (fidelity_floors)
@@ -865,7 +877,7 @@ private:
     std::vector<Coverage::Box> touch_box_;      // per vertex: update_touch_box
     // Per thread of the pricing: its best, and the last few vertices' old fans prepared for pricing (the
     // least recently used one is reused).
-    struct PricingPart {
+    struct alignas(kCacheLine) PricingPart {
         Ranked best;
         Runners runners;  // its best exact prices
         Coverage::Pricer pricers[kPricersPerThread];
