@@ -33,6 +33,8 @@ constexpr size_t kParallelEntries = 16384;
 // The scan's passes run on the calling thread below this many rows to evaluate (a row costs about as
 // much as a thousand entries of apply's pass).
 constexpr size_t kParallelScanRows = 64;
+// The choice of those rows (a bound a row) runs on the calling thread below this many rows.
+constexpr size_t kParallelSelectRows = 4096;
 // No cache line is written by two threads: per-thread records are aligned to it and per-thread buffers
 // reach this far beyond what they hold (with two threads sharing a line of their buffers, the second
 // thread's half of apply's pass took a third longer than the first's).
@@ -313,10 +315,20 @@ public:
             exclude_own_corner(static_cast<int>(i), floors);
         };
         // The rows whose bound could beat the seed, in order; the others cannot win.
-        rows_.clear();
         const double reach = seed.delta + (fidelity ? floor_slack : 0.0);
-        for (int i = 0; i < m; ++i)
-            if (!(row_bound(i) > reach)) rows_.push_back(i);
+        selected_.resize(part_count);
+        for (OnItsOwnLine<std::vector<int32_t>>& part : selected_) part.value.clear();
+        const auto select = [&](size_t first, size_t last, int part) {
+            std::vector<int32_t>& chosen = selected_[part].value;
+            for (size_t i = first; i < last; ++i)
+                if (!(row_bound(i) > reach)) chosen.push_back(static_cast<int32_t>(i));
+        };
+        if (pool_ && part_count > 1)
+            pool_->parallel_for(static_cast<size_t>(m), select, kParallelSelectRows);
+        else
+            select(0, static_cast<size_t>(m), 0);
+        rows_.clear();
+        for (const OnItsOwnLine<std::vector<int32_t>>& part : selected_) rows_.insert(rows_.end(), part.value.begin(), part.value.end());
         const auto scan = [&](size_t first, size_t last, int part) {
             Ranked best = seed;
             std::vector<double>& deltas = row_deltas_[part];
@@ -859,6 +871,7 @@ private:
     // Per part of the scan: without f3 its rows with the lowest moves (row, slot 0), with f3 its best exact moves.
     std::vector<Runners> runners_;
     std::vector<int32_t> rows_;  // best_move: the rows it evaluates
+    std::vector<OnItsOwnLine<std::vector<int32_t>>> selected_;  // per part: its share of rows_
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
     std::vector<Ranked> candidates_;            // best_move's pass-2 moves that could win, sorted by bound
