@@ -208,6 +208,48 @@ private:
     GridTriangle* tris_;
 };
 
+// The edges of a fan's triangles, to narrow a box's columns to those the fan may reach on some rows:
+// every span row_span gives there lies within (along an edge, row_span's x is monotonic in the row, so its
+// extremes over the rows are at the rows' ends or the edge's).
+class FanEdges {
+public:
+    explicit FanEdges(const GridFan& fan) {
+        edges_.reserve(static_cast<size_t>(fan.size()) * 3);
+        for (int k = 0; k < fan.size(); ++k) {
+            const GridTriangle& g = fan[k];
+            if (g.row0 > g.row1) continue;
+            for (int e = 0; e < 3; ++e) {
+                const int l = e == 2 ? 0 : e + 1;
+                if (g.y[e] == g.y[l]) continue;  // row_span skips it too
+                edges_.push_back({std::min(g.y[e], g.y[l]), std::max(g.y[e], g.y[l]), g.x[e], g.y[e], g.slope[e]});
+            }
+        }
+    }
+    // Narrows [*c0, *c1] to the columns the fan may reach on rows [top, bottom]; false when none.
+    bool columns(int top, int bottom, int* c0, int* c1) const {
+        const double first = top + 0.5, last = bottom + 0.5;
+        double left = HUGE_VAL, right = -HUGE_VAL;
+        for (const Edge& edge : edges_) {
+            const double from = std::max(edge.y_low, first), to = std::min(edge.y_high, last);
+            if (from > to) continue;
+            const double x_from = edge.x + (from - edge.y) * edge.slope, x_to = edge.x + (to - edge.y) * edge.slope;
+            left = std::min(left, std::min(x_from, x_to));
+            right = std::max(right, std::max(x_from, x_to));
+        }
+        if (!(left <= right)) return false;
+        constexpr double kSlack = 1e-6;  // of a pixel: a margin on what the monotonicity already gives
+        *c0 = std::max(*c0, static_cast<int>(std::ceil(left - 0.5 - kSlack)));
+        *c1 = std::min(*c1, static_cast<int>(std::floor(right - 0.5 + kSlack)));
+        return *c0 <= *c1;
+    }
+
+private:
+    struct Edge {
+        double y_low, y_high, x, y, slope;  // x at y as row_span computes it: x + (y' - y) slope
+    };
+    std::vector<Edge> edges_;
+};
+
 void grow(Coverage::Box* box, int col0, int col1, int row) {
     if (box->x0 > box->x1) {
         *box = {col0, row, col1, row};
@@ -456,9 +498,9 @@ int64_t Coverage::empty_in_cells(int c0, int c1, int r0, int r1) const {
            in_cells(covered_bg_sat_, c0, c1, r0, r1);
 }
 
-template <typename Fn>
+template <typename Narrow, typename Fn>
 bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1, int limit,
-                                    Fn&& fn) const {
+                                    Narrow&& narrow, Fn&& fn) const {
     const int width = model_.width();
     const int c0 = std::max(0, static_cast<int>(std::ceil(x0 - 0.5)));
     const int c1 = std::min(width - 1, static_cast<int>(std::floor(x1 - 0.5)));
@@ -466,18 +508,19 @@ bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, 
     const int r1 = std::min(model_.height() - 1, static_cast<int>(std::floor(y1 - 0.5)));
     if (c0 > c1 || r0 > r1) return true;
     if (in_cells(sat, c0, c1, r0, r1) > limit) return false;
-    // Halve the rows, skipping halves the table says hold nothing, down to single rows.
-    const auto rows = [&](const auto& self, int top, int bottom) -> void {
-        if (in_cells(sat, c0, c1, top, bottom) == 0) return;
+    // Halve the rows, skipping halves the table says hold nothing where the shape may reach, down to
+    // single rows. (A thin sliver across the box reaches few of its columns in any few rows.)
+    const auto rows = [&](const auto& self, int top, int bottom, int left, int right) -> void {
+        if (!narrow(top, bottom, &left, &right) || in_cells(sat, left, right, top, bottom) == 0) return;
         if (top < bottom) {
             const int middle = top + (bottom - top) / 2;
-            self(self, top, middle);
-            self(self, middle + 1, bottom);
+            self(self, top, middle, left, right);  // a part of the rows reaches no further than all of them
+            self(self, middle + 1, bottom, left, right);
             return;
         }
-        fn(top, c0, c1);
+        fn(top, left, right);
     };
-    rows(rows, r0, r1);
+    rows(rows, r0, r1, c0, c1);
     return true;
 }
 
@@ -492,7 +535,9 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
     // cost of a row is its triangles', whatever the number of empty pixels in it.
     RowSpans spans(fan.size());
     int64_t covered = 0;
-    const bool few = for_each_counted_row(empty_fg_sat_, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
+    const FanEdges edges(fan);
+    const auto narrow = [&](int top, int bottom, int* c0, int* c1) { return edges.columns(top, bottom, c0, c1); };
+    const bool few = for_each_counted_row(empty_fg_sat_, x0, x1, y0, y1, limit, narrow, [&](int row, int c0, int c1) {
         const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
         spans.collect(fan, row, width, c0, c1);
         int64_t upper = 0;  // the spans' counts with their overlaps counted twice: 0 for most rows
@@ -516,7 +561,9 @@ int64_t Coverage::only_covered_background(const Assignment& assignment, int vert
     const int width = model_.width();
     // Per row, the fan's spans once, then each covered background pixel's multiplicity from them.
     RowSpans spans(fan.size());
-    const bool few = for_each_counted_row(covered_bg_sat_, x0, x1, y0, y1, limit, [&](int row, int c0, int c1) {
+    const FanEdges edges(fan);
+    const auto narrow = [&](int top, int bottom, int* c0, int* c1) { return edges.columns(top, bottom, c0, c1); };
+    const bool few = for_each_counted_row(covered_bg_sat_, x0, x1, y0, y1, limit, narrow, [&](int row, int c0, int c1) {
         if (spans.collect(fan, row, width, c0, c1) == 0) return;
         const int32_t* p = &covered_bg_[static_cast<size_t>(row) * (width + 1)];
         for (int32_t have = p[c0]; have < p[c1 + 1]; ++have) {  // the counted pixels: where the prefix steps up

@@ -187,12 +187,13 @@ private:
     int64_t in_box(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1) const;
     int64_t in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const;  // inclusive, clipped
     int64_t empty_in_cells(int c0, int c1, int r0, int r1) const;  // empty pixels, foreground or not
-    // The rows of grid box [x0, x1] x [y0, y1] that hold pixels counted by the summed-area table `sat`, to
-    // `fn(row, c0, c1)` with the box's columns [c0, c1]; false, with no call, when the box holds more than
-    // `limit` of them.
-    template <typename Fn>
+    // The rows of grid box [x0, x1] x [y0, y1] that hold pixels counted by the summed-area table `sat` in
+    // the columns a shape may reach there, to `fn(row, c0, c1)` with those columns [c0, c1]; false, with
+    // no call, when the box holds more than `limit` of them. `narrow(top, bottom, &c0, &c1)` narrows the
+    // box's columns to those the shape may reach on rows [top, bottom] (false: none).
+    template <typename Narrow, typename Fn>
     bool for_each_counted_row(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1, int limit,
-                              Fn&& fn) const;
+                              Narrow&& narrow, Fn&& fn) const;
 
     const CoverageModel& model_;
     int64_t uncovered_budget_;
