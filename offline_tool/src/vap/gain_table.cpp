@@ -59,7 +59,11 @@ public:
             const int32_t* cand = instance.candidates(i);
             for (int s = 0; s < k_; ++s) snap_[static_cast<size_t>(i) * k_ + s] = instance.snap_distance(i, cand[s]);
         }
-        if (!full_) own_.assign(m, 0.0);
+        if (!full_) {
+            own_.assign(m, 0.0);
+            own_slot_.resize(m);
+            for (int i = 0; i < m; ++i) own_slot_[i] = slot_of(i, assignment_[i]);
+        }
         inverse_radii_.resize(n_);
         for (int c = 0; c < n_; ++c) {
             const double r = instance.corner_radius(c);
@@ -176,7 +180,10 @@ public:
         snap_travel_ += std::fabs(snap_sum_ - snap_before);
         ++moves_;
         forget_row(vertex);
-        if (!full_) own_[vertex] = own_new;
+        if (!full_) {
+            own_[vertex] = own_new;
+            own_slot_[vertex] = slot_of(vertex, corner);
+        }
         const bool invalidate_rows = fidelity_on() && invalidate_moved(vertex);
         // Each row's moves' f1 parts change by its changes less its own corner's: row_drift_ adds the most
         // any of them fell, once a scan has run (before, every row is forgotten; searches that only
@@ -196,7 +203,9 @@ public:
                 own_change = change[ai];
             } else {
                 lowest_change = add_pair_changes_at(row, change, instance_.candidates(i), a_new, a_old, b, k_);
-                own_change = pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
+                // The kernel's change of the slot holding A_i is this expression's value, bit for bit.
+                const int own_slot = own_slot_[i];
+                own_change = change && own_slot >= 0 ? change[own_slot] : pair_term(a_new[ai], b) - pair_term(a_old[ai], b);
                 own_[i] += own_change;
                 if (!change) return;
             }
@@ -546,6 +555,14 @@ private:
     }
 
     // D[i][c] for vertex i's candidate c, or D[i][A_i]; computed in O(m) for a corner off the list.
+    // The slot of corner c among vertex i's candidates, -1 when it is not one.
+    int slot_of(int i, int c) const {
+        const int32_t* cand = instance_.candidates(i);
+        for (int s = 0; s < k_; ++s)
+            if (cand[s] == c) return s;
+        return -1;
+    }
+
     double pair_value(int i, int c) {
         const double* row = &table_[static_cast<size_t>(i) * k_];
         if (full_) return row[c];
@@ -832,6 +849,7 @@ private:
     std::vector<double> table_;  // m x k
     std::vector<double> snap_;   // |v_i - g(cand_i[s])|^2, m x k: fixed for the instance
     std::vector<double> own_;    // D[i][A_i] with candidate lists
+    std::vector<int32_t> own_slot_;  // with candidate lists: the slot of A_i among vertex i's candidates, or -1
     // 1 / corner_radius(c), +infinity for 0: remember_row's slopes without a division an entry. (A radius
     // is at least Dv / 4, the farthest vertex from any point being half the diameter away or more, so the
     // division does not overflow for any instance.)
