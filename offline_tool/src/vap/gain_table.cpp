@@ -930,7 +930,7 @@ private:
     std::vector<PricingPart> pricing_;
     // Pricing batches grow from the first size to the last: the first holds the likely winners, and a
     // batch below kParallelPricing entries is not worth waking the threads for.
-    static constexpr size_t kFirstPricingBatch = 8, kLastPricingBatch = 1024, kParallelPricing = 16;
+    static constexpr size_t kFirstPricingBatch = 8, kLastPricingBatch = 1024, kParallelPricing = 8;
 };
 
 }  // namespace
