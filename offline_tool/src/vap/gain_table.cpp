@@ -30,9 +30,9 @@ namespace {
 
 // Below this many table entries a pass runs on the calling thread: waking workers costs more.
 constexpr size_t kParallelEntries = 16384;
-// The scan's passes run on the calling thread below this many rows to evaluate (a row costs about as
-// much as a thousand entries of apply's pass).
-constexpr size_t kParallelScanRows = 64;
+// With f3 the scan's passes run on the calling thread below this many rows to evaluate (such a row costs
+// about as much as a thousand entries of apply's pass; without f3, about its k entries).
+constexpr size_t kParallelFidelityRows = 64;
 // The choice of those rows (a bound a row) runs on the calling thread below this many rows.
 constexpr size_t kParallelSelectRows = 4096;
 // No cache line is written by two threads: per-thread records are aligned to it and per-thread buffers
@@ -338,6 +338,7 @@ public:
             select(0, static_cast<size_t>(m), 0);
         rows_.clear();
         for (const OnItsOwnLine<std::vector<int32_t>>& part : selected_) rows_.insert(rows_.end(), part.value.begin(), part.value.end());
+        const size_t parallel_rows = fidelity ? kParallelFidelityRows : kParallelEntries / std::max(k_, 1);
         const auto scan = [&](size_t first, size_t last, int part) {
             Ranked best = seed;
             std::vector<double>& deltas = row_deltas_[part];
@@ -390,7 +391,7 @@ public:
             parts_[part].value = best;
         };
         if (pool_ && part_count > 1)
-            pool_->parallel_for(rows_.size(), scan, kParallelScanRows);
+            pool_->parallel_for(rows_.size(), scan, parallel_rows);
         else
             scan(0, rows_.size(), 0);
         moves_evaluated_ += static_cast<uint64_t>(m) * (k_ - 1);
@@ -432,7 +433,7 @@ public:
             };
             for (std::vector<Ranked>& pending : pending_) pending.clear();
             if (pool_ && part_count > 1)
-                pool_->parallel_for(rows_.size(), gather, kParallelScanRows);
+                pool_->parallel_for(rows_.size(), gather, parallel_rows);
             else
                 gather(0, rows_.size(), 0);
             // Then the gathered moves whose bound could beat the best, lowest bound first, until the next
