@@ -214,22 +214,26 @@ private:
 class FanEdges {
 public:
     explicit FanEdges(const GridFan& fan) {
-        edges_.reserve(static_cast<size_t>(fan.size()) * 3);
+        if (3 * fan.size() > kOnStack) heap_.resize(3 * static_cast<size_t>(fan.size()));
+        edges_ = 3 * fan.size() > kOnStack ? heap_.data() : local_;
         for (int k = 0; k < fan.size(); ++k) {
             const GridTriangle& g = fan[k];
             if (g.row0 > g.row1) continue;
             for (int e = 0; e < 3; ++e) {
                 const int l = e == 2 ? 0 : e + 1;
                 if (g.y[e] == g.y[l]) continue;  // row_span skips it too
-                edges_.push_back({std::min(g.y[e], g.y[l]), std::max(g.y[e], g.y[l]), g.x[e], g.y[e], g.slope[e]});
+                edges_[count_++] = {std::min(g.y[e], g.y[l]), std::max(g.y[e], g.y[l]), g.x[e], g.y[e], g.slope[e]};
             }
         }
     }
+    FanEdges(const FanEdges&) = delete;
+    FanEdges& operator=(const FanEdges&) = delete;
     // Narrows [*c0, *c1] to the columns the fan may reach on rows [top, bottom]; false when none.
     bool columns(int top, int bottom, int* c0, int* c1) const {
         const double first = top + 0.5, last = bottom + 0.5;
         double left = HUGE_VAL, right = -HUGE_VAL;
-        for (const Edge& edge : edges_) {
+        for (const Edge* edge_at = edges_; edge_at != edges_ + count_; ++edge_at) {
+            const Edge& edge = *edge_at;
             const double from = std::max(edge.y_low, first), to = std::min(edge.y_high, last);
             if (from > to) continue;
             const double x_from = edge.x + (from - edge.y) * edge.slope, x_to = edge.x + (to - edge.y) * edge.slope;
@@ -247,7 +251,11 @@ private:
     struct Edge {
         double y_low, y_high, x, y, slope;  // x at y as row_span computes it: x + (y' - y) slope
     };
-    std::vector<Edge> edges_;
+    static constexpr int kOnStack = 48;
+    Edge local_[kOnStack];
+    std::vector<Edge> heap_;
+    Edge* edges_;
+    int count_ = 0;
 };
 
 void grow(Coverage::Box* box, int col0, int col1, int row) {

@@ -39,11 +39,14 @@ constexpr size_t kParallelSelectRows = 4096;
 // reach this far beyond what they hold (with two threads sharing a line of their buffers, the second
 // thread's half of apply's pass took a third longer than the first's).
 constexpr size_t kCacheLine = 64;
-constexpr int kBufferPad = static_cast<int>(kCacheLine / sizeof(double));
 template <typename T>
 struct alignas(kCacheLine) OnItsOwnLine {
     T value;
 };
+// Sizes a thread's buffer for `count` doubles, and a cache line more.
+void size_thread_buffer(std::vector<double>& buffer, int count) {
+    buffer.resize(static_cast<size_t>(count) + kCacheLine / sizeof(double));
+}
 // The build asks whether to stop after about this many pair terms (some milliseconds).
 constexpr size_t kBuildBlock = size_t(1) << 23;
 
@@ -72,7 +75,8 @@ public:
         row_low_.assign(m, -std::numeric_limits<double>::infinity());
         row_drift_.resize(m);
         row_seen_.resize(m);
-        update_scratch_.assign(pool ? pool->size() : 1, std::vector<double>(k_ + kBufferPad));
+        update_scratch_.resize(pool ? pool->size() : 1);
+        for (std::vector<double>& buffer : update_scratch_) size_thread_buffer(buffer, k_);
         row_travel_.resize(m);
         row_snap_slope_.resize(m);
         // The build, O(m^2 k), in blocks of rows of about kBuildBlock terms, `stop` asked between blocks.
@@ -293,7 +297,7 @@ public:
         for (PricingPart& part : pricing_) part.runners.count = 0;
         if (fidelity) {
             std::vector<double>& deltas = row_deltas_[0];
-            deltas.resize(k_ + kBufferPad);
+            size_thread_buffer(deltas, k_);
             for (const auto& [i, s] : seeds_) {
                 const size_t e = static_cast<size_t>(i) * k_ + s;
                 if (instance_.candidates(i)[s] == assignment_[i]) continue;
@@ -306,7 +310,7 @@ public:
             }
         } else {  // without f3, from the best move of each of the last scan's likeliest rows (seeds_' vertices)
             std::vector<double>& deltas = row_deltas_[0];
-            deltas.resize(k_ + kBufferPad);
+            size_thread_buffer(deltas, k_);
             for (const std::pair<int, int>& row : seeds_) {
                 const int i = row.first;
                 thesis_deltas(static_cast<size_t>(i), deltas.data());
@@ -342,9 +346,9 @@ public:
         const auto scan = [&](size_t first, size_t last, int part) {
             Ranked best = seed;
             std::vector<double>& deltas = row_deltas_[part];
-            deltas.resize(k_ + kBufferPad);
+            size_thread_buffer(deltas, k_);
             std::vector<double>& floors = row_floors_[part];
-            floors.resize(k_ + kBufferPad);
+            size_thread_buffer(floors, k_);
             Runners& runners = runners_[part];
             for (size_t r = first; r < last; ++r) {
                 const size_t i = rows_[r];
