@@ -31,7 +31,7 @@ namespace {
 // Below this many table entries a pass runs on the calling thread: waking workers costs more.
 constexpr size_t kParallelEntries = 16384;
 // With f3 the scan's passes run on the calling thread below this many rows to evaluate (such a row costs
-// about as much as a thousand entries of apply's pass; without f3, about its k entries).
+// about as much as a hundred entries of apply's pass, 160 ns on the teapot; without f3, about its k entries).
 constexpr size_t kParallelFidelityRows = 64;
 // The choice of those rows (a bound a row) runs on the calling thread below this many rows.
 constexpr size_t kParallelSelectRows = 4096;
