@@ -336,10 +336,7 @@ public:
             for (size_t i = first; i < last; ++i)
                 if (!(row_bound(i) > reach)) chosen.push_back(static_cast<int32_t>(i));
         };
-        if (pool_ && part_count > 1)
-            pool_->parallel_for(static_cast<size_t>(m), select, kParallelSelectRows);
-        else
-            select(0, static_cast<size_t>(m), 0);
+        for_parts(static_cast<size_t>(m), select, kParallelSelectRows);
         rows_.clear();
         for (const OnItsOwnLine<std::vector<int32_t>>& part : selected_) rows_.insert(rows_.end(), part.value.begin(), part.value.end());
         const size_t parallel_rows = fidelity ? kParallelFidelityRows : kParallelEntries / std::max(k_, 1);
@@ -394,10 +391,7 @@ public:
             }
             parts_[part].value = best;
         };
-        if (pool_ && part_count > 1)
-            pool_->parallel_for(rows_.size(), scan, parallel_rows);
-        else
-            scan(0, rows_.size(), 0);
+        for_parts(rows_.size(), scan, parallel_rows);
         moves_evaluated_ += static_cast<uint64_t>(m) * (k_ - 1);
         Ranked best;
         for (const OnItsOwnLine<Ranked>& part : parts_)
@@ -436,10 +430,7 @@ public:
                 }
             };
             for (std::vector<Ranked>& pending : pending_) pending.clear();
-            if (pool_ && part_count > 1)
-                pool_->parallel_for(rows_.size(), gather, parallel_rows);
-            else
-                gather(0, rows_.size(), 0);
+            for_parts(rows_.size(), gather, parallel_rows);
             // Then the gathered moves whose bound could beat the best, lowest bound first, until the next
             // bound is above the best found (the best only falls): each is bounded again, tighter, and
             // priced exactly if that bound still could win. They go in batches, each batch split over the
@@ -559,7 +550,6 @@ private:
             if (cand[s] == p) values[s] = std::numeric_limits<double>::infinity();
     }
 
-    // D[i][c] for vertex i's candidate c, or D[i][A_i]; computed in O(m) for a corner off the list.
     // The slot of corner c among vertex i's candidates, -1 when it is not one.
     int slot_of(int i, int c) const {
         const int32_t* cand = instance_.candidates(i);
@@ -568,6 +558,7 @@ private:
         return -1;
     }
 
+    // D[i][c] for vertex i's candidate c, or D[i][A_i]; computed in O(m) for a corner off the list.
     double pair_value(int i, int c) {
         const double* row = &table_[static_cast<size_t>(i) * k_];
         if (full_) return row[c];
@@ -832,6 +823,16 @@ private:
                                     cache_[static_cast<size_t>(i) * k_ + s].intersection == 0;
             if (!stays_zero) bound_entry(i, s);
         }
+    }
+
+    // fn(begin, end, part) over [0, count), split over the pool's threads from min_parallel_count on
+    // (ThreadPool::parallel_for), or at once on the calling thread as part 0.
+    template <typename PartFn>
+    void for_parts(size_t count, const PartFn& fn, size_t min_parallel_count) {
+        if (pool_ && pool_->size() > 1)
+            pool_->parallel_for(count, fn, min_parallel_count);
+        else
+            fn(0, count, 0);
     }
 
     // fn(i, part) for every row i, split over the pool's threads (part: the thread's, < the pool's size).
