@@ -92,7 +92,8 @@ Move best_move_by_full_scan(const Instance& instance, const Assignment& current)
 }
 
 // The pixels counted one by one against rasterising from scratch: what a move newly covers of the
-// empty foreground, and the covered background only a vertex's fan covers.
+// empty foreground (and of the empty background, with change_within's stop), and the covered background
+// only a vertex's fan covers.
 TEST(Coverage, PixelByPixelCountsMatchRasterising) {
     const int m = 30, n = 12;
     const auto problem = random_problem(m, n, 21);
@@ -117,11 +118,28 @@ TEST(Coverage, PixelByPixelCountsMatchRasterising) {
         }
         const CoverageModel rest_model(problem.corners, m, others, model->target());
         const Coverage rest(rest_model, a);
-        int64_t newly = 0, only = 0;
+        int64_t newly = 0, newly_bg = 0, only = 0;
         for (size_t p = 0; p < coverage.counts().size(); ++p) {
             const bool fg = model->foreground(p);
             newly += fg && coverage.counts()[p] == 0 && after.counts()[p] > 0;
+            newly_bg += !fg && coverage.counts()[p] == 0 && after.counts()[p] > 0;
             only += !fg && coverage.counts()[p] > 0 && rest.counts()[p] == 0;
+        }
+        // change_within: the whole change below its stop, and from the stop on a lower bound, never more.
+        Coverage::Pricer pricer;
+        CoverageChange within, gained;
+        ASSERT_TRUE(coverage.change_within(a, i, q, pricer, 0, newly_bg + 1, &within, &gained)) << "move " << k;
+        const CoverageChange whole = coverage.change(a, i, q);
+        ASSERT_EQ(within.intersection, whole.intersection) << "move " << k;
+        ASSERT_EQ(within.background, whole.background) << "move " << k;
+        ASSERT_EQ(gained.intersection, newly) << "move " << k;
+        ASSERT_EQ(gained.background, newly_bg) << "move " << k;
+        if (newly_bg > 0) {
+            const int64_t stop = 1 + static_cast<int64_t>(rng() % newly_bg);
+            ASSERT_FALSE(coverage.change_within(a, i, q, pricer, 0, stop, &within, &gained)) << "move " << k;
+            ASSERT_GE(gained.background, stop) << "move " << k;
+            ASSERT_LE(gained.background, newly_bg) << "move " << k;
+            ASSERT_LE(gained.intersection, newly) << "move " << k;
         }
         const int64_t got_newly = coverage.newly_covered_foreground(a, i, q, -1, W + 1, -1, H + 1, 1 << 20);
         const int64_t got_only = coverage.only_covered_background(a, i, -1, W + 1, -1, H + 1, 1 << 20);

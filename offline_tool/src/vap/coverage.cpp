@@ -430,70 +430,65 @@ void Coverage::prepare_fan(const Assignment& assignment, int vertex, Pricer& pri
     pricer.only_bg = static_cast<int64_t>(pricer.only_bg_pixels.size());
 }
 
-namespace {
-
-// change() halves its rows down to blocks of fewer than this many, priced row by row.
-constexpr int kRowsPricedDirectly = 4;
-
-// How many of `pixels` (row-major (row, col)) lie in row `row`, columns [left, right].
-int64_t pixels_in_span(const std::vector<std::pair<int, int>>& pixels, int row, int left, int right) {
-    if (pixels.empty()) return 0;
-    const auto first = std::lower_bound(pixels.begin(), pixels.end(), std::make_pair(row, left));
-    return std::upper_bound(first, pixels.end(), std::make_pair(row, right)) - first;
-}
-
-}  // namespace
-
 CoverageChange Coverage::change(const Assignment& assignment, int vertex, int corner, Pricer& pricer,
                                 uint64_t fan_version, CoverageChange* gained) const {
+    CoverageChange result, empty_part;
+    const bool priced = change_within(assignment, vertex, corner, pricer, fan_version, std::numeric_limits<int64_t>::max(), &result, &empty_part);
+    assert(priced);
+    (void)priced;
+    if (gained) *gained = empty_part;
+    return result;
+}
+
+bool Coverage::change_within(const Assignment& assignment, int vertex, int corner, Pricer& pricer, uint64_t fan_version,
+                             int64_t most_background, CoverageChange* change, CoverageChange* gained) const {
     // After the move a pixel outside the old fan is newly covered when it was empty and the new fan
-    // holds it; a pixel only the old fan covered is lost unless the new fan holds it.
-    only_covered_by(assignment, vertex, pricer, fan_version);
+    // holds it; a pixel only the old fan covered is lost unless the new fan holds it. First the empty
+    // pixels under the new fan, row by row over the rows that hold any where its edges reach.
     const GridFan fan(model_, assignment, vertex, vertex, corner);
     const int width = model_.width();
-    int64_t gained_fg = 0, gained_bg = 0, kept_fg = 0, kept_bg = 0;
-    const auto price_row = [&](int row) {
-        pricer.spans.clear();
-        for (int k = 0; k < fan.size(); ++k) {
-            int col0, col1;
-            if (fan.reaches(row, k) && row_span(fan[k], row, width, &col0, &col1)) pricer.spans.emplace_back(col0, col1);
-        }
-        if (pricer.spans.empty()) return;
-        std::sort(pricer.spans.begin(), pricer.spans.end());
-        const int32_t* empty_fg = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
-        const int32_t* empty_bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
-        size_t k = 0;
-        while (k < pricer.spans.size()) {
-            int left = pricer.spans[k].first, right = pricer.spans[k].second;
-            for (++k; k < pricer.spans.size() && pricer.spans[k].first <= right + 1; ++k) right = std::max(right, pricer.spans[k].second);
-            gained_fg += empty_fg[right + 1] - empty_fg[left];
-            gained_bg += empty_bg[right + 1] - empty_bg[left];
-            kept_fg += pixels_in_span(pricer.only_fg_pixels, row, left, right);
-            kept_bg += pixels_in_span(pricer.only_bg_pixels, row, left, right);
-        }
-    };
-    // The columns whose pixel centres the fan's x range holds (clamped before the conversion: an empty
-    // fan's range is +inf to -inf).
-    const int c0 = static_cast<int>(std::clamp(std::ceil(fan.x0 - 0.5), 0.0, static_cast<double>(width)));
-    const int c1 = static_cast<int>(std::clamp(std::floor(fan.x1 - 0.5), -1.0, static_cast<double>(width - 1)));
-    if (pricer.only_fg + pricer.only_bg > 0) {
-        for (int row = fan.row0; row <= fan.row1; ++row) price_row(row);
-    } else if (c0 <= c1 && fan.row0 <= fan.row1) {
-        // Nothing to keep: only rows with empty pixels in the fan's columns can gain, found in halves.
-        const auto rows = [&](const auto& self, int top, int bottom) -> void {
-            if (empty_in_cells(c0, c1, top, bottom) == 0) return;
-            if (bottom - top < kRowsPricedDirectly) {
-                for (int row = top; row <= bottom; ++row) price_row(row);
-                return;
+    int64_t gained_fg = 0, gained_bg = 0;
+    bool within = true;
+    if (fan.row0 <= fan.row1) {
+        RowSpans spans(fan.size());
+        const FanEdges edges(fan);
+        const auto narrow = [&](int top, int bottom, int* c0, int* c1) { return edges.columns(top, bottom, c0, c1); };
+        const auto empty = [&](int c0, int c1, int r0, int r1) { return empty_in_cells(c0, c1, r0, r1); };
+        for_each_counted_row(empty, fan.x0, fan.x1, fan.y0, fan.y1, std::numeric_limits<int64_t>::max(), narrow, [&](int row, int c0, int c1) {
+            if (spans.collect(fan, row, width, c0, c1) == 0) return true;
+            std::sort(spans.begin(), spans.end());
+            const int32_t* empty_fg = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
+            const int32_t* empty_bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
+            for (const std::pair<int, int>* span = spans.begin(); span != spans.end();) {  // merged runs, counted once
+                const int left = span->first;
+                int right = span->second;
+                for (++span; span != spans.end() && span->first <= right + 1; ++span) right = std::max(right, span->second);
+                gained_fg += empty_fg[right + 1] - empty_fg[left];
+                gained_bg += empty_bg[right + 1] - empty_bg[left];
             }
-            const int middle = top + (bottom - top) / 2;
-            self(self, top, middle);
-            self(self, middle + 1, bottom);
-        };
-        rows(rows, fan.row0, fan.row1);
+            within = gained_bg < most_background;
+            return within;
+        });
     }
-    if (gained) *gained = {gained_fg, gained_bg};
-    return {gained_fg - (pricer.only_fg - kept_fg), gained_bg - (pricer.only_bg - kept_bg)};
+    *gained = {gained_fg, gained_bg};
+    if (!within) return false;
+    // Then which of the pixels only the old fan covers the new fan still holds (few, on few rows).
+    only_covered_by(assignment, vertex, pricer, fan_version);
+    RowSpans spans(fan.size());
+    const auto kept = [&](const std::vector<std::pair<int, int>>& pixels) {
+        int64_t held = 0;
+        for (size_t p = 0; p < pixels.size();) {
+            const int row = pixels[p].first;
+            const int count = row >= fan.row0 && row <= fan.row1 ? spans.collect(fan, row, width, 0, width - 1) : 0;
+            for (; p < pixels.size() && pixels[p].first == row; ++p) {
+                const int col = pixels[p].second;
+                held += std::any_of(spans.begin(), spans.begin() + count, [&](const auto& span) { return span.first <= col && col <= span.second; });
+            }
+        }
+        return held;
+    };
+    *change = {gained_fg - (pricer.only_fg - kept(pricer.only_fg_pixels)), gained_bg - (pricer.only_bg - kept(pricer.only_bg_pixels))};
+    return true;
 }
 
 int64_t Coverage::in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const {
@@ -506,8 +501,8 @@ int64_t Coverage::empty_in_cells(int c0, int c1, int r0, int r1) const {
            in_cells(covered_bg_sat_, c0, c1, r0, r1);
 }
 
-template <typename Narrow, typename Fn>
-bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1, int limit,
+template <typename Count, typename Narrow, typename Fn>
+bool Coverage::for_each_counted_row(const Count& count, double x0, double x1, double y0, double y1, int64_t limit,
                                     Narrow&& narrow, Fn&& fn) const {
     const int width = model_.width();
     const int c0 = std::max(0, static_cast<int>(std::ceil(x0 - 0.5)));
@@ -515,18 +510,18 @@ bool Coverage::for_each_counted_row(const std::vector<int32_t>& sat, double x0, 
     const int r0 = std::max(0, static_cast<int>(std::ceil(y0 - 0.5)));
     const int r1 = std::min(model_.height() - 1, static_cast<int>(std::floor(y1 - 0.5)));
     if (c0 > c1 || r0 > r1) return true;
-    if (in_cells(sat, c0, c1, r0, r1) > limit) return false;
+    if (count(c0, c1, r0, r1) > limit) return false;
     // Halve the rows, skipping halves the table says hold nothing where the shape may reach, down to
     // single rows. (A thin sliver across the box reaches few of its columns in any few rows.)
-    const auto rows = [&](const auto& self, int top, int bottom, int left, int right) -> void {
-        if (!narrow(top, bottom, &left, &right) || in_cells(sat, left, right, top, bottom) == 0) return;
+    // `rows` returns false once fn has asked to stop.
+    const auto rows = [&](const auto& self, int top, int bottom, int left, int right) -> bool {
+        if (!narrow(top, bottom, &left, &right) || count(left, right, top, bottom) == 0) return true;
         if (top < bottom) {
             const int middle = top + (bottom - top) / 2;
-            self(self, top, middle, left, right);  // a part of the rows reaches no further than all of them
-            self(self, middle + 1, bottom, left, right);
-            return;
+            // A part of the rows reaches no further than all of them.
+            return self(self, top, middle, left, right) && self(self, middle + 1, bottom, left, right);
         }
-        fn(top, left, right);
+        return fn(top, left, right);
     };
     rows(rows, r0, r1, c0, c1);
     return true;
@@ -545,12 +540,13 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
     int64_t covered = 0;
     const FanEdges edges(fan);
     const auto narrow = [&](int top, int bottom, int* c0, int* c1) { return edges.columns(top, bottom, c0, c1); };
-    const bool few = for_each_counted_row(empty_fg_sat_, x0, x1, y0, y1, limit, narrow, [&](int row, int c0, int c1) {
+    const auto empty_fg = [&](int c0, int c1, int r0, int r1) { return in_cells(empty_fg_sat_, c0, c1, r0, r1); };
+    const bool few = for_each_counted_row(empty_fg, x0, x1, y0, y1, limit, narrow, [&](int row, int c0, int c1) {
         const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
         spans.collect(fan, row, width, c0, c1);
         int64_t upper = 0;  // the spans' counts with their overlaps counted twice: 0 for most rows
         for (const auto& [left, right] : spans) upper += p[right + 1] - p[left];
-        if (upper == 0) return;
+        if (upper == 0) return true;
         std::sort(spans.begin(), spans.end());
         for (const std::pair<int, int>* span = spans.begin(); span != spans.end();) {  // merged runs, counted once
             const int left = span->first;
@@ -558,6 +554,7 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
             for (++span; span != spans.end() && span->first <= right + 1; ++span) right = std::max(right, span->second);
             covered += p[right + 1] - p[left];
         }
+        return true;
     });
     return few ? covered : -1;
 }
@@ -571,8 +568,9 @@ int64_t Coverage::only_covered_background(const Assignment& assignment, int vert
     RowSpans spans(fan.size());
     const FanEdges edges(fan);
     const auto narrow = [&](int top, int bottom, int* c0, int* c1) { return edges.columns(top, bottom, c0, c1); };
-    const bool few = for_each_counted_row(covered_bg_sat_, x0, x1, y0, y1, limit, narrow, [&](int row, int c0, int c1) {
-        if (spans.collect(fan, row, width, c0, c1) == 0) return;
+    const auto covered_bg = [&](int c0, int c1, int r0, int r1) { return in_cells(covered_bg_sat_, c0, c1, r0, r1); };
+    const bool few = for_each_counted_row(covered_bg, x0, x1, y0, y1, limit, narrow, [&](int row, int c0, int c1) {
+        if (spans.collect(fan, row, width, c0, c1) == 0) return true;
         const int32_t* p = &covered_bg_[static_cast<size_t>(row) * (width + 1)];
         for (int32_t have = p[c0]; have < p[c1 + 1]; ++have) {  // the counted pixels: where the prefix steps up
             const int col = static_cast<int>(std::upper_bound(p + c0, p + c1 + 2, have) - p) - 1;
@@ -580,6 +578,7 @@ int64_t Coverage::only_covered_background(const Assignment& assignment, int vert
             for (const auto& [left, right] : spans) multiplicity += left <= col && col <= right;
             only += multiplicity > 0 && counts_[static_cast<size_t>(row) * width + col] == multiplicity;
         }
+        return true;
     });
     return few ? only : -1;
 }

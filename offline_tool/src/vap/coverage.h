@@ -118,6 +118,12 @@ public:
     CoverageChange change(const Assignment& assignment, int vertex, int corner) {
         return change(assignment, vertex, corner, pricer_, version_);
     }
+    // change() into *change, or false without it once the move is known to newly cover at least
+    // `most_background` background pixels. *gained receives the empty pixels counted under the new fan:
+    // all of them (change()'s `gained`) when true, else some, a lower bound of each. The pricer is
+    // prepared only when true.
+    bool change_within(const Assignment& assignment, int vertex, int corner, Pricer& pricer, uint64_t fan_version,
+                       int64_t most_background, CoverageChange* change, CoverageChange* gained) const;
     // The pixels only `vertex`'s fan covers as assigned (foreground, background), what any move of it
     // may uncover at most; `pricer` is prepared as for change().
     CoverageChange only_covered_by(const Assignment& assignment, int vertex, Pricer& pricer, uint64_t fan_version) const {
@@ -187,12 +193,13 @@ private:
     int64_t in_box(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1) const;
     int64_t in_cells(const std::vector<int32_t>& sat, int c0, int c1, int r0, int r1) const;  // inclusive, clipped
     int64_t empty_in_cells(int c0, int c1, int r0, int r1) const;  // empty pixels, foreground or not
-    // The rows of grid box [x0, x1] x [y0, y1] that hold pixels counted by the summed-area table `sat` in
-    // the columns a shape may reach there, to `fn(row, c0, c1)` with those columns [c0, c1]; false, with
-    // no call, when the box holds more than `limit` of them. `narrow(top, bottom, &c0, &c1)` narrows the
-    // box's columns to those the shape may reach on rows [top, bottom] (false: none).
-    template <typename Narrow, typename Fn>
-    bool for_each_counted_row(const std::vector<int32_t>& sat, double x0, double x1, double y0, double y1, int limit,
+    // The rows of grid box [x0, x1] x [y0, y1] that hold pixels counted by `count(c0, c1, r0, r1)` (cells,
+    // inclusive) in the columns a shape may reach there, in order, to `fn(row, c0, c1)` with those columns
+    // [c0, c1], until fn returns false; false, with no call, when the box holds more than `limit` of them.
+    // `narrow(top, bottom, &c0, &c1)` narrows the box's columns to those the shape may reach on rows
+    // [top, bottom] (false: none).
+    template <typename Count, typename Narrow, typename Fn>
+    bool for_each_counted_row(const Count& count, double x0, double x1, double y0, double y1, int64_t limit,
                               Narrow&& narrow, Fn&& fn) const;
 
     const CoverageModel& model_;

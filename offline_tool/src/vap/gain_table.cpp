@@ -466,7 +466,7 @@ public:
                         Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
                         const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
                         if (bound.thesis + fidelity_change(fidelity_tighter_bound(i, bound.slot, pricer)) > local.delta) continue;
-                        if (!exact_known(i, e)) price_exactly(i, bound.slot, pricer);
+                        if (!exact_known(i, e) && !price_within(i, bound.slot, pricer, bound.thesis, local.delta)) continue;
                         const Ranked exact{bound.thesis + fidelity_change(coverage_->fidelity_after(cache_[e])), i, bound.slot,
                                            bound.thesis};
                         if (exact.before(local)) local = exact;
@@ -515,15 +515,19 @@ public:
                 const int q = instance_.candidates(i)[s];
                 const Box fan = with_corner(neighbour_box_[i], q);
                 wrong += cache_gain_[e] != static_cast<double>(cache_[e].intersection);
-                wrong += cache_background_[e] != (cache_state_[e] == kGained ? static_cast<double>(cache_[e].background) : 0.0);
+                const bool holds_background = cache_state_[e] == kGained || cache_state_[e] == kGainKnown;
+                wrong += cache_background_[e] != (holds_background ? static_cast<double>(cache_[e].background) : 0.0);
                 if (cache_state_[e] == kExact || cache_state_[e] == kGained) {
                     CoverageChange gained;
                     const CoverageChange fresh = coverage_->change(assignment_, i, q, pricer, fan_version_[i], &gained);
                     const CoverageChange& want = cache_state_[e] == kExact ? fresh : gained;
                     wrong += want.intersection != cache_[e].intersection || want.background != cache_[e].background;
-                } else if (cache_state_[e] == kGainKnown) {  // a bound's part, exact
+                } else if (cache_state_[e] == kGainKnown) {  // a bound's part, exact, and a lower bound on the background
                     wrong += cache_[e].intersection != coverage_->newly_covered_foreground(assignment_, i, q, fan.x0, fan.x1, fan.y0,
                                                                                            fan.y1, std::numeric_limits<int>::max());
+                    CoverageChange gained;
+                    coverage_->change(assignment_, i, q, pricer, fan_version_[i], &gained);
+                    wrong += cache_[e].background < 0 || cache_[e].background > gained.background;
                 } else {
                     wrong += cache_[e].intersection != gain_box_bound(i, q);
                 }
@@ -676,7 +680,8 @@ private:
     void hold(size_t e, CoverageChange change, uint8_t state) {
         cache_[e] = change;
         cache_gain_[e] = static_cast<double>(change.intersection);
-        cache_background_[e] = state == kGained ? static_cast<double>(change.background) : 0.0;  // else >= -uncover
+        // kGained: the gained background; kGainKnown: at most that; else 0 (a change >= -uncover).
+        cache_background_[e] = state == kGained || state == kGainKnown ? static_cast<double>(change.background) : 0.0;
         cache_state_[e] = state;
     }
     void bound_entry(int i, int s) {
@@ -716,7 +721,8 @@ private:
         const int32_t* cand = instance_.candidates(i);
         for (int s = 0; s < k_; ++s) {
             const size_t e = static_cast<size_t>(i) * k_ + s;
-            if (!(cache_state_[e] == kGainKnown && cache_[e].intersection == 0 && empty_foreground_in(with_corner(changed, cand[s])) == 0))
+            if (!(cache_state_[e] == kGainKnown && cache_[e].intersection == 0 && cache_[e].background == 0 &&
+                  empty_foreground_in(with_corner(changed, cand[s])) == 0))
                 bound_entry(i, s);
         }
         bound_uncover(i);
@@ -764,6 +770,53 @@ private:
             hold(e, gained, kGained);
         else
             hold(e, change, kExact);
+    }
+
+    // Entry (i, slot) priced as price_exactly prices it, where the move's delta, `thesis` plus its f3 part,
+    // may be at most `best`; false, the entry a tighter bound (kGainKnown with the empty background its new
+    // fan was found to cover), once the background its new fan newly covers shows it cannot. The entry's
+    // bound (fidelity_bound) is at most `best` on entry.
+    bool price_within(int i, int slot, Coverage::Pricer& pricer, double thesis, double best) {
+        const size_t e = static_cast<size_t>(i) * k_ + slot;
+        CoverageChange change, gained;
+        if (!coverage_->change_within(assignment_, i, instance_.candidates(i)[slot], pricer, fan_version_[i],
+                                      background_reach(i, e, thesis, best), &change, &gained)) {
+            assert(cache_state_[e] == kGainKnown);
+            hold(e, {cache_[e].intersection, gained.background}, kGainKnown);
+            return false;
+        }
+        learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
+        if (only_empty_[i])
+            hold(e, gained, kGained);
+        else
+            hold(e, change, kExact);
+        return true;
+    }
+    // The least newly covered background that puts entry e's bound, with `thesis`, above `best`
+    // (fidelity_bound rises with it), found by doubling and halving from what the entry holds; the
+    // largest int64_t where no count on the grid can.
+    int64_t background_reach(int i, size_t e, double thesis, double best) const {
+        const CoverageChange& c = cache_[e];
+        const auto beyond = [&](int64_t background) {
+            return thesis + instance_.w3() * (coverage_->fidelity_after({c.intersection, background - row_uncover_most_[i]}) -
+                                              coverage_->fidelity_after({})) > best;
+        };
+        const CoverageModel& model = *instance_.coverage();
+        const int64_t most = static_cast<int64_t>(model.width()) * model.height();
+        int64_t low = c.background, step = 1;  // beyond(low) is false
+        for (;;) {
+            if (low >= most) return std::numeric_limits<int64_t>::max();
+            const int64_t high = std::min(low + step, most);
+            if (beyond(high)) break;
+            low = high;
+            step *= 2;
+        }
+        int64_t high = std::min(low + step, most);  // beyond(high), not beyond(low)
+        while (high - low > 1) {
+            const int64_t middle = low + (high - low) / 2;
+            (beyond(middle) ? high : low) = middle;
+        }
+        return high;
     }
 
     // What a move makes stale in the f3 caches. The moved vertex's old fan changed, and its neighbours'
@@ -818,9 +871,11 @@ private:
             }
             const Box fan = with_corner(around, cand[s]);
             if (!meets(fan, covered)) continue;
-            // A gain known to be 0 stays 0 while no foreground pixel of its box becomes empty.
-            const bool stays_zero = state[s] == kGainKnown && !meets(fan, last_change_.emptied_foreground) &&
-                                    cache_[static_cast<size_t>(i) * k_ + s].intersection == 0;
+            // A gain known to be 0 (and no background counted) stays 0 while no foreground pixel of its box
+            // becomes empty.
+            const CoverageChange& known = cache_[static_cast<size_t>(i) * k_ + s];
+            const bool stays_zero = state[s] == kGainKnown && !meets(fan, last_change_.emptied_foreground) && known.intersection == 0 &&
+                                    known.background == 0;
             if (!stays_zero) bound_entry(i, s);
         }
     }
