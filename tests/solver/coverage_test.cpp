@@ -104,7 +104,7 @@ TEST(Coverage, PixelByPixelCountsMatchRasterising) {
     for (int k = 0; k < 4; ++k) a[rng() % m] = static_cast<int>(rng() % n);  // near the cover, not on it
     Coverage coverage(*model, a);
     const double W = model->width(), H = model->height();
-    int counted_some = 0;
+    int counted_some = 0, saw_background = 0;
     for (int k = 0; k < 400; ++k) {
         const int i = static_cast<int>(rng() % m), q = static_cast<int>(rng() % n);
         Assignment moved = a;
@@ -141,7 +141,11 @@ TEST(Coverage, PixelByPixelCountsMatchRasterising) {
             ASSERT_LE(gained.background, newly_bg) << "move " << k;
             ASSERT_LE(gained.intersection, newly) << "move " << k;
         }
-        const int64_t got_newly = coverage.newly_covered_foreground(a, i, q, -1, W + 1, -1, H + 1, 1 << 20);
+        int64_t background_seen = -1;
+        const int64_t got_newly = coverage.newly_covered_foreground(a, i, q, -1, W + 1, -1, H + 1, 1 << 20, &background_seen);
+        ASSERT_GE(background_seen, 0) << "move " << k;  // a lower bound on the background it newly covers
+        ASSERT_LE(background_seen, newly_bg) << "move " << k;
+        saw_background += background_seen > 0;
         const int64_t got_only = coverage.only_covered_background(a, i, -1, W + 1, -1, H + 1, 1 << 20);
         ASSERT_EQ(got_newly, newly) << "move " << k;
         ASSERT_EQ(got_only, only) << "move " << k;
@@ -155,6 +159,7 @@ TEST(Coverage, PixelByPixelCountsMatchRasterising) {
         }
     }
     EXPECT_GT(counted_some, 20);  // the cases are not all empty
+    EXPECT_GT(saw_background, 0);
 }
 
 TEST(Coverage, ChangeEqualsRasterisingFromScratch) {

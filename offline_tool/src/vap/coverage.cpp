@@ -528,7 +528,8 @@ bool Coverage::for_each_counted_row(const Count& count, double x0, double x1, do
 }
 
 int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
-                                           double y0, double y1, int limit) const {
+                                           double y0, double y1, int limit, int64_t* background) const {
+    if (background) *background = 0;
     const GridFan fan(model_, assignment, vertex, vertex, corner);
     if (fan.row0 > fan.row1) return 0;
     // Pixels outside the triangles' own box are in none of them.
@@ -537,12 +538,13 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
     // Per row, the fan's spans within the box, merged, counted by the row's empty-foreground prefix: the
     // cost of a row is its triangles', whatever the number of empty pixels in it.
     RowSpans spans(fan.size());
-    int64_t covered = 0;
+    int64_t covered = 0, covered_bg = 0;
     const FanEdges edges(fan);
     const auto narrow = [&](int top, int bottom, int* c0, int* c1) { return edges.columns(top, bottom, c0, c1); };
     const auto empty_fg = [&](int c0, int c1, int r0, int r1) { return in_cells(empty_fg_sat_, c0, c1, r0, r1); };
     const bool few = for_each_counted_row(empty_fg, x0, x1, y0, y1, limit, narrow, [&](int row, int c0, int c1) {
         const int32_t* p = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
+        const int32_t* p_bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
         spans.collect(fan, row, width, c0, c1);
         int64_t upper = 0;  // the spans' counts with their overlaps counted twice: 0 for most rows
         for (const auto& [left, right] : spans) upper += p[right + 1] - p[left];
@@ -553,9 +555,11 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
             int right = span->second;
             for (++span; span != spans.end() && span->first <= right + 1; ++span) right = std::max(right, span->second);
             covered += p[right + 1] - p[left];
+            covered_bg += p_bg[right + 1] - p_bg[left];
         }
         return true;
     });
+    if (background && few) *background = covered_bg;
     return few ? covered : -1;
 }
 

@@ -134,8 +134,10 @@ public:
     // -1 when the box holds more than `limit` candidates.
     // The empty foreground pixels the fan of `vertex` moved to `corner` would cover, row by row over the
     // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds):
+    // (`background`, optional, receives the empty background under the new fan on those rows: a lower
+    // bound on what it newly covers.)
     int64_t newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
-                                     double y0, double y1, int limit) const;
+                                     double y0, double y1, int limit, int64_t* background = nullptr) const;
     // The covered background pixels only the fan of `vertex` (as assigned) covers:
     int64_t only_covered_background(const Assignment& assignment, int vertex, double x0, double x1, double y0,
                                     double y1, int limit) const;

@@ -753,9 +753,10 @@ private:
         if (cache_state_[e] == kBoxBound) {
             const int corner = instance_.candidates(i)[slot];
             const Box fan = with_corner(neighbour_box_[i], corner);
+            int64_t background = 0;
             const int64_t gain = coverage_->newly_covered_foreground(assignment_, i, corner, fan.x0, fan.x1, fan.y0, fan.y1,
-                                                                      std::numeric_limits<int>::max());
-            if (gain >= 0) hold(e, {gain, 0}, kGainKnown);  // valid as long as the box bound it replaces
+                                                                      std::numeric_limits<int>::max(), &background);
+            if (gain >= 0) hold(e, {gain, background}, kGainKnown);  // valid as long as the box bound it replaces
         }
         return fidelity_bound(i, e);
     }
