@@ -433,10 +433,11 @@ public:
             for_parts(rows_.size(), gather, parallel_rows);
             // Then the gathered moves whose bound could beat the best, lowest bound first, until the next
             // bound is above the best found (the best only falls): each is bounded again, tighter, and
-            // priced exactly if that bound still could win. They go in batches, each batch split over the
-            // threads by vertex (a vertex's bookkeeping stays with one thread); a thread prunes by the best
-            // at the batch's start and its own best since, both no lower than the final best, so the
-            // batches find what one pass in order finds.
+            // priced exactly if that bound still could win (price_within: a price stops, its count kept as
+            // a bound, once the empty background under the new fan shows it cannot). They go in batches,
+            // each batch split over the threads by vertex (a vertex's bookkeeping stays with one thread); a
+            // thread prunes by the best at the batch's start and its own best since, both no lower than the
+            // final best, so the batches find what one pass in order finds.
             candidates_.clear();
             for (const std::vector<Ranked>& pending : pending_)
                 for (const Ranked& bound : pending)
