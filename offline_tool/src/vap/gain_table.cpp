@@ -256,10 +256,13 @@ public:
         // pair_weight row_drift_ (apply), and a move's f2 part changes by snap_weight (1/r - 1/R) per unit
         // of the f2 numerator (snap_part_after), at most the row's slope; with rounding slack for each
         // move's additions (terms below 1). -infinity for a forgotten row.
-        const double moves = static_cast<double>(moves_);
-        const auto row_bound = [&](size_t i) {
-            return row_low_[i] - pair_weight * row_drift_[i] - snap_weight * row_snap_slope_[i] * (snap_travel_ - row_travel_[i]) -
-                   kStaleSlack * (1 + 1e-3 * (moves - row_seen_[i]));
+        // (The arrays and scalars are held by value, so that the choice's loop over all m rows keeps them in
+        // registers instead of reloading them through `this` after every push_back.)
+        const double moves = static_cast<double>(moves_), travel = snap_travel_;
+        const double *const low = row_low_.data(), *const drift = row_drift_.data(), *const slope = row_snap_slope_.data();
+        const double *const travelled = row_travel_.data(), *const seen = row_seen_.data();
+        const auto row_bound = [=](size_t i) {
+            return low[i] - pair_weight * drift[i] - snap_weight * slope[i] * (travel - travelled[i]) - kStaleSlack * (1 + 1e-3 * (moves - seen[i]));
         };
         // Keeps row i's lowest (the move to its own corner already excluded) and what the bound needs.
         const auto remember_row = [&](size_t i, double low) {
