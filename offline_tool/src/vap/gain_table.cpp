@@ -699,9 +699,10 @@ private:
         ++fan_version_[i];
     }
     // Only foreground counts that matter to vertex i's old fan changed: the background only it covers
-    // stays (row_uncover_most_), but not which foreground only it covers (only_empty_, the pricers).
+    // stays (row_uncover_most_), but not which foreground only it covers (only_empty_, the pricers). The
+    // row's floors read neither, so its lowest still bounds its moves (its exact entries go, forgetting
+    // it, in invalidate_row).
     void foreground_counts_changed(int i) {
-        forget_row(i);
         only_empty_[i] = 0;
         ++fan_version_[i];
     }
