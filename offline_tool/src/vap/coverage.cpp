@@ -290,6 +290,18 @@ public:
     }
     std::pair<int, int>* begin() { return spans_; }
     std::pair<int, int>* end() { return spans_ + count_; }
+    // fn(left, right) for each run of columns the collected spans cover, overlapping or touching spans
+    // merged, so that each column is counted once (sorts the spans).
+    template <typename Fn>
+    void for_each_run(Fn&& fn) {
+        std::sort(begin(), end());
+        for (const std::pair<int, int>* span = begin(); span != end();) {
+            const int left = span->first;
+            int right = span->second;
+            for (++span; span != end() && span->first <= right + 1; ++span) right = std::max(right, span->second);
+            fn(left, right);
+        }
+    }
 
 private:
     static constexpr int kOnStack = 32;
@@ -456,16 +468,12 @@ bool Coverage::change_within(const Assignment& assignment, int vertex, int corne
         const auto empty = [&](int c0, int c1, int r0, int r1) { return empty_in_cells(c0, c1, r0, r1); };
         for_each_counted_row(empty, fan.x0, fan.x1, fan.y0, fan.y1, std::numeric_limits<int64_t>::max(), narrow, [&](int row, int c0, int c1) {
             if (spans.collect(fan, row, width, c0, c1) == 0) return true;
-            std::sort(spans.begin(), spans.end());
             const int32_t* empty_fg = &empty_fg_[static_cast<size_t>(row) * (width + 1)];
             const int32_t* empty_bg = &empty_bg_[static_cast<size_t>(row) * (width + 1)];
-            for (const std::pair<int, int>* span = spans.begin(); span != spans.end();) {  // merged runs, counted once
-                const int left = span->first;
-                int right = span->second;
-                for (++span; span != spans.end() && span->first <= right + 1; ++span) right = std::max(right, span->second);
+            spans.for_each_run([&](int left, int right) {
                 gained_fg += empty_fg[right + 1] - empty_fg[left];
                 gained_bg += empty_bg[right + 1] - empty_bg[left];
-            }
+            });
             within = gained_bg < most_background;
             return within;
         });
@@ -549,14 +557,10 @@ int64_t Coverage::newly_covered_foreground(const Assignment& assignment, int ver
         int64_t upper = 0;  // the spans' counts with their overlaps counted twice: 0 for most rows
         for (const auto& [left, right] : spans) upper += p[right + 1] - p[left];
         if (upper == 0) return true;
-        std::sort(spans.begin(), spans.end());
-        for (const std::pair<int, int>* span = spans.begin(); span != spans.end();) {  // merged runs, counted once
-            const int left = span->first;
-            int right = span->second;
-            for (++span; span != spans.end() && span->first <= right + 1; ++span) right = std::max(right, span->second);
+        spans.for_each_run([&](int left, int right) {
             covered += p[right + 1] - p[left];
             covered_bg += p_bg[right + 1] - p_bg[left];
-        }
+        });
         return true;
     });
     if (background && few) *background = covered_bg;
