@@ -771,6 +771,11 @@ private:
         const size_t e = static_cast<size_t>(i) * k_ + slot;
         CoverageChange gained;
         const CoverageChange change = coverage_->change(assignment_, i, instance_.candidates(i)[slot], pricer, fan_version_[i], &gained);
+        hold_price(i, e, change, gained, pricer);
+    }
+    // Entry e of row i holds its price, `change` (with `gained`, its part from empty pixels); the pricer
+    // has vertex i's old fan prepared.
+    void hold_price(int i, size_t e, CoverageChange change, CoverageChange gained, Coverage::Pricer& pricer) {
         learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
         if (only_empty_[i])
             hold(e, gained, kGained);
@@ -791,11 +796,7 @@ private:
             hold(e, {cache_[e].intersection, gained.background}, kGainKnown);
             return false;
         }
-        learn_only(i, coverage_->only_covered_by(assignment_, i, pricer, fan_version_[i]));
-        if (only_empty_[i])
-            hold(e, gained, kGained);
-        else
-            hold(e, change, kExact);
+        hold_price(i, e, change, gained, pricer);
         return true;
     }
     // The least newly covered background that puts entry e's bound, with `thesis`, above `best`
