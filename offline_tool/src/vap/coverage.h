@@ -133,9 +133,9 @@ public:
     // Exact counts within the grid box [x0, x1] x [y0, y1], for bounding a move without a rasterisation;
     // -1 when the box holds more than `limit` candidates.
     // The empty foreground pixels the fan of `vertex` moved to `corner` would cover, row by row over the
-    // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds):
-    // (`background`, optional, receives the empty background under the new fan on those rows: a lower
-    // bound on what it newly covers.)
+    // box's rows that hold any (a row costs its triangles' spans, however many pixels it holds), and in
+    // `background` (optional) the empty background under the new fan on those rows, a lower bound on the
+    // background the move newly covers:
     int64_t newly_covered_foreground(const Assignment& assignment, int vertex, int corner, double x0, double x1,
                                      double y0, double y1, int limit, int64_t* background = nullptr) const;
     // The covered background pixels only the fan of `vertex` (as assigned) covers:
