@@ -412,7 +412,7 @@ void Coverage::prepare_fan(const Assignment& assignment, int vertex, Pricer& pri
     pricer.only_bg_pixels.clear();
     const GridFan fan(model_, assignment, vertex, -1, -1);
     const int width = model_.width();
-    std::vector<std::pair<int, int>>& ends = pricer.spans;
+    std::vector<std::pair<int, int>>& ends = pricer.ends;
     for (int row = fan.row0; row <= fan.row1; ++row) {
         // The row's runs of one multiplicity (how many of the fan's triangles hold the pixel), from the
         // spans' ends: +1 at a span's first column, -1 past its last. A pixel only the fan covers is one
@@ -461,8 +461,8 @@ bool Coverage::change_within(const Assignment& assignment, int vertex, int corne
     const int width = model_.width();
     int64_t gained_fg = 0, gained_bg = 0;
     bool within = true;
+    RowSpans spans(fan.size());
     if (fan.row0 <= fan.row1) {
-        RowSpans spans(fan.size());
         const FanEdges edges(fan);
         const auto narrow = [&](int top, int bottom, int* c0, int* c1) { return edges.columns(top, bottom, c0, c1); };
         const auto empty = [&](int c0, int c1, int r0, int r1) { return empty_in_cells(c0, c1, r0, r1); };
@@ -482,7 +482,6 @@ bool Coverage::change_within(const Assignment& assignment, int vertex, int corne
     if (!within) return false;
     // Then which of the pixels only the old fan covers the new fan still holds (few, on few rows).
     only_covered_by(assignment, vertex, pricer, fan_version);
-    RowSpans spans(fan.size());
     const auto kept = [&](const std::vector<std::pair<int, int>>& pixels) {
         int64_t held = 0;
         for (size_t p = 0; p < pixels.size();) {

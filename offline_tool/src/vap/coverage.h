@@ -104,7 +104,7 @@ public:
         // The pixels only the vertex's old fan covers, foreground and background, as (row, col) in
         // row-major order: few, since a flat state's triangles overlap.
         std::vector<std::pair<int, int>> only_fg_pixels, only_bg_pixels;
-        std::vector<std::pair<int, int>> spans;  // one row's spans (or the ends of its runs)
+        std::vector<std::pair<int, int>> ends;  // prepare_fan's scratch: the ends of one row's spans
     };
     // How the counts change if `vertex` moves to `corner` under `assignment` (the current one); the
     // counts are not touched, so threads may price at once, each with its own pricer. The pricer is

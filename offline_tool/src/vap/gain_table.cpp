@@ -224,7 +224,7 @@ public:
         const bool fidelity = fidelity_on();
         // The fidelity values here are f3 + kCoverGuardWeight f4 (Coverage::fidelity_after).
         const double w3 = instance_.w3(), current_fidelity = fidelity ? coverage_->fidelity_after({}) : 0.0;
-        const auto fidelity_change = [&](double fidelity_after) { return w3 * (fidelity_after - current_fidelity); };
+        const auto fidelity_change = [&](double fidelity_after) { return weighted_fidelity_change(fidelity_after, current_fidelity); };
         const int part_count = pool_ ? pool_->size() : 1;
         scanned_ = true;
         parts_.assign(part_count, {});
@@ -542,6 +542,8 @@ public:
 
 private:
     bool fidelity_on() const { return coverage_ && instance_.w3() > 0; }
+    // What a move adds to its delta when f3 + kCoverGuardWeight f4 goes from `current` to `after`.
+    double weighted_fidelity_change(double after, double current) const { return instance_.w3() * (after - current); }
 
     // The next scan evaluates row i afresh (its move, or a looser bound of its own, can lower its lowest
     // by more than row_bound allows). Tighter bounds and exact prices only raise a row's floors.
@@ -804,9 +806,10 @@ private:
     // largest int64_t where no count on the grid can.
     int64_t background_reach(int i, size_t e, double thesis, double best) const {
         const CoverageChange& c = cache_[e];
+        const double current = coverage_->fidelity_after({});
         const auto beyond = [&](int64_t background) {
-            return thesis + instance_.w3() * (coverage_->fidelity_after({c.intersection, background - row_uncover_most_[i]}) -
-                                              coverage_->fidelity_after({})) > best;
+            const double after = coverage_->fidelity_after({c.intersection, background - row_uncover_most_[i]});
+            return thesis + weighted_fidelity_change(after, current) > best;
         };
         const CoverageModel& model = *instance_.coverage();
         const int64_t most = static_cast<int64_t>(model.width()) * model.height();
