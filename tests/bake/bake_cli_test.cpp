@@ -627,6 +627,48 @@ TEST_F(BakeTest, ACollinearMeshStillShowsTheImageAtTheStart) {
     EXPECT_GT(hi_y - lo_y, 0.1);  // the cross's corners span 3 units across when its width maps onto 0..3
 }
 
+// A bake that succeeds but will not look right says so, in the report and on stderr even with --quiet: a
+// mesh whose triangles have no area (t = 1 draws nothing), a flat state covering under half of the image
+// (IoU below kPoorCoverageIou: one triangle under the cross). A good bake says nothing.
+TEST_F(BakeTest, WarnsOfAMeshWithNoAreaAndOfAPoorCover) {
+    struct Case {
+        std::string name, mesh;
+        std::vector<std::string> warnings;  // each a part of one warning, in order
+    };
+    const std::vector<Case> cases = {
+        {"line", write("line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3\nf 2 3 4\n"), {"every triangle of the mesh has zero area"}},
+        {"triangle", write("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+         {"the written flat state covers the image poorly (IoU 0.", "t = 0 will not look like the image"}},
+        {"cross", kCrossObj, {}},
+    };
+    for (const Case& c : cases) {
+        const BakeRun run = run_bake(kCrossPng + " " + c.mesh + " -o " + path(c.name + ".seam") + " --report " + path(c.name + ".json") + " -q");
+        ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
+        const json warnings = read_json(path(c.name + ".json"))["warnings"];
+        if (c.warnings.empty()) {
+            EXPECT_TRUE(warnings.empty()) << c.name << ": " << warnings.dump();
+            EXPECT_EQ(run.err, "") << c.name;
+            continue;
+        }
+        std::string all;
+        for (const json& w : warnings) all += w.get<std::string>() + "\n";
+        for (const std::string& part : c.warnings) {
+            EXPECT_NE(all.find(part), std::string::npos) << c.name << ": " << all;
+            EXPECT_NE(run.err.find(part), std::string::npos) << c.name << ": " << run.err;
+        }
+        EXPECT_NE(run.err.find("seamless-bake: warning: "), std::string::npos) << c.name;
+    }
+}
+
+// An OBJ under another mesh format's name is read as the OBJ it is (the name alone refuses only files with
+// no OBJ vertex record: docs/errors.md, 2b).
+TEST_F(BakeTest, AnObjNamedLikeAnotherFormatIsRead) {
+    std::ifstream in(kCrossObj, std::ios::binary);
+    const std::string mesh = write("cross.stl", std::string(std::istreambuf_iterator<char>(in), {}));
+    const BakeRun run = run_bake(kCrossPng + " " + mesh + " -o " + path("c.seam") + " -q");
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+}
+
 TEST_F(BakeTest, HelpAndVersion) {
     const BakeRun help = run_bake("--help");
     EXPECT_EQ(help.exit_code, 0);
@@ -676,6 +718,63 @@ TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
             EXPECT_EQ(results[lowest]["f4"].get<double>(), 0.0);
         }
     }
+}
+
+// --up auto keeps the view whose silhouette looks like the image, not the one whose greedy flat state covers
+// it best: a goblet (a lathe around z) drawn from the side. Its top view, a disc, snaps onto the side view's
+// outline better than the side view does (greedy IoU 0.83 against 0.49), but its search stopped at IoU 0.84;
+// the side view's reaches the image.
+TEST_F(BakeTest, UpAutoKeepsTheViewThatLooksLikeTheImage) {
+    // (height, radius) from the foot up: a foot, a thin stem, a wide bowl.
+    const std::vector<std::array<double, 2>> profile = {{0, 0.65},   {0.05, 0.65}, {0.2, 0.25}, {1.35, 0.22}, {1.4, 0.8},
+                                                        {1.55, 1.3}, {1.85, 2.0},  {2.4, 2.53}, {3.45, 2.53}};
+    const int around = 32, rings = static_cast<int>(profile.size());
+    std::string obj;
+    char line[128];
+    for (const auto& [z, r] : profile)
+        for (int k = 0; k < around; ++k) {
+            const double a = 2 * M_PI * k / around;
+            std::snprintf(line, sizeof line, "v %.6f %.6f %.6f\n", r * std::cos(a), r * std::sin(a), z);
+            obj += line;
+        }
+    obj += "v 0 0 0\nv 0 0 3.45\n";
+    const int foot = rings * around + 1, top = foot + 1;  // OBJ indices start at 1
+    const auto at = [&](int ring, int k) { return ring * around + (k % around) + 1; };
+    for (int l = 0; l + 1 < rings; ++l)
+        for (int k = 0; k < around; ++k) {
+            std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", at(l, k), at(l, k + 1), at(l + 1, k + 1), at(l, k),
+                          at(l + 1, k + 1), at(l + 1, k));
+            obj += line;
+        }
+    for (int k = 0; k < around; ++k) {
+        std::snprintf(line, sizeof line, "f %d %d %d\nf %d %d %d\n", foot, at(0, k + 1), at(0, k), top, at(rings - 1, k),
+                      at(rings - 1, k + 1));
+        obj += line;
+    }
+    const std::string mesh = write("goblet.obj", obj);
+    // The side view, upright: 100 pixels a unit, the foot at row 385.
+    cv::Mat image(430, 600, CV_8UC3, cv::Scalar(255, 255, 255));
+    std::vector<cv::Point> outline;
+    for (const auto& [z, r] : profile) outline.emplace_back(cvRound(300 + 100 * r), cvRound(385 - 100 * z));
+    for (auto it = profile.rbegin(); it != profile.rend(); ++it) outline.emplace_back(cvRound(300 - 100 * (*it)[1]), cvRound(385 - 100 * (*it)[0]));
+    cv::fillPoly(image, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(200, 90, 40));
+    ASSERT_TRUE(cv::imwrite(path("goblet.png"), image));
+
+    const BakeRun run = run_bake(path("goblet.png") + " " + mesh + " -o " + path("g.seam") + " --report " + path("g.json") + " -q");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json report = read_json(path("g.json"));
+    const json& trials = report["options"]["up_auto"];
+    ASSERT_EQ(trials.size(), 3u);
+    EXPECT_EQ(report["options"]["up"], "x");  // y sees it upside down, z from above
+    for (const json& trial : trials)
+        if (trial["up"] != "x") {
+            EXPECT_LT(trial["view_iou"].get<double>(), trials[2]["view_iou"].get<double>()) << trial["up"];
+        }
+    EXPECT_GT(trials[2]["view_iou"].get<double>(), 0.98);
+    EXPECT_GT(trials[0]["greedy_iou"].get<double>(), trials[2]["greedy_iou"].get<double>());  // the trap is still there
+    const json& results = report["results"];
+    ASSERT_EQ(results[1]["algorithm"], "ls-best");
+    EXPECT_GT(results[1]["iou"].get<double>(), 0.99);
 }
 
 // The time limit covers the whole bake: spent before the searches start (here in reading the inputs and

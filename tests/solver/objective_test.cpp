@@ -109,6 +109,32 @@ TEST(Objective, UpYSeesTheMeshFromPlusY) {
     EXPECT_DOUBLE_EQ(g.z, -3.0);
 }
 
+// vertices_in_image is g backwards: g maps each vertex's image point onto the vertex, with and without the
+// y flip, and a degenerate mesh side lands in the middle of the corners' box.
+TEST(Objective, VerticesInImageIsGBackwards) {
+    const std::vector<double> corners = {10, 20, 110, 20, 60, 220, 30, 90};  // box x 10..110, y 20..220
+    const std::vector<double> mesh = {-1, 0, 0, 3, 0, 0, 1, 4, 0.5, 0.5, 2, 1};
+    for (const bool flip : {true, false}) {
+        InstanceOptions options;
+        options.flip_y = flip;
+        const Instance instance(corners, mesh, options);
+        const std::vector<double> xy = instance.vertices_in_image();
+        ASSERT_EQ(xy.size(), 8u);
+        // An instance whose corners are those image points: g maps each onto its own vertex.
+        const Instance back(xy, mesh, options);
+        for (int i = 0; i < 4; ++i) {
+            EXPECT_NEAR(back.mapped_corner_view(i).x, mesh[3 * i], 1e-12) << i;
+            EXPECT_NEAR(back.mapped_corner_view(i).y, mesh[3 * i + 1], 1e-12) << i;
+        }
+        EXPECT_DOUBLE_EQ(xy[0], 10.0);                 // the mesh's leftmost vertex: the box's left side
+        EXPECT_DOUBLE_EQ(xy[5], flip ? 20.0 : 220.0);  // its topmost (y 4): the top row when y is flipped
+    }
+    // All vertices at y = 0: their image y is the middle of the corners' box.
+    const Instance flat(corners, {0, 0, 0, 1, 0, 0, 2, 0, 1}, InstanceOptions{});
+    const std::vector<double> xy = flat.vertices_in_image();
+    for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(xy[2 * i + 1], 120.0);
+}
+
 TEST(Objective, DegenerateCornerBoxMapsToTheMiddle) {
     // Corners on a vertical line: x maps to the middle of the mesh's x range.
     const Instance instance({5, 0, 5, 10}, {0, 0, 0, 2, 1, 0}, InstanceOptions{});

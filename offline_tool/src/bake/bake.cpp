@@ -20,6 +20,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <numeric>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -111,8 +112,27 @@ std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vecto
     return png;
 }
 
+// Whether every triangle of the mesh has zero area (its corners on a line, up to 1e-12 of the angle's sine):
+// then t = 1 draws nothing.
+bool every_triangle_flat(const Mesh& mesh) {
+    const auto at = [&](uint32_t v, int axis) { return static_cast<double>(mesh.positions[3 * static_cast<size_t>(v) + axis]); };
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        double e[2][3];
+        for (int k = 0; k < 2; ++k)
+            for (int a = 0; a < 3; ++a) e[k][a] = at(mesh.indices[t + 1 + k], a) - at(mesh.indices[t], a);
+        const double cross[3] = {e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
+                                 e[0][0] * e[1][1] - e[0][1] * e[1][0]};
+        const double twice_area = std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+        const double sides = std::sqrt((e[0][0] * e[0][0] + e[0][1] * e[0][1] + e[0][2] * e[0][2]) *
+                                       (e[1][0] * e[1][0] + e[1][1] * e[1][1] + e[1][2] * e[1][2]));
+        if (twice_area > 1e-12 * sides) return false;
+    }
+    return true;
+}
+
 // What a user should know before trusting the output: vertices no face uses (an OBJ keeps them, as the
-// thesis counts them), results that look worse than greedy's.
+// thesis counts them), a mesh with no area, a written flat state that covers the image poorly, results
+// that look worse than greedy's.
 void add_warnings(const BakeOptions& options, const Mesh& mesh, BakeOutcome* outcome) {
     std::vector<char> used(mesh.vertex_count(), 0);
     for (uint32_t index : mesh.indices) used[index] = 1;
@@ -122,6 +142,18 @@ void add_warnings(const BakeOptions& options, const Mesh& mesh, BakeOutcome* out
                                     (faceless == 1 ? " vertices is" : " vertices are") +
                                     " used by no face: matched and written but drawn nowhere, and widening the mesh's box "
                                     "(the flat layout, R, the camera); remove them if they are strays");
+    if (every_triangle_flat(mesh))
+        outcome->warnings.push_back("every triangle of the mesh has zero area (its corners on a line): t = 1 draws nothing");
+    if (const double written = outcome->fidelity.empty() ? 1.0 : outcome->fidelity[outcome->best].iou; written < kPoorCoverageIou) {
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      "the written flat state covers the image poorly (IoU %.3f with its foreground): t = 0 will not look "
+                      "like the image; the mesh seen from +%s %s",
+                      written, vap::up_axis_name(outcome->up),
+                      outcome->view_trials.empty() ? "(--up) may not be the view that resembles it"
+                                                   : "was the view most like it of the three (--up auto)");
+        outcome->warnings.push_back(text);
+    }
     const std::string greedy_name = vap::algorithm_name(vap::AlgorithmId::Greedy);
     const auto greedy = std::find_if(outcome->results.begin(), outcome->results.end(),
                                      [&](const vap::SearchResult& r) { return r.algorithm == greedy_name; });
@@ -291,14 +323,22 @@ BakeOutcome bake(const BakeOptions& given) {
     BakeOutcome outcome;
     std::unique_ptr<vap::Instance> instance;
     if (options.auto_up) {
-        // Each view axis's greedy flat state; the first of the best coverage wins (z, then y, then x).
-        // Past the time limit (or on Ctrl-C) the axes not yet tried are left out.
+        // Each view axis: how well the mesh seen along it matches the image (its triangles where g's rule
+        // backwards lays them, every vertex where it lies), then how well its greedy flat state covers it.
+        // The first of the best wins (z, then y, then x). The greedy flat state alone misleads: a goblet's
+        // top view snaps onto the outline of its side view better than its side view does, yet only the
+        // side view's search reaches the image. Past the time limit (or on Ctrl-C) the axes not yet tried
+        // are left out.
+        vap::Assignment own_place(mesh.vertex_count());
+        std::iota(own_place.begin(), own_place.end(), 0);
         for (vap::UpAxis up : {vap::UpAxis::Z, vap::UpAxis::Y, vap::UpAxis::X}) {
             if (instance && clock.stopped()) break;
             auto trial = make_instance(up);
-            const double iou = vap::Coverage(*coverage, vap::greedy_assignment(*trial)).iou();
-            outcome.view_trials.push_back({up, iou});
-            if (!instance || iou > outcome.view_trials[static_cast<size_t>(outcome.up_index())].greedy_iou) {
+            const vap::CoverageModel seen(trial->vertices_in_image(), static_cast<int>(mesh.vertex_count()), mesh.indices,
+                                          foreground.target);
+            const ViewTrial tried{up, vap::Coverage(seen, own_place).iou(), vap::Coverage(*coverage, vap::greedy_assignment(*trial)).iou()};
+            outcome.view_trials.push_back(tried);
+            if (!instance || tried.better_than(outcome.view_trials[outcome.up_index()])) {
                 instance = std::move(trial);
                 outcome.up = up;
             }

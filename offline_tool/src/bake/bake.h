@@ -31,7 +31,7 @@ struct BakeOptions {
     int preview_size = 192;        // pixels per (square) frame
     CornerOptions corners;
     vap::InstanceOptions instance = default_instance_options();
-    bool auto_up = true;           // try the view axes z, y, x and keep the one whose greedy flat state covers best
+    bool auto_up = true;           // try the view axes z, y, x and keep the one seen most like the image (ViewTrial)
     int coverage_size = kDefaultCoverageSize;
     std::vector<std::string> algorithms = vap::default_algorithm_names();  // run in this order; each starts from greedy
     vap::EvaluatorKind evaluator = vap::EvaluatorKind::GainTable;  // Full: --eval full
@@ -65,11 +65,20 @@ struct BakeOptions {
 
 // A result "looks worse than greedy" when its IoU is below greedy's by more than this.
 constexpr double kIouTolerance = 0.002;
+// Below this IoU with the image's foreground the written flat state covers less than half of what the image
+// shows and its union: the bake warns that t = 0 will not look like the image.
+constexpr double kPoorCoverageIou = 0.5;
 
-// One view axis tried by --up auto, and how well its greedy flat state covers the image.
+// One view axis tried by --up auto: the IoU with the image's foreground of the mesh seen along it
+// (Instance::vertices_in_image) and of its greedy flat state. The higher view IoU wins, then the higher
+// greedy IoU.
 struct ViewTrial {
     vap::UpAxis up;
+    double view_iou;
     double greedy_iou;
+    bool better_than(const ViewTrial& other) const {
+        return view_iou != other.view_iou ? view_iou > other.view_iou : greedy_iou > other.greedy_iou;
+    }
 };
 
 struct BakeOutcome {

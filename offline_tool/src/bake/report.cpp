@@ -32,7 +32,7 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                      {"min_distance", options.corners.min_distance}};
     json view_trials = json::array();
     for (const ViewTrial& trial : outcome.view_trials)
-        view_trials.push_back({{"up", vap::up_axis_name(trial.up)}, {"greedy_iou", trial.greedy_iou}});
+        view_trials.push_back({{"up", vap::up_axis_name(trial.up)}, {"view_iou", trial.view_iou}, {"greedy_iou", trial.greedy_iou}});
     report["options"] = {{"w1", instance.w1()},
                          {"w2", instance.w2()},
                          {"w3", options.instance.w3},

@@ -104,8 +104,8 @@ int main(int argc, char** argv) {
     app.add_flag("--no-flip-y", no_flip_y, "the thesis' literal eq. 4.2: (y - a.y) instead of (d.y - y)");
     std::string up;
     app.add_option("--up", up,
-                   "the mesh's view axis: z (seen from +Z), y (Y-up, Blender's OBJ export), x, or auto (the one whose "
-                   "greedy flat state covers the image best); default: y for glTF (Y-up by definition), auto for OBJ")
+                   "the mesh's view axis: z (seen from +Z), y (Y-up, Blender's OBJ export), x, or auto (the one along which "
+                   "the mesh's silhouette best matches the image); default: y for glTF (Y-up by definition), auto for OBJ")
         ->check(CLI::IsMember({"auto", "z", "y", "x"}));
     std::vector<std::string> detector_names;
     for (const bake::DetectorName& entry : bake::kDetectorNames) detector_names.push_back(entry.name);
@@ -251,9 +251,9 @@ int main(int argc, char** argv) {
                          outcome.image_height, detected ? bake::detector_name(outcome.detection.method) : "from file",
                          vap::up_axis_name(outcome.up));
             if (!outcome.view_trials.empty()) {
-                std::fprintf(stderr, " (--up auto, greedy IoU");
+                std::fprintf(stderr, " (--up auto, the view's IoU / greedy's:");
                 for (const bake::ViewTrial& trial : outcome.view_trials)
-                    std::fprintf(stderr, " %s %.3f", vap::up_axis_name(trial.up), trial.greedy_iou);
+                    std::fprintf(stderr, " %s %.3f / %.3f", vap::up_axis_name(trial.up), trial.view_iou, trial.greedy_iou);
                 std::fprintf(stderr, ")");
             }
             std::fprintf(stderr, "\n");
@@ -272,13 +272,14 @@ int main(int argc, char** argv) {
                          "* the lowest F = f + %g (f3 + %g f4) (f3 = 1 - IoU, f4: foreground uncovered beyond greedy's): "
                          "the result written\n",
                          options.instance.w3, vap::kCoverGuardWeight);
-            for (const std::string& warning : outcome.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
             std::fprintf(stderr, "wrote %s", options.output_path.c_str());
             if (!options.report_path.empty()) std::fprintf(stderr, ", %s", options.report_path.c_str());
             if (!options.preview_path.empty()) std::fprintf(stderr, ", %s", options.preview_path.c_str());
             if (!options.gltf_path.empty()) std::fprintf(stderr, ", %s", options.gltf_path.c_str());
             std::fprintf(stderr, "\n");
         }
+        // Even with --quiet: a build pipeline should see them.
+        for (const std::string& warning : outcome.warnings) std::fprintf(stderr, "seamless-bake: warning: %s\n", warning.c_str());
         if (outcome.interrupted) {
             std::fprintf(stderr, "seamless-bake: interrupted; wrote the best assignment found so far\n");
             return bake::kExitInterrupted;

@@ -25,7 +25,7 @@ bool contains(const std::vector<uint8_t>& bytes, const char* text) {
 }
 
 // The name of a mesh format the baker does not read, from the file's first bytes (`start`) or, for formats
-// without a signature, its extension; NULL otherwise. The OBJ reader would take such a file for an OBJ
+// without a signature (binary STL, 3DS), its extension; NULL otherwise. The OBJ reader would take such a file for an OBJ
 // with no vertices.
 const char* foreign_mesh_format(const std::string& path, const std::vector<uint8_t>& start) {
     if (starts_with(start, "ply\n") || starts_with(start, "ply\r\n")) return "PLY";
@@ -34,6 +34,8 @@ const char* foreign_mesh_format(const std::string& path, const std::vector<uint8
     if (starts_with(start, "PXR-USDC") || (starts_with(start, "#usda"))) return "USD";
     if (starts_with(start, "<?xml") && contains(start, "<COLLADA")) return "COLLADA (.dae)";
     if (starts_with(start, "solid") && contains(start, "facet")) return "STL";  // ASCII STL; binary STL has no signature
+    // By the name only when the bytes hold no OBJ vertex record: an OBJ under another name is read.
+    if (starts_with(start, "v ") || contains(start, "\nv ")) return nullptr;
     for (const char* extension : {".stl", ".ply", ".fbx", ".dae", ".3ds", ".blend", ".usd", ".usda", ".usdc", ".usdz", ".abc", ".x3d", ".wrl"})
         if (ends_with_lowercase(path, extension)) return extension;
     return nullptr;

@@ -90,6 +90,8 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
     const double mx0 = *std::min_element(vx_.begin(), vx_.end()), mx1 = *std::max_element(vx_.begin(), vx_.end());
     const double my0 = *std::min_element(vy_.begin(), vy_.end()), my1 = *std::max_element(vy_.begin(), vy_.end());
     const double min_depth = *std::min_element(vz_.begin(), vz_.end());
+    corner_box_ = {ax, dx, ay, dy};
+    mesh_box_ = {mx0, mx1, my0, my1};
     gx_.resize(n_);
     gy_.resize(n_);
     gz_.assign(n_, min_depth);
@@ -133,6 +135,20 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
     pair_weight_ = m_ > 1 ? 2.0 * options.w1 / (static_cast<double>(m_) * (m_ - 1)) : 0.0;
     snap_weight_ = (1.0 - options.w1) / m_;
     if (coverage_) uncovered_budget_ = Coverage(*coverage_, greedy_assignment(*this)).uncovered_after({});
+}
+
+std::vector<double> Instance::vertices_in_image() const {
+    const Box2& c = corner_box_;
+    const Box2& v = mesh_box_;
+    std::vector<double> xy(2 * static_cast<size_t>(m_));
+    for (int i = 0; i < m_; ++i) {
+        // g's rule backwards: the fraction of the mesh's box, the same fraction of the corners' box.
+        xy[2 * static_cast<size_t>(i)] = (c.x1 > c.x0 && v.x1 > v.x0) ? c.x0 + (vx_[i] - v.x0) / (v.x1 - v.x0) * (c.x1 - c.x0)
+                                                                      : 0.5 * (c.x0 + c.x1);
+        const double fy = (c.y1 > c.y0 && v.y1 > v.y0) ? (vy_[i] - v.y0) / (v.y1 - v.y0) * (c.y1 - c.y0) : 0.5 * (c.y1 - c.y0);
+        xy[2 * static_cast<size_t>(i) + 1] = options_.flip_y ? c.y1 - fy : c.y0 + fy;
+    }
+    return xy;
 }
 
 const double* Instance::corner_pair_row(int p, std::vector<double>& scratch) const {

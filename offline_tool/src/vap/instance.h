@@ -124,6 +124,10 @@ public:
     // g(c) in the mesh file's coordinates (the inverse of the --up view choice).
     Vec3 mapped_corner_mesh(int c) const { return view_to_mesh(mapped_corner_view(c)); }
     Vec3 view_to_mesh(Vec3 view) const;  // the inverse of the --up view choice
+    // The mesh as seen along the view axis, laid on the image by g's rule backwards: vertex i at the point
+    // of the corners' box that g maps onto its (x, y) (2m pixel coordinates, (x, y) pairs). Triangles drawn
+    // there show how well this view's silhouette matches the image, whatever the assignment.
+    std::vector<double> vertices_in_image() const;
     double corner_x(int c) const { return corners_[2 * static_cast<size_t>(c)]; }
     double corner_y(int c) const { return corners_[2 * static_cast<size_t>(c) + 1]; }
     const std::vector<double>& corners() const { return corners_; }
@@ -136,6 +140,10 @@ private:
     std::vector<double> corners_;
     std::vector<double> vx_, vy_, vz_;  // view coordinates: screen-right, screen-up, depth
     std::vector<double> gx_, gy_, gz_;  // g(c) in view coordinates
+    struct Box2 {
+        double x0, x1, y0, y1;
+    };
+    Box2 corner_box_{}, mesh_box_{};  // g maps the corners' box (pixels) onto the mesh's x-y box (view)
     double layout_scale_ = 0, layout_x_ = 0, layout_y_ = 0;  // flat_corner_view: scale, then the offsets
     std::vector<double> corner_pairs_;  // n x n, normalised by Dc; empty above kCornerTableMax
     std::shared_ptr<const CoverageModel> coverage_;
