@@ -3,6 +3,7 @@
 #include "seamless/seamless.h"
 
 #include <cassert>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -53,6 +54,84 @@ bool solve3(const double a[3][3], const double b[3], double x[3]) {
     }
     return true;
 }
+
+// Corner k (0..7; bit a picks the maximum along axis a) of the fit's bounds.
+void bounds_corner(const seam_image_fit* fit, int k, double p[3]) {
+    for (int a = 0; a < 3; ++a) p[a] = (k >> a) & 1 ? fit->bounds_max[a] : fit->bounds_min[a];
+}
+
+// The camera of seam_camera_make in double: view_projection (row-major) and the tilt's cosine and sine.
+struct CameraFrame {
+    Mat4 view_projection;
+    double cos_tilt, sin_tilt;
+};
+
+CameraFrame camera_frame(const seam_image_fit* fit, const seam_camera_desc& d) {
+    const double W = fit->image_width, H = fit->image_height;
+    const double zoom = d.zoom > 0 ? d.zoom : 1.0;
+    const double image_aspect = W / H, aspect = d.aspect > 0 ? d.aspect : image_aspect;
+    const double ax = aspect > image_aspect ? image_aspect / aspect : 1.0;
+    const double ay = aspect > image_aspect ? 1.0 : aspect / image_aspect;
+    const double ppu = fit->pixels_per_unit;
+
+    // mesh -> pixel space (X right, Y down, Z = height in pixels towards the viewer)
+    Mat4 to_pixels;
+    memset(&to_pixels, 0, sizeof to_pixels);
+    for (int r = 0; r < 2; ++r) {
+        to_pixels.m[r][fit->axis_u] = fit->to_pixels[r][0];
+        to_pixels.m[r][fit->axis_v] = fit->to_pixels[r][1];
+        to_pixels.m[r][3] = fit->to_pixels[r][2];
+    }
+    to_pixels.m[2][fit->axis_h] = ppu;
+    to_pixels.m[2][3] = -ppu * fit->flat_height;
+    to_pixels.m[3][3] = 1;
+
+    Mat4 centre = identity();
+    // UV x size are texture coordinates in pixels (texel k spans [k, k + 1], docs/format.md UV00), so
+    // the image's pixel space maps onto the viewport with no half-pixel shift.
+    centre.m[0][3] = -W / 2;
+    centre.m[1][3] = -H / 2;  // the rotation axis lies in the image plane (flat height), so that a
+                                   // perspective view matches the orthographic one there
+    const double c = cos(d.tilt), s = sin(d.tilt);
+    Mat4 rotate = identity();
+    rotate.m[1][1] = c, rotate.m[1][2] = s;
+    rotate.m[2][1] = -s, rotate.m[2][2] = c;
+    const Mat4 view = mul(rotate, mul(centre, to_pixels));
+
+    // Depth extent of the bounds after the rotation, with a margin for spring overshoot.
+    double zr = 0;
+    for (int k = 0; k < 8; ++k) {
+        double p[3], q[4];
+        bounds_corner(fit, k, p);
+        apply(view, p, q);
+        zr = fmax(zr, fabs(q[2]));
+    }
+    zr = fmax(zr * 1.5 + 1.0, 1.0);
+
+    Mat4 proj;
+    memset(&proj, 0, sizeof proj);
+    proj.m[0][0] = 2.0 / W * zoom * ax;
+    proj.m[1][1] = -2.0 / H * zoom * ay;
+    if (!d.perspective) {
+        proj.m[2][2] = -1.0 / zr;
+        proj.m[3][3] = 1.0;
+    } else {
+        const double fov = d.fov_y > 0 ? d.fov_y : 0.6;
+        // Distance so that the image plane (Z' = 0 untilted) appears as in the orthographic view.
+        double D = (H / 2) / tan(fov / 2);
+        if (D < zr * 1.05) D = zr * 1.05;
+        const double n = D - zr, f = D + zr;
+        // w = (D - Z') / D; z_clip = ((f + n) / (f - n) * (D - Z') - 2 f n / (f - n)) / D
+        proj.m[3][2] = -1.0 / D;
+        proj.m[3][3] = 1.0;
+        proj.m[2][2] = -(f + n) / (f - n) / D;
+        proj.m[2][3] = ((f + n) / (f - n) * D - 2 * f * n / (f - n)) / D;
+    }
+    return {mul(proj, view), c, s};
+}
+
+// seam_camera_fit_zoom's result for bounds that no zoom would push out of the viewport.
+constexpr double kMaxFitZoom = 65536;
 
 }  // namespace
 
@@ -137,68 +216,9 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
     seam_camera_desc d;
     memset(&d, 0, sizeof d);
     if (desc) d = *desc;
-    const double W = fit->image_width, H = fit->image_height;
-    const double zoom = d.zoom > 0 ? d.zoom : 1.0;
-    const double image_aspect = W / H, aspect = d.aspect > 0 ? d.aspect : image_aspect;
-    const double ax = aspect > image_aspect ? image_aspect / aspect : 1.0;
-    const double ay = aspect > image_aspect ? 1.0 : aspect / image_aspect;
-    const double ppu = fit->pixels_per_unit;
-
-    // mesh -> pixel space (X right, Y down, Z = height in pixels towards the viewer)
-    Mat4 to_pixels;
-    memset(&to_pixels, 0, sizeof to_pixels);
-    for (int r = 0; r < 2; ++r) {
-        to_pixels.m[r][fit->axis_u] = fit->to_pixels[r][0];
-        to_pixels.m[r][fit->axis_v] = fit->to_pixels[r][1];
-        to_pixels.m[r][3] = fit->to_pixels[r][2];
-    }
-    to_pixels.m[2][fit->axis_h] = ppu;
-    to_pixels.m[2][3] = -ppu * fit->flat_height;
-    to_pixels.m[3][3] = 1;
-
-    Mat4 centre = identity();
-    // UV x size are texture coordinates in pixels (texel k spans [k, k + 1], docs/format.md UV00), so
-    // the image's pixel space maps onto the viewport with no half-pixel shift.
-    centre.m[0][3] = -W / 2;
-    centre.m[1][3] = -H / 2;  // the rotation axis lies in the image plane (flat height), so that a
-                                   // perspective view matches the orthographic one there
-    const double c = cos(d.tilt), s = sin(d.tilt);
-    Mat4 rotate = identity();
-    rotate.m[1][1] = c, rotate.m[1][2] = s;
-    rotate.m[2][1] = -s, rotate.m[2][2] = c;
-    const Mat4 view = mul(rotate, mul(centre, to_pixels));
-
-    // Depth extent of the bounds after the rotation, with a margin for spring overshoot.
-    double zr = 0;
-    for (int k = 0; k < 8; ++k) {
-        const double p[3] = {(k & 1) ? fit->bounds_max[0] : fit->bounds_min[0], (k & 2) ? fit->bounds_max[1] : fit->bounds_min[1],
-                             (k & 4) ? fit->bounds_max[2] : fit->bounds_min[2]};
-        double q[4];
-        apply(view, p, q);
-        zr = fmax(zr, fabs(q[2]));
-    }
-    zr = fmax(zr * 1.5 + 1.0, 1.0);
-
-    Mat4 proj;
-    memset(&proj, 0, sizeof proj);
-    proj.m[0][0] = 2.0 / W * zoom * ax;
-    proj.m[1][1] = -2.0 / H * zoom * ay;
-    if (!d.perspective) {
-        proj.m[2][2] = -1.0 / zr;
-        proj.m[3][3] = 1.0;
-    } else {
-        const double fov = d.fov_y > 0 ? d.fov_y : 0.6;
-        // Distance so that the image plane (Z' = 0 untilted) appears as in the orthographic view.
-        double D = (H / 2) / tan(fov / 2);
-        if (D < zr * 1.05) D = zr * 1.05;
-        const double n = D - zr, f = D + zr;
-        // w = (D - Z') / D; z_clip = ((f + n) / (f - n) * (D - Z') - 2 f n / (f - n)) / D
-        proj.m[3][2] = -1.0 / D;
-        proj.m[3][3] = 1.0;
-        proj.m[2][2] = -(f + n) / (f - n) / D;
-        proj.m[2][3] = ((f + n) / (f - n) * D - 2 * f * n / (f - n)) / D;
-    }
-    const Mat4 vp = mul(proj, view);
+    const CameraFrame frame = camera_frame(fit, d);
+    const Mat4& vp = frame.view_projection;
+    const double c = frame.cos_tilt, s = frame.sin_tilt;
     for (int col = 0; col < 4; ++col)
         for (int row = 0; row < 4; ++row) out->view_projection[col * 4 + row] = static_cast<float>(vp.m[row][col]);
 
@@ -222,6 +242,31 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
     const double eye[3] = {0, 0, 1}, light[3] = {-0.35, 0.15, 1.0};  // view space: left of and near the eye
     Local::to_mesh(fit, det, a00, a01, a10, a11, c, s, eye, out->eye_dir);
     Local::to_mesh(fit, det, a00, a01, a10, a11, c, s, light, out->light_dir);
+}
+
+float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc) {
+    assert(fit);
+    seam_camera_desc d;
+    memset(&d, 0, sizeof d);
+    if (desc) d = *desc;
+    d.zoom = 1;
+    // Clip x and y scale with the zoom and w does not depend on it, so each corner's normalised device
+    // coordinates at zoom z are z times those at zoom 1. w > 0 at every corner: the depth range covers them.
+    const Mat4 vp = camera_frame(fit, d).view_projection;
+    double reach = 0;  // the largest |x / w| or |y / w| of a corner at zoom 1
+    for (int k = 0; k < 8; ++k) {
+        double p[3], q[4];
+        bounds_corner(fit, k, p);
+        apply(vp, p, q);
+        const double x = fabs(q[0] / q[3]), y = fabs(q[1] / q[3]);
+        if (!(x <= DBL_MAX && y <= DBL_MAX)) return 1.0f;  // non-finite bounds (not a seam_image_fit_compute fit)
+        reach = x > reach ? x : reach;
+        reach = y > reach ? y : reach;
+    }
+    if (!(reach * kMaxFitZoom > 1)) return static_cast<float>(kMaxFitZoom);  // (nearly) at the view's centre
+    float zoom = static_cast<float>(1 / reach);
+    if (static_cast<double>(zoom) * reach > 1) zoom = nextafterf(zoom, 0.0f);  // rounded up: step inside
+    return zoom;
 }
 
 }  // extern "C"
