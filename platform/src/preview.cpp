@@ -18,6 +18,10 @@ namespace {
 constexpr float kLeastLuminanceContrast = 0.15f;
 constexpr uint8_t kWhite[4] = {255, 255, 255, 255};
 
+// preview_camera: at t = 1 the asset's bounds span at most this share of the frame's half-width and
+// half-height (a few pixels of room on every side).
+constexpr float kFitMargin = 0.95f;
+
 }  // namespace
 
 PreviewRenderer::~PreviewRenderer() {
@@ -92,10 +96,12 @@ bool PreviewRenderer::init(const seam_asset* asset, const PreviewOptions& option
 seam_camera preview_camera(const seam_image_fit& fit, const PreviewOptions& options, float t) {
     const float view_t = std::clamp(seam_ease(&options.easing, std::clamp(t, 0.0f, 1.0f)), 0.0f, 1.0f);
     seam_camera_desc desc{};
-    desc.tilt = options.tilt * view_t;
-    desc.zoom = 1.0f - options.zoom_out * view_t;
     desc.aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
     desc.perspective = options.perspective ? 1 : 0;
+    desc.tilt = options.tilt;  // the t = 1 camera, whose zoom fits the tilted bounds
+    const float end_zoom = std::min(1.0f - options.zoom_out, kFitMargin * seam_camera_fit_zoom(&fit, &desc));
+    desc.tilt = options.tilt * view_t;
+    desc.zoom = 1.0f + (end_zoom - 1.0f) * view_t;  // exactly 1 at t = 0: the image, straight on
     seam_camera camera;
     seam_camera_make(&fit, &desc, &camera);
     return camera;

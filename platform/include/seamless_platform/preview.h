@@ -13,7 +13,8 @@ namespace seamless::platform {
 struct PreviewOptions {
     int width = 256, height = 256;  // pixels per frame
     float tilt = 0.6f;              // camera tilt (radians) reached at t = 1; t = 0 is always straight on
-    float zoom_out = 0.2f;          // the view widens by this fraction at t = 1 (room for the tilted mesh)
+    float zoom_out = 0.2f;          // the view widens by at least this fraction at t = 1, more when the tilted
+                                    // bounds need it (preview_camera)
     bool perspective = false;       // perspective projection (matches the orthographic one on the middle plane)
     seam_easing easing = seam_easing_linear();
     float stagger = 0.0f;           // [0, 0.95]; keys from stagger_source (needs the keys to exist)
@@ -28,8 +29,10 @@ struct PreviewOptions {
 };
 constexpr uint8_t kContrastBackground[4] = {48, 48, 52, 255};
 
-// The camera of a preview frame at progress t: the image fitted to the frame, tilted and widened as the
-// eased t grows (PreviewRenderer::render draws with it; other renderers can match its frames with it).
+// The camera of a preview frame at progress t (PreviewRenderer::render draws with it; other renderers can
+// match its frames with it). With e = the eased t: tilt = options.tilt * e and zoom = 1 + (z1 - 1) * e,
+// where z1 = min(1 - zoom_out, 0.95 * seam_camera_fit_zoom of the t = 1 camera): t = 0 is the image exactly
+// (zoom 1, no tilt), and at t = 1 the asset's bounds (flat and target) fit inside the frame with a margin.
 seam_camera preview_camera(const seam_image_fit& fit, const PreviewOptions& options, float t);
 
 // Draws frames of one asset. Needs a current GL context (HeadlessContext) for its whole life.
