@@ -147,7 +147,7 @@ struct seam_renderer {
     GLenum index_type;
     uint32_t* source_vertex;       // flat normals: asset vertex of each render vertex (for capture), else NULL
     GLuint program, vbo, ibo, vao, texture;
-    GLint u_view_projection, u_frame, u_kind, u_ease, u_image, u_light, u_color, u_shade;
+    GLint u_view_projection, u_frame, u_kind, u_ease, u_image, u_light, u_viewer, u_color, u_shade;
     float color[4];
     float ambient;
     int has_keys;  // stagger keys were uploaded
@@ -254,6 +254,7 @@ seam_result build_program(seam_renderer* r, seam_diagnostic* d) {
     r->u_ease = glGetUniformLocation(r->program, "u_ease");
     r->u_image = glGetUniformLocation(r->program, "u_image");
     r->u_light = glGetUniformLocation(r->program, "u_light");
+    r->u_viewer = glGetUniformLocation(r->program, "u_viewer");
     r->u_color = glGetUniformLocation(r->program, "u_color");
     r->u_shade = glGetUniformLocation(r->program, "u_shade");
     return SEAM_OK;
@@ -391,6 +392,9 @@ void draw_mesh(const seam_renderer* r, const seam_frame* frame, const seam_camer
     glUniformMatrix4fv(r->u_view_projection, 1, GL_FALSE, camera->view_projection);
     set_uniforms(r, frame);
     glUniform3fv(r->u_light, 1, camera->light_dir);
+    float viewer[4];
+    seam_runtime::viewer_position(*camera, viewer);
+    glUniform4fv(r->u_viewer, 1, viewer);
     glUniform4fv(r->u_color, 1, r->color);
     glUniform2f(r->u_shade, r->ambient, r->textured ? 1.0f : 0.0f);
     glUniform1i(r->u_image, 0);

@@ -19,8 +19,10 @@ uniform mat4 u_view_projection;
 uniform vec2 u_frame;   // progress, stagger
 uniform int u_kind;     // seam_easing_kind, or -1: u_frame.x is t itself
 uniform vec4 u_ease;    // bezier: x1 y1 x2 y2; spring: zeta omega (1 - raw(1)) 0
+uniform vec4 u_viewer;  // mesh space, homogeneous: towards the viewer from p is u_viewer.xyz - u_viewer.w * p
 varying vec2 v_uv;
 varying vec3 v_normal;
+varying vec3 v_to_viewer;
 varying float v_t;
 #if __VERSION__ >= 300
 out vec3 v_position;    // captured by transform feedback
@@ -81,6 +83,7 @@ void main() {
 #endif
     v_uv = a_uv;  // UV00 is already a texture coordinate: texel centres at (k + 0.5) / size
     v_normal = a_normal;
+    v_to_viewer = u_viewer.xyz - u_viewer.w * p;
     v_t = t;
     gl_Position = u_view_projection * vec4(p, 1.0);
 }
@@ -98,11 +101,13 @@ uniform vec4 u_color;   // lit mesh colour
 uniform vec2 u_shade;   // ambient, 1 when the flat state is textured
 varying vec2 v_uv;
 varying vec3 v_normal;
+varying vec3 v_to_viewer;
 varying float v_t;
 
 void main() {
     float len = length(v_normal);
     vec3 n = len > 0.0 ? v_normal / len : vec3(0.0);
+    if (dot(n, v_to_viewer) < 0.0) n = -n;  // two-sided: the side facing the viewer is lit, whatever the winding
     float diffuse = max(dot(n, u_light), 0.0);
     vec3 lit = u_color.rgb * (u_shade.x + (1.0 - u_shade.x) * diffuse);
     vec4 flat_colour = u_shade.y > 0.5 ? texture2D(u_image, v_uv) : vec4(u_color.rgb, 1.0);

@@ -177,4 +177,29 @@ float crossfade_opacity(float progress, float span) {
     return 1.0f - clamp_unit(clamp_unit(progress) / s);
 }
 
+void viewer_position(const seam_camera& camera, float viewer[4]) {
+    const float* m = camera.view_projection;  // column-major: row r, column c at m[c * 4 + r]
+    const int rows[3] = {0, 1, 3};             // clip x, y, w
+    double eye[4];                             // the null vector of those rows: signed 3x3 minors
+    double largest = 0;
+    for (int skip = 0; skip < 4; ++skip) {
+        double a[3][3];
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0, k = 0; c < 4; ++c)
+                if (c != skip) a[r][k++] = m[c * 4 + rows[r]];
+        const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+        eye[skip] = skip & 1 ? -det : det;
+        largest = std::fmax(largest, std::fabs(eye[skip]));
+    }
+    const bool perspective = m[3] != 0 || m[7] != 0 || m[11] != 0;
+    if (perspective && std::fabs(eye[3]) > 1e-9 * largest) {
+        for (int i = 0; i < 3; ++i) viewer[i] = static_cast<float>(eye[i] / eye[3]);
+        viewer[3] = 1;
+    } else {
+        memcpy(viewer, camera.eye_dir, sizeof camera.eye_dir);
+        viewer[3] = 0;
+    }
+}
+
 }  // namespace seam_runtime

@@ -1,6 +1,7 @@
 // render_geometry.h: the GL-free half of seam_renderer_create (gles_renderer.cpp), in named steps that the
 // tests call on their own: the rules an asset must meet to be drawn, the CPU-side building of the
-// interleaved vertices and indices, the embedded image's size rules, the tint, and the cross-fade quad.
+// interleaved vertices and indices, the embedded image's size rules, the tint, and the cross-fade quad; and
+// the viewer's position that seam_renderer_draw gives the shader.
 #ifndef SEAMLESS_RENDER_GEOMETRY_H
 #define SEAMLESS_RENDER_GEOMETRY_H
 
@@ -59,6 +60,13 @@ void image_quad_corners(const seam_image_fit& fit, float corners[4][3]);
 // (progress and span clamped to [0, 1]; NaN progress counts as 0; span 0 means kDefaultCrossfadeSpan).
 float crossfade_opacity(float progress, float span);
 constexpr float kDefaultCrossfadeSpan = 0.2f;
+
+// Two-sided lighting (seam_renderer_draw): the viewer in mesh space as a homogeneous point (x, y, z, w),
+// so that (x, y, z) - w p points towards it from mesh point p; the fragment shader turns a normal that faces
+// away from it around. Perspective (the matrix's w row depends on the position): the eye, the point the
+// matrix maps to clip x = y = w = 0, with w = 1. Orthographic (that row is (0, 0, 0, c)), or a matrix with no
+// such point: w = 0 and (x, y, z) = camera.eye_dir.
+void viewer_position(const seam_camera& camera, float viewer[4]);
 
 }  // namespace seam_runtime
 

@@ -8,6 +8,7 @@
 #include "seam_test_assets.h"
 #include "test_dir.h"
 #include "io/seam_writer.h"
+#include "render_geometry.h"
 #include "seamless/seamless.hpp"
 
 #include <cmath>
@@ -208,6 +209,104 @@ TEST_F(TargetFrame, EqualsTheObjRenderedDirectly) {
         }
     }
     seam_renderer_destroy(r);
+}
+
+// ---- two-sided lighting ----
+class TwoSidedLighting : public RenderTest {};
+
+// Six times the signed volume the triangles enclose: > 0 when they are wound outward (counter-clockwise
+// seen from outside).
+double signed_volume6(const seamless::testing::PrismMesh& mesh) {
+    double sum = 0;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        const double* a = &mesh.positions[mesh.indices[t * 3] * 3];
+        const double* b = &mesh.positions[mesh.indices[t * 3 + 1] * 3];
+        const double* c = &mesh.positions[mesh.indices[t * 3 + 2] * 3];
+        sum += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    }
+    return sum;
+}
+
+// A mesh wound inward (every triangle reversed, as in many real exports) is lit as the same mesh wound
+// outward, with flat and smooth normals, orthographic and perspective, on both GL paths; and as the OBJ
+// drawn directly (one-sided, outward normals). Before the shader turned normals to the viewer, the
+// inward mesh showed only the ambient term.
+TEST_F(TwoSidedLighting, AMeshWoundInwardIsLitLikeTheSameMeshWoundOutward) {
+    const seamless::testing::PrismMesh outward = cross_mesh();
+    seamless::testing::PrismMesh inward = outward;
+    for (size_t t = 0; t < inward.triangle_count(); ++t) std::swap(inward.indices[t * 3 + 1], inward.indices[t * 3 + 2]);
+    ASSERT_GT(signed_volume6(outward), 0) << "the Cross is wound outward";
+    ASSERT_LT(signed_volume6(inward), 0);
+    Asset out_asset(cross_png(), outward, 256), in_asset(cross_png(), inward, 256);
+    const int ambient_only = static_cast<int>(0.8f * 0.25f * 255 + 0.5f);  // the renderer's default colour and ambient
+    for (uint32_t flags : {0u, static_cast<uint32_t>(SEAM_RENDER_SMOOTH_NORMALS), static_cast<uint32_t>(SEAM_RENDER_FORCE_GLES2)}) {
+        seam_renderer* out_renderer = make_renderer(out_asset.asset, flags);
+        seam_renderer* in_renderer = make_renderer(in_asset.asset, flags);
+        ASSERT_TRUE(out_renderer && in_renderer);
+        for (float tilt : {0.6f, -0.9f})
+            for (bool perspective : {false, true}) {
+                const seam_camera cam = camera_for(out_asset.asset, tilt, 0.8f, perspective);
+                const std::vector<uint8_t> lit_out = draw(out_renderer, frame_at(1.0f), cam, 256, 256, kWhite);
+                const std::vector<uint8_t> lit_in = draw(in_renderer, frame_at(1.0f), cam, 256, 256, kWhite);
+                const Difference d = compare(lit_out, lit_in);
+                EXPECT_LE(d.max_channel, 2) << "flags " << flags << " tilt " << tilt << " perspective " << perspective;
+                if (!(flags & SEAM_RENDER_SMOOTH_NORMALS)) {
+                    const Difference r = compare(lit_in, draw_reference(outward, cam, 256, 256));
+                    EXPECT_LE(r.max_channel, 2) << "the inward mesh against the outward OBJ drawn directly; flags " << flags
+                                                << " tilt " << tilt << " perspective " << perspective;
+                }
+                // Pixels clearly brighter than the ambient term alone (the sweep's inward box was all ambient).
+                const auto lit_pixels = [&](const std::vector<uint8_t>& frame) {
+                    size_t lit = 0;
+                    for (size_t i = 0; i < frame.size(); i += 4)
+                        lit += !(frame[i] == 255 && frame[i + 1] == 255 && frame[i + 2] == 255) && frame[i] > ambient_only + 30;
+                    return lit;
+                };
+                const size_t lit_outward = lit_pixels(lit_out), lit_inward = lit_pixels(lit_in);
+                printf("flags %u tilt %.1f perspective %d: lit pixels outward %zu, inward %zu; largest channel "
+                       "difference %d\n", flags, tilt, perspective, lit_outward, lit_inward, d.max_channel);
+                EXPECT_GT(lit_outward, 5000u);
+                EXPECT_GE(lit_inward, lit_outward * 99 / 100)
+                    << "the inward mesh's faces are lit, not ambient only; flags " << flags << " tilt " << tilt
+                    << " perspective " << perspective;
+            }
+        seam_renderer_destroy(out_renderer);
+        seam_renderer_destroy(in_renderer);
+    }
+}
+
+// The viewer's position the renderer gives its shader (render_geometry.h): eye_dir at infinity for an
+// orthographic camera; for a perspective one the point the matrix sends to clip x = y = w = 0, on the
+// eye_dir ray through the image's centre.
+TEST_F(TwoSidedLighting, TheViewerIsTheCamerasEye) {
+    Asset a(cross_png(), cross_mesh(), 256);
+    seam_image_fit fit;
+    ASSERT_EQ(seam_image_fit_compute(a.asset, &fit, nullptr), SEAM_OK);
+    ASSERT_EQ(fit.axis_h, 2);
+    // The image's centre in mesh space: pixel (128, 128) = to_pixels * (x, y, 1), on the flat plane.
+    const double (*A)[3] = fit.to_pixels;
+    const double px = 128 - A[0][2], py = 128 - A[1][2], det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+    const double centre[3] = {(A[1][1] * px - A[0][1] * py) / det, (-A[1][0] * px + A[0][0] * py) / det, fit.flat_height};
+    for (float tilt : {0.0f, 0.6f, -0.9f}) {
+        const seam_camera ortho = camera_for(a.asset, tilt, 0.8f, false);
+        float viewer[4];
+        seam_runtime::viewer_position(ortho, viewer);
+        EXPECT_EQ(viewer[3], 0.0f);
+        for (int i = 0; i < 3; ++i) EXPECT_EQ(viewer[i], ortho.eye_dir[i]);
+
+        const seam_camera persp = camera_for(a.asset, tilt, 0.8f, true);
+        seam_runtime::viewer_position(persp, viewer);
+        ASSERT_EQ(viewer[3], 1.0f);
+        const float* m = persp.view_projection;
+        for (int r : {0, 1, 3}) {
+            const double clip = m[r] * viewer[0] + m[4 + r] * viewer[1] + m[8 + r] * viewer[2] + m[12 + r];
+            EXPECT_NEAR(clip, 0.0, 1e-4) << "clip row " << r << " at the eye, tilt " << tilt;
+        }
+        const double ray[3] = {viewer[0] - centre[0], viewer[1] - centre[1], viewer[2] - centre[2]};
+        const double len = std::sqrt(ray[0] * ray[0] + ray[1] * ray[1] + ray[2] * ray[2]);
+        EXPECT_GT(len, 1.0);
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(ray[i] / len, persp.eye_dir[i], 1e-5) << "tilt " << tilt;
+    }
 }
 
 // ---- t = 0 ----
