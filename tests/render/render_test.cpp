@@ -1,6 +1,6 @@
 // Render tests of the GLES path (seamless.h, seam_renderer_*) through real Mesa EGL (llvmpipe):
 // t = 1 against an independent rendering of the OBJ, t = 0 against the image, GPU positions against the
-// CPU path, determinism, the GLES 2 path, the GL state contract, and bad files.
+// CPU path, two-sided lighting, determinism, the GLES 2 path, the GL state contract, and bad files.
 #include "prism_case.h"
 #include "seam_samples.h"
 #include "baked_seam.h"
