@@ -18,7 +18,7 @@ namespace {
 constexpr float kLeastLuminanceContrast = 0.15f;
 constexpr uint8_t kWhite[4] = {255, 255, 255, 255};
 
-// preview_camera: at t = 1 the asset's bounds span at most this share of the frame's half-width and
+// preview_camera: at t = 1 the mesh's box spans at most this share of the frame's half-width and
 // half-height (a few pixels of room on every side).
 constexpr float kFitMargin = 0.95f;
 
@@ -56,6 +56,7 @@ bool PreviewRenderer::init(const seam_asset* asset, const PreviewOptions& option
         return false;
     }
     seam_image_fit_compute(asset, &fit_, nullptr);
+    target_ = target_box(asset);
     if (options.contrast_background) {
         // Relative luminance (Rec. 709 weights) of the mesh colour and of the background: too close, and
         // the image's flat state and the lit mesh vanish into it.
@@ -93,13 +94,27 @@ bool PreviewRenderer::init(const seam_asset* asset, const PreviewOptions& option
     return true;
 }
 
-seam_camera preview_camera(const seam_image_fit& fit, const PreviewOptions& options, float t) {
+TargetBox target_box(const seam_asset* asset) {
+    seam_info info;
+    seam_asset_get_info(asset, &info);
+    const float* target = seam_asset_target_positions(asset);
+    TargetBox box{};
+    for (int a = 0; a < 3; ++a) box.min[a] = box.max[a] = info.vertex_count ? target[a] : 0.0f;
+    for (uint32_t i = 0; i < info.vertex_count; ++i)
+        for (int a = 0; a < 3; ++a) {
+            box.min[a] = std::min(box.min[a], target[3 * static_cast<size_t>(i) + a]);
+            box.max[a] = std::max(box.max[a], target[3 * static_cast<size_t>(i) + a]);
+        }
+    return box;
+}
+
+seam_camera preview_camera(const seam_image_fit& fit, const TargetBox& target, const PreviewOptions& options, float t) {
     const float view_t = std::clamp(seam_ease(&options.easing, std::clamp(t, 0.0f, 1.0f)), 0.0f, 1.0f);
     seam_camera_desc desc{};
     desc.aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
     desc.perspective = options.perspective ? 1 : 0;
     desc.tilt = options.tilt;  // the t = 1 camera, whose zoom fits the tilted bounds
-    const float end_zoom = std::min(1.0f - options.zoom_out, kFitMargin * seam_camera_fit_zoom(&fit, &desc));
+    const float end_zoom = std::min(1.0f - options.zoom_out, kFitMargin * seam_camera_fit_zoom(&fit, &desc, target.min, target.max));
     desc.tilt = options.tilt * view_t;
     desc.zoom = 1.0f + (end_zoom - 1.0f) * view_t;  // exactly 1 at t = 0: the image, straight on
     seam_camera camera;
@@ -122,7 +137,7 @@ bool PreviewRenderer::render(float t, std::vector<uint8_t>* rgba, std::string* e
     frame.progress = std::clamp(t, 0.0f, 1.0f);
     frame.stagger = options_.stagger;
     frame.easing = options_.easing;
-    const seam_camera camera = preview_camera(fit_, options_, t);
+    const seam_camera camera = preview_camera(fit_, target_, options_, t);
     const seam_result result = seam_renderer_draw(renderer_, &frame, &camera);
 
     const size_t row = static_cast<size_t>(options_.width) * 4;

@@ -244,8 +244,14 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
     Local::to_mesh(fit, det, a00, a01, a10, a11, c, s, light, out->light_dir);
 }
 
-float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc) {
-    assert(fit);
+float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
+                           const float box_max[3]) {
+    assert(fit && !box_min == !box_max);
+    seam_image_fit box = *fit;  // the corners below are box's bounds
+    if (box_min) {
+        memcpy(box.bounds_min, box_min, sizeof box.bounds_min);
+        memcpy(box.bounds_max, box_max, sizeof box.bounds_max);
+    }
     seam_camera_desc d;
     memset(&d, 0, sizeof d);
     if (desc) d = *desc;
@@ -256,8 +262,9 @@ float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* de
     double reach = 0;  // the largest |x / w| or |y / w| of a corner at zoom 1
     for (int k = 0; k < 8; ++k) {
         double p[3], q[4];
-        bounds_corner(fit, k, p);
+        bounds_corner(&box, k, p);
         apply(vp, p, q);
+        if (!(q[3] > 0)) return 1.0f;  // at or behind the eye (a box beyond fit->bounds), or not finite
         const double x = fabs(q[0] / q[3]), y = fabs(q[1] / q[3]);
         if (!(x <= DBL_MAX && y <= DBL_MAX)) return 1.0f;  // non-finite bounds (not a seam_image_fit_compute fit)
         reach = x > reach ? x : reach;

@@ -88,7 +88,8 @@ std::vector<float> camera_at(const std::string& seam_path, float t) {
     if (!asset) return std::vector<float>(16, 0.0f);
     seam_image_fit fit;
     seam_image_fit_compute(asset, &fit, nullptr);
-    const seam_camera camera = seamless::platform::preview_camera(fit, seamless::platform::PreviewOptions{}, t);
+    const seam_camera camera =
+        seamless::platform::preview_camera(fit, seamless::platform::target_box(asset), seamless::platform::PreviewOptions{}, t);
     seam_asset_free(asset);
     return std::vector<float>(camera.view_projection, camera.view_projection + 16);
 }

@@ -104,7 +104,7 @@ TEST_F(PreviewFit, AColumnSeenFromItsTopStaysInsideTheFrameAtTheEnd) {
     // every pixel of the drawn square is the image's.
     seam_camera_desc straight{};
     straight.aspect = 1;
-    seam_camera expected, first_camera = seamless::platform::preview_camera(fit, options, 0.0f);
+    seam_camera expected, first_camera = seamless::platform::preview_camera(fit, seamless::platform::target_box(column.asset), options, 0.0f);
     seam_camera_make(&fit, &straight, &expected);
     EXPECT_EQ(memcmp(expected.view_projection, first_camera.view_projection, sizeof expected.view_projection), 0);
     std::vector<uint8_t> first, image;

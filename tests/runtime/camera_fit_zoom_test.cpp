@@ -78,9 +78,9 @@ TEST(CameraFitZoom, EveryCornerInsideAndOneOnTheEdge) {
                         desc.perspective = perspective;
                         desc.fov_y = fov;
                         desc.zoom = 0.3f;  // ignored by the fit
-                        const float zoom = seam_camera_fit_zoom(&fit, &desc);
+                        const float zoom = seam_camera_fit_zoom(&fit, &desc, nullptr, nullptr);
                         desc.zoom = 0;
-                        EXPECT_EQ(seam_camera_fit_zoom(&fit, &desc), zoom) << "desc.zoom plays no part";
+                        EXPECT_EQ(seam_camera_fit_zoom(&fit, &desc, nullptr, nullptr), zoom) << "desc.zoom plays no part";
                         ASSERT_TRUE(std::isfinite(zoom) && zoom > 0) << box.name;
                         desc.zoom = zoom;
                         const double reach = largest_clip_coordinate(fit, desc);
@@ -117,9 +117,9 @@ TEST(CameraFitZoom, AColumnSeenFromItsTopMatchesTheFormula) {
         const double expected = 128.0 / reach;
         seam_camera_desc desc{};
         desc.tilt = tilt;
-        EXPECT_NEAR(seam_camera_fit_zoom(&fit, &desc), expected, 1e-5 * expected) << "tilt " << tilt;
+        EXPECT_NEAR(seam_camera_fit_zoom(&fit, &desc, nullptr, nullptr), expected, 1e-5 * expected) << "tilt " << tilt;
         if (tilt == 0) {
-            EXPECT_EQ(seam_camera_fit_zoom(&fit, nullptr), seam_camera_fit_zoom(&fit, &desc)) << "NULL desc = defaults";
+            EXPECT_EQ(seam_camera_fit_zoom(&fit, nullptr, nullptr, nullptr), seam_camera_fit_zoom(&fit, &desc, nullptr, nullptr)) << "NULL desc = defaults";
         }
     }
 }
@@ -140,7 +140,7 @@ TEST(CameraFitZoom, DegenerateBoundsGiveAFinitePositiveZoom) {
                 seam_camera_desc desc{};
                 desc.tilt = tilt;
                 desc.perspective = perspective;
-                const float zoom = seam_camera_fit_zoom(&fit, &desc);
+                const float zoom = seam_camera_fit_zoom(&fit, &desc, nullptr, nullptr);
                 EXPECT_TRUE(std::isfinite(zoom) && zoom > 0 && zoom <= 65536) << box.name << " tilt " << tilt;
                 desc.zoom = zoom;
                 EXPECT_LE(largest_clip_coordinate(fit, desc), 1.0 + 1e-5) << box.name << " tilt " << tilt;
@@ -149,9 +149,33 @@ TEST(CameraFitZoom, DegenerateBoundsGiveAFinitePositiveZoom) {
     // Non-finite bounds (a fit the caller made): 1, the image's own zoom.
     seam_image_fit bad = cross;
     bad.bounds_max[2] = INFINITY;
-    EXPECT_EQ(seam_camera_fit_zoom(&bad, nullptr), 1.0f);
+    EXPECT_EQ(seam_camera_fit_zoom(&bad, nullptr, nullptr, nullptr), 1.0f);
     bad.bounds_max[2] = NAN;
-    EXPECT_EQ(seam_camera_fit_zoom(&bad, nullptr), 1.0f);
+    EXPECT_EQ(seam_camera_fit_zoom(&bad, nullptr, nullptr, nullptr), 1.0f);
 }
 
 }  // namespace
+
+// A box given explicitly (the target's, say) is fitted instead of fit->bounds, while the camera still comes
+// from fit: the box fit->bounds itself gives NULL's zoom, a box inside the bounds fits at a zoom no
+// smaller, and at its zoom that box's corners reach the edge.
+TEST(CameraFitZoom, AGivenBoxIsFittedInsteadOfTheBounds) {
+    seam_image_fit fit = cross_fit();
+    const float wide_min[3] = {-2, -2, -1}, wide_max[3] = {2, 2, 3};
+    for (int a = 0; a < 3; ++a) fit.bounds_min[a] = wide_min[a], fit.bounds_max[a] = wide_max[a];
+    const float column_min[3] = {-0.25f, -0.25f, 0}, column_max[3] = {0.25f, 0.25f, 2.5f};
+    for (float tilt : {0.0f, 0.6f}) {
+        seam_camera_desc desc{};
+        desc.tilt = tilt;
+        const float bounds = seam_camera_fit_zoom(&fit, &desc, nullptr, nullptr);
+        EXPECT_EQ(seam_camera_fit_zoom(&fit, &desc, fit.bounds_min, fit.bounds_max), bounds);
+        const float column = seam_camera_fit_zoom(&fit, &desc, column_min, column_max);
+        EXPECT_GT(column, bounds) << "tilt " << tilt;
+        seam_image_fit column_fit = fit;
+        for (int a = 0; a < 3; ++a) column_fit.bounds_min[a] = column_min[a], column_fit.bounds_max[a] = column_max[a];
+        desc.zoom = column;
+        const double reach = largest_clip_coordinate(column_fit, desc);
+        EXPECT_LE(reach, 1.0) << "tilt " << tilt;
+        EXPECT_GT(reach, 1.0 - 1e-5) << "tilt " << tilt;
+    }
+}

@@ -92,7 +92,7 @@ TEST(NoAllocation, PlaybackAndCpuInterpolationAllocateNothingPerFrame) {
             seam_interpolate(asset, &f, k == 2 ? keys.data() : nullptr, positions.data());
             seam_camera_desc cd{};
             cd.tilt = 0.5f * seam_player_value(&p);
-            cd.zoom = seam_camera_fit_zoom(&fit, &cd);
+            cd.zoom = seam_camera_fit_zoom(&fit, &cd, nullptr, nullptr);
             seam_camera cam;
             seam_camera_make(&fit, &cd, &cam);
             checksum += positions[5] + cam.view_projection[5];

@@ -29,11 +29,17 @@ struct PreviewOptions {
 };
 constexpr uint8_t kContrastBackground[4] = {48, 48, 52, 255};
 
+// The box of the mesh as it ends (seam_asset_target_positions), mesh space: what the t = 1 frame fits.
+struct TargetBox {
+    float min[3], max[3];
+};
+TargetBox target_box(const seam_asset* asset);
+
 // The camera of a preview frame at progress t (PreviewRenderer::render draws with it; other renderers can
 // match its frames with it). With e = the eased t: tilt = options.tilt * e and zoom = 1 + (z1 - 1) * e,
-// where z1 = min(1 - zoom_out, 0.95 * seam_camera_fit_zoom of the t = 1 camera): t = 0 is the image exactly
-// (zoom 1, no tilt), and at t = 1 the asset's bounds (flat and target) fit inside the frame with a margin.
-seam_camera preview_camera(const seam_image_fit& fit, const PreviewOptions& options, float t);
+// where z1 = min(1 - zoom_out, 0.95 * seam_camera_fit_zoom of `target` for the t = 1 camera): t = 0 is the
+// image exactly (zoom 1, no tilt), and at t = 1 the mesh's box fits inside the frame with a margin.
+seam_camera preview_camera(const seam_image_fit& fit, const TargetBox& target, const PreviewOptions& options, float t);
 
 // Draws frames of one asset. Needs a current GL context (HeadlessContext) for its whole life.
 class PreviewRenderer {
@@ -52,6 +58,7 @@ private:
     PreviewOptions options_;
     seam_renderer* renderer_ = nullptr;
     seam_image_fit fit_{};
+    TargetBox target_{};
     unsigned framebuffer_ = 0, colour_ = 0, depth_ = 0;
 };
 

@@ -296,14 +296,17 @@ typedef struct seam_camera {
  * the mesh's bounds with a margin for spring overshoot. desc NULL = all defaults. */
 SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out);
 
-/* O(1), no allocation. The largest zoom at which all 8 corners of fit->bounds (the box of the flat and
- * target positions together) project inside clip [-1, 1] x [-1, 1] for seam_camera_make with desc (its
- * tilt, aspect, perspective and fov_y; desc->zoom is ignored; NULL = all defaults). Clip x and y scale
- * with the zoom and w does not depend on it, so a corner reaches the edge at the returned zoom. Capped at
- * 65536 (a box at the view's centre, a point or a flat box included, fits at any zoom); 1 for non-finite
- * bounds. A result < 1 widens the view. The camera's centre stays the image's centre: the box is fitted
- * about it, not re-centred. */
-SEAM_API float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc);
+/* O(1), no allocation. The largest zoom at which all 8 corners of the box [box_min, box_max] (mesh space;
+ * both NULL: fit->bounds, the box of the flat and target positions together) project inside clip
+ * [-1, 1] x [-1, 1] for seam_camera_make with desc (its tilt, aspect, perspective and fov_y; desc->zoom is
+ * ignored; NULL = all defaults). Clip x and y scale with the zoom and w does not depend on it, so a corner
+ * reaches the edge at the returned zoom. Capped at 65536 (a box at the view's centre, a point or a flat
+ * box included, fits at any zoom); 1 for a non-finite box. A result < 1 widens the view. The camera's
+ * centre stays the image's centre: the box is fitted about it, not re-centred. A box beyond fit->bounds
+ * may leave the camera's depth range (seam_camera_make covers fit->bounds). To frame the mesh as it ends
+ * (t = 1), pass the box of seam_asset_target_positions. */
+SEAM_API float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
+                                    const float box_max[3]);
 
 /* ===================================================================================================
  * GLES renderer (in seamless_runtime_gles: links libGLESv2; GLES 2.0 baseline, GLES 3 features when the
