@@ -20,10 +20,10 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <numeric>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <numeric>
 #include <memory>
 
 namespace seamless::bake {

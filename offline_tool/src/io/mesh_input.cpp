@@ -25,8 +25,8 @@ bool contains(const std::vector<uint8_t>& bytes, const char* text) {
 }
 
 // The name of a mesh format the baker does not read, from the file's first bytes (`start`) or, for formats
-// without a signature (binary STL, 3DS), its extension; NULL otherwise. The OBJ reader would take such a file for an OBJ
-// with no vertices.
+// without a signature (binary STL, 3DS), its extension; NULL otherwise. The OBJ reader would take such a
+// file for an OBJ with no vertices.
 const char* foreign_mesh_format(const std::string& path, const std::vector<uint8_t>& start) {
     if (starts_with(start, "ply\n") || starts_with(start, "ply\r\n")) return "PLY";
     if (starts_with(start, "Kaydara FBX Binary") || starts_with(start, "; FBX")) return "FBX";
@@ -47,8 +47,7 @@ Mesh load_mesh(const std::string& path) {
     refuse_directory(path, "a mesh file");
     // An image or a transition file where the mesh belongs (the arguments swapped, most likely), or a mesh
     // in a format the baker does not read, is named for what it is; the OBJ reader would only say it has
-    // no vertices. Regular files only: a pipe's bytes
-    // read here would be gone for the loader.
+    // no vertices. Regular files only: a pipe's bytes read here would be gone for the loader.
     std::error_code error;
     std::vector<uint8_t> start;
     if (std::filesystem::is_regular_file(path, error)) {
@@ -64,13 +63,13 @@ Mesh load_mesh(const std::string& path) {
                                    " image, not a mesh: the image comes first (seamless-bake IMAGE MESH -o OUT.seam)");
     if (start.size() >= 4 && std::memcmp(start.data(), "SEAM", 4) == 0)
         throw InputError(path, "this is a .seam transition file, not a mesh (seamless-bake IMAGE MESH -o OUT.seam)");
-    if (!is_gltf_path(path) && starts_with(start, "glTF"))
+    if (is_gltf_path(path)) return load_gltf_mesh(path);
+    if (starts_with(start, "glTF"))
         throw InputError(path, "this is a binary glTF file; name it .glb (seamless-bake reads glTF by its extension)");
-    if (!is_gltf_path(path))
-        if (const char* format = foreign_mesh_format(path, start))
-            throw InputError(path, std::string(format) + " meshes are not read: seamless-bake reads Wavefront OBJ (.obj) and glTF 2.0 "
-                                   "(.gltf, .glb); export or convert the mesh to one of those (Blender: File > Export)");
-    return is_gltf_path(path) ? load_gltf_mesh(path) : load_obj_mesh(path);
+    if (const char* format = foreign_mesh_format(path, start))
+        throw InputError(path, std::string(format) + " meshes are not read: seamless-bake reads Wavefront OBJ (.obj) and glTF 2.0 "
+                               "(.gltf, .glb); export or convert the mesh to one of those (Blender: File > Export)");
+    return load_obj_mesh(path);
 }
 
 }  // namespace seamless::bake

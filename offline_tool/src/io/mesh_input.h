@@ -20,7 +20,8 @@ inline bool ends_with_lowercase(const std::string& path, const std::string& suff
 inline bool is_gltf_path(const std::string& path) { return ends_with_lowercase(path, ".gltf") || ends_with_lowercase(path, ".glb"); }
 inline bool is_mesh_path(const std::string& path) { return is_gltf_path(path) || ends_with_lowercase(path, ".obj"); }
 
-// glTF (gltf_mesh.h) for .gltf/.glb paths, Wavefront OBJ (obj_mesh.h) for every other path.
+// glTF (gltf_mesh.h) for .gltf/.glb paths, Wavefront OBJ (obj_mesh.h) for every other path but one whose
+// bytes or name show another format (refused with its name, docs/errors.md 2b).
 Mesh load_mesh(const std::string& path);
 
 }  // namespace seamless::bake
