@@ -18,8 +18,8 @@ namespace {
 constexpr float kLeastLuminanceContrast = 0.15f;
 constexpr uint8_t kWhite[4] = {255, 255, 255, 255};
 
-// preview_camera: at t = 1 the mesh's box spans at most this share of the frame's half-width and
-// half-height (a few pixels of room on every side).
+// preview_camera: at t = 1 the mesh's box spans at most this share of the frame's width or height (a few
+// pixels of room on every side).
 constexpr float kFitMargin = 0.95f;
 
 }  // namespace
@@ -113,12 +113,17 @@ seam_camera preview_camera(const seam_image_fit& fit, const TargetBox& target, c
     seam_camera_desc desc{};
     desc.aspect = static_cast<float>(options.width) / static_cast<float>(options.height);
     desc.perspective = options.perspective ? 1 : 0;
-    desc.tilt = options.tilt;  // the t = 1 camera, whose zoom fits the tilted bounds
-    const float end_zoom = std::min(1.0f - options.zoom_out, kFitMargin * seam_camera_fit_zoom(&fit, &desc, target.min, target.max));
+    desc.tilt = options.tilt;  // the t = 1 camera, whose zoom and pan frame the tilted mesh
+    float fit_zoom, fit_pan[2];
+    seam_camera_fit_centred(&fit, &desc, target.min, target.max, &fit_zoom, fit_pan);
+    const float end_zoom = std::min(1.0f - options.zoom_out, kFitMargin * fit_zoom);
     desc.tilt = options.tilt * view_t;
     desc.zoom = 1.0f + (end_zoom - 1.0f) * view_t;  // exactly 1 at t = 0: the image, straight on
     seam_camera camera;
     seam_camera_make(&fit, &desc, &camera);
+    // The pan that centres the box scales with the zoom: at end_zoom it is fit_pan * end_zoom / fit_zoom.
+    const float pan_scale = view_t * end_zoom / fit_zoom;
+    if (pan_scale != 0) seam_camera_pan(&camera, fit_pan[0] * pan_scale, fit_pan[1] * pan_scale);
     return camera;
 }
 

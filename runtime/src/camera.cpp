@@ -133,6 +133,46 @@ CameraFrame camera_frame(const seam_image_fit* fit, const seam_camera_desc& d) {
 // seam_camera_fit_zoom's result for bounds that no zoom would push out of the viewport.
 constexpr double kMaxFitZoom = 65536;
 
+// The normalised device x, y range [lo, hi] of the 8 corners of the box (both NULL: fit->bounds) under
+// seam_camera_make's camera for desc at zoom 1; false for a non-finite box or one at or behind the eye.
+// Clip x and y scale with the zoom and w does not depend on it, so at zoom z the range is z [lo, hi].
+bool box_at_zoom_one(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3], const float box_max[3],
+                     double lo[2], double hi[2]) {
+    assert(fit && !box_min == !box_max);
+    seam_image_fit box = *fit;  // the corners below are box's bounds
+    if (box_min) {
+        memcpy(box.bounds_min, box_min, sizeof box.bounds_min);
+        memcpy(box.bounds_max, box_max, sizeof box.bounds_max);
+    }
+    seam_camera_desc d;
+    memset(&d, 0, sizeof d);
+    if (desc) d = *desc;
+    d.zoom = 1;
+    const Mat4 vp = camera_frame(fit, d).view_projection;
+    for (int k = 0; k < 8; ++k) {
+        double p[3], q[4];
+        bounds_corner(&box, k, p);
+        apply(vp, p, q);
+        if (!(q[3] > 0)) return false;  // at or behind the eye (a box beyond fit->bounds), or not finite
+        const double xy[2] = {q[0] / q[3], q[1] / q[3]};
+        for (int a = 0; a < 2; ++a) {
+            if (!(fabs(xy[a]) <= DBL_MAX)) return false;  // non-finite bounds (not a seam_image_fit_compute fit)
+            lo[a] = k == 0 ? xy[a] : fmin(lo[a], xy[a]);
+            hi[a] = k == 0 ? xy[a] : fmax(hi[a], xy[a]);
+        }
+    }
+    return true;
+}
+
+// The largest zoom at which `reach` (a normalised coordinate at zoom 1) stays within 1, kMaxFitZoom for
+// (nearly) none.
+float zoom_for_reach(double reach) {
+    if (!(reach * kMaxFitZoom > 1)) return static_cast<float>(kMaxFitZoom);
+    float zoom = static_cast<float>(1 / reach);
+    if (static_cast<double>(zoom) * reach > 1) zoom = nextafterf(zoom, 0.0f);  // rounded up: step inside
+    return zoom;
+}
+
 }  // namespace
 
 extern "C" {
@@ -246,34 +286,31 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
 
 float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
                            const float box_max[3]) {
-    assert(fit && !box_min == !box_max);
-    seam_image_fit box = *fit;  // the corners below are box's bounds
-    if (box_min) {
-        memcpy(box.bounds_min, box_min, sizeof box.bounds_min);
-        memcpy(box.bounds_max, box_max, sizeof box.bounds_max);
-    }
-    seam_camera_desc d;
-    memset(&d, 0, sizeof d);
-    if (desc) d = *desc;
-    d.zoom = 1;
-    // Clip x and y scale with the zoom and w does not depend on it, so each corner's normalised device
-    // coordinates at zoom z are z times those at zoom 1. w > 0 at every corner: the depth range covers them.
-    const Mat4 vp = camera_frame(fit, d).view_projection;
+    double lo[2], hi[2];
+    if (!box_at_zoom_one(fit, desc, box_min, box_max, lo, hi)) return 1.0f;
     double reach = 0;  // the largest |x / w| or |y / w| of a corner at zoom 1
-    for (int k = 0; k < 8; ++k) {
-        double p[3], q[4];
-        bounds_corner(&box, k, p);
-        apply(vp, p, q);
-        if (!(q[3] > 0)) return 1.0f;  // at or behind the eye (a box beyond fit->bounds), or not finite
-        const double x = fabs(q[0] / q[3]), y = fabs(q[1] / q[3]);
-        if (!(x <= DBL_MAX && y <= DBL_MAX)) return 1.0f;  // non-finite bounds (not a seam_image_fit_compute fit)
-        reach = x > reach ? x : reach;
-        reach = y > reach ? y : reach;
+    for (int a = 0; a < 2; ++a) reach = fmax(reach, fmax(fabs(lo[a]), fabs(hi[a])));
+    return zoom_for_reach(reach);
+}
+
+void seam_camera_fit_centred(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
+                             const float box_max[3], float* zoom, float pan[2]) {
+    assert(zoom && pan);
+    double lo[2], hi[2];
+    *zoom = 1.0f;
+    pan[0] = pan[1] = 0.0f;
+    if (!box_at_zoom_one(fit, desc, box_min, box_max, lo, hi)) return;
+    *zoom = zoom_for_reach(0.5 * fmax(hi[0] - lo[0], hi[1] - lo[1]));
+    for (int a = 0; a < 2; ++a) pan[a] = static_cast<float>(-0.5 * (lo[a] + hi[a]) * *zoom);
+}
+
+void seam_camera_pan(seam_camera* camera, float x, float y) {
+    assert(camera);
+    float* m = camera->view_projection;  // column-major: row r, column c at m[c * 4 + r]
+    for (int c = 0; c < 4; ++c) {
+        m[c * 4 + 0] += x * m[c * 4 + 3];  // clip x + x w: normalised x + x
+        m[c * 4 + 1] += y * m[c * 4 + 3];
     }
-    if (!(reach * kMaxFitZoom > 1)) return static_cast<float>(kMaxFitZoom);  // (nearly) at the view's centre
-    float zoom = static_cast<float>(1 / reach);
-    if (static_cast<double>(zoom) * reach > 1) zoom = nextafterf(zoom, 0.0f);  // rounded up: step inside
-    return zoom;
 }
 
 }  // extern "C"

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace {
@@ -154,8 +156,6 @@ TEST(CameraFitZoom, DegenerateBoundsGiveAFinitePositiveZoom) {
     EXPECT_EQ(seam_camera_fit_zoom(&bad, nullptr, nullptr, nullptr), 1.0f);
 }
 
-}  // namespace
-
 // A box given explicitly (the target's, say) is fitted instead of fit->bounds, while the camera still comes
 // from fit: the box fit->bounds itself gives NULL's zoom, a box inside the bounds fits at a zoom no
 // smaller, and at its zoom that box's corners reach the edge.
@@ -179,3 +179,88 @@ TEST(CameraFitZoom, AGivenBoxIsFittedInsteadOfTheBounds) {
         EXPECT_GT(reach, 1.0 - 1e-5) << "tilt " << tilt;
     }
 }
+
+// The normalised device x, y range of the 8 corners of fit's bounds under `camera`.
+void clip_range(const seam_image_fit& fit, const seam_camera& camera, double lo[2], double hi[2]) {
+    const float* m = camera.view_projection;
+    for (int k = 0; k < 8; ++k) {
+        double p[3], q[4];
+        for (int a = 0; a < 3; ++a) p[a] = (k >> a) & 1 ? fit.bounds_max[a] : fit.bounds_min[a];
+        for (int r = 0; r < 4; ++r) q[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+        for (int a = 0; a < 2; ++a) {
+            lo[a] = k == 0 ? q[a] / q[3] : std::fmin(lo[a], q[a] / q[3]);
+            hi[a] = k == 0 ? q[a] / q[3] : std::fmax(hi[a], q[a] / q[3]);
+        }
+    }
+}
+
+// seam_camera_fit_centred: with its zoom and pan every corner is inside the clip square, the box is
+// centred on both axes and spans the whole of one; its zoom is never below seam_camera_fit_zoom's.
+TEST(CameraFitCentred, TheBoxIsCentredAndSpansOneAxis) {
+    const seam_image_fit cross = cross_fit();
+    const Box boxes[] = {
+        {"a column taller than wide", {-0.25f, -0.25f, 0}, {0.25f, 0.25f, 4}},
+        {"off the image's centre", {1, 1, 0}, {2, 1.5f, 1}},
+        {"below the image plane", {-1, -1, -2}, {1, 1, 0}},
+        {"wider than the image, thin", {-3, -0.5f, 0}, {3, 0.5f, 0.1f}},
+    };
+    int cases = 0;
+    for (const Box& box : boxes) {
+        seam_image_fit fit = cross;
+        for (int a = 0; a < 3; ++a) fit.bounds_min[a] = box.min[a], fit.bounds_max[a] = box.max[a];
+        for (float tilt : {0.0f, 0.6f, -0.9f})
+            for (float aspect : {0.0f, 2.0f, 0.5f})
+                for (int perspective : {0, 1}) {
+                    seam_camera_desc desc{};
+                    desc.tilt = tilt, desc.aspect = aspect, desc.perspective = perspective;
+                    float zoom = 0, pan[2] = {0, 0};
+                    seam_camera_fit_centred(&fit, &desc, nullptr, nullptr, &zoom, pan);
+                    const std::string where = std::string(box.name) + ", tilt " + std::to_string(tilt) + ", aspect " +
+                                              std::to_string(aspect) + ", perspective " + std::to_string(perspective);
+                    ASSERT_TRUE(std::isfinite(zoom) && zoom > 0) << where;
+                    EXPECT_GE(zoom, seam_camera_fit_zoom(&fit, &desc, nullptr, nullptr)) << where;
+                    desc.zoom = zoom;
+                    seam_camera camera;
+                    seam_camera_make(&fit, &desc, &camera);
+                    seam_camera_pan(&camera, pan[0], pan[1]);
+                    double lo[2], hi[2];
+                    clip_range(fit, camera, lo, hi);
+                    double span = 0;
+                    for (int a = 0; a < 2; ++a) {
+                        EXPECT_GE(lo[a], -1 - 1e-5) << where;
+                        EXPECT_LE(hi[a], 1 + 1e-5) << where;
+                        EXPECT_NEAR(lo[a] + hi[a], 0.0, 1e-4) << where << ": centred along " << a;
+                        span = std::fmax(span, hi[a] - lo[a]);
+                    }
+                    EXPECT_NEAR(span, 2.0, 1e-4) << where << ": spans one axis";
+                    ++cases;
+                }
+    }
+    EXPECT_EQ(cases, 4 * 3 * 3 * 2);
+}
+
+// seam_camera_pan moves every point's normalised x and y by the shift and keeps its depth, orthographic and
+// perspective.
+TEST(CameraPan, MovesEveryPointByTheShift) {
+    const seam_image_fit fit = cross_fit();
+    for (int perspective : {0, 1}) {
+        seam_camera_desc desc{};
+        desc.tilt = 0.4f, desc.perspective = perspective;
+        seam_camera before, after;
+        seam_camera_make(&fit, &desc, &before);
+        after = before;
+        seam_camera_pan(&after, 0.3f, -0.25f);
+        for (const std::array<double, 3>& p : {std::array<double, 3>{0, 0, 0}, {1, -1, 0.5}, {-1.5, 0.5, 1}}) {
+            double q[2][4];
+            for (int c = 0; c < 2; ++c) {
+                const float* m = (c ? after : before).view_projection;
+                for (int r = 0; r < 4; ++r) q[c][r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+            }
+            EXPECT_NEAR(q[1][0] / q[1][3], q[0][0] / q[0][3] + 0.3, 1e-5) << perspective;
+            EXPECT_NEAR(q[1][1] / q[1][3], q[0][1] / q[0][3] - 0.25, 1e-5) << perspective;
+            EXPECT_NEAR(q[1][2] / q[1][3], q[0][2] / q[0][3], 1e-6) << perspective << ": depth kept";
+        }
+    }
+}
+
+}  // namespace

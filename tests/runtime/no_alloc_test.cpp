@@ -93,8 +93,11 @@ TEST(NoAllocation, PlaybackAndCpuInterpolationAllocateNothingPerFrame) {
             seam_camera_desc cd{};
             cd.tilt = 0.5f * seam_player_value(&p);
             cd.zoom = seam_camera_fit_zoom(&fit, &cd, nullptr, nullptr);
+            float centred_zoom, pan[2];
+            seam_camera_fit_centred(&fit, &cd, nullptr, nullptr, &centred_zoom, pan);
             seam_camera cam;
             seam_camera_make(&fit, &cd, &cam);
+            seam_camera_pan(&cam, pan[0], pan[1]);
             checksum += positions[5] + cam.view_projection[5];
         }
     }

@@ -36,9 +36,10 @@ struct TargetBox {
 TargetBox target_box(const seam_asset* asset);
 
 // The camera of a preview frame at progress t (PreviewRenderer::render draws with it; other renderers can
-// match its frames with it). With e = the eased t: tilt = options.tilt * e and zoom = 1 + (z1 - 1) * e,
-// where z1 = min(1 - zoom_out, 0.95 * seam_camera_fit_zoom of `target` for the t = 1 camera): t = 0 is the
-// image exactly (zoom 1, no tilt), and at t = 1 the mesh's box fits inside the frame with a margin.
+// match its frames with it). With e = the eased t: tilt = options.tilt * e, zoom = 1 + (z1 - 1) * e and a
+// pan of e times the one that centres `target` at z1 (seam_camera_pan), where z1 = min(1 - zoom_out, 0.95 *
+// seam_camera_fit_centred's zoom of `target` for the t = 1 camera): t = 0 is the image exactly (zoom 1, no
+// tilt, no pan), and at t = 1 the mesh's box is centred in the frame and fits it with a margin.
 seam_camera preview_camera(const seam_image_fit& fit, const TargetBox& target, const PreviewOptions& options, float t);
 
 // Draws frames of one asset. Needs a current GL context (HeadlessContext) for its whole life.

@@ -308,6 +308,17 @@ SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc
 SEAM_API float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
                                     const float box_max[3]);
 
+/* O(1), no allocation. The same box framed centred rather than about the image's centre: *zoom is the largest
+ * zoom at which the box fits inside clip [-1, 1] x [-1, 1] once the camera at that zoom is moved by
+ * seam_camera_pan(camera, pan[0], pan[1]), which puts the box's middle (in clip x and y) at the centre; it is
+ * never below seam_camera_fit_zoom's. A non-finite box, or one reaching behind the eye: zoom 1, pan 0. */
+SEAM_API void seam_camera_fit_centred(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
+                                      const float box_max[3], float* zoom, float pan[2]);
+
+/* O(1). Moves camera's picture by (x, y) in normalised device coordinates: what drew at (u, v) draws at
+ * (u + x, v + y), orthographic or perspective (an off-axis shift: depth, light and eye stay). */
+SEAM_API void seam_camera_pan(seam_camera* camera, float x, float y);
+
 /* ===================================================================================================
  * GLES renderer (in seamless_runtime_gles: links libGLESv2; GLES 2.0 baseline, GLES 3 features when the
  * context has them). Every seam_renderer_* call needs the same current GL context on the calling thread.
