@@ -1,6 +1,7 @@
-// seam_camera_fit_zoom (seamless.h): at the zoom it returns, every corner of the fit's bounds projects
-// inside clip [-1, 1]^2 through seam_camera_make and one reaches the edge, for boxes of several shapes,
-// tilts, aspects and both projections; degenerate boxes give a finite positive zoom.
+// The camera's framing (seamless.h): at seam_camera_fit_zoom's zoom every corner of the box projects inside
+// clip [-1, 1]^2 through seam_camera_make and one reaches the edge, for boxes of several shapes, tilts,
+// aspects and both projections, and degenerate boxes give a finite positive zoom; seam_camera_fit_centred's
+// zoom and pan centre the box and span one axis; seam_camera_pan shifts every point by its offset.
 #include "seam_test_assets.h"
 #include "seamless/seamless.h"
 
