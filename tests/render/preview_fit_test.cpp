@@ -1,5 +1,6 @@
 // The preview's camera (platform/preview.h, preview_camera) through real Mesa EGL: at t = 1 a mesh deep along
-// the view axis fits inside the frame (seam_camera_fit_zoom), and t = 0 is still the image, straight on.
+// the view axis fits inside the frame, centred (seam_camera_fit_centred), and t = 0 is still the image,
+// straight on.
 #include "prism_case.h"
 #include "render_fixture.h"
 #include "seam_test_assets.h"
@@ -55,6 +56,14 @@ int lowest_drawn_row(const std::vector<uint8_t>& rgba, int w, int h, const uint8
     return -1;
 }
 
+// The highest row (0 = top) with a pixel unlike `background`, or h.
+int highest_drawn_row(const std::vector<uint8_t>& rgba, int w, int h, const uint8_t background[4]) {
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (memcmp(&rgba[(static_cast<size_t>(y) * w + x) * 4], background, 4) != 0) return y;
+    return h;
+}
+
 class PreviewFit : public RenderTest {};
 
 TEST_F(PreviewFit, AColumnSeenFromItsTopStaysInsideTheFrameAtTheEnd) {
@@ -94,6 +103,8 @@ TEST_F(PreviewFit, AColumnSeenFromItsTopStaysInsideTheFrameAtTheEnd) {
     EXPECT_EQ(border_pixels_unlike(last, kSize, kSize, background), 0) << "no mesh pixel on the frame's border at t = 1";
     const int lowest = lowest_drawn_row(last, kSize, kSize, background);
     EXPECT_GE(lowest, kSize * 9 / 10) << "fitted, not shrunk: the column's end is near the bottom edge";
+    // Centred: tilted, the column moves down, and a fit about the image's centre left the top empty.
+    EXPECT_LE(std::abs(highest_drawn_row(last, kSize, kSize, background) - (kSize - 1 - lowest)), 2) << "centred at t = 1";
     for (float t : {0.25f, 0.5f, 0.75f}) {
         std::vector<uint8_t> between;
         ASSERT_TRUE(preview.render(t, &between, &error)) << error;
