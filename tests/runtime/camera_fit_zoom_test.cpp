@@ -37,21 +37,33 @@ struct Box {
     float min[3], max[3];
 };
 
+// p through camera's view_projection (column-major): clip coordinates q.
+void project(const seam_camera& camera, const double p[3], double q[4]) {
+    const float* m = camera.view_projection;
+    for (int r = 0; r < 4; ++r) q[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+}
+
+// The normalised device x, y range of the 8 corners of fit's bounds under `camera`.
+void clip_range(const seam_image_fit& fit, const seam_camera& camera, double lo[2], double hi[2]) {
+    for (int k = 0; k < 8; ++k) {
+        double p[3], q[4];
+        for (int a = 0; a < 3; ++a) p[a] = (k >> a) & 1 ? fit.bounds_max[a] : fit.bounds_min[a];
+        project(camera, p, q);
+        EXPECT_GT(q[3], 0) << "every corner is in front of the eye";
+        for (int a = 0; a < 2; ++a) {
+            lo[a] = k == 0 ? q[a] / q[3] : std::fmin(lo[a], q[a] / q[3]);
+            hi[a] = k == 0 ? q[a] / q[3] : std::fmax(hi[a], q[a] / q[3]);
+        }
+    }
+}
+
 // The largest |x / w| and |y / w| of the 8 corners of fit's bounds under the camera of `desc`.
 double largest_clip_coordinate(const seam_image_fit& fit, const seam_camera_desc& desc) {
     seam_camera camera;
     seam_camera_make(&fit, &desc, &camera);
-    const float* m = camera.view_projection;
-    double largest = 0;
-    for (int k = 0; k < 8; ++k) {
-        double p[3];
-        for (int a = 0; a < 3; ++a) p[a] = (k >> a) & 1 ? fit.bounds_max[a] : fit.bounds_min[a];
-        double q[4];
-        for (int r = 0; r < 4; ++r) q[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
-        EXPECT_GT(q[3], 0) << "every corner is in front of the eye";
-        largest = std::fmax(largest, std::fmax(std::fabs(q[0] / q[3]), std::fabs(q[1] / q[3])));
-    }
-    return largest;
+    double lo[2], hi[2];
+    clip_range(fit, camera, lo, hi);
+    return std::fmax(std::fmax(std::fabs(lo[0]), std::fabs(hi[0])), std::fmax(std::fabs(lo[1]), std::fabs(hi[1])));
 }
 
 TEST(CameraFitZoom, EveryCornerInsideAndOneOnTheEdge) {
@@ -181,20 +193,6 @@ TEST(CameraFitZoom, AGivenBoxIsFittedInsteadOfTheBounds) {
     }
 }
 
-// The normalised device x, y range of the 8 corners of fit's bounds under `camera`.
-void clip_range(const seam_image_fit& fit, const seam_camera& camera, double lo[2], double hi[2]) {
-    const float* m = camera.view_projection;
-    for (int k = 0; k < 8; ++k) {
-        double p[3], q[4];
-        for (int a = 0; a < 3; ++a) p[a] = (k >> a) & 1 ? fit.bounds_max[a] : fit.bounds_min[a];
-        for (int r = 0; r < 4; ++r) q[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
-        for (int a = 0; a < 2; ++a) {
-            lo[a] = k == 0 ? q[a] / q[3] : std::fmin(lo[a], q[a] / q[3]);
-            hi[a] = k == 0 ? q[a] / q[3] : std::fmax(hi[a], q[a] / q[3]);
-        }
-    }
-}
-
 // seam_camera_fit_centred: with its zoom and pan every corner is inside the clip square, the box is
 // centred on both axes and spans the whole of one; its zoom is never below seam_camera_fit_zoom's.
 TEST(CameraFitCentred, TheBoxIsCentredAndSpansOneAxis) {
@@ -253,10 +251,7 @@ TEST(CameraPan, MovesEveryPointByTheShift) {
         seam_camera_pan(&after, 0.3f, -0.25f);
         for (const std::array<double, 3>& p : {std::array<double, 3>{0, 0, 0}, {1, -1, 0.5}, {-1.5, 0.5, 1}}) {
             double q[2][4];
-            for (int c = 0; c < 2; ++c) {
-                const float* m = (c ? after : before).view_projection;
-                for (int r = 0; r < 4; ++r) q[c][r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
-            }
+            for (int c = 0; c < 2; ++c) project(c ? after : before, p.data(), q[c]);
             EXPECT_NEAR(q[1][0] / q[1][3], q[0][0] / q[0][3] + 0.3, 1e-5) << perspective;
             EXPECT_NEAR(q[1][1] / q[1][3], q[0][1] / q[0][3] - 0.25, 1e-5) << perspective;
             EXPECT_NEAR(q[1][2] / q[1][3], q[0][2] / q[0][3], 1e-6) << perspective << ": depth kept";

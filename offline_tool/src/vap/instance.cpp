@@ -5,6 +5,17 @@
 #include <utility>
 
 namespace seamless::vap {
+namespace {
+
+// `value` at the same fraction of [to0, to1] as of [from0, from1] (counted from from1 when `reversed`), or
+// the middle of [to0, to1] when either range is empty: g's rule (eq. 4.2), and with the ranges swapped its
+// inverse.
+double along(double value, double from0, double from1, double to0, double to1, bool reversed) {
+    if (!(from1 > from0 && to1 > to0)) return 0.5 * (to0 + to1);
+    return to0 + (reversed ? from1 - value : value - from0) / (from1 - from0) * (to1 - to0);
+}
+
+}  // namespace
 
 const char* up_axis_name(UpAxis up) {
     switch (up) {
@@ -97,9 +108,8 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
     gz_.assign(n_, min_depth);
     for (int c = 0; c < n_; ++c) {
         // A degenerate box on either side maps that coordinate to the middle of the other box.
-        gx_[c] = (dx > ax && mx1 > mx0) ? mx0 + (corner_x(c) - ax) / (dx - ax) * (mx1 - mx0) : 0.5 * (mx0 + mx1);
-        const double fy = options.flip_y ? (dy - corner_y(c)) : (corner_y(c) - ay);
-        gy_[c] = (dy > ay && my1 > my0) ? my0 + fy / (dy - ay) * (my1 - my0) : 0.5 * (my0 + my1);
+        gx_[c] = along(corner_x(c), ax, dx, mx0, mx1, false);
+        gy_[c] = along(corner_y(c), ay, dy, my0, my1, options.flip_y);
     }
 
     // The written flat state: one scale for both axes, the geometric mean of g's two (so the layout has the
@@ -141,12 +151,9 @@ std::vector<double> Instance::vertices_in_image() const {
     const Box2& c = corner_box_;
     const Box2& v = mesh_box_;
     std::vector<double> xy(2 * static_cast<size_t>(m_));
-    for (int i = 0; i < m_; ++i) {
-        // g's rule backwards: the fraction of the mesh's box, the same fraction of the corners' box.
-        xy[2 * static_cast<size_t>(i)] = (c.x1 > c.x0 && v.x1 > v.x0) ? c.x0 + (vx_[i] - v.x0) / (v.x1 - v.x0) * (c.x1 - c.x0)
-                                                                      : 0.5 * (c.x0 + c.x1);
-        const double fy = (c.y1 > c.y0 && v.y1 > v.y0) ? (vy_[i] - v.y0) / (v.y1 - v.y0) * (c.y1 - c.y0) : 0.5 * (c.y1 - c.y0);
-        xy[2 * static_cast<size_t>(i) + 1] = options_.flip_y ? c.y1 - fy : c.y0 + fy;
+    for (int i = 0; i < m_; ++i) {  // g's rule backwards
+        xy[2 * static_cast<size_t>(i)] = along(vx_[i], v.x0, v.x1, c.x0, c.x1, false);
+        xy[2 * static_cast<size_t>(i) + 1] = along(vy_[i], v.y0, v.y1, c.y0, c.y1, options_.flip_y);
     }
     return xy;
 }
