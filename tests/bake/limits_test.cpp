@@ -194,7 +194,7 @@ TEST_F(LimitsTest, RealOutOfMemoryIsExitCodeFive) {
     obj << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\n";
     obj.close();
     seamless::testing::ChildOptions options;
-    options.address_space_limit = 1ull << 30;
+    options.address_space_limit = 640ull << 20;  // the bake of this image needs about 0.9 GiB of address space
     const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, {path("big.png"), path("m.obj"), "-o", path("o.seam"), "-q"},
                                                   path("stderr.txt"), options);
     EXPECT_EQ(run.exit_code, kExitOutOfMemory) << run.err;

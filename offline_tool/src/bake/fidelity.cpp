@@ -10,15 +10,35 @@
 namespace seamless::bake {
 namespace {
 
+// Pixels in a strip of image_foreground's mask: its temporaries take about 30 bytes each.
+constexpr int kMaskStripPixels = 1 << 20;
+
+// Rows [first, last) of an 8-bit image of 1, 3 or 4 channels as BGR (into `bgr`, or the rows themselves).
+cv::Mat bgr_rows(const cv::Mat& pixels, int first, int last, cv::Mat& bgr) {
+    const cv::Mat rows = pixels.rowRange(first, last);
+    if (pixels.channels() == 3) return rows;
+    cv::cvtColor(rows, bgr, pixels.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
+    return bgr;
+}
+
 // The most frequent colour along the image's border (ties: the smallest packed value).
-cv::Vec3b border_colour(const cv::Mat& bgr) {
+cv::Vec3b border_colour(const cv::Mat& pixels) {
     std::map<uint32_t, int> votes;
-    const auto vote = [&](int x, int y) {
-        const cv::Vec3b c = bgr.at<cv::Vec3b>(y, x);
-        ++votes[(uint32_t(c[0]) << 16) | (uint32_t(c[1]) << 8) | c[2]];
+    const auto vote = [&](const cv::Mat& line) {  // BGR pixels, one row or one column
+        for (int y = 0; y < line.rows; ++y)
+            for (int x = 0; x < line.cols; ++x) {
+                const cv::Vec3b c = line.at<cv::Vec3b>(y, x);
+                ++votes[(uint32_t(c[0]) << 16) | (uint32_t(c[1]) << 8) | c[2]];
+            }
     };
-    for (int x = 0; x < bgr.cols; ++x) vote(x, 0), vote(x, bgr.rows - 1);
-    for (int y = 1; y + 1 < bgr.rows; ++y) vote(0, y), vote(bgr.cols - 1, y);
+    cv::Mat scratch;
+    vote(bgr_rows(pixels, 0, 1, scratch));
+    if (pixels.rows > 1) vote(bgr_rows(pixels, pixels.rows - 1, pixels.rows, scratch));
+    if (pixels.rows > 2) {
+        const cv::Mat inner = bgr_rows(pixels, 1, pixels.rows - 1, scratch);
+        vote(inner.col(0).clone());
+        if (pixels.cols > 1) vote(inner.col(pixels.cols - 1).clone());
+    }
     uint32_t best = 0;
     int most = -1;
     for (const auto& [packed, count] : votes)
@@ -39,42 +59,54 @@ GridSize working_grid(int image_width, int image_height, int grid_size) {
 
 Foreground image_foreground(const LoadedImage& image, int grid_size) {
     const cv::Mat& pixels = image.pixels;
-    cv::Mat bgr, mask;  // mask: 1.0 foreground, 0.0 background, full resolution
+    cv::Mat mask(pixels.rows, pixels.cols, CV_32F);  // 1.0 foreground, 0.0 background, full resolution
     Foreground result;
+    // The mask is made strip by strip of rows, so that only it is full-sized; each pixel's value depends on
+    // its own and (the colour rule) its 3 x 3 neighbourhood's, which a strip's extra row on either side holds.
+    const int strip_rows = std::max(1, kMaskStripPixels / pixels.cols);
     // The alpha channel says what the shape is when it varies: coverage is alpha from its least to its
     // largest value (a faint icon of alpha 20 on 10 has a shape too). One alpha for every pixel (an opaque
     // RGBA PNG, a common export) says nothing, and the colour rule below decides, as for RGB.
     double least_alpha = 0, largest_alpha = 0;
-    std::vector<cv::Mat> planes;
+    cv::Mat alpha;
     if (pixels.channels() == 4) {
-        cv::split(pixels, planes);
-        cv::minMaxLoc(planes[3], &least_alpha, &largest_alpha);
+        cv::extractChannel(pixels, alpha, 3);
+        cv::minMaxLoc(alpha, &least_alpha, &largest_alpha);
     }
     if (pixels.channels() == 4 && largest_alpha > least_alpha) {
-        cv::cvtColor(pixels, bgr, cv::COLOR_BGRA2BGR);
-        planes[3].convertTo(mask, CV_32F, 1.0 / (largest_alpha - least_alpha), -least_alpha / (largest_alpha - least_alpha));
+        alpha.convertTo(mask, CV_32F, 1.0 / (largest_alpha - least_alpha), -least_alpha / (largest_alpha - least_alpha));
         result.background = cv::Vec3b(0, 0, 0);
     } else {
-        if (pixels.channels() == 1)
-            cv::cvtColor(pixels, bgr, cv::COLOR_GRAY2BGR);
-        else if (pixels.channels() == 4)
-            cv::cvtColor(pixels, bgr, cv::COLOR_BGRA2BGR);
-        else
-            bgr = pixels;
-        result.background = border_colour(bgr);
-        cv::Mat difference;
-        cv::absdiff(bgr, cv::Scalar(result.background[0], result.background[1], result.background[2]), difference);
+        alpha.release();
+        result.background = border_colour(pixels);
+        const cv::Scalar background(result.background[0], result.background[1], result.background[2]);
+        cv::Mat bgr, difference, largest, local, largest_f, local_f, strip_mask;
         std::vector<cv::Mat> planes;
-        cv::split(difference, planes);
-        cv::Mat largest = cv::max(cv::max(planes[0], planes[1]), planes[2]), local;
-        // Coverage of a pixel unlike the background: its difference over the largest difference around it
-        // (an anti-aliased edge pixel against the shape's own colour next to it), so that edges count by
-        // how much of them the shape covers.
-        cv::dilate(largest, local, cv::Mat::ones(3, 3, CV_8U));
-        largest.convertTo(largest, CV_32F);
-        local.convertTo(local, CV_32F);
-        mask = largest / cv::max(local, 1.0f);
-        mask.setTo(0.0f, largest <= static_cast<float>(kBackgroundTolerance));
+        double largest_difference = 0;
+        for (int top = 0; top < pixels.rows; top += strip_rows) {
+            cv::absdiff(bgr_rows(pixels, top, std::min(pixels.rows, top + strip_rows), bgr), background, difference);
+            double most = 0;
+            cv::minMaxLoc(difference.reshape(1), nullptr, &most);
+            largest_difference = std::max(largest_difference, most);
+        }
+        const int tolerance = background_tolerance(static_cast<int>(largest_difference));
+        for (int top = 0; top < pixels.rows; top += strip_rows) {
+            const int bottom = std::min(pixels.rows, top + strip_rows);
+            const int first = std::max(0, top - 1), last = std::min(pixels.rows, bottom + 1);  // with the halo
+            cv::absdiff(bgr_rows(pixels, first, last, bgr), background, difference);
+            cv::split(difference, planes);
+            largest = cv::max(cv::max(planes[0], planes[1]), planes[2]);
+            // Coverage of a pixel unlike the background: its difference over the largest difference around it
+            // (an anti-aliased edge pixel against the shape's own colour next to it), so that edges count by
+            // how much of them the shape covers.
+            cv::dilate(largest, local, cv::Mat::ones(3, 3, CV_8U));
+            const cv::Range inner(top - first, bottom - first);
+            largest.rowRange(inner).convertTo(largest_f, CV_32F);
+            local.rowRange(inner).convertTo(local_f, CV_32F);
+            strip_mask = largest_f / cv::max(local_f, 1.0f);
+            strip_mask.setTo(0.0f, largest.rowRange(inner) <= tolerance);
+            strip_mask.copyTo(mask.rowRange(top, bottom));
+        }
     }
 
     const GridSize grid = working_grid(image.width, image.height, grid_size);
@@ -83,7 +115,13 @@ Foreground image_foreground(const LoadedImage& image, int grid_size) {
     const int interpolation = cv::INTER_AREA;
     cv::Mat grid_mask;
     cv::resize(mask, grid_mask, cv::Size(width, height), 0, 0, interpolation);
-    cv::resize(bgr, result.colour, cv::Size(width, height), 0, 0, interpolation);
+    if (pixels.channels() == 3) {
+        cv::resize(pixels, result.colour, cv::Size(width, height), 0, 0, interpolation);
+    } else {  // each channel resized on its own: the same values as converting to BGR first
+        cv::Mat resized;
+        cv::resize(pixels, resized, cv::Size(width, height), 0, 0, interpolation);
+        cv::cvtColor(resized, result.colour, pixels.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
+    }
 
     vap::CoverageTarget& target = result.target;
     target.width = width;

@@ -3,6 +3,8 @@
 // PSNR of the textured flat state over F, flipped triangles and the largest corner load.
 #pragma once
 
+#include <algorithm>
+
 #include "io/image_corners.h"
 #include "vap/instance.h"
 
@@ -17,11 +19,15 @@ namespace seamless::bake {
 constexpr int kDefaultCoverageSize = 512;
 
 // The foreground: a pixel's coverage is its alpha where the image has an alpha channel; otherwise 0 for
-// a colour within kBackgroundTolerance (every channel) of the border's dominant colour, else its largest
-// channel difference from it over the largest such difference in its 3 x 3 neighbourhood (an
+// a colour within background_tolerance() (every channel) of the border's dominant colour, else its
+// largest channel difference from it over the largest such difference in its 3 x 3 neighbourhood (an
 // anti-aliased edge pixel counts by how much of it the shape covers). Area-averaged onto a grid whose
 // longest side is min(`grid_size`, the image's); a grid pixel is foreground when its coverage is >= 1/2.
 constexpr int kBackgroundTolerance = 32;
+// The tolerance for an image whose largest channel difference from the border's colour is
+// `largest_difference`: kBackgroundTolerance, or half that difference when it is smaller (a faint drawing,
+// light grey on white, still has a shape; JPEG noise on it stays background).
+inline int background_tolerance(int largest_difference) { return std::min(kBackgroundTolerance, largest_difference / 2); }
 struct GridSize {
     int width = 1, height = 1;
     double scale = 1;  // grid pixels per image pixel

@@ -17,6 +17,12 @@
 #include <optional>
 
 namespace seamless::bake {
+namespace {
+
+// Pixels a strip of load_image's compositing holds: its float temporaries take about 40 bytes each.
+constexpr int kCompositeStripPixels = 1 << 20;
+
+}  // namespace
 
 LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
     refuse_directory(path, "an image file");
@@ -76,26 +82,45 @@ LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
     image.pixels = decoded;
     if (decoded.channels() == 4) {
         // A transparent background counts as background: composite over black or white, whichever
-        // contrasts with the opaque pixels, so that only the shape's outline makes corners.
+        // contrasts with the opaque pixels, so that only the shape's outline makes corners. Strip by strip
+        // of rows, so that the float temporaries stay small whatever the image's size; each pixel's
+        // arithmetic is its own, so the strips change no value.
+        const int strip_rows = std::max(1, kCompositeStripPixels / decoded.cols);
         std::vector<cv::Mat> planes;
-        cv::split(decoded, planes);
-        cv::Mat colour, luminance;
-        cv::merge(std::vector<cv::Mat>{planes[0], planes[1], planes[2]}, colour);
-        cv::cvtColor(colour, luminance, cv::COLOR_BGR2GRAY);
-        const cv::Mat& alpha = planes[3];
-        const double opaque = cv::countNonZero(alpha);
-        const double mean = opaque > 0 ? cv::mean(luminance, alpha)[0] : 0.0;
-        const double background = mean > 127.5 ? 0.0 : 255.0;
-        cv::Mat a, l, out;
-        alpha.convertTo(a, CV_32F, 1.0 / 255.0);
-        luminance.convertTo(l, CV_32F);
-        out = l.mul(a) + (1.0 - a) * background;
-        out.convertTo(image.gray, CV_8U);
-        cv::Mat c, a3;
-        colour.convertTo(c, CV_32FC3);
-        cv::merge(std::vector<cv::Mat>{a, a, a}, a3);
-        cv::Mat composited = c.mul(a3) + (cv::Scalar::all(1.0) - a3) * background;
-        composited.convertTo(image.colour, CV_8UC3);
+        cv::Mat colour, luminance;  // a strip's, and its float temporaries below: reused from strip to strip
+        cv::Mat alpha_f, luminance_f, grey_f, colour_f, alpha3_f, composited_f;
+        const auto for_strips = [&](const auto& each) {
+            for (int top = 0; top < decoded.rows; top += strip_rows) {
+                const cv::Range rows(top, std::min(decoded.rows, top + strip_rows));
+                cv::split(decoded.rowRange(rows), planes);
+                cv::merge(std::vector<cv::Mat>{planes[0], planes[1], planes[2]}, colour);
+                cv::cvtColor(colour, luminance, cv::COLOR_BGR2GRAY);
+                each(rows, planes[3]);
+            }
+        };
+        // The opaque pixels' mean luminance, from exact integer sums.
+        uint64_t opaque = 0, opaque_luminance = 0;
+        for_strips([&](cv::Range, const cv::Mat& alpha) {
+            for (int y = 0; y < luminance.rows; ++y) {
+                const uint8_t *lum = luminance.ptr<uint8_t>(y), *alp = alpha.ptr<uint8_t>(y);
+                for (int x = 0; x < luminance.cols; ++x)
+                    if (alp[x] != 0) ++opaque, opaque_luminance += lum[x];
+            }
+        });
+        const double background = opaque > 0 && 2 * opaque_luminance > 255 * opaque ? 0.0 : 255.0;  // mean > 127.5
+        image.gray.create(decoded.rows, decoded.cols, CV_8U);
+        image.colour.create(decoded.rows, decoded.cols, CV_8UC3);
+        for_strips([&](cv::Range rows, const cv::Mat& alpha) {
+            cv::Mat grey_rows = image.gray.rowRange(rows), colour_rows = image.colour.rowRange(rows);
+            alpha.convertTo(alpha_f, CV_32F, 1.0 / 255.0);
+            luminance.convertTo(luminance_f, CV_32F);
+            grey_f = luminance_f.mul(alpha_f) + (1.0 - alpha_f) * background;
+            grey_f.convertTo(grey_rows, CV_8U);
+            colour.convertTo(colour_f, CV_32FC3);
+            cv::merge(std::vector<cv::Mat>{alpha_f, alpha_f, alpha_f}, alpha3_f);
+            composited_f = colour_f.mul(alpha3_f) + (cv::Scalar::all(1.0) - alpha3_f) * background;
+            composited_f.convertTo(colour_rows, CV_8UC3);
+        });
     } else if (decoded.channels() == 3) {
         cv::cvtColor(decoded, image.gray, cv::COLOR_BGR2GRAY);
         image.colour = decoded;

@@ -1,0 +1,151 @@
+// load_image's compositing and image_foreground's mask are made strip by strip of rows, so that a large
+// image needs no full-sized float temporaries. These tests draw images of several strips, with shapes and
+// anti-aliased edges across the strips' boundaries, and compare both against the same rules applied to the
+// whole image at once (docs/vap.md, "The foreground F"; offline_tool/README.md, transparent images).
+#include "bake/fidelity.h"
+#include "io/image_corners.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace seamless;
+
+// 1,500 x 1,400 pixels: a little over two strips of a million pixels, so that two boundaries fall inside.
+constexpr int kWidth = 1500, kHeight = 1400;
+
+cv::Mat drawn(int type, const cv::Scalar& background, const cv::Scalar& ink) {
+    cv::Mat image(kHeight, kWidth, type, background);
+    std::mt19937 random(7);
+    for (int k = 0; k < 40; ++k) {  // anti-aliased discs and slanted bars, many across rows 699-700 and 1398-1399
+        const cv::Point centre(static_cast<int>(random() % kWidth), 600 + static_cast<int>(random() % 800));
+        cv::circle(image, centre, 20 + static_cast<int>(random() % 90), ink, cv::FILLED, cv::LINE_AA);
+        const cv::Point from(static_cast<int>(random() % kWidth), static_cast<int>(random() % kHeight));
+        cv::line(image, from, from + cv::Point(300, 500), ink * 0.6, 9, cv::LINE_AA);
+    }
+    // A staircase of soft horizontal edges, one every third column, a row lower each time from row 550:
+    // above each step a pixel of a third ink, below it full ink, around it background, so that whatever
+    // rows a strip ends on (here), some pixel there has its 3 x 3 maximum in the next strip.
+    const cv::Scalar third = background + (ink - background) / 3;
+    for (int j = 0; 3 * j + 2 < kWidth; ++j) {
+        const int x = 3 * j + 1, step = 550 + j;
+        image(cv::Rect(x - 1, step - 1, 3, 4)).setTo(background);
+        image(cv::Rect(x, step, 1, 1)).setTo(third);
+        image(cv::Rect(x, step + 1, 1, 2)).setTo(ink);
+    }
+    return image;
+}
+
+std::string written(const cv::Mat& image, const std::string& name) {
+    const fs::path path = fs::temp_directory_path() / ("seamless_strips_" + std::to_string(::getpid()) + "_" + name + ".png");
+    EXPECT_TRUE(cv::imwrite(path.string(), image));
+    return path.string();
+}
+
+// The colour rule on the whole image at once.
+cv::Mat whole_image_mask(const cv::Mat& bgr, const cv::Vec3b& background) {
+    cv::Mat difference, local, mask;
+    cv::absdiff(bgr, cv::Scalar(background[0], background[1], background[2]), difference);
+    std::vector<cv::Mat> planes;
+    cv::split(difference, planes);
+    cv::Mat largest = cv::max(cv::max(planes[0], planes[1]), planes[2]);
+    cv::dilate(largest, local, cv::Mat::ones(3, 3, CV_8U));
+    cv::Mat largest_f, local_f;
+    largest.convertTo(largest_f, CV_32F);
+    local.convertTo(local_f, CV_32F);
+    mask = largest_f / cv::max(local_f, 1.0f);
+    double most = 0;
+    cv::minMaxLoc(largest, nullptr, &most);
+    mask.setTo(0.0f, largest <= bake::background_tolerance(static_cast<int>(most)));
+    return mask;
+}
+
+std::vector<uint8_t> on_the_grid(const cv::Mat& mask, int grid_size) {
+    const bake::GridSize grid = bake::working_grid(mask.cols, mask.rows, grid_size);
+    cv::Mat resized;
+    cv::resize(mask, resized, cv::Size(grid.width, grid.height), 0, 0, cv::INTER_AREA);
+    std::vector<uint8_t> foreground;
+    for (int y = 0; y < resized.rows; ++y)
+        for (int x = 0; x < resized.cols; ++x) foreground.push_back(resized.at<float>(y, x) >= 0.5f);
+    return foreground;
+}
+
+TEST(ImageStrips, TheColourRuleGivesTheWholeImagesMask) {
+    for (const int type : {CV_8UC3, CV_8UC1}) {
+        const cv::Mat image = drawn(type, cv::Scalar::all(235), cv::Scalar(30, 90, 160));
+        const std::string path = written(image, type == CV_8UC3 ? "rgb" : "grey");
+        const bake::LoadedImage loaded = bake::load_image(path);
+        for (const int grid_size : {512, 4096}) {  // a reduced grid, and the image's own size
+            const bake::Foreground foreground = bake::image_foreground(loaded, grid_size);
+            EXPECT_EQ(foreground.background, cv::Vec3b(235, 235, 235));
+            cv::Mat bgr;
+            if (type == CV_8UC1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR); else bgr = image;
+            const std::vector<uint8_t> want = on_the_grid(whole_image_mask(bgr, foreground.background), grid_size);
+            ASSERT_EQ(foreground.target.foreground.size(), want.size());
+            EXPECT_TRUE(foreground.target.foreground == want) << (type == CV_8UC3 ? "RGB" : "grey") << ", grid " << grid_size;
+            EXPECT_GT(std::count(want.begin(), want.end(), 1), 1000) << "the drawing has a foreground";
+            // The PSNR's colour: the image itself on the grid.
+            cv::Mat colour;
+            cv::resize(bgr, colour, foreground.colour.size(), 0, 0, cv::INTER_AREA);
+            EXPECT_EQ(cv::norm(colour, foreground.colour, cv::NORM_INF), 0.0);
+        }
+        fs::remove(path);
+    }
+}
+
+TEST(ImageStrips, TransparentImagesCompositeAsAWhole) {
+    // Ink on transparent pixels whose colour is white: composited over black (the ink is light) or white.
+    for (const cv::Scalar& ink : {cv::Scalar(40, 60, 90, 255), cv::Scalar(230, 210, 250, 255)}) {
+        const cv::Mat image = drawn(CV_8UC4, cv::Scalar(255, 255, 255, 0), ink);
+        const std::string path = written(image, "rgba");
+        const bake::LoadedImage loaded = bake::load_image(path);
+        std::vector<cv::Mat> planes;
+        cv::split(image, planes);
+        cv::Mat colour, luminance, alpha_f, luminance_f, colour_f, alpha3_f, grey, composited;
+        cv::merge(std::vector<cv::Mat>{planes[0], planes[1], planes[2]}, colour);
+        cv::cvtColor(colour, luminance, cv::COLOR_BGR2GRAY);
+        const double background = cv::mean(luminance, planes[3])[0] > 127.5 ? 0.0 : 255.0;
+        EXPECT_EQ(background, ink[0] > 127 ? 0.0 : 255.0);
+        planes[3].convertTo(alpha_f, CV_32F, 1.0 / 255.0);
+        luminance.convertTo(luminance_f, CV_32F);
+        cv::Mat(luminance_f.mul(alpha_f) + (1.0 - alpha_f) * background).convertTo(grey, CV_8U);
+        colour.convertTo(colour_f, CV_32FC3);
+        cv::merge(std::vector<cv::Mat>{alpha_f, alpha_f, alpha_f}, alpha3_f);
+        cv::Mat(colour_f.mul(alpha3_f) + (cv::Scalar::all(1.0) - alpha3_f) * background).convertTo(composited, CV_8UC3);
+        EXPECT_EQ(cv::norm(grey, loaded.gray, cv::NORM_INF), 0.0);
+        EXPECT_EQ(cv::norm(composited, loaded.colour, cv::NORM_INF), 0.0);
+        // The foreground is the alpha, from its least to its largest value.
+        const bake::Foreground foreground = bake::image_foreground(loaded, 512);
+        cv::Mat mask;
+        planes[3].convertTo(mask, CV_32F, 1.0 / 255.0);
+        EXPECT_TRUE(foreground.target.foreground == on_the_grid(mask, 512));
+        fs::remove(path);
+    }
+}
+
+// A faint drawing (light grey on white: its largest difference from the border is below twice
+// kBackgroundTolerance) still has a shape, and noise on its background stays background.
+TEST(ImageForeground, AFaintDrawingHasAShape) {
+    cv::Mat image(400, 400, CV_8UC3, cv::Scalar::all(255));
+    cv::circle(image, {200, 200}, 120, cv::Scalar::all(225), cv::FILLED, cv::LINE_AA);
+    cv::Mat noise(image.size(), CV_8UC3);
+    cv::randu(noise, 0, 7);
+    image -= noise;  // up to 6 darker: JPEG-like noise
+    const std::string path = written(image, "faint");
+    const bake::Foreground foreground = bake::image_foreground(bake::load_image(path), 400);
+    const long inside = std::count(foreground.target.foreground.begin(), foreground.target.foreground.end(), 1);
+    const double disc = 3.14159265 * 120 * 120;
+    EXPECT_NEAR(inside, disc, 0.01 * disc) << "the disc is the foreground, the noise around it is not";
+    fs::remove(path);
+}
+
+}  // namespace
