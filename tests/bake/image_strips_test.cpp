@@ -148,4 +148,28 @@ TEST(ImageForeground, AFaintDrawingHasAShape) {
     fs::remove(path);
 }
 
+// A shape on a gradient: the gradient is the border's colour region (its bands merged), so it is background,
+// though most of it is far from the border's one dominant colour. With the colour rule alone most of the
+// gradient counted as foreground.
+TEST(ImageForeground, AGradientBehindTheShapeIsBackground) {
+    cv::Mat image(400, 400, CV_8UC3);
+    for (int y = 0; y < image.rows; ++y)
+        for (int x = 0; x < image.cols; ++x) image.at<cv::Vec3b>(y, x) = cv::Vec3b(uchar(x / 2), uchar(y / 2), 128);
+    cv::circle(image, {200, 200}, 120, cv::Scalar(0, 250, 250), cv::FILLED, cv::LINE_AA);
+    const std::string path = written(image, "gradient");
+    const bake::LoadedImage loaded = bake::load_image(path);
+    const bake::CornerDetection detection = bake::detect_corners(loaded, bake::CornerOptions{});
+    ASSERT_EQ(detection.method, bake::Detector::Contour);
+    ASSERT_FALSE(detection.background_region.empty());
+    const bake::Foreground foreground = bake::image_foreground(loaded, 400, detection.background_region);
+    const long inside = std::count(foreground.target.foreground.begin(), foreground.target.foreground.end(), 1);
+    const double disc = 3.14159265 * 120 * 120, ring = 2 * 3.14159265 * 120 * 3;
+    // The disc, and at most a 3-pixel ring of its anti-aliased edge, which belongs to no flat region.
+    EXPECT_GT(inside, 0.99 * disc);
+    EXPECT_LT(inside, disc + ring) << "the gradient is background";
+    const bake::Foreground colour_rule_only = bake::image_foreground(loaded, 400);
+    EXPECT_GT(std::count(colour_rule_only.target.foreground.begin(), colour_rule_only.target.foreground.end(), 1), 2 * disc);
+    fs::remove(path);
+}
+
 }  // namespace

@@ -307,7 +307,7 @@ BakeOutcome bake(const BakeOptions& given) {
 
     // The fidelity model: the image's foreground on the working grid, the mesh's triangles.
     clock.phase("setting up");
-    const Foreground foreground = image_foreground(image, options.coverage_size);
+    const Foreground foreground = image_foreground(image, options.coverage_size, detection.background_region);
     const auto coverage = std::make_shared<const vap::CoverageModel>(corners, static_cast<int>(mesh.vertex_count()),
                                                                      mesh.indices, foreground.target);
     const auto make_instance = [&](vap::UpAxis up) {

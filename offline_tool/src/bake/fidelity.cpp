@@ -57,7 +57,7 @@ GridSize working_grid(int image_width, int image_height, int grid_size) {
     return grid;
 }
 
-Foreground image_foreground(const LoadedImage& image, int grid_size) {
+Foreground image_foreground(const LoadedImage& image, int grid_size, const cv::Mat& background_region) {
     const cv::Mat& pixels = image.pixels;
     cv::Mat mask(pixels.rows, pixels.cols, CV_32F);  // 1.0 foreground, 0.0 background, full resolution
     Foreground result;
@@ -105,6 +105,7 @@ Foreground image_foreground(const LoadedImage& image, int grid_size) {
             local.rowRange(inner).convertTo(local_f, CV_32F);
             strip_mask = largest_f / cv::max(local_f, 1.0f);
             strip_mask.setTo(0.0f, largest.rowRange(inner) <= tolerance);
+            if (!background_region.empty()) strip_mask.setTo(0.0f, background_region.rowRange(top, bottom));
             strip_mask.copyTo(mask.rowRange(top, bottom));
         }
     }

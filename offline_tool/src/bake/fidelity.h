@@ -38,7 +38,9 @@ struct Foreground {
     cv::Mat colour;            // the image on the same grid, 8-bit BGR, for the PSNR
     cv::Vec3b background{};    // what an uncovered pixel shows: the border's colour (black when transparent)
 };
-Foreground image_foreground(const LoadedImage& image, int grid_size);
+// `background_region` (CornerDetection's, when the detector cut the image into colour regions; 8-bit, 255
+// in it) is background too, whatever its colours: a gradient behind the shape.
+Foreground image_foreground(const LoadedImage& image, int grid_size, const cv::Mat& background_region = cv::Mat());
 
 struct FidelityMetrics {
     double iou = 1;                // |F ∩ C| / |F ∪ C| on the working grid

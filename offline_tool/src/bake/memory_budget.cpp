@@ -35,10 +35,10 @@ constexpr uint64_t kCoverageBytesPerPixel = 28;  // counts 4, three row prefix s
 constexpr uint64_t kFanBuffersBytesPerPixel = vap::kPricersPerThread * 8;
 constexpr uint64_t kGlContextBytes = 96ull << 20;  // the preview's headless EGL context (Mesa llvmpipe)
 constexpr uint64_t kPreviewSheetCopies = 3;        // the sheet's pixels, the PNG encoder's filtered rows, the PNG
-// The image phase, measured on 8,000² images (16-bit RGBA the most: 18.2 B a pixel; JPEG 16.8, 8-bit RGB 13.8):
-constexpr uint64_t kDecodeBytesPerPixel = 20;      // the decoded image (<= 8 B) and its 8-bit copy, the composited
-                                                   // grey and colour, the contour detector's labels and masks
-                                                   // (load_image composites strip by strip of rows)
+// The image phase, measured on 8,000² images (16-bit RGBA the most: 19.1 B a pixel; JPEG 17.8, 8-bit RGB 14.8):
+constexpr uint64_t kDecodeBytesPerPixel = 22;      // the decoded image (<= 8 B) and its 8-bit copy, the composited
+                                                   // grey and colour, the contour detector's labels and masks, its
+                                                   // background region (load_image composites strip by strip)
 constexpr uint64_t kForegroundBytesPerPixel = 16;  // the decoded and composited images and the full-size float
                                                    // mask, built strip by strip (bake/fidelity.cpp)
 constexpr uint64_t kGreyBytesPerPixel = 1;       // the 8-bit grey image kept for the whole bake

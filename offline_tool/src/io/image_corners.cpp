@@ -216,6 +216,19 @@ cv::Mat without_ringing(const cv::Mat& colour) {
     return filtered;
 }
 
+// CornerDetection::background_region of `regions`.
+cv::Mat background_region(const ColourRegions& regions) {
+    const cv::Mat& labels = regions.labels;
+    std::vector<int> border(regions.areas.size(), 0);
+    const auto count = [&](int x, int y) { ++border[labels.at<int>(y, x)]; };
+    for (int x = 0; x < labels.cols; ++x) count(x, 0), count(x, labels.rows - 1);
+    for (int y = 1; y + 1 < labels.rows; ++y) count(0, y), count(labels.cols - 1, y);
+    int best = -1;
+    for (size_t r = 0; r < border.size(); ++r)
+        if (regions.flat[r] && border[r] > 0 && (best < 0 || border[r] > border[best])) best = static_cast<int>(r);
+    return best < 0 ? cv::Mat() : cv::Mat(labels == best);
+}
+
 }  // namespace
 
 CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& options) {
@@ -227,6 +240,7 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
         colour = image.format == ImageFormat::Jpeg ? without_ringing(pixels) : pixels;
         regions = segment_colour_regions(colour);
         detection.flat_share = regions->flat_share;
+        detection.background_region = background_region(*regions);
     }
     detection.method = options.detector;
     if (options.detector == Detector::Auto)

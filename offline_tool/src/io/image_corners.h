@@ -70,6 +70,10 @@ struct CornerDetection {
     DetectionLimit bound_by = DetectionLimit::Outlines;
     int candidates = 0;            // Shi-Tomasi/Harris: local maxima above --quality; contour: outline vertices
     int contour_vertices = -1;     // auto that fell back to Shi-Tomasi: what the contour detector found
+    // With auto and contour: the flat colour region (gradient bands merged) that holds the most of the
+    // border's pixels, 255 in it (8-bit, the image's size); empty otherwise or when no region is flat. The
+    // foreground counts it as background (bake/fidelity.h).
+    cv::Mat background_region;
 };
 
 // Contour: outline vertices, sharpest first when capped, else ring by ring. Shi-Tomasi/Harris: strongest
