@@ -10,9 +10,6 @@
 namespace seamless::bake {
 namespace {
 
-// Pixels in a strip of image_foreground's mask: its temporaries take about 30 bytes each.
-constexpr int kMaskStripPixels = 1 << 20;
-
 // Rows [first, last) of an 8-bit image of 1, 3 or 4 channels as BGR (into `bgr`, or the rows themselves).
 cv::Mat bgr_rows(const cv::Mat& pixels, int first, int last, cv::Mat& bgr) {
     const cv::Mat rows = pixels.rowRange(first, last);
@@ -63,7 +60,7 @@ Foreground image_foreground(const LoadedImage& image, int grid_size, const cv::M
     Foreground result;
     // The mask is made strip by strip of rows, so that only it is full-sized; each pixel's value depends on
     // its own and (the colour rule) its 3 x 3 neighbourhood's, which a strip's extra row on either side holds.
-    const int strip_rows = std::max(1, kMaskStripPixels / pixels.cols);
+    const int strip_rows = std::max(1, kImageStripPixels / pixels.cols);
     // The alpha channel says what the shape is when it varies: coverage is alpha from its least to its
     // largest value (a faint icon of alpha 20 on 10 has a shape too). One alpha for every pixel (an opaque
     // RGBA PNG, a common export) says nothing, and the colour rule below decides, as for RGB.

@@ -3,11 +3,10 @@
 // PSNR of the textured flat state over F, flipped triangles and the largest corner load.
 #pragma once
 
-#include <algorithm>
-
 #include "io/image_corners.h"
 #include "vap/instance.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>

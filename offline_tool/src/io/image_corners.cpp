@@ -17,12 +17,6 @@
 #include <optional>
 
 namespace seamless::bake {
-namespace {
-
-// Pixels a strip of load_image's compositing holds: its float temporaries take about 40 bytes each.
-constexpr int kCompositeStripPixels = 1 << 20;
-
-}  // namespace
 
 LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
     refuse_directory(path, "an image file");
@@ -85,7 +79,7 @@ LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
         // contrasts with the opaque pixels, so that only the shape's outline makes corners. Strip by strip
         // of rows, so that the float temporaries stay small whatever the image's size; each pixel's
         // arithmetic is its own, so the strips change no value.
-        const int strip_rows = std::max(1, kCompositeStripPixels / decoded.cols);
+        const int strip_rows = std::max(1, kImageStripPixels / decoded.cols);
         std::vector<cv::Mat> planes;
         cv::Mat colour, luminance;  // a strip's, and its float temporaries below: reused from strip to strip
         cv::Mat alpha_f, luminance_f, grey_f, colour_f, alpha3_f, composited_f;

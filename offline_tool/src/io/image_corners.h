@@ -14,6 +14,10 @@
 
 namespace seamless::bake {
 
+// Pixels in a strip of rows of the passes over a whole image that need float temporaries (load_image's
+// compositing, the foreground's mask): a few tens of bytes each, whatever the image's size.
+constexpr int kImageStripPixels = 1 << 20;
+
 struct LoadedImage {
     std::string path;
     int width = 0, height = 0;
