@@ -172,4 +172,24 @@ TEST(ImageForeground, AGradientBehindTheShapeIsBackground) {
     fs::remove(path);
 }
 
+// A gradient-filled shape that reaches most of the border is not the background: the background's region is
+// the one of the border's dominant colour (white here, on the left), not the one holding the most border pixels.
+TEST(ImageForeground, AGradientShapeAtTheBorderIsNotTheBackground) {
+    cv::Mat image(400, 400, CV_8UC3, cv::Scalar::all(255));
+    const cv::Rect shape(40, 0, 360, 400);  // the top, right and bottom borders are the shape's
+    for (int y = shape.y; y < shape.y + shape.height; ++y)
+        for (int x = shape.x; x < shape.x + shape.width; ++x) image.at<cv::Vec3b>(y, x) = cv::Vec3b(uchar(x / 2), uchar(y / 2), 128);
+    const std::string path = written(image, "gradient_shape");
+    const bake::LoadedImage loaded = bake::load_image(path);
+    const bake::CornerDetection detection = bake::detect_corners(loaded, bake::CornerOptions{});
+    ASSERT_FALSE(detection.background_region.empty());
+    EXPECT_EQ(detection.background_region.at<uint8_t>(200, 10), 255) << "the white margin is the background";
+    EXPECT_EQ(detection.background_region.at<uint8_t>(200, 200), 0);
+    const bake::Foreground foreground = bake::image_foreground(loaded, 400, detection.background_region);
+    const long inside = std::count(foreground.target.foreground.begin(), foreground.target.foreground.end(), 1);
+    EXPECT_GT(inside, 0.98 * shape.area());
+    EXPECT_LT(inside, 1.02 * shape.area());
+    fs::remove(path);
+}
+
 }  // namespace

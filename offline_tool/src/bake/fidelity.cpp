@@ -5,45 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 namespace seamless::bake {
-namespace {
-
-// Rows [first, last) of an 8-bit image of 1, 3 or 4 channels as BGR (into `bgr`, or the rows themselves).
-cv::Mat bgr_rows(const cv::Mat& pixels, int first, int last, cv::Mat& bgr) {
-    const cv::Mat rows = pixels.rowRange(first, last);
-    if (pixels.channels() == 3) return rows;
-    cv::cvtColor(rows, bgr, pixels.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
-    return bgr;
-}
-
-// The most frequent colour along the image's border (ties: the smallest packed value).
-cv::Vec3b border_colour(const cv::Mat& pixels) {
-    std::map<uint32_t, int> votes;
-    const auto vote = [&](const cv::Mat& line) {  // BGR pixels, one row or one column
-        for (int y = 0; y < line.rows; ++y)
-            for (int x = 0; x < line.cols; ++x) {
-                const cv::Vec3b c = line.at<cv::Vec3b>(y, x);
-                ++votes[(uint32_t(c[0]) << 16) | (uint32_t(c[1]) << 8) | c[2]];
-            }
-    };
-    cv::Mat scratch;
-    vote(bgr_rows(pixels, 0, 1, scratch));
-    if (pixels.rows > 1) vote(bgr_rows(pixels, pixels.rows - 1, pixels.rows, scratch));
-    if (pixels.rows > 2) {
-        const cv::Mat inner = bgr_rows(pixels, 1, pixels.rows - 1, scratch);
-        vote(inner.col(0).clone());
-        if (pixels.cols > 1) vote(inner.col(pixels.cols - 1).clone());
-    }
-    uint32_t best = 0;
-    int most = -1;
-    for (const auto& [packed, count] : votes)
-        if (count > most) best = packed, most = count;
-    return cv::Vec3b(uchar(best >> 16), uchar(best >> 8), uchar(best));
-}
-
-}  // namespace
 
 GridSize working_grid(int image_width, int image_height, int grid_size) {
     GridSize grid;

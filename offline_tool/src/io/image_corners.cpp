@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <iterator>
 #include <optional>
 
@@ -127,6 +128,37 @@ LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
     return image;
 }
 
+cv::Mat bgr_rows(const cv::Mat& pixels, int first, int last, cv::Mat& bgr) {
+    const cv::Mat rows = pixels.rowRange(first, last);
+    if (pixels.channels() == 3) return rows;
+    cv::cvtColor(rows, bgr, pixels.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_BGRA2BGR);
+    return bgr;
+}
+
+cv::Vec3b border_colour(const cv::Mat& pixels) {
+    std::map<uint32_t, int> votes;
+    const auto vote = [&](const cv::Mat& line) {  // BGR pixels, one row or one column
+        for (int y = 0; y < line.rows; ++y)
+            for (int x = 0; x < line.cols; ++x) {
+                const cv::Vec3b c = line.at<cv::Vec3b>(y, x);
+                ++votes[(uint32_t(c[0]) << 16) | (uint32_t(c[1]) << 8) | c[2]];
+            }
+    };
+    cv::Mat scratch;
+    vote(bgr_rows(pixels, 0, 1, scratch));
+    if (pixels.rows > 1) vote(bgr_rows(pixels, pixels.rows - 1, pixels.rows, scratch));
+    if (pixels.rows > 2) {
+        const cv::Mat inner = bgr_rows(pixels, 1, pixels.rows - 1, scratch);
+        vote(inner.col(0).clone());
+        if (pixels.cols > 1) vote(inner.col(pixels.cols - 1).clone());
+    }
+    uint32_t best = 0;
+    int most = -1;
+    for (const auto& [packed, count] : votes)
+        if (count > most) best = packed, most = count;
+    return cv::Vec3b(uchar(best >> 16), uchar(best >> 8), uchar(best));
+}
+
 const char* detector_name(Detector detector) {
     for (const DetectorName& entry : kDetectorNames)
         if (entry.detector == detector) return entry.name;
@@ -210,11 +242,19 @@ cv::Mat without_ringing(const cv::Mat& colour) {
     return filtered;
 }
 
-// CornerDetection::background_region of `regions`.
-cv::Mat background_region(const ColourRegions& regions) {
+// CornerDetection::background_region of `regions`, which cut `image`: the flat region holding the most of
+// the border's pixels of its dominant colour (border_colour), so that a gradient-filled shape that reaches
+// most of the border does not count as the background.
+cv::Mat background_region(const ColourRegions& regions, const cv::Mat& image) {
     const cv::Mat& labels = regions.labels;
+    const cv::Vec3b dominant = border_colour(image);
+    const int channels = image.channels();
     std::vector<int> border(regions.areas.size(), 0);
-    const auto count = [&](int x, int y) { ++border[labels.at<int>(y, x)]; };
+    const auto count = [&](int x, int y) {
+        const uint8_t* p = image.ptr<uint8_t>(y) + x * channels;
+        const cv::Vec3b bgr = channels == 1 ? cv::Vec3b(p[0], p[0], p[0]) : cv::Vec3b(p[0], p[1], p[2]);
+        if (bgr == dominant) ++border[labels.at<int>(y, x)];
+    };
     for (int x = 0; x < labels.cols; ++x) count(x, 0), count(x, labels.rows - 1);
     for (int y = 1; y + 1 < labels.rows; ++y) count(0, y), count(labels.cols - 1, y);
     int best = -1;
@@ -234,7 +274,7 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
         colour = image.format == ImageFormat::Jpeg ? without_ringing(pixels) : pixels;
         regions = segment_colour_regions(colour);
         detection.flat_share = regions->flat_share;
-        detection.background_region = background_region(*regions);
+        detection.background_region = background_region(*regions, colour);
     }
     detection.method = options.detector;
     if (options.detector == Detector::Auto)

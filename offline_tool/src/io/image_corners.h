@@ -18,6 +18,12 @@ namespace seamless::bake {
 // compositing, the foreground's mask): a few tens of bytes each, whatever the image's size.
 constexpr int kImageStripPixels = 1 << 20;
 
+// Rows [first, last) of an 8-bit image of 1, 3 or 4 channels as BGR (into `bgr`, or the rows themselves).
+cv::Mat bgr_rows(const cv::Mat& pixels, int first, int last, cv::Mat& bgr);
+// The most frequent colour along the border of an 8-bit image of 1, 3 or 4 channels, as BGR (ties: the
+// smallest packed value).
+cv::Vec3b border_colour(const cv::Mat& pixels);
+
 struct LoadedImage {
     std::string path;
     int width = 0, height = 0;
@@ -75,7 +81,7 @@ struct CornerDetection {
     int candidates = 0;            // Shi-Tomasi/Harris: local maxima above --quality; contour: outline vertices
     int contour_vertices = -1;     // auto that fell back to Shi-Tomasi: what the contour detector found
     // With auto and contour: the flat colour region (gradient bands merged) that holds the most of the
-    // border's pixels, 255 in it (8-bit, the image's size); empty otherwise or when no region is flat. The
+    // border's pixels of its dominant colour (border_colour), 255 in it (8-bit, the image's size); empty otherwise or when no region is flat. The
     // foreground counts it as background (bake/fidelity.h).
     cv::Mat background_region;
 };
