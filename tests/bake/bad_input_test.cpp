@@ -161,6 +161,15 @@ const std::vector<BadInput>& bad_inputs() {
         {"image_tiff",
          [](const Workspace& w) { return std::vector<std::string>{w.write("scan.tif", std::string("II*\0\x08\0\0\0", 8)), kCrossObj}; },
          1, "scan.tif", {"TIFF is not accepted", "convert it to PNG"}},
+        {"image_gif",
+         [](const Workspace& w) { return std::vector<std::string>{w.write("icon.gif", std::string("GIF89a\x10\0\x10\0\0\0\0;", 14)), kCrossObj}; },
+         1, "icon.gif", {"GIF is not read", "convert it to PNG"}},
+        {"image_svg",
+         [](const Workspace& w) {
+             return std::vector<std::string>{
+                 w.write("icon.svg", "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"8\" height=\"8\"/>\n"), kCrossObj};
+         },
+         1, "icon.svg", {"this is an SVG, a vector drawing: render it to a PNG first"}},
         {"image_png_without_ihdr",
          [](const Workspace& w) {
              return std::vector<std::string>{w.write("cut.png", std::string("\x89PNG\r\n\x1a\n", 8) + be32(4) + "gAMA"), kCrossObj};

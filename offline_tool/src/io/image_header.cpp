@@ -5,7 +5,9 @@
 
 #include "seamless/seamless.h"  // seam_crc32: PNG's CRC is the same CRC-32
 
+#include <algorithm>
 #include <cctype>
+#include <string>
 
 namespace seamless::bake {
 
@@ -184,6 +186,14 @@ bool check_png_chunks(const uint8_t* bytes, size_t size, std::string* problem) {
     }
 }
 
+// An SVG file: "<svg" in its first kilobyte, after at most an XML declaration, comments or a doctype.
+bool looks_like_svg(Bytes b) {
+    const size_t n = std::min<size_t>(b.size, 1024);
+    const std::string head(reinterpret_cast<const char*>(b.data), n);
+    const size_t start = head.find_first_not_of(" \t\r\n\xEF\xBB\xBF");  // whitespace, a UTF-8 BOM
+    return start != std::string::npos && head[start] == '<' && head.find("<svg") != std::string::npos;
+}
+
 bool read_image_header(const uint8_t* bytes, size_t size, ImageHeader* header, std::string* problem) {
     const Bytes b{bytes, size};
     if (b.starts_with("\x89PNG\r\n\x1a\n", 8)) return read_png(b, header, problem);
@@ -196,6 +206,11 @@ bool read_image_header(const uint8_t* bytes, size_t size, ImageHeader* header, s
     if (b.starts_with("II*\0", 4) || b.starts_with("MM\0*", 4))
         return fail(problem, "TIFF is not accepted (its decoded size depends on tiles, strips and sample formats, "
                              "not just its header): convert it to PNG");
+    if (b.starts_with("GIF87a", 6) || b.starts_with("GIF89a", 6))
+        return fail(problem, "GIF is not read: convert it to PNG, which keeps its palette and transparency");
+    if (looks_like_svg(b))
+        return fail(problem, "this is an SVG, a vector drawing: render it to a PNG first (for example rsvg-convert -w 1024 "
+                             "IN.svg -o OUT.png), at the size the transition will be shown");
     return fail(problem, "not an image the baker reads: PNG, JPEG, BMP, WebP or PNM (PBM/PGM/PPM), the formats "
                          "whose size it checks before decoding");
 }
