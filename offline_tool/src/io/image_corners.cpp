@@ -144,13 +144,14 @@ cv::Vec3b border_colour(const cv::Mat& pixels) {
                 ++votes[(uint32_t(c[0]) << 16) | (uint32_t(c[1]) << 8) | c[2]];
             }
     };
+    // The top and bottom rows, then the left and right columns between them (a one-pixel side counted twice).
     cv::Mat scratch;
     vote(bgr_rows(pixels, 0, 1, scratch));
-    if (pixels.rows > 1) vote(bgr_rows(pixels, pixels.rows - 1, pixels.rows, scratch));
+    vote(bgr_rows(pixels, pixels.rows - 1, pixels.rows, scratch));
     if (pixels.rows > 2) {
         const cv::Mat inner = bgr_rows(pixels, 1, pixels.rows - 1, scratch);
         vote(inner.col(0).clone());
-        if (pixels.cols > 1) vote(inner.col(pixels.cols - 1).clone());
+        vote(inner.col(pixels.cols - 1).clone());
     }
     uint32_t best = 0;
     int most = -1;
