@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace seamless::bake {
@@ -19,6 +20,7 @@ GridSize working_grid(int image_width, int image_height, int grid_size) {
 
 Foreground image_foreground(const LoadedImage& image, int grid_size, const cv::Mat& background_region) {
     const cv::Mat& pixels = image.pixels;
+    assert(background_region.empty() || (background_region.size() == pixels.size() && background_region.type() == CV_8U));
     cv::Mat mask(pixels.rows, pixels.cols, CV_32F);  // 1.0 foreground, 0.0 background, full resolution
     Foreground result;
     // The mask is made strip by strip of rows, so that only it is full-sized; each pixel's value depends on
