@@ -22,6 +22,7 @@ using namespace seamless;
 
 // 1,500 x 1,400 pixels: a little over two strips of a million pixels, so that two boundaries fall inside.
 constexpr int kWidth = 1500, kHeight = 1400;
+static_assert(kWidth * kHeight > 2 * bake::kImageStripPixels, "the image must span more than two strips");
 
 cv::Mat drawn(int type, const cv::Scalar& background, const cv::Scalar& ink) {
     cv::Mat image(kHeight, kWidth, type, background);

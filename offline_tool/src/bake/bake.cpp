@@ -23,8 +23,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <numeric>
 #include <memory>
+#include <numeric>
 
 namespace seamless::bake {
 

@@ -61,7 +61,7 @@ Mesh load_mesh(const std::string& path) {
     if (read_image_header(start.data(), start.size(), &header, &problem))
         throw InputError(path, std::string("this is a ") + image_format_name(header.format) +
                                    " image, not a mesh: the image comes first (seamless-bake IMAGE MESH -o OUT.seam)");
-    if (start.size() >= 4 && std::memcmp(start.data(), "SEAM", 4) == 0)
+    if (starts_with(start, "SEAM"))
         throw InputError(path, "this is a .seam transition file, not a mesh (seamless-bake IMAGE MESH -o OUT.seam)");
     if (is_gltf_path(path)) return load_gltf_mesh(path);
     if (starts_with(start, "glTF"))
