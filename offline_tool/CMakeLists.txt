@@ -20,6 +20,8 @@ endif()
 add_library(seamless_vap STATIC
   src/vap/algorithm_table.cpp
   src/vap/instance.cpp
+  src/vap/view.cpp
+  src/vap/view_search.cpp
   src/vap/objective.cpp
   src/vap/coverage.cpp
   src/vap/evaluator.cpp
@@ -91,3 +93,7 @@ endif()
 # Test-case maker: a mesh's silhouette as a flat icon (docs/BENCHMARKS.md, tests).
 add_executable(seamless-silhouette tools/silhouette.cpp)
 target_link_libraries(seamless-silhouette PRIVATE seamless_bake_core CLI11::CLI11)
+
+# The end-frame score and a reference view search (scripts/measure-views, docs/BENCHMARKS.md).
+add_executable(seamless-view-score tools/view_score.cpp)
+target_link_libraries(seamless-view-score PRIVATE seamless_bake_core CLI11::CLI11)

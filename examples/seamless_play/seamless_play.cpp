@@ -4,6 +4,7 @@
 //                 [--ease NAME] [--stagger height|distance|file] [--stagger-amount S] [--tilt RADIANS]
 //                 [--smooth] [--no-texture] [--perspective] [--crossfade] [--crossfade-span S]
 //
+// Prints the view ("view: legacy z", or a 1.1 file's R) and each file it writes.
 // Exit codes: 0 success, 1 the file cannot be loaded, 2 bad usage, 3 rendering or writing failed.
 // Depends on the runtime and platform/ only. The argument parser is hand-written on purpose: CLI11 is an
 // offline_tool dependency and this program must build with the runtime and platform alone.
@@ -138,6 +139,15 @@ int main(int argc, char** argv) {
                         "baked with them; --stagger height or distance computes keys\n", input.c_str());
         seam_asset_free(asset);
         return 1;
+    }
+    // The view the frames show the mesh along (docs/format.md, VIEW).
+    const char axis_name = "xyz"[info.up_axis];
+    if (!info.has_view) {
+        printf("view: legacy %c\n", axis_name);
+    } else {
+        const double(*r)[3] = info.view;
+        printf("view: R = [[%.6g, %.6g, %.6g], [%.6g, %.6g, %.6g], [%.6g, %.6g, %.6g]] (nearest axis %c)\n", r[0][0], r[0][1],
+               r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2], axis_name);
     }
     std::string error;
     int status = 0;

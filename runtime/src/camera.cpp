@@ -1,6 +1,8 @@
 // camera.cpp: the image fit and the camera helper of seamless.h. Double precision inside; O(vertex_count)
 // for the fit (once per asset), O(1) for a camera.
 #include "seamless/seamless.h"
+#include "seamless/seam_format.h"
+#include "view_axes.h"
 
 #include <cassert>
 #include <cfloat>
@@ -74,15 +76,15 @@ CameraFrame camera_frame(const seam_image_fit* fit, const seam_camera_desc& d) {
     const double ay = aspect > image_aspect ? 1.0 : aspect / image_aspect;
     const double ppu = fit->pixels_per_unit;
 
-    // mesh -> pixel space (X right, Y down, Z = height in pixels towards the viewer)
+    // mesh -> pixel space (X right, Y down, Z = height in pixels towards the viewer): the fit's to_pixels of
+    // the coordinates along axes[0] and axes[1], and ppu times the one along axes[2] from the flat height.
     Mat4 to_pixels;
     memset(&to_pixels, 0, sizeof to_pixels);
     for (int r = 0; r < 2; ++r) {
-        to_pixels.m[r][fit->axis_u] = fit->to_pixels[r][0];
-        to_pixels.m[r][fit->axis_v] = fit->to_pixels[r][1];
+        seam_runtime::axes_combine(fit->axes, fit->to_pixels[r], 2, to_pixels.m[r]);
         to_pixels.m[r][3] = fit->to_pixels[r][2];
     }
-    to_pixels.m[2][fit->axis_h] = ppu;
+    for (int j = 0; j < 3; ++j) to_pixels.m[2][j] = ppu * fit->axes[2][j];
     to_pixels.m[2][3] = -ppu * fit->flat_height;
     to_pixels.m[3][3] = 1;
 
@@ -191,32 +193,52 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
     memcpy(out->bounds_min, info.bounds_min, sizeof out->bounds_min);
     memcpy(out->bounds_max, info.bounds_max, sizeof out->bounds_max);
 
-    // The height axis: the one along which the flat state is thinnest (it is planar); ties go to the
-    // baker's up axis. In double: a float extent of a mesh near FLT_MAX overflows.
+    // The axes. With VIEW: R's rows. Without: unit mesh axes, the height the one along which the flat
+    // state is thinnest (it is planar), ties to the baker's up axis. In double: a float extent of a mesh
+    // near FLT_MAX overflows.
     double lo[3], hi[3];
-    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = flat[a];
+    if (info.has_view) {
+        memcpy(out->axes, info.view, sizeof out->axes);
+        const int h = seam_nearest_axis(info.view[2]), a = h == 0 ? 1 : 0, b = h == 2 ? 1 : 2;
+        out->axis_h = h;
+        out->axis_u = fabs(info.view[0][b]) > fabs(info.view[0][a]) ? b : a;
+        out->axis_v = out->axis_u == a ? b : a;
+    } else {
+        for (int a = 0; a < 3; ++a) lo[a] = hi[a] = flat[a];
+        for (uint32_t i = 0; i < m; ++i)
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = fmin(lo[a], flat[i * 3 + a]);
+                hi[a] = fmax(hi[a], flat[i * 3 + a]);
+            }
+        int h = info.up_axis;
+        for (int a = 0; a < 3; ++a)
+            if (hi[a] - lo[a] < hi[h] - lo[h]) h = a;
+        out->axis_h = h;
+        out->axis_u = h == 0 ? 1 : 0;
+        out->axis_v = h == 2 ? 1 : 2;
+        out->axes[0][out->axis_u] = out->axes[1][out->axis_v] = out->axes[2][h] = 1.0;
+    }
+    // The flat state's box in the coordinates along the axes (u, v, h).
+    const double (*axes)[3] = out->axes;
+    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = seam_runtime::axis_dot(axes[k], flat);
     for (uint32_t i = 0; i < m; ++i)
-        for (int a = 0; a < 3; ++a) {
-            lo[a] = fmin(lo[a], flat[i * 3 + a]);
-            hi[a] = fmax(hi[a], flat[i * 3 + a]);
+        for (int k = 0; k < 3; ++k) {
+            const double c = seam_runtime::axis_dot(axes[k], flat + i * 3);
+            lo[k] = fmin(lo[k], c);
+            hi[k] = fmax(hi[k], c);
         }
-    int h = info.up_axis;
-    for (int a = 0; a < 3; ++a)
-        if (hi[a] - lo[a] < hi[h] - lo[h]) h = a;
-    out->axis_h = h;
-    out->axis_u = h == 0 ? 1 : 0;
-    out->axis_v = h == 2 ? 1 : 2;
-    const int au = out->axis_u, av = out->axis_v;
 
     // Least squares pixel = A (x, y, 1) over the vertices, in coordinates centred on the flat box and
     // scaled by its larger side, so that the singularity test is relative at any mesh scale (a 1e-9 cube
     // and a 1e30 one fit as a unit one does).
-    const double mid_u = 0.5 * (lo[au] + hi[au]), mid_v = 0.5 * (lo[av] + hi[av]);
-    const double side = fmax(hi[au] - lo[au], hi[av] - lo[av]), unit = side > 0 ? side : 1.0;
+    const double mid_u = 0.5 * (lo[0] + hi[0]), mid_v = 0.5 * (lo[1] + hi[1]);
+    const double side = fmax(hi[0] - lo[0], hi[1] - lo[1]), unit = side > 0 ? side : 1.0;
     double ata[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, atx[3] = {0, 0, 0}, aty[3] = {0, 0, 0};
     double height_sum = 0;
     for (uint32_t i = 0; i < m; ++i) {
-        const double row[3] = {(flat[i * 3 + au] - mid_u) / unit, (flat[i * 3 + av] - mid_v) / unit, 1.0};
+        const float* p = flat + i * 3;
+        const double row[3] = {(seam_runtime::axis_dot(axes[0], p) - mid_u) / unit,
+                               (seam_runtime::axis_dot(axes[1], p) - mid_v) / unit, 1.0};
         const double px = static_cast<double>(uv[i * 2]) * info.image_width;
         const double py = static_cast<double>(uv[i * 2 + 1]) * info.image_height;
         for (int r = 0; r < 3; ++r) {
@@ -224,7 +246,7 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
             atx[r] += row[r] * px;
             aty[r] += row[r] * py;
         }
-        height_sum += flat[i * 3 + h];
+        height_sum += seam_runtime::axis_dot(axes[2], p);
     }
     out->flat_height = height_sum / m;
     double cx[3], cy[3];
@@ -238,9 +260,9 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
     } else {
         // Degenerate (collinear UVs or positions): map the flat bounds onto the image, y flipped; a
         // side of zero length takes the other's.
-        const double w = hi[au] - lo[au] > 0 ? hi[au] - lo[au] : unit, hh = hi[av] - lo[av] > 0 ? hi[av] - lo[av] : unit;
-        cx[0] = info.image_width / w, cx[1] = 0, cx[2] = -lo[au] * cx[0];
-        cy[0] = 0, cy[1] = -(info.image_height / hh), cy[2] = info.image_height - lo[av] * cy[1];
+        const double w = hi[0] - lo[0] > 0 ? hi[0] - lo[0] : unit, hh = hi[1] - lo[1] > 0 ? hi[1] - lo[1] : unit;
+        cx[0] = info.image_width / w, cx[1] = 0, cx[2] = -lo[0] * cx[0];
+        cy[0] = 0, cy[1] = -(info.image_height / hh), cy[2] = info.image_height - lo[1] * cy[1];
     }
     for (int c = 0; c < 3; ++c) {
         out->to_pixels[0][c] = cx[c];
@@ -269,14 +291,15 @@ void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, s
         static void to_mesh(const seam_image_fit* f, double det, double a00, double a01, double a10, double a11, double c,
                             double s, const double rotated[3], float out3[3]) {
             const double X = rotated[0], Y = rotated[1] * c - rotated[2] * s, Z = rotated[1] * s + rotated[2] * c;
-            double m[3] = {0, 0, 0};
+            double along[3] = {0, 0, Z / f->pixels_per_unit};  // u, v, h
             if (det != 0) {
-                m[f->axis_u] = (a11 * X - a01 * Y) / det;
-                m[f->axis_v] = (-a10 * X + a00 * Y) / det;
+                along[0] = (a11 * X - a01 * Y) / det;
+                along[1] = (-a10 * X + a00 * Y) / det;
             }
-            m[f->axis_h] = Z / f->pixels_per_unit;
+            double m[3];
+            seam_runtime::axes_combine(f->axes, along, 3, m);
             const double len = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-            for (int i = 0; i < 3; ++i) out3[i] = static_cast<float>(len > 0 ? m[i] / len : (i == f->axis_h ? 1 : 0));
+            for (int i = 0; i < 3; ++i) out3[i] = static_cast<float>(len > 0 ? m[i] / len : f->axes[2][i]);
         }
     };
     const double eye[3] = {0, 0, 1}, light[3] = {-0.35, 0.15, 1.0};  // view space: left of and near the eye

@@ -3,6 +3,7 @@
 
 #include "diagnostic.h"
 #include "frame_rules.h"
+#include "view_axes.h"
 
 #include <cmath>
 #include <cstddef>
@@ -12,13 +13,13 @@ namespace seam_runtime {
 
 namespace {
 
-void normalize3(float v[3], int fallback_axis) {
+// A zero-length v (a degenerate triangle) becomes `fallback`, the direction towards the viewer.
+void normalize3(float v[3], const float fallback[3]) {
     const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (len > 1e-20f) {
         v[0] /= len, v[1] /= len, v[2] /= len;
     } else {
-        v[0] = v[1] = v[2] = 0.0f;
-        v[fallback_axis] = 1.0f;
+        memcpy(v, fallback, sizeof(float) * 3);
     }
 }
 
@@ -77,7 +78,8 @@ void build_render_vertices(const seam_asset* asset, const float* keys, const Ren
     const float* uvs = seam_asset_uvs(asset);
     const uint32_t* indices = seam_asset_indices(asset);
     const uint32_t m = info.vertex_count, triangles = info.triangle_count;
-    const int up_axis = info.up_axis;
+    const float towards_viewer[3] = {static_cast<float>(info.view[2][0]), static_cast<float>(info.view[2][1]),
+                                     static_cast<float>(info.view[2][2])};
     if (plan.smooth) {
         memset(normal_scratch, 0, sizeof(float) * 3 * static_cast<size_t>(m));
         for (uint32_t t = 0; t < triangles; ++t) {
@@ -89,14 +91,14 @@ void build_render_vertices(const seam_asset* asset, const float* keys, const Ren
         for (uint32_t i = 0; i < m; ++i) {
             fill_vertex(&vertices[i], flat, target, uvs, keys, i);
             memcpy(vertices[i].normal, normal_scratch + static_cast<size_t>(i) * 3, sizeof vertices[i].normal);
-            normalize3(vertices[i].normal, up_axis);
+            normalize3(vertices[i].normal, towards_viewer);
         }
         return;
     }
     for (uint32_t t = 0; t < triangles; ++t) {
         float n[3];
         face_normal(target, indices[t * 3], indices[t * 3 + 1], indices[t * 3 + 2], n);
-        normalize3(n, up_axis);
+        normalize3(n, towards_viewer);
         for (int k = 0; k < 3; ++k) {
             const uint32_t i = indices[t * 3 + k];
             RenderVertex* v = &vertices[static_cast<size_t>(t) * 3 + k];
@@ -165,10 +167,11 @@ void image_quad_corners(const seam_image_fit& fit, float corners[4][3]) {
     const double pixels[4][2] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
     for (int k = 0; k < 4; ++k) {
         const double px = pixels[k][0] - c, py = pixels[k][1] - f;
-        const double u = det != 0 ? (e * px - b * py) / det : 0, v = det != 0 ? (a * py - d * px) / det : 0;
-        corners[k][fit.axis_u] = static_cast<float>(u);
-        corners[k][fit.axis_v] = static_cast<float>(v);
-        corners[k][fit.axis_h] = static_cast<float>(fit.flat_height);
+        const double along[3] = {det != 0 ? (e * px - b * py) / det : 0, det != 0 ? (a * py - d * px) / det : 0,
+                                 fit.flat_height};  // u, v, h
+        double p[3];
+        axes_combine(fit.axes, along, 3, p);
+        for (int j = 0; j < 3; ++j) corners[k][j] = static_cast<float>(p[j]);
     }
 }
 

@@ -35,7 +35,8 @@ seam_result plan_render_geometry(const seam_info& info, bool smooth, bool have_3
 
 // Fills plan.render_vertices vertices (and, with flat normals, source_vertex: the asset vertex of each render
 // vertex; NULL when smooth). Normals are the target's: per triangle, or area-weighted per vertex, summed in
-// normal_scratch (3 * vertex_count floats, smooth only). keys: NULL or vertex_count stagger keys, clamped to
+// normal_scratch (3 * vertex_count floats, smooth only); a zero one (no area) faces the viewer,
+// seam_info.view's row 2. keys: NULL or vertex_count stagger keys, clamped to
 // [0, 1] (NaN to 0, frame_rules.h) so that the shader only ever sees finite keys.
 void build_render_vertices(const seam_asset* asset, const float* keys, const RenderPlan& plan, RenderVertex* vertices,
                            uint32_t* source_vertex, float* normal_scratch);

@@ -71,8 +71,9 @@ void tag_name(uint32_t tag, char out[5]) {
 
 using namespace seam_runtime::reader;
 
-const uint32_t kKnownTags[kSectionKinds] = {SEAM_TAG_FLAT, SEAM_TAG_TRGT, SEAM_TAG_QPOS, SEAM_TAG_UV00, SEAM_TAG_TRIS,
-                                            SEAM_TAG_ASGN, SEAM_TAG_CORN, SEAM_TAG_META, SEAM_TAG_IMAG, SEAM_TAG_STAG};
+const uint32_t kKnownTags[kSectionKinds] = {SEAM_TAG_FLAT, SEAM_TAG_TRGT, SEAM_TAG_QPOS, SEAM_TAG_UV00,
+                                            SEAM_TAG_TRIS, SEAM_TAG_ASGN, SEAM_TAG_CORN, SEAM_TAG_META,
+                                            SEAM_TAG_IMAG, SEAM_TAG_STAG, SEAM_TAG_VIEW};
 
 // Checks that a float array (read through memcpy, so any alignment) is finite and, when asked, in [lo, hi].
 bool floats_ok(const uint8_t* p, uint64_t count, bool ranged, float lo, float hi, uint64_t* bad_index) {
@@ -222,6 +223,8 @@ seam_result check_section_sizes(const Header& header, const Sections& sections, 
     if (s[kStagger].present && (r = check_size(d, s[kStagger], m * 4, "STAG")) != SEAM_OK) return r;
     if (s[kMeta].size < SEAM_META_SIZE)
         return fail(d, SEAM_ERROR_MALFORMED, "META section: %u bytes, at least %d needed", s[kMeta].size, SEAM_META_SIZE);
+    if (s[kView].present && s[kView].size < SEAM_VIEW_SIZE)
+        return fail(d, SEAM_ERROR_MALFORMED, "VIEW section: %u bytes, at least %d needed", s[kView].size, SEAM_VIEW_SIZE);
     if (has_image(header) && s[kImage].size == 0) return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: empty");
     return SEAM_OK;
 }
@@ -289,6 +292,28 @@ seam_result read_meta(const Section& section, seam_info* info, seam_diagnostic* 
     return SEAM_OK;
 }
 
+seam_result read_view(const Section& section, seam_info* info, seam_diagnostic* d) {
+    info->has_view = section.present;
+    if (!section.present) {
+        memcpy(info->view, seam_legacy_views[info->up_axis], sizeof info->view);
+        return SEAM_OK;
+    }
+    double r[3][3];
+    memcpy(r, section.data, sizeof r);
+    int at = 0;
+    double value = 0;
+    switch (seam_view_problem(r, &at, &value)) {
+        case 0: break;
+        case 1: return fail(d, SEAM_ERROR_MALFORMED, "VIEW section: entry %d is %g, not finite", at, value);
+        case 2:
+            return fail(d, SEAM_ERROR_MALFORMED, "VIEW section: not a rotation, (R R^T - I)[%d][%d] is %g (tolerance %g)",
+                        at / 3, at % 3, value, SEAM_VIEW_TOLERANCE);
+        default: return fail(d, SEAM_ERROR_MALFORMED, "VIEW section: determinant %g, not a rotation (a mirror)", value);
+    }
+    memcpy(info->view, r, sizeof info->view);
+    return SEAM_OK;
+}
+
 seam_result decode_quantized(const Header& header, const Section& qpos, const Allocator& allocator, float** out,
                              seam_diagnostic* d) {
     const uint64_t m = header.vertex_count;
@@ -334,6 +359,7 @@ seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_dia
     if ((r = check_values(header, sections, d)) != SEAM_OK) return r;
     seam_info& info = asset->info;
     if ((r = read_meta(sections.at[kMeta], &info, d)) != SEAM_OK) return r;
+    if ((r = read_view(sections.at[kView], &info, d)) != SEAM_OK) return r;
 
     const Section* s = sections.at;
     info.version_major = header.version_major;

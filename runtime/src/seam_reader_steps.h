@@ -27,7 +27,7 @@ struct Section {
     bool present;
 };
 
-enum SectionIndex { kFlat, kTarget, kQuantized, kUv, kTriangles, kAssignment, kCorners, kMeta, kImage, kStagger, kSectionKinds };
+enum SectionIndex { kFlat, kTarget, kQuantized, kUv, kTriangles, kAssignment, kCorners, kMeta, kImage, kStagger, kView, kSectionKinds };
 
 struct Sections {
     Section at[kSectionKinds];
@@ -48,8 +48,8 @@ seam_result find_sections(const uint8_t* bytes, size_t size, const Header& heade
 // sections present.
 seam_result check_section_set(const Header& header, const Sections& sections, seam_diagnostic* d);
 
-// Step 6, sizes: every known section's size is what the counts demand (META at least its 1.0 size; IMAG
-// not empty).
+// Step 6, sizes: every known section's size is what the counts demand (META and VIEW at least their size;
+// IMAG not empty).
 seam_result check_section_sizes(const Header& header, const Sections& sections, seam_diagnostic* d);
 
 // Step 7, indices: every triangle index < vertex_count, every assignment < corner_count.
@@ -62,6 +62,11 @@ seam_result check_values(const Header& header, const Sections& sections, seam_di
 // Step 7, META: fills the metadata fields of *info (objective, weights, seed, image size, options, names);
 // the image size must be at least 1 x 1.
 seam_result read_meta(const Section& meta, seam_info* info, seam_diagnostic* d);
+
+// Step 7, VIEW (after read_meta): a present VIEW must be a rotation (seam_view_problem, seam_format.h);
+// fills info->view with its R and sets has_view, or without VIEW fills the legacy rotation of
+// info->up_axis.
+seam_result read_view(const Section& view, seam_info* info, seam_diagnostic* d);
 
 // QPOS: decodes the 2 * vertex_count quantised positions (flat, then target) into a new buffer from
 // `allocator` (*positions; the caller frees it, also on failure); a position that decodes to a non-finite

@@ -1,5 +1,6 @@
 // stagger.cpp: per-vertex stagger keys (seamless.h, seam_stagger_keys).
 #include "seamless/seamless.h"
+#include "view_axes.h"
 
 #include <cassert>
 #include <cmath>
@@ -26,8 +27,8 @@ extern "C" seam_result seam_stagger_keys(const seam_asset* asset, const seam_sta
             break;
         }
         case SEAM_STAGGER_HEIGHT: {
-            const int axis = info.up_axis;
-            for (uint32_t i = 0; i < m; ++i) out_keys[i] = target[i * 3 + axis];
+            for (uint32_t i = 0; i < m; ++i)
+                out_keys[i] = static_cast<float>(seam_runtime::axis_dot(info.view[2], target + static_cast<size_t>(i) * 3));
             break;
         }
         case SEAM_STAGGER_DISTANCE: {

@@ -642,7 +642,9 @@ TEST_F(BakeTest, WarnsOfAMeshWithNoAreaAndOfAPoorCover) {
         {"cross", kCrossObj, {}},
     };
     for (const Case& c : cases) {
-        const BakeRun run = run_bake(kCrossPng + " " + c.mesh + " -o " + path(c.name + ".seam") + " --report " + path(c.name + ".json") + " -q");
+        // Seen from +Z: --view auto would find a view of the triangle that covers the cross better.
+        const BakeRun run = run_bake(kCrossPng + " " + c.mesh + " -o " + path(c.name + ".seam") + " --report " +
+                                     path(c.name + ".json") + " -q --up z");
         ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
         const json warnings = read_json(path(c.name + ".json"))["warnings"];
         if (c.warnings.empty()) {
@@ -680,7 +682,7 @@ TEST_F(BakeTest, HelpAndVersion) {
 
 // docs/vap.md, "The fidelity term": every result carries the figures; the written result is the lowest F
 // and looks no worse than greedy (IoU within 0.002, no foreground left uncovered beyond greedy's: f4 = 0);
-// --w3 0 is the thesis' objective; --up auto sees a Z-extruded prism from +z.
+// --w3 0 is the thesis' objective; --view auto sees a Z-extruded prism from +z.
 TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
     const auto star = seamless::testing::write_prism_case(seamless::testing::star_outline(240, 7, 0.5, 0.2), 240, 0.5,
                                                           dir_.string(), "star7");
@@ -689,8 +691,8 @@ TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
                                      path("s.json") + " --algo all --quiet" + w3);
         ASSERT_EQ(run.exit_code, 0) << run.err;
         const json report = read_json(path("s.json"));
-        EXPECT_EQ(report["options"]["up"], "z");
-        ASSERT_EQ(report["options"]["up_auto"].size(), 3u);
+        // The prism drawn from +Z: seen straight on and upright (the front, or the back of its mirror image).
+        EXPECT_TRUE(report["view"]["axis_aligned"].get<bool>() && report["view"]["upright"].get<bool>()) << report["view"].dump();
         const double weight = report["options"]["w3"];
         EXPECT_EQ(weight, w3.empty() ? 0.5 : 0.0);
         const json& results = report["results"];
@@ -760,7 +762,8 @@ TEST_F(BakeTest, UpAutoKeepsTheViewThatLooksLikeTheImage) {
     cv::fillPoly(image, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(200, 90, 40));
     ASSERT_TRUE(cv::imwrite(path("goblet.png"), image));
 
-    const BakeRun run = run_bake(path("goblet.png") + " " + mesh + " -o " + path("g.seam") + " --report " + path("g.json") + " -q");
+    const BakeRun run =
+        run_bake(path("goblet.png") + " " + mesh + " -o " + path("g.seam") + " --report " + path("g.json") + " -q --up auto");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const json report = read_json(path("g.json"));
     const json& trials = report["options"]["up_auto"];

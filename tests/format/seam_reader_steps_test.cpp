@@ -226,6 +226,12 @@ TEST(ReaderSteps, SectionSizeRules) {
     Header image = h;
     image.flags = SEAM_FLAG_HAS_IMAGE;
     expect(check_section_sizes(image, s, &d), SEAM_ERROR_MALFORMED, d, "IMAG section: empty");
+    Sections view = s;
+    view.at[kView].present = true;
+    view.at[kView].size = SEAM_VIEW_SIZE - 8;
+    expect(check_section_sizes(h, view, &d), SEAM_ERROR_MALFORMED, d, "VIEW section: 64 bytes, at least 72 needed");
+    view.at[kView].size = SEAM_VIEW_SIZE + 8;  // a later minor's longer VIEW is fine
+    EXPECT_EQ(check_section_sizes(h, view, &d), SEAM_OK) << d.message;
 }
 
 TEST(ReaderSteps, IndexRules) {
@@ -323,6 +329,31 @@ TEST(ReaderSteps, MetaRules) {
     put_u32(meta, 52, 64);
     ASSERT_EQ(read_meta(zero, &info, &d), SEAM_OK);
     EXPECT_STREQ(info.algorithm, "bad?name");
+}
+
+TEST(ReaderSteps, ViewRules) {
+    seam_info info{};
+    seam_diagnostic d{};
+    const Section absent{nullptr, 0, false};
+    for (int axis = 0; axis < 3; ++axis) {
+        info.up_axis = axis;
+        ASSERT_EQ(read_view(absent, &info, &d), SEAM_OK);
+        EXPECT_EQ(info.has_view, 0);
+        EXPECT_EQ(std::memcmp(info.view, seam_legacy_views[axis], sizeof info.view), 0) << "axis " << axis;
+    }
+    const double c = std::cos(1.0), s = std::sin(1.0);
+    double r[10] = {c, -s, 0, 0, 0, -1, s, c, 0, 99};  // R = [[c, -s, 0], [0, 0, -1], [s, c, 0]], det +1; a trailing f64
+    const Section view{reinterpret_cast<const uint8_t*>(r), sizeof r, true};
+    info.up_axis = 2;
+    ASSERT_EQ(read_view(view, &info, &d), SEAM_OK) << d.message;
+    EXPECT_EQ(info.has_view, 1);
+    for (int k = 0; k < 9; ++k) EXPECT_EQ(info.view[k / 3][k % 3], r[k]);
+    r[6] = -s, r[7] = -c;  // row 2 negated: det -1
+    expect(read_view(view, &info, &d), SEAM_ERROR_MALFORMED, d, "VIEW section: determinant -1");
+    r[6] = s, r[7] = 2 * c;
+    expect(read_view(view, &info, &d), SEAM_ERROR_MALFORMED, d, "VIEW section: not a rotation, (R R^T - I)[0][2]");
+    r[7] = std::numeric_limits<double>::quiet_NaN();
+    expect(read_view(view, &info, &d), SEAM_ERROR_MALFORMED, d, "VIEW section: entry 7 is nan");
 }
 
 void* failing_alloc(void*, size_t) { return nullptr; }

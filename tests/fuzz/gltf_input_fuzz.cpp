@@ -43,7 +43,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const seamless::bake::Mesh mesh = seamless::bake::load_gltf_mesh(file);
         check(mesh.vertex_count() >= 3 && mesh.vertex_count() <= SEAM_MAX_VERTICES);
         check(mesh.positions.size() % 3 == 0 && mesh.indices.size() % 3 == 0 && mesh.triangle_count() >= 1);
-        check(mesh.natural_up.has_value());
         for (double v : mesh.positions) check(std::isfinite(v));
         for (size_t t = 0; t < mesh.triangle_count(); ++t) {
             const uint32_t a = mesh.indices[3 * t], b = mesh.indices[3 * t + 1], c = mesh.indices[3 * t + 2];

@@ -22,6 +22,7 @@ using Bytes = std::vector<uint8_t>;
 void put_u16(Bytes& b, size_t at, uint16_t v) { std::memcpy(b.data() + at, &v, 2); }
 void put_u32(Bytes& b, size_t at, uint32_t v) { std::memcpy(b.data() + at, &v, 4); }
 void put_f32(Bytes& b, size_t at, float v) { std::memcpy(b.data() + at, &v, 4); }
+void put_f64(Bytes& b, size_t at, double v) { std::memcpy(b.data() + at, &v, 8); }
 uint32_t get_u32(const Bytes& b, size_t at) {
     uint32_t v;
     std::memcpy(&v, b.data() + at, 4);
@@ -165,7 +166,7 @@ SeamContents prism() {
     c.seed = 7;
     c.image_width = 64;
     c.image_height = 64;
-    c.up_axis = 1;
+    c.view = seamless::bake::legacy_view(1);
     c.algorithm = "ils";
     c.tool_version = "0.1.0";
     return c;
@@ -234,6 +235,15 @@ std::vector<Fixture> make_seam_fixtures() {
         p.sections.insert(p.sections.begin() + 2, {SEAM_FOURCC('X', 'T', 'R', 'A'), Bytes{1, 2, 3, 4, 5}});
         good("future_minor", join(p), "version 1.3: header_size 48, META 104 bytes, an unknown XTRA section");
     }
+    // Format 1.1: the prism with an oblique view, R = Rz(0.35) Ry(-0.5) Rx(0.9) (seam_samples.h's
+    // rotation_view), spelled out to the bit so that no libm's rounding enters the bytes.
+    SeamContents oblique = prism();
+    oblique.stagger.clear();
+    oblique.view = {0x1.a614c1be74029p-1, -0x1.21c136bcf8aaep-1, -0x1.73cf4732a2640p-7,
+                    0x1.3424ab9ce853bp-2, 0x1.d212a36e47b56p-2,  -0x1.ad1197ea6c49fp-1,
+                    0x1.eaee8744b05f0p-2, 0x1.5ff75a9ed4a5cp-1,  0x1.174d9eb703c5dp-1};
+    const Bytes with_view = encode_seam(oblique);
+    good("oblique_view", with_view, "format 1.1: the prism with an oblique VIEW");
 
     // ---- bad files, in the order of docs/format.md "Validation"
     bad("empty", {}, SEAM_ERROR_TRUNCATED, "0 bytes");
@@ -482,6 +492,31 @@ std::vector<Fixture> make_seam_fixtures() {
         Parts p = split(plain);
         put_u32(p.payload(SEAM_TAG_META), 48, 0);
         bad("image_width_zero", join(p), SEAM_ERROR_MALFORMED, "META image width 0");
+    }
+    {
+        Parts p = split(with_view);
+        p.payload(SEAM_TAG_VIEW).resize(SEAM_VIEW_SIZE - 8);
+        bad("view_short", join(p), SEAM_ERROR_MALFORMED, "VIEW of 64 bytes");
+    }
+    {
+        Parts p = split(with_view);
+        p.sections.push_back({SEAM_TAG_VIEW, p.payload(SEAM_TAG_VIEW)});
+        bad("view_twice", join(p), SEAM_ERROR_MALFORMED, "VIEW twice");
+    }
+    {
+        Parts p = split(with_view);
+        put_f64(p.payload(SEAM_TAG_VIEW), 8 * 4, std::numeric_limits<double>::quiet_NaN());
+        bad("view_nan", join(p), SEAM_ERROR_MALFORMED, "a NaN in VIEW");
+    }
+    {
+        Parts p = split(with_view);
+        put_f64(p.payload(SEAM_TAG_VIEW), 0, 1.0);
+        bad("view_not_orthonormal", join(p), SEAM_ERROR_MALFORMED, "VIEW's R[0][0] set to 1: row 0 not a unit vector");
+    }
+    {
+        Parts p = split(with_view);
+        for (int k = 6; k < 9; ++k) put_f64(p.payload(SEAM_TAG_VIEW), 8 * static_cast<size_t>(k), -oblique.view[static_cast<size_t>(k)]);
+        bad("view_mirrored", join(p), SEAM_ERROR_MALFORMED, "VIEW's row 2 negated: det -1, a mirror");
     }
     return out;
 }

@@ -9,7 +9,8 @@
 // Every load of the same bytes must give the same result. On SEAM_OK every element the API exposes is
 // read within the counts of seam_info and checked against the contracts of docs/format.md ("Validation",
 // step 7): indices < counts, positions / corners finite, UVs and stagger keys in [0, 1], the bounds box
-// holding every position. A broken contract is a reader bug: the target prints it and aborts.
+// holding every position, the view a rotation (a file's own VIEW, or its axis' legacy one). A broken
+// contract is a reader bug: the target prints it and aborts.
 // On failure the asset must be NULL and the message non-empty.
 //
 // Only seamless.h is used: nothing of the player or renderer.
@@ -73,6 +74,11 @@ void touch(const seam_asset* asset, const uint8_t* buffer, size_t size) {
     expect(info.image_width >= 1 && info.image_height >= 1, "image size below 1");
     expect(std::memchr(info.algorithm, 0, sizeof info.algorithm) != nullptr, "algorithm not NUL-terminated");
     expect(std::memchr(info.tool_version, 0, sizeof info.tool_version) != nullptr, "tool_version not NUL-terminated");
+    expect(info.up_axis >= 0 && info.up_axis <= 2, "up_axis outside 0..2");
+    expect(info.has_view == 0 || info.has_view == 1, "has_view neither 0 nor 1");
+    expect(seam_view_problem(info.view, nullptr, nullptr) == 0, "seam_info.view is not a rotation");
+    expect(info.has_view || std::memcmp(info.view, seam_legacy_views[info.up_axis], sizeof info.view) == 0,
+           "a file without VIEW has a view other than its axis' legacy rotation");
 
     const float* flat = seam_asset_flat_positions(asset);
     const float* target = seam_asset_target_positions(asset);
@@ -174,7 +180,8 @@ void load_every_way(const uint8_t* data, size_t size) {
         expect(a.vertex_count == b.vertex_count && a.vertex_count == c.vertex_count &&
                    a.triangle_count == c.triangle_count && a.corner_count == c.corner_count &&
                    std::memcmp(a.bounds_min, c.bounds_min, sizeof a.bounds_min) == 0 &&
-                   std::memcmp(a.bounds_max, c.bounds_max, sizeof a.bounds_max) == 0,
+                   std::memcmp(a.bounds_max, c.bounds_max, sizeof a.bounds_max) == 0 &&
+                   std::memcmp(a.view, c.view, sizeof a.view) == 0 && a.has_view == c.has_view,
                "the loaded asset depends on alignment or SEAM_LOAD_BORROW");
     }
 }

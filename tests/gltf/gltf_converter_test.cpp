@@ -138,7 +138,7 @@ TEST_F(GltfConverters, ThirdPartyGlbBakesToTheSameResultAsItsObj) {
             SCOPED_TRACE(v.name);
             const CommandRun run = run_command(v.command);
             ASSERT_EQ(run.exit_code, 0) << v.command << "\n" << run.output;
-            const BakeResult r = bake_report(c.image, outputs[k], "");  // no --up: glTF's y
+            const BakeResult r = bake_report(c.image, outputs[k], "--up y");  // the OBJ's view in glTF's Y-up axes
             ASSERT_FALSE(r.assignment.empty());
             EXPECT_EQ(r.inputs["vertex_count"], obj_mesh.vertex_count());
             if (k < 2) {

@@ -118,9 +118,9 @@ void check_against_seam(const GltfExport* test, const std::string& gltf, const s
     }
     for (size_t k = 0; k < m * 2; ++k) ASSERT_EQ(static_cast<float>(texcoord[k]), uv[k]) << "uv " << k;
     for (size_t k = 0; k < triangles.size(); ++k) ASSERT_EQ(triangles[k], indices[k]) << "index " << k;
-    // The flat normal points along the view axis the bake used (the report's; --up auto may pick any).
-    const std::string axis = json::parse(read_text(report_path))["options"]["up"].get<std::string>();
-    const double up[3] = {axis == "x" ? 1.0 : 0.0, axis == "y" ? 1.0 : 0.0, axis == "z" ? 1.0 : 0.0};
+    // The flat normal points along the view the bake used, towards the viewer (the report's direction).
+    const json direction = json::parse(read_text(report_path))["view"]["direction"];
+    const float up[3] = {direction[0].get<float>(), direction[1].get<float>(), direction[2].get<float>()};
     for (size_t i = 0; i < m; ++i) {
         double length = 0;
         for (int a = 0; a < 3; ++a) {
@@ -185,6 +185,40 @@ void check_against_seam(const GltfExport* test, const std::string& gltf, const s
     EXPECT_EQ(extras.Get("w2").GetNumberAsDouble(), report["options"]["w2"].get<double>());
     EXPECT_EQ(extras.Get("searched").GetNumberAsDouble(), report["best"]["searched"].get<double>());
     EXPECT_EQ(extras.Get("easing").Get<std::string>(), ease);
+
+    // The view: an --up bake names its axis and has no camera, as before views were rotations; any other
+    // has an orthographic camera node looking along the view (-Z turned by the node's rotation is the
+    // direction away from the viewer) with the view's screen-up as its +Y.
+    const json& view = report["view"];
+    if (!report["options"]["up"].is_null()) {
+        EXPECT_EQ(extras.Get("up").Get<std::string>(), report["options"]["up"].get<std::string>());
+        EXPECT_TRUE(model.cameras.empty());
+        EXPECT_EQ(model.nodes.size(), 1u);
+        return;
+    }
+    ASSERT_EQ(model.cameras.size(), 1u);
+    EXPECT_EQ(model.cameras[0].type, "orthographic");
+    ASSERT_EQ(model.nodes.size(), 2u);
+    ASSERT_EQ(model.scenes.at(0).nodes, (std::vector<int>{0, 1}));
+    const tinygltf::Node& camera = model.nodes[1];
+    EXPECT_EQ(camera.camera, 0);
+    ASSERT_EQ(camera.rotation.size(), 4u);
+    const double x = camera.rotation[0], y = camera.rotation[1], z = camera.rotation[2], w = camera.rotation[3];
+    // Columns 1 and 2 of the quaternion's matrix: the camera's +Y and +Z in the scene.
+    const double camera_y[3] = {2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)};
+    const double camera_z[3] = {2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)};
+    for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(camera_z[a], view["direction"][a].get<double>(), 1e-9);
+        EXPECT_NEAR(camera_y[a], view["matrix"][1][a].get<double>(), 1e-9);
+    }
+    // The view in the extras: R row-major, or the axis name when R is one of the three --up views.
+    const tinygltf::Value& written = extras.Get("view");
+    if (written.IsArray()) {
+        ASSERT_EQ(written.ArrayLen(), 9u);
+        for (int k = 0; k < 9; ++k) EXPECT_EQ(written.Get(k).GetNumberAsDouble(), view["matrix"][k / 3][k % 3].get<double>());
+    } else {
+        EXPECT_TRUE(extras.Get("up").IsString());
+    }
 }
 
 TEST_F(GltfExport, EveryExportPassesTheKhronosValidatorAndReadsBackAsTheSeam) {
@@ -204,7 +238,7 @@ TEST_F(GltfExport, EveryExportPassesTheKhronosValidatorAndReadsBackAsTheSeam) {
 
     const std::vector<Baked> cases = {
         bake_case("cross", kCrossPng, kCrossObj, ".glb", "linear", 1.0),
-        bake_case("cross_eased", kCrossPng, kCrossObj, ".gltf", "spring", 2.0, "--quantize --algo all"),
+        bake_case("cross_eased", kCrossPng, kCrossObj, ".gltf", "spring", 2.0, "--quantize --algo all --up z"),
         bake_case("star", star.image_path, star.mesh_path, ".glb", "ease-in-out", 0.5),
         bake_case("clear", clear.image_path, clear.mesh_path, ".gltf", "bezier:0.3,0,0.2,1.4", 1.25),
         bake_case("bmp", path("cross.bmp"), kCrossObj, ".glb", "smoothstep", 1.0),
@@ -217,7 +251,8 @@ TEST_F(GltfExport, EveryExportPassesTheKhronosValidatorAndReadsBackAsTheSeam) {
         check_against_seam(this, b.gltf, b.seam, b.report, b.image, b.ease, b.duration, b.quantized);
     }
     EXPECT_TRUE(fs::exists(path("cross_eased.bin")));
-    EXPECT_EQ(json::parse(read_text(path("from_gltf.json")))["options"]["up"], "y");
+    // The cross lies across glTF's Y: seen from the top, turned by some multiple of 90 degrees.
+    EXPECT_EQ(json::parse(read_text(path("from_gltf.json")))["view"]["name"].get<std::string>().rfind("top", 0), 0u);
     EXPECT_EQ(json::parse(read_text(path("from_gltf.json")))["inputs"]["welded_vertices"], xyz.size() / 3 - obj.vertex_count());
 
     // The writer's edges, through the library: 32-bit indices (70,000 vertices) and no triangles at all.

@@ -100,8 +100,6 @@ TEST_F(GltfInput, PrismInEveryStorageAndIndexTypeMatchesItsObj) {
             b.write(file, storage);
             SCOPED_TRACE("storage " + std::to_string(static_cast<int>(storage)) + ", index type " + std::to_string(index_type));
             const Mesh mesh = seamless::bake::load_mesh(file);
-            ASSERT_TRUE(mesh.natural_up.has_value());
-            EXPECT_EQ(*mesh.natural_up, seamless::vap::UpAxis::Y);
             EXPECT_EQ(mesh.vertex_count(), obj.vertex_count());
             EXPECT_EQ(mesh.welded_vertices, corners.size() / 3 - obj.vertex_count());
             EXPECT_EQ(mesh.unused_vertices, 0u);
@@ -109,7 +107,6 @@ TEST_F(GltfInput, PrismInEveryStorageAndIndexTypeMatchesItsObj) {
             EXPECT_EQ(sorted_triangles(mesh), sorted_triangles(obj));
         }
     }
-    EXPECT_FALSE(seamless::bake::load_obj_mesh(kCrossObj).natural_up.has_value());
 }
 
 TEST_F(GltfInput, StripsAndFansBecomeTheSpecsTriangles) {

@@ -9,7 +9,7 @@ target_include_directories(seamless_render_test_assets PUBLIC ${CMAKE_CURRENT_SO
 target_link_libraries(seamless_render_test_assets PUBLIC seamless_rt_test_assets seamless_test_prism_case
   seamless::platform PRIVATE seamless_bake_core)
 
-add_executable(render_tests render_test.cpp exact_frames_test.cpp preview_fit_test.cpp)
+add_executable(render_tests render_test.cpp exact_frames_test.cpp preview_fit_test.cpp view_render_test.cpp)
 target_link_libraries(render_tests PRIVATE seamless_render_test_assets seamless_bake_core GTest::gtest_main)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 # The renderer's GL-free creation steps are tested on their own through its private header.

@@ -2,6 +2,7 @@
 // Nothing here draws in this process (contact_sheet_test.cpp does).
 #include "prism_case.h"
 #include "baked_seam.h"
+#include "seam_samples.h"
 #include "seam_test_assets.h"
 #include "test_dir.h"
 #include "seamless_platform/headless_gl.h"
@@ -239,6 +240,25 @@ TEST_F(SeamlessPlay, AFileItCannotLoadIsExit1NamingTheFile) {
     EXPECT_EQ(r.code, 1) << r.output;
     EXPECT_NE(r.output.find(seam_ + " has no STAG section"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "o")) << "nothing written";
+}
+
+// The view it plays the file along: a 1.0 file's legacy axis, a 1.1 file's R.
+TEST_F(SeamlessPlay, PrintsTheViewOfTheFile) {
+    const std::vector<uint8_t> zup = ideal_prism_seam(cross_png(), cross_mesh(), 256, IdealSeamOptions());
+    const std::string legacy = (dir_ / "legacy.seam").string(), oblique = (dir_ / "oblique.seam").string();
+    std::ofstream(legacy, std::ios::binary).write(reinterpret_cast<const char*>(zup.data()), static_cast<std::streamsize>(zup.size()));
+    const std::vector<uint8_t> turned = viewed_seam(zup, seamless::testing::rotation_view(0.9, -0.5, 0.35));
+    std::ofstream(oblique, std::ios::binary).write(reinterpret_cast<const char*>(turned.data()), static_cast<std::streamsize>(turned.size()));
+    PlayResult r = run(legacy + " --t 1 --size 32x32 -o " + (dir_ / "a").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("view: legacy z\n"), std::string::npos) << r.output;
+    r = run(oblique + " --t 1 --size 32x32 -o " + (dir_ / "b").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("view: R = [[0.824377, -0.565927, -0.0113467], [0.300921, 0.455149, -0.838025], "
+                            "[0.479426, 0.687434, 0.545514]] (nearest axis y)\n"),
+              std::string::npos)
+        << r.output;
+    EXPECT_TRUE(fs::exists(dir_ / "b" / "frame_000_t1.000.png")) << r.output;
 }
 
 // --t -0 is t = 0 (its frame is named t0.000, not t-0.000), and a number below the smallest float is its

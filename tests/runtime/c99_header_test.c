@@ -1,4 +1,5 @@
-/* The C API header compiles as strict C99 (-std=c99 -pedantic-errors) and links against the library. */
+/* The C API headers compile as strict C99 (-std=c99 -pedantic-errors) and link against the library. */
+#include "seamless/seam_format.h"
 #include "seamless/seamless.h"
 
 #include <stdio.h>
@@ -13,6 +14,8 @@ int main(void) {
     }
     frame = seam_player_frame(&player);
     if (seam_frame_vertex_t(&frame, 0.0f) != 1.0f) return 1;
+    if (seam_view_problem(seam_legacy_views[1], NULL, NULL) != 0 || seam_nearest_axis(seam_legacy_views[0][2]) != 0)
+        return 1;
     printf("%s\n", seam_result_string(SEAM_ERROR_TRUNCATED));
     return 0;
 }

@@ -2,6 +2,7 @@
 #include "seam_test_assets.h"
 
 #include "io/seam_writer.h"
+#include "seamless/seamless.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,6 +57,47 @@ std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const testi
     c.algorithm = "ideal";
     c.tool_version = "test";
     c.quantize = options.quantize;
+    return bake::encode_seam(c);
+}
+
+std::vector<uint8_t> viewed_seam(const std::vector<uint8_t>& bytes, const bake::SeamView& view) {
+    seam_asset* asset = nullptr;
+    if (seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr) != SEAM_OK) return {};
+    seam_info info;
+    seam_asset_get_info(asset, &info);
+    const size_t m = info.vertex_count;
+    // R^T times the old file's view coordinates (its legacy R times the old position).
+    const double(*old)[3] = info.view;
+    bake::SeamContents c;
+    const auto turn = [&](const float* p, std::vector<float>* out) {
+        double v[3];
+        for (int i = 0; i < 3; ++i) v[i] = old[i][0] * p[0] + old[i][1] * p[1] + old[i][2] * p[2];
+        for (int j = 0; j < 3; ++j)
+            out->push_back(static_cast<float>(view[static_cast<size_t>(j)] * v[0] + view[static_cast<size_t>(3 + j)] * v[1] +
+                                              view[static_cast<size_t>(6 + j)] * v[2]));
+    };
+    for (size_t i = 0; i < m; ++i) {
+        turn(seam_asset_flat_positions(asset) + i * 3, &c.flat);
+        turn(seam_asset_target_positions(asset) + i * 3, &c.target);
+    }
+    c.uvs.assign(seam_asset_uvs(asset), seam_asset_uvs(asset) + m * 2);
+    c.indices.assign(seam_asset_indices(asset), seam_asset_indices(asset) + static_cast<size_t>(info.triangle_count) * 3);
+    c.assignment.assign(seam_asset_assignment(asset), seam_asset_assignment(asset) + m);
+    c.corners.assign(seam_asset_corners(asset), seam_asset_corners(asset) + static_cast<size_t>(info.corner_count) * 2);
+    if (const float* keys = seam_asset_stagger_keys(asset)) c.stagger.assign(keys, keys + m);
+    size_t image_size = 0;
+    if (const void* image = seam_asset_image(asset, &image_size))
+        c.image.assign(static_cast<const uint8_t*>(image), static_cast<const uint8_t*>(image) + image_size);
+    c.objective = info.objective, c.f1 = info.f1, c.f2 = info.f2, c.w1 = info.w1, c.w2 = info.w2;
+    c.seed = info.seed;
+    c.image_width = info.image_width;
+    c.image_height = info.image_height;
+    c.flip_y = info.flip_y != 0;
+    c.view = view;
+    c.algorithm = info.algorithm;
+    c.tool_version = info.tool_version;
+    c.quantize = info.quantized != 0;
+    seam_asset_free(asset);
     return bake::encode_seam(c);
 }
 

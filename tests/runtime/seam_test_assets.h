@@ -2,6 +2,7 @@
 // (encode_seam; standard library only) from prism meshes (tests/support/prism_mesh.h) and their images.
 #pragma once
 
+#include "io/seam_writer.h"
 #include "prism_mesh.h"
 
 #include <cstdint>
@@ -27,6 +28,12 @@ struct IdealSeamOptions {
 // `image_path` is read only when the image is embedded.
 std::vector<uint8_t> ideal_prism_seam(const std::string& image_path, const testing::PrismMesh& mesh, int image_size,
                                       const IdealSeamOptions& options);
+
+// The transition of the .seam file `bytes` with its mesh turned by R^T and seen along `view` R (a 1.1 file
+// unless R is a legacy view): R times each new position is the old one, so the mesh seen along R is the
+// old file's mesh seen along its own legacy axis (for a Z-up file, from +Z), and the UVs are unchanged.
+// Empty when `bytes` does not load.
+std::vector<uint8_t> viewed_seam(const std::vector<uint8_t>& bytes, const bake::SeamView& view);
 
 std::vector<uint8_t> read_file(const std::string& path);
 

@@ -323,7 +323,7 @@ TEST(Camera, AYUpMeshIsFramedAlongY) {
     c.assignment.assign(seam_asset_assignment(src), seam_asset_assignment(src) + m);
     c.corners.assign(seam_asset_corners(src), seam_asset_corners(src) + info.corner_count * 2);
     c.image_width = c.image_height = 256;
-    c.up_axis = 1;
+    c.view = seamless::bake::legacy_view(1);
     seam_asset_free(src);
     const std::vector<uint8_t> yup = seamless::bake::encode_seam(c);
     seam_asset* asset = nullptr;
@@ -372,7 +372,7 @@ TEST(ViewAxis, AnXViewFileStaggersAlongX) {
     c.corners = {0, 0, 255, 0, 0, 255};
     c.image_width = c.image_height = 256;
     for (int axis : {0, 1, 2}) {
-        c.up_axis = axis;
+        c.view = seamless::bake::legacy_view(axis);
         const std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
         seam_asset* asset = nullptr;
         ASSERT_EQ(seam_asset_load_memory(bytes.data(), bytes.size(), nullptr, &asset, nullptr), SEAM_OK);
@@ -394,7 +394,7 @@ TEST(ViewAxis, AnXViewFileStaggersAlongX) {
         seam_asset_free(asset);
     }
     // Both flags: patch META's options word (offset 56 of its payload) and fix the checksum.
-    c.up_axis = 1;
+    c.view = seamless::bake::legacy_view(1);
     std::vector<uint8_t> bytes = seamless::bake::encode_seam(c);
     const uint8_t tag[4] = {'M', 'E', 'T', 'A'};
     size_t at = 0;

@@ -97,7 +97,7 @@ TEST(Objective, UpYSeesTheMeshFromPlusY) {
     for (size_t i = 0; i < kTriangleMesh.size(); i += 3)
         y_up.insert(y_up.end(), {kTriangleMesh[i], kTriangleMesh[i + 2], -kTriangleMesh[i + 1]});
     InstanceOptions options;
-    options.up = UpAxis::Y;
+    options.view = legacy_view(UpAxis::Y);
     const Instance rotated(kTriangleCorners, y_up, options);
     const Instance plain(kTriangleCorners, kTriangleMesh, InstanceOptions{});
     for (const Assignment& a : {Assignment{0, 1, 2}, Assignment{2, 0, 1}, Assignment{1, 1, 0}})

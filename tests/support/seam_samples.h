@@ -50,4 +50,19 @@ inline bake::SeamContents grid_contents(int n, float amplitude, float frequency_
     return c;
 }
 
+// The rotation Rz(c) Ry(b) Rx(a) (radians about the mesh's x, then y, then z axis) as a .seam view R,
+// row-major: for angles that are not multiples of 90 degrees an oblique view (a 1.1 file with VIEW).
+inline bake::SeamView rotation_view(double a, double b, double c) {
+    const double x[3][3] = {{1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}};
+    const double y[3][3] = {{std::cos(b), 0, std::sin(b)}, {0, 1, 0}, {-std::sin(b), 0, std::cos(b)}};
+    const double z[3][3] = {{std::cos(c), -std::sin(c), 0}, {std::sin(c), std::cos(c), 0}, {0, 0, 1}};
+    double yx[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) yx[i][j] = y[i][0] * x[0][j] + y[i][1] * x[1][j] + y[i][2] * x[2][j];
+    bake::SeamView r;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) r[static_cast<size_t>(i * 3 + j)] = z[i][0] * yx[0][j] + z[i][1] * yx[1][j] + z[i][2] * yx[2][j];
+    return r;
+}
+
 }  // namespace seamless::testing

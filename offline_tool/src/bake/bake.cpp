@@ -15,6 +15,7 @@
 #include "seamless_platform/preview.h"
 #include "vap/thread_pool.h"
 
+#include <meshoptimizer.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sys/resource.h>
@@ -71,7 +72,8 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
     c.image_width = static_cast<uint32_t>(image.width);
     c.image_height = static_cast<uint32_t>(image.height);
     c.flip_y = options.instance.flip_y;
-    c.up_axis = instance.options().up == vap::UpAxis::X ? 0 : instance.options().up == vap::UpAxis::Y ? 1 : 2;
+    for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) c.view[static_cast<size_t>(3 * r + k)] = instance.options().view.m[r][k];
     c.algorithm = best.algorithm;
     c.tool_version = SEAMLESS_VERSION;
     c.quantize = options.quantize;
@@ -146,12 +148,14 @@ void add_warnings(const BakeOptions& options, const Mesh& mesh, BakeOutcome* out
         outcome->warnings.push_back("every triangle of the mesh has zero area (its corners on a line): t = 1 draws nothing");
     if (const double written = outcome->fidelity.empty() ? 1.0 : outcome->fidelity[outcome->best].iou; written < kPoorCoverageIou) {
         char text[320];
+        const std::string view = vap::view_description(options.mesh_up, outcome->view);
         std::snprintf(text, sizeof text,
                       "the written flat state covers the image poorly (IoU %.3f with its foreground): t = 0 will not look "
-                      "like the image; the mesh seen from +%s %s",
-                      written, vap::up_axis_name(outcome->up),
-                      outcome->view_trials.empty() ? "(--up) may not be the view that resembles it"
-                                                   : "was the view most like it of the three (--up auto)");
+                      "like the image; the mesh seen from %s %s",
+                      written, view.c_str(),
+                      options.view_mode == ViewMode::Search ? "was the view most like it (--view auto)"
+                      : options.view_mode == ViewMode::UpTrial ? "was the view most like it of the three (--up auto)"
+                                                               : "may not be the view that resembles it (try --view auto)");
         outcome->warnings.push_back(text);
     }
     const std::string greedy_name = vap::algorithm_name(vap::AlgorithmId::Greedy);
@@ -202,6 +206,22 @@ private:
     Clock::time_point start_;
 };
 
+// The view search's first stages draw the mesh simplified to at most this many triangles (meshoptimizer,
+// within kViewSearchSimplifyError of the mesh's extent: under a cell of their 40- and 80-cell grids); its
+// final ranking draws the mesh itself.
+constexpr size_t kViewSearchTriangles = 20000;
+constexpr float kViewSearchSimplifyError = 0.01f;
+
+std::vector<uint32_t> simplified_for_view_search(const Mesh& mesh) {
+    if (mesh.triangle_count() <= kViewSearchTriangles) return {};
+    const std::vector<float> xyz(mesh.positions.begin(), mesh.positions.end());
+    std::vector<uint32_t> simplified(mesh.indices.size());
+    simplified.resize(meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), xyz.data(),
+                                       mesh.vertex_count(), 3 * sizeof(float), kViewSearchTriangles * 3,
+                                       kViewSearchSimplifyError));
+    return simplified;
+}
+
 // Whether a and b name one file: the same existing file, or the same normal form.
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code error;
@@ -249,10 +269,6 @@ BakeOutcome bake(const BakeOptions& given) {
     const Mesh mesh = load_mesh(options.mesh_path);
     if (const std::string conflict = output_conflict(options, mesh.side_files); !conflict.empty())
         throw OutputError(options.output_path, conflict + "; nothing was written");
-    if (options.up_from_mesh && mesh.natural_up) {
-        options.instance.up = *mesh.natural_up;  // the format defines it: no trial of the other axes
-        options.auto_up = false;
-    }
     const LoadedImage image = load_image(options.image_path, options.limits);
     if (options.embed_image && image.format != ImageFormat::Png && image.format != ImageFormat::Jpeg)
         throw InputError(options.image_path, std::string("--embed-image stores PNG or JPEG images only (the runtime "
@@ -296,7 +312,7 @@ BakeOutcome bake(const BakeOptions& given) {
     const GridSize grid = working_grid(image.width, image.height, options.coverage_size);
     size.grid_pixels = static_cast<uint64_t>(grid.width) * static_cast<uint64_t>(grid.height);
     size.fidelity = options.instance.w3 > 0;
-    size.instances = options.auto_up ? 2 : 1;
+    size.instances = options.view_mode == ViewMode::Search || options.view_mode == ViewMode::UpTrial ? 2 : 1;
     size.threads = static_cast<uint64_t>(options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency()));
     if (!options.preview_path.empty()) {
         size.preview_frames = static_cast<uint64_t>(options.preview_frames);
@@ -310,9 +326,9 @@ BakeOutcome bake(const BakeOptions& given) {
     const Foreground foreground = image_foreground(image, options.coverage_size, detection.background_region);
     const auto coverage = std::make_shared<const vap::CoverageModel>(corners, static_cast<int>(mesh.vertex_count()),
                                                                      mesh.indices, foreground.target);
-    const auto make_instance = [&](vap::UpAxis up) {
+    const auto make_instance = [&](const vap::ViewRotation& view) {
         vap::InstanceOptions instance_options = options.instance;
-        instance_options.up = up;
+        instance_options.view = view;
         try {
             return std::make_unique<vap::Instance>(corners, mesh.positions, instance_options, coverage);
         } catch (const vap::DegenerateInstance& e) {
@@ -320,36 +336,74 @@ BakeOutcome bake(const BakeOptions& given) {
                              std::string("degenerate problem: ") + e.what());
         }
     };
+    const auto greedy_iou = [&](const vap::Instance& trial) {
+        return vap::Coverage(*coverage, vap::greedy_assignment(trial)).iou();
+    };
+    vap::ThreadPool pool(options.threads);
     BakeOutcome outcome;
     std::unique_ptr<vap::Instance> instance;
-    if (options.auto_up) {
-        // Each view axis: how well the mesh seen along it matches the image (its triangles where g's rule
-        // backwards lays them, every vertex where it lies), then how well its greedy flat state covers it.
-        // The first of the best wins (z, then y, then x). The greedy flat state alone misleads: a goblet's
-        // top view snaps onto the outline of its side view better than its side view does, yet only the
-        // side view's search reaches the image. Past the time limit (or on Ctrl-C) the axes not yet tried
-        // are left out.
-        vap::Assignment own_place(mesh.vertex_count());
-        std::iota(own_place.begin(), own_place.end(), 0);
-        for (vap::UpAxis up : {vap::UpAxis::Z, vap::UpAxis::Y, vap::UpAxis::X}) {
-            if (instance && clock.stopped()) break;
-            auto trial = make_instance(up);
-            const vap::CoverageModel seen(trial->vertices_in_image(), static_cast<int>(mesh.vertex_count()), mesh.indices,
-                                          foreground.target);
-            const ViewTrial tried{up, vap::Coverage(seen, own_place).iou(), vap::Coverage(*coverage, vap::greedy_assignment(*trial)).iou()};
-            outcome.view_trials.push_back(tried);
-            if (!instance || tried.better_than(outcome.view_trials[outcome.up_index()])) {
-                instance = std::move(trial);
-                outcome.up = up;
+    switch (options.view_mode) {
+        case ViewMode::Search: {
+            // The views whose silhouettes look most like the image (view_search.h); near ties go to the
+            // one whose greedy flat state covers the image best (the first of equals).
+            clock.phase("choosing the view");
+            const auto began = std::chrono::steady_clock::now();
+            vap::ViewSearchOptions search;
+            search.mesh_up = options.mesh_up;
+            search.stopped = [&] { return clock.stopped(); };
+            search.pool = &pool;
+            const vap::SilhouetteScorer scorer(mesh.positions, mesh.indices, foreground.target, simplified_for_view_search(mesh));
+            const vap::ViewSearchResult found = vap::search_views(scorer, search);
+            ViewSearchOutcome& report = outcome.view_search;
+            report.ranked = found.ranked;
+            report.views_scored = found.views_scored;
+            const size_t ties = std::min<size_t>(found.preferred.size(), kViewTiesTried);
+            double best_iou = -1;
+            for (size_t k = 0; k < ties; ++k) {
+                if (instance && clock.stopped()) break;
+                auto trial = make_instance(found.preferred[k].view);
+                const double iou = ties > 1 ? greedy_iou(*trial) : -1;
+                if (ties > 1) report.tie_greedy_iou.push_back(iou);
+                if (!instance || iou > best_iou) {
+                    instance = std::move(trial);
+                    best_iou = iou;
+                    outcome.view = found.preferred[k].view;
+                }
             }
+            for (size_t k = 0; k < report.ranked.size(); ++k)
+                if (report.ranked[k].view == outcome.view) report.chosen = k;
+            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+            break;
         }
-    } else {
-        instance = make_instance(options.instance.up);
-        outcome.up = options.instance.up;
+        case ViewMode::UpTrial: {
+            // Each --up view: how well the mesh seen along it matches the image (its triangles where g's
+            // rule backwards lays them, every vertex where it lies), then how well its greedy flat state
+            // covers it. The first of the best wins (z, then y, then x). Past the time limit (or on Ctrl-C)
+            // the axes not yet tried are left out.
+            vap::Assignment own_place(mesh.vertex_count());
+            std::iota(own_place.begin(), own_place.end(), 0);
+            for (vap::UpAxis up : {vap::UpAxis::Z, vap::UpAxis::Y, vap::UpAxis::X}) {
+                if (instance && clock.stopped()) break;
+                auto trial = make_instance(vap::legacy_view(up));
+                const vap::CoverageModel seen(trial->vertices_in_image(), static_cast<int>(mesh.vertex_count()), mesh.indices,
+                                              foreground.target);
+                const ViewTrial tried{up, vap::Coverage(seen, own_place).iou(), greedy_iou(*trial)};
+                outcome.view_trials.push_back(tried);
+                if (!instance || tried.better_than(outcome.view_trials[outcome.up_index()])) {
+                    instance = std::move(trial);
+                    outcome.view = vap::legacy_view(up);
+                }
+            }
+            break;
+        }
+        case ViewMode::Given:
+        case ViewMode::Up:
+            instance = make_instance(options.instance.view);
+            outcome.view = options.instance.view;
+            break;
     }
-    options.instance.up = outcome.up;
+    options.instance.view = outcome.view;
 
-    vap::ThreadPool pool(options.threads);
     const vap::Assignment start = vap::greedy_assignment(*instance);
     const std::string annealing = vap::algorithm_name(vap::AlgorithmId::Sa);
     if (std::find(options.algorithms.begin(), options.algorithms.end(), annealing) != options.algorithms.end())
@@ -414,7 +468,7 @@ BakeOutcome bake(const BakeOptions& given) {
     if (!options.gltf_path.empty()) {
         GltfTransition transition;
         transition.seam = &contents;
-        transition.up = options.instance.up;
+        transition.view_camera = options.view_mode == ViewMode::Search || options.view_mode == ViewMode::Given;
         transition.w3 = instance->w3();
         transition.f3 = best.value.f3;
         transition.searched = best.value.searched;

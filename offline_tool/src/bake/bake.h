@@ -8,6 +8,7 @@
 #include "io/image_corners.h"
 #include "seamless/seamless.h"
 #include "vap/algorithm_table.h"
+#include "vap/view_search.h"
 
 #include <atomic>
 #include <functional>
@@ -22,6 +23,17 @@ constexpr double kDefaultW3 = 0.5;
 // The progress callback's best F and IoU while no search runs yet.
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
+// How the view is chosen (docs/vap.md, "The view").
+enum class ViewMode {
+    Search,   // --view auto: search_views (view_search.h), the default
+    Given,    // --view NAME or AZ,EL[,ROLL]: instance.view
+    Up,       // --up z|y|x: instance.view, one of the legacy views; the outputs are those of the baker
+              // before views were rotations (no glTF camera)
+    UpTrial   // --up auto: the three --up views tried (ViewTrial), as before
+};
+// The near ties of --view auto whose greedy flat states are compared.
+constexpr size_t kViewTiesTried = 3;
+
 struct BakeOptions {
     std::string image_path, mesh_path, output_path;
     std::string report_path;       // empty: no report
@@ -30,8 +42,10 @@ struct BakeOptions {
     int preview_frames = 8;
     int preview_size = 192;        // pixels per (square) frame
     CornerOptions corners;
-    vap::InstanceOptions instance = default_instance_options();
-    bool auto_up = true;           // try the view axes z, y, x and keep the one seen most like the image (ViewTrial)
+    vap::InstanceOptions instance = default_instance_options();  // instance.view: the view when ViewMode::Given
+    ViewMode view_mode = ViewMode::Search;
+    vap::MeshUp mesh_up = vap::MeshUp::Y;  // the mesh's convention: named views, upright, the report's angles
+    std::string view_request = "auto";     // what the user asked for (--view's or --up's value), for the report
     int coverage_size = kDefaultCoverageSize;
     std::vector<std::string> algorithms = vap::default_algorithm_names();  // run in this order; each starts from greedy
     vap::EvaluatorKind evaluator = vap::EvaluatorKind::GainTable;  // Full: --eval full
@@ -43,9 +57,6 @@ struct BakeOptions {
     vap::IteratedLocalSearchOptions ils;
     bool embed_image = false;
     bool quantize = false;
-    // --up not given: the mesh format's own view axis (glTF: Y), when it has one, replaces instance.up and
-    // auto_up.
-    bool up_from_mesh = false;
     std::string gltf_path;         // empty: no glTF; else .glb, or .gltf with a .bin beside it
     seam_easing gltf_easing = seam_easing_linear();  // the glTF's weight animation
     std::string gltf_easing_name = "linear";
@@ -69,6 +80,15 @@ constexpr double kIouTolerance = 0.002;
 // shows and its union: the bake warns that t = 0 will not look like the image.
 constexpr double kPoorCoverageIou = 0.5;
 
+// --view auto's search as the report gives it.
+struct ViewSearchOutcome {
+    std::vector<vap::ViewCandidate> ranked;  // best score first
+    std::vector<double> tie_greedy_iou;      // the near ties' greedy IoU, in ranked's order of them (empty: no tie)
+    size_t chosen = 0;                       // index into ranked
+    int views_scored = 0;
+    double seconds = 0;
+};
+
 // One view axis tried by --up auto: the IoU with the image's foreground of the mesh seen along it
 // (Instance::vertices_in_image) and of its greedy flat state. The higher view IoU wins, then the higher
 // greedy IoU.
@@ -85,13 +105,14 @@ struct BakeOutcome {
     std::vector<vap::SearchResult> results;
     std::vector<FidelityMetrics> fidelity;  // one per result
     size_t best = 0;            // index into results: the lowest searched objective F
-    vap::UpAxis up = vap::UpAxis::Z;        // the view axis used
-    std::vector<ViewTrial> view_trials;     // --up auto's trials, in the order tried (empty: --up given)
+    vap::ViewRotation view;                 // the view used
+    ViewSearchOutcome view_search;          // --view auto's search (ranked empty otherwise)
+    std::vector<ViewTrial> view_trials;     // --up auto's trials, in the order tried (empty otherwise)
     int candidate_count = 0;                // k: corners a vertex may move to (corner_count: all)
     std::vector<std::string> warnings;      // for the summary: results that look worse than greedy, ...
     size_t up_index() const {               // the chosen trial in view_trials
         for (size_t k = 0; k < view_trials.size(); ++k)
-            if (view_trials[k].up == up) return k;
+            if (vap::legacy_view(view_trials[k].up) == view) return k;
         return 0;
     }
     bool interrupted = false;   // a search was interrupted; the best found so far was written

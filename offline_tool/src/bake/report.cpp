@@ -3,7 +3,32 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
+
 namespace seamless::bake {
+namespace {
+
+constexpr size_t kReportedViewCandidates = 5;
+
+// A view as the report gives it: R (rows: screen-right, screen-up, towards the viewer, in mesh coordinates),
+// the direction towards the viewer, its angles and name in the mesh's convention.
+nlohmann::json view_json(vap::MeshUp up, const vap::ViewRotation& view) {
+    using nlohmann::json;
+    json matrix = json::array();
+    for (const auto& row : view.m) matrix.push_back({row[0], row[1], row[2]});
+    const vap::ViewAngles angles = vap::view_angles(up, view);
+    const std::string name = vap::view_name(up, view);
+    return {{"matrix", matrix},
+            {"direction", {view.m[2][0], view.m[2][1], view.m[2][2]}},
+            {"azimuth", angles.azimuth},
+            {"elevation", angles.elevation},
+            {"roll", angles.roll},
+            {"name", name.empty() ? json(nullptr) : json(name)},
+            {"axis_aligned", vap::axis_aligned(view)},
+            {"upright", vap::upright(up, view)}};
+}
+
+}  // namespace
 
 std::string report_json(const BakeOptions& options, const vap::Instance& instance, const BakeOutcome& outcome) {
     using nlohmann::json;
@@ -30,6 +55,8 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                      {"max_corners", options.corners.max_corners},
                      {"quality", options.corners.quality},
                      {"min_distance", options.corners.min_distance}};
+    const bool from_up = options.view_mode == ViewMode::Up || options.view_mode == ViewMode::UpTrial;
+    const std::optional<vap::UpAxis> legacy = from_up ? vap::legacy_axis_of(outcome.view) : std::nullopt;
     json view_trials = json::array();
     for (const ViewTrial& trial : outcome.view_trials)
         view_trials.push_back({{"up", vap::up_axis_name(trial.up)}, {"view_iou", trial.view_iou}, {"greedy_iou", trial.greedy_iou}});
@@ -37,8 +64,10 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                          {"w2", instance.w2()},
                          {"w3", options.instance.w3},
                          {"flip_y", options.instance.flip_y},
-                         {"up", vap::up_axis_name(outcome.up)},
-                         {"up_auto", options.auto_up ? json(view_trials) : json(nullptr)},
+                         {"view", options.view_request},
+                         {"mesh_up", vap::mesh_up_name(options.mesh_up)},
+                         {"up", legacy ? json(vap::up_axis_name(*legacy)) : json(nullptr)},
+                         {"up_auto", options.view_mode == ViewMode::UpTrial ? json(view_trials) : json(nullptr)},
                          {"coverage", {{"grid_width", instance.coverage() ? instance.coverage()->width() : 0},
                                        {"grid_height", instance.coverage() ? instance.coverage()->height() : 0},
                                        {"size", options.coverage_size}}},
@@ -54,6 +83,22 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
     json corners = json::array();
     for (int c = 0; c < instance.corner_count(); ++c) corners.push_back({instance.corner_x(c), instance.corner_y(c)});
     report["corners"] = corners;
+    report["view"] = view_json(options.mesh_up, outcome.view);
+    if (const ViewSearchOutcome& search = outcome.view_search; !search.ranked.empty()) {
+        json& view = report["view"];
+        view["score"] = search.ranked[search.chosen].score;
+        json others = json::array();
+        for (size_t k = 0; k < search.ranked.size() && others.size() < kReportedViewCandidates; ++k)
+            if (k != search.chosen) {
+                json candidate = view_json(options.mesh_up, search.ranked[k].view);
+                candidate["score"] = search.ranked[k].score;
+                others.push_back(candidate);
+            }
+        view["next_candidates"] = others;
+        view["tie_greedy_iou"] = search.tie_greedy_iou;
+        view["views_scored"] = search.views_scored;
+        view["seconds"] = search.seconds;
+    }
     json results = json::array();
     for (size_t k = 0; k < outcome.results.size(); ++k) {
         const vap::SearchResult& r = outcome.results[k];

@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <unistd.h>
 
 namespace {
@@ -102,11 +103,23 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 65536));
     bool no_flip_y = false;
     app.add_flag("--no-flip-y", no_flip_y, "the thesis' literal eq. 4.2: (y - a.y) instead of (d.y - y)");
-    std::string up;
+    std::string view = "auto", up, mesh_up = "y";
+    app.add_option("--view", view,
+                   "the view the transition ends on (t = 1): auto (the view whose silhouette looks most like the image), "
+                   "front, back, left, right, top, bottom (in the mesh's convention, --mesh-up), or AZ,EL[,ROLL] in "
+                   "degrees (azimuth about the up axis from the front towards the right, elevation, roll "
+                   "counter-clockwise)")
+        ->capture_default_str();
+    app.add_option("--mesh-up", mesh_up,
+                   "the mesh's up axis for --view's names and angles: y (Y-up, +Z in front: glTF, most OBJ exports) or z "
+                   "(Z-up, -Y in front: CAD, some scans)")
+        ->check(CLI::IsMember({"y", "z"}))
+        ->capture_default_str();
     app.add_option("--up", up,
-                   "the mesh's view axis: z (seen from +Z), y (Y-up, Blender's OBJ export), x, or auto (the one along which "
-                   "the mesh's silhouette best matches the image); default: y for glTF (Y-up by definition), auto for OBJ")
-        ->check(CLI::IsMember({"auto", "z", "y", "x"}));
+                   "the three views of earlier versions instead of --view: z (seen from +Z), y (from +Y, the back up), x "
+                   "(from +X, +Z up), or auto (the one of them whose silhouette best matches the image)")
+        ->check(CLI::IsMember({"auto", "z", "y", "x"}))
+        ->excludes(app.get_option("--view"));
     std::vector<std::string> detector_names;
     for (const bake::DetectorName& entry : bake::kDetectorNames) detector_names.push_back(entry.name);
     std::string detector = bake::detector_name(options.corners.detector);
@@ -186,9 +199,26 @@ int main(int argc, char** argv) {
     options.limits.max_table_bytes = max_table_mib << 20;
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
-    options.up_from_mesh = up.empty();
-    options.auto_up = up == "auto" || up.empty();
-    options.instance.up = up == "y" ? vap::UpAxis::Y : up == "x" ? vap::UpAxis::X : vap::UpAxis::Z;
+    options.mesh_up = mesh_up == "z" ? vap::MeshUp::Z : vap::MeshUp::Y;
+    if (!up.empty()) {
+        options.view_request = "--up " + up;
+        options.view_mode = up == "auto" ? bake::ViewMode::UpTrial : bake::ViewMode::Up;
+        options.instance.view = vap::legacy_view(up == "y" ? vap::UpAxis::Y : up == "x" ? vap::UpAxis::X : vap::UpAxis::Z);
+    } else if (view != "auto") {
+        options.view_request = view;
+        options.view_mode = bake::ViewMode::Given;
+        if (const std::optional<vap::ViewRotation> named = vap::named_view(options.mesh_up, view)) {
+            options.instance.view = *named;
+        } else {
+            vap::ViewAngles angles;
+            std::string error;
+            if (!vap::parse_view_angles(view, &angles, &error)) {
+                std::cerr << "seamless-bake: " << error << "\n";
+                return bake::kExitBadUsage;
+            }
+            options.instance.view = vap::view_from_angles(options.mesh_up, angles.azimuth, angles.elevation, angles.roll);
+        }
+    }
     seamless::platform::parse_easing_name(options.gltf_easing_name, &options.gltf_easing);
     if (!options.gltf_path.empty()) {
         if (!bake::is_gltf_path(options.gltf_path)) {
@@ -246,10 +276,14 @@ int main(int argc, char** argv) {
         if (live) std::fprintf(stderr, "\r\033[K");
         if (!quiet) {
             const bool detected = options.corners_path.empty();
-            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image, %s), seen from +%s",
+            std::fprintf(stderr, "%d vertices, %d triangles, %d corners (%dx%d image, %s), seen from the %s",
                          outcome.vertex_count, outcome.triangle_count, outcome.corner_count, outcome.image_width,
                          outcome.image_height, detected ? bake::detector_name(outcome.detection.method) : "from file",
-                         vap::up_axis_name(outcome.up));
+                         vap::view_description(options.mesh_up, outcome.view).c_str());
+            if (!outcome.view_search.ranked.empty())
+                std::fprintf(stderr, " (--view auto: silhouette score %.3f, %d views in %.2f s)",
+                             outcome.view_search.ranked[outcome.view_search.chosen].score, outcome.view_search.views_scored,
+                             outcome.view_search.seconds);
             if (!outcome.view_trials.empty()) {
                 std::fprintf(stderr, " (--up auto, the view's IoU / greedy's:");
                 for (const bake::ViewTrial& trial : outcome.view_trials)

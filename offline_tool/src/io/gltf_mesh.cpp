@@ -410,7 +410,6 @@ Mesh load_checked(const std::string& path) {
     const tinygltf::Model model = parse_gltf(path, &side_files);
     AccessorReader reader(model, path);
     Mesh mesh;
-    mesh.natural_up = vap::UpAxis::Y;
     mesh.side_files = std::move(side_files);
     size_t triangle_primitives = 0, other_primitives = 0;
     for (const Placement& placement : placements(model, path)) {

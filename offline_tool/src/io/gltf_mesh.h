@@ -16,7 +16,7 @@ namespace seamless::bake {
 //   triangles that welding collapses are dropped. Mesh::welded_vertices and unused_vertices count them.
 // - POSITION may be float or quantised (KHR_mesh_quantization); EXT_meshopt_compression views and
 //   KHR_draco_mesh_compression primitives are decoded.
-// Mesh::natural_up is Y (glTF is Y-up). Throws InputError naming the path for an unreadable or malformed
+// Throws InputError naming the path for an unreadable or malformed
 // file, an unsupported required extension, no triangle primitive, a missing POSITION, an index outside
 // its primitive's vertices, a non-finite position, or more vertices than a .seam file holds.
 Mesh load_gltf_mesh(const std::string& path);

@@ -26,6 +26,69 @@ constexpr int kLinear = 9729, kClampToEdge = 33071;
 constexpr double kKeysPerSecond = 60;
 constexpr int kMinIntervals = 30, kMaxIntervals = 6000;
 
+// The target's box in view coordinates (R p): x0 x1 y0 y1 z0 z1.
+struct ViewBox {
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    double extent() const {  // the box's largest side, 1 for a point
+        const double e = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+        return e > 0 ? e : 1.0;
+    }
+};
+
+ViewBox target_view_box(const SeamContents& s) {
+    ViewBox box;
+    for (size_t i = 0; i + 2 < s.target.size(); i += 3)
+        for (int r = 0; r < 3; ++r) {
+            const double v = s.view[3 * r] * s.target[i] + s.view[3 * r + 1] * s.target[i + 1] + s.view[3 * r + 2] * s.target[i + 2];
+            box.lo[r] = i == 0 ? v : std::min(box.lo[r], v);
+            box.hi[r] = i == 0 ? v : std::max(box.hi[r], v);
+        }
+    return box;
+}
+
+// An orthographic camera that frames the target seen along the view with a 5 % margin.
+tinygltf::Camera view_camera(const SeamContents& s) {
+    const ViewBox box = target_view_box(s);
+    const double e = box.extent();
+    tinygltf::Camera camera;
+    camera.name = "seamless view";
+    camera.type = "orthographic";
+    camera.orthographic.xmag = std::max(0.5 * (box.hi[0] - box.lo[0]), 1e-3 * e) * 1.05;
+    camera.orthographic.ymag = std::max(0.5 * (box.hi[1] - box.lo[1]), 1e-3 * e) * 1.05;
+    camera.orthographic.znear = 0.5 * e;  // the camera sits e in front of the target's nearest point
+    camera.orthographic.zfar = 1.5 * e + (box.hi[2] - box.lo[2]);
+    return camera;
+}
+
+// The camera node: glTF cameras look along their local -Z with +Y up, so the node's rotation takes local
+// axes X, Y, Z to R's rows (the matrix R^T), and it sits in front of the target's middle.
+void place_view_camera(const SeamContents& s, tinygltf::Node* node) {
+    const ViewBox box = target_view_box(s);
+    const double in_view[3] = {0.5 * (box.lo[0] + box.hi[0]), 0.5 * (box.lo[1] + box.hi[1]), box.hi[2] + box.extent()};
+    node->translation.assign(3, 0.0);
+    for (int a = 0; a < 3; ++a)
+        for (int r = 0; r < 3; ++r) node->translation[static_cast<size_t>(a)] += s.view[3 * r + a] * in_view[r];
+    // The quaternion of M = R^T (M[a][r] = R[r][a]), by the largest of its four squares.
+    const auto M = [&](int a, int r) { return s.view[3 * r + a]; };
+    const double trace = M(0, 0) + M(1, 1) + M(2, 2);
+    double q[4];  // x y z w
+    if (trace > 0) {
+        const double t = std::sqrt(trace + 1) * 2;
+        q[3] = 0.25 * t, q[0] = (M(2, 1) - M(1, 2)) / t, q[1] = (M(0, 2) - M(2, 0)) / t, q[2] = (M(1, 0) - M(0, 1)) / t;
+    } else if (M(0, 0) > M(1, 1) && M(0, 0) > M(2, 2)) {
+        const double t = std::sqrt(1 + M(0, 0) - M(1, 1) - M(2, 2)) * 2;
+        q[3] = (M(2, 1) - M(1, 2)) / t, q[0] = 0.25 * t, q[1] = (M(0, 1) + M(1, 0)) / t, q[2] = (M(0, 2) + M(2, 0)) / t;
+    } else if (M(1, 1) > M(2, 2)) {
+        const double t = std::sqrt(1 + M(1, 1) - M(0, 0) - M(2, 2)) * 2;
+        q[3] = (M(0, 2) - M(2, 0)) / t, q[0] = (M(0, 1) + M(1, 0)) / t, q[1] = 0.25 * t, q[2] = (M(1, 2) + M(2, 1)) / t;
+    } else {
+        const double t = std::sqrt(1 + M(2, 2) - M(0, 0) - M(1, 1)) * 2;
+        q[3] = (M(1, 0) - M(0, 1)) / t, q[0] = (M(0, 2) + M(2, 0)) / t, q[1] = (M(1, 2) + M(2, 1)) / t, q[2] = 0.25 * t;
+    }
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    node->rotation = {q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm};
+}
+
 // Buffer 0 of `model`, filled view by view, each view 4-byte aligned.
 class BufferBuilder {
 public:
@@ -172,10 +235,8 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     model.asset.generator = "seamless-bake " + s.tool_version;
     BufferBuilder buffer(&model);
 
-    // The flat state lies in the plane across the view axis; its normal points at the viewer.
-    const int axis = transition.up == vap::UpAxis::X ? 0 : transition.up == vap::UpAxis::Y ? 1 : 2;
-    float flat_normal[3] = {0.0f, 0.0f, 0.0f};
-    flat_normal[axis] = 1.0f;
+    // The flat state lies in the view's image plane; its normal points at the viewer (R's row 2).
+    const float flat_normal[3] = {static_cast<float>(s.view[6]), static_cast<float>(s.view[7]), static_cast<float>(s.view[8])};
     std::vector<float> normals(m * 3), position_delta(m * 3), normal_delta(m * 3);
     const std::vector<float> target_n = target_normals(s, flat_normal);
     for (size_t i = 0; i < m; ++i)
@@ -214,7 +275,13 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     seamless["algorithm"] = tinygltf::Value(s.algorithm);
     seamless["seed"] = number(static_cast<double>(s.seed));
     seamless["flip_y"] = tinygltf::Value(s.flip_y);
-    seamless["up"] = tinygltf::Value(std::string(vap::up_axis_name(transition.up)));
+    if (const int axis = legacy_axis_of(s.view); axis >= 0) {
+        seamless["up"] = tinygltf::Value(std::string(axis == 0 ? "x" : axis == 1 ? "y" : "z"));
+    } else {
+        tinygltf::Value::Array view;
+        for (double v : s.view) view.push_back(number(v));
+        seamless["view"] = tinygltf::Value(view);
+    }
     seamless["image_width"] = number(s.image_width);
     seamless["image_height"] = number(s.image_height);
     seamless["corner_count"] = number(static_cast<double>(s.corners.size() / 2));
@@ -233,6 +300,15 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     model.nodes.push_back(node);
     tinygltf::Scene scene;
     scene.nodes = {0};
+    if (transition.view_camera) {
+        model.cameras.push_back(view_camera(s));
+        tinygltf::Node camera;
+        camera.name = "seamless view";
+        camera.camera = 0;
+        place_view_camera(s, &camera);
+        model.nodes.push_back(camera);
+        scene.nodes.push_back(1);
+    }
     model.scenes.push_back(scene);
     model.defaultScene = 0;
 

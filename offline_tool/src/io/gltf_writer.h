@@ -4,7 +4,6 @@
 
 #include "io/seam_writer.h"
 #include "seamless/seamless.h"
-#include "vap/instance.h"
 
 #include <cstdint>
 #include <string>
@@ -14,7 +13,9 @@ namespace seamless::bake {
 
 struct GltfTransition {
     const SeamContents* seam = nullptr;  // flat, target, uvs, indices and metadata, as the .seam stores them
-    vap::UpAxis up = vap::UpAxis::Z;     // the view axis: the flat state's normal points along it
+    // A camera node looking along the seam's view (its R), so that an engine opens on the end view; off for
+    // --up bakes, whose glTF is as before views were rotations.
+    bool view_camera = false;
     double w3 = 0, f3 = 0, searched = 0;  // the fidelity term's weight and value, the searched F (docs/vap.md)
     std::vector<uint8_t> image;          // the image file's bytes (any format OpenCV reads; PNG and JPEG kept as is)
     seam_easing easing = seam_easing_linear();  // sampled into the morph weight animation
@@ -32,11 +33,12 @@ struct GltfFiles {
 bool is_gltf_json_path(const std::string& path);
 
 // One mesh, one primitive (POINTS when the transition has no triangles): POSITION = the flat state, one morph target = target - flat (POSITION and
-// NORMAL), NORMAL = the flat state's normal (+`up`, towards the viewer), TEXCOORD_0 = the .seam's UVs, the
+// NORMAL), NORMAL = the flat state's normal (the view's row 2, towards the viewer), TEXCOORD_0 = the .seam's UVs, the
 // image as an unlit (KHR_materials_unlit), double-sided baseColorTexture, so weight 0 shows the image;
 // an animation of the morph weight from 0 to 1 over `duration_seconds` (the easing sampled as linear
 // keys); the objective (f, F and their terms), the algorithm and the weights in the mesh's
-// extras.seamless. `path` decides the
+// extras.seamless (the view as "up" for a legacy view, else as "view", R row-major); with view_camera, an
+// orthographic camera node framing the target along the view. `path` decides the
 // container (is_gltf_json_path) and the .bin name. Throws InputError when the image cannot be decoded
 // for re-encoding as PNG.
 GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path);

@@ -1,10 +1,7 @@
 // obj_mesh.h: Wavefront OBJ input through tinyobjloader.
 #pragma once
 
-#include "vap/instance.h"
-
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,8 +19,6 @@ struct Mesh {
     // (gltf_mesh.h).
     std::vector<double> positions;
     std::vector<uint32_t> indices;  // faces triangulated, 3 per triangle, 0-based, each < vertex_count()
-    // The view axis the file's format defines (glTF: Y up), or none (OBJ has no convention).
-    std::optional<vap::UpAxis> natural_up;
     size_t welded_vertices = 0;  // glTF: vertices merged into an equal position of the same primitive
     size_t unused_vertices = 0;  // glTF: vertices no triangle refers to (dropped)
     std::vector<std::string> side_files;  // glTF: the other files it was read from (external buffers)

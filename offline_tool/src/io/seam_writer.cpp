@@ -66,6 +66,19 @@ uint16_t quantize(float v, float lo, float hi) {
 
 }  // namespace
 
+SeamView legacy_view(int axis) {
+    assert(axis >= 0 && axis < 3);
+    SeamView view;
+    std::memcpy(view.data(), seam_legacy_views[axis], sizeof(double) * 9);
+    return view;
+}
+
+int legacy_axis_of(const SeamView& view) {
+    for (int axis = 0; axis < 3; ++axis)
+        if (view == legacy_view(axis)) return axis;
+    return -1;
+}
+
 std::vector<uint8_t> encode_seam(const SeamContents& c) {
     const size_t m = c.assignment.size();
     const size_t n = c.corners.size() / 2;
@@ -75,11 +88,20 @@ std::vector<uint8_t> encode_seam(const SeamContents& c) {
     assert(c.stagger.empty() || c.stagger.size() == m);
     if (m < 1 || m > SEAM_MAX_VERTICES || n < 1 || n > SEAM_MAX_CORNERS || t > SEAM_MAX_TRIANGLES)
         throw std::length_error("the transition exceeds the .seam format's caps (docs/format.md)");
+    // A legacy view is META's bits alone, in 1.0 bytes; any other rotation adds VIEW (1.1) and names its
+    // nearest legacy axis in the bits, for 1.0 readers.
+    const int legacy = legacy_axis_of(c.view);
+    double rows[3][3];
+    std::memcpy(rows, c.view.data(), sizeof rows);
+    if (legacy < 0 && seam_view_problem(rows, nullptr, nullptr) != 0)
+        throw std::invalid_argument("the view is not a rotation (docs/format.md, VIEW)");
+    const int view_axis = legacy >= 0 ? legacy : seam_nearest_axis(rows[2]);
+    const uint16_t version_minor = legacy >= 0 ? 0 : 1;
 
     ByteWriter out;
     out.raw("SEAM", 4);
     out.u16(SEAM_FORMAT_VERSION_MAJOR);
-    out.u16(SEAM_FORMAT_VERSION_MINOR);
+    out.u16(version_minor);
     out.u32(SEAM_HEADER_SIZE);
     out.u32(0);  // file_size, patched below
     out.u32(static_cast<uint32_t>(m));
@@ -124,11 +146,15 @@ std::vector<uint8_t> encode_seam(const SeamContents& c) {
         w.u64(c.seed);
         w.u32(c.image_width);
         w.u32(c.image_height);
-        w.u32((c.flip_y ? SEAM_META_FLIP_Y : 0u) | (c.up_axis == 1 ? SEAM_META_UP_Y : 0u) | (c.up_axis == 0 ? SEAM_META_UP_X : 0u));
+        w.u32((c.flip_y ? SEAM_META_FLIP_Y : 0u) | (view_axis == 1 ? SEAM_META_UP_Y : 0u) | (view_axis == 0 ? SEAM_META_UP_X : 0u));
         w.u32(0);
         w.name(c.algorithm);
         w.name(c.tool_version);
     });
+    if (legacy < 0)
+        sections.section(SEAM_TAG_VIEW, [&](ByteWriter& w) {
+            for (double v : c.view) w.f64(v);
+        });
     if (!c.stagger.empty()) sections.section(SEAM_TAG_STAG, floats(c.stagger));
     if (!c.image.empty()) sections.section(SEAM_TAG_IMAG, [&](ByteWriter& w) { w.raw(c.image.data(), c.image.size()); });
 

@@ -17,24 +17,6 @@ double along(double value, double from0, double from1, double to0, double to1, b
 
 }  // namespace
 
-const char* up_axis_name(UpAxis up) {
-    switch (up) {
-        case UpAxis::Z: return "z";
-        case UpAxis::Y: return "y";
-        case UpAxis::X: return "x";
-    }
-    return "?";
-}
-
-Vec3 view_coordinates(UpAxis up, double x, double y, double z) {
-    switch (up) {
-        case UpAxis::Z: return {x, y, z};
-        case UpAxis::Y: return {x, -z, y};
-        case UpAxis::X: return {y, z, x};
-    }
-    return {x, y, z};
-}
-
 int candidate_count_for(int n, int requested, bool fidelity_searched) {
     const int k = requested > 0          ? requested
                   : fidelity_searched    ? kFidelityCandidates
@@ -54,12 +36,12 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
     n_ = static_cast<int>(corners_.size() / 2);
     m_ = static_cast<int>(mesh_positions.size() / 3);
 
-    // View coordinates (instance.h, UpAxis).
+    // View coordinates (view.h).
     vx_.resize(m_);
     vy_.resize(m_);
     vz_.resize(m_);
     for (int i = 0; i < m_; ++i) {
-        const Vec3 v = view_coordinates(options.up, mesh_positions[3 * i], mesh_positions[3 * i + 1], mesh_positions[3 * i + 2]);
+        const Vec3 v = view_coordinates(options.view, mesh_positions[3 * i], mesh_positions[3 * i + 1], mesh_positions[3 * i + 2]);
         vx_[i] = v.x, vy_[i] = v.y, vz_[i] = v.z;
     }
 
@@ -168,15 +150,6 @@ const double* Instance::corner_pair_row(int p, std::vector<double>& scratch) con
 Vec3 Instance::flat_corner_view(int c) const {
     const double flip = options_.flip_y ? -1.0 : 1.0;
     return {layout_x_ + layout_scale_ * corner_x(c), layout_y_ + flip * layout_scale_ * corner_y(c), gz_[c]};
-}
-
-Vec3 Instance::view_to_mesh(Vec3 v) const {
-    switch (options_.up) {
-        case UpAxis::Z: return v;
-        case UpAxis::Y: return {v.x, v.z, -v.y};  // view (x, -z, y) back to mesh (x, y, z)
-        case UpAxis::X: return {v.z, v.x, v.y};   // view (y, z, x) back to mesh (x, y, z)
-    }
-    return {};
 }
 
 }  // namespace seamless::vap

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "vap/coverage.h"
+#include "vap/view.h"
 
 #include <cmath>
 #include <cstdint>
@@ -15,15 +16,6 @@ namespace seamless::vap {
 
 // Assignment (coverage.h): A_i, the 0-based corner index of vertex i.
 
-// The view axis (vap.md "Inputs"): the mesh axis that points at the viewer. (screen-right, screen-up,
-// depth) = (x, y, z) for Z, (x, -z, y) for Y, (y, z, x) for X.
-enum class UpAxis { Z, Y, X };
-const char* up_axis_name(UpAxis up);  // "z", "y", "x"
-
-struct Vec3;
-// A mesh point (x, y, z) in view coordinates: (screen-right, screen-up, depth).
-Vec3 view_coordinates(UpAxis up, double x, double y, double z);
-
 // The default neighbourhood (docs/vap.md, "Candidate lists"): when f3 is searched (w3 > 0 with a coverage
 // model), each vertex's kFidelityCandidates nearest corners; otherwise every corner (the thesis' N(A),
 // eq. 4.5) up to kFullNeighbourhoodCorners corners, and the kDefaultCandidates nearest above.
@@ -33,14 +25,10 @@ constexpr int kFidelityCandidates = 16;
 // k for n corners: `requested` when > 0, else the default above; always in [2, n].
 int candidate_count_for(int n, int requested, bool fidelity_searched);
 
-struct Vec3 {
-    double x = 0, y = 0, z = 0;
-};
-
 struct InstanceOptions {
     double w1 = 0.5;      // w2 = 1 - w1
     bool flip_y = true;   // eq. 4.2 with (d.y - y); false: the thesis' literal (y - a.y)
-    UpAxis up = UpAxis::Z;
+    ViewRotation view;    // mesh -> view coordinates (view.h); the identity: the mesh seen from +Z
     double w3 = 0;        // weight of the fidelity term f3 (docs/vap.md); needs a coverage model
     int candidates = 0;   // k, corners each vertex may move to; 0: the default (above); >= n: all
 };
@@ -121,9 +109,9 @@ public:
     // corners' box and the mesh's have one aspect. View and mesh coordinates.
     Vec3 flat_corner_view(int c) const;
     Vec3 flat_corner_mesh(int c) const { return view_to_mesh(flat_corner_view(c)); }
-    // g(c) in the mesh file's coordinates (the inverse of the --up view choice).
+    // g(c) in the mesh file's coordinates.
     Vec3 mapped_corner_mesh(int c) const { return view_to_mesh(mapped_corner_view(c)); }
-    Vec3 view_to_mesh(Vec3 view) const;  // the inverse of the --up view choice
+    Vec3 view_to_mesh(Vec3 view) const { return options_.view.to_mesh(view); }
     // The mesh as seen along the view axis, laid on the image by g's rule backwards: vertex i at the point
     // of the corners' box that g maps onto its (x, y) (2m pixel coordinates, (x, y) pairs). Triangles drawn
     // there show how well this view's silhouette matches the image, whatever the assignment.

@@ -1,8 +1,9 @@
-/* seam_format.h: the constants of the .seam format (docs/format.md), shared by the runtime's reader and
- * the offline tool's writer so that both speak the same layout. C99. */
+/* seam_format.h: the constants of the .seam format (docs/format.md) and its rules about the view, shared by
+ * the runtime's reader and the offline tool's writer so that both speak the same layout. C99. */
 #ifndef SEAMLESS_SEAM_FORMAT_H
 #define SEAMLESS_SEAM_FORMAT_H
 
+#include <float.h>
 #include <stdint.h>
 
 #define SEAM_FOURCC(a, b, c, d) \
@@ -12,6 +13,7 @@ enum {
     SEAM_HEADER_SIZE = 40,
     SEAM_SECTION_HEADER_SIZE = 8,
     SEAM_META_SIZE = 96,
+    SEAM_VIEW_SIZE = 72, /* f64[3][3] */
     SEAM_NAME_FIELD_SIZE = 16,
 
     /* header field offsets */
@@ -54,5 +56,63 @@ enum {
 #define SEAM_TAG_META SEAM_FOURCC('M', 'E', 'T', 'A')
 #define SEAM_TAG_IMAG SEAM_FOURCC('I', 'M', 'A', 'G')
 #define SEAM_TAG_STAG SEAM_FOURCC('S', 'T', 'A', 'G')
+#define SEAM_TAG_VIEW SEAM_FOURCC('V', 'I', 'E', 'W') /* 1.1 */
+
+/* ---- The view (docs/format.md, VIEW): R, mesh -> view coordinates (view = R p), row-major; its rows are
+ * unit vectors in mesh coordinates: screen-right, screen-up, towards the viewer. */
+
+/* The rotations of META's three legacy views, indexed by axis (0 x, 1 y, 2 z, as seam_info.up_axis):
+ * x: view = (y, z, x); y: view = (x, -z, y); z: the identity. */
+static const double seam_legacy_views[3][3][3] = {
+    {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},
+    {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},
+    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+
+/* How far each entry of R R^T may be from the identity's for VIEW to be a rotation. */
+#define SEAM_VIEW_TOLERANCE 1e-6
+
+/* VIEW's rule: 0 when r (R) is a rotation: every entry finite, every |(R R^T - I)_ij| <= SEAM_VIEW_TOLERANCE,
+ * det R > 0. Else 1: entry r[i][j] is *value, not finite, *at = 3 i + j; 2: (R R^T - I)_ij is *value,
+ * *at = 3 i + j; 3: det R is *value, <= 0 (a mirror), *at = -1. at and value may be NULL. */
+static inline int seam_view_problem(const double r[3][3], int* at, double* value) {
+    int i, j, problem = 0, where = -1;
+    double v = 0;
+    for (i = 0; i < 3 && !problem; ++i) {
+        for (j = 0; j < 3 && !problem; ++j) {
+            if (!(r[i][j] >= -DBL_MAX && r[i][j] <= DBL_MAX)) {
+                problem = 1;
+                where = 3 * i + j;
+                v = r[i][j];
+            }
+        }
+    }
+    for (i = 0; i < 3 && !problem; ++i) {
+        for (j = 0; j < 3 && !problem; ++j) {
+            const double d = r[i][0] * r[j][0] + r[i][1] * r[j][1] + r[i][2] * r[j][2] - (i == j ? 1.0 : 0.0);
+            if (!(d >= -SEAM_VIEW_TOLERANCE && d <= SEAM_VIEW_TOLERANCE)) {
+                problem = 2;
+                where = 3 * i + j;
+                v = d;
+            }
+        }
+    }
+    if (!problem) {
+        v = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+            r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+        if (!(v > 0)) problem = 3;
+    }
+    if (at) *at = where;
+    if (value) *value = v;
+    return problem;
+}
+
+/* The legacy axis nearest to a direction, as META's view bits name R's row 2 in a file with VIEW: the mesh
+ * axis a with the largest |dir[a]|, ties to z, then y. */
+static inline int seam_nearest_axis(const double dir[3]) {
+    int best = 2, a;
+    for (a = 1; a >= 0; --a)
+        if ((dir[a] < 0 ? -dir[a] : dir[a]) > (dir[best] < 0 ? -dir[best] : dir[best])) best = a;
+    return best;
+}
 
 #endif /* SEAMLESS_SEAM_FORMAT_H */

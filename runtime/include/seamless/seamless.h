@@ -43,9 +43,9 @@ extern "C" {
 #define SEAM_VERSION_PATCH 0
 #define SEAM_VERSION (SEAM_VERSION_MAJOR * 10000 + SEAM_VERSION_MINOR * 100 + SEAM_VERSION_PATCH)
 
-/* The .seam format version this runtime reads (docs/format.md): any minor of this major. */
+/* The .seam format version this runtime implements (docs/format.md); it reads any minor of this major. */
 #define SEAM_FORMAT_VERSION_MAJOR 1
-#define SEAM_FORMAT_VERSION_MINOR 0
+#define SEAM_FORMAT_VERSION_MINOR 1
 
 typedef enum seam_result {
     SEAM_OK = 0,
@@ -102,7 +102,13 @@ typedef struct seam_info {
     uint32_t vertex_count, triangle_count, corner_count;
     uint32_t image_width, image_height;
     int quantized, has_image, has_stagger, flip_y, up_y, borrowed;
-    int up_axis; /* the axis the mesh was seen along, its height: 0 x, 1 y (up_y), 2 z */
+    int up_axis; /* META's view axis, 0 x, 1 y (up_y), 2 z: the axis the mesh was seen along, or in a file with
+                    VIEW the one nearest to view[2] */
+    /* The view R, mesh -> view coordinates (view = R p): rows screen-right, screen-up and towards the viewer,
+     * unit vectors in mesh coordinates. VIEW's R (has_view), else seam_legacy_views[up_axis] (seam_format.h).
+     * The camera fit, stagger by height and the renderer use it. */
+    double view[3][3];
+    int has_view; /* the file has a VIEW section (format 1.1) */
     double objective, f1, f2, w1, w2;
     uint64_t seed;
     char algorithm[17];
@@ -228,7 +234,7 @@ SEAM_API seam_frame seam_player_frame(const seam_player* player);
  * =================================================================================================== */
 
 typedef enum seam_stagger_source {
-    SEAM_STAGGER_HEIGHT = 1,   /* the target height (z, or y for a mesh baked with --up y), low rises first */
+    SEAM_STAGGER_HEIGHT = 1,   /* the target height towards the viewer (seam_info.view[2] . p), low rises first */
     SEAM_STAGGER_DISTANCE = 2, /* the target position's distance from seam_stagger_desc.point, near first */
     SEAM_STAGGER_FILE = 3      /* the file's STAG section (seam_asset_stagger_keys) */
 } seam_stagger_source;
@@ -261,12 +267,16 @@ SEAM_API void seam_mix_positions(const float* flat, const float* target, size_t 
  * =================================================================================================== */
 
 /* How the image lies in mesh space: fitted once per asset from the flat positions and their UVs
- * (least squares, O(vertex_count)). */
+ * (least squares, O(vertex_count)). The image's u, v and the height h are coordinates along axes[0..2]:
+ * in a file with VIEW the rows of seam_info.view; in a file without, the unit mesh axes axis_u, axis_v and
+ * axis_h, axis_h the one along which the flat state is thinnest (ties to seam_info.up_axis). */
 typedef struct seam_image_fit {
-    int32_t axis_u, axis_v, axis_h;  /* mesh axes of the image plane and of the height */
-    double to_pixels[2][3];          /* pixel = to_pixels * (p[axis_u], p[axis_v], 1) */
+    int32_t axis_u, axis_v, axis_h;  /* mesh axes: axes[0..2] without VIEW; with VIEW the nearest ones
+                                        (axis_h as META's bits, axis_u the nearer of the other two to axes[0]) */
+    double axes[3][3];               /* unit vectors in mesh space: u, v (the image plane) and h */
+    double to_pixels[2][3];          /* pixel = to_pixels * (axes[0] . p, axes[1] . p, 1) */
     double pixels_per_unit;          /* sqrt |det| of the 2x2 part */
-    double flat_height;              /* mean flat p[axis_h] */
+    double flat_height;              /* mean axes[2] . p of the flat positions */
     float bounds_min[3], bounds_max[3];
     uint32_t image_width, image_height;
 } seam_image_fit;
@@ -292,8 +302,10 @@ typedef struct seam_camera {
 /* O(1). UV00 holds texture coordinates (docs/format.md: texel k spans [k, k + 1] / size; the baker writes
  * a corner at OpenCV pixel-centre x as (x + 0.5) / W). With tilt 0, zoom 1, no perspective and the image's
  * aspect, a flat vertex with UV (u, v) lands exactly on clip (2 u - 1, 1 - 2 v), where the renderer samples
- * the texture at UV: the t = 0 frame is the image, pixel for pixel. The depth range covers
- * the mesh's bounds with a margin for spring overshoot. desc NULL = all defaults. */
+ * the texture at UV: the t = 0 frame is the image, pixel for pixel. With tilt 0 the eye looks along
+ * -fit->axes[2] and clip x, y follow (axes[0] . p, axes[1] . p) through fit->to_pixels (for a file with VIEW:
+ * the mesh seen along R, upright as R says). The depth range covers the mesh's bounds with a margin for
+ * spring overshoot. desc NULL = all defaults. */
 SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out);
 
 /* O(1), no allocation. The largest zoom at which all 8 corners of the box [box_min, box_max] (mesh space;

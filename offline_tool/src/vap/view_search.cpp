@@ -1,0 +1,364 @@
+// view_search.cpp: silhouettes seen along views, scored against the image's foreground, and the search
+// over views (view_search.h; docs/vap.md, "The view search").
+#include "vap/view_search.h"
+
+#include "vap/thread_pool.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+namespace seamless::vap {
+
+// The foreground averaged onto a coarser grid: each cell's foreground area in cells (0..1), with a
+// border of empty cells so that a lookup near the edge needs no test.
+struct SilhouetteScorer::Grid {
+    int width = 0, height = 0;  // cells, without the border
+    std::vector<float> value;   // (width + 2) x (height + 2), row-major
+    double centre_x = 0, centre_y = 0, area = 0;  // in cells, x right, y down
+    // The bilinear foreground area at (x, y) in cell units (cell centres at k + 0.5); 0 outside.
+    float at(double x, double y) const {
+        const double fx = x + 0.5, fy = y + 0.5;  // border-shifted, centres at integers
+        if (!(fx >= 0 && fy >= 0 && fx < width + 1 && fy < height + 1)) return 0;
+        const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
+        const float tx = static_cast<float>(fx - ix), ty = static_cast<float>(fy - iy);
+        const float* row = &value[static_cast<size_t>(iy) * (width + 2) + ix];
+        const float* next = row + width + 2;
+        return (row[0] * (1 - tx) + row[1] * tx) * (1 - ty) + (next[0] * (1 - tx) + next[1] * tx) * ty;
+    }
+};
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The silhouette of the mesh seen along a view on an N x N grid around its bounding circle (so that every
+// roll of it fits), as the covered cells' centres relative to their centroid, screen y up, in cells.
+struct Silhouette {
+    std::vector<float> x, y;
+};
+
+Silhouette rasterise(const std::vector<double>& positions, const std::vector<uint32_t>& triangles, const ViewRotation& view,
+                     int n) {
+    Silhouette s;
+    const size_t m = positions.size() / 3;
+    if (m == 0 || triangles.empty()) return s;
+    std::vector<double> px(m), py(m);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (size_t i = 0; i < m; ++i) {
+        const double* p = &positions[3 * i];
+        px[i] = view.m[0][0] * p[0] + view.m[0][1] * p[1] + view.m[0][2] * p[2];
+        py[i] = view.m[1][0] * p[0] + view.m[1][1] * p[1] + view.m[1][2] * p[2];
+        x0 = std::min(x0, px[i]), x1 = std::max(x1, px[i]);
+        y0 = std::min(y0, py[i]), y1 = std::max(y1, py[i]);
+    }
+    const double mx = 0.5 * (x0 + x1), my = 0.5 * (y0 + y1);
+    double r2 = 0;
+    for (size_t i = 0; i < m; ++i) r2 = std::max(r2, (px[i] - mx) * (px[i] - mx) + (py[i] - my) * (py[i] - my));
+    const double r = std::sqrt(r2);
+    if (!(r > 0) || !std::isfinite(r)) return s;
+    // Grid coordinates with cell centres at integers.
+    const double inv_cell = n / (2 * r);
+    for (size_t i = 0; i < m; ++i) {
+        px[i] = (px[i] - (mx - r)) * inv_cell - 0.5;
+        py[i] = (py[i] - (my - r)) * inv_cell - 0.5;
+    }
+    std::vector<uint8_t> mask(static_cast<size_t>(n) * n, 0);
+    for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        const uint32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
+        const double ax = px[a], ay = py[a], bx = px[b], by = py[b], cx = px[c], cy = py[c];
+        const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+        if (area == 0) continue;
+        const int i0 = std::max(0, static_cast<int>(std::ceil(std::min({ax, bx, cx}))));
+        const int i1 = std::min(n - 1, static_cast<int>(std::floor(std::max({ax, bx, cx}))));
+        const int j0 = std::max(0, static_cast<int>(std::ceil(std::min({ay, by, cy}))));
+        const int j1 = std::min(n - 1, static_cast<int>(std::floor(std::max({ay, by, cy}))));
+        const double sign = area > 0 ? 1.0 : -1.0;
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) {
+                const double e0 = sign * ((bx - ax) * (j - ay) - (by - ay) * (i - ax));
+                const double e1 = sign * ((cx - bx) * (j - by) - (cy - by) * (i - bx));
+                const double e2 = sign * ((ax - cx) * (j - cy) - (ay - cy) * (i - cx));
+                if (e0 >= 0 && e1 >= 0 && e2 >= 0) mask[static_cast<size_t>(j) * n + i] = 1;
+            }
+    }
+    double sx = 0, sy = 0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            if (mask[static_cast<size_t>(j) * n + i]) {
+                s.x.push_back(static_cast<float>(i));
+                s.y.push_back(static_cast<float>(j));
+                sx += i, sy += j;
+            }
+    if (s.x.empty()) return s;
+    const float cx = static_cast<float>(sx / s.x.size()), cy = static_cast<float>(sy / s.x.size());
+    for (size_t k = 0; k < s.x.size(); ++k) s.x[k] -= cx, s.y[k] -= cy;
+    return s;
+}
+
+// The rotation angle between two rotations, radians.
+double angle_between(const ViewRotation& a, const ViewRotation& b) {
+    double trace = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) trace += a.m[i][j] * b.m[i][j];
+    return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0));
+}
+
+// A view by angles in the mesh's convention, and its score.
+struct Pose {
+    double azimuth = 0, elevation = 0, roll = 0;
+    double score = -1;
+    bool upright_only = false;  // refined with roll 0
+};
+
+ViewRotation pose_view(MeshUp up, const Pose& p) { return view_from_angles(up, p.azimuth, p.elevation, p.roll); }
+
+// Points evenly spread over the sphere (a Fibonacci lattice), as (azimuth, elevation) in degrees.
+std::vector<std::pair<double, double>> sphere_directions(int count) {
+    std::vector<std::pair<double, double>> out;
+    const double golden = kPi * (3 - std::sqrt(5.0));
+    for (int k = 0; k < count; ++k) {
+        const double y = 1 - (k + 0.5) * 2.0 / count;
+        const double azimuth = std::remainder(golden * k, 2 * kPi);
+        out.push_back({azimuth * 180 / kPi, std::asin(y) * 180 / kPi});
+    }
+    return out;
+}
+
+void for_each_index(ThreadPool* pool, size_t count, const std::function<void(size_t)>& body) {
+    if (!pool) {
+        for (size_t k = 0; k < count; ++k) body(k);
+        return;
+    }
+    pool->parallel_for(count, [&](size_t begin, size_t end, int) {
+        for (size_t k = begin; k < end; ++k) body(k);
+    });
+}
+
+// The rolls of a pose's direction around its roll: (roll - step, roll, roll + step), the best kept.
+void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double step, int size, int* scored) {
+    const ViewRotation base = view_from_angles(up, pose->azimuth, pose->elevation, 0);
+    if (pose->upright_only) {
+        pose->score = scorer.score(base, size);
+        ++*scored;
+        return;
+    }
+    const std::vector<double> s = scorer.score_rolls(base, size, pose->roll - step, step, 3);
+    *scored += 3;
+    int best = 1;
+    for (int k : {0, 2})
+        if (s[k] > s[best]) best = k;
+    pose->roll = std::remainder(pose->roll + (best - 1) * step, 360.0);
+    pose->score = s[best];
+}
+
+// Pattern search from `pose` at the refinement size: the direction moves by `step` degrees in azimuth or
+// elevation, the roll follows; the step halves when no move helps, down to half a degree.
+Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, const std::function<bool()>& stopped, int* scored) {
+    double step = 8;
+    best_of_rolls(scorer, up, &pose, step, kViewRefineSize, scored);
+    for (int round = 0; round < 48 && step >= 0.5 && !(stopped && stopped()); ++round) {
+        Pose best = pose;
+        const double moves[4][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}};
+        for (const auto& move : moves) {
+            Pose next = pose;
+            next.azimuth = std::remainder(pose.azimuth + move[0], 360.0);
+            const double highest = pose.upright_only ? kUprightElevation : 90.0;
+            next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
+            if (next.elevation == pose.elevation && move[1] != 0) continue;
+            best_of_rolls(scorer, up, &next, step, kViewRefineSize, scored);
+            if (next.score > best.score) best = next;
+        }
+        if (best.score > pose.score) pose = best;
+        else step /= 2;
+    }
+    return pose;
+}
+
+}  // namespace
+
+SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
+                                   const CoverageTarget& foreground, const std::vector<uint32_t>& coarse_triangles)
+    : full_{positions, triangles}, foreground_(foreground) {
+    std::vector<int64_t> renumbered(positions.size() / 3, -1);
+    for (uint32_t v : coarse_triangles) {
+        if (renumbered[v] < 0) {
+            renumbered[v] = static_cast<int64_t>(coarse_.positions.size() / 3);
+            coarse_.positions.insert(coarse_.positions.end(), positions.begin() + 3 * v, positions.begin() + 3 * v + 3);
+        }
+        coarse_.triangles.push_back(static_cast<uint32_t>(renumbered[v]));
+    }
+    for (int size : {kViewCoarseSize, kViewRefineSize, kViewFinalSize}) grids_.push_back({size, make_grid(size)});
+}
+
+std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::foreground_grid(int size) const {
+    for (const auto& [s, grid] : grids_)
+        if (s == size) return grid;
+    return make_grid(size);
+}
+
+std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::make_grid(int size) const {
+    auto grid = std::make_shared<Grid>();
+    const int w = foreground_.width, h = foreground_.height;
+    const double factor = std::max(1.0, static_cast<double>(std::max(w, h)) / size);  // working pixels a cell
+    grid->width = std::max(1, static_cast<int>(std::ceil(w / factor)));
+    grid->height = std::max(1, static_cast<int>(std::ceil(h / factor)));
+    const int stride = grid->width + 2;
+    grid->value.assign(static_cast<size_t>(stride) * (grid->height + 2), 0.0f);
+    const double cell_share = 1.0 / (factor * factor);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (foreground_.foreground[static_cast<size_t>(y) * w + x]) {
+                const int cx = std::min(grid->width - 1, static_cast<int>(x / factor));
+                const int cy = std::min(grid->height - 1, static_cast<int>(y / factor));
+                grid->value[static_cast<size_t>(cy + 1) * stride + cx + 1] += static_cast<float>(cell_share);
+            }
+    double sx = 0, sy = 0, area = 0;
+    for (int y = 0; y < grid->height; ++y)
+        for (int x = 0; x < grid->width; ++x) {
+            const double v = grid->value[static_cast<size_t>(y + 1) * stride + x + 1];
+            area += v, sx += v * (x + 0.5), sy += v * (y + 0.5);
+        }
+    grid->area = area;
+    if (area > 0) grid->centre_x = sx / area, grid->centre_y = sy / area;
+    return grid;
+}
+
+std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const {
+    std::vector<double> scores(static_cast<size_t>(std::max(rolls, 0)), 0.0);
+    const std::shared_ptr<const Grid> grid = foreground_grid(size);
+    const Grid& f = *grid;
+    if (!(f.area > 0)) return scores;
+    const Shape& shape = size < kViewFinalSize && !coarse_.triangles.empty() ? coarse_ : full_;
+    const Silhouette s = rasterise(shape.positions, shape.triangles, view, size);
+    if (s.x.empty()) return scores;
+    const double k = std::sqrt(f.area / static_cast<double>(s.x.size()));  // foreground cells per silhouette cell
+    for (int r = 0; r < rolls; ++r) {
+        const double a = (roll0 + r * step) * kPi / 180;
+        const double c = std::cos(a) * k, sn = std::sin(a) * k;
+        double hits = 0;
+        for (size_t q = 0; q < s.x.size(); ++q) {
+            const double x = s.x[q], y = s.y[q];
+            // Turned counter-clockwise on the screen (y up), then onto the foreground's grid (y down).
+            hits += f.at(f.centre_x + (c * x - sn * y), f.centre_y - (sn * x + c * y));
+        }
+        const double intersection = std::min(hits * k * k, f.area);
+        scores[static_cast<size_t>(r)] = intersection / (2 * f.area - intersection);
+    }
+    return scores;
+}
+
+double SilhouetteScorer::score(const ViewRotation& view, int size) const { return score_rolls(view, size, 0, 0, 1)[0]; }
+
+std::vector<ViewRotation> axis_aligned_views(MeshUp up) {
+    std::vector<ViewRotation> views;
+    for (const char* name : {"front", "back", "left", "right", "top", "bottom"}) {
+        const ViewAngles a = view_angles(up, *named_view(up, name));
+        for (double roll : {0.0, 90.0, 180.0, -90.0}) views.push_back(view_from_angles(up, a.azimuth, a.elevation, roll));
+    }
+    return views;
+}
+
+ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options) {
+    ViewSearchResult result;
+    const MeshUp up = options.mesh_up;
+    const auto stopped = [&] { return options.stopped && options.stopped(); };
+
+    // Stage 1: every sampled direction (the six axis directions first) at every roll, coarse.
+    std::vector<std::pair<double, double>> directions;
+    for (const char* name : {"front", "back", "left", "right", "top", "bottom"}) {
+        const ViewAngles a = view_angles(up, *named_view(up, name));
+        directions.push_back({a.azimuth, a.elevation});
+    }
+    for (const auto& d : sphere_directions(options.directions)) directions.push_back(d);
+    const int rolls = std::max(options.rolls, 1);
+    const double roll_step = 360.0 / rolls;
+    std::vector<std::vector<double>> coarse(directions.size());
+    std::vector<char> done(directions.size(), 0);
+    for_each_index(options.pool, directions.size(), [&](size_t k) {
+        if (k >= 6 && stopped()) return;  // the axis directions always
+        coarse[k] = scorer.score_rolls(view_from_angles(up, directions[k].first, directions[k].second, 0), kViewCoarseSize, 0,
+                                       roll_step, rolls);
+        done[k] = 1;
+    });
+    std::vector<Pose> poses;
+    for (size_t k = 0; k < directions.size(); ++k)
+        if (done[k]) {
+            result.views_scored += rolls;
+            for (int r = 0; r < rolls; ++r)
+                poses.push_back({directions[k].first, directions[k].second, std::remainder(r * roll_step, 360.0), coarse[k][r]});
+        }
+
+    // Seeds: the best poses at least 15 degrees apart, and the best upright ones (roll 0), refined with
+    // roll 0 kept.
+    std::vector<size_t> order(poses.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return poses[a].score > poses[b].score; });
+    std::vector<Pose> seeds;
+    const auto pick = [&](bool upright_only, size_t most) {
+        std::vector<ViewRotation> taken;
+        for (size_t k : order) {
+            if (taken.size() >= most) break;
+            Pose p = poses[k];
+            if (upright_only && !(p.roll == 0 && std::fabs(p.elevation) <= kUprightElevation)) continue;
+            const ViewRotation v = pose_view(up, p);
+            if (std::any_of(taken.begin(), taken.end(), [&](const ViewRotation& t) { return angle_between(t, v) < 15 * kPi / 180; }))
+                continue;
+            taken.push_back(v);
+            p.upright_only = upright_only;
+            seeds.push_back(p);
+        }
+    };
+    pick(false, 8);
+    pick(true, 4);
+
+    // Stage 2: each seed refined.
+    std::vector<int> refine_scored(seeds.size(), 0);
+    for_each_index(options.pool, seeds.size(), [&](size_t k) { seeds[k] = refine(scorer, up, seeds[k], options.stopped, &refine_scored[k]); });
+    for (int s : refine_scored) result.views_scored += s;
+
+    // Stage 3: the 24 axis-aligned views and the refined seeds, fine; near duplicates dropped.
+    std::vector<ViewRotation> finalists = axis_aligned_views(up);
+    for (const Pose& p : seeds) {
+        const ViewRotation v = pose_view(up, p);
+        if (std::none_of(finalists.begin(), finalists.end(), [&](const ViewRotation& f) { return angle_between(f, v) < 0.5 * kPi / 180; }))
+            finalists.push_back(v);
+    }
+    result.ranked.resize(finalists.size());
+    for_each_index(options.pool, finalists.size(), [&](size_t k) {
+        ViewCandidate& c = result.ranked[k];
+        c.view = finalists[k];
+        c.score = scorer.score(c.view, kViewFinalSize);
+        c.axis_aligned = axis_aligned(c.view);
+        c.upright = upright(up, c.view);
+    });
+    result.views_scored += static_cast<int>(finalists.size());
+    std::stable_sort(result.ranked.begin(), result.ranked.end(),
+                     [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; });
+
+    // The preference: within the margin of the best and no worse than the best axis-aligned view, the first
+    // class that has members; near ties within it.
+    const double best = result.ranked.front().score;
+    double best_axis = 0;
+    for (const ViewCandidate& c : result.ranked)
+        if (c.axis_aligned) best_axis = std::max(best_axis, c.score);
+    const double floor = std::max(best - kViewPreferMargin, best_axis);
+    const std::function<bool(const ViewCandidate&)> classes[] = {
+        [](const ViewCandidate& c) { return c.axis_aligned && c.upright; },
+        [](const ViewCandidate& c) { return c.upright; },
+        [](const ViewCandidate& c) { return c.axis_aligned; },
+        [](const ViewCandidate&) { return true; }};
+    for (const auto& in_class : classes) {
+        double class_best = -1;
+        for (const ViewCandidate& c : result.ranked)
+            if (c.score >= floor && in_class(c)) class_best = std::max(class_best, c.score);
+        if (class_best < 0) continue;
+        for (const ViewCandidate& c : result.ranked)
+            if (c.score >= floor && in_class(c) && c.score >= class_best - kViewTieMargin) result.preferred.push_back(c);
+        break;
+    }
+    return result;
+}
+
+}  // namespace seamless::vap

@@ -1,0 +1,92 @@
+// view_search.h: --view auto (docs/vap.md, "The view search"): the rotation along which the mesh's
+// silhouette looks most like the image's foreground, so that the transition ends (t = 1) on the side of
+// the object its image shows.
+#pragma once
+
+#include "vap/coverage.h"
+#include "vap/view.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace seamless::vap {
+
+class ThreadPool;
+
+// A view whose score is within this of the best is preferred to it when it is upright or axis-aligned
+// (docs/vap.md gives the reason); within kViewTieMargin of its class's best, views are near ties that
+// the flat state's coverage decides between.
+constexpr double kViewPreferMargin = 0.02;
+constexpr double kViewTieMargin = 0.005;
+// The silhouettes' resolutions: the longest side of the foreground's grid in the three stages (every
+// sampled view; the local refinement; the final ranking).
+constexpr int kViewCoarseSize = 40;
+constexpr int kViewRefineSize = 80;
+constexpr int kViewFinalSize = 160;
+
+// The silhouette seen along views and how much it looks like the image's foreground.
+class SilhouetteScorer {
+public:
+    // positions: m (x, y, z) in mesh coordinates; triangles: 3 indices each, < m. `foreground` is the
+    // image's, on the working grid. `coarse_triangles` (optional, indices < m): a simplified mesh over the
+    // same positions, drawn instead of the mesh at sizes below kViewFinalSize.
+    SilhouetteScorer(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
+                     const CoverageTarget& foreground, const std::vector<uint32_t>& coarse_triangles = {});
+
+    // The end-frame score of `view` at grid size `size` (longest side): the mesh seen along it
+    // (orthographic, every triangle), its centroid moved onto the foreground's and scaled about it to the
+    // foreground's area, then IoU with the foreground. 0 for an empty silhouette or foreground.
+    double score(const ViewRotation& view, int size) const;
+    // The same for `rolls` rolls of one direction: roll k turns `view`'s picture by roll0 + k * step
+    // degrees, counter-clockwise. One rasterisation for all of them.
+    std::vector<double> score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const;
+
+private:
+    struct Grid;
+    // The foreground at `size`: the three stages' sizes made at construction (so that threads may score
+    // at once), any other made per call.
+    std::shared_ptr<const Grid> foreground_grid(int size) const;
+    std::shared_ptr<const Grid> make_grid(int size) const;
+    struct Shape {
+        std::vector<double> positions;
+        std::vector<uint32_t> triangles;
+    };
+    Shape full_, coarse_;  // coarse_: the vertices coarse_triangles use, renumbered; empty: none given
+    CoverageTarget foreground_;
+    std::vector<std::pair<int, std::shared_ptr<const Grid>>> grids_;
+};
+
+struct ViewCandidate {
+    ViewRotation view;
+    double score = 0;  // SilhouetteScorer::score at kViewFinalSize
+    bool axis_aligned = false, upright = false;
+};
+
+struct ViewSearchOptions {
+    MeshUp mesh_up = MeshUp::Y;      // what "upright" means
+    int directions = 600;            // sampled directions of the first stage, each at kRolls rolls
+    int rolls = 24;
+    std::function<bool()> stopped;   // the bake's time limit or Ctrl-C: the stages left are cut short
+    ThreadPool* pool = nullptr;      // optional; the result does not depend on it
+};
+
+struct ViewSearchResult {
+    // Every finalist (refined views and the 24 axis-aligned ones), best score first (ties: the order
+    // found, the 24 first).
+    std::vector<ViewCandidate> ranked;
+    // The preferred views, best first: near ties within the preferred class (upright and axis-aligned,
+    // then upright, then axis-aligned, then any) among those within kViewPreferMargin of the best and no
+    // worse than the best axis-aligned view. The caller takes the first, or breaks the tie by coverage.
+    std::vector<ViewCandidate> preferred;
+    int views_scored = 0;  // silhouettes scored, every roll counted
+};
+
+ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options);
+
+// The 24 axis-aligned views: each mesh axis towards the viewer (named views first, in view.h's order), each
+// of its 4 rolls.
+std::vector<ViewRotation> axis_aligned_views(MeshUp up);
+
+}  // namespace seamless::vap

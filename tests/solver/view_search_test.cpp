@@ -1,0 +1,220 @@
+// --view auto (docs/vap.md, "The view search"; offline_tool/src/vap/view_search.h) on meshes whose
+// drawings the test makes itself: the silhouette's polygon, projected here and filled by an even-odd scan
+// independent of the scorer's rasteriser.
+#include "vap/thread_pool.h"
+#include "vap/view_search.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace {
+
+using namespace seamless::vap;
+
+struct TestMesh {
+    std::vector<double> positions;
+    std::vector<uint32_t> triangles;
+};
+
+// A closed prism: the polygon (x, y), counter-clockwise, extruded over z in [-depth / 2, depth / 2]; the caps
+// fanned from vertex 0 (the polygons here are star-shaped from it).
+TestMesh prism(const std::vector<std::array<double, 2>>& polygon, double depth) {
+    TestMesh mesh;
+    const uint32_t n = static_cast<uint32_t>(polygon.size());
+    for (double z : {-depth / 2, depth / 2})
+        for (const auto& p : polygon) mesh.positions.insert(mesh.positions.end(), {p[0], p[1], z});
+    for (uint32_t k = 0; k < n; ++k) {
+        const uint32_t a = k, b = (k + 1) % n;
+        mesh.triangles.insert(mesh.triangles.end(), {a, b, n + b, a, n + b, n + a});
+    }
+    for (uint32_t k = 1; k + 1 < n; ++k) {
+        mesh.triangles.insert(mesh.triangles.end(), {0, k + 1, k});
+        mesh.triangles.insert(mesh.triangles.end(), {n, n + k, n + k + 1});
+    }
+    return mesh;
+}
+
+TestMesh box(double sx, double sy, double sz) {
+    return prism({{-sx / 2, -sy / 2}, {sx / 2, -sy / 2}, {sx / 2, sy / 2}, {-sx / 2, sy / 2}}, sz);
+}
+
+// An L: a tall bar with a foot to the right; asymmetric under every turn and mirror.
+const std::vector<std::array<double, 2>> kL = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 4}, {0, 4}};
+
+// The image of `outline` (screen coordinates, y up), fitted into a size x size image with a margin: 1 inside.
+CoverageTarget draw(const std::vector<std::array<double, 2>>& outline, int size) {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const auto& p : outline) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+    const double scale = 0.8 * size / std::max(x1 - x0, y1 - y0);
+    CoverageTarget t;
+    t.width = t.height = size;
+    t.foreground.assign(static_cast<size_t>(size) * size, 0);
+    for (int row = 0; row < size; ++row)
+        for (int col = 0; col < size; ++col) {
+            const double x = (col + 0.5 - size / 2.0) / scale + (x0 + x1) / 2, y = (size / 2.0 - row - 0.5) / scale + (y0 + y1) / 2;
+            bool inside = false;
+            for (size_t a = 0, b = outline.size() - 1; a < outline.size(); b = a++) {
+                const auto& p = outline[a];
+                const auto& q = outline[b];
+                if ((p[1] > y) != (q[1] > y) && x < (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]) + p[0]) inside = !inside;
+            }
+            t.foreground[static_cast<size_t>(row) * size + col] = inside;
+        }
+    return t;
+}
+
+// The convex hull of the mesh's vertices seen along `view` (its silhouette when the mesh is convex).
+std::vector<std::array<double, 2>> hull_seen(const TestMesh& mesh, const ViewRotation& view) {
+    std::vector<std::array<double, 2>> p;
+    for (size_t i = 0; i < mesh.positions.size(); i += 3) {
+        const Vec3 v = view.to_view({mesh.positions[i], mesh.positions[i + 1], mesh.positions[i + 2]});
+        p.push_back({v.x, v.y});
+    }
+    std::sort(p.begin(), p.end());
+    std::vector<std::array<double, 2>> h(2 * p.size());
+    size_t k = 0;
+    const auto cross = [](const auto& o, const auto& a, const auto& b) { return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]); };
+    for (size_t i = 0; i < p.size(); h[k++] = p[i++])
+        while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
+    for (size_t i = p.size() - 1, t = k + 1; i > 0; h[k++] = p[--i])
+        while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
+    h.resize(k - 1);
+    return h;
+}
+
+std::vector<std::array<double, 2>> turned(const std::vector<std::array<double, 2>>& outline, double degrees) {
+    const double a = degrees * M_PI / 180;
+    std::vector<std::array<double, 2>> out;
+    for (const auto& p : outline) out.push_back({std::cos(a) * p[0] - std::sin(a) * p[1], std::sin(a) * p[0] + std::cos(a) * p[1]});
+    return out;
+}
+
+double best_axis_aligned(const SilhouetteScorer& scorer) {
+    double best = 0;
+    for (const ViewRotation& v : axis_aligned_views(MeshUp::Y)) best = std::max(best, scorer.score(v, kViewFinalSize));
+    return best;
+}
+
+TEST(SilhouetteScorer, TheViewAMeshWasDrawnAlongScoresNearOne) {
+    const TestMesh mesh = box(1, 2, 3);
+    const ViewRotation truth = view_from_angles(MeshUp::Y, 40, 20, 10);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, truth), 300));
+    EXPECT_GT(scorer.score(truth, kViewFinalSize), 0.97);
+    // Position and size do not count: the same silhouette drawn smaller in a larger image scores the same.
+    EXPECT_LT(scorer.score(*named_view(MeshUp::Y, "front"), kViewFinalSize), 0.85);
+    EXPECT_LT(scorer.score(view_from_angles(MeshUp::Y, 40, 20, 55), kViewFinalSize), 0.85);  // orientation counts
+    // An empty foreground scores 0 everywhere, as does a mesh without triangles.
+    CoverageTarget empty;
+    empty.width = empty.height = 10;
+    empty.foreground.assign(100, 0);
+    EXPECT_EQ(SilhouetteScorer(mesh.positions, mesh.triangles, empty).score(truth, kViewFinalSize), 0);
+    EXPECT_EQ(SilhouetteScorer(mesh.positions, {}, draw(hull_seen(mesh, truth), 64)).score(truth, kViewFinalSize), 0);
+}
+
+TEST(SilhouetteScorer, RollsOfOneRasterisationEqualSeparateScores) {
+    const TestMesh mesh = prism(kL, 0.5);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(turned(kL, 30), 200));
+    const ViewRotation front = *named_view(MeshUp::Y, "front");
+    const std::vector<double> rolls = scorer.score_rolls(front, kViewRefineSize, 0, 15, 24);
+    ASSERT_EQ(rolls.size(), 24u);
+    EXPECT_EQ(std::max_element(rolls.begin(), rolls.end()) - rolls.begin(), 2);  // 30 degrees
+    EXPECT_GT(rolls[2], 0.93);  // the 80-cell grid blurs the thin bars' edges
+    EXPECT_GT(scorer.score(view_from_angles(MeshUp::Y, 0, 0, 30), kViewFinalSize), 0.96);
+    for (int k : {0, 5, 13})
+        EXPECT_NEAR(rolls[k], scorer.score(view_from_angles(MeshUp::Y, 0, 0, 15 * k), kViewRefineSize), 0.03) << k;
+}
+
+TEST(ViewSearch, FindsAnObliqueView) {
+    const TestMesh mesh = box(1, 2, 3);
+    const ViewRotation truth = view_from_angles(MeshUp::Y, 40, 20, 10);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, truth), 300));
+    const ViewSearchResult found = search_views(scorer, {});
+    ASSERT_FALSE(found.preferred.empty());
+    const ViewCandidate& chosen = found.preferred.front();
+    EXPECT_GT(chosen.score, 0.96);
+    EXPECT_FALSE(chosen.axis_aligned);
+    EXPECT_GE(chosen.score, best_axis_aligned(scorer));
+    EXPECT_GT(found.views_scored, 600 * 24);
+    // Ranked best first, the 24 axis-aligned views among them.
+    for (size_t k = 1; k < found.ranked.size(); ++k) EXPECT_GE(found.ranked[k - 1].score, found.ranked[k].score);
+    EXPECT_GE(std::count_if(found.ranked.begin(), found.ranked.end(), [](const ViewCandidate& c) { return c.axis_aligned; }), 24);
+}
+
+TEST(ViewSearch, FindsTheTurnOfADiagonalDrawing) {
+    const TestMesh mesh = prism(kL, 0.5);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(turned(kL, 35), 300));
+    const ViewSearchResult found = search_views(scorer, {});
+    ASSERT_FALSE(found.preferred.empty());
+    const ViewAngles a = view_angles(MeshUp::Y, found.preferred.front().view);
+    EXPECT_GT(found.preferred.front().score, 0.95);
+    EXPECT_NEAR(a.roll, 35, 3);
+    EXPECT_NEAR(a.azimuth, 0, 8);
+    EXPECT_NEAR(a.elevation, 0, 8);
+}
+
+TEST(ViewSearch, PrefersTheUprightFrontToViewsThatScoreALittleHigher) {
+    // The L drawn exactly from the front: views a degree or two off it score within noise of it; the
+    // front is chosen exactly.
+    const TestMesh mesh = prism(kL, 0.5);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(kL, 300));
+    const ViewSearchResult found = search_views(scorer, {});
+    ASSERT_FALSE(found.preferred.empty());
+    EXPECT_EQ(found.preferred.front().view, *named_view(MeshUp::Y, "front"));
+    EXPECT_TRUE(found.preferred.front().upright && found.preferred.front().axis_aligned);
+    // A bar standing upright, drawn upright: also the front (or back) and not the bar on its side.
+    const TestMesh bar = box(1, 3, 1);
+    const SilhouetteScorer bar_scorer(bar.positions, bar.triangles, draw(hull_seen(bar, ViewRotation()), 200));
+    const ViewSearchResult bar_found = search_views(bar_scorer, {});
+    ASSERT_FALSE(bar_found.preferred.empty());
+    EXPECT_TRUE(bar_found.preferred.front().upright);
+    EXPECT_TRUE(bar_found.preferred.front().axis_aligned);
+}
+
+TEST(ViewSearch, AZUpMeshIsUprightInItsOwnConvention) {
+    // The same standing bar, but Z-up (its long side along z): with --mesh-up z its front is upright.
+    const TestMesh bar = box(1, 1, 3);
+    const ViewRotation front = *named_view(MeshUp::Z, "front");
+    const SilhouetteScorer scorer(bar.positions, bar.triangles, draw(hull_seen(bar, front), 200));
+    ViewSearchOptions options;
+    options.mesh_up = MeshUp::Z;
+    const ViewSearchResult found = search_views(scorer, options);
+    ASSERT_FALSE(found.preferred.empty());
+    EXPECT_TRUE(found.preferred.front().upright);
+    EXPECT_TRUE(upright(MeshUp::Z, found.preferred.front().view));
+    EXPECT_GT(found.preferred.front().score, 0.95);
+}
+
+TEST(ViewSearch, TheResultDoesNotDependOnThreads) {
+    const TestMesh mesh = box(1, 2, 3);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, view_from_angles(MeshUp::Y, -70, 35, -20)), 200));
+    ViewSearchOptions options;
+    options.directions = 200;
+    const ViewSearchResult alone = search_views(scorer, options);
+    ThreadPool pool(2);
+    options.pool = &pool;
+    const ViewSearchResult shared = search_views(scorer, options);
+    ASSERT_EQ(alone.ranked.size(), shared.ranked.size());
+    for (size_t k = 0; k < alone.ranked.size(); ++k) {
+        EXPECT_EQ(alone.ranked[k].view, shared.ranked[k].view) << k;
+        EXPECT_EQ(alone.ranked[k].score, shared.ranked[k].score) << k;
+    }
+    EXPECT_EQ(alone.views_scored, shared.views_scored);
+}
+
+TEST(ViewSearch, StoppedAtOnceStillRanksTheAxisAlignedViews) {
+    const TestMesh mesh = box(1, 2, 3);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, ViewRotation()), 100));
+    ViewSearchOptions options;
+    options.stopped = [] { return true; };
+    const ViewSearchResult found = search_views(scorer, options);
+    EXPECT_GE(found.ranked.size(), 24u);
+    ASSERT_FALSE(found.preferred.empty());
+    EXPECT_GT(found.preferred.front().score, 0.95);
+    EXPECT_LT(found.views_scored, 600 * 24);
+}
+
+}  // namespace
