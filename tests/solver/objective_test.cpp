@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 using namespace seamless::vap;
 
 namespace {
@@ -179,3 +182,38 @@ TEST(Objective, ThreadsGiveTheSameSumBitForBit) {
         EXPECT_EQ(pair_sum(instance, a, &pool), alone.f1) << threads << " threads";
     }
 }
+
+namespace {
+
+// Dv (eq. 4.3's normaliser) is the largest squared distance over every pair, bit for bit, whatever the
+// cloud's shape: round ones (every vertex may end a diameter), long ones, flat ones, repeated points.
+TEST(Objective, DvIsTheLargestPairwiseDistanceExactly) {
+    std::mt19937 random(11);
+    std::normal_distribution<double> normal;
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    for (int shape = 0; shape < 5; ++shape) {
+        std::vector<double> v;
+        for (int i = 0; i < 700; ++i) {
+            double p[3] = {uniform(random), uniform(random), uniform(random)};
+            if (shape == 1) {  // a sphere's surface
+                const double g[3] = {normal(random), normal(random), normal(random)};
+                const double r = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+                for (int a = 0; a < 3; ++a) p[a] = g[a] / r;
+            }
+            if (shape == 2) p[0] *= 40;           // long
+            if (shape == 3) p[2] = 0;             // flat
+            if (shape == 4) p[0] = p[1] = p[2] = std::round(p[0] * 2);  // few points, many times over
+            v.insert(v.end(), {p[0], p[1], p[2]});
+        }
+        double brute = 0;
+        for (size_t i = 0; i < v.size() / 3; ++i)
+            for (size_t j = i + 1; j < v.size() / 3; ++j) {
+                const double dx = v[3 * i] - v[3 * j], dy = v[3 * i + 1] - v[3 * j + 1], dz = v[3 * i + 2] - v[3 * j + 2];
+                brute = std::max(brute, dx * dx + dy * dy + dz * dz);
+            }
+        const Instance instance({0, 0, 1, 1}, v, InstanceOptions{});
+        EXPECT_EQ(instance.vertex_diameter_sq(), brute) << "shape " << shape;
+    }
+}
+
+}  // namespace

@@ -2,6 +2,7 @@
 #include "vap/instance.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace seamless::vap {
@@ -13,6 +14,46 @@ namespace {
 double along(double value, double from0, double from1, double to0, double to1, bool reversed) {
     if (!(from1 > from0 && to1 > to0)) return 0.5 * (to0 + to1);
     return to0 + (reversed ? from1 - value : value - from0) / (from1 - from0) * (to1 - to0);
+}
+
+// max |v_i - v_j|^2 over every pair, exactly as the pairwise loop computes it. A pair reaches d0 (a pair's
+// distance, found by two farthest-point sweeps) only if both its ends do: |v - c| + R >= sqrt(d0), c the
+// box's middle and R the largest |v - c|. Only those ends are paired (all of them for a sphere, few for
+// most meshes); the bound is loosened by 1e-9 against rounding.
+double largest_squared_distance(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z) {
+    const size_t m = x.size();
+    const auto d2 = [&](size_t i, size_t j) {
+        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        return dx * dx + dy * dy + dz * dz;
+    };
+    if (m < 2) return 0;
+    size_t far = 0;
+    for (int sweep = 0; sweep < 2; ++sweep) {
+        size_t next = far;
+        for (size_t i = 0; i < m; ++i)
+            if (d2(far, i) > d2(far, next)) next = i;
+        far = next;
+    }
+    double lower = 0;
+    for (size_t i = 0; i < m; ++i) lower = std::max(lower, d2(far, i));
+    const auto [x0, x1] = std::minmax_element(x.begin(), x.end());
+    const auto [y0, y1] = std::minmax_element(y.begin(), y.end());
+    const auto [z0, z1] = std::minmax_element(z.begin(), z.end());
+    const double cx = 0.5 * (*x0 + *x1), cy = 0.5 * (*y0 + *y1), cz = 0.5 * (*z0 + *z1);
+    std::vector<double> from_centre(m);
+    double radius = 0;
+    for (size_t i = 0; i < m; ++i) {
+        from_centre[i] = std::sqrt((x[i] - cx) * (x[i] - cx) + (y[i] - cy) * (y[i] - cy) + (z[i] - cz) * (z[i] - cz));
+        radius = std::max(radius, from_centre[i]);
+    }
+    const double reach = std::sqrt(lower) * (1 - 1e-9);
+    std::vector<size_t> ends;
+    for (size_t i = 0; i < m; ++i)
+        if (from_centre[i] + radius >= reach) ends.push_back(i);
+    double largest = lower;
+    for (size_t a = 0; a < ends.size(); ++a)
+        for (size_t b = a + 1; b < ends.size(); ++b) largest = std::max(largest, d2(ends[a], ends[b]));
+    return largest;
 }
 
 }  // namespace
@@ -54,11 +95,7 @@ Instance::Instance(std::vector<double> corners_xy, const std::vector<double>& me
     if (dc_ == 0.0)
         throw DegenerateInstance(DegenerateInstance::Part::Corners,
                                  "fewer than 2 distinct corners: the corner distances (Dc) are all 0");
-    for (int i = 0; i < m_; ++i)
-        for (int j = i + 1; j < m_; ++j) {
-            const double dx = vx_[i] - vx_[j], dy = vy_[i] - vy_[j], dz = vz_[i] - vz_[j];
-            dv_ = std::max(dv_, dx * dx + dy * dy + dz * dz);
-        }
+    dv_ = largest_squared_distance(vx_, vy_, vz_);
     if (dv_ == 0.0 && m_ > 1)
         throw DegenerateInstance(DegenerateInstance::Part::Mesh, "all mesh vertices coincide: Dv is 0");
     inv_dv_ = dv_ > 0 ? 1.0 / dv_ : 0.0;

@@ -169,6 +169,7 @@ ViewAngles view_angles(MeshUp up, const ViewRotation& view) {
     a.roll = degrees(std::atan2(turn.m[1][0], turn.m[0][0]));
     if (a.azimuth <= -180) a.azimuth += 360;
     if (a.roll <= -180) a.roll += 360;
+    a.azimuth += 0.0, a.elevation += 0.0, a.roll += 0.0;  // no -0.0 in reports
     return a;
 }
 
@@ -190,8 +191,9 @@ std::string view_description(MeshUp up, const ViewRotation& view) {
     const std::string name = view_name(up, view);
     if (!name.empty()) return name;
     const ViewAngles a = view_angles(up, view);
+    const auto tidy = [](double degrees) { return std::fabs(degrees) < 0.05 ? 0.0 : degrees; };  // no "-0.0"
     char text[96];
-    std::snprintf(text, sizeof text, "azimuth %.1f, elevation %.1f, roll %.1f", a.azimuth, a.elevation, a.roll);
+    std::snprintf(text, sizeof text, "azimuth %.1f, elevation %.1f, roll %.1f", tidy(a.azimuth), tidy(a.elevation), tidy(a.roll));
     return text;
 }
 
