@@ -160,7 +160,7 @@ TEST_F(ViewBake, UpBakesWriteTheBytesOfTheThreeAxisBaker) {
 
 TEST_F(ViewBake, TheDefaultEndsOnTheViewTheImageShows) {
     const std::string mesh = write_box(path("box.obj"));
-    const vap::ViewRotation drawn = vap::view_from_angles(vap::MeshUp::Y, 40, 20, 10);
+    const vap::ViewRotation drawn = vap::view_from_angles(vap::MeshUp::Y, 40, 20, 35);
     draw_box_seen(drawn, path("box.png"));
     const st::ChildRun run = bake({path("box.png"), mesh, "-o", path("box.seam"), "--report", path("box.json")});
     ASSERT_EQ(run.exit_code, 0) << run.err;

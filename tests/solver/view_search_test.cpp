@@ -101,12 +101,12 @@ double best_axis_aligned(const SilhouetteScorer& scorer) {
 
 TEST(SilhouetteScorer, TheViewAMeshWasDrawnAlongScoresNearOne) {
     const TestMesh mesh = box(1, 2, 3);
-    const ViewRotation truth = view_from_angles(MeshUp::Y, 40, 20, 10);
+    const ViewRotation truth = view_from_angles(MeshUp::Y, 40, 20, 35);
     const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, truth), 300));
     EXPECT_GT(scorer.score(truth, kViewFinalSize), 0.97);
     // Position and size do not count: the same silhouette drawn smaller in a larger image scores the same.
     EXPECT_LT(scorer.score(*named_view(MeshUp::Y, "front"), kViewFinalSize), 0.85);
-    EXPECT_LT(scorer.score(view_from_angles(MeshUp::Y, 40, 20, 55), kViewFinalSize), 0.85);  // orientation counts
+    EXPECT_LT(scorer.score(view_from_angles(MeshUp::Y, 40, 20, 80), kViewFinalSize), 0.85);  // orientation counts
     // An empty foreground scores 0 everywhere, as does a mesh without triangles.
     CoverageTarget empty;
     empty.width = empty.height = 10;
@@ -130,7 +130,7 @@ TEST(SilhouetteScorer, RollsOfOneRasterisationEqualSeparateScores) {
 
 TEST(ViewSearch, FindsAnObliqueView) {
     const TestMesh mesh = box(1, 2, 3);
-    const ViewRotation truth = view_from_angles(MeshUp::Y, 40, 20, 10);
+    const ViewRotation truth = view_from_angles(MeshUp::Y, 40, 20, 35);
     const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, truth), 300));
     const ViewSearchResult found = search_views(scorer, {});
     ASSERT_FALSE(found.preferred.empty());
@@ -142,6 +142,17 @@ TEST(ViewSearch, FindsAnObliqueView) {
     // Ranked best first, the 24 axis-aligned views among them.
     for (size_t k = 1; k < found.ranked.size(); ++k) EXPECT_GE(found.ranked[k - 1].score, found.ranked[k].score);
     EXPECT_GE(std::count_if(found.ranked.begin(), found.ranked.end(), [](const ViewCandidate& c) { return c.axis_aligned; }), 24);
+}
+
+TEST(ViewSearch, ASlightlyTurnedDrawingEndsUpright) {
+    // The box drawn 10 degrees off upright: an upright view within kViewPreferMargin of it is preferred.
+    const TestMesh mesh = box(1, 2, 3);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, view_from_angles(MeshUp::Y, 40, 20, 10)), 300));
+    const ViewSearchResult found = search_views(scorer, {});
+    ASSERT_FALSE(found.preferred.empty());
+    EXPECT_TRUE(found.preferred.front().upright);
+    EXPECT_GE(found.preferred.front().score, found.ranked.front().score - kViewPreferMargin);
+    EXPECT_LT(found.preferred.front().score, found.ranked.front().score);  // the turned view itself scores higher
 }
 
 TEST(ViewSearch, FindsTheTurnOfADiagonalDrawing) {

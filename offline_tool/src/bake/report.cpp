@@ -95,6 +95,17 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                 others.push_back(candidate);
             }
         view["next_candidates"] = others;
+        // The best of the views the preference favours (docs/vap.md, "The view search"), if any was ranked.
+        for (const auto& [key, wanted] : {std::pair<const char*, bool vap::ViewCandidate::*>{"best_upright", &vap::ViewCandidate::upright},
+                                          {"best_axis_aligned", &vap::ViewCandidate::axis_aligned}}) {
+            view[key] = nullptr;
+            for (const vap::ViewCandidate& c : search.ranked)
+                if (c.*wanted) {
+                    view[key] = view_json(options.mesh_up, c.view);
+                    view[key]["score"] = c.score;
+                    break;
+                }
+        }
         view["tie_greedy_iou"] = search.tie_greedy_iou;
         view["views_scored"] = search.views_scored;
         view["seconds"] = search.seconds;

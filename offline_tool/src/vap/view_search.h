@@ -18,7 +18,7 @@ class ThreadPool;
 // A view whose score is within this of the best is preferred to it when it is upright or axis-aligned
 // (docs/vap.md gives the reason); within kViewTieMargin of its class's best, views are near ties that
 // the flat state's coverage decides between.
-constexpr double kViewPreferMargin = 0.02;
+constexpr double kViewPreferMargin = 0.05;
 constexpr double kViewTieMargin = 0.005;
 // The silhouettes' resolutions: the longest side of the foreground's grid in the three stages (every
 // sampled view; the local refinement; the final ranking).
