@@ -2,9 +2,9 @@
 // for the fit (once per asset), O(1) for a camera.
 #include "seamless/seamless.h"
 #include "seamless/seam_format.h"
+#include "diagnostic.h"
 #include "view_axes.h"
 
-#include <cassert>
 #include <cfloat>
 #include <cmath>
 #include <cstdio>
@@ -140,7 +140,7 @@ constexpr double kMaxFitZoom = 65536;
 // Clip x and y scale with the zoom and w does not depend on it, so at zoom z the range is z [lo, hi].
 bool box_at_zoom_one(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3], const float box_max[3],
                      double lo[2], double hi[2]) {
-    assert(fit && !box_min == !box_max);
+    if (!fit || !box_min != !box_max) return false;  // a caller's bug: no box to fit
     seam_image_fit box = *fit;  // the corners below are box's bounds
     if (box_min) {
         memcpy(box.bounds_min, box_min, sizeof box.bounds_min);
@@ -180,8 +180,8 @@ float zoom_for_reach(double reach) {
 extern "C" {
 
 seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out, seam_diagnostic* diagnostic) {
-    assert(asset && out);
-    (void)diagnostic;
+    if (!asset) return seam_runtime::null_argument(diagnostic, "seam_image_fit_compute", "asset");
+    if (!out) return seam_runtime::null_argument(diagnostic, "seam_image_fit_compute", "out");
     seam_info info;
     seam_asset_get_info(asset, &info);
     memset(out, 0, sizeof *out);
@@ -274,7 +274,13 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
 }
 
 void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out) {
-    assert(fit && out);
+    if (!out) return;
+    if (!fit) {  // a caller's bug: the identity camera
+        memset(out, 0, sizeof *out);
+        for (int i = 0; i < 4; ++i) out->view_projection[i * 5] = 1.0f;
+        out->light_dir[2] = out->eye_dir[2] = 1.0f;
+        return;
+    }
     seam_camera_desc d;
     memset(&d, 0, sizeof d);
     if (desc) d = *desc;
@@ -318,7 +324,7 @@ float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* de
 
 void seam_camera_fit_centred(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
                              const float box_max[3], float* zoom, float pan[2]) {
-    assert(zoom && pan);
+    if (!zoom || !pan) return;  // a caller's bug: nowhere to write
     double lo[2], hi[2];
     *zoom = 1.0f;
     pan[0] = pan[1] = 0.0f;
@@ -328,7 +334,7 @@ void seam_camera_fit_centred(const seam_image_fit* fit, const seam_camera_desc* 
 }
 
 void seam_camera_pan(seam_camera* camera, float x, float y) {
-    assert(camera);
+    if (!camera) return;
     float* m = camera->view_projection;  // column-major: row r, column c at m[c * 4 + r]
     for (int c = 0; c < 4; ++c) {
         m[c * 4 + 0] += x * m[c * 4 + 3];  // clip x + x w: normalised x + x

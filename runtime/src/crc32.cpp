@@ -132,6 +132,7 @@ const char* crc32_method() {
 }  // namespace seam_runtime
 
 extern "C" uint32_t seam_crc32(uint32_t crc, const void* data, size_t size) {
+    if (!data) return crc;  // a caller's bug: as no bytes
     const uint8_t* p = static_cast<const uint8_t*>(data);
     uint32_t c = ~crc;
 #if SEAM_CRC32_PCLMUL

@@ -22,6 +22,12 @@ inline seam_result fail(seam_diagnostic* diagnostic, seam_result result, const c
     return result;
 }
 
+// The runtime's rule for a caller's bug at its boundary (seamless.h, "Contracts"): a NULL required pointer is
+// SEAM_ERROR_INVALID_ARGUMENT with "FUNCTION: ARGUMENT is NULL", in every build.
+inline seam_result null_argument(seam_diagnostic* diagnostic, const char* function, const char* argument) {
+    return fail(diagnostic, SEAM_ERROR_INVALID_ARGUMENT, "%s: %s is NULL", function, argument);
+}
+
 }  // namespace seam_runtime
 
 #endif

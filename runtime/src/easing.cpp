@@ -4,8 +4,8 @@
 #include "easing_internal.h"
 #include "frame_rules.h"
 
-#include <cassert>
 #include <cmath>
+#include <cstring>
 
 namespace {
 
@@ -49,6 +49,21 @@ float cubic_bezier(const float p[4], float x) {
 
 }  // namespace
 
+float seam_runtime::ease_usable(const seam_easing& e, float x) {
+    x = clamp_unit(x);
+    if (x == 0.0f) return 0.0f;
+    if (x == 1.0f) return 1.0f;
+    switch (e.kind) {
+        case SEAM_EASING_SMOOTHSTEP: return x * x * (3.0f - 2.0f * x);
+        case SEAM_EASING_CUBIC_BEZIER: return cubic_bezier(e.params, x);
+        case SEAM_EASING_SPRING: {
+            const float zeta = e.params[0], omega = e.params[1];
+            return seam_runtime::spring_raw(zeta, omega, x) + seam_runtime::spring_end_correction(zeta, omega) * x;
+        }
+        default: return x;
+    }
+}
+
 extern "C" {
 
 seam_easing seam_easing_linear(void) {
@@ -62,46 +77,35 @@ seam_easing seam_easing_smoothstep(void) {
 }
 
 seam_easing seam_easing_cubic_bezier(float x1, float y1, float x2, float y2) {
-    seam_easing e = {SEAM_EASING_CUBIC_BEZIER, {clamp_unit(x1), y1, clamp_unit(x2), y2}};
-    return e;
+    const seam_easing e = {SEAM_EASING_CUBIC_BEZIER, {x1, y1, x2, y2}};
+    return seam_runtime::usable_easing(e);
 }
 
 seam_easing seam_easing_from_preset(seam_easing_preset preset) {
-    switch (preset) {
+    // Read as the int a C caller passes: in C++ an unknown value must not be loaded as the enum itself.
+    static_assert(sizeof preset == sizeof(int), "seam_easing_preset is an int");
+    int value;
+    memcpy(&value, &preset, sizeof value);
+    switch (value) {
         case SEAM_EASE: return seam_easing_cubic_bezier(0.25f, 0.1f, 0.25f, 1.0f);
         case SEAM_EASE_IN: return seam_easing_cubic_bezier(0.42f, 0.0f, 1.0f, 1.0f);
         case SEAM_EASE_OUT: return seam_easing_cubic_bezier(0.0f, 0.0f, 0.58f, 1.0f);
         case SEAM_EASE_IN_OUT: return seam_easing_cubic_bezier(0.42f, 0.0f, 0.58f, 1.0f);
+        default: return seam_easing_linear();  // an unknown preset
     }
-    assert(!"unknown easing preset");
-    return seam_easing_linear();
 }
 
 seam_easing seam_easing_spring(float damping_ratio, float angular_frequency) {
-    const float zeta = damping_ratio < 0.05f ? 0.05f : (damping_ratio > 1.0f ? 1.0f : damping_ratio);
-    const float omega = angular_frequency < 1.0f ? 1.0f : angular_frequency;
-    seam_easing e = {SEAM_EASING_SPRING, {zeta, omega, 0, 0}};
-    return e;
+    const seam_easing e = {SEAM_EASING_SPRING, {damping_ratio, angular_frequency, 0, 0}};
+    return seam_runtime::usable_easing(e);
 }
 
 float seam_ease(const seam_easing* easing, float x) {
-    assert(easing);
-    x = clamp_unit(x);
-    if (x == 0.0f) return 0.0f;
-    if (x == 1.0f) return 1.0f;
-    switch (easing->kind) {
-        case SEAM_EASING_SMOOTHSTEP: return x * x * (3.0f - 2.0f * x);
-        case SEAM_EASING_CUBIC_BEZIER: return cubic_bezier(easing->params, x);
-        case SEAM_EASING_SPRING: {
-            const float zeta = easing->params[0], omega = easing->params[1];
-            return seam_runtime::spring_raw(zeta, omega, x) + seam_runtime::spring_end_correction(zeta, omega) * x;
-        }
-        default: return x;
-    }
+    return seam_runtime::ease_usable(easing ? seam_runtime::usable_easing(*easing) : seam_easing_linear(), x);
 }
 
 float seam_frame_vertex_t(const seam_frame* frame, float key) {
-    assert(frame);
+    if (!frame) return 0.0f;  // as the zero frame: progress 0
     const float local = seam_runtime::local_progress(clamp_unit(frame->progress),
                                                      seam_runtime::clamp_stagger(frame->stagger), key);
     return seam_ease(&frame->easing, local);

@@ -26,7 +26,6 @@
 #pragma weak glMapBufferRange
 #pragma weak glUnmapBuffer
 
-#include <cassert>
 #include <cmath>
 #include <cstdarg>
 #include <cstdint>
@@ -192,12 +191,14 @@ void set_uniforms(const seam_renderer* r, const seam_frame* frame) {
         glUniform1i(r->u_kind, -1);
         return;
     }
+    // The easing as seam_ease takes it (easing_internal.h), so that hand-filled parameters give the CPU's frame.
+    const seam_easing easing = seam_runtime::usable_easing(frame->easing);
     glUniform2f(r->u_frame, progress, stagger);
-    glUniform1i(r->u_kind, frame->easing.kind);
+    glUniform1i(r->u_kind, easing.kind);
     float ease[4];
-    memcpy(ease, frame->easing.params, sizeof ease);
-    if (frame->easing.kind == SEAM_EASING_SPRING) {
-        ease[2] = seam_runtime::spring_end_correction(ease[0], ease[1]);  // computed once, by easing.cpp
+    memcpy(ease, easing.params, sizeof ease);
+    if (easing.kind == SEAM_EASING_SPRING) {
+        ease[2] = seam_runtime::spring_end_correction(ease[0], ease[1]);  // computed once, as easing.cpp does
         ease[3] = 0.0f;
     }
     glUniform4fv(r->u_ease, 1, ease);
@@ -453,9 +454,10 @@ extern "C" {
 
 seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options, seam_renderer** out,
                                  seam_diagnostic* diagnostic) {
-    assert(asset && out);
-    *out = nullptr;
     if (diagnostic) diagnostic->message[0] = '\0';
+    if (!out) return seam_runtime::null_argument(diagnostic, "seam_renderer_create", "out");
+    *out = nullptr;
+    if (!asset) return seam_runtime::null_argument(diagnostic, "seam_renderer_create", "asset");
     seam_renderer_options o;
     memset(&o, 0, sizeof o);
     if (options) o = *options;
@@ -523,18 +525,16 @@ void seam_renderer_destroy(seam_renderer* r) {
     allocator.release(r);
 }
 
-int seam_renderer_gles_version(const seam_renderer* r) {
-    assert(r);
-    return r->gles;
-}
+int seam_renderer_gles_version(const seam_renderer* r) { return r ? r->gles : 0; }
 
 void seam_renderer_mesh_color(const seam_renderer* r, float out_rgba[4]) {
-    assert(r && out_rgba);
-    memcpy(out_rgba, r->color, sizeof r->color);
+    if (!out_rgba) return;
+    if (r) memcpy(out_rgba, r->color, sizeof r->color);
+    else memset(out_rgba, 0, 4 * sizeof(float));  // a caller's bug: transparent black
 }
 
 seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const seam_camera* camera) {
-    assert(r && frame && camera);
+    if (!r || !frame || !camera) return SEAM_ERROR_INVALID_ARGUMENT;  // a caller's bug
     const bool restore = !(r->flags & SEAM_RENDER_NO_STATE_RESTORE);
     SavedState saved;
     if (restore) saved.save(r->context_gles);
@@ -550,7 +550,7 @@ seam_result seam_renderer_draw(seam_renderer* r, const seam_frame* frame, const 
 }
 
 seam_result seam_renderer_capture_positions(seam_renderer* r, const seam_frame* frame, float* out_xyz) {
-    assert(r && frame && out_xyz);
+    if (!r || !frame || !out_xyz) return SEAM_ERROR_INVALID_ARGUMENT;  // a caller's bug
     if (r->gles < 3) return SEAM_ERROR_GL;
     // Even with rasterizer discard a draw needs a complete framebuffer (a surfaceless context has none).
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) return SEAM_ERROR_GL;

@@ -1,21 +1,20 @@
 // interpolate.cpp: the CPU path (seamless.h, seam_interpolate). Plain loops over contiguous float arrays
 // with restrict pointers so that the compiler vectorises them; no allocation.
 #include "seamless/seamless.h"
+#include "easing_internal.h"
 #include "frame_rules.h"
-
-#include <cassert>
 
 extern "C" {
 
 void seam_mix_positions(const float* __restrict flat, const float* __restrict target, size_t float_count, float t,
                         float* __restrict out) {
-    assert((flat && target && out) || float_count == 0);
+    if (!flat || !target || !out) return;  // a caller's bug: nothing is written
     const float s = 1.0f - t;
     for (size_t i = 0; i < float_count; ++i) out[i] = flat[i] * s + target[i] * t;
 }
 
 void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const float* keys, float* out_xyz) {
-    assert(asset && frame && out_xyz);
+    if (!asset || !frame || !out_xyz) return;  // a caller's bug: nothing is written
     seam_info info;
     seam_asset_get_info(asset, &info);
     const float* __restrict flat = seam_asset_flat_positions(asset);
@@ -28,7 +27,8 @@ void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const fl
     }
     // Staggered: per block of vertices, the per-vertex t into a stack scratch (the easing), spread to one t
     // per coordinate, then the same contiguous mix loop as above. No allocation; 4 KiB of stack.
-    const int kind = frame->easing.kind;
+    const seam_easing easing = seam_runtime::usable_easing(frame->easing);  // once, not per vertex
+    const int kind = easing.kind;
     const size_t kBlock = 256;
     float t_vertex[256], t_coord[256 * 3];
     for (size_t first = 0; first < m; first += kBlock) {
@@ -40,7 +40,8 @@ void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const fl
             if (kind == SEAM_EASING_SMOOTHSTEP)
                 for (size_t i = 0; i < n; ++i) t_vertex[i] = t_vertex[i] * t_vertex[i] * (3.0f - 2.0f * t_vertex[i]);
         } else {
-            for (size_t i = 0; i < n; ++i) t_vertex[i] = seam_frame_vertex_t(frame, k[i]);
+            for (size_t i = 0; i < n; ++i)
+                t_vertex[i] = seam_runtime::ease_usable(easing, seam_runtime::local_progress(p, stagger, k[i]));
         }
         for (size_t i = 0; i < n; ++i) t_coord[i * 3] = t_coord[i * 3 + 1] = t_coord[i * 3 + 2] = t_vertex[i];
         const float* __restrict f = flat + first * 3;

@@ -2,7 +2,7 @@
 #include "seamless/seamless.h"
 #include "frame_rules.h"
 
-#include <cassert>
+#include <cmath>
 
 using seam_runtime::clamp_stagger;
 using seam_runtime::clamp_unit;
@@ -10,7 +10,7 @@ using seam_runtime::clamp_unit;
 extern "C" {
 
 void seam_player_init(seam_player* player, float duration_seconds, const seam_easing* easing) {
-    assert(player && duration_seconds > 0.0f);
+    if (!player) return;
     player->easing = easing ? *easing : seam_easing_linear();
     player->duration = duration_seconds;
     player->progress = 0.0f;
@@ -19,26 +19,29 @@ void seam_player_init(seam_player* player, float duration_seconds, const seam_ea
 }
 
 void seam_player_set_stagger(seam_player* player, float stagger) {
-    assert(player);
+    if (!player) return;
     player->stagger = clamp_stagger(stagger);
 }
 
 void seam_player_play(seam_player* player, int32_t direction) {
-    assert(player);
-    assert(direction == SEAM_FORWARD || direction == SEAM_REVERSE || direction == SEAM_PAUSED);
-    player->direction = direction;  // progress is untouched: a reversal continues from here
+    if (!player) return;
+    // progress is untouched: a reversal continues from here. Any other value pauses.
+    player->direction = direction == SEAM_FORWARD || direction == SEAM_REVERSE ? direction : SEAM_PAUSED;
 }
 
 void seam_player_seek(seam_player* player, float progress) {
-    assert(player);
+    if (!player) return;
     player->progress = clamp_unit(progress);
 }
 
 int seam_player_advance(seam_player* player, float dt) {
-    assert(player && player->duration > 0.0f);
-    if (player->direction == SEAM_PAUSED) return 0;
+    if (!player || (player->direction != SEAM_FORWARD && player->direction != SEAM_REVERSE)) return 0;
     if (!(dt > 0.0f)) dt = 0.0f;  // also catches NaN
-    const float step = dt / player->duration;
+    // A duration that is not > 0 (NaN included) takes no time: the player arrives on this step. An infinite
+    // dt over an infinite duration is no step.
+    float step = player->duration > 0.0f ? dt / player->duration : INFINITY;
+    if (!(step >= 0.0f)) step = 0.0f;
+    player->progress = clamp_unit(player->progress);  // a struct filled by hand
     // Within kSnap of an end counts as the end, so that float rounding never adds an invisible extra frame.
     const float kSnap = 1e-6f;
     if (player->direction == SEAM_FORWARD) {
@@ -58,13 +61,13 @@ int seam_player_advance(seam_player* player, float dt) {
 }
 
 float seam_player_value(const seam_player* player) {
-    assert(player);
+    if (!player) return 0.0f;
     return seam_ease(&player->easing, player->progress);
 }
 
 seam_frame seam_player_frame(const seam_player* player) {
-    assert(player);
-    seam_frame frame;
+    seam_frame frame = {0.0f, 0.0f, {SEAM_EASING_LINEAR, {0, 0, 0, 0}}};
+    if (!player) return frame;
     frame.progress = player->progress;
     frame.stagger = player->stagger;
     frame.easing = player->easing;

@@ -128,6 +128,12 @@ seam_result check_image_size(const seam_info& info, int header_width, int header
     if (header_width > max_texture_size || header_height > max_texture_size)
         return fail(diagnostic, SEAM_ERROR_IMAGE, "IMAG section: %dx%d exceeds GL_MAX_TEXTURE_SIZE %d", header_width,
                     header_height, max_texture_size);
+    const unsigned long long pixels =
+        static_cast<unsigned long long>(header_width) * static_cast<unsigned long long>(header_height);
+    if (pixels > SEAM_MAX_IMAGE_PIXELS)
+        return fail(diagnostic, SEAM_ERROR_IMAGE,
+                    "IMAG section: %dx%d is %llu pixels, above the renderer's limit of %u (SEAM_MAX_IMAGE_PIXELS)",
+                    header_width, header_height, pixels, SEAM_MAX_IMAGE_PIXELS);
     return SEAM_OK;
 }
 

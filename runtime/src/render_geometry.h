@@ -45,7 +45,8 @@ void build_render_vertices(const seam_asset* asset, const float* keys, const Ren
 void build_render_indices(const seam_asset* asset, const RenderPlan& plan, void* indices);
 
 // The embedded image's rules, checked from its header before it is decoded: it must be the size META says
-// (image_width x image_height) and fit the GL texture limit. SEAM_ERROR_IMAGE with a message otherwise.
+// (image_width x image_height), fit the GL texture limit and have at most SEAM_MAX_IMAGE_PIXELS pixels.
+// SEAM_ERROR_IMAGE with a message otherwise.
 seam_result check_image_size(const seam_info& info, int header_width, int header_height, int max_texture_size,
                              seam_diagnostic* diagnostic);
 

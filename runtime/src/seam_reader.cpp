@@ -9,12 +9,15 @@
 #include "validate.h"
 #include "seam_reader_steps.h"
 
-#include <cassert>
 #include <cerrno>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstring>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
 #error "seam_reader.cpp assumes a little-endian host (the format is little-endian)"
@@ -106,6 +109,11 @@ seam_result read_header(const uint8_t* bytes, size_t size, Header* header, seam_
     memset(header, 0, sizeof *header);
     if (size < SEAM_HEADER_SIZE)
         return fail(d, SEAM_ERROR_TRUNCATED, "header: %zu bytes, a .seam header needs %d", size, SEAM_HEADER_SIZE);
+    return check_header(bytes, size, header, d);
+}
+
+seam_result check_header(const uint8_t* bytes, uint64_t size, Header* header, seam_diagnostic* d) {
+    memset(header, 0, sizeof *header);
     if (memcmp(bytes, "SEAM", 4) != 0) return fail(d, SEAM_ERROR_BAD_MAGIC, "header: magic is not \"SEAM\"");
     Header& h = *header;
     h.version_major = read_u16(bytes + SEAM_OFFSET_VERSION_MAJOR);
@@ -114,15 +122,17 @@ seam_result read_header(const uint8_t* bytes, size_t size, Header* header, seam_
         return fail(d, SEAM_ERROR_UNSUPPORTED_VERSION, "header: format version %u.%u, this reader reads %d.x",
                     h.version_major, h.version_minor, SEAM_FORMAT_VERSION_MAJOR);
     h.header_size = read_u32(bytes + SEAM_OFFSET_HEADER_SIZE);
+    const unsigned long long present = size;
     if (h.header_size < SEAM_HEADER_SIZE || h.header_size % 4 != 0 || h.header_size > size)
-        return fail(d, SEAM_ERROR_MALFORMED, "header: header_size %u is not a multiple of 4 in [%d, %zu]",
-                    h.header_size, SEAM_HEADER_SIZE, size);
+        return fail(d, SEAM_ERROR_MALFORMED, "header: header_size %u is not a multiple of 4 in [%d, %llu]",
+                    h.header_size, SEAM_HEADER_SIZE, present);
     h.file_size = read_u32(bytes + SEAM_OFFSET_FILE_SIZE);
     if (h.file_size > size)
-        return fail(d, SEAM_ERROR_TRUNCATED, "header: file_size is %u bytes but only %zu are present", h.file_size, size);
+        return fail(d, SEAM_ERROR_TRUNCATED, "header: file_size is %u bytes but only %llu are present", h.file_size,
+                    present);
     if (h.file_size < size)
-        return fail(d, SEAM_ERROR_MALFORMED, "header: file_size is %u bytes but %zu are present (trailing bytes)",
-                    h.file_size, size);
+        return fail(d, SEAM_ERROR_MALFORMED, "header: file_size is %u bytes but %llu are present (trailing bytes)",
+                    h.file_size, present);
     h.vertex_count = read_u32(bytes + SEAM_OFFSET_VERTEX_COUNT);
     h.triangle_count = read_u32(bytes + SEAM_OFFSET_TRIANGLE_COUNT);
     h.corner_count = read_u32(bytes + SEAM_OFFSET_CORNER_COUNT);
@@ -390,6 +400,42 @@ seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_dia
     return SEAM_OK;
 }
 
+// A file descriptor closed when it goes out of scope.
+struct File {
+    explicit File(int descriptor) : fd(descriptor) {}
+    File(const File&) = delete;
+    File& operator=(const File&) = delete;
+    ~File() {
+        if (fd >= 0) close(fd);
+    }
+    int fd;
+};
+
+// Reads `size` bytes at `offset` into `buffer` (*got: how many arrived). False on an error (errno set) or
+// when the file ends first (errno 0).
+bool read_at(int fd, void* buffer, size_t size, uint64_t offset, size_t* got) {
+    *got = 0;
+    while (*got < size) {
+        const ssize_t n =
+            pread(fd, static_cast<uint8_t*>(buffer) + *got, size - *got, static_cast<off_t>(offset + *got));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            if (n == 0) errno = 0;
+            return false;
+        }
+        *got += static_cast<size_t>(n);
+    }
+    return true;
+}
+
+const char* kind_of_file(mode_t mode) {
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a plain file";
+}
+
 }  // namespace
 
 extern "C" {
@@ -416,9 +462,10 @@ const char* seam_result_string(seam_result result) {
 
 seam_result seam_asset_load_memory(const void* data, size_t size, const seam_load_options* options, seam_asset** out,
                                    seam_diagnostic* diagnostic) {
-    assert(data && out);
-    *out = nullptr;
     if (diagnostic) diagnostic->message[0] = '\0';
+    if (!out) return seam_runtime::null_argument(diagnostic, "seam_asset_load_memory", "out");
+    *out = nullptr;
+    if (!data) return seam_runtime::null_argument(diagnostic, "seam_asset_load_memory", "data");
     const seam_load_options defaults = {nullptr, 0};
     if (!options) options = &defaults;
     const seam_runtime::Allocator allocator = seam_runtime::Allocator::from(options->allocator);
@@ -455,39 +502,51 @@ seam_result seam_asset_load_memory(const void* data, size_t size, const seam_loa
 
 seam_result seam_asset_load_file(const char* path, const seam_load_options* options, seam_asset** out,
                                  seam_diagnostic* diagnostic) {
-    assert(path && out);
+    if (diagnostic) diagnostic->message[0] = '\0';
+    if (!out) return seam_runtime::null_argument(diagnostic, "seam_asset_load_file", "out");
     *out = nullptr;
-    FILE* file = fopen(path, "rb");
-    if (!file) return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot open: %s", path, strerror(errno));
+    if (!path) return seam_runtime::null_argument(diagnostic, "seam_asset_load_file", "path");
+    // O_NONBLOCK: a FIFO without a writer opens at once (and is refused below) instead of blocking the caller.
+    const File file(open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC));
+    if (file.fd < 0) return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot open: %s", path, strerror(errno));
+    struct stat st;
+    if (fstat(file.fd, &st) != 0) return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot read: %s", path, strerror(errno));
+    if (S_ISDIR(st.st_mode)) return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot read: %s", path, strerror(EISDIR));
+    if (!S_ISREG(st.st_mode))
+        return fail(diagnostic, SEAM_ERROR_IO,
+                    "%s: not a regular file (%s): seam_asset_load_file reads regular files only (read the bytes and "
+                    "call seam_asset_load_memory)", path, kind_of_file(st.st_mode));
+    const int status_flags = fcntl(file.fd, F_GETFL);
+    if (status_flags != -1) fcntl(file.fd, F_SETFL, status_flags & ~O_NONBLOCK);
+    if (st.st_size <= 0) return fail(diagnostic, SEAM_ERROR_TRUNCATED, "%s: the file is empty", path);
+    const unsigned long long length = static_cast<unsigned long long>(st.st_size);
+    if (length > SEAM_MAX_FILE_SIZE)
+        return fail(diagnostic, SEAM_ERROR_LIMIT,
+                    "%s: %llu bytes, more than the %u a .seam file can have (its file_size is 32 bits)", path, length,
+                    SEAM_MAX_FILE_SIZE);
+    // The header first: a file that is not a .seam, or whose header gives another size or counts above the
+    // caps, is refused after 40 bytes rather than after reading all of it.
+    if (length >= SEAM_HEADER_SIZE) {
+        uint8_t header_bytes[SEAM_HEADER_SIZE];
+        size_t got = 0;
+        if (!read_at(file.fd, header_bytes, sizeof header_bytes, 0, &got))
+            return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot read: %s", path,
+                        errno ? strerror(errno) : "the file ends early");
+        Header header;
+        seam_diagnostic inner;
+        const seam_result result = check_header(header_bytes, length, &header, &inner);
+        if (result != SEAM_OK) return fail(diagnostic, result, "%s: %s", path, inner.message);
+    }
     const seam_load_options defaults = {nullptr, 0};
     const seam_runtime::Allocator allocator = seam_runtime::Allocator::from((options ? options : &defaults)->allocator);
-    // A byte read first: a directory opens as a stream on some systems (its "size" LONG_MAX) but cannot be read.
-    errno = 0;
-    if (fgetc(file) == EOF && ferror(file)) {
-        const int error = errno;
-        fclose(file);
-        return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot read: %s", path, error ? strerror(error) : "read error");
-    }
-    long length = -1;
-    if (fseek(file, 0, SEEK_END) == 0) length = ftell(file);
-    if (length < 0 || fseek(file, 0, SEEK_SET) != 0) {
-        fclose(file);
-        return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot determine the file size", path);
-    }
-    if (length == 0) {
-        fclose(file);
-        return fail(diagnostic, SEAM_ERROR_TRUNCATED, "%s: the file is empty", path);
-    }
     void* buffer = allocator.allocate(static_cast<size_t>(length));
-    if (!buffer) {
-        fclose(file);
-        return fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "%s: cannot allocate %ld bytes", path, length);
-    }
-    const size_t got = fread(buffer, 1, static_cast<size_t>(length), file);
-    fclose(file);
-    if (got != static_cast<size_t>(length)) {
+    if (!buffer) return fail(diagnostic, SEAM_ERROR_OUT_OF_MEMORY, "%s: cannot allocate %llu bytes", path, length);
+    size_t got = 0;
+    if (!read_at(file.fd, buffer, static_cast<size_t>(length), 0, &got)) {
+        const int error = errno;
         allocator.release(buffer);
-        return fail(diagnostic, SEAM_ERROR_IO, "%s: read %zu of %ld bytes", path, got, length);
+        if (error) return fail(diagnostic, SEAM_ERROR_IO, "%s: cannot read: %s", path, strerror(error));
+        return fail(diagnostic, SEAM_ERROR_IO, "%s: read %zu of %llu bytes", path, got, length);
     }
     seam_load_options borrowed = options ? *options : defaults;
     borrowed.flags |= SEAM_LOAD_BORROW;  // the buffer below is handed over to the asset, no second copy
@@ -515,22 +574,23 @@ void seam_asset_free(seam_asset* asset) {
 }
 
 void seam_asset_get_info(const seam_asset* asset, seam_info* out) {
-    assert(asset && out);
-    *out = asset->info;
+    if (!out) return;
+    if (asset) *out = asset->info;
+    else memset(out, 0, sizeof *out);  // a caller's bug: an all-zero info (vertex_count 0)
 }
 
-const float* seam_asset_flat_positions(const seam_asset* asset) { assert(asset); return asset->flat; }
-const float* seam_asset_target_positions(const seam_asset* asset) { assert(asset); return asset->target; }
-const float* seam_asset_uvs(const seam_asset* asset) { assert(asset); return asset->uvs; }
-const uint32_t* seam_asset_indices(const seam_asset* asset) { assert(asset); return asset->indices; }
-const uint32_t* seam_asset_assignment(const seam_asset* asset) { assert(asset); return asset->assignment; }
-const float* seam_asset_corners(const seam_asset* asset) { assert(asset); return asset->corners; }
-const float* seam_asset_stagger_keys(const seam_asset* asset) { assert(asset); return asset->stagger; }
+// A NULL asset (a caller's bug) has no arrays: NULL.
+const float* seam_asset_flat_positions(const seam_asset* asset) { return asset ? asset->flat : nullptr; }
+const float* seam_asset_target_positions(const seam_asset* asset) { return asset ? asset->target : nullptr; }
+const float* seam_asset_uvs(const seam_asset* asset) { return asset ? asset->uvs : nullptr; }
+const uint32_t* seam_asset_indices(const seam_asset* asset) { return asset ? asset->indices : nullptr; }
+const uint32_t* seam_asset_assignment(const seam_asset* asset) { return asset ? asset->assignment : nullptr; }
+const float* seam_asset_corners(const seam_asset* asset) { return asset ? asset->corners : nullptr; }
+const float* seam_asset_stagger_keys(const seam_asset* asset) { return asset ? asset->stagger : nullptr; }
 
 const void* seam_asset_image(const seam_asset* asset, size_t* size) {
-    assert(asset);
-    if (size) *size = asset->image_size;
-    return asset->image;
+    if (size) *size = asset ? asset->image_size : 0;
+    return asset ? asset->image : nullptr;
 }
 
 }  // extern "C"

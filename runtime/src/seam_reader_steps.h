@@ -37,6 +37,11 @@ struct Sections {
 // against the caps; no unknown flag bits.
 seam_result read_header(const uint8_t* bytes, size_t size, Header* header, seam_diagnostic* d);
 
+// Steps 1-3 after the header's size: the same rules on the SEAM_HEADER_SIZE bytes at `header_bytes`, the
+// first of a file of `size` bytes (read_header calls it; seam_asset_load_file checks a file's header with it
+// before it reads the rest). Reads only those 40 bytes.
+seam_result check_header(const uint8_t* header_bytes, uint64_t size, Header* header, seam_diagnostic* d);
+
 // Step 4: the CRC-32 of the file without its checksum field equals the stored one.
 seam_result check_checksum(const uint8_t* bytes, size_t size, seam_diagnostic* d);
 

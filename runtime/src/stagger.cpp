@@ -1,15 +1,17 @@
 // stagger.cpp: per-vertex stagger keys (seamless.h, seam_stagger_keys).
 #include "seamless/seamless.h"
+#include "diagnostic.h"
 #include "view_axes.h"
 
-#include <cassert>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
 extern "C" seam_result seam_stagger_keys(const seam_asset* asset, const seam_stagger_desc* desc, float* out_keys,
                                          seam_diagnostic* diagnostic) {
-    assert(asset && desc && out_keys);
+    if (!asset) return seam_runtime::null_argument(diagnostic, "seam_stagger_keys", "asset");
+    if (!desc) return seam_runtime::null_argument(diagnostic, "seam_stagger_keys", "desc");
+    if (!out_keys) return seam_runtime::null_argument(diagnostic, "seam_stagger_keys", "out_keys");
     seam_info info;
     seam_asset_get_info(asset, &info);
     const uint32_t m = info.vertex_count;

@@ -2,12 +2,16 @@
 // message naming the file (and line) and the problem, no output written and none clobbered, no temporary
 // left behind, and, for the memory limits, a peak memory that shows nothing large was allocated.
 #include "bake_process.h"
+#include "gltf_builder.h"
+#include "gltf_compressed.h"
+#include "gltf_hostile.h"
 #include "prism_case.h"
 #include "test_dir.h"
 #include "seamless/seamless.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -49,6 +53,31 @@ std::string png_header_only(uint32_t width, uint32_t height) {
     return std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(seam_crc32(0, ihdr.data(), ihdr.size()));
 }
 
+// `png` with its IHDR's height replaced (and the chunk's CRC made right).
+std::string with_png_height(std::string png, uint32_t height) {
+    png.replace(20, 4, be32(height));
+    png.replace(29, 4, be32(seam_crc32(0, png.data() + 12, 17)));
+    return png;
+}
+
+// A JPEG that is only its start and a frame header (SOF0) of width x height.
+std::string jpeg_frame_only(uint32_t width, uint32_t height) {
+    return std::string("\xFF\xD8\xFF\xC0\x00\x0B\x08", 7) + std::string(1, static_cast<char>(height >> 8)) +
+           std::string(1, static_cast<char>(height)) + std::string(1, static_cast<char>(width >> 8)) +
+           std::string(1, static_cast<char>(width)) + std::string("\x01\x01\x11\x00", 4);
+}
+
+// One face through `n` random points: it crosses itself everywhere.
+std::string scribble_obj(int n) {
+    std::string obj;
+    uint32_t state = 12345;
+    const auto next = [&] { return (state = state * 1664525u + 1013904223u) / 4294967296.0; };
+    for (int k = 0; k < n; ++k) obj += "v " + std::to_string(next()) + " " + std::to_string(next()) + " 0\n";
+    obj += "f";
+    for (int k = 1; k <= n; ++k) obj += " " + std::to_string(k);
+    return obj + "\n";
+}
+
 std::string corners_json(int count) {
     std::string json = "{\"corners\": [";
     for (int k = 0; k < count; ++k)
@@ -72,6 +101,38 @@ struct BadInput {
 std::vector<std::string> obj_case(const Workspace& w, const std::string& text) {
     return {kCrossPng, w.write("mesh.obj", text)};
 }
+
+// glTF cases: the file `name` of `bytes` as the mesh.
+std::vector<std::string> gltf_case(const Workspace& w, const std::string& name, const std::vector<uint8_t>& bytes) {
+    return {kCrossPng, w.write(name, std::string(bytes.begin(), bytes.end()))};
+}
+
+// One triangle, unindexed, as seamless::testing::GltfBuilder makes it; `edit` changes its JSON.
+seamless::testing::GltfBuilder gltf_triangle(const std::function<void(nlohmann::json&)>& edit = {}) {
+    seamless::testing::GltfBuilder b;
+    b.scene({b.node(b.mesh(b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0}), -1))});
+    if (edit) edit(b.doc);
+    return b;
+}
+
+// A .gltf of one triangle (in buffer 0, `triangle.bin`) and of the buffers `extra` (uri, byteLength)
+// whose files are `sizes` bytes of holes (sparse: nothing is written).
+std::vector<std::string> gltf_with_sparse_buffers(const Workspace& w, uint64_t byte_length, const std::vector<uint64_t>& sizes) {
+    seamless::testing::GltfBuilder b = gltf_triangle();
+    b.doc["buffers"][0] = nullptr;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+        const std::string name = "big" + std::to_string(k) + ".bin";
+        std::ofstream(w.path(name)).close();
+        fs::resize_file(w.path(name), sizes[k]);
+        b.doc["buffers"].push_back({{"uri", name}, {"byteLength", byte_length}});
+    }
+    b.write(w.path("triangle.gltf"), seamless::testing::GltfStorage::ExternalBin);
+    return {kCrossPng, w.path("triangle.gltf")};
+}
+
+// A tetrahedron, for the compressed files.
+const std::vector<float> kTetrahedron = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+const std::vector<uint32_t> kTetrahedronTriangles = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
 
 const std::vector<BadInput>& bad_inputs() {
     static const std::vector<BadInput> cases = {
@@ -135,8 +196,111 @@ const std::vector<BadInput>& bad_inputs() {
          {"line 4: face index '0' is 0", "start at 1"}},
         {"obj_index_not_an_integer", [](const Workspace& w) { return obj_case(w, kTriangle + "f 1 2 3x\n"); }, 1,
          "mesh.obj", {"line 4: face index '3x' is not an integer"}},
+        // Ear clipping gives up within its work bound (obj_mesh.cpp) instead of running for minutes.
+        {"obj_face_that_crosses_itself_everywhere", [](const Workspace& w) { return obj_case(w, scribble_obj(20000)); }, 1,
+         "mesh.obj", {"line 20001: face of 20000 vertices: ear clipping found no triangulation within 256 steps a vertex",
+                      "triangulate it in the modelling tool"}},
         {"obj_all_vertices_coincide", [](const Workspace& w) { return obj_case(w, "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"); },
          1, "mesh.obj", {"degenerate problem", "all mesh vertices coincide"}},
+        // --- the mesh (glTF): what a hostile file does to a loader (docs/errors.md, "glTF input") ---
+        // 20,000 nested arrays in a node's extras (41 KB) overflowed the JSON parser's stack (SIGSEGV).
+        {"gltf_json_nested_too_deep",
+         [](const Workspace& w) {
+             return std::vector<std::string>{kCrossPng, w.write("deep.gltf", seamless::testing::triangle_gltf_with_extras(
+                                                                                 seamless::testing::nested_arrays(20000)))};
+         },
+         1, "deep.gltf", {"its glTF JSON nests arrays and objects more than 64 levels deep"}},
+        {"glb_json_nested_too_deep",
+         [](const Workspace& w) {
+             return gltf_case(w, "deep.glb", seamless::testing::triangle_glb_with_extras(seamless::testing::nested_arrays(20000)));
+         },
+         1, "deep.glb", {"its glTF JSON nests arrays and objects more than 64 levels deep"}},
+        // 4,194,305 numbers in extras (8 MB): the JSON parsers would hold them all.
+        {"gltf_json_values_above_the_limit",
+         [](const Workspace& w) {
+             std::string zeros = "[0";
+             for (int k = 0; k < 4194304; ++k) zeros += ",0";
+             return std::vector<std::string>{kCrossPng, w.write("many.gltf", seamless::testing::triangle_gltf_with_extras(zeros + "]"))};
+         },
+         1, "many.gltf", {"its glTF JSON holds more than 4194304 values"}, 150 * 1024},
+        // 1,048,576 empty nodes (3 MB) beside the triangle's: tinygltf makes a 456-byte struct of each (0.7 GB).
+        {"gltf_objects_above_the_limit",
+         [](const Workspace& w) {
+             seamless::testing::GltfBuilder b = gltf_triangle([](nlohmann::json& doc) {
+                 for (int k = 0; k < 1048576; ++k) doc["nodes"].push_back(nlohmann::json::object());
+             });
+             return gltf_case(w, "nodes.glb", b.glb());
+         },
+         1, "nodes.glb", {"its glTF JSON has 1048583 scenes, nodes, meshes, primitives, accessors, buffer views and buffers",
+                          "more than the 1048576 seamless-bake reads"}, 300 * 1024},
+        // 1,244 bytes whose meshopt view declares 100,663,296 x 20 bytes: the 2 GB output was allocated first.
+        {"gltf_meshopt_view_larger_than_its_stream",
+         [](const Workspace& w) {
+             std::vector<uint8_t> stream(600, 0);
+             stream[0] = 0xA0;
+             return gltf_case(w, "meshopt.glb", seamless::testing::meshopt_views_glb({{100663296, 20, stream}}));
+         },
+         1, "meshopt.glb", {"its 600 compressed bytes cannot hold 100663296 elements of 20 bytes",
+                            "a meshoptimizer stream of them has at least 31457313"}, 150 * 1024},
+        // Two valid views of zeros (19 MB each) that decode to 1.2 GB each.
+        {"gltf_meshopt_views_above_the_data_limit",
+         [](const Workspace& w) {
+             const std::vector<uint8_t> zeros = seamless::testing::meshopt_zero_stream(60000000, 20);
+             return gltf_case(w, "zeros.glb", seamless::testing::meshopt_views_glb({{60000000, 20, zeros}, {60000000, 20, zeros}}));
+         },
+         1, "zeros.glb", {"decoded EXT_meshopt_compression views (2400000000 bytes)",
+                          "more than the 2147483648 bytes (2 GiB) of glTF data seamless-bake reads"}, 150 * 1024},
+        // Three buffers of 1 GiB sparse files beside the triangle's 36 bytes: 3.2 GB read before.
+        {"gltf_external_buffers_above_the_data_limit",
+         [](const Workspace& w) { return gltf_with_sparse_buffers(w, 1u << 30, {1u << 30, 1u << 30, 1u << 30}); }, 1,
+         "triangle.gltf", {"its external buffers (3221225508 bytes)", "more than the 2147483648 bytes (2 GiB) of glTF data"},
+         150 * 1024},
+        // A buffer that says 36 bytes, its file 1 GiB: sized before it is read, not read.
+        {"gltf_external_buffer_larger_than_its_byte_length",
+         [](const Workspace& w) { return gltf_with_sparse_buffers(w, 36, {1u << 30}); }, 1, "triangle.gltf",
+         {"buffers[1] (", "big0.bin) has 1073741824 bytes; its byteLength says 36"}, 150 * 1024},
+        // Integers tinygltf keeps in an int: 2^32 read as 0, 2^40 as 0, a negative index as "none".
+        {"gltf_meshopt_byte_offset_above_32_bits",
+         [](const Workspace& w) {
+             return gltf_case(w, "offset.glb",
+                              seamless::testing::edit_glb_json(
+                                  seamless::testing::meshopt_glb(kTetrahedron, kTetrahedronTriangles), [](nlohmann::json& doc) {
+                                      nlohmann::json& meshopt = doc["bufferViews"][0]["extensions"]["EXT_meshopt_compression"];
+                                      meshopt["byteOffset"] = meshopt["byteOffset"].get<uint64_t>() + (uint64_t{1} << 32);
+                                  }));
+         },
+         1, "offset.glb",
+         {"bufferViews[0].extensions.EXT_meshopt_compression.byteOffset is 4294967296; it must be an integer from 0 to 2147483647"}},
+        {"gltf_sparse_count_above_32_bits",
+         [](const Workspace& w) {
+             return gltf_case(w, "sparse.glb", gltf_triangle([](nlohmann::json& doc) {
+                                                   doc["accessors"][0]["sparse"] = {
+                                                       {"count", uint64_t{1} << 40},
+                                                       {"indices", {{"bufferView", 0}, {"componentType", 5121}}},
+                                                       {"values", {{"bufferView", 0}}}};
+                                               }).glb());
+         },
+         1, "sparse.glb", {"accessors[0].sparse.count is 1099511627776; it must be an integer from 0 to 2147483647"}},
+        {"gltf_negative_index",
+         [](const Workspace& w) {
+             return gltf_case(w, "negative.glb",
+                              gltf_triangle([](nlohmann::json& doc) { doc["meshes"][0]["primitives"][0]["indices"] = -7; }).glb());
+         },
+         1, "negative.glb", {"meshes[0].primitives[0].indices is -7; it must be an integer from 0 to 2147483647"}},
+        {"glb_header_version_1",
+         [](const Workspace& w) {
+             std::vector<uint8_t> glb = gltf_triangle().glb();
+             glb[4] = 1;
+             return gltf_case(w, "v1.glb", glb);
+         },
+         1, "v1.glb", {"its GLB header says version 1; seamless-bake reads glTF 2.0 binaries (GLB version 2)"}},
+        // A FIFO with no writer: refused, not waited on.
+        {"gltf_mesh_is_a_fifo",
+         [](const Workspace& w) {
+             mkfifo(w.path("pipe.gltf").c_str(), 0600);
+             return std::vector<std::string>{kCrossPng, w.path("pipe.gltf")};
+         },
+         1, "pipe.gltf", {"cannot read the mesh file: it is not a regular file"}},
         // --- the image ---
         {"image_is_a_directory", [](const Workspace& w) { fs::create_directory(w.path("dir.png")); return std::vector<std::string>{w.path("dir.png"), kCrossObj}; }, 1,
          "dir.png", {"is a directory, not an image file"}},
@@ -211,6 +375,19 @@ const std::vector<BadInput>& bad_inputs() {
              return std::vector<std::string>{w.write("damaged.png", png), kCrossObj};
          },
          1, "damaged.png", {"(IDAT)", "fails its CRC check: the file is damaged"}},
+        // The decoder's own lines (libpng prints "libpng error: Not enough image data" itself: the header says
+        // twice the rows the data holds) go into the one line, not before it.
+        {"image_png_short_of_image_data",
+         [](const Workspace& w) { return std::vector<std::string>{w.write("short.png", with_png_height(read_file(kCrossPng), 512)), kCrossObj}; },
+         1, "short.png",
+         {"not an image OpenCV can decode (the header says PNG, 256x512; the decoder said: libpng error: Not enough image data)"}},
+        // Within --max-image-pixels, beyond what the decoders take: named from the header.
+        {"image_png_taller_than_libpng_reads",
+         [](const Workspace& w) { return std::vector<std::string>{w.write("tall.png", png_header_only(1, 67108864)), kCrossObj}; },
+         1, "tall.png", {"PNG header: the image is 1x67108864 pixels; libpng decodes at most 1000000 columns and 1000000 rows"}},
+        {"image_jpeg_wider_than_libjpeg_reads",
+         [](const Workspace& w) { return std::vector<std::string>{w.write("wide.jpg", jpeg_frame_only(65535, 1)), kCrossObj}; },
+         1, "wide.jpg", {"JPEG header: the image is 65535x1 pixels; libjpeg decodes at most 65500 a side"}},
         {"image_embedded_not_png_or_jpeg",
          [](const Workspace& w) {
              const cv::Mat cross = cv::imread(kCrossPng, cv::IMREAD_COLOR);

@@ -49,9 +49,11 @@ protected:
 
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
-    BakeRun run_bake(const std::string& args) const {
+    // Runs seamless-bake ARGS through the shell (in the folder `cwd` when given).
+    BakeRun run_bake(const std::string& args, const std::string& cwd = "") const {
         const std::string err = path("stderr.txt");
-        const std::string command = std::string(SEAMLESS_BAKE_EXE) + " " + args + " 2>" + err + " >/dev/null";
+        const std::string command = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + std::string(SEAMLESS_BAKE_EXE) + " " + args +
+                                    " 2>" + err + " >/dev/null";
         const int status = std::system(command.c_str());
         std::ifstream in(err);
         return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, std::string(std::istreambuf_iterator<char>(in), {})};
@@ -476,6 +478,68 @@ TEST_F(BakeTest, NoOutputOverwritesAnInputOrAnotherOutput) {
         EXPECT_EQ(run.exit_code, c.exit_code) << c.args << "\n" << run.err;
         EXPECT_NE(run.err.find(c.message), std::string::npos) << c.args << "\n" << run.err;
         EXPECT_EQ(snapshot(), before) << c.args;  // nothing written, nothing changed
+    }
+    // Relative names, run in the folder, of outputs that do not exist yet: a bare name is the same file as
+    // its "./" or "sub/../" spelling (the report used to land in a.seam, exit 0).
+    const Case relative[] = {
+        {"img.png mesh.obj -o a.seam --report ./a.seam", 2, "--report ./a.seam would overwrite -o a.seam"},
+        {"img.png mesh.obj -o x.glb --gltf ./x.glb", 2, "--gltf ./x.glb would overwrite -o x.glb"},
+        {"img.png mesh.obj -o a.seam --preview sub/../a.seam", 2, "--preview sub/../a.seam would overwrite -o a.seam"},
+        {"img.png mesh.obj -o ../" + dir_.filename().string() + "/a.seam --report a.seam", 2, "--report a.seam would overwrite -o ../"},
+        {"./img.png mesh.obj -o a.seam --report img.png", 2, "--report img.png would overwrite the input image"},
+    };
+    for (const Case& c : relative) {
+        const BakeRun run = run_bake(c.args + " -q", dir_.string());
+        EXPECT_EQ(run.exit_code, c.exit_code) << c.args << "\n" << run.err;
+        EXPECT_NE(run.err.find(c.message), std::string::npos) << c.args << "\n" << run.err;
+        EXPECT_EQ(snapshot(), before) << c.args;
+    }
+}
+
+// A file name given empty is bad usage, for an input or an output: -o "" used to fail only after the
+// searches (exit 3), --report "" to write no report and say nothing.
+TEST_F(BakeTest, AnEmptyFileNameIsBadUsage) {
+    const std::string out = " -o " + path("out.seam");
+    const std::pair<std::string, std::string> cases[] = {
+        {kCrossPng + " " + kCrossObj + " -o ''", "-o was given an empty file name"},
+        {kCrossPng + " " + kCrossObj + out + " --report ''", "--report was given an empty file name"},
+        {kCrossPng + " " + kCrossObj + out + " --preview ''", "--preview was given an empty file name"},
+        {kCrossPng + " " + kCrossObj + out + " --gltf ''", "--gltf was given an empty file name"},
+        {kCrossPng + " " + kCrossObj + out + " --corners ''", "--corners was given an empty file name"},
+        {"'' " + kCrossObj + out, "the image was given an empty file name"},
+        {kCrossPng + " ''" + out, "the mesh was given an empty file name"},
+    };
+    for (const auto& [args, message] : cases) {
+        const BakeRun run = run_bake(args + " -q");
+        EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.err;
+        EXPECT_EQ(run.err, "seamless-bake: " + message + "\n") << args;
+        EXPECT_FALSE(fs::exists(path("out.seam"))) << args;
+    }
+}
+
+// Identical triangles (the same three vertices) cover the same pixels, and f3 depends only on their union:
+// 1,000,000 copies of one of the Cross's triangles change no figure of the bake (the coverage model keeps
+// each distinct triangle once; every move of the copies' vertices re-rasterised them all, 204 s). The view
+// is given: --view auto's silhouettes are another matter.
+TEST_F(BakeTest, DuplicateTrianglesChangeNoFigure) {
+    std::ifstream cross(kCrossObj);
+    std::string obj{std::istreambuf_iterator<char>(cross), {}};
+    const std::string plain = write("plain.obj", obj);
+    for (int k = 0; k < 1000000; ++k) obj += k % 2 ? "f 1 2 3\n" : "f 3 1 2\n";
+    const std::string copies = write("copies.obj", obj);
+    const std::string common = " --view front --algo greedy --algo ls-best -q";
+    ASSERT_EQ(run_bake(kCrossPng + " " + plain + " -o " + path("p.seam") + " --report " + path("p.json") + common).exit_code, 0);
+    const BakeRun run = run_bake(kCrossPng + " " + copies + " -o " + path("c.seam") + " --report " + path("c.json") + common);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json p = read_json(path("p.json")), c = read_json(path("c.json"));
+    EXPECT_EQ(c["inputs"]["triangle_count"].get<int>(), p["inputs"]["triangle_count"].get<int>() + 1000000);
+    ASSERT_EQ(p["results"].size(), c["results"].size());
+    for (size_t k = 0; k < p["results"].size(); ++k) {
+        const json &a = p["results"][k], &b = c["results"][k];
+        EXPECT_EQ(a["f3"], b["f3"]) << a["algorithm"];
+        EXPECT_EQ(a["iou"], b["iou"]) << a["algorithm"];
+        EXPECT_EQ(a["searched"], b["searched"]) << a["algorithm"];
+        EXPECT_EQ(a["assignment"], b["assignment"]) << a["algorithm"];
     }
 }
 

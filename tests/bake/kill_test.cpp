@@ -206,3 +206,150 @@ TEST_F(KillTest, AtomicFileRoutes) {
 }
 
 }  // namespace
+
+namespace {
+
+// All outputs or none (docs/errors.md, "Nothing left behind"): a bake that fails on one output leaves every
+// old output as it was, byte for byte, and no temporary. Each failure here is real: a directory where a
+// file should go, a rename that fails (the directory made while the bake is stopped between two renames),
+// a device that is full, a write past the file size limit.
+class AllOrNone : public KillTest {
+protected:
+    // Old outputs of every kind, each with its own bytes.
+    void put_old_outputs() const {
+        put("out.seam", "old seam");
+        put("out.json", "old report");
+        put("x.gltf", "old gltf");
+    }
+    void expect_old_outputs() const {
+        EXPECT_EQ(read("out.seam"), "old seam");
+        EXPECT_EQ(read("out.json"), "old report");
+        EXPECT_EQ(read("x.gltf"), "old gltf");
+        EXPECT_TRUE(temporaries().empty());
+    }
+    std::vector<std::string> gltf_args() const {
+        std::vector<std::string> args = bake_args();
+        args.insert(args.end(), {"--gltf", path("x.gltf")});
+        return args;
+    }
+};
+
+TEST_F(AllOrNone, AnOutputThatIsADirectoryChangesNoOther) {
+    for (const char* route : {"unnamed", "named"}) {
+        put_old_outputs();
+        fs::create_directory(path("x.bin"));  // the .gltf's buffer, the last output but one
+        ChildOptions options;
+        if (std::string(route) == "named") options.env = {{"SEAMLESS_TEMPORARY", "named"}};
+        auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, gltf_args(), path("stderr.txt"), options);
+        EXPECT_EQ(run.exit_code, 3) << route << ": " << run.err;
+        EXPECT_NE(run.err.find(path("x.bin") + ": is a directory, not a file name for the output"), std::string::npos) << run.err;
+        expect_old_outputs();
+        fs::remove(path("x.bin"));
+
+        // The report's path a directory: the .seam stays.
+        fs::remove(path("out.json"));
+        fs::create_directory(path("out.json"));
+        run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, bake_args(), path("stderr.txt"), options);
+        EXPECT_EQ(run.exit_code, 3) << route << ": " << run.err;
+        EXPECT_NE(run.err.find(path("out.json") + ": is a directory"), std::string::npos) << run.err;
+        EXPECT_EQ(read("out.seam"), "old seam");
+        EXPECT_TRUE(temporaries().empty());
+        fs::remove(path("out.json"));
+    }
+}
+
+// The .seam and the report are in place when the glTF's buffer cannot be renamed over the directory that
+// appeared at its path: both get their old files back.
+TEST_F(AllOrNone, ARenameThatFailsPutsBackWhatWasReplaced) {
+    for (const char* route : {"unnamed", "named"}) {
+        put_old_outputs();
+        fs::remove(path("x.gltf"));
+        ChildOptions options;
+        options.env = {{"SEAMLESS_TEST_STOP_AT", "renamed"}};
+        if (std::string(route) == "named") options.env.push_back({"SEAMLESS_TEMPORARY", "named"});
+        const pid_t pid = seamless::testing::start_child(SEAMLESS_BAKE_EXE, gltf_args(), path("stderr.txt"), options);
+        ASSERT_TRUE(seamless::testing::wait_until_stopped(pid));
+        EXPECT_NE(read("out.seam"), "old seam") << "the first output is in place";
+        fs::create_directory(path("x.bin"));
+        kill(pid, SIGCONT);
+        const auto run = seamless::testing::finish_child(pid, path("stderr.txt"));
+        EXPECT_EQ(run.exit_code, 3) << route << ": " << run.err;
+        EXPECT_NE(run.err.find(path("x.bin") + ": cannot replace: Is a directory"), std::string::npos) << run.err;
+        EXPECT_EQ(read("out.seam"), "old seam") << route;
+        EXPECT_EQ(read("out.json"), "old report") << route;
+        EXPECT_FALSE(fs::exists(path("x.gltf"))) << route;
+        EXPECT_TRUE(temporaries().empty()) << route;
+        fs::remove(path("x.bin"));
+    }
+}
+
+// A device is written after every file is in place; when the write fails (a link to /dev/full as the
+// glTF: ENOSPC), the files get their old bytes back (the .seam and the report were replaced before).
+TEST_F(AllOrNone, AFullDeviceOutputPutsBackTheFiles) {
+    put_old_outputs();
+    fs::create_symlink("/dev/full", path("full.glb"));
+    std::vector<std::string> args = bake_args();
+    args.insert(args.end(), {"--gltf", path("full.glb")});
+    const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, args, path("stderr.txt"));
+    EXPECT_EQ(run.exit_code, 3) << run.err;
+    EXPECT_NE(run.err.find("/dev/full: cannot write: No space left on device"), std::string::npos) << run.err;
+    expect_old_outputs();
+    EXPECT_TRUE(fs::is_symlink(path("full.glb")));
+}
+
+// The file size limit (RLIMIT_FSIZE, with SIGXFSZ ignored) makes a write fail as a full disk does (EFBIG
+// instead of ENOSPC): set between the .seam's size and the report's, the report's temporary cannot be
+// written. Nothing is replaced, and no temporary stays, on either route (a named temporary used to: the
+// constructor threw after creating it, so no destructor removed it).
+TEST_F(AllOrNone, AWriteThatFailsLeavesNoTemporary) {
+    ASSERT_EQ(seamless::testing::run_child(SEAMLESS_BAKE_EXE, bake_args(), path("stderr.txt")).exit_code, 0);
+    const uintmax_t seam = fs::file_size(path("out.seam")), report = fs::file_size(path("out.json"));
+    ASSERT_LT(seam + 1024, report);
+    for (const char* route : {"unnamed", "named"}) {
+        put_old_outputs();
+        ChildOptions options;
+        if (std::string(route) == "named") options.env = {{"SEAMLESS_TEMPORARY", "named"}};
+        rlimit saved{};
+        ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+        const rlimit limited{static_cast<rlim_t>((seam + report) / 2), saved.rlim_max};
+        std::signal(SIGXFSZ, SIG_IGN);  // inherited by the child (an ignored signal stays ignored across exec)
+        ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &limited), 0);
+        const pid_t pid = seamless::testing::start_child(SEAMLESS_BAKE_EXE, gltf_args(), path("stderr.txt"), options);
+        setrlimit(RLIMIT_FSIZE, &saved);
+        std::signal(SIGXFSZ, SIG_DFL);
+        const auto run = seamless::testing::finish_child(pid, path("stderr.txt"));
+        EXPECT_EQ(run.exit_code, 3) << route << ": " << run.err;
+        EXPECT_NE(run.err.find(path("out.json") + ": cannot write: File too large"), std::string::npos) << run.err;
+        expect_old_outputs();
+        EXPECT_FALSE(fs::exists(path("x.bin")));
+    }
+}
+
+// Killed between two renames, a bake leaves each output whole, the first new and the others old, and the
+// first one's old bytes under a temporary name that the next bake removes.
+TEST_F(KillTest, KilledBetweenTheRenamesLeavesEachFileWhole) {
+    put("out.seam", "old seam");
+    put("out.json", "old report");
+    ChildOptions options;
+    options.env = {{"SEAMLESS_TEST_STOP_AT", "renamed"}};
+    const pid_t pid = seamless::testing::start_child(SEAMLESS_BAKE_EXE, bake_args(), path("stderr.txt"), options);
+    ASSERT_TRUE(seamless::testing::wait_until_stopped(pid));
+    kill(pid, SIGKILL);
+    kill(pid, SIGCONT);
+    const auto run = seamless::testing::finish_child(pid, path("stderr.txt"));
+    EXPECT_EQ(run.signal, SIGKILL);
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    EXPECT_EQ(seam_asset_load_file(path("out.seam").c_str(), nullptr, &asset, &d), SEAM_OK) << d.message;
+    seam_asset_free(asset);
+    EXPECT_EQ(read("out.json"), "old report");
+    ASSERT_EQ(temporaries().size(), 1u);
+    std::ifstream kept(temporaries()[0], std::ios::binary);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), "old seam");
+    const auto next = seamless::testing::run_child(SEAMLESS_BAKE_EXE, bake_args(), path("stderr.txt"));
+    ASSERT_EQ(next.exit_code, 0) << next.err;
+    expect_new_output();
+    EXPECT_TRUE(temporaries().empty());
+}
+
+}  // namespace

@@ -7,7 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -323,6 +328,81 @@ TEST(SeamFormat, LoadFileNamesThePath) {
     EXPECT_NE(std::string(d.message).find(dir + ": cannot read"), std::string::npos) << d.message;
     EXPECT_EQ(asset, nullptr);
     std::filesystem::remove(dir);
+}
+
+// Counts the bytes asked of the allocator hook: what a load reads into memory.
+struct CountingAllocator {
+    size_t largest = 0;
+    static void* alloc(void* user, size_t size) {
+        auto* self = static_cast<CountingAllocator*>(user);
+        if (size > self->largest) self->largest = size;
+        return std::malloc(size);
+    }
+    static void release(void*, void* p) { std::free(p); }
+};
+
+void write_file(const std::string& path, const std::vector<uint8_t>& bytes) {
+    FILE* f = std::fopen(path.c_str(), "wb");
+    ASSERT_NE(f, nullptr) << path;
+    ASSERT_EQ(std::fwrite(bytes.data(), 1, bytes.size(), f), bytes.size());
+    std::fclose(f);
+}
+
+// A FIFO nobody writes to: refused at once as not a regular file (it blocked in fopen forever), as are
+// devices; a directory is still "cannot read: Is a directory".
+TEST(SeamFormat, LoadFileRefusesAFifoOrADeviceWithoutBlocking) {
+    const std::string fifo = ::testing::TempDir() + "seamless_fifo_" + std::to_string(getpid()) + ".seam";
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    // If the loader blocked on the FIFO, this alarm would end the test as a failure instead of a hang.
+    alarm(20);
+    seam_asset* asset = reinterpret_cast<seam_asset*>(1);
+    seam_diagnostic d;
+    EXPECT_EQ(seam_asset_load_file(fifo.c_str(), nullptr, &asset, &d), SEAM_ERROR_IO);
+    EXPECT_EQ(asset, nullptr);
+    EXPECT_EQ(std::string(d.message), fifo + ": not a regular file (a FIFO): seam_asset_load_file reads regular files "
+                                             "only (read the bytes and call seam_asset_load_memory)");
+    EXPECT_EQ(seam_asset_load_file("/dev/zero", nullptr, &asset, &d), SEAM_ERROR_IO);
+    EXPECT_NE(std::string(d.message).find("/dev/zero: not a regular file (a character device)"), std::string::npos)
+        << d.message;
+    alarm(0);
+    std::filesystem::remove(fifo);
+}
+
+// A 3 GB file (sparse: no disk) that is a valid .seam with bytes appended, and one of zeros: both refused from
+// their first 40 bytes (they were read whole first: 3.1 GB, 12 s); one above 4 GiB from its size alone.
+TEST(SeamFormat, LoadFileChecksTheSizeAndTheHeaderBeforeReadingTheRest) {
+    const std::string dir = ::testing::TempDir() + "seamless_big_" + std::to_string(getpid());
+    std::filesystem::create_directories(dir);
+    const std::vector<uint8_t> bytes = encode_seam(sample_contents());
+    const std::string appended = dir + "/appended.seam", zeros = dir + "/zeros.seam", huge = dir + "/huge.seam";
+    write_file(appended, bytes);
+    std::filesystem::resize_file(appended, 3000000000ull);
+    write_file(zeros, {});
+    std::filesystem::resize_file(zeros, 3000000000ull);
+    write_file(huge, bytes);
+    std::filesystem::resize_file(huge, 5000000000ull);
+    CountingAllocator counter;
+    const seam_allocator hooks = {&CountingAllocator::alloc, &CountingAllocator::release, &counter};
+    const seam_load_options options = {&hooks, 0};
+    seam_asset* asset = nullptr;
+    seam_diagnostic d;
+    EXPECT_EQ(seam_asset_load_file(appended.c_str(), &options, &asset, &d), SEAM_ERROR_MALFORMED);
+    EXPECT_EQ(std::string(d.message), appended + ": header: file_size is " + std::to_string(bytes.size()) +
+                                          " bytes but 3000000000 are present (trailing bytes)");
+    EXPECT_EQ(seam_asset_load_file(zeros.c_str(), &options, &asset, &d), SEAM_ERROR_BAD_MAGIC);
+    EXPECT_EQ(std::string(d.message), zeros + ": header: magic is not \"SEAM\"");
+    EXPECT_EQ(seam_asset_load_file(huge.c_str(), &options, &asset, &d), SEAM_ERROR_LIMIT);
+    EXPECT_EQ(std::string(d.message), huge + ": 5000000000 bytes, more than the 4294967295 a .seam file can have "
+                                             "(its file_size is 32 bits)");
+    EXPECT_EQ(asset, nullptr);
+    EXPECT_EQ(counter.largest, 0u) << "nothing allocated for the file's bytes";
+    // The file as written still loads, through the same allocator.
+    std::filesystem::resize_file(appended, bytes.size());
+    ASSERT_EQ(seam_asset_load_file(appended.c_str(), &options, &asset, &d), SEAM_OK) << d.message;
+    EXPECT_EQ(counter.largest, bytes.size());
+    seam_asset_free(asset);
+    std::filesystem::remove_all(dir);
 }
 
 TEST(SeamFormat, ResultStringsAreDistinct) {

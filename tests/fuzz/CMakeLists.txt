@@ -3,7 +3,7 @@
 #   the fuzz entry point (seam_reader_fuzz.cpp compiled in), checks bad/MANIFEST.txt, and that the committed
 #   files are what the generator seam_fuzz_make_fixtures writes (it needs only the .seam writer).
 # - With SEAMLESS_FUZZ=ON and clang: the libFuzzer binary seam_reader_fuzz (scripts/fuzz builds and runs it).
-option(SEAMLESS_FUZZ "Build the libFuzzer targets seam_reader_fuzz, bake_inputs_fuzz, image_header_fuzz (clang only)" OFF)
+option(SEAMLESS_FUZZ "Build the libFuzzer targets seam_reader_fuzz, bake_inputs_fuzz, image_header_fuzz, gltf_input_fuzz (clang only)" OFF)
 
 add_library(seam_fuzz_fixtures STATIC seam_fixtures.cpp)
 target_include_directories(seam_fuzz_fixtures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,9 +11,18 @@ target_link_libraries(seam_fuzz_fixtures PUBLIC seamless_test_support)
 add_executable(seam_fuzz_make_fixtures make_seam_fixtures.cpp)
 target_link_libraries(seam_fuzz_make_fixtures PRIVATE seam_fuzz_fixtures)
 
+# Each replay test also replays its target's kept corpus, kept/TARGET/ (what scripts/fuzz merged in), through
+# kept_corpus_replay_test.cpp compiled into it.
+function(seamless_replay_kept_corpus test_target fuzz_target suite)
+  target_sources(${test_target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/kept_corpus_replay_test.cpp)
+  target_compile_definitions(${test_target} PRIVATE KEPT_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/kept/${fuzz_target}"
+                                                    KEPT_CORPUS_SUITE=${suite})
+endfunction()
+
 add_executable(seam_fuzz_replay_tests seam_fuzz_replay_test.cpp seam_reader_fuzz.cpp)
 target_link_libraries(seam_fuzz_replay_tests PRIVATE seam_fuzz_fixtures GTest::gtest_main)
 target_compile_definitions(seam_fuzz_replay_tests PRIVATE SEAM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+seamless_replay_kept_corpus(seam_fuzz_replay_tests seam_reader_fuzz SeamReaderKept)
 
 # PRE_TEST: the fixture list is read when ctest runs, so a new file in bad/ needs no rebuild.
 gtest_discover_tests(seam_fuzz_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST
@@ -24,6 +33,7 @@ if(TARGET seamless_bake_core)
   add_executable(bake_inputs_replay_tests bake_inputs_replay_test.cpp bake_inputs_fuzz.cpp)
   target_link_libraries(bake_inputs_replay_tests PRIVATE seamless_bake_core GTest::gtest_main)
   target_compile_definitions(bake_inputs_replay_tests PRIVATE BAKE_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bake_corpus")
+  seamless_replay_kept_corpus(bake_inputs_replay_tests bake_inputs_fuzz BakeInputsKept)
   gtest_discover_tests(bake_inputs_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
 endif()
 
@@ -32,6 +42,7 @@ if(TARGET seamless_bake_core)
   add_executable(image_header_replay_tests image_header_replay_test.cpp image_header_fuzz.cpp)
   target_link_libraries(image_header_replay_tests PRIVATE seamless_bake_core GTest::gtest_main)
   target_compile_definitions(image_header_replay_tests PRIVATE IMAGE_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/image_corpus")
+  seamless_replay_kept_corpus(image_header_replay_tests image_header_fuzz ImageHeaderKept)
   gtest_discover_tests(image_header_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
   add_executable(image_fuzz_make_seeds make_image_seeds.cpp)
   target_link_libraries(image_fuzz_make_seeds PRIVATE seamless_bake_core)
@@ -79,6 +90,7 @@ if(TARGET seamless_gltf_test_files)
   add_executable(gltf_input_replay_tests gltf_input_replay_test.cpp gltf_input_fuzz.cpp)
   target_link_libraries(gltf_input_replay_tests PRIVATE seamless_bake_core gltf_fuzz_seeds GTest::gtest_main)
   target_compile_definitions(gltf_input_replay_tests PRIVATE GLTF_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gltf_corpus")
+  seamless_replay_kept_corpus(gltf_input_replay_tests gltf_input_fuzz GltfInputKept)
   gtest_discover_tests(gltf_input_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 60)
 endif()
 if(SEAMLESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND TARGET seamless_bake_core)
@@ -88,6 +100,7 @@ if(SEAMLESS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND TARGET seamless_b
   # bake core's copies); meshoptimizer and Draco are linked as they are.
   seamless_baker_fuzz_target(gltf_input_fuzz gltf_input_fuzz.cpp
     ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_mesh.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_accessors.cpp
-    ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_draco.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/tinygltf_impl.cpp)
+    ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_draco.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_files.cpp
+    ${PROJECT_SOURCE_DIR}/offline_tool/src/io/gltf_json_checks.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/tinygltf_impl.cpp)
   target_link_libraries(gltf_input_fuzz PRIVATE meshoptimizer::meshoptimizer draco::draco)
 endif()

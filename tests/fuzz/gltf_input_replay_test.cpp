@@ -25,7 +25,7 @@ TEST(GltfInputFuzz, EverySeedReplaysCleanly) {
     for (const auto& entry : std::filesystem::directory_iterator(GLTF_FUZZ_CORPUS_DIR)) {
         const std::vector<uint8_t> bytes = read(entry.path());
         EXPECT_EQ(LLVMFuzzerTestOneInput(bytes.data(), bytes.size()), 0) << entry.path();
-        EXPECT_LE(bytes.size(), 4096u) << entry.path() << ": seeds stay below the fuzzer's -max_len";
+        EXPECT_LE(bytes.size(), 65536u) << entry.path() << ": seeds stay below the fuzzer's -max_len (scripts/fuzz)";
         ++seeds;
     }
     EXPECT_GE(seeds, 12u);

@@ -3,6 +3,7 @@
 
 #include "gltf_builder.h"
 #include "gltf_compressed.h"
+#include "gltf_hostile.h"
 
 #include <cmath>
 #include <filesystem>
@@ -147,6 +148,30 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> gltf_seeds() {
         b.node(m);
         b.node(m, {{"translation", {0, 0, 1}}});
         seeds.emplace_back("no_scene.gltf", gltf_text(b));
+    }
+    // Regressions of the hostile-file review (issue 28), each refused before tinygltf parses it:
+    // 20,000 nested arrays in extras (41 KB; overflowed the JSON parser's stack), as .gltf and .glb ...
+    seeds.emplace_back("deep_nesting.gltf", [] {
+        const std::string text = triangle_gltf_with_extras(nested_arrays(20000));
+        return std::vector<uint8_t>(text.begin(), text.end());
+    }());
+    seeds.emplace_back("deep_nesting.glb", triangle_glb_with_extras(nested_arrays(20000)));
+    {  // ... integers tinygltf would truncate or drop (2^40, -7), a GLB of version 1, a buffer outside the folder
+        GltfBuilder b;
+        b.scene({b.node(b.mesh(b.positions(triangle), -1))});
+        GltfBuilder sparse = b, negative = b, outside = b;
+        sparse.doc["accessors"][0]["sparse"] = {{"count", uint64_t{1} << 40},
+                                                {"indices", {{"bufferView", 0}, {"componentType", kUnsignedByte}}},
+                                                {"values", {{"bufferView", 0}}}};
+        seeds.emplace_back("sparse_count_2_40.glb", sparse.glb());
+        negative.doc["meshes"][0]["primitives"][0]["indices"] = -7;
+        seeds.emplace_back("negative_indices.glb", negative.glb());
+        std::vector<uint8_t> v1 = b.glb();
+        v1[4] = 1;
+        seeds.emplace_back("glb_version_1.glb", v1);
+        outside.doc["buffers"] = {{{"uri", "../secret/cross.bin"}, {"byteLength", outside.bin.size()}}};
+        const std::string text = outside.doc.dump();
+        seeds.emplace_back("buffer_outside_the_folder.gltf", std::vector<uint8_t>(text.begin(), text.end()));
     }
     return seeds;
 }

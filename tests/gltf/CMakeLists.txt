@@ -10,12 +10,14 @@ endif()
 find_package(meshoptimizer REQUIRED)
 find_package(draco REQUIRED)
 find_package(nlohmann_json REQUIRED)
-add_library(seamless_gltf_test_files STATIC ../support/gltf_builder.cpp ../support/gltf_compressed.cpp)
+add_library(seamless_gltf_test_files STATIC ../support/gltf_builder.cpp ../support/gltf_compressed.cpp
+  ../support/gltf_hostile.cpp)
 target_include_directories(seamless_gltf_test_files PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_link_libraries(seamless_gltf_test_files PUBLIC nlohmann_json::nlohmann_json PRIVATE meshoptimizer::meshoptimizer draco::draco)
 
 add_executable(gltf_input_tests gltf_input_test.cpp)
-target_link_libraries(gltf_input_tests PRIVATE seamless_bake_core seamless_gltf_test_files GTest::gtest_main)
+target_link_libraries(gltf_input_tests PRIVATE seamless_bake_core seamless_gltf_test_files meshoptimizer::meshoptimizer
+  GTest::gtest_main)
 target_compile_definitions(gltf_input_tests PRIVATE
   SEAMLESS_BAKE_EXE="$<TARGET_FILE:seamless-bake>"
   SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

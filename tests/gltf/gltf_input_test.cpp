@@ -1,14 +1,20 @@
 // glTF input (offline_tool/src/io/gltf_mesh.h): files made here in every storage, index type and
 // primitive mode against the OBJ they were made from; node transforms, welding, quantised, sparse,
 // meshopt- and Draco-compressed data; and every bad file through the CLI: exit 1, the file named, nothing written.
+#include "bake_process.h"
 #include "gltf_builder.h"
 #include "gltf_compressed.h"
+#include "gltf_hostile.h"
+#include "io/gltf_accessors.h"
+#include "io/gltf_json_checks.h"
+#include "io/gltf_limits.h"
 #include "io/gltf_mesh.h"
 #include "io/input_error.h"
 #include "io/mesh_input.h"
 #include "io/obj_mesh.h"
 
 #include <gtest/gtest.h>
+#include <meshoptimizer.h>
 
 #include <sys/wait.h>
 
@@ -399,7 +405,7 @@ TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
              b.scene({b.node(-1)});
              b.write(f, GltfStorage::Glb);
          }},
-        {"missing_bin.gltf", "a file the glTF refers to cannot be read: File not found : missing_bin.bin", [&](const std::string& f) {
+        {"missing_bin.gltf", "buffers[0]: its uri 'missing_bin.bin': a file the glTF refers to cannot be read", [&](const std::string& f) {
              GltfBuilder b;
              b.scene({b.node(b.mesh(triangle(b), -1))});
              b.write(f, GltfStorage::ExternalBin);
@@ -444,6 +450,154 @@ TEST_F(GltfInput, BadFilesAreExitOneWithTheFileNamedAndNothingWritten) {
         EXPECT_FALSE(fs::exists(out)) << c.name;
         EXPECT_FALSE(fs::exists(report)) << c.name;
         EXPECT_FALSE(fs::exists(gltf)) << c.name;
+    }
+}
+
+// Buffer URIs name files inside the glTF's own folder only (docs/gltf.md, "Input"; docs/errors.md,
+// "glTF input"): after percent-decoding, no '..' that leaves it, no absolute path or scheme, no symbolic
+// link out of it, and no look in the working directory. Each bad case bakes from a working directory
+// that holds the file too, and must fail naming the glTF and the URI, writing nothing.
+TEST_F(GltfInput, BufferUrisResolveOnlyInsideTheGltfsFolder) {
+    GltfBuilder b;
+    b.scene({b.node(b.mesh(b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0}), -1))});
+    const fs::path model = dir_ / "model", secret = dir_ / "secret", cwd = dir_ / "cwd";
+    for (const fs::path& d : {model, secret, cwd, model / "sub"}) fs::create_directories(d);
+    for (const fs::path& bin : {secret / "cross.bin", cwd / "beside.bin", model / "real.bin", model / "a b.bin",
+                                model / "a+b.bin", model / "sub" / "x.bin"})
+        std::ofstream(bin, std::ios::binary).write(reinterpret_cast<const char*>(b.bin.data()), static_cast<std::streamsize>(b.bin.size()));
+    fs::create_symlink("../secret/cross.bin", model / "link.bin");  // leads out
+    fs::create_symlink("real.bin", model / "alias.bin");            // stays inside
+    fs::create_directory_symlink("../secret", model / "linked_dir");
+    auto gltf_with_uri = [&](const std::string& name, const std::string& uri) {
+        nlohmann::json d = b.doc;
+        d["buffers"][0] = {{"uri", uri}, {"byteLength", b.bin.size()}};
+        std::ofstream((model / name).string()) << d.dump();
+        return (model / name).string();
+    };
+
+    const std::string secret_file = (secret / "cross.bin").string();
+    struct Bad {
+        std::string uri, expected;
+    };
+    const std::vector<Bad> bad = {
+        {"../secret/cross.bin", "leaves the glTF's folder ('..')"},
+        {"%2e%2e/secret/cross.bin", "(decoded: '../secret/cross.bin') leaves the glTF's folder"},
+        {"..%2Fsecret%2Fcross.bin", "(decoded: '../secret/cross.bin') leaves the glTF's folder"},
+        {"sub/../../secret/cross.bin", "leaves the glTF's folder"},
+        {"../../../../etc/passwd", "leaves the glTF's folder"},
+        {secret_file, "is an absolute path"},
+        {"%2Fetc%2Fpasswd", "(decoded: '/etc/passwd') is an absolute path"},
+        {"file://" + secret_file, "has a scheme (file:)"},
+        {"http://example.com/cross.bin", "has a scheme (http:)"},
+        {"beside.bin", "a file the glTF refers to cannot be read"},  // in the working directory only
+        {"link.bin", "leads through a symbolic link to " + fs::canonical(secret / "cross.bin").string() + ", outside the glTF's folder"},
+        {"linked_dir/cross.bin", "leads through a symbolic link to"},
+        {"bad%zzescape.bin", "has a malformed %-escape or a NUL byte"},
+        {"nul%00.bin", "has a malformed %-escape or a NUL byte"},
+    };
+    for (size_t k = 0; k < bad.size(); ++k) {
+        const std::string file = gltf_with_uri("bad" + std::to_string(k) + ".gltf", bad[k].uri);
+        const std::string out = path("out.seam");
+        const auto run = seamless::testing::run_child(
+            "/bin/sh", {"-c", "cd '" + cwd.string() + "' && exec '" + SEAMLESS_BAKE_EXE + "' '" + kCrossPng + "' '" + file + "' -o '" + out + "' -q"},
+            path("err.txt"));
+        EXPECT_EQ(run.exit_code, 1) << bad[k].uri << ": " << run.err;
+        EXPECT_NE(run.err.find(file + ": buffers[0]: its uri '" + bad[k].uri + "'"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find(bad[k].expected), std::string::npos) << bad[k].uri << ": " << run.err;
+        EXPECT_FALSE(fs::exists(out)) << bad[k].uri;
+    }
+
+    // Inside the folder: percent-escapes decoded as RFC 3986 says ('+' is a plus), './', subfolders, and
+    // links that end inside. The file read is reported as a side file, canonical.
+    for (const auto& [uri, read] : std::vector<std::pair<std::string, fs::path>>{
+             {"real.bin", model / "real.bin"}, {"./real.bin", model / "real.bin"}, {"a%20b.bin", model / "a b.bin"},
+             {"a+b.bin", model / "a+b.bin"}, {"sub/x.bin", model / "sub" / "x.bin"}, {"sub/../real.bin", model / "real.bin"},
+             {"alias.bin", model / "real.bin"}}) {
+        SCOPED_TRACE(uri);
+        const Mesh mesh = seamless::bake::load_mesh(gltf_with_uri("good.gltf", uri));
+        EXPECT_EQ(mesh.vertex_count(), 3u);
+        EXPECT_EQ(mesh.side_files, std::vector<std::string>{fs::canonical(read).string()});
+    }
+    // A glTF named relative to the working directory finds its buffer there, its own folder.
+    gltf_with_uri("relative.gltf", "real.bin");
+    const auto run = seamless::testing::run_child(
+        "/bin/sh", {"-c", "cd '" + model.string() + "' && exec '" + SEAMLESS_BAKE_EXE + "' '" + kCrossPng + "' relative.gltf -o '" + path("out.seam") + "' -q"},
+        path("err.txt"));
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+}
+
+// Out of memory while loading a glTF is exit code 5, as anywhere else in the bake (docs/errors.md, row 46):
+// 2^24 positions without a buffer view (zeros, as the spec says) take 400 MB of doubles, more than an
+// address space of 256 MiB gives.
+TEST_F(GltfInput, OutOfMemoryWhileLoadingIsExitCodeFive) {
+#ifdef SEAMLESS_UNDER_ASAN
+    GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space; RLIMIT_AS cannot be used under it";
+#else
+    GltfBuilder b;
+    b.scene({b.node(b.mesh(b.add_accessor(-1, kFloat, size_t{1} << 24, "VEC3"), -1))});
+    b.write(path("zeros.glb"), GltfStorage::Glb);
+    seamless::testing::ChildOptions options;
+    options.address_space_limit = 256ull << 20;
+    const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, {kCrossPng, path("zeros.glb"), "-o", path("o.seam"), "-q"},
+                                                  path("err.txt"), options);
+    EXPECT_EQ(run.exit_code, 5) << run.err;
+    EXPECT_NE(run.err.find("seamless-bake: out of memory"), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(path("o.seam")));
+#endif
+}
+
+// The JSON's shape is checked before any parser runs (gltf_json_checks.h): 64 levels load, 65 do not
+// (the triangle's root, nodes and node take three, its extras the rest); the size is refused from the
+// size alone, before a byte is read.
+TEST_F(GltfInput, JsonDepthAndSizeLimitsAreExact) {
+    using seamless::bake::kGltfMaxJsonDepth;
+    std::ofstream(path("64.gltf")) << triangle_gltf_with_extras(nested_arrays(kGltfMaxJsonDepth - 3));
+    EXPECT_EQ(seamless::bake::load_gltf_mesh(path("64.gltf")).vertex_count(), 3u);
+    std::ofstream(path("65.gltf")) << triangle_gltf_with_extras(nested_arrays(kGltfMaxJsonDepth - 2));
+    EXPECT_THROW(seamless::bake::load_gltf_mesh(path("65.gltf")), seamless::bake::InputError);
+    const char text[] = "{}";
+    try {
+        seamless::bake::check_json_shape(text, seamless::bake::kGltfMaxJsonBytes + 1, "big.gltf");
+        ADD_FAILURE() << "no error";
+    } catch (const seamless::bake::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("big.gltf: its glTF JSON is 536870913 bytes, above the 512 MiB"), std::string::npos) << e.what();
+    }
+    seamless::bake::check_json_shape(text, 2, "small.gltf");
+}
+
+// meshopt_min_stream_bytes is meshoptimizer's own bound: an all-zero stream of exactly that many bytes
+// decodes, one byte fewer does not, and the encoder never writes fewer (for strides below and above 32,
+// counts within a block, on a block's edge and past it).
+TEST(MeshoptStreamBound, IsTheDecodersOwn) {
+    for (size_t stride : {4, 12, 20, 32, 36, 64, 128, 256})
+        for (size_t count : {0, 1, 15, 16, 17, 255, 256, 257, 1000, 5000}) {
+            SCOPED_TRACE("stride " + std::to_string(stride) + ", count " + std::to_string(count));
+            const size_t bound = seamless::bake::meshopt_min_stream_bytes("ATTRIBUTES", count, stride);
+            std::vector<uint8_t> zeros = meshopt_zero_stream(count, stride);
+            EXPECT_EQ(zeros.size(), bound);
+            std::vector<uint8_t> out(count * stride + 1);
+            EXPECT_EQ(meshopt_decodeVertexBuffer(out.data(), count, stride, zeros.data(), zeros.size()), 0);
+            zeros.pop_back();
+            EXPECT_NE(meshopt_decodeVertexBuffer(out.data(), count, stride, zeros.data(), zeros.size()), 0);
+            std::vector<uint8_t> data(count * stride);
+            for (size_t k = 0; k < data.size(); ++k) data[k] = static_cast<uint8_t>(k * 2654435761u >> 13);
+            std::vector<uint8_t> encoded(meshopt_encodeVertexBufferBound(count, stride));
+            EXPECT_GE(meshopt_encodeVertexBuffer(encoded.data(), encoded.size(), data.data(), count, stride), bound);
+        }
+    for (size_t count : {3, 30, 3000}) {
+        std::vector<uint32_t> triangles(count);
+        for (size_t k = 0; k < count; ++k) triangles[k] = static_cast<uint32_t>(k % 7);
+        std::vector<uint8_t> encoded(meshopt_encodeIndexBufferBound(count, 7));
+        encoded.resize(meshopt_encodeIndexBuffer(encoded.data(), encoded.size(), triangles.data(), count));
+        EXPECT_GE(encoded.size(), seamless::bake::meshopt_min_stream_bytes("TRIANGLES", count, 4));
+        std::vector<uint32_t> out(count);
+        const size_t short_by_one = seamless::bake::meshopt_min_stream_bytes("TRIANGLES", count, 4) - 1;
+        EXPECT_EQ(meshopt_decodeIndexBuffer(out.data(), count, 4, encoded.data(), short_by_one), -2);
+        std::vector<uint8_t> sequence(meshopt_encodeIndexSequenceBound(count, 7));
+        sequence.resize(meshopt_encodeIndexSequence(sequence.data(), sequence.size(), triangles.data(), count));
+        EXPECT_GE(sequence.size(), seamless::bake::meshopt_min_stream_bytes("INDICES", count, 4));
+        EXPECT_EQ(meshopt_decodeIndexSequence(out.data(), count, 4, sequence.data(),
+                                              seamless::bake::meshopt_min_stream_bytes("INDICES", count, 4) - 1), -2);
     }
 }
 

@@ -1,8 +1,9 @@
 // Exact frames through real Mesa EGL: SEAM_RENDER_CROSSFADE makes t = 0 the embedded image pixel for pixel
 // whatever the matching, and fades it out over its span; NaN and infinite progress and stagger give the
 // promised positions on the GPU (GLES 3 transform feedback) and the promised pixels on the GLES 2 path; the
-// embedded image's size is checked against META before it is decoded. Also the renderer's GL-free creation
-// steps on their own (runtime/src/render_geometry.h).
+// embedded image's size is checked against META and SEAM_MAX_IMAGE_PIXELS before it is decoded; easings
+// filled by hand and NULL arguments. Also the renderer's GL-free creation steps on their own
+// (runtime/src/render_geometry.h).
 #include "render_fixture.h"
 #include "render_geometry.h"
 #include "seam_samples.h"
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace {
@@ -248,6 +250,78 @@ TEST_F(NonFiniteGpu, Gles2FramesAreThoseOfTheClampedValues) {
     seam_renderer_destroy(r);
 }
 
+// Easings filled by hand (a spring {0, 0}, a bezier of NaN, an unknown kind, infinities): the shader gets
+// the parameters seam_ease uses (easing_internal.h), so the GPU puts every vertex where the CPU path does,
+// finite, on both the per-vertex (staggered) and the CPU-eased path. Before, the uniforms were the raw bits.
+TEST_F(NonFiniteGpu, HandFilledEasingsGiveTheCpusFinitePositions) {
+    Loaded a(seamless::testing::grid_contents(12, 0.6f, 4, 3, kSide));
+    seam_info info;
+    seam_asset_get_info(a.asset, &info);
+    const uint32_t m = info.vertex_count;
+    std::vector<float> keys(m);
+    seam_stagger_desc desc{};
+    desc.source = SEAM_STAGGER_HEIGHT;
+    ASSERT_EQ(seam_stagger_keys(a.asset, &desc, keys.data(), nullptr), SEAM_OK);
+    std::string error;
+    auto target = seamless::platform::OffscreenTarget::create(16, 16, &error);
+    ASSERT_TRUE(target) << error;
+    seam_renderer* r = renderer(a.asset, SEAM_RENDER_SMOOTH_NORMALS, keys.data());
+    ASSERT_EQ(seam_renderer_gles_version(r), 3);
+    const float big = std::numeric_limits<float>::max();
+    const seam_easing hostile[] = {
+        {SEAM_EASING_SPRING, {0, 0, 0, 0}},          {SEAM_EASING_SPRING, {kNaN, kNaN, kNaN, kNaN}},
+        {SEAM_EASING_SPRING, {-kInf, kInf, 0, 0}},   {SEAM_EASING_SPRING, {0.5f, big, 0, 0}},
+        {SEAM_EASING_CUBIC_BEZIER, {kNaN, kNaN, kNaN, kNaN}}, {SEAM_EASING_CUBIC_BEZIER, {-1, big, 2, -kInf}},
+        {SEAM_EASING_CUBIC_BEZIER, {0.5f, 1e30f, 0.5f, -1e30f}}, {99, {kNaN, kInf, 1, 2}}, {-5, {0, 0, 0, 0}}};
+    for (const seam_easing& e : hostile)
+        for (float progress : {0.2f, 0.5f, 0.8f})
+            for (float stagger : {0.0f, 0.5f}) {
+                const seam_frame f = frame_at(progress, stagger, e);
+                std::vector<float> gpu(m * 3, kNaN), cpu(m * 3);
+                ASSERT_EQ(seam_renderer_capture_positions(r, &f, gpu.data()), SEAM_OK);
+                seam_interpolate(a.asset, &f, keys.data(), cpu.data());
+                for (uint32_t i = 0; i < m * 3; ++i) {
+                    ASSERT_TRUE(std::isfinite(cpu[i])) << "easing " << e.kind << " progress " << progress;
+                    ASSERT_TRUE(std::isfinite(gpu[i])) << "easing " << e.kind << " progress " << progress;
+                    ASSERT_NEAR(gpu[i], cpu[i], 1e-4f) << "easing " << e.kind << " " << e.params[0] << " " << e.params[1]
+                                                       << " progress " << progress << " stagger " << stagger;
+                }
+            }
+    seam_renderer_destroy(r);
+}
+
+// A caller's bugs at the renderer: NULL required pointers return SEAM_ERROR_INVALID_ARGUMENT (or the stated
+// safe value) in this Release build, where the asserts were compiled out and the calls crashed.
+TEST_F(NonFiniteGpu, NullArgumentsAreResults) {
+    Loaded a(seamless::testing::quad_contents());
+    seam_renderer* r = reinterpret_cast<seam_renderer*>(1);
+    seam_diagnostic d;
+    EXPECT_EQ(seam_renderer_create(nullptr, nullptr, &r, &d), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(r, nullptr);
+    EXPECT_STREQ(d.message, "seam_renderer_create: asset is NULL");
+    EXPECT_EQ(seam_renderer_create(a.asset, nullptr, nullptr, &d), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_STREQ(d.message, "seam_renderer_create: out is NULL");
+    r = renderer(a.asset, 0);
+    ASSERT_NE(r, nullptr);
+    const seam_frame f = frame_at(0.5f);
+    const seam_camera cam = straight_camera(a.asset);
+    std::vector<float> xyz(12);
+    EXPECT_EQ(seam_renderer_draw(nullptr, &f, &cam), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(seam_renderer_draw(r, nullptr, &cam), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(seam_renderer_draw(r, &f, nullptr), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(seam_renderer_capture_positions(nullptr, &f, xyz.data()), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(seam_renderer_capture_positions(r, nullptr, xyz.data()), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(seam_renderer_capture_positions(r, &f, nullptr), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(seam_renderer_gles_version(nullptr), 0);
+    float rgba[4] = {5, 5, 5, 5};
+    seam_renderer_mesh_color(nullptr, rgba);
+    for (float c : rgba) EXPECT_EQ(c, 0.0f);
+    seam_renderer_mesh_color(r, nullptr);
+    seam_renderer_destroy(nullptr);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    seam_renderer_destroy(r);
+}
+
 class EmbeddedImage : public RenderTest {};
 
 // Counts the largest allocation made through the hook.
@@ -305,6 +379,60 @@ TEST_F(EmbeddedImage, ASizeOtherThanMetasIsRefusedBeforeDecoding) {
         EXPECT_LT(counter.largest, static_cast<size_t>(1) << 20) << "no allocation for the pixels";
         EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     }
+}
+
+// A baseline JPEG of only its frame header (SOF0) declaring width x height, 3 components, then EOI.
+std::vector<uint8_t> jpeg_header(uint16_t width, uint16_t height) {
+    std::vector<uint8_t> j = {0xFF, 0xD8, 0xFF, 0xC0, 0x00, 0x11, 0x08};
+    for (uint16_t v : {height, width}) {
+        j.push_back(static_cast<uint8_t>(v >> 8));
+        j.push_back(static_cast<uint8_t>(v & 0xFF));
+    }
+    j.insert(j.end(), {0x03, 0x01, 0x11, 0x00, 0x02, 0x11, 0x01, 0x03, 0x11, 0x01, 0xFF, 0xD9});
+    return j;
+}
+
+// META agreeing with a 16384 x 16384 JPEG frame header (a file of a few hundred bytes): it fitted llvmpipe's
+// GL_MAX_TEXTURE_SIZE of 16384 and stb_image's 16384 a side, so it was decoded (2.1 GB). Now refused from
+// the header by SEAM_MAX_IMAGE_PIXELS, with nothing allocated for the pixels; so are 8192 x 8192 and
+// 16384 x 1025 PNG headers, while 4096 x 4096 is within the limit (refused later only because its data
+// does not decode).
+TEST_F(EmbeddedImage, MorePixelsThanTheLimitAreRefusedBeforeDecoding) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    EXPECT_GE(max_size, 16384) << "this is the case where only the pixel limit protects";
+    const Picture picture;
+    struct Case {
+        std::vector<uint8_t> image;
+        uint32_t width, height;
+    };
+    const Case cases[] = {{jpeg_header(16384, 16384), 16384, 16384}, {png_header(8192, 8192), 8192, 8192},
+                          {png_header(16384, 1025), 16384, 1025}};
+    for (const Case& k : cases) {
+        SeamContents c = half_cover(picture);
+        c.image = k.image;
+        c.image_width = k.width;
+        c.image_height = k.height;
+        Loaded a(c);
+        LargestAllocation counter;
+        const seam_allocator hooks = {&LargestAllocation::alloc, &LargestAllocation::release, &counter};
+        seam_renderer_options o{};
+        o.allocator = &hooks;
+        seam_renderer* r = nullptr;
+        seam_diagnostic d;
+        EXPECT_EQ(seam_renderer_create(a.asset, &o, &r, &d), SEAM_ERROR_IMAGE) << k.width << "x" << k.height;
+        EXPECT_EQ(r, nullptr);
+        const unsigned long long pixels = static_cast<unsigned long long>(k.width) * k.height;
+        EXPECT_EQ(std::string(d.message), "IMAG section: " + std::to_string(k.width) + "x" + std::to_string(k.height) + " is " +
+                                              std::to_string(pixels) +
+                                              " pixels, above the renderer's limit of 16777216 (SEAM_MAX_IMAGE_PIXELS)");
+        EXPECT_LT(counter.largest, static_cast<size_t>(1) << 20) << "no allocation for the pixels";
+    }
+    seam_info info{};
+    info.image_width = info.image_height = 4096;
+    EXPECT_EQ(seam_runtime::check_image_size(info, 4096, 4096, 16384, nullptr), SEAM_OK);
+    info.image_width = 4097;
+    EXPECT_EQ(seam_runtime::check_image_size(info, 4097, 4096, 16384, nullptr), SEAM_ERROR_IMAGE);
 }
 
 // ---- the GL-free creation steps (render_geometry.h) ----

@@ -1,6 +1,7 @@
 // seamless-play end to end (examples/seamless_play): real files in, PNGs out, exit codes and messages.
 // Nothing here draws in this process (contact_sheet_test.cpp does).
 #include "prism_case.h"
+#include "bake_process.h"
 #include "baked_seam.h"
 #include "seam_samples.h"
 #include "seam_test_assets.h"
@@ -9,7 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <algorithm>
 #include <cmath>
@@ -240,6 +246,95 @@ TEST_F(SeamlessPlay, AFileItCannotLoadIsExit1NamingTheFile) {
     EXPECT_EQ(r.code, 1) << r.output;
     EXPECT_NE(r.output.find(seam_ + " has no STAG section"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir_ / "o")) << "nothing written";
+}
+
+// Files that are not the .seam they seem to be, given to seamless-play (no bake needed): each ends at once
+// with exit 1 and the reader's message naming the file, having read almost nothing of it.
+class SeamlessPlayFiles : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = seamless::testing::fresh_test_dir("play_files_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()),
+                                                 /*remove_at_exit=*/true);
+    }
+    // Runs seamless-play with `args`; a run still going after `seconds` is killed (and reported as signal 9).
+    seamless::testing::ChildRun play(const std::vector<std::string>& args, int seconds = 30) {
+        const std::string err = (dir_ / "stderr.txt").string();
+        const pid_t pid = seamless::testing::start_child(SEAMLESS_PLAY_EXE, args, err);
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+        while (std::chrono::steady_clock::now() < deadline) {
+            siginfo_t info{};
+            if (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        kill(pid, SIGKILL);  // no effect on a child that has ended (it is not reaped yet)
+        return seamless::testing::finish_child(pid, err);
+    }
+    std::string write_seam(const std::string& name, const std::vector<uint8_t>& bytes) {
+        const std::string path = (dir_ / name).string();
+        std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+        return path;
+    }
+    fs::path dir_;
+};
+
+// A FIFO nobody writes to: it blocked forever in fopen; now refused at once as not a regular file.
+TEST_F(SeamlessPlayFiles, AFifoIsExit1AtOnce) {
+    const std::string fifo = (dir_ / "pipe.seam").string();
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const auto start = std::chrono::steady_clock::now();
+    const seamless::testing::ChildRun r = play({fifo, "-o", (dir_ / "o").string()});
+    EXPECT_EQ(r.signal, 0) << "still blocked after 30 s";
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("seamless-play: cannot load " + fifo + ": i/o error (" + fifo + ": not a regular file (a FIFO)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+    EXPECT_FALSE(fs::exists(dir_ / "o"));
+}
+
+// 3 GB (sparse: no disk): a valid file with bytes appended, and zeros. Both were read whole (3.1 GB, 12 s)
+// before the header was looked at; now the header is read first.
+TEST_F(SeamlessPlayFiles, AThreeGigabyteFileIsRefusedFromItsHeader) {
+    const std::vector<uint8_t> bytes = ideal_prism_seam(cross_png(), cross_mesh(), 256, IdealSeamOptions());
+    const std::string appended = write_seam("appended.seam", bytes), zeros = write_seam("zeros.seam", {});
+    fs::resize_file(appended, 3000000000ull);
+    fs::resize_file(zeros, 3000000000ull);
+    for (const std::string& path : {appended, zeros}) {
+        const auto start = std::chrono::steady_clock::now();
+        const seamless::testing::ChildRun r = play({path, "-o", (dir_ / "o").string()});
+        EXPECT_EQ(r.exit_code, 1) << r.err;
+        EXPECT_NE(r.err.find("seamless-play: cannot load " + path + ": "), std::string::npos) << r.err;
+        EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5)) << path;
+        if (!seamless::testing::kUnderAddressSanitizer) {
+            EXPECT_LT(r.peak_rss_kib, 100 * 1024) << path;
+        }
+    }
+    const seamless::testing::ChildRun r = play({appended});
+    EXPECT_NE(r.err.find(appended + ": header: file_size is " + std::to_string(bytes.size()) +
+                         " bytes but 3000000000 are present (trailing bytes)"),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(play({zeros}).err.find(zeros + ": header: magic is not \"SEAM\""), std::string::npos);
+}
+
+// An embedded JPEG that is only a 16384 x 16384 frame header, META agreeing: it played at 2.1 GB (llvmpipe's
+// texture limit is 16384); now the renderer refuses it from the header (SEAM_MAX_IMAGE_PIXELS): exit 3.
+TEST_F(SeamlessPlayFiles, AHugeEmbeddedImageHeaderIsRefusedBeforeDecoding) {
+    seamless::bake::SeamContents c = seamless::testing::quad_contents();
+    c.image = {0xFF, 0xD8, 0xFF, 0xC0, 0x00, 0x11, 0x08, 0x40, 0x00, 0x40, 0x00, 0x03, 0x01, 0x11, 0x00,
+               0x02, 0x11, 0x01, 0x03, 0x11, 0x01, 0xFF, 0xD9};
+    c.image_width = c.image_height = 16384;
+    const std::string path = write_seam("huge_jpeg.seam", seamless::bake::encode_seam(c));
+    const seamless::testing::ChildRun r = play({path, "--t", "0", "--size", "32x32", "-o", (dir_ / "o").string()});
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_NE(r.err.find("seamless-play: IMAG section: 16384x16384 is 268435456 pixels, above the renderer's limit of "
+                         "16777216 (SEAM_MAX_IMAGE_PIXELS)"),
+              std::string::npos)
+        << r.err;
+    if (!seamless::testing::kUnderAddressSanitizer) {
+        EXPECT_LT(r.peak_rss_kib, 400 * 1024);
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "o" / "frame_000_t0.000.png"));
 }
 
 // The view it plays the file along: a 1.0 file's legacy axis, a 1.1 file's R.

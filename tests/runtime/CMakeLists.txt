@@ -15,7 +15,7 @@ target_link_libraries(seamless_rt_test_assets PUBLIC seamless_test_support)
 target_compile_definitions(seamless_rt_test_assets PUBLIC SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 
 add_executable(runtime_tests crc32_test.cpp validate_test.cpp easing_test.cpp player_test.cpp stagger_interpolate_test.cpp
-  camera_fit_zoom_test.cpp nonfinite_frame_test.cpp view_camera_test.cpp)
+  camera_fit_zoom_test.cpp nonfinite_frame_test.cpp view_camera_test.cpp misuse_test.cpp)
 target_link_libraries(runtime_tests PRIVATE seamless_rt_test_assets GTest::gtest_main)
 target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)  # crc32.h, validate.h
 gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 120 PROPERTIES LABELS runtime)

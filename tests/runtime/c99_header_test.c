@@ -16,6 +16,9 @@ int main(void) {
     if (seam_frame_vertex_t(&frame, 0.0f) != 1.0f) return 1;
     if (seam_view_problem(seam_legacy_views[1], NULL, NULL) != 0 || seam_nearest_axis(seam_legacy_views[0][2]) != 0)
         return 1;
+    /* A caller's bugs are results in C too: an unknown preset is linear, a NULL pointer an invalid argument. */
+    if (seam_easing_from_preset((seam_easing_preset)17).kind != SEAM_EASING_LINEAR) return 1;
+    if (seam_asset_load_memory(NULL, 0, NULL, NULL, NULL) != SEAM_ERROR_INVALID_ARGUMENT) return 1;
     printf("%s\n", seam_result_string(SEAM_ERROR_TRUNCATED));
     return 0;
 }

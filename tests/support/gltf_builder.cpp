@@ -107,6 +107,12 @@ std::vector<uint8_t> GltfBuilder::glb() const {
     return out;
 }
 
+std::string GltfBuilder::gltf_json() const {
+    nlohmann::json d = doc;
+    d["buffers"][0] = {{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}};
+    return d.dump(1);
+}
+
 void GltfBuilder::write(const std::string& path, GltfStorage storage) const {
     std::ofstream out(path, std::ios::binary);
     if (!out) throw std::runtime_error("cannot write " + path);
@@ -115,15 +121,15 @@ void GltfBuilder::write(const std::string& path, GltfStorage storage) const {
         out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
         return;
     }
-    nlohmann::json d = doc;
     if (storage == GltfStorage::DataUri) {
-        d["buffers"][0] = {{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}};
-    } else {
-        const std::filesystem::path bin_path = std::filesystem::path(path).replace_extension(".bin");
-        d["buffers"][0] = {{"byteLength", bin.size()}, {"uri", bin_path.filename().string()}};
-        std::ofstream b(bin_path, std::ios::binary);
-        b.write(reinterpret_cast<const char*>(bin.data()), static_cast<std::streamsize>(bin.size()));
+        out << gltf_json();
+        return;
     }
+    nlohmann::json d = doc;
+    const std::filesystem::path bin_path = std::filesystem::path(path).replace_extension(".bin");
+    d["buffers"][0] = {{"byteLength", bin.size()}, {"uri", bin_path.filename().string()}};
+    std::ofstream b(bin_path, std::ios::binary);
+    b.write(reinterpret_cast<const char*>(bin.data()), static_cast<std::streamsize>(bin.size()));
     out << d.dump(1);
 }
 

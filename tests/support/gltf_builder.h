@@ -51,6 +51,8 @@ public:
     void write(const std::string& path, GltfStorage storage) const;
     // The .glb bytes.
     std::vector<uint8_t> glb() const;
+    // The .gltf text with buffer 0 as a data URI.
+    std::string gltf_json() const;
 };
 
 }  // namespace seamless::testing

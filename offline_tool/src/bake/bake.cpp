@@ -1,6 +1,6 @@
 // bake.cpp: the bake pipeline. Reads and checks every input before any search, and writes every output
-// only at the end, each through a temporary file, so a failed or interrupted bake changes nothing on disk
-// except the complete outputs.
+// only at the end, each to a temporary file, then puts them in place together (commit_together), so a
+// failed or interrupted bake changes nothing on disk, and a successful one leaves every output complete.
 #include "bake/bake.h"
 
 #include "bake/report.h"
@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <memory>
 #include <numeric>
+#include <vector>
 
 namespace seamless::bake {
 
@@ -222,13 +223,21 @@ std::vector<uint32_t> simplified_for_view_search(const Mesh& mesh) {
     return simplified;
 }
 
+// A path's normal form as a file name: made absolute (a bare relative name too), through the links of its
+// existing part, without "." and "..": two spellings of one file that does not exist yet compare equal.
+std::filesystem::path file_name_form(const std::string& path, std::error_code& error) {
+    const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+    if (error) return {};
+    return std::filesystem::weakly_canonical(absolute, error).lexically_normal();
+}
+
 // Whether a and b name one file: the same existing file, or the same normal form.
 bool same_file(const std::string& a, const std::string& b) {
     std::error_code error;
     if (std::filesystem::equivalent(a, b, error)) return true;
-    const std::filesystem::path x = std::filesystem::weakly_canonical(a, error);
+    const std::filesystem::path x = file_name_form(a, error);
     if (error) return false;
-    const std::filesystem::path y = std::filesystem::weakly_canonical(b, error);
+    const std::filesystem::path y = file_name_form(b, error);
     return !error && x == y;
 }
 
@@ -451,20 +460,19 @@ BakeOutcome bake(const BakeOptions& given) {
     const SeamContents contents = transition_contents(options, *instance, mesh, image, best);
     const std::vector<uint8_t> seam = encode_seam(contents);
     seam_asset_free(load_encoded(seam));  // never write a file the runtime would refuse
-    AtomicFile seam_file(options.output_path, seam);
-    std::unique_ptr<AtomicFile> report_file;
+    // Every output is written to its temporary first; only then are they put in place, together.
+    std::vector<std::unique_ptr<AtomicFile>> files;
+    files.push_back(std::make_unique<AtomicFile>(options.output_path, seam));
     if (!options.report_path.empty()) {
         const std::string text = report_json(options, *instance, outcome);
-        report_file = std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end()));
+        files.push_back(std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end())));
     }
-    std::unique_ptr<AtomicFile> preview_file;
     if (!options.preview_path.empty()) {
         char label[160];
         std::snprintf(label, sizeof label, "%s   f = %.5f   IoU %.4f   PSNR %.1f dB   (t = 0 .. 1)", best.algorithm.c_str(),
                       best.value.f, outcome.fidelity[outcome.best].iou, outcome.fidelity[outcome.best].psnr);
-        preview_file = std::make_unique<AtomicFile>(options.preview_path, render_preview(options, seam, label));
+        files.push_back(std::make_unique<AtomicFile>(options.preview_path, render_preview(options, seam, label)));
     }
-    std::unique_ptr<AtomicFile> gltf_file, gltf_bin_file;
     if (!options.gltf_path.empty()) {
         GltfTransition transition;
         transition.seam = &contents;
@@ -476,15 +484,13 @@ BakeOutcome bake(const BakeOptions& given) {
         transition.easing = options.gltf_easing;
         transition.easing_name = options.gltf_easing_name;
         transition.duration_seconds = options.gltf_duration_seconds;
-        const GltfFiles files = encode_gltf(transition, options.gltf_path);
-        gltf_file = std::make_unique<AtomicFile>(options.gltf_path, files.main);
-        if (!files.bin_path.empty()) gltf_bin_file = std::make_unique<AtomicFile>(files.bin_path, files.bin);
+        const GltfFiles gltf = encode_gltf(transition, options.gltf_path);
+        if (!gltf.bin_path.empty()) files.push_back(std::make_unique<AtomicFile>(gltf.bin_path, gltf.bin));
+        files.push_back(std::make_unique<AtomicFile>(options.gltf_path, gltf.main));
     }
-    seam_file.commit();
-    if (report_file) report_file->commit();
-    if (preview_file) preview_file->commit();
-    if (gltf_bin_file) gltf_bin_file->commit();
-    if (gltf_file) gltf_file->commit();
+    std::vector<AtomicFile*> all;
+    for (const auto& file : files) all.push_back(file.get());
+    commit_together(all);
     return outcome;
 }
 

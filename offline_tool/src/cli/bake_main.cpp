@@ -69,10 +69,12 @@ int main(int argc, char** argv) {
                  "memory, 130 interrupted (best found so far written). docs/errors.md lists every message."};
     app.set_version_flag("--version", std::string("seamless-bake ") + SEAMLESS_VERSION);
     app.option_defaults()->always_capture_default();
-    app.add_option("image", options.image_path, "the 2D image (PNG, JPEG, ...)")->required();
-    app.add_option("mesh", options.mesh_path, "the 3D mesh (Wavefront OBJ, or glTF 2.0 .gltf/.glb)")->required();
-    app.add_option("-o,--output", options.output_path, "the .seam file to write")->required();
-    app.add_option("--report", options.report_path, "also write a JSON report of every algorithm's result");
+    // The options that name a file, each with the name its message uses.
+    std::vector<std::pair<const char*, CLI::Option*>> file_options;
+    file_options.emplace_back("the image", app.add_option("image", options.image_path, "the 2D image (PNG, JPEG, ...)")->required());
+    file_options.emplace_back("the mesh", app.add_option("mesh", options.mesh_path, "the 3D mesh (Wavefront OBJ, or glTF 2.0 .gltf/.glb)")->required());
+    file_options.emplace_back("-o", app.add_option("-o,--output", options.output_path, "the .seam file to write")->required());
+    file_options.emplace_back("--report", app.add_option("--report", options.report_path, "also write a JSON report of every algorithm's result"));
 
     std::vector<std::string> algorithms, algorithm_choices;
     std::string algorithm_help;
@@ -139,7 +141,7 @@ int main(int argc, char** argv) {
     app.add_option("--min-distance", options.corners.min_distance, "shi-tomasi/harris: pixels between corners")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    app.add_option("--corners", options.corners_path, "take the corners from {\"corners\": [[x, y], ...]}");
+    file_options.emplace_back("--corners", app.add_option("--corners", options.corners_path, "take the corners from {\"corners\": [[x, y], ...]}"));
     std::string eval = "incremental";
     app.add_option("--eval", eval, "incremental (gain table, O(1)/O(m) per move) or full (O(m^2) per move)")
         ->check(CLI::IsMember({"incremental", "full"}));
@@ -151,13 +153,13 @@ int main(int argc, char** argv) {
     app.add_option("--ils-patience", options.ils.patience, "ILS rounds without improvement before it stops")
         ->check(CLI::Range(1, 1000000));
     app.add_flag("--embed-image", options.embed_image, "store the image in the .seam file");
-    app.add_option("--preview", options.preview_path,
-                   "also render a PNG contact sheet of the transition, t = 0 to 1 (headless EGL)");
+    file_options.emplace_back("--preview", app.add_option("--preview", options.preview_path,
+                                                          "also render a PNG contact sheet of the transition, t = 0 to 1 (headless EGL)"));
     app.add_option("--preview-frames", options.preview_frames, "frames in the preview sheet")->check(CLI::Range(2, 64));
     app.add_option("--preview-size", options.preview_size, "pixels per preview frame")->check(CLI::Range(16, 2048));
     app.add_flag("--quantize", options.quantize, "store positions as 16-bit integers");
-    app.add_option("--gltf", options.gltf_path,
-                   "also write the transition as glTF 2.0: OUT.glb, or OUT.gltf with OUT.bin beside it");
+    file_options.emplace_back("--gltf", app.add_option("--gltf", options.gltf_path,
+                                                       "also write the transition as glTF 2.0: OUT.glb, or OUT.gltf with OUT.bin beside it"));
     app.add_option("--gltf-ease", options.gltf_easing_name, "the easing of the glTF's animation: " SEAMLESS_EASING_NAMES)
         ->check([](const std::string& name) {
             seam_easing easing;
@@ -189,6 +191,12 @@ int main(int argc, char** argv) {
         std::cerr << "seamless-bake: " << e.what() << "\nRun with --help for the options.\n";
         return bake::kExitBadUsage;
     }
+    // An empty name is no file: given as an output it would fail only at the end, after the searches.
+    for (const auto& [what, option] : file_options)
+        if (option->count() > 0 && option->as<std::string>().empty()) {
+            std::cerr << "seamless-bake: " << what << " was given an empty file name\n";
+            return bake::kExitBadUsage;
+        }
     if (options.annealing.t0 > 0 && options.annealing.tf > 0 && options.annealing.tf >= options.annealing.t0) {
         std::cerr << "seamless-bake: --sa-tf must be below --sa-t0\n";
         return bake::kExitBadUsage;

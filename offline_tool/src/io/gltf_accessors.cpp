@@ -93,6 +93,15 @@ bool is_index_type(int type) {
 
 }  // namespace
 
+size_t meshopt_min_stream_bytes(const std::string& mode, size_t count, size_t stride) {
+    if (mode == "TRIANGLES") return 1 + count / 3 + 16;
+    if (mode == "INDICES") return 1 + count + 4;
+    const size_t block = std::min<size_t>((8192 / stride) & ~size_t{15}, 256);  // stride <= 256: at least 32
+    auto header_bytes = [](size_t vertices) { return ((vertices + 15) / 16 + 3) / 4; };
+    const size_t full = count / block, rest = count % block;
+    return 1 + std::max<size_t>(32, stride) + stride * (full * header_bytes(block) + (rest ? header_bytes(rest) : 0));
+}
+
 const tinygltf::Accessor& AccessorReader::accessor(int index, const std::string& what) const {
     if (index < 0 || static_cast<size_t>(index) >= model_.accessors.size())
         throw InputError(path_, what + ": accessor " + std::to_string(index) + " does not exist (the file has " +
@@ -136,13 +145,20 @@ std::vector<uint8_t> AccessorReader::decode_meshopt(int index, const tinygltf::V
     const std::vector<unsigned char>& data = model_.buffers[buffer].data;
     if (!fits(data.size(), offset, length))
         throw InputError(path_, name + ": the compressed bytes lie outside buffer " + std::to_string(buffer));
-    if (stride == 0 || stride > 256 || count > kMaxAccessorElements || count * stride > kMaxDecodedViewBytes)
+    // Before the output is allocated: its size (the file's total was checked before parsing, gltf_mesh.cpp),
+    // and whether the compressed bytes can hold it at all.
+    if (stride == 0 || stride > 256 || count > kMaxAccessorElements || count * stride > kGltfMaxDataBytes)
         throw InputError(path_, name + ": " + std::to_string(count) + " elements of " + std::to_string(stride) +
                                     " bytes are out of range");
     const tinygltf::BufferView& view = model_.bufferViews[static_cast<size_t>(index)];
     if (count * stride != view.byteLength)
         throw InputError(path_, name + ": decodes to " + std::to_string(count * stride) +
                                     " bytes, the buffer view says " + std::to_string(view.byteLength));
+    if ((mode == "ATTRIBUTES" || mode == "TRIANGLES" || mode == "INDICES") && length < meshopt_min_stream_bytes(mode, count, stride))
+        throw InputError(path_, name + ": its " + std::to_string(length) + " compressed bytes cannot hold " +
+                                    std::to_string(count) + " elements of " + std::to_string(stride) +
+                                    " bytes (a meshoptimizer stream of them has at least " +
+                                    std::to_string(meshopt_min_stream_bytes(mode, count, stride)) + ")");
     std::vector<uint8_t> out(count * stride);
     const unsigned char* source = data.data() + offset;
     int result = 0;

@@ -4,6 +4,7 @@
 // naming the file and the object.
 #pragma once
 
+#include "io/gltf_limits.h"
 #include "io/tinygltf.h"
 
 #include <cstddef>
@@ -14,10 +15,15 @@
 
 namespace seamless::bake {
 
-// At most this many elements per accessor and bytes per decoded view: bounds the memory a file can ask
-// for before its data is checked (a .seam file holds at most 2^24 vertices and 2^25 triangles).
-constexpr size_t kMaxAccessorElements = size_t{3} << 25;
-constexpr size_t kMaxDecodedViewBytes = size_t{1} << 31;
+// The fewest bytes an EXT_meshopt_compression stream of `count` elements of `stride` bytes in `mode`
+// ("ATTRIBUTES", "TRIANGLES", "INDICES") can have, from meshoptimizer 0.18's decoders (vertex codec
+// version 0, the one EXT_meshopt_compression uses): a shorter stream does not decode, so its output is
+// not allocated to find that out. TRIANGLES: a header byte, a code byte per triangle, 16 bytes of codes;
+// INDICES: a header byte, a byte per index, 4 bytes; ATTRIBUTES: a header byte, a tail of max(32, stride)
+// bytes, and per block of vertices (256, fewer for strides above 32), per byte of the stride, a 2-bit
+// group header for every 16 vertices, rounded up to whole bytes (a group of zero deltas takes no more).
+// `stride` must be 1 to 256.
+size_t meshopt_min_stream_bytes(const std::string& mode, size_t count, size_t stride);
 
 class AccessorReader {
 public:

@@ -1,28 +1,30 @@
-// gltf_mesh.cpp: glTF input (gltf_mesh.h). tinygltf parses the file and loads its buffers; this file
-// checks what tinygltf leaves unchecked, walks the default scene, and welds each placed primitive.
+// gltf_mesh.cpp: glTF input (gltf_mesh.h). This file reads the file and checks its container and JSON
+// (gltf_json_checks.h) before tinygltf parses it, hands tinygltf only what it may safely parse, checks
+// what tinygltf leaves unchecked, walks the default scene, and welds each placed primitive.
 #include "io/gltf_mesh.h"
 
 #include "io/gltf_accessors.h"
 #include "io/gltf_draco.h"
+#include "io/gltf_files.h"
+#include "io/gltf_json_checks.h"
+#include "io/gltf_limits.h"
 #include "io/input_error.h"
 #include "seamless/seam_format.h"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <functional>
 #include <unordered_map>
 
 namespace seamless::bake {
 
 namespace {
 
-constexpr size_t kMaxFileBytes = size_t{1} << 31;   // tinygltf takes lengths as unsigned int
 constexpr size_t kMaxPlacements = size_t{1} << 20;  // node visits: a node graph cannot multiply past this
 
 // The required extensions a file may name: those decoded here, and those that concern only what the
@@ -44,41 +46,15 @@ std::string one_line(std::string text) {
     return text;
 }
 
-// Reads `file` whole, or returns false with `error` set.
-bool read_whole_file(const std::string& file, std::vector<unsigned char>* out, std::string* error) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        *error = "cannot open '" + file + "'";
-        return false;
-    }
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (size < 0 || static_cast<uint64_t>(size) > kMaxFileBytes) {
-        *error = "'" + file + "' is not a regular file of at most 2 GiB";
-        return false;
-    }
-    in.seekg(0);
-    out->resize(static_cast<size_t>(size));
-    if (size > 0 && !in.read(reinterpret_cast<char*>(out->data()), size)) {
-        *error = "cannot read '" + file + "'";
-        return false;
-    }
-    return true;
-}
-
-// tinygltf's file access: no path expansion, no writing, the same size cap as the main file; each file
-// read is added to `read`.
-tinygltf::FsCallbacks file_callbacks(std::vector<std::string>* read) {
+// tinygltf is given no file access: the loader reads the files a glTF names itself (gltf_files.h) and
+// hands tinygltf their bytes.
+tinygltf::FsCallbacks no_file_access() {
     tinygltf::FsCallbacks fs{};
-    fs.user_data = read;
-    fs.FileExists = [](const std::string& file, void*) { return std::filesystem::is_regular_file(file); };
+    fs.FileExists = [](const std::string&, void*) { return false; };
     fs.ExpandFilePath = [](const std::string& file, void*) { return file; };
-    fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* error, const std::string& file, void* read) {
-        static_cast<std::vector<std::string>*>(read)->push_back(file);
-        std::string message;
-        const bool ok = read_whole_file(file, out, &message);
-        if (!ok && error) *error += message + "\n";
-        return ok;
+    fs.ReadWholeFile = [](std::vector<unsigned char>*, std::string* error, const std::string& file, void*) {
+        if (error) *error += "'" + file + "' is not read through tinygltf\n";
+        return false;
     };
     fs.WriteWholeFile = [](std::string* error, const std::string&, const std::vector<unsigned char>&, void*) {
         if (error) *error += "writing is not allowed while loading\n";
@@ -87,42 +63,147 @@ tinygltf::FsCallbacks file_callbacks(std::vector<std::string>* read) {
     return fs;
 }
 
-// tinygltf 2.7 (Debian 12) refuses two things valid files hold: an EXT_meshopt_compression fallback
-// buffer (no uri and no data, by design) and a KHR_draco_mesh_compression primitive's index accessor
-// (no buffer view, by design). This gives each such buffer a one-byte data URI (its views are decoded
-// from the compressed data instead, gltf_accessors.cpp) and drops `indices` from Draco primitives (the
-// Draco stream holds the triangles). Returns false when the text needs no change or is not JSON
-// (tinygltf then says what is wrong with it).
-bool adapt_for_tinygltf(std::string* text) {
-    nlohmann::json doc = nlohmann::json::parse(*text, nullptr, false);
-    if (doc.is_discarded() || !doc.is_object()) return false;
+// A one-byte buffer, for tinygltf to parse in place of data it must not load itself.
+constexpr const char* kPlaceholderUri = "data:application/octet-stream;base64,AA==";
+
+using nlohmann::json;
+
+// `object[key]` as an unsigned integer (check_gltf_integers made every one the loader reads an integer
+// in [0, kGltfMaxInteger]), or 0 when absent.
+uint64_t unsigned_member(const json& object, const char* key) {
+    const auto it = object.find(key);
+    return it != object.end() && it->is_number_unsigned() ? it->get<uint64_t>() : 0;
+}
+
+// The buffer `buffer` is an EXT_meshopt_compression fallback: no loader needs its bytes (its views are
+// decoded from the compressed buffer).
+bool is_meshopt_fallback(const json& buffer) {
+    const auto ext = buffer.find("extensions");
+    if (ext == buffer.end() || !ext->is_object()) return false;
+    const auto meshopt = ext->find("EXT_meshopt_compression");
+    return meshopt != ext->end() && meshopt->is_object() && meshopt->value("fallback", false) == true;
+}
+
+// Removes from `doc` what the loader does not read and tinygltf would still convert or load: the objects
+// of materials, textures, samplers, images, animations, skins and cameras (each costs tinygltf 0.3 to 2 KB
+// however small its JSON; it would decode images in data URIs, and point into buffer views it does not
+// check for images in them), every `extras`, and every `extensions` but those of buffers, buffer views
+// and primitives (tinygltf makes a 152-byte Value of each of their JSON values). Returns whether anything
+// was removed. Recurses once per JSON level (check_json_shape bounded them).
+bool drop_what_is_not_read(json* doc) {
     bool changed = false;
-    if (doc.contains("buffers") && doc["buffers"].is_array()) {
-        for (nlohmann::json& buffer : doc["buffers"]) {
-            if (!buffer.is_object() || buffer.contains("uri")) continue;
-            const nlohmann::json* ext = buffer.contains("extensions") ? &buffer["extensions"] : nullptr;
-            if (!ext || !ext->is_object() || !ext->contains("EXT_meshopt_compression")) continue;
-            const nlohmann::json& meshopt = (*ext)["EXT_meshopt_compression"];
-            if (!meshopt.is_object() || !meshopt.contains("fallback") || meshopt["fallback"] != true) continue;
-            buffer["uri"] = "data:application/octet-stream;base64,AA==";
-            buffer["byteLength"] = 1;
-            changed = true;
+    for (const char* unread : {"materials", "textures", "samplers", "images", "animations", "skins", "cameras"})
+        changed |= doc->erase(unread) > 0;
+    std::function<void(json&, bool)> walk = [&](json& value, bool keeps_extensions) {
+        if (value.is_array()) {
+            for (json& element : value) walk(element, false);
+            return;
+        }
+        if (!value.is_object()) return;
+        changed |= value.erase("extras") > 0;
+        if (!keeps_extensions) changed |= value.erase("extensions") > 0;
+        for (auto member = value.begin(); member != value.end(); ++member) {
+            const bool read = member.key() == "buffers" || member.key() == "bufferViews" || member.key() == "primitives";
+            if (member->is_array() && read)
+                for (json& element : *member) walk(element, true);
+            else
+                walk(*member, false);
+        }
+    };
+    walk(*doc, false);
+    return changed;
+}
+
+// What prepare_for_tinygltf did.
+struct Prepared {
+    bool changed = false;                                                // the document was changed
+    std::vector<std::pair<size_t, std::vector<unsigned char>>> buffers;  // external buffers read, by index
+};
+
+// Changes the parsed document `doc` of `path` so that tinygltf 2.7 (Debian 12) reads no file, allocates
+// for no size that was not checked, and accepts what valid files hold by design (docs/gltf.md):
+// - external buffers: their declared sizes and those of the EXT_meshopt_compression views are checked
+//   against kGltfMaxDataBytes before anything is read; each file is then found (gltf_files.h), sized,
+//   read here and replaced by a one-byte data URI (the bytes are put into the model after parsing);
+// - an EXT_meshopt_compression fallback buffer (no uri and no data, which tinygltf refuses) gets a
+//   one-byte data URI too (its views are decoded from the compressed data instead, gltf_accessors.cpp);
+// - what the loader does not read is dropped (drop_what_is_not_read);
+// - `indices` are dropped from KHR_draco_mesh_compression primitives (their accessor has no buffer view,
+//   which tinygltf refuses; the Draco stream holds the triangles).
+// `side_files` receives the files read.
+Prepared prepare_for_tinygltf(json* doc, const std::string& path, std::vector<std::string>* side_files) {
+    Prepared prepared;
+    struct External {
+        size_t index;
+        std::string uri;
+        uint64_t bytes;
+    };
+    std::vector<External> external;
+    uint64_t external_bytes = 0, decoded_bytes = 0;
+    if (doc->contains("buffers") && (*doc)["buffers"].is_array()) {
+        json& buffers = (*doc)["buffers"];
+        for (size_t k = 0; k < buffers.size(); ++k) {
+            json& buffer = buffers[k];
+            if (!buffer.is_object()) continue;
+            if (is_meshopt_fallback(buffer)) {
+                buffer["uri"] = kPlaceholderUri;
+                buffer["byteLength"] = 1;
+                prepared.changed = true;
+                continue;
+            }
+            const auto uri = buffer.find("uri");
+            if (uri == buffer.end() || !uri->is_string() || uri->get_ref<const std::string&>().empty()) continue;
+            const std::string& text = uri->get_ref<const std::string&>();
+            const std::string what = "buffers[" + std::to_string(k) + "]";
+            if (text.rfind("data:", 0) == 0) {
+                if (!tinygltf::IsDataURI(text))
+                    throw InputError(path, what + ": its data URI is not base64 data of type application/octet-stream or "
+                                                  "application/gltf-buffer");
+                continue;  // decoded by tinygltf, from the file's own bytes
+            }
+            if (!buffer.contains("byteLength")) throw InputError(path, what + ": 'byteLength' is missing");
+            external.push_back({k, text, unsigned_member(buffer, "byteLength")});
+            external_bytes += external.back().bytes;
         }
     }
-    if (doc.contains("meshes") && doc["meshes"].is_array()) {
-        for (nlohmann::json& mesh : doc["meshes"]) {
+    if (doc->contains("bufferViews") && (*doc)["bufferViews"].is_array())
+        for (const json& view : (*doc)["bufferViews"]) {
+            if (!view.is_object() || !view.contains("extensions") || !view["extensions"].is_object()) continue;
+            const auto meshopt = view["extensions"].find("EXT_meshopt_compression");
+            if (meshopt != view["extensions"].end() && meshopt->is_object())
+                // Each term at most just above the limit, so that no sum of them wraps.
+                decoded_bytes += std::min(unsigned_member(*meshopt, "count") * unsigned_member(*meshopt, "byteStride"),
+                                          kGltfMaxDataBytes + 1);
+        }
+    if (external_bytes + decoded_bytes > kGltfMaxDataBytes)
+        throw InputError(path, "its external buffers (" + std::to_string(external_bytes) +
+                                   " bytes) and decoded EXT_meshopt_compression views (" + std::to_string(decoded_bytes) +
+                                   " bytes) come to more than the " + std::to_string(kGltfMaxDataBytes) +
+                                   " bytes (2 GiB) of glTF data seamless-bake reads (docs/errors.md, \"Memory\")");
+    for (const External& e : external) {
+        const std::string what = "buffers[" + std::to_string(e.index) + "]";
+        const std::string file = resolve_buffer_uri(path, e.uri, what);
+        prepared.buffers.emplace_back(e.index, read_buffer_file(path, file, e.bytes, what));
+        side_files->push_back(file);
+        json& buffer = (*doc)["buffers"][e.index];
+        buffer["uri"] = kPlaceholderUri;
+        buffer["byteLength"] = 1;
+        prepared.changed = true;
+    }
+    if (drop_what_is_not_read(doc)) prepared.changed = true;
+    if (doc->contains("meshes") && (*doc)["meshes"].is_array()) {
+        for (json& mesh : (*doc)["meshes"]) {
             if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
-            for (nlohmann::json& primitive : mesh["primitives"]) {
+            for (json& primitive : mesh["primitives"]) {
                 if (!primitive.is_object() || !primitive.contains("extensions") || !primitive["extensions"].is_object() ||
                     !primitive["extensions"].contains("KHR_draco_mesh_compression") || !primitive.contains("indices"))
                     continue;
                 primitive.erase("indices");
-                changed = true;
+                prepared.changed = true;
             }
         }
     }
-    if (changed) *text = doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-    return changed;
+    return prepared;
 }
 
 uint32_t read_u32(const unsigned char* p) {
@@ -136,62 +217,90 @@ void append_u32(std::vector<unsigned char>* out, uint32_t v) {
     out->insert(out->end(), p, p + 4);
 }
 
-// The GLB with its JSON chunk passed through adapt_for_tinygltf; false when it needs no change or its
-// container is malformed (tinygltf then says how).
-bool adapt_glb(std::vector<unsigned char>* bytes) {
-    const std::vector<unsigned char>& in = *bytes;
-    if (in.size() < 20) return false;
-    const size_t total = read_u32(&in[8]), json_length = read_u32(&in[12]);
-    if (total > in.size() || total < 20 || json_length > total - 20 || read_u32(&in[16]) != 0x4E4F534Au) return false;
-    std::string json(reinterpret_cast<const char*>(&in[20]), json_length);
-    if (!adapt_for_tinygltf(&json)) return false;
+// The GLB container of `bytes` (glTF 2.0, "Binary glTF Layout"): checks its 12-byte header (version 2, a
+// length within the file) and its first chunk (JSON, within that length) and returns the GLB's length;
+// `json_length` receives the JSON chunk's (it starts at byte 20). Throws InputError naming `path`.
+size_t glb_json_chunk(const std::vector<unsigned char>& bytes, const std::string& path, size_t* json_length) {
+    const std::string unreadable = "not a readable glTF binary (.glb) file: ";
+    if (bytes.size() < 12)
+        throw InputError(path, unreadable + "the file has " + std::to_string(bytes.size()) + " bytes, a GLB header 12");
+    const uint32_t version = read_u32(&bytes[4]);
+    if (version != 2)
+        throw InputError(path, "its GLB header says version " + std::to_string(version) +
+                                   "; seamless-bake reads glTF 2.0 binaries (GLB version 2)");
+    const size_t total = read_u32(&bytes[8]);
+    if (total > bytes.size())
+        throw InputError(path, unreadable + "its header says " + std::to_string(total) + " bytes, the file has " +
+                                   std::to_string(bytes.size()) + ": truncated?");
+    if (total < 20) throw InputError(path, unreadable + "its header says " + std::to_string(total) + " bytes, too few for a JSON chunk");
+    if (read_u32(&bytes[16]) != 0x4E4F534Au) throw InputError(path, unreadable + "its first chunk is not JSON");
+    *json_length = read_u32(&bytes[12]);
+    if (*json_length > total - 20)
+        throw InputError(path, unreadable + "its JSON chunk of " + std::to_string(*json_length) + " bytes runs past the " +
+                                   std::to_string(total) + " bytes of the GLB");
+    return total;
+}
+
+// The GLB `bytes` (of `total` bytes, its JSON chunk of `json_length`) with the JSON chunk replaced by
+// `json` and the rest kept.
+std::vector<unsigned char> replace_glb_json(const std::vector<unsigned char>& bytes, size_t total, size_t json_length,
+                                            std::string json) {
     while (json.size() % 4 != 0) json.push_back(' ');
     const size_t rest = 20 + json_length;
-    std::vector<unsigned char> out(in.begin(), in.begin() + 8);
+    std::vector<unsigned char> out(bytes.begin(), bytes.begin() + 8);
     append_u32(&out, static_cast<uint32_t>(20 + json.size() + (total - rest)));
     append_u32(&out, static_cast<uint32_t>(json.size()));
     append_u32(&out, 0x4E4F534Au);
     out.insert(out.end(), json.begin(), json.end());
-    out.insert(out.end(), in.begin() + static_cast<std::ptrdiff_t>(rest), in.begin() + static_cast<std::ptrdiff_t>(total));
-    *bytes = std::move(out);
-    return true;
+    out.insert(out.end(), bytes.begin() + static_cast<std::ptrdiff_t>(rest), bytes.begin() + static_cast<std::ptrdiff_t>(total));
+    return out;
 }
 
-// `side_files` receives the other files the model was read from.
+// `side_files` receives the other files the model was read from. Every check that bounds what the file
+// can make the loader allocate or recurse into runs before the parser it protects (gltf_limits.h).
 tinygltf::Model parse_gltf(const std::string& path, std::vector<std::string>* side_files) {
-    std::vector<unsigned char> bytes;
-    std::string error;
-    if (!read_whole_file(path, &bytes, &error)) throw InputError(path, "cannot read the mesh file (" + error + ")");
+    std::vector<unsigned char> bytes = read_mesh_file(path, kGltfMaxFileBytes);
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-    if (binary) {
-        adapt_glb(&bytes);
-    } else {
-        std::string text(bytes.begin(), bytes.end());
-        if (adapt_for_tinygltf(&text)) bytes.assign(text.begin(), text.end());
+    const std::string unreadable = std::string("not a readable glTF ") + (binary ? "binary (.glb)" : "JSON") + " file: ";
+    size_t glb_length = 0, json_length = bytes.size();
+    if (binary) glb_length = glb_json_chunk(bytes, path, &json_length);
+    const char* text = reinterpret_cast<const char*>(bytes.data()) + (binary ? 20 : 0);
+    check_json_shape(text, json_length, path);
+    Prepared prepared;
+    {
+        json doc;
+        try {
+            doc = json::parse(text, text + json_length);
+        } catch (const json::exception& e) {
+            throw InputError(path, unreadable + e.what());
+        }
+        if (!doc.is_object()) throw InputError(path, unreadable + "its JSON is not an object");
+        check_gltf_object_count(doc, path);
+        check_gltf_integers(doc, path);
+        prepared = prepare_for_tinygltf(&doc, path, side_files);
+        if (prepared.changed) {
+            std::string adapted = doc.dump(-1, ' ', false, json::error_handler_t::replace);
+            doc = json();
+            bytes = binary ? replace_glb_json(bytes, glb_length, json_length, std::move(adapted))
+                           : std::vector<unsigned char>(adapted.begin(), adapted.end());
+        }
     }
-    if (bytes.size() > kMaxFileBytes) throw InputError(path, "larger than 2 GiB");
+    if (bytes.size() > kGltfMaxFileBytes) throw InputError(path, "its JSON, prepared for tinygltf, makes it larger than 2 GiB");
 
     tinygltf::TinyGLTF loader;
-    loader.SetFsCallbacks(file_callbacks(side_files));
+    loader.SetFsCallbacks(no_file_access());
     loader.SetImageLoader([](tinygltf::Image*, int, std::string*, std::string*, int, int, const unsigned char*, int,
                              void*) { return true; },  // images are not part of the geometry
                           nullptr);
-    std::string base_dir = std::filesystem::path(path).parent_path().string();
-    if (base_dir.empty()) base_dir = ".";
     tinygltf::Model model;
-    std::string warning;
-    error.clear();
+    std::string warning, error;
     const bool ok = binary ? loader.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
-                                                         static_cast<unsigned int>(bytes.size()), base_dir)
+                                                         static_cast<unsigned int>(bytes.size()), "")
                            : loader.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
-                                                        static_cast<unsigned int>(bytes.size()), base_dir);
-    if (!ok) {
-        // A file it refers to (a buffer) that cannot be read is not the glTF's own syntax.
-        if (error.find("File not found") != std::string::npos || error.find("Failed to load external") != std::string::npos)
-            throw InputError(path, "a file the glTF refers to cannot be read: " + one_line(error));
-        throw InputError(path, std::string("not a readable glTF ") + (binary ? "binary (.glb)" : "JSON") +
-                                   " file: " + (error.empty() ? std::string("parse error") : one_line(error)));
-    }
+                                                        static_cast<unsigned int>(bytes.size()), "");
+    if (!ok) throw InputError(path, unreadable + (error.empty() ? std::string("parse error") : one_line(error)));
+    for (auto& [index, data] : prepared.buffers)
+        if (index < model.buffers.size()) model.buffers[index].data = std::move(data);
     // glTF 1.0 parses here too but means other things (its meshes, techniques and buffers differ).
     if (model.asset.version.rfind("2.", 0) != 0)
         throw InputError(path, "asset.version is '" + model.asset.version + "': seamless-bake reads glTF 2.0 (convert the file)");
@@ -447,7 +556,7 @@ Mesh load_gltf_mesh(const std::string& path) {
     } catch (const InputError&) {
         throw;
     } catch (const std::bad_alloc&) {
-        throw InputError(path, "not enough memory to load the glTF file");
+        throw;  // the machine's limit, not the file's: the CLI's exit code 5
     } catch (const std::exception& e) {  // a library's own exception on malformed data
         throw InputError(path, std::string("not a readable glTF file: ") + e.what());
     }

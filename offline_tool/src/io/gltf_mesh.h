@@ -16,9 +16,12 @@ namespace seamless::bake {
 //   triangles that welding collapses are dropped. Mesh::welded_vertices and unused_vertices count them.
 // - POSITION may be float or quantised (KHR_mesh_quantization); EXT_meshopt_compression views and
 //   KHR_draco_mesh_compression primitives are decoded.
-// Throws InputError naming the path for an unreadable or malformed
-// file, an unsupported required extension, no triangle primitive, a missing POSITION, an index outside
-// its primitive's vertices, a non-finite position, or more vertices than a .seam file holds.
+// - Buffer files are read only from inside the glTF's own folder (gltf_files.h); every limit of
+//   gltf_limits.h is checked before what it protects is parsed, read or allocated.
+// Throws InputError naming the path for an unreadable or malformed file, one beyond a limit, a buffer URI
+// outside the folder, an unsupported required extension, no triangle primitive, a missing POSITION, an
+// index outside its primitive's vertices, a non-finite position, or more vertices than a .seam file holds
+// (docs/errors.md, rows G1 to G16); std::bad_alloc when the machine lacks the memory (exit code 5).
 Mesh load_gltf_mesh(const std::string& path);
 
 }  // namespace seamless::bake

@@ -10,14 +10,77 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <iterator>
 #include <optional>
 
 namespace seamless::bake {
+
+namespace {
+
+// Runs `decode` with the process's stderr (descriptor 2) going to an in-memory file, and returns what was
+// written there: libpng and libjpeg print their warnings and errors to stderr themselves (OpenCV 4.6's
+// decoders install no handler for them), and imdecode prints its own lines there too, so that a bake would
+// otherwise show decoder chatter before its one-line message. Without a memory file (no memfd_create) the
+// chatter goes to /dev/null. Only for a single-threaded moment: another thread's stderr goes too.
+template <typename Decode>
+std::string with_stderr_captured(Decode&& decode) {
+    // Puts stderr back and closes the sink however `decode` ends.
+    struct Redirect {
+        int saved = -1, sink = -1;
+        bool active = false;
+        ~Redirect() {
+            if (active) {
+                std::fflush(stderr);
+                std::cerr.flush();
+                dup2(saved, STDERR_FILENO);
+            }
+            if (saved >= 0) close(saved);
+            if (sink >= 0) close(sink);
+        }
+    } redirect;
+    std::fflush(stderr);
+    redirect.saved = dup(STDERR_FILENO);
+    redirect.sink = memfd_create("seamless-decoder-messages", MFD_CLOEXEC);
+    const bool captured = redirect.sink >= 0;
+    if (!captured) redirect.sink = open("/dev/null", O_WRONLY | O_CLOEXEC);
+    redirect.active = redirect.saved >= 0 && redirect.sink >= 0 && dup2(redirect.sink, STDERR_FILENO) >= 0;
+    decode();  // without `active` (nowhere to put the messages): as they come
+    if (!redirect.active || !captured) return {};
+    // The last 4 KiB hold the last line.
+    std::string text;
+    char buffer[4096];
+    const off_t end = lseek(redirect.sink, 0, SEEK_END);
+    lseek(redirect.sink, end > static_cast<off_t>(sizeof buffer) ? end - static_cast<off_t>(sizeof buffer) : 0, SEEK_SET);
+    for (ssize_t n; (n = read(redirect.sink, buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
+    return text;
+}
+
+// The last non-blank line of a decoder's messages, printable ASCII only and at most 200 characters.
+std::string last_line(const std::string& text) {
+    std::string line, last;
+    for (const char c : text + "\n") {
+        if (c == '\n' || c == '\r') {
+            while (!line.empty() && line.back() == ' ') line.pop_back();
+            if (!line.empty()) last = line;
+            line.clear();
+        } else if (line.size() < 200) {
+            line += c >= 0x20 && c < 0x7f ? c : '?';
+        }
+    }
+    return last;
+}
+
+}  // namespace
 
 LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
     refuse_directory(path, "an image file");
@@ -54,15 +117,19 @@ LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
     if (header.format == ImageFormat::Png && !check_png_chunks(image.file_bytes.data(), image.file_bytes.size(), &problem))
         throw InputError(path, problem);
     cv::Mat decoded;
-    try {
-        decoded = cv::imdecode(image.file_bytes, cv::IMREAD_UNCHANGED);
-    } catch (const cv::Exception&) {
-        decoded.release();
-    }
-    if (decoded.empty() || decoded.cols < 1 || decoded.rows < 1)
+    const std::string said = with_stderr_captured([&] {
+        try {
+            decoded = cv::imdecode(image.file_bytes, cv::IMREAD_UNCHANGED);
+        } catch (const cv::Exception&) {
+            decoded.release();
+        }
+    });
+    if (decoded.empty() || decoded.cols < 1 || decoded.rows < 1) {
+        const std::string last = last_line(said);
         throw InputError(path, std::string("not an image OpenCV can decode (the header says ") +
                                    image_format_name(header.format) + ", " + std::to_string(header.width) + "x" +
-                                   std::to_string(header.height) + ")");
+                                   std::to_string(header.height) + (last.empty() ? "" : "; the decoder said: " + last) + ")");
+    }
     if (static_cast<uint64_t>(decoded.cols) != header.width || static_cast<uint64_t>(decoded.rows) != header.height)
         throw InputError(path, "the header says " + std::to_string(header.width) + "x" + std::to_string(header.height) +
                                    " but the image decodes to " + std::to_string(decoded.cols) + "x" +
@@ -288,7 +355,13 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
         detection.corners.clear();
         detection.method = Detector::ShiTomasi;
     }
-    if (detection.method != Detector::Contour) detect_features(image.gray, options, &detection);
+    if (detection.method != Detector::Contour) {
+        // The regions (4 B a pixel) and a JPEG's filtered copy are done with: freed before the feature
+        // detector's own full-size temporaries (docs/errors.md, "Memory").
+        regions.reset();
+        colour.release();
+        detect_features(image.gray, options, &detection);
+    }
     for (size_t i = 0; i < detection.corners.size(); i += 2) {
         detection.corners[i] = std::clamp(detection.corners[i], 0.0, static_cast<double>(image.width - 1));
         detection.corners[i + 1] = std::clamp(detection.corners[i + 1], 0.0, static_cast<double>(image.height - 1));

@@ -46,14 +46,24 @@ bool set_size(ImageHeader* header, ImageFormat format, uint64_t width, uint64_t 
     return true;
 }
 
-// PNG: the IHDR chunk must come first (libpng refuses anything else): width and height, big-endian, < 2^31.
+// libpng's default user limits (PNG_USER_WIDTH_MAX, PNG_USER_HEIGHT_MAX; OpenCV sets no others): a wider or
+// taller PNG is one libpng refuses to decode, however few its pixels.
+constexpr uint32_t kLibpngLargestSide = 1000000;
+// libjpeg's JPEG_MAX_DIMENSION: a side above it is refused by the decoder.
+constexpr uint32_t kLibjpegLargestSide = 65500;
+
+// PNG: the IHDR chunk must come first (libpng refuses anything else): width and height, big-endian, < 2^31,
+// and within libpng's limits.
 bool read_png(const Bytes& b, ImageHeader* header, std::string* problem) {
     if (!b.has(8, 8 + 13) || b.be32(8) != 13 || !Bytes{b.data + 12, 4}.starts_with("IHDR", 4))
         return fail(problem, "PNG header: no IHDR chunk after the signature");
     const uint32_t width = b.be32(16), height = b.be32(20);
-    if (width > 0x7fffffffu || height > 0x7fffffffu)
-        return fail(problem, "PNG header: a side above 2^31 - 1 (" + std::to_string(width) + "x" +
-                                 std::to_string(height) + ")");
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width > 0x7fffffffu || height > 0x7fffffffu) return fail(problem, "PNG header: a side above 2^31 - 1 (" + size + ")");
+    if (width > kLibpngLargestSide || height > kLibpngLargestSide)
+        return fail(problem, "PNG header: the image is " + size + " pixels; libpng decodes at most " +
+                                 std::to_string(kLibpngLargestSide) + " columns and " + std::to_string(kLibpngLargestSide) +
+                                 " rows (its default limits): split the image or save it with shorter sides");
     return set_size(header, ImageFormat::Png, width, height, problem);
 }
 
@@ -76,7 +86,12 @@ bool read_jpeg(const Bytes& b, ImageHeader* header, std::string* problem) {
         const bool frame = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
         if (frame) {
             if (length < 8 || !b.has(at, 8)) return fail(problem, "JPEG header: the frame header (SOF) is cut short");
-            return set_size(header, ImageFormat::Jpeg, b.be16(at + 5), b.be16(at + 3), problem);
+            const uint32_t width = b.be16(at + 5), height = b.be16(at + 3);
+            if (width > kLibjpegLargestSide || height > kLibjpegLargestSide)
+                return fail(problem, "JPEG header: the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                                         " pixels; libjpeg decodes at most " + std::to_string(kLibjpegLargestSide) +
+                                         " a side (JPEG_MAX_DIMENSION)");
+            return set_size(header, ImageFormat::Jpeg, width, height, problem);
         }
         if (!b.has(at, length)) return fail(problem, "JPEG header: a marker segment runs past the end of the file");
         at += length;

@@ -2,6 +2,7 @@
 #include "vap/coverage.h"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -16,6 +17,9 @@ CoverageModel::CoverageModel(const std::vector<double>& corners_xy, int vertex_c
         target_.foreground.size() != static_cast<size_t>(target_.width) * target_.height || !(target_.scale > 0))
         throw std::invalid_argument("coverage target: the mask does not match its grid");
     if (triangles_.size() % 3) throw std::invalid_argument("coverage: triangles must be index triples");
+    for (uint32_t v : triangles_)
+        if (v >= static_cast<uint32_t>(vertex_count)) throw std::invalid_argument("coverage: index out of range");
+    keep_distinct_triangles(vertex_count);
     for (uint8_t f : target_.foreground) foreground_count_ += f != 0;
     const size_t n = corners_xy.size() / 2;
     gx_.resize(n);
@@ -29,7 +33,6 @@ CoverageModel::CoverageModel(const std::vector<double>& corners_xy, int vertex_c
     for (int t = 0; t < triangle_count(); ++t) {
         const uint32_t* v = triangle(t);
         for (int k = 0; k < 3; ++k) {
-            if (v[k] >= static_cast<uint32_t>(vertex_count)) throw std::invalid_argument("coverage: index out of range");
             auto& list = incident[v[k]];
             if (list.empty() || list.back() != t) list.push_back(t);
             for (int l = 0; l < 3; ++l)
@@ -47,6 +50,43 @@ CoverageModel::CoverageModel(const std::vector<double>& corners_xy, int vertex_c
         neighbours_.insert(neighbours_.end(), list.begin(), list.end());
         neighbour_start_.push_back(static_cast<int32_t>(neighbours_.size()));
     }
+}
+
+void CoverageModel::keep_distinct_triangles(int vertex_count) {
+    const size_t count = triangles_.size() / 3;
+    const auto sorted = [&](size_t t) {
+        std::array<uint32_t, 3> v = {triangles_[3 * t], triangles_[3 * t + 1], triangles_[3 * t + 2]};
+        std::sort(v.begin(), v.end());
+        return v;
+    };
+    // By smallest vertex (a counting sort), then by the other two within each group: equal triangles meet.
+    std::vector<uint32_t> group(static_cast<size_t>(vertex_count) + 1, 0);
+    std::vector<char> keep(count, 0);
+    for (size_t t = 0; t < count; ++t) {
+        const auto v = sorted(t);
+        if (v[0] != v[1] && v[1] != v[2]) keep[t] = 1, ++group[v[0] + 1];
+    }
+    for (size_t i = 1; i < group.size(); ++i) group[i] += group[i - 1];
+    std::vector<uint32_t> order(group.back());
+    {
+        std::vector<uint32_t> fill(group.begin(), group.end() - 1);
+        for (size_t t = 0; t < count; ++t)
+            if (keep[t]) order[fill[sorted(t)[0]]++] = static_cast<uint32_t>(t);
+    }
+    for (size_t i = 0; i + 1 < group.size(); ++i) {
+        const auto begin = order.begin() + group[i], end = order.begin() + group[i + 1];
+        if (end - begin < 2) continue;
+        std::sort(begin, end, [&](uint32_t a, uint32_t b) {
+            const auto x = sorted(a), y = sorted(b);
+            return x != y ? x < y : a < b;
+        });
+        for (auto t = begin + 1; t != end; ++t)
+            if (sorted(*t) == sorted(*(t - 1))) keep[*t] = 0;  // the first in the file stays
+    }
+    size_t kept = 0;
+    for (size_t t = 0; t < count; ++t)
+        if (keep[t]) std::copy_n(&triangles_[3 * t], 3, &triangles_[3 * kept++]);
+    triangles_.resize(3 * kept);
 }
 
 Coverage::Coverage(const CoverageModel& model, const Assignment& assignment, int64_t uncovered_budget)

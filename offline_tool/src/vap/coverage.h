@@ -28,6 +28,9 @@ struct CoverageTarget {
 class CoverageModel {
 public:
     // corners_xy: the instance's (x, y) pixel pairs; triangles: 3 vertex indices each, < vertex_count.
+    // Coverage is a union, so the model keeps each distinct triangle (its three vertices in any order) once
+    // and drops those that repeat a vertex (no area in any state): 1,000,000 copies of one triangle made
+    // every move of its vertices re-rasterise a million. triangle_count() and triangle(t) are the kept ones.
     CoverageModel(const std::vector<double>& corners_xy, int vertex_count, std::vector<uint32_t> triangles,
                   CoverageTarget target);
 
@@ -48,6 +51,7 @@ public:
     const int32_t* neighbours_end(int i) const { return &neighbours_[neighbour_start_[i + 1]]; }
 
 private:
+    void keep_distinct_triangles(int vertex_count);  // of triangles_, the first of equals in their order
     CoverageTarget target_;
     int64_t foreground_count_ = 0;
     std::vector<double> gx_, gy_;

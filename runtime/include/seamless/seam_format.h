@@ -35,6 +35,11 @@ enum {
 #define SEAM_MAX_TRIANGLES (1u << 25)
 #define SEAM_MAX_CORNERS (1u << 16)
 #define SEAM_MAX_SECTIONS 1024u
+/* The largest .seam file: file_size is a u32. At the caps above, the 40-byte header and the sections the
+ * counts size (FLAT, TRGT, UV00, TRIS, ASGN, CORN, STAG, META, VIEW, with their section headers) make
+ * 1,074,266,392 bytes; IMAG, unknown sections and longer headers are bounded by file_size alone
+ * (docs/runtime.md, "Assets"). */
+#define SEAM_MAX_FILE_SIZE 0xFFFFFFFFu
 
 /* header flags */
 #define SEAM_FLAG_QUANTIZED (1u << 0)

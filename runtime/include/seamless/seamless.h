@@ -9,7 +9,11 @@
  * - Bad data is a result: every function that reads file bytes returns a seam_result and, when given a
  *   seam_diagnostic, a one-line message naming the section and the problem. The reader is safe for
  *   untrusted input.
- * - A caller's bug (a NULL required pointer) is an assert.
+ * - A NULL required pointer (a caller's bug) is no crash, in any build (NDEBUG or not): a function that
+ *   returns a seam_result returns SEAM_ERROR_INVALID_ARGUMENT (with "FUNCTION: ARGUMENT is NULL" where it
+ *   takes a seam_diagnostic) and writes nothing else; the others do nothing, or return the safe value stated
+ *   at each (NULL, 0, an all-zero struct, linear easing). Numbers filled into structs by hand are clamped
+ *   where they are used (seam_frame, seam_easing, seam_player).
  * - A loaded seam_asset is immutable; any number of threads may read it at once. Free it once, after
  *   every user is done.
  * - Memory comes from the seam_allocator given at load / creation, and only there: playing, interpolating
@@ -117,20 +121,26 @@ typedef struct seam_info {
 } seam_info;
 
 /* Validates `data` (docs/format.md, "Validation") and, on SEAM_OK, stores a new asset in *out.
- * On failure *out is set to NULL and nothing is leaked. data and out must not be NULL. */
+ * On failure *out is set to NULL and nothing is leaked. data NULL (also with size 0) or out NULL:
+ * SEAM_ERROR_INVALID_ARGUMENT. */
 SEAM_API seam_result seam_asset_load_memory(const void* data, size_t size, const seam_load_options* options,
                                             seam_asset** out, seam_diagnostic* diagnostic);
 
-/* Reads a whole file and loads it as above (never borrowed). The message names the path. */
+/* Reads a whole file and loads it as above (never borrowed). The message names the path. Regular files only
+ * (a FIFO, device or directory is SEAM_ERROR_IO, and opening never blocks); the size comes from fstat: above
+ * SEAM_MAX_FILE_SIZE (seam_format.h) is SEAM_ERROR_LIMIT, and the 40-byte header is checked against it
+ * (docs/format.md, steps 1-3) before the rest is read, so a file that is not the .seam its header describes
+ * costs 40 bytes of reading. path or out NULL: SEAM_ERROR_INVALID_ARGUMENT. */
 SEAM_API seam_result seam_asset_load_file(const char* path, const seam_load_options* options, seam_asset** out,
                                           seam_diagnostic* diagnostic);
 
 /* Frees an asset; NULL is allowed. */
 SEAM_API void seam_asset_free(seam_asset* asset);
 
+/* asset NULL: *out all zero. */
 SEAM_API void seam_asset_get_info(const seam_asset* asset, seam_info* out);
 
-/* Views into the asset, valid until seam_asset_free. Counts come from seam_info. */
+/* Views into the asset, valid until seam_asset_free. Counts come from seam_info. asset NULL: NULL. */
 SEAM_API const float* seam_asset_flat_positions(const seam_asset* asset);   /* vertex_count * 3 */
 SEAM_API const float* seam_asset_target_positions(const seam_asset* asset); /* vertex_count * 3 */
 SEAM_API const float* seam_asset_uvs(const seam_asset* asset);              /* vertex_count * 2 */
@@ -139,11 +149,11 @@ SEAM_API const uint32_t* seam_asset_assignment(const seam_asset* asset);    /* v
 SEAM_API const float* seam_asset_corners(const seam_asset* asset);          /* corner_count * 2 */
 /* vertex_count keys in [0, 1], or NULL when the file has no STAG section. */
 SEAM_API const float* seam_asset_stagger_keys(const seam_asset* asset);
-/* The embedded encoded image (PNG/JPEG bytes) and its size, or NULL and 0. */
+/* The embedded encoded image (PNG/JPEG bytes) and its size, or NULL and 0 (also for asset NULL). */
 SEAM_API const void* seam_asset_image(const seam_asset* asset, size_t* size);
 
 /* CRC-32 (zlib polynomial) of `size` bytes, continuing from `crc` (start with 0). Used by the format's
- * checksum; exposed so that writers compute the same value. */
+ * checksum; exposed so that writers compute the same value. data NULL counts as no bytes: crc. */
 SEAM_API uint32_t seam_crc32(uint32_t crc, const void* data, size_t size);
 
 
@@ -152,13 +162,17 @@ SEAM_API uint32_t seam_crc32(uint32_t crc, const void* data, size_t size);
  * allocation, no locks; one player per widget, used by one thread at a time.
  * =================================================================================================== */
 
+/* The parameters of each kind and their ranges. seam_ease, the CPU path and the renderer clamp a seam_easing
+ * filled by hand into them, whatever its bits: an unknown kind counts as linear; NaN counts as the value
+ * given in brackets. */
 typedef enum seam_easing_kind {
     SEAM_EASING_LINEAR = 0,       /* y = x (the zero-initialised easing) */
     SEAM_EASING_SMOOTHSTEP = 1,   /* y = x^2 (3 - 2x) */
-    SEAM_EASING_CUBIC_BEZIER = 2, /* CSS cubic-bezier(params[0..3] = x1, y1, x2, y2), x1 and x2 in [0, 1] */
-    SEAM_EASING_SPRING = 3        /* damped spring: params[0] damping ratio in (0, 1] (1 = critical),
-                                     params[1] angular frequency in radians per unit of progress (> 0);
-                                     may overshoot 1 */
+    SEAM_EASING_CUBIC_BEZIER = 2, /* CSS cubic-bezier(params[0..3] = x1, y1, x2, y2): x1, x2 in [0, 1] (NaN 0),
+                                     y1, y2 in [-8, 8] (NaN 0) */
+    SEAM_EASING_SPRING = 3        /* damped spring: params[0] damping ratio in [0.05, 1] (1 = critical; NaN 1),
+                                     params[1] angular frequency in radians per unit of progress, [1, 1000]
+                                     (NaN 1); may overshoot 1 */
 } seam_easing_kind;
 
 typedef struct seam_easing {
@@ -175,13 +189,17 @@ typedef enum seam_easing_preset {
 
 SEAM_API seam_easing seam_easing_linear(void);
 SEAM_API seam_easing seam_easing_smoothstep(void);
-/* x1 and x2 are clamped to [0, 1] (CSS rule: the curve must be a function of x). */
+/* The parameters clamped to seam_easing_kind's ranges (x1 and x2 to [0, 1]: CSS's rule that the curve be a
+ * function of x). */
 SEAM_API seam_easing seam_easing_cubic_bezier(float x1, float y1, float x2, float y2);
+/* An unknown preset gives linear. */
 SEAM_API seam_easing seam_easing_from_preset(seam_easing_preset preset);
-/* damping_ratio is clamped to [0.05, 1], angular_frequency to >= 1. */
+/* damping_ratio clamped to [0.05, 1], angular_frequency to [1, 1000] (NaN: 1 and 1). */
 SEAM_API seam_easing seam_easing_spring(float damping_ratio, float angular_frequency);
 
 /* The eased value of progress x (clamped to [0, 1]; NaN counts as 0, +inf as 1). ease(0) = 0 and ease(1) = 1 exactly for every kind.
+ * For any bits in *easing (clamped as seam_easing_kind says) and any x, a finite value in [-8, 8] (a bezier
+ * stays within the hull of 0, y1, y2 and 1; the spring within (-1, 3)). easing NULL: linear.
  * Cubic-bezier solves x(s) = x by Newton's method (8 steps) falling back to bisection (24 steps), the same
  * fixed-iteration algorithm the GLES vertex shader runs, so the CPU and GPU paths agree. */
 SEAM_API float seam_ease(const seam_easing* easing, float x);
@@ -197,7 +215,7 @@ typedef struct seam_frame {
     seam_easing easing;
 } seam_frame;
 
-/* t_i of a vertex with stagger key `key` (0 when there are no keys). */
+/* t_i of a vertex with stagger key `key` (0 when there are no keys). frame NULL: 0. */
 SEAM_API float seam_frame_vertex_t(const seam_frame* frame, float key);
 
 enum { SEAM_FORWARD = 1, SEAM_REVERSE = -1, SEAM_PAUSED = 0 };
@@ -212,12 +230,15 @@ typedef struct seam_player {
     int32_t direction; /* SEAM_FORWARD, SEAM_REVERSE or SEAM_PAUSED */
 } seam_player;
 
-/* duration must be > 0 (assert). easing NULL means linear. Starts paused at progress 0. */
+/* easing NULL means linear. Starts paused at progress 0. A duration that is not > 0 (0, negative, NaN) takes
+ * no time: the first seam_player_advance arrives. player NULL: nothing (as for every seam_player_* below;
+ * seam_player_advance and seam_player_value then return 0, seam_player_frame the zero frame). */
 SEAM_API void seam_player_init(seam_player* player, float duration_seconds, const seam_easing* easing);
 /* Sets the stagger amount, clamped to [0, 0.95] (NaN gives 0). */
 SEAM_API void seam_player_set_stagger(seam_player* player, float stagger);
 /* Starts moving towards 1 (SEAM_FORWARD) or 0 (SEAM_REVERSE), from wherever the player is: reversing
- * mid-way continues from the current point, so the drawn shape does not jump. SEAM_PAUSED stops. */
+ * mid-way continues from the current point, so the drawn shape does not jump. SEAM_PAUSED, or any other
+ * value, stops. */
 SEAM_API void seam_player_play(seam_player* player, int32_t direction);
 /* Jumps to `progress` (clamped to [0, 1]; NaN gives 0); the direction is kept. */
 SEAM_API void seam_player_seek(seam_player* player, float progress);
@@ -248,17 +269,19 @@ typedef struct seam_stagger_desc {
 /* Writes vertex_count keys in [0, 1] into out_keys (caller-owned, vertex_count floats), normalised over
  * the asset (the smallest value gets 0, the largest 1; all 0 when every value is equal). Compute them once
  * per asset; they are what seam_interpolate and seam_renderer_create take. SEAM_ERROR_MISSING_SECTION
- * for SEAM_STAGGER_FILE on a file without STAG; SEAM_ERROR_INVALID_ARGUMENT for an unknown source. */
+ * for SEAM_STAGGER_FILE on a file without STAG; SEAM_ERROR_INVALID_ARGUMENT for an unknown source, or asset,
+ * desc or out_keys NULL. */
 SEAM_API seam_result seam_stagger_keys(const seam_asset* asset, const seam_stagger_desc* desc, float* out_keys,
                                        seam_diagnostic* diagnostic);
 
 /* The CPU path: writes vertex_count * 3 floats (x y z per vertex) into out_xyz for `frame`. keys: NULL
  * or vertex_count stagger keys. Without stagger the loop is one multiply-add pair per float over
  * contiguous arrays (vectorised by the compiler); with stagger it evaluates the easing per vertex.
- * No allocation. out_xyz must not overlap the asset. */
+ * No allocation. out_xyz must not overlap the asset. asset, frame or out_xyz NULL: nothing is written. */
 SEAM_API void seam_interpolate(const seam_asset* asset, const seam_frame* frame, const float* keys, float* out_xyz);
 
-/* The inner loop on raw arrays: out[i] = flat[i] * (1 - t) + target[i] * t for i < float_count. */
+/* The inner loop on raw arrays: out[i] = flat[i] * (1 - t) + target[i] * t for i < float_count. Any pointer
+ * NULL: nothing is written. */
 SEAM_API void seam_mix_positions(const float* flat, const float* target, size_t float_count, float t, float* out);
 
 /* ===================================================================================================
@@ -281,6 +304,7 @@ typedef struct seam_image_fit {
     uint32_t image_width, image_height;
 } seam_image_fit;
 
+/* asset or out NULL: SEAM_ERROR_INVALID_ARGUMENT. */
 SEAM_API seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out, seam_diagnostic* diagnostic);
 
 typedef struct seam_camera_desc {
@@ -305,7 +329,8 @@ typedef struct seam_camera {
  * the texture at UV: the t = 0 frame is the image, pixel for pixel. With tilt 0 the eye looks along
  * -fit->axes[2] and clip x, y follow (axes[0] . p, axes[1] . p) through fit->to_pixels (for a file with VIEW:
  * the mesh seen along R, upright as R says). The depth range covers the mesh's bounds with a margin for
- * spring overshoot. desc NULL = all defaults. */
+ * spring overshoot. desc NULL = all defaults. fit NULL: *out is the identity camera (view_projection the
+ * identity, light_dir and eye_dir +z); out NULL: nothing. */
 SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc* desc, seam_camera* out);
 
 /* O(1), no allocation. The largest zoom at which all 8 corners of the box [box_min, box_max] (mesh space;
@@ -316,19 +341,21 @@ SEAM_API void seam_camera_make(const seam_image_fit* fit, const seam_camera_desc
  * box included, fits at any zoom); 1 for a non-finite box. A result < 1 widens the view. The camera's
  * centre stays the image's centre: the box is fitted about it, not re-centred. A box beyond fit->bounds
  * may leave the camera's depth range (seam_camera_make covers fit->bounds). To frame the mesh as it ends
- * (t = 1), pass the box of seam_asset_target_positions. */
+ * (t = 1), pass the box of seam_asset_target_positions. fit NULL, or only one of box_min and box_max NULL: 1. */
 SEAM_API float seam_camera_fit_zoom(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
                                     const float box_max[3]);
 
 /* O(1), no allocation. The same box framed centred rather than about the image's centre: *zoom is the largest
  * zoom at which the box fits inside clip [-1, 1] x [-1, 1] once the camera at that zoom is moved by
  * seam_camera_pan(camera, pan[0], pan[1]), which puts the box's middle (in clip x and y) at the centre; it is
- * never below seam_camera_fit_zoom's. A non-finite box, or one reaching behind the eye: zoom 1, pan 0. */
+ * never below seam_camera_fit_zoom's. A non-finite box, or one reaching behind the eye, or fit NULL (or one
+ * box pointer): zoom 1, pan 0. zoom or pan NULL: nothing is written. */
 SEAM_API void seam_camera_fit_centred(const seam_image_fit* fit, const seam_camera_desc* desc, const float box_min[3],
                                       const float box_max[3], float* zoom, float pan[2]);
 
 /* O(1). Moves camera's picture by (x, y) in normalised device coordinates: what drew at (u, v) draws at
- * (u + x, v + y), orthographic or perspective (an off-axis shift: depth, light and eye stay). */
+ * (u + x, v + y), orthographic or perspective (an off-axis shift: depth, light and eye stay). camera NULL:
+ * nothing. */
 SEAM_API void seam_camera_pan(seam_camera* camera, float x, float y);
 
 /* ===================================================================================================
@@ -364,12 +391,18 @@ typedef struct seam_renderer_options {
 
 typedef struct seam_renderer seam_renderer;
 
+/* The most pixels an IMAG image may have for the renderer to decode it (4096 x 4096; 64 MiB as the RGBA8
+ * texture): checked from the image's header, with META's size and GL_MAX_TEXTURE_SIZE, before any pixel is
+ * allocated, so decoding and uploading it take at most about 16 bytes a pixel of it (docs/runtime.md,
+ * "Memory"). */
+#define SEAM_MAX_IMAGE_PIXELS 16777216u
+
 /* Uploads the asset (positions, UVs, normals, keys clamped to [0, 1], indices; the IMAG image decoded with
  * stb_image as a texture) and compiles the program. The asset may be freed afterwards. The image's size is
  * read from its header before anything is decoded: SEAM_ERROR_IMAGE if it is not META's image_width x
- * image_height, exceeds GL_MAX_TEXTURE_SIZE, or does not decode; SEAM_ERROR_INVALID_ARGUMENT for an asset
- * without triangles; SEAM_ERROR_LIMIT for more vertices than GL can take; SEAM_ERROR_GL with the info log if a
- * shader fails. */
+ * image_height, has more than SEAM_MAX_IMAGE_PIXELS pixels, exceeds GL_MAX_TEXTURE_SIZE, or does not decode;
+ * SEAM_ERROR_INVALID_ARGUMENT for an asset without triangles, or asset or out NULL; SEAM_ERROR_LIMIT for more
+ * vertices than GL can take; SEAM_ERROR_GL with the info log if a shader fails. */
 SEAM_API seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options,
                                           seam_renderer** out, seam_diagnostic* diagnostic);
 /* Deletes the GL objects and frees the renderer; NULL is allowed. */
@@ -377,16 +410,19 @@ SEAM_API void seam_renderer_destroy(seam_renderer* renderer);
 /* Draws one frame into the bound framebuffer and viewport (depth test on; the caller clears). Per frame:
  * a few uniforms and one draw call (two during a SEAM_RENDER_CROSSFADE fade), no per-vertex CPU work, no
  * allocation. A NaN or infinite progress or stagger gives the frame seam_frame promises for its clamp. Returns SEAM_OK; it does not
- * call glGetError (a synchronisation point on some drivers): check errors in the host's own debug path. */
+ * call glGetError (a synchronisation point on some drivers): check errors in the host's own debug path.
+ * renderer, frame or camera NULL: SEAM_ERROR_INVALID_ARGUMENT, nothing drawn. */
 SEAM_API seam_result seam_renderer_draw(seam_renderer* renderer, const seam_frame* frame, const seam_camera* camera);
 /* GLES 3 only, with a complete framebuffer bound (SEAM_ERROR_GL otherwise): runs the vertex stage with transform feedback and writes the
  * positions it computes for `frame` into out_xyz (vertex_count * 3 floats, per asset vertex; in flat-normal
- * mode a vertex used by no triangle is left unwritten). For tests and debugging; allocates a GL buffer. */
+ * mode a vertex used by no triangle is left unwritten). For tests and debugging; allocates a GL buffer.
+ * renderer, frame or out_xyz NULL: SEAM_ERROR_INVALID_ARGUMENT. */
 SEAM_API seam_result seam_renderer_capture_positions(seam_renderer* renderer, const seam_frame* frame, float* out_xyz);
-/* 3 when the renderer uses GLES 3 features (VAO, 32-bit indices, transform feedback), else 2. */
+/* 3 when the renderer uses GLES 3 features (VAO, 32-bit indices, transform feedback), else 2; 0 for NULL. */
 SEAM_API int seam_renderer_gles_version(const seam_renderer* renderer);
 /* The lit mesh's colour, RGBA in [0, 1]: base_color (or its default), or with SEAM_RENDER_TINT_FROM_IMAGE
- * the image's mean inside the shape. A host can pick a background that contrasts with it. */
+ * the image's mean inside the shape. A host can pick a background that contrasts with it. renderer NULL:
+ * (0, 0, 0, 0); out_rgba NULL: nothing. */
 SEAM_API void seam_renderer_mesh_color(const seam_renderer* renderer, float out_rgba[4]);
 
 #ifdef __cplusplus
