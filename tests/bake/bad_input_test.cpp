@@ -53,6 +53,10 @@ std::string png_header_only(uint32_t width, uint32_t height) {
     return std::string("\x89PNG\r\n\x1a\n", 8) + be32(13) + ihdr + be32(seam_crc32(0, ihdr.data(), ihdr.size()));
 }
 
+std::string le32(uint32_t v) {
+    return {static_cast<char>(v), static_cast<char>(v >> 8), static_cast<char>(v >> 16), static_cast<char>(v >> 24)};
+}
+
 // `png` with its IHDR's height replaced (and the chunk's CRC made right).
 std::string with_png_height(std::string png, uint32_t height) {
     png.replace(20, 4, be32(height));
@@ -381,6 +385,21 @@ const std::vector<BadInput>& bad_inputs() {
          [](const Workspace& w) { return std::vector<std::string>{w.write("short.png", with_png_height(read_file(kCrossPng), 512)), kCrossObj}; },
          1, "short.png",
          {"not an image OpenCV can decode (the header says PNG, 256x512; the decoder said: libpng error: Not enough image data)"}},
+        // OpenCV's own readers print their errors too ("imdecode_(''): can't read ..."): a BMP whose pixels
+        // are cut short, a WebP shorter than its header needs.
+        {"image_bmp_cut_short",
+         [](const Workspace& w) {
+             const std::string info = le32(40) + le32(64) + le32(64) + std::string("\x01\x00\x18\x00", 4) + std::string(24, '\0');
+             return std::vector<std::string>{w.write("cut.bmp", "BM" + le32(54 + 64 * 64 * 3) + le32(0) + le32(54) + info + std::string(100, '\0')),
+                                             kCrossObj};
+         },
+         1, "cut.bmp", {"not an image OpenCV can decode (the header says BMP, 64x64; the decoder said: imdecode_(''): can't read data"}},
+        {"image_webp_cut_short",
+         [](const Workspace& w) {
+             return std::vector<std::string>{
+                 w.write("cut.webp", "RIFF" + le32(100) + "WEBPVP8L" + le32(10) + "\x2f" + le32(63 | 63 << 14) + std::string(5, '\0')), kCrossObj};
+         },
+         1, "cut.webp", {"not an image OpenCV can decode (the header says WebP, 64x64; the decoder said: imdecode_(''): can't read header"}},
         // Within --max-image-pixels, beyond what the decoders take: named from the header.
         {"image_png_taller_than_libpng_reads",
          [](const Workspace& w) { return std::vector<std::string>{w.write("tall.png", png_header_only(1, 67108864)), kCrossObj}; },

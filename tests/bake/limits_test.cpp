@@ -9,8 +9,11 @@
 #include "vap/instance.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <new>
@@ -103,77 +106,81 @@ TEST_F(LimitsTest, BigEndianAndLargeSidesReadExactly) {
     EXPECT_EQ(header.height, 480u);
 }
 
-// The prediction is an upper bound of the measured peak, and not a loose one: within a factor 1.6, on
-// cases where each part dominates in turn.
+// The prediction (the report's predicted_peak_bytes, the bake's own use of predict_bake_memory) is an upper
+// bound of the measured peak, and not a loose one: within a factor 1.6, on cases where each part dominates in
+// turn. The three large-image cases are issue 28's (8192² images went to 2.0 and 2.6 GB, predicted 1.6 GB):
+// Shi-Tomasi on a photograph-like texture, a noise image of a colour region a pixel (auto's segmentation, then
+// Shi-Tomasi), a flat drawing saved as JPEG (its mean-shift copy), here at 2048² to 3000².
 TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
 #ifdef SEAMLESS_UNDER_ASAN
     GTEST_SKIP() << "the prediction is for the release build; AddressSanitizer's shadow memory and quarantine add to it";
 #endif
+    enum class Image { Cross, DrawnCross, Texture, Noise, JpegCross };
     struct Case {
         std::string name;
         int vertices, corners;
-        int image_side;  // 0: the Cross image
+        Image image;
+        int image_side;
         std::string algorithm;
-        uint64_t preview_frames = 0, preview_size = 0;
+        std::vector<std::string> options;
     };
     const std::vector<Case> cases = {
-        {"corner_table", 24, 2000, 0, "greedy"},      // 32 MB corner-distance table, twice while --up auto tries
-        {"gain_table", 8000, 200, 0, "ls-best"},      // 53 MB of gain tables over the full neighbourhood
-        {"candidate_lists", 12000, 3000, 0, "ls-best"},  // candidate lists and their gain tables
-        {"image", 24, 0, 3000, "greedy"},             // 9 megapixels decoded and searched for corners
-        {"preview", 24, 0, 0, "greedy", 16, 512},     // --preview: a GL context and 16 frames of 512^2 pixels
+        {"corner_table", 24, 2000, Image::Cross, 256, "greedy", {}},      // 32 MB corner-distance table, twice while --up auto tries
+        {"gain_table", 8000, 200, Image::Cross, 256, "ls-best", {}},      // 53 MB of gain tables over the full neighbourhood
+        {"candidate_lists", 12000, 3000, Image::Cross, 256, "ls-best", {}},  // candidate lists and their gain tables
+        {"image", 24, 0, Image::DrawnCross, 3000, "greedy", {}},          // 9 megapixels decoded and searched for corners
+        {"preview", 24, 0, Image::Cross, 256, "greedy", {"--preview-frames", "16", "--preview-size", "512"}},  // a GL context, 16 frames of 512^2
+        {"shi_tomasi", 24, 0, Image::Texture, 3000, "greedy", {"--detector", "shi-tomasi", "--max-corners", "2000"}},
+        {"colour_regions", 24, 0, Image::Noise, 2048, "greedy", {"--max-corners", "2000"}},
+        {"jpeg", 24, 0, Image::JpegCross, 3000, "greedy", {}},
     };
     std::mt19937 random(3);
     std::uniform_real_distribution<double> unit(0, 1);
     for (const Case& c : cases) {
         std::string image = kCrossPng;
-        int side = 256;
-        if (c.image_side) {
-            side = c.image_side;
+        const int side = c.image_side;
+        if (c.image == Image::DrawnCross || c.image == Image::JpegCross) {
             cv::Mat drawn(side, side, CV_8UC4, cv::Scalar(255, 255, 255, 0));
             drawn(cv::Rect(side / 3, side / 8, side / 3, side * 3 / 4)).setTo(cv::Scalar(20, 80, 200, 255));
             drawn(cv::Rect(side / 8, side / 3, side * 3 / 4, side / 3)).setTo(cv::Scalar(20, 80, 200, 255));
-            image = path(c.name + ".png");
+            if (c.image == Image::JpegCross) cv::cvtColor(drawn, drawn, cv::COLOR_BGRA2BGR);
+            image = path(c.name + (c.image == Image::JpegCross ? ".jpg" : ".png"));
             ASSERT_TRUE(cv::imwrite(image, drawn));
+        } else if (c.image == Image::Texture) {  // smooth, like a photograph: bicubic from 64 x 64 random colours
+            cv::Mat coarse(side / 64, side / 64, CV_8UC3), texture;
+            cv::randu(coarse, 0, 256);
+            cv::resize(coarse, texture, cv::Size(side, side), 0, 0, cv::INTER_CUBIC);
+            image = path(c.name + ".png");
+            ASSERT_TRUE(cv::imwrite(image, texture));
+        } else if (c.image == Image::Noise) {
+            cv::Mat noise(side, side, CV_8UC3);
+            cv::randu(noise, 0, 256);
+            image = path(c.name + ".png");
+            ASSERT_TRUE(cv::imwrite(image, noise));
         }
         std::ofstream obj(path(c.name + ".obj"));
         for (int i = 0; i < c.vertices; ++i) obj << "v " << unit(random) << " " << unit(random) << " " << 0.2 * unit(random) << "\n";
         obj << "f 1 2 3\n";
         obj.close();
-        std::vector<std::string> args = {image, path(c.name + ".obj"), "-o", path("out.seam"), "-q", "--algo", c.algorithm,
-                                         "--max-iterations", "3"};
+        std::vector<std::string> args = {image, path(c.name + ".obj"), "-o", path("out.seam"), "--report", path("out.json"), "-q",
+                                         "--algo", c.algorithm, "--max-iterations", "3"};
+        args.insert(args.end(), c.options.begin(), c.options.end());
+        if (c.name == "preview") args.insert(args.end(), {"--preview", path("sheet.png")});
         if (c.corners) {
             std::ofstream json(path(c.name + ".json"));
             json << "{\"corners\": [";
-            for (int k = 0; k < c.corners; ++k) json << (k ? ", [" : "[") << unit(random) * (side - 1) << ", " << unit(random) * (side - 1) << "]";
+            for (int k = 0; k < c.corners; ++k) json << (k ? ", [" : "[") << unit(random) * 255 << ", " << unit(random) * 255 << "]";
             json << "]}";
             json.close();
             args.push_back("--corners");
             args.push_back(path(c.name + ".json"));
         }
-        if (c.preview_frames)
-            for (const std::string& a : {std::string("--preview"), path("sheet.png"), std::string("--preview-frames"),
-                                         std::to_string(c.preview_frames), std::string("--preview-size"),
-                                         std::to_string(c.preview_size)})
-                args.push_back(a);
         const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, args, path("stderr.txt"));
         ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
-
-        BakeSize size;
-        size.vertices = c.vertices;
-        size.corners = c.corners ? c.corners : 12;  // the Cross-like drawing has 12 corners
-        size.image_pixels = static_cast<uint64_t>(side) * side;
-        size.image_file_bytes = fs::file_size(image);
-        size.mesh_file_bytes = fs::file_size(path(c.name + ".obj"));
-        size.gain_table = c.algorithm != "greedy";
-        size.candidates = static_cast<uint64_t>(seamless::vap::candidate_count_for(static_cast<int>(size.corners), 0, true));
-        size.grid_pixels = static_cast<uint64_t>(std::min(side, 512)) * std::min(side, 512);
-        size.fidelity = true;
-        size.instances = 2;
-        size.preview_frames = c.preview_frames;
-        size.preview_size = c.preview_size;
-        const double predicted = static_cast<double>(predict_bake_memory(size).peak());
+        std::ifstream report(path("out.json"));
+        const double predicted = nlohmann::json::parse(report)["memory"]["predicted_peak_bytes"].get<double>();
         const double measured = static_cast<double>(run.peak_rss_kib) * 1024;
+        std::printf("%s: predicted %.1f MB, measured %.1f MB\n", c.name.c_str(), predicted / 1e6, measured / 1e6);
         EXPECT_GE(predicted, measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
         EXPECT_LE(predicted, 1.6 * measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
     }

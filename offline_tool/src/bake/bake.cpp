@@ -312,6 +312,9 @@ BakeOutcome bake(const BakeOptions& given) {
     size.corners = corners.size() / 2;
     size.image_pixels = static_cast<uint64_t>(image.width) * static_cast<uint64_t>(image.height);
     size.image_file_bytes = image.file_bytes.size();
+    size.image_channels = static_cast<uint64_t>(image.pixels.channels());
+    size.colour_regions = detection.colour_regions;
+    size.feature_detector = !from_file && detection.method != Detector::Contour;
     size.mesh_file_bytes = mesh_file_bytes(options.mesh_path);
     size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
                       std::any_of(options.algorithms.begin(), options.algorithms.end(),

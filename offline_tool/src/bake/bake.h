@@ -127,13 +127,14 @@ struct BakeOutcome {
 // The first output of `options` that would overwrite an input (the image, the mesh and `mesh_side_files`,
 // the corners file) or another output, as a message ("--report a.seam would overwrite -o a.seam"); empty
 // when none does. Paths are compared as files: through links, and by their normal form when they do not
-// exist yet; an output that is a device or FIFO is written through and conflicts with nothing. The CLI
+// exist yet (made absolute first, so that `a.seam` and `./a.seam` agree); an output that is a device or FIFO
+// is written through and conflicts with nothing. The CLI
 // refuses such a command (exit 2); bake() checks it too, once it knows the side files.
 std::string output_conflict(const BakeOptions& options, const std::vector<std::string>& mesh_side_files = {});
 
 // Throws InputError (bad input: exit 1), OutputError (exit 3); anything else is a bug (exit 4) or, for
 // std::bad_alloc, the machine lacking the memory predict_bake_memory() asks for (exit 5). Writes the
-// outputs atomically, all or none.
+// outputs atomically, all or none: a failure on any leaves every old output as it was (commit_together).
 BakeOutcome bake(const BakeOptions& options);
 
 }  // namespace seamless::bake

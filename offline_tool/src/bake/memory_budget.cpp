@@ -35,13 +35,23 @@ constexpr uint64_t kCoverageBytesPerPixel = 28;  // counts 4, three row prefix s
 constexpr uint64_t kFanBuffersBytesPerPixel = vap::kPricersPerThread * 8;
 constexpr uint64_t kGlContextBytes = 96ull << 20;  // the preview's headless EGL context (Mesa llvmpipe)
 constexpr uint64_t kPreviewSheetCopies = 3;        // the sheet's pixels, the PNG encoder's filtered rows, the PNG
-// The image phase, measured on 8,000² images (16-bit RGBA the most: 19.1 B a pixel; JPEG 17.8, 8-bit RGB 14.8):
-constexpr uint64_t kDecodeBytesPerPixel = 22;      // the decoded image (<= 8 B) and its 8-bit copy, the composited
-                                                   // grey and colour, the contour detector's labels and masks, its
-                                                   // background region (load_image composites strip by strip)
-constexpr uint64_t kForegroundBytesPerPixel = 16;  // the decoded and composited images and the full-size float
-                                                   // mask, built strip by strip (bake/fidelity.cpp)
-constexpr uint64_t kGreyBytesPerPixel = 1;       // the 8-bit grey image kept for the whole bake
+// The image, measured on 8192² and 4096² images (peak RSS less the process and the file; docs/errors.md):
+// what every bake keeps of it a pixel, then what its phase takes beyond that, by detector.
+// Kept: the 8-bit pixels (1, 3 or 4 B), the grey image (1 B; the pixels themselves when grey) and the colour
+// one (3 B; the pixels themselves when RGB, composited when RGBA), the detector's background region (1 B).
+uint64_t kept_image_bytes_per_pixel(uint64_t channels) { return channels == 1 ? 2 : channels == 3 ? 5 : 9; }
+// Segmenting into colour regions (auto, contour), beyond the kept image: the labels (4 B) and the fill mask
+// (1 B), the contour detector's coverage of a region over its box (float) and masks, a JPEG's mean-shift copy
+// (3 B) and its pyramid; without the detector (--corners), the foreground mask (float) and its strips.
+// Measured: 10.8 B a pixel (PNG, 8-bit grey, RGB and RGBA), 13.8 (JPEG).
+constexpr uint64_t kSegmentationBytesPerPixel = 16;
+// Each colour region: its first colour (24 B), area (4 B), box (16 B) and flags, and the vectors' growth.
+// Measured on noise (a region a pixel): 42.4 B.
+constexpr uint64_t kBytesPerColourRegion = 48;
+// Shi-Tomasi and Harris (the regions freed before them), beyond the kept image: the padded grey image (1 B),
+// cornerMinEigenVal's derivatives and covariance (float: 8 + 12 B), the eigenvalues and their dilation
+// (float: 4 + 4 B). Measured: 25.6 B a pixel.
+constexpr uint64_t kFeatureBytesPerPixel = 28;
 constexpr uint64_t kMeshTextCopies = 3;          // the OBJ text, tinyobjloader's stream copy, its line buffers
 constexpr uint64_t kBytesPerVertex = 256;        // tinyobjloader, Mesh, the instance, results, .seam contents
 
@@ -84,14 +94,15 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     budget.coverage = mul(size.grid_pixels, kCoverageBytesPerPixel);
     if (size.fidelity && size.gain_table)
         budget.coverage = add(budget.coverage, mul(threads, mul(size.grid_pixels, kFanBuffersBytesPerPixel)));
-    budget.image_decode = mul(size.image_pixels, std::max(kDecodeBytesPerPixel, kForegroundBytesPerPixel));
+    budget.image_decode = add(mul(size.image_pixels, kSegmentationBytesPerPixel), mul(size.colour_regions, kBytesPerColourRegion));
+    if (size.feature_detector) budget.image_decode = std::max(budget.image_decode, mul(size.image_pixels, kFeatureBytesPerPixel));
     if (size.preview_frames > 0) {
         const uint64_t frame = mul(mul(size.preview_size, size.preview_size), 4);
         budget.preview = add(kGlContextBytes, add(mul(mul(frame, size.preview_frames), kPreviewSheetCopies), mul(frame, 3)));
     }
     uint64_t resident = kProcessBytes;
     resident = add(resident, size.image_file_bytes);
-    resident = add(resident, mul(size.image_pixels, kGreyBytesPerPixel));
+    resident = add(resident, mul(size.image_pixels, kept_image_bytes_per_pixel(size.image_channels)));
     resident = add(resident, mul(size.mesh_file_bytes, kMeshTextCopies));
     resident = add(resident, mul(size.vertices, kBytesPerVertex));
     budget.resident = resident;

@@ -19,6 +19,9 @@ struct BakeSize {
     uint64_t corners = 0;           // n
     uint64_t image_pixels = 0;      // width x height, from the image's header
     uint64_t image_file_bytes = 0;  // the image file, kept for --embed-image
+    uint64_t image_channels = 4;    // of its 8-bit pixels: 1 grey, 3 colour, 4 with alpha (the most kept)
+    uint64_t colour_regions = 0;    // the regions auto and contour cut it into (CornerDetection)
+    bool feature_detector = false;  // Shi-Tomasi or Harris found the corners
     uint64_t mesh_file_bytes = 0;   // the OBJ text
     uint64_t candidates = 0;        // k, each vertex's candidate corners (n: the full neighbourhood; 0: n)
     uint64_t grid_pixels = 0;       // the fidelity term's working grid (0: none)
@@ -38,9 +41,11 @@ struct MemoryBudget {
                                 // changes (17 B each) and per-vertex parts: 16 m k (+ 17 m k + 17 m); 0 without it
     uint64_t coverage = 0;      // the flat state's pixel counts, prefix sums and summed-area tables (24 B a grid
                                 // pixel), and with fidelity the best-move scan's fan buffers (8 of 12 B a pixel)
-    uint64_t image_decode = 0;  // decoding, corner detection, then the foreground mask; freed before the searches
+    uint64_t image_decode = 0;  // corner detection (the colour regions, or Shi-Tomasi's), the foreground mask, beyond
+                                // the image kept (resident); freed before the searches
     uint64_t preview = 0;       // --preview after the searches: the GL context, the sheet and its PNG
-    uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, grey image, mesh
+    uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, the image (its pixels,
+                                // grey and colour copies, background region), mesh
     uint64_t instances = 1;
     uint64_t solver_tables() const;  // instances x (corner_pairs + candidate_lists) + gain_table + coverage
     uint64_t peak() const;      // resident + max(image_decode, solver_tables(), corner_pairs + preview)

@@ -267,15 +267,22 @@ void commit_together(const std::vector<AtomicFile*>& files) {
         try {
             // The last one needs no copy of its old file: nothing after it can fail.
             order[k]->install(k + 1 < order.size(), &installed);
-        } catch (const OutputError& e) {
-            std::string problem = e.what();
+        } catch (...) {  // an OutputError, or anything else (std::bad_alloc): every file back as it was
+            std::string unrestored;
             for (auto undo = done.rbegin(); undo != done.rend(); ++undo)
                 if (!undo->restore()) {
-                    problem += "; and " + undo->path + " could not be put back: its old bytes are in " + undo->old.path();
+                    unrestored += "; and " + undo->path + " could not be put back: its old bytes are in " + undo->old.path();
                     undo->old.release();
                 }
-            if (problem == e.what()) throw;
-            throw OutputError(order[k]->path_, problem.substr(order[k]->path_.size() + 2));  // install() names path_
+            if (unrestored.empty()) throw;
+            std::string problem = "cannot be put in place";
+            try {
+                throw;
+            } catch (const OutputError& e) {
+                problem = std::string(e.what()).substr(order[k]->path_.size() + 2);  // install() names path_ first
+            } catch (...) {
+            }
+            throw OutputError(order[k]->path_, problem + unrestored);
         }
         done.push_back(std::move(installed));
         if (k == 0 && order.size() > 1) stop_point("renamed");

@@ -65,13 +65,14 @@ std::string with_stderr_captured(Decode&& decode) {
     return text;
 }
 
-// The last non-blank line of a decoder's messages, printable ASCII only and at most 200 characters.
+// The last line of a decoder's messages that is not blank or one of the "> ..." lines continuing an
+// OpenCV error, printable ASCII only and at most 200 characters.
 std::string last_line(const std::string& text) {
     std::string line, last;
     for (const char c : text + "\n") {
         if (c == '\n' || c == '\r') {
             while (!line.empty() && line.back() == ' ') line.pop_back();
-            if (!line.empty()) last = line;
+            if (!line.empty() && line[0] != '>') last = line;
             line.clear();
         } else if (line.size() < 200) {
             line += c >= 0x20 && c < 0x7f ? c : '?';
@@ -342,6 +343,7 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
         colour = image.format == ImageFormat::Jpeg ? without_ringing(pixels) : pixels;
         regions = segment_colour_regions(colour);
         detection.flat_share = regions->flat_share;
+        detection.colour_regions = regions->areas.size();
         detection.background_region = background_region(*regions, colour);
     }
     detection.method = options.detector;

@@ -80,6 +80,7 @@ struct CornerDetection {
     DetectionLimit bound_by = DetectionLimit::Outlines;
     int candidates = 0;            // Shi-Tomasi/Harris: local maxima above --quality; contour: outline vertices
     int contour_vertices = -1;     // auto that fell back to Shi-Tomasi: what the contour detector found
+    uint64_t colour_regions = 0;   // auto and contour: the regions the image was cut into (memory: about 44 B each)
     // With auto and contour: the flat colour region (gradient bands merged) that holds the most of the
     // border's pixels of its dominant colour (border_colour), 255 in it (8-bit, the image's size); empty otherwise or when no region is flat. The
     // foreground counts it as background (bake/fidelity.h).
