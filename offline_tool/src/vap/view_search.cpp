@@ -5,6 +5,7 @@
 #include "vap/thread_pool.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -180,7 +181,17 @@ Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, const std::fun
 
 SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
                                    const CoverageTarget& foreground, const std::vector<uint32_t>& coarse_triangles)
-    : full_{positions, triangles}, foreground_(foreground) {
+    : full_{positions, {}}, foreground_(foreground) {
+    // A triangle drawn twice, or with a repeated vertex, adds nothing to a silhouette: each kept once.
+    std::vector<std::array<uint32_t, 3>> distinct;
+    for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        std::array<uint32_t, 3> k = {triangles[t], triangles[t + 1], triangles[t + 2]};
+        std::sort(k.begin(), k.end());
+        if (k[0] != k[1] && k[1] != k[2]) distinct.push_back(k);
+    }
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    for (const auto& k : distinct) full_.triangles.insert(full_.triangles.end(), k.begin(), k.end());
     std::vector<int64_t> renumbered(positions.size() / 3, -1);
     for (uint32_t v : coarse_triangles) {
         if (renumbered[v] < 0) {
