@@ -338,6 +338,14 @@ const std::vector<BadInput>& bad_inputs() {
                  w.write("icon.svg", "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"8\" height=\"8\"/>\n"), kCrossObj};
          },
          1, "icon.svg", {"this is an SVG, a vector drawing: render it to a PNG first"}},
+        // A WebP header libwebp does not take, with DICOM's signature at byte 128: OpenCV would hand it to GDCM.
+        {"image_webp_with_dicom_signature",
+         [](const Workspace& w) {
+             std::string bytes = std::string("RIFF\xb2\0\0\0WEBPVP8L\xa5\0\0\0\x2f\x03\0\x01\x10", 25);
+             bytes.resize(128, '\0');
+             return std::vector<std::string>{w.write("dicom.webp", bytes + "DICM\x01\x02"), kCrossObj};
+         },
+         1, "dicom.webp", {"the file carries a DICOM signature (\"DICM\" at byte 128)", "re-save it as a PNG"}},
         {"image_png_without_ihdr",
          [](const Workspace& w) {
              return std::vector<std::string>{w.write("cut.png", std::string("\x89PNG\r\n\x1a\n", 8) + be32(4) + "gAMA"), kCrossObj};

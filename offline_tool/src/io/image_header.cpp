@@ -209,8 +209,18 @@ bool looks_like_svg(Bytes b) {
     return start != std::string::npos && head[start] == '<' && head.find("<svg") != std::string::npos;
 }
 
+// OpenCV's imdecode picks its decoder by the bytes, not by the format read here: it asks each decoder in
+// turn, and DICOM's (GDCM, which asserts or allocates hundreds of MB on a crafted file) claims any file with
+// "DICM" at byte 128. WebP's own decoder comes first but claims only what libwebp's stricter check of the
+// first 32 bytes accepts, so such a file can be read here as a WebP and decoded as DICOM. Refused in every
+// format: no image the baker reads carries that signature on purpose.
+static bool carries_dicom_signature(const Bytes& b) { return b.has(128, 4) && Bytes{b.data + 128, 4}.starts_with("DICM", 4); }
+
 bool read_image_header(const uint8_t* bytes, size_t size, ImageHeader* header, std::string* problem) {
     const Bytes b{bytes, size};
+    if (carries_dicom_signature(b))
+        return fail(problem, "the file carries a DICOM signature (\"DICM\" at byte 128), so the decoder could read it as "
+                             "a DICOM file and not as the image it starts as: re-save it as a PNG");
     if (b.starts_with("\x89PNG\r\n\x1a\n", 8)) return read_png(b, header, problem);
     if (b.starts_with("\xFF\xD8\xFF", 3)) return read_jpeg(b, header, problem);
     if (b.starts_with("BM", 2)) return read_bmp(b, header, problem);
