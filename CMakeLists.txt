@@ -48,6 +48,16 @@ option(SEAMLESS_BUILD_PLATFORM "Build platform/ (headless EGL), seamless-play an
 if(SEAMLESS_BUILD_PLATFORM)
   add_subdirectory(platform)
 endif()
+# web/: the runtime for the web (Emscripten), where emcc is found; not in cross or sanitizer builds.
+find_program(SEAMLESS_EMCC emcc)
+set(seamless_have_emcc OFF)
+if(SEAMLESS_EMCC AND NOT CMAKE_CROSSCOMPILING AND NOT SEAMLESS_SANITIZE)
+  set(seamless_have_emcc ON)
+endif()
+option(SEAMLESS_BUILD_WEB "Build the WebAssembly package (web/, scripts/build-web) and its browser test" ${seamless_have_emcc})
+if(SEAMLESS_BUILD_WEB)
+  add_subdirectory(web)
+endif()
 # The solver and the .seam writer always (standard library only); the baker with SEAMLESS_BUILD_OFFLINE_TOOL.
 add_subdirectory(offline_tool)
 include(cmake/SeamlessAddTransition.cmake)

@@ -7,6 +7,7 @@ add_library(seamless_platform STATIC
   src/headless_gl.cpp
   src/image_io.cpp
   src/preview.cpp
+  src/preview_camera.cpp
 )
 target_include_directories(seamless_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(seamless_platform SYSTEM PRIVATE ${SEAMLESS_STB_INCLUDE_DIR} PUBLIC ${SEAMLESS_EGL_INCLUDE_DIR})

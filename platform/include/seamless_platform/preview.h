@@ -42,6 +42,10 @@ TargetBox target_box(const seam_asset* asset);
 // tilt, no pan), and at t = 1 the mesh's box is centred in the frame and fits it with a margin.
 seam_camera preview_camera(const seam_image_fit& fit, const TargetBox& target, const PreviewOptions& options, float t);
 
+// The background a preview frame is drawn on: `requested`, unless the renderer's mesh colour is within 0.15
+// of its luminance, then kContrastBackground (a light mesh) or white (a dark one). GL-free.
+void preview_background(const seam_renderer* renderer, const uint8_t requested[4], uint8_t out[4]);
+
 // Draws frames of one asset. Needs a current GL context (HeadlessContext) for its whole life.
 class PreviewRenderer {
 public:
