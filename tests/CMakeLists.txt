@@ -39,7 +39,7 @@ if(TARGET seamless_bake_core)
   add_subdirectory(support)
 endif()
 
-foreach(suite format solver bake corners gltf runtime render web fuzz consumer)
+foreach(suite format solver bake corners gltf runtime render web qt fuzz consumer)
   # The consumer projects build against the installed package without the sanitizers' flags: they test
   # the packaging, in the plain build only.
   if(suite STREQUAL "consumer" AND SEAMLESS_SANITIZE)

@@ -491,6 +491,10 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     memcpy(r->color, default_color ? fallback : o.base_color, sizeof r->color);
     r->ambient = o.ambient > 0.0f ? (o.ambient > 1.0f ? 1.0f : o.ambient) : 0.25f;
 
+    // Errors the host left pending are not the renderer's (the check after the upload reads only its own);
+    // bounded, as a lost context may keep reporting.
+    for (int pending = 0; pending < 16 && glGetError() != GL_NO_ERROR; ++pending) {
+    }
     SavedState saved;
     saved.save(context_gles);
     if (context_gles >= 3) glBindVertexArray(0);  // never record into the host's vertex array object

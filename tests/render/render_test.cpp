@@ -670,6 +670,17 @@ TEST_F(GlState, DrawRestoresWhatItChanges) {
     }
 }
 
+TEST_F(GlState, AnErrorTheHostLeftPendingIsNotTheRenderers) {
+    // Qt Quick's scene graph, for one, can leave an error pending when it hands its context over.
+    Asset a(cross_png(), cross_mesh(), 256);
+    glEnable(0xFFFF);  // GL_INVALID_ENUM, left for the renderer to find
+    seam_renderer* r = nullptr;
+    seam_diagnostic d;
+    EXPECT_EQ(seam_renderer_create(a.asset, nullptr, &r, &d), SEAM_OK) << d.message;
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    seam_renderer_destroy(r);
+}
+
 class OddAssets : public RenderTest {};
 
 TEST_F(OddAssets, DegenerateButValidAssetsDrawWithoutErrors) {

@@ -402,7 +402,8 @@ typedef struct seam_renderer seam_renderer;
  * read from its header before anything is decoded: SEAM_ERROR_IMAGE if it is not META's image_width x
  * image_height, has more than SEAM_MAX_IMAGE_PIXELS pixels, exceeds GL_MAX_TEXTURE_SIZE, or does not decode;
  * SEAM_ERROR_INVALID_ARGUMENT for an asset without triangles, or asset or out NULL; SEAM_ERROR_LIMIT for more
- * vertices than GL can take; SEAM_ERROR_GL with the info log if a shader fails. */
+ * vertices than GL can take; SEAM_ERROR_GL with the info log if a shader fails, or if a GL call of its own fails
+ * (errors the host left pending are cleared first, not reported as the renderer's). */
 SEAM_API seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options,
                                           seam_renderer** out, seam_diagnostic* diagnostic);
 /* Deletes the GL objects and frees the renderer; NULL is allowed. */

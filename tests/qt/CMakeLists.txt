@@ -1,0 +1,13 @@
+# The Qt Quick module (qt/) in a real window under Xvfb with Mesa: frames against seamless-play's, errors,
+# and the demo's click (qt_item_test.cpp, driven by run_qt_test.sh). Needs the module, the baker and seamless-play.
+if(NOT TARGET seamless_qtplugin OR NOT TARGET seamless-bake OR NOT TARGET seamless-play)
+  return()
+endif()
+find_package(Qt6 REQUIRED COMPONENTS Test)
+add_executable(qt_item_tests qt_item_test.cpp)
+target_link_libraries(qt_item_tests PRIVATE seamless_qtplugin Qt6::Quick Qt6::Test GTest::gtest)
+target_compile_definitions(qt_item_tests PRIVATE SEAMLESS_QT_DEMO_QML="${PROJECT_SOURCE_DIR}/qt/demo/Main.qml")
+add_test(NAME qt.item
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_qt_test.sh $<TARGET_FILE:seamless-bake> $<TARGET_FILE:seamless-play>
+          $<TARGET_FILE:qt_item_tests> ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(qt.item PROPERTIES TIMEOUT 300 LABELS window)

@@ -1,0 +1,157 @@
+// The QML type SeamlessTransition (qt/) in a real window (Xvfb, Mesa): its frames at progress 0, 0.5 and 1
+// against seamless-play's of the same file and size (PSNR >= 30 dB over the item), its errors through
+// status and errorString, and the demo (qt/demo/Main.qml): a click on an icon plays it to its end.
+// Files are made by the ctest driver (run_qt_test.sh) in SEAMLESS_QT_WORK: cross.seam, truncated.seam,
+// newer_major.seam, play_t0.png, play_t0.5.png, play_t1.png.
+#include <gtest/gtest.h>
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QGuiApplication>
+#include <QSignalSpy>
+#include <QImage>
+#include <QQmlApplicationEngine>
+#include <QQmlComponent>
+#include <QQmlContext>
+#include <QQuickItem>
+#include <QQuickView>
+#include <QQuickWindow>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QtQml/QQmlExtensionPlugin>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+Q_IMPORT_QML_PLUGIN(SeamlessPlugin)
+
+namespace {
+
+QString work(const char* name) { return QString::fromLocal8Bit(std::getenv("SEAMLESS_QT_WORK")) + "/" + name; }
+
+// PSNR of two images' RGB over all pixels; -1 when the sizes differ.
+double psnr(const QImage& a, const QImage& b) {
+    if (a.size() != b.size()) return -1;
+    const QImage x = a.convertToFormat(QImage::Format_RGB888), y = b.convertToFormat(QImage::Format_RGB888);
+    double sum = 0;
+    for (int r = 0; r < x.height(); ++r) {
+        const uchar* p = x.constScanLine(r);
+        const uchar* q = y.constScanLine(r);
+        for (int i = 0; i < 3 * x.width(); ++i) sum += double(p[i] - q[i]) * (p[i] - q[i]);
+    }
+    const double mse = sum / (3.0 * x.width() * x.height());
+    return mse == 0 ? 99 : 10 * std::log10(255.0 * 255.0 / mse);
+}
+
+// A 256 x 256 window showing one SeamlessTransition on white, from a QML file written beside the others.
+std::unique_ptr<QQuickView> view_of(const QString& file) {
+    const QString qml = work("item.qml");
+    QFile out(qml);
+    EXPECT_TRUE(out.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    out.write("import QtQuick\nimport Seamless\nRectangle {\n  width: 256; height: 256; color: \"white\"\n"
+              "  SeamlessTransition { objectName: \"item\"; anchors.fill: parent; source: \"" +
+              QUrl::fromLocalFile(file).toString().toUtf8() + "\" }\n}\n");
+    out.close();
+    auto view = std::make_unique<QQuickView>();
+    view->engine()->addImportPath(QStringLiteral("qrc:/"));
+    view->setColor(Qt::white);
+    view->setSource(QUrl::fromLocalFile(qml));
+    EXPECT_EQ(view->status(), QQuickView::Ready) << (view->errors().isEmpty() ? "" : view->errors().first().toString().toStdString());
+    view->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(view.get()));
+    return view;
+}
+
+// Spins the event loop until `done` or `ms` milliseconds pass; `done`'s last value.
+template <typename Done>
+bool wait_until(Done done, int ms) {
+    QElapsedTimer clock;
+    clock.start();
+    while (!done() && clock.elapsed() < ms) QTest::qWait(10);
+    return done();
+}
+
+// The visual descendant of `root` named `name` (delegates are visual children, not QObject ones).
+QQuickItem* find_item(QQuickItem* root, const QString& name) {
+    if (root->objectName() == name) return root;
+    for (QQuickItem* child : root->childItems())
+        if (QQuickItem* found = find_item(child, name)) return found;
+    return nullptr;
+}
+
+QQuickItem* item_of(QQuickView& view) { return view.rootObject()->findChild<QQuickItem*>(QStringLiteral("item")); }
+
+}  // namespace
+
+TEST(QtItem, FramesMatchSeamlessPlay) {
+    auto view = view_of(work("cross.seam"));
+    QQuickItem* item = item_of(*view);
+    ASSERT_NE(item, nullptr);
+    ASSERT_EQ(item->property("errorString").toString(), QString());
+    for (const char* p : {"0", "0.5", "1"}) {
+        item->setProperty("progress", QString(p).toDouble());
+        const QImage frame = view->grabWindow();
+        const QImage expected(work((std::string("play_t") + p + ".png").c_str()));
+        ASSERT_FALSE(expected.isNull()) << p;
+        frame.save(work((std::string("qt_t") + p + ".png").c_str()));
+        const double db = psnr(frame, expected);
+        std::printf("qt test: progress %s: PSNR %.2f dB against seamless-play\n", p, db);
+        EXPECT_GE(db, 30.0) << "progress " << p << ": PSNR " << db << " dB against seamless-play (qt_t" << p << ".png)";
+    }
+}
+
+TEST(QtItem, BadFilesGiveTheRuntimesMessage) {
+    const struct {
+        const char* file;
+        const char* message;
+    } cases[] = {{"missing.seam", "cannot open"},
+                 {"truncated.seam", "truncated: header: file_size is"},
+                 {"newer_major.seam", "unsupported version: header: format version 2.0"}};
+    for (const auto& c : cases) {
+        auto view = view_of(work(c.file));
+        QQuickItem* item = item_of(*view);
+        ASSERT_NE(item, nullptr);
+        EXPECT_EQ(item->property("status").toInt(), 2) << c.file;  // SeamlessTransition.Error
+        const QString error = item->property("errorString").toString();
+        EXPECT_TRUE(error.contains(c.file)) << error.toStdString();
+        EXPECT_TRUE(error.contains(c.message)) << error.toStdString();
+        view->grabWindow();  // draws the item without an asset: nothing, no crash
+    }
+}
+
+TEST(QtItem, DemoClickPlaysToTheEnd) {
+    QQmlApplicationEngine engine;
+    engine.addImportPath(QStringLiteral("qrc:/"));
+    engine.rootContext()->setContextProperty(QStringLiteral("seamFiles"),
+                                             QStringList{QUrl::fromLocalFile(work("cross.seam")).toString()});
+    engine.load(QUrl::fromLocalFile(QStringLiteral(SEAMLESS_QT_DEMO_QML)));
+    ASSERT_FALSE(engine.rootObjects().isEmpty());
+    auto* window = qobject_cast<QQuickWindow*>(engine.rootObjects().first());
+    ASSERT_NE(window, nullptr);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window));
+    QQuickItem* icon = nullptr;
+    ASSERT_TRUE(wait_until([&] { return (icon = find_item(window->contentItem(), QStringLiteral("icon0"))) != nullptr; }, 5000));
+    ASSERT_EQ(icon->property("progress").toDouble(), 0.0);
+    const QPointF centre = icon->mapToScene(QPointF(icon->width() / 2, icon->height() / 2));
+    QSignalSpy finished(icon, SIGNAL(finished()));
+    QTest::mouseClick(window, Qt::LeftButton, Qt::NoModifier, centre.toPoint());
+    EXPECT_TRUE(wait_until([&] { return icon->property("running").toBool() || finished.count() > 0; }, 2000));
+    EXPECT_TRUE(wait_until([&] { return finished.count() == 1; }, 10000));
+    EXPECT_EQ(icon->property("progress").toDouble(), 1.0);
+    EXPECT_FALSE(icon->property("running").toBool());
+}
+
+int main(int argc, char** argv) {
+    // SeamlessTransition draws through the scene graph's OpenGL context (docs/runtime.md, "In Qt Quick").
+    QQuickWindow::setGraphicsApi(QSGRendererInterface::OpenGL);
+    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
+    format.setRenderableType(QSurfaceFormat::OpenGLES);
+    format.setVersion(3, 0);
+    QSurfaceFormat::setDefaultFormat(format);
+    QGuiApplication app(argc, argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
