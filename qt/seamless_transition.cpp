@@ -74,7 +74,7 @@ public:
         renderer_ = nullptr;
     }
 
-    void render(const RenderState* state) override {
+    void render(const RenderState*) override {
         if (remake_) make_renderer();
         if (!renderer_ || size_.isEmpty()) return;
         // The item's rectangle in the window's pixels, GL's origin at the bottom left.
