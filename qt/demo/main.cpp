@@ -8,9 +8,7 @@
 #include <QQuickWindow>
 #include <QSurfaceFormat>
 #include <QUrl>
-#include <QtQml/QQmlExtensionPlugin>
-
-Q_IMPORT_QML_PLUGIN(SeamlessPlugin)
+#include <QCoreApplication>
 
 int main(int argc, char** argv) {
     // SeamlessTransition draws with GLES through the scene graph's OpenGL context: an OpenGL ES 3 one
@@ -28,8 +26,10 @@ int main(int argc, char** argv) {
             files << QUrl::fromLocalFile(f.absoluteFilePath()).toString();
     QQmlApplicationEngine engine;
     engine.rootContext()->setContextProperty(QStringLiteral("seamFiles"), files);
-    engine.addImportPath(QStringLiteral("qrc:/"));
-    engine.load(QUrl(QStringLiteral("qrc:/Main.qml")));
+    // The module beside the installed demo (../lib/qt6/qml), else where the build put it.
+    const QString installed = QCoreApplication::applicationDirPath() + QStringLiteral("/../" SEAMLESS_QML_INSTALL_DIR);
+    engine.addImportPath(QDir(installed).exists(QStringLiteral("Seamless")) ? installed : QStringLiteral(SEAMLESS_QML_BUILD_DIR));
+    engine.load(QUrl(QStringLiteral("qrc:/demo/Main.qml")));
     if (engine.rootObjects().isEmpty()) return 1;
     return app.exec();
 }

@@ -18,15 +18,12 @@
 #include <QQuickWindow>
 #include <QSurfaceFormat>
 #include <QTest>
-#include <QtQml/QQmlExtensionPlugin>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
-
-Q_IMPORT_QML_PLUGIN(SeamlessPlugin)
 
 namespace {
 
@@ -56,7 +53,7 @@ std::unique_ptr<QQuickView> view_of(const QString& file) {
               QUrl::fromLocalFile(file).toString().toUtf8() + "\" }\n}\n");
     out.close();
     auto view = std::make_unique<QQuickView>();
-    view->engine()->addImportPath(QStringLiteral("qrc:/"));
+    view->engine()->addImportPath(QStringLiteral(SEAMLESS_QML_IMPORT_DIR));
     view->setColor(Qt::white);
     view->setSource(QUrl::fromLocalFile(qml));
     EXPECT_EQ(view->status(), QQuickView::Ready) << (view->errors().isEmpty() ? "" : view->errors().first().toString().toStdString());
@@ -124,7 +121,7 @@ TEST(QtItem, BadFilesGiveTheRuntimesMessage) {
 
 TEST(QtItem, DemoClickPlaysToTheEnd) {
     QQmlApplicationEngine engine;
-    engine.addImportPath(QStringLiteral("qrc:/"));
+    engine.addImportPath(QStringLiteral(SEAMLESS_QML_IMPORT_DIR));
     engine.rootContext()->setContextProperty(QStringLiteral("seamFiles"),
                                              QStringList{QUrl::fromLocalFile(work("cross.seam")).toString()});
     engine.load(QUrl::fromLocalFile(QStringLiteral(SEAMLESS_QT_DEMO_QML)));
