@@ -3,12 +3,14 @@
 #include "bake/memory_budget.h"
 #include "bake_process.h"
 #include "cli/exit_codes.h"
+#include "gltf_builder.h"
 #include "io/image_header.h"
 #include "io/input_error.h"
 #include "test_dir.h"
 #include "vap/instance.h"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -183,6 +185,70 @@ TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
         std::printf("%s: predicted %.1f MB, measured %.1f MB\n", c.name.c_str(), predicted / 1e6, measured / 1e6);
         EXPECT_GE(predicted, measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
         EXPECT_LE(predicted, 1.6 * measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
+    }
+}
+
+// The glTF loader's part of the prediction (memory_budget.h, gltf_load_bytes) bounds its peak: files
+// where each of its parts dominates in turn, the loader's peak far above the rest of the bake (before
+// it was counted, 1,000,000 empty nodes peaked at 616 MiB with 91 MiB predicted, 200,000 named nodes at
+// 332 MiB with 177 MiB).
+TEST_F(LimitsTest, PredictedPeakBoundsTheGltfLoadersPeak) {
+#ifdef SEAMLESS_UNDER_ASAN
+    GTEST_SKIP() << "the prediction is for the release build; AddressSanitizer's shadow memory and quarantine add to it";
+#endif
+    using seamless::testing::GltfBuilder;
+    const auto triangle = [] {
+        GltfBuilder b;
+        b.scene({b.node(b.mesh(b.positions({0, 0, 0, 1, 0, 0, 0, 1, 0}), -1))});
+        return b;
+    };
+    struct Case {
+        std::string name, file;
+    };
+    std::vector<Case> cases;
+    {  // tinygltf's structs: 1,000,000 empty nodes (3 MB)
+        GltfBuilder b = triangle();
+        for (int k = 0; k < 1000000; ++k) b.doc["nodes"].push_back(nlohmann::json::object());
+        b.write(path("empty_nodes.glb"), seamless::testing::GltfStorage::Glb);
+        cases.push_back({"empty_nodes", path("empty_nodes.glb")});
+    }
+    {  // JSON values and members: 200,000 nodes with a name and a matrix (17.6 MB)
+        GltfBuilder b = triangle();
+        for (int k = 0; k < 200000; ++k)
+            b.doc["nodes"].push_back({{"name", "node_" + std::to_string(k)}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}});
+        b.write(path("named_nodes.gltf"), seamless::testing::GltfStorage::DataUri);
+        cases.push_back({"named_nodes", path("named_nodes.gltf")});
+    }
+    {  // object members in extras (dropped before tinygltf, held by the first parse): 1,000,000 of them
+        GltfBuilder b = triangle();
+        nlohmann::json extras = nlohmann::json::object();
+        for (int k = 0; k < 1000000; ++k) extras["k" + std::to_string(k)] = k;
+        b.doc["nodes"][0]["extras"] = extras;
+        b.write(path("members.gltf"), seamless::testing::GltfStorage::DataUri);
+        cases.push_back({"members", path("members.gltf")});
+    }
+    {  // positions read from an external buffer: 3,999,999 of them (48 MB), all but three welded
+        std::vector<float> xyz(3 * 3999999, 0.0f);
+        xyz[3] = 1, xyz[7] = 1;
+        GltfBuilder b;
+        b.scene({b.node(b.mesh(b.positions(xyz), -1))});
+        b.write(path("positions.gltf"), seamless::testing::GltfStorage::ExternalBin);
+        cases.push_back({"positions", path("positions.gltf")});
+    }
+    // A child's ru_maxrss starts from this process' resident size at the fork: what making the files
+    // took goes back to the system first.
+    malloc_trim(0);
+    for (const Case& c : cases) {
+        const auto run = seamless::testing::run_child(
+            SEAMLESS_BAKE_EXE, {kCrossPng, c.file, "-o", path("out.seam"), "--report", path("out.json"), "-q", "--algo", "greedy", "--view", "front"},
+            path("stderr.txt"));
+        ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
+        std::ifstream report(path("out.json"));
+        const double predicted = nlohmann::json::parse(report)["memory"]["predicted_peak_bytes"].get<double>();
+        const double measured = static_cast<double>(run.peak_rss_kib) * 1024;
+        std::printf("%s: predicted %.1f MB, measured %.1f MB\n", c.name.c_str(), predicted / 1e6, measured / 1e6);
+        EXPECT_GE(predicted, measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
+        EXPECT_LE(predicted, 2.0 * measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
     }
 }
 

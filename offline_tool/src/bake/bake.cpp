@@ -315,7 +315,9 @@ BakeOutcome bake(const BakeOptions& given) {
     size.image_channels = static_cast<uint64_t>(image.pixels.channels());
     size.colour_regions = detection.colour_regions;
     size.feature_detector = !from_file && detection.method != Detector::Contour;
-    size.mesh_file_bytes = mesh_file_bytes(options.mesh_path);
+    // The OBJ's text stays resident (its three copies); a glTF's loader freed what it held when it returned.
+    size.mesh_file_bytes = mesh.load_size.file_bytes > 0 ? 0 : mesh_file_bytes(options.mesh_path);
+    size.mesh_loading = gltf_load_bytes(mesh.load_size);
     size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
                       std::any_of(options.algorithms.begin(), options.algorithms.end(),
                                   [](const std::string& name) { return name != "greedy"; });

@@ -54,6 +54,14 @@ constexpr uint64_t kBytesPerColourRegion = 48;
 constexpr uint64_t kFeatureBytesPerPixel = 28;
 constexpr uint64_t kMeshTextCopies = 3;          // the OBJ text, tinyobjloader's stream copy, its line buffers
 constexpr uint64_t kBytesPerVertex = 256;        // tinyobjloader, Mesh, the instance, results, .seam contents
+// The glTF loader (gltf_load_bytes), measured on files where each part dominates (docs/errors.md, "Memory")
+// and rounded up.
+constexpr uint64_t kGltfBytesPerJsonValue = 24;   // a parsed JSON value (16 B) and its array's growth
+constexpr uint64_t kGltfBytesPerJsonMember = 128;  // an object member: its map node, its key, their slack
+constexpr uint64_t kGltfBytesPerObject = 640;    // tinygltf's struct of a node (456 B), an accessor, ... and members
+constexpr uint64_t kGltfBytesPerPosition = 48;   // doubles read 24, the primitive's, used and remap 5
+constexpr uint64_t kGltfBytesPerVertex = 112;    // welding map 64, the mesh's position 24 and its growth
+constexpr uint64_t kGltfBytesPerIndex = 24;      // read 4, the triangles 4, the mesh's 8, their growth
 
 // A size as a person reads it: bytes below 1 KiB, else KiB or MiB to one decimal (rounded up, so that the
 // parts never look smaller than they are).
@@ -72,7 +80,18 @@ uint64_t MemoryBudget::solver_tables() const {
 }
 
 uint64_t MemoryBudget::peak() const {
-    return add(resident, std::max({image_decode, solver_tables(), add(corner_pairs, preview)}));
+    return std::max(add(kProcessBytes, mesh_loading), add(resident, std::max({image_decode, solver_tables(), add(corner_pairs, preview)})));
+}
+
+uint64_t gltf_load_bytes(const MeshLoadSize& size) {
+    const uint64_t objects = mul(size.objects, kGltfBytesPerObject);
+    uint64_t parsing = add(mul(size.file_bytes, 2), size.json_bytes);
+    parsing = add(parsing, add(mul(size.json_values, kGltfBytesPerJsonValue), mul(size.json_members, kGltfBytesPerJsonMember)));
+    parsing = add(parsing, add(objects, size.external_bytes));
+    uint64_t reading = add(add(size.file_bytes, objects), add(size.external_bytes, size.decoded_bytes));
+    reading = add(reading, add(mul(size.positions_read, kGltfBytesPerPosition), mul(size.indices_read, kGltfBytesPerIndex)));
+    reading = add(reading, mul(size.vertices, kGltfBytesPerVertex));
+    return std::max(parsing, reading);
 }
 
 MemoryBudget predict_bake_memory(const BakeSize& size) {
@@ -106,6 +125,7 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     resident = add(resident, mul(size.mesh_file_bytes, kMeshTextCopies));
     resident = add(resident, mul(size.vertices, kBytesPerVertex));
     budget.resident = resident;
+    budget.mesh_loading = size.mesh_loading;
     return budget;
 }
 

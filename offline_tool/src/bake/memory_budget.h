@@ -3,6 +3,8 @@
 // tables, the image and the mesh take; docs/errors.md ("Memory") states the same formula.
 #pragma once
 
+#include "io/obj_mesh.h"
+
 #include <cstdint>
 #include <string>
 
@@ -31,6 +33,8 @@ struct BakeSize {
     uint64_t threads = 1;           // the solver's threads: each has its own build runs and prepared fans
     uint64_t preview_frames = 0;    // --preview: frames of preview_size^2 pixels (0: no preview)
     uint64_t preview_size = 0;
+    uint64_t mesh_loading = 0;      // the glTF loader's peak beyond the process (gltf_load_bytes), freed before
+                                    // the image is read
 };
 
 // Bytes, each part saturating at UINT64_MAX instead of wrapping.
@@ -46,10 +50,24 @@ struct MemoryBudget {
     uint64_t preview = 0;       // --preview after the searches: the GL context, the sheet and its PNG
     uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, the image (its pixels,
                                 // grey and colour copies, background region), mesh
+    uint64_t mesh_loading = 0;  // the glTF loader's, before everything else: the process and it
     uint64_t instances = 1;
     uint64_t solver_tables() const;  // instances x (corner_pairs + candidate_lists) + gain_table + coverage
-    uint64_t peak() const;      // resident + max(image_decode, solver_tables(), corner_pairs + preview)
+    // max(process + mesh_loading, resident + max(image_decode, solver_tables(), corner_pairs + preview))
+    uint64_t peak() const;
 };
+
+// An upper bound of what the glTF loader holds at once beyond the process (gltf_mesh.cpp; its sizes were
+// checked against gltf_limits.h before anything large was allocated), the larger of its two phases:
+// - parsing: the file twice (its bytes, the copy adapted for tinygltf), the JSON's strings, 24 B a value
+//   and 128 B an object member (a parsed document: ours, then tinygltf's, one at a time), 640 B an object
+//   (tinygltf's structs), the external buffers;
+// - reading: the file once more (tinygltf's buffers), the objects, the external buffers, the decoded
+//   EXT_meshopt_compression views, 48 B a position read (the accessor's doubles, the primitive's copy,
+//   its used flags and renumbering), 112 B a vertex once welded (the welding map's node, the mesh's
+//   position and its growth) and 24 B an index (the accessor's, the triangles, the mesh's).
+// 0 for an OBJ (all sizes 0).
+uint64_t gltf_load_bytes(const MeshLoadSize& size);
 
 MemoryBudget predict_bake_memory(const BakeSize& size);
 

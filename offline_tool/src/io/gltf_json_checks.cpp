@@ -8,13 +8,13 @@
 
 namespace seamless::bake {
 
-void check_json_shape(const char* text, size_t size, const std::string& path) {
+JsonShape check_json_shape(const char* text, size_t size, const std::string& path) {
     if (size > kGltfMaxJsonBytes)
         throw InputError(path, "its glTF JSON is " + std::to_string(size) + " bytes, above the " +
                                    std::to_string(kGltfMaxJsonBytes >> 20) +
                                    " MiB seamless-bake reads (keep binary data in a .bin file or a .glb's BIN chunk, "
                                    "not in data URIs)");
-    size_t depth = 0, values = 1;
+    size_t depth = 0, values = 1, members = 0;
     bool in_string = false, escaped = false;
     for (size_t k = 0; k < size; ++k) {
         const char c = text[k];
@@ -40,6 +40,7 @@ void check_json_shape(const char* text, size_t size, const std::string& path) {
                 if (depth > 0) --depth;
                 break;
             case ',': ++values; break;
+            case ':': ++members; break;
             default: break;
         }
         if (values > kGltfMaxJsonValues)
@@ -47,6 +48,7 @@ void check_json_shape(const char* text, size_t size, const std::string& path) {
                                        " values (numbers, strings, arrays, objects), the most seamless-bake reads "
                                        "(docs/errors.md, \"Memory\")");
     }
+    return {values, members};
 }
 
 namespace {
@@ -110,7 +112,7 @@ private:
 
 }  // namespace
 
-void check_gltf_object_count(const json& doc, const std::string& path) {
+size_t check_gltf_object_count(const json& doc, const std::string& path) {
     auto count = [](const json& object, const char* key) -> size_t {
         const auto it = object.find(key);
         return it != object.end() && it->is_array() ? it->size() : 0;
@@ -125,6 +127,7 @@ void check_gltf_object_count(const json& doc, const std::string& path) {
         throw InputError(path, "its glTF JSON has " + std::to_string(objects) +
                                    " scenes, nodes, meshes, primitives, accessors, buffer views and buffers, more than the " +
                                    std::to_string(kGltfMaxObjects) + " seamless-bake reads (docs/errors.md, \"Memory\")");
+    return objects;
 }
 
 void check_gltf_integers(const json& doc, const std::string& path) {

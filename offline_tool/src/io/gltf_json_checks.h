@@ -14,11 +14,17 @@ namespace seamless::bake {
 // kGltfMaxJsonBytes, nests arrays and objects deeper than kGltfMaxJsonDepth or holds more than
 // kGltfMaxJsonValues values. One pass over the bytes, no recursion, no allocation; the text need not be
 // valid JSON (the parser then says what is wrong with it).
-void check_json_shape(const char* text, size_t size, const std::string& path);
+// Returns what it counted: the values (1 + containers + commas: at least the values there are) and the
+// object members (colons outside strings), for the memory prediction (memory_budget.h).
+struct JsonShape {
+    size_t values = 0, members = 0;
+};
+JsonShape check_json_shape(const char* text, size_t size, const std::string& path);
 
 // Throws InputError naming `path` when `doc` has more than kGltfMaxObjects scenes, nodes, meshes,
 // primitives, accessors, buffer views and buffers together.
-void check_gltf_object_count(const nlohmann::json& doc, const std::string& path);
+// Returns their number.
+size_t check_gltf_object_count(const nlohmann::json& doc, const std::string& path);
 
 // Throws InputError naming `path` and the member (`accessors[3].sparse.count is 1099511627776`) when an
 // integer of the objects the loader reads (scenes, nodes, meshes and primitives with their Draco

@@ -18,6 +18,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <functional>
 #include <unordered_map>
 
@@ -118,6 +121,7 @@ bool drop_what_is_not_read(json* doc) {
 struct Prepared {
     bool changed = false;                                                // the document was changed
     std::vector<std::pair<size_t, std::vector<unsigned char>>> buffers;  // external buffers read, by index
+    uint64_t external_bytes = 0, decoded_bytes = 0;                     // as declared, checked
 };
 
 // Changes the parsed document `doc` of `path` so that tinygltf 2.7 (Debian 12) reads no file, allocates
@@ -180,6 +184,8 @@ Prepared prepare_for_tinygltf(json* doc, const std::string& path, std::vector<st
                                    " bytes) and decoded EXT_meshopt_compression views (" + std::to_string(decoded_bytes) +
                                    " bytes) come to more than the " + std::to_string(kGltfMaxDataBytes) +
                                    " bytes (2 GiB) of glTF data seamless-bake reads (docs/errors.md, \"Memory\")");
+    prepared.external_bytes = external_bytes;
+    prepared.decoded_bytes = decoded_bytes;
     for (const External& e : external) {
         const std::string what = "buffers[" + std::to_string(e.index) + "]";
         const std::string file = resolve_buffer_uri(path, e.uri, what);
@@ -256,16 +262,21 @@ std::vector<unsigned char> replace_glb_json(const std::vector<unsigned char>& by
     return out;
 }
 
-// `side_files` receives the other files the model was read from. Every check that bounds what the file
-// can make the loader allocate or recurse into runs before the parser it protects (gltf_limits.h).
-tinygltf::Model parse_gltf(const std::string& path, std::vector<std::string>* side_files) {
+// `side_files` receives the other files the model was read from, `load_size` the sizes that bound what
+// loading it takes. Every check that bounds what the file can make the loader allocate or recurse into
+// runs before the parser it protects (gltf_limits.h).
+tinygltf::Model parse_gltf(const std::string& path, std::vector<std::string>* side_files, MeshLoadSize* load_size) {
     std::vector<unsigned char> bytes = read_mesh_file(path, kGltfMaxFileBytes);
+    load_size->file_bytes = bytes.size();
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
     const std::string unreadable = std::string("not a readable glTF ") + (binary ? "binary (.glb)" : "JSON") + " file: ";
     size_t glb_length = 0, json_length = bytes.size();
     if (binary) glb_length = glb_json_chunk(bytes, path, &json_length);
     const char* text = reinterpret_cast<const char*>(bytes.data()) + (binary ? 20 : 0);
-    check_json_shape(text, json_length, path);
+    load_size->json_bytes = json_length;
+    const JsonShape shape = check_json_shape(text, json_length, path);
+    load_size->json_values = shape.values;
+    load_size->json_members = shape.members;
     Prepared prepared;
     {
         json doc;
@@ -275,9 +286,11 @@ tinygltf::Model parse_gltf(const std::string& path, std::vector<std::string>* si
             throw InputError(path, unreadable + e.what());
         }
         if (!doc.is_object()) throw InputError(path, unreadable + "its JSON is not an object");
-        check_gltf_object_count(doc, path);
+        load_size->objects = check_gltf_object_count(doc, path);
         check_gltf_integers(doc, path);
         prepared = prepare_for_tinygltf(&doc, path, side_files);
+        load_size->external_bytes = prepared.external_bytes;
+        load_size->decoded_bytes = prepared.decoded_bytes;
         if (prepared.changed) {
             std::string adapted = doc.dump(-1, ' ', false, json::error_handler_t::replace);
             doc = json();
@@ -516,10 +529,12 @@ PrimitiveGeometry primitive_geometry(const tinygltf::Primitive& primitive, int m
 
 Mesh load_checked(const std::string& path) {
     std::vector<std::string> side_files;
-    const tinygltf::Model model = parse_gltf(path, &side_files);
+    MeshLoadSize load_size;
+    const tinygltf::Model model = parse_gltf(path, &side_files, &load_size);
     AccessorReader reader(model, path);
     Mesh mesh;
     mesh.side_files = std::move(side_files);
+    mesh.load_size = load_size;
     size_t triangle_primitives = 0, other_primitives = 0;
     for (const Placement& placement : placements(model, path)) {
         const int mesh_index = model.nodes[static_cast<size_t>(placement.node)].mesh;
@@ -538,13 +553,17 @@ Mesh load_checked(const std::string& path) {
             const std::string what = "mesh " + std::to_string(mesh_index) +
                                      (gltf_mesh.name.empty() ? "" : " ('" + gltf_mesh.name + "')") + " primitive " +
                                      std::to_string(p);
-            append_primitive(&mesh, primitive_geometry(primitive, mode, reader, what, path), placement.world, what, path);
+            const PrimitiveGeometry geometry = primitive_geometry(primitive, mode, reader, what, path);
+            mesh.load_size.positions_read += geometry.positions.size() / 3;
+            mesh.load_size.indices_read += geometry.triangles.size();
+            append_primitive(&mesh, geometry, placement.world, what, path);
         }
     }
     if (triangle_primitives == 0)
         throw InputError(path, other_primitives > 0 ? "no triangle primitive: the default scene has points and lines only"
                                                     : "the default scene places no mesh");
     if (mesh.triangle_count() == 0) throw InputError(path, "no triangles: every triangle primitive is empty or degenerate");
+    mesh.load_size.vertices = mesh.vertex_count();
     return mesh;
 }
 
@@ -552,7 +571,13 @@ Mesh load_checked(const std::string& path) {
 
 Mesh load_gltf_mesh(const std::string& path) {
     try {
-        return load_checked(path);
+        Mesh mesh = load_checked(path);
+#ifdef __GLIBC__
+        // The loader's many small blocks (JSON values, tinygltf's structs) go back to the system, so that
+        // the bake's peak is the larger of the loader's and the rest's, not their sum (memory_budget.h).
+        malloc_trim(0);
+#endif
+        return mesh;
     } catch (const InputError&) {
         throw;
     } catch (const std::bad_alloc&) {
