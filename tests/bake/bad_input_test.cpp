@@ -428,6 +428,14 @@ const std::vector<BadInput>& bad_inputs() {
              return std::vector<std::string>{w.path("flat.png"), kCrossObj};
          },
          1, "flat.png", {"found 0 corner(s)", "at least 2 distinct corners"}},
+        // 8000 x 8000 zeros (a 60 KB PNG) took 15 s of CPU and 1.7 GB to find no corner: one flat colour is
+        // told as such, right after decoding.
+        {"image_one_flat_colour",
+         [](const Workspace& w) {
+             cv::imwrite(w.path("flat.png"), cv::Mat(2000, 3000, CV_8UC4, cv::Scalar(0, 0, 0, 0)));
+             return std::vector<std::string>{w.path("flat.png"), kCrossObj};
+         },
+         1, "flat.png", {"found 0 corner(s)", "the image is one flat colour, every pixel (0, 0, 0, 0)", "give --corners FILE.json"}},
         // --- the corners file ---
         {"corners_missing", [](const Workspace& w) { return std::vector<std::string>{kCrossPng, kCrossObj, "--corners", w.path("none.json")}; },
          1, "none.json", {"cannot open the corners file"}},

@@ -527,19 +527,24 @@ TEST_F(BakeTest, DuplicateTrianglesChangeNoFigure) {
     const std::string plain = write("plain.obj", obj);
     for (int k = 0; k < 1000000; ++k) obj += k % 2 ? "f 1 2 3\n" : "f 3 1 2\n";
     const std::string copies = write("copies.obj", obj);
-    const std::string common = " --view front --algo greedy --algo ls-best -q";
-    ASSERT_EQ(run_bake(kCrossPng + " " + plain + " -o " + path("p.seam") + " --report " + path("p.json") + common).exit_code, 0);
-    const BakeRun run = run_bake(kCrossPng + " " + copies + " -o " + path("c.seam") + " --report " + path("c.json") + common);
-    ASSERT_EQ(run.exit_code, 0) << run.err;
-    const json p = read_json(path("p.json")), c = read_json(path("c.json"));
-    EXPECT_EQ(c["inputs"]["triangle_count"].get<int>(), p["inputs"]["triangle_count"].get<int>() + 1000000);
-    ASSERT_EQ(p["results"].size(), c["results"].size());
-    for (size_t k = 0; k < p["results"].size(); ++k) {
-        const json &a = p["results"][k], &b = c["results"][k];
-        EXPECT_EQ(a["f3"], b["f3"]) << a["algorithm"];
-        EXPECT_EQ(a["iou"], b["iou"]) << a["algorithm"];
-        EXPECT_EQ(a["searched"], b["searched"]) << a["algorithm"];
-        EXPECT_EQ(a["assignment"], b["assignment"]) << a["algorithm"];
+    // --view auto too: its silhouettes and the simplified mesh of its first stages take each triangle once
+    // (meshopt_simplify of the 1,000,000 copies ran for more than a minute).
+    for (const std::string view : {"front", "auto"}) {
+        const std::string common = " --view " + view + " --algo greedy --algo ls-best -q";
+        ASSERT_EQ(run_bake(kCrossPng + " " + plain + " -o " + path("p.seam") + " --report " + path("p.json") + common).exit_code, 0);
+        const BakeRun run = run_bake(kCrossPng + " " + copies + " -o " + path("c.seam") + " --report " + path("c.json") + common);
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        const json p = read_json(path("p.json")), c = read_json(path("c.json"));
+        EXPECT_EQ(c["inputs"]["triangle_count"].get<int>(), p["inputs"]["triangle_count"].get<int>() + 1000000);
+        EXPECT_EQ(c["view"], p["view"]) << view;
+        ASSERT_EQ(p["results"].size(), c["results"].size());
+        for (size_t k = 0; k < p["results"].size(); ++k) {
+            const json &a = p["results"][k], &b = c["results"][k];
+            EXPECT_EQ(a["f3"], b["f3"]) << view << " " << a["algorithm"];
+            EXPECT_EQ(a["iou"], b["iou"]) << view << " " << a["algorithm"];
+            EXPECT_EQ(a["searched"], b["searched"]) << view << " " << a["algorithm"];
+            EXPECT_EQ(a["assignment"], b["assignment"]) << view << " " << a["algorithm"];
+        }
     }
 }
 

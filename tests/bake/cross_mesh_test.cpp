@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -217,8 +218,8 @@ TEST_F(ObjPolygon, AConcaveFaceIsCoveredOnce) {
 }
 
 // Issue 28: one face of 200,000 vertices ran for more than 300 s in tinyobjloader, 20,000 collinear ones
-// for 193 s. Both are triangulated (a straight face as a fan of triangles of no area, which the flat state
-// can still spread out), as is a star of 200,000.
+// for 193 s. Both are triangulated (a straight face as a strip of triangles of no area, which the flat
+// state can still spread out), as is a star of 200,000.
 TEST_F(ObjPolygon, LargeFacesAreTriangulated) {
     expect_covered("circle200000.obj", circle(200000));
     expect_covered("star200000.obj", star(200000));
@@ -227,6 +228,24 @@ TEST_F(ObjPolygon, LargeFacesAreTriangulated) {
     const seamless::bake::Mesh straight = seamless::bake::load_obj_mesh(write("line20000.obj", outline_obj(line)));
     EXPECT_EQ(straight.triangle_count(), 19998u);
     EXPECT_EQ(areas(straight).triangles, 0.0);
+}
+
+// A convex or straight face is cut into a strip, so that no vertex joins more than four of its triangles: as
+// a fan, one vertex of a 20,000-vertex straight face joined 19,998, and each move of it in a search priced
+// them all (the bake ran for minutes).
+TEST_F(ObjPolygon, NoVertexOfAConvexOrStraightFaceJoinsMoreThanFourTriangles) {
+    Outline line;
+    for (size_t k = 0; k < 20000; ++k) line.x.push_back(static_cast<double>(k)), line.y.push_back(0);
+    for (const auto& [name, outline] : {std::pair<std::string, Outline>{"circle20000.obj", circle(20000)}, {"line20000.obj", line},
+                                        {"pentagon.obj", circle(5)}}) {
+        const seamless::bake::Mesh mesh = seamless::bake::load_obj_mesh(write(name, outline_obj(outline)));
+        std::vector<int> triangles_of(mesh.vertex_count(), 0);
+        for (uint32_t v : mesh.indices) ++triangles_of[v];
+        EXPECT_LE(*std::max_element(triangles_of.begin(), triangles_of.end()), 4) << name;
+        EXPECT_EQ(mesh.triangle_count(), outline.x.size() - 2) << name;
+    }
+    expect_covered("circle5.obj", circle(5));
+    expect_covered("circle7.obj", circle(7));
 }
 
 // A convex quad keeps tinyobjloader's split along its shorter diagonal (so meshes of quads bake to the

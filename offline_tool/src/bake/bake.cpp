@@ -21,8 +21,10 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <numeric>
@@ -213,14 +215,56 @@ private:
 constexpr size_t kViewSearchTriangles = 20000;
 constexpr float kViewSearchSimplifyError = 0.01f;
 
+// Each triangle of `indices` once, in its first winding and place, without those with a repeated vertex:
+// a copy adds nothing to a silhouette (SilhouetteScorer keeps each once too), and 1,000,000 copies of
+// `f 1 2 3` kept meshopt_simplify busy for more than a minute.
+std::vector<uint32_t> distinct_triangles(const std::vector<uint32_t>& indices) {
+    struct Key {
+        std::array<uint32_t, 3> sorted;
+        size_t first;
+    };
+    std::vector<Key> keys;
+    keys.reserve(indices.size() / 3);
+    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+        std::array<uint32_t, 3> k = {indices[t], indices[t + 1], indices[t + 2]};
+        std::sort(k.begin(), k.end());
+        if (k[0] != k[1] && k[1] != k[2]) keys.push_back({k, t});
+    }
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.sorted != b.sorted ? a.sorted < b.sorted : a.first < b.first; });
+    keys.erase(std::unique(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.sorted == b.sorted; }), keys.end());
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) { return a.first < b.first; });
+    std::vector<uint32_t> distinct;
+    distinct.reserve(3 * keys.size());
+    for (const Key& k : keys) distinct.insert(distinct.end(), indices.begin() + k.first, indices.begin() + k.first + 3);
+    return distinct;
+}
+
 std::vector<uint32_t> simplified_for_view_search(const Mesh& mesh) {
     if (mesh.triangle_count() <= kViewSearchTriangles) return {};
+    const std::vector<uint32_t> distinct = distinct_triangles(mesh.indices);
+    if (distinct.size() / 3 <= kViewSearchTriangles) return {};
     const std::vector<float> xyz(mesh.positions.begin(), mesh.positions.end());
-    std::vector<uint32_t> simplified(mesh.indices.size());
-    simplified.resize(meshopt_simplify(simplified.data(), mesh.indices.data(), mesh.indices.size(), xyz.data(),
+    std::vector<uint32_t> simplified(distinct.size());
+    simplified.resize(meshopt_simplify(simplified.data(), distinct.data(), distinct.size(), xyz.data(),
                                        mesh.vertex_count(), 3 * sizeof(float), kViewSearchTriangles * 3,
                                        kViewSearchSimplifyError));
     return simplified;
+}
+
+// The one colour every pixel of `pixels` has (its channels, as "(90, 90, 90)"), or "" when two differ.
+// Stops at the first pixel that differs from the first, so an image with anything in it costs a few rows.
+std::string one_flat_colour(const cv::Mat& pixels) {
+    if (pixels.empty() || pixels.depth() != CV_8U) return {};
+    const size_t bytes = static_cast<size_t>(pixels.cols) * pixels.elemSize(), step = pixels.elemSize();
+    const uint8_t* first = pixels.ptr<uint8_t>(0);
+    for (int y = 0; y < pixels.rows; ++y) {
+        const uint8_t* row = pixels.ptr<uint8_t>(y);
+        for (size_t x = 0; x < bytes; x += step)
+            if (std::memcmp(row + x, first, step) != 0) return {};
+    }
+    std::string colour = "(";
+    for (size_t c = 0; c < step; ++c) colour += (c ? ", " : "") + std::to_string(first[c]);
+    return colour + ")";
 }
 
 // A path's normal form as a file name: made absolute (a bare relative name too), through the links of its
@@ -285,7 +329,15 @@ BakeOutcome bake(const BakeOptions& given) {
                                                  image_format_name(image.format));
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
-    if (!from_file) clock.phase("detecting corners");
+    if (!from_file) {
+        // Nothing to detect in one flat colour (an image bomb: 8000 x 8000 zeros in a 60 KB PNG took 15 s of
+        // CPU and 1.7 GB to find no corner).
+        if (const std::string colour = one_flat_colour(image.pixels); !colour.empty())
+            throw InputError(options.image_path, "found 0 corner(s); at least 2 distinct corners are needed (the image is one "
+                                                 "flat colour, every pixel " + colour + " in the decoder's channel order: "
+                                                 "nothing to detect; give --corners FILE.json)");
+        clock.phase("detecting corners");
+    }
     const CornerDetection detection = from_file ? CornerDetection{} : detect_corners(image, options.corners);
     const std::vector<double> corners =
         from_file ? load_corners_json(options.corners_path, image.width, image.height) : detection.corners;
@@ -309,6 +361,7 @@ BakeOutcome bake(const BakeOptions& given) {
     // The solver's tables are the bake's largest allocations: refuse what exceeds the limit before any.
     BakeSize size;
     size.vertices = mesh.vertex_count();
+    size.triangles = mesh.triangle_count();
     size.corners = corners.size() / 2;
     size.image_pixels = static_cast<uint64_t>(image.width) * static_cast<uint64_t>(image.height);
     size.image_file_bytes = image.file_bytes.size();

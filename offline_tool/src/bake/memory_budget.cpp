@@ -54,6 +54,11 @@ constexpr uint64_t kBytesPerColourRegion = 48;
 constexpr uint64_t kFeatureBytesPerPixel = 28;
 constexpr uint64_t kMeshTextCopies = 3;          // the OBJ text, tinyobjloader's stream copy, its line buffers
 constexpr uint64_t kBytesPerVertex = 256;        // tinyobjloader, Mesh, the instance, results, .seam contents
+// Per triangle: tinyobjloader's face records (36 B of indices, 9 B of counts and ids), the loader's
+// resolved faces (20 B), the Mesh's indices (12 B), the distinct triangles the view search and the coverage
+// model keep (24 B while they are sorted). Measured: 1,000,000 copies of one triangle, 14.4 MiB beyond the
+// text.
+constexpr uint64_t kBytesPerTriangle = 64;
 // The glTF loader (gltf_load_bytes), measured on files where each part dominates (docs/errors.md, "Memory")
 // and rounded up.
 constexpr uint64_t kGltfBytesPerJsonValue = 24;   // a parsed JSON value (16 B) and its array's growth
@@ -124,6 +129,7 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     resident = add(resident, mul(size.image_pixels, kept_image_bytes_per_pixel(size.image_channels)));
     resident = add(resident, mul(size.mesh_file_bytes, kMeshTextCopies));
     resident = add(resident, mul(size.vertices, kBytesPerVertex));
+    resident = add(resident, mul(size.triangles, kBytesPerTriangle));
     budget.resident = resident;
     budget.mesh_loading = size.mesh_loading;
     return budget;

@@ -18,6 +18,7 @@ struct MemoryLimits {
 // What the prediction is made from.
 struct BakeSize {
     uint64_t vertices = 0;          // m
+    uint64_t triangles = 0;         // t, as the mesh file gives them (copies included)
     uint64_t corners = 0;           // n
     uint64_t image_pixels = 0;      // width x height, from the image's header
     uint64_t image_file_bytes = 0;  // the image file, kept for --embed-image

@@ -490,7 +490,10 @@ private:
 // Appends face `ring`'s n - 2 triangles (n >= 3 vertex indices in the file's order) to `out`, each of the
 // face's own vertices in its winding. A triangle stays as it is; a quad that is convex or flat in its plane
 // is split along its shorter diagonal (tinyobjloader's rule, which earlier versions used, in float as it
-// computes it), any other quad and every larger face cut by ear clipping, or as a fan when it has no area.
+// computes it), any other quad and every larger face cut by ear clipping, or as a zig-zag strip when it is
+// convex or has no area (0 1 n-1, 1 2 n-1, n-1 2 n-2, ...: no vertex in more than four of its triangles; a
+// fan from one vertex put 199,998 triangles on it, and each move of that vertex in a search priced them
+// all: a straight face of 20,000 vertices baked for minutes).
 // False when ear clipping ran out of steps (kTriangulationStepsPerVertex). `face` is scratch.
 bool triangulate_face(const uint32_t* ring, size_t n, const std::vector<double>& positions, ProjectedFace& face,
                       std::vector<uint32_t>* out) {
@@ -499,9 +502,18 @@ bool triangulate_face(const uint32_t* ring, size_t n, const std::vector<double>&
         return true;
     }
     project_face(ring, n, positions, &face);
+    // Convex: no vertex lies on the outer side of the line through its neighbours by more than
+    // kFlatTolerance of the face's size (a straight face's rounding, e.g. 20,000 collinear points in a
+    // tilted plane, does not make it concave).
+    const auto [x_low, x_high] = std::minmax_element(face.x.begin(), face.x.end());
+    const auto [y_low, y_high] = std::minmax_element(face.y.begin(), face.y.end());
+    const double size = std::max(*x_high - *x_low, *y_high - *y_low);
     bool convex = true;
-    for (uint32_t k = 0; k < n && convex; ++k)
-        convex = orientation(face, k == 0 ? static_cast<uint32_t>(n - 1) : k - 1, k, k + 1 == n ? 0 : k + 1) >= 0;
+    for (uint32_t k = 0; k < n && convex; ++k) {
+        const uint32_t a = k == 0 ? static_cast<uint32_t>(n - 1) : k - 1, c = k + 1 == n ? 0 : k + 1;
+        const double chord = std::hypot(face.x[c] - face.x[a], face.y[c] - face.y[a]);
+        convex = orientation(face, a, k, c) >= -kFlatTolerance * size * chord;
+    }
     if (n == 4 && (convex || face.degenerate)) {
         const auto squared = [&](uint32_t a, uint32_t b) {
             float sum = 0;
@@ -518,8 +530,17 @@ bool triangulate_face(const uint32_t* ring, size_t n, const std::vector<double>&
             out->insert(out->end(), {ring[0], ring[1], ring[3], ring[1], ring[2], ring[3]});
         return true;
     }
-    if (face.degenerate || convex) {  // no area to keep, or every vertex an ear: a fan
-        for (size_t k = 1; k + 1 < n; ++k) out->insert(out->end(), {ring[0], ring[k], ring[k + 1]});
+    if (face.degenerate || convex) {  // no area to keep, or every vertex an ear: a strip
+        // The strip's vertices s: 0, 1, n-1, 2, n-2, ...; triangle i is s[i], s[i+1], s[i+2], every other
+        // one turned back into the face's winding.
+        size_t low = 1, high = n - 1;
+        uint32_t a = ring[0], b = ring[low];
+        for (size_t i = 0; i + 2 < n; ++i) {
+            const uint32_t c = i % 2 == 0 ? ring[high--] : ring[++low];
+            if (i % 2 == 0) out->insert(out->end(), {a, b, c});
+            else out->insert(out->end(), {b, a, c});
+            a = b, b = c;
+        }
         return true;
     }
     std::vector<uint32_t> cut;
