@@ -4,6 +4,8 @@
 #include "map_case.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -136,8 +138,12 @@ TEST_F(DetectorCliTest, BadDetectorIsBadUsageAndHelpShowsTheDefaults) {
 }
 
 TEST_F(DetectorCliTest, AnImageWithoutOutlinesIsBadInputWithAHint) {
-    const drawn::Drawing plain{64, 64, {120, 80, 40}, {}};  // one colour, no shape
-    drawn::write_drawing(plain, false, dir_.string(), "plain");
+    // A smooth ramp: no outline to trace and no corner to find, but not one flat colour (refused before any
+    // detector runs: errors.md row 31b, checked at the end).
+    cv::Mat ramp(64, 64, CV_8UC3);
+    for (int y = 0; y < ramp.rows; ++y)
+        for (int x = 0; x < ramp.cols; ++x) ramp.at<cv::Vec3b>(y, x) = cv::Vec3b(40, 80, static_cast<uint8_t>(100 + x / 2));
+    ASSERT_TRUE(cv::imwrite(path("plain.png"), ramp));
     // The contour detector alone hints at the other; auto has tried it already (it falls back).
     const ToolRun r = run(SEAMLESS_BAKE_EXE, path("plain.png") + " " + path("map.obj") + " -o " + path("plain.seam") + " --detector contour");
     EXPECT_EQ(r.exit_code, 1);
@@ -150,6 +156,14 @@ TEST_F(DetectorCliTest, AnImageWithoutOutlinesIsBadInputWithAHint) {
     EXPECT_NE(automatic.err.find("so shi-tomasi instead"), std::string::npos) << automatic.err;
     EXPECT_NE(automatic.err.find("try a lower --quality"), std::string::npos) << automatic.err;
     EXPECT_FALSE(fs::exists(path("plain.seam")));
+    const drawn::Drawing flat{64, 64, {120, 80, 40}, {}};  // one colour, no shape
+    drawn::write_drawing(flat, false, dir_.string(), "flat");
+    const ToolRun one_colour = run(SEAMLESS_BAKE_EXE, path("flat.png") + " " + path("map.obj") + " -o " + path("flat.seam"));
+    EXPECT_EQ(one_colour.exit_code, 1);
+    EXPECT_NE(one_colour.err.find("flat.png: found 0 corner(s)"), std::string::npos) << one_colour.err;
+    EXPECT_NE(one_colour.err.find("the image is one flat colour"), std::string::npos) << one_colour.err;
+    EXPECT_NE(one_colour.err.find("give --corners FILE.json"), std::string::npos) << one_colour.err;
+    EXPECT_FALSE(fs::exists(path("flat.seam")));
 }
 
 TEST_F(DetectorCliTest, MakeCaseToolWritesTheThreeFiles) {
