@@ -31,6 +31,7 @@ add_library(seamless_vap STATIC
   src/vap/search.cpp
   src/vap/greedy.cpp
   src/vap/local_search.cpp
+  src/vap/multilevel.cpp
   src/vap/simulated_annealing.cpp
   src/vap/iterated_local_search.cpp
 )

@@ -13,7 +13,10 @@ SearchResult run_greedy(const Instance& instance, ThreadPool* pool = nullptr);  
 // stops after a full cycle of m (n - 1) neighbours without an improving one (local_optimum).
 SearchResult local_search_first(const Instance& instance, const Assignment& start, const SearchContext& context);
 
-// LS best improvement: takes the best neighbour of the whole neighbourhood while it improves.
+// LS best improvement: takes the best neighbour of the whole neighbourhood while it improves. From
+// context.multilevel_min_vertices vertices (with a coverage model) it starts not from `start` but from
+// the coarser levels' optimum (multilevel.h); either way it ends at a local optimum of `instance` itself.
+// `iterations` counts the moves of every level; a limit that stops a coarser level returns `start`.
 SearchResult local_search_best(const Instance& instance, const Assignment& start, const SearchContext& context);
 
 // The Lundy-Mees schedule of eqs. 4.6-4.7: T_{k+1} = T_k / (1 + beta T_k), beta = (T0 - Tf) / (M T0 Tf),

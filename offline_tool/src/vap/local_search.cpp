@@ -2,6 +2,7 @@
 #include "vap/local_search.h"
 
 #include "vap/algorithm_table.h"
+#include "vap/multilevel.h"
 
 namespace seamless::vap {
 
@@ -42,18 +43,60 @@ StopReason descend_best(Evaluator& evaluator, SearchClock& clock, uint64_t* step
     }
 }
 
+namespace {
+
+// What a run's descents add up to over the levels.
+struct Descents {
+    uint64_t steps = 0, evaluated = 0;
+    StopReason reason = StopReason::LocalOptimum;
+    bool stopped = false;  // a limit ended a descent: the levels left are not searched
+};
+
+// The descent of `instance` from `start`: its local optimum, or where a limit stopped it.
+Assignment descend_from(const Instance& instance, const Assignment& start, const SearchContext& context, SearchClock& clock,
+                        Descents& descents) {
+    auto evaluator = start_evaluator(context.evaluator, instance, start, context.pool, clock, &descents.reason);
+    if (!evaluator) {
+        descents.stopped = true;
+        return start;
+    }
+    descents.reason = descend_best(*evaluator, clock, &descents.steps, &descents.steps);
+    descents.evaluated += evaluator->moves_evaluated();
+    descents.stopped = descents.reason != StopReason::LocalOptimum;
+    return evaluator->assignment();
+}
+
+// The start of the finest level: the coarsest level's greedy start descended, prolonged and descended
+// again level by level up to the one below `instance`'s; `start` when no coarser level can be made.
+Assignment multilevel_start(const Instance& instance, const Assignment& start, const SearchContext& context, SearchClock& clock,
+                            Descents& descents) {
+    std::vector<CoarseLevel> levels;
+    const Instance* finest = &instance;
+    while (finest->vertex_count() >= context.multilevel_min_vertices) {
+        std::optional<CoarseLevel> level = coarsen(*finest, finest->vertex_count() / kMultilevelRatio);
+        if (!level) break;
+        levels.push_back(std::move(*level));
+        finest = levels.back().instance.get();
+    }
+    if (levels.empty()) return start;
+    Assignment assignment = greedy_assignment(*levels.back().instance);
+    for (size_t l = levels.size(); l-- > 0;) {
+        if (!descents.stopped) assignment = descend_from(*levels[l].instance, assignment, context, clock, descents);
+        assignment = prolong(levels[l], assignment);
+    }
+    return assignment;
+}
+
+}  // namespace
+
 SearchResult local_search_best(const Instance& instance, const Assignment& start, const SearchContext& context) {
     SearchClock clock(context.limits);
     SearchResult result;
-    StopReason reason;
-    auto evaluator = start_evaluator(context.evaluator, instance, start, context.pool, clock, &reason);
-    if (!evaluator) {
-        finish_result(instance, algorithm_name(AlgorithmId::LsBest), start, clock, 0, 0, reason, &result, context.pool);
-        return result;
-    }
-    uint64_t steps = 0;
-    reason = descend_best(*evaluator, clock, &steps, &steps);
-    finish_result(instance, algorithm_name(AlgorithmId::LsBest), evaluator->assignment(), clock, steps, evaluator->moves_evaluated(), reason,
+    Descents descents;
+    // A limit that stops a coarser level's descent leaves the given start.
+    const Assignment first = multilevel_start(instance, start, context, clock, descents);
+    const Assignment found = descents.stopped ? start : descend_from(instance, first, context, clock, descents);
+    finish_result(instance, algorithm_name(AlgorithmId::LsBest), found, clock, descents.steps, descents.evaluated, descents.reason,
                   &result, context.pool);
     return result;
 }

@@ -41,12 +41,17 @@ struct SearchResult {
     StopReason stop_reason = StopReason::Constructed;
 };
 
+// LS best improvement on an instance of at least this many vertices (and a coverage model, for the
+// triangles) starts from the optimum of coarser levels (multilevel.h), not from its given start.
+constexpr int kMultilevelMinVertices = 2000;
+
 // Everything a run needs besides the instance and its start.
 struct SearchContext {
     EvaluatorKind evaluator = EvaluatorKind::GainTable;  // Full for --eval full
     ThreadPool* pool = nullptr;
     SearchLimits limits;
     uint64_t seed = 1;
+    int multilevel_min_vertices = kMultilevelMinVertices;  // ls-best's multilevel start from this many vertices
 };
 
 // Tracks time, iteration and interrupt limits for one run.

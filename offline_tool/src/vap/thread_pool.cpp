@@ -37,6 +37,7 @@ ThreadPool::ThreadPool(int threads) {
     if (threads <= 0) threads = cores;
     if (threads <= 0) threads = 1;
     spin_ = threads <= cores;  // more threads than cores: a spinning thread would hold up the one it waits for
+    taken_ = std::make_unique<std::atomic<bool>[]>(static_cast<size_t>(threads));
     for (int part = 1; part < threads; ++part) workers_.emplace_back([this, part] { worker_loop(part); });
 }
 
@@ -62,14 +63,22 @@ void ThreadPool::parallel_for(size_t count, const std::function<void(size_t, siz
         body_ = &body;
         count_ = count;
         pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
+        for (size_t part = 1; part < parts; ++part) taken_[part].store(false, std::memory_order_relaxed);
         generation_.fetch_add(1, std::memory_order_release);  // publishes body_ and count_ to spinning workers
     }
     wake_.notify_all();
     body(0, count / parts, 0);
+    // The parts no worker has taken yet: the caller runs them rather than wait for a worker to be scheduled.
+    for (size_t part = 1; part < parts; ++part)
+        if (!taken_[part].exchange(true, std::memory_order_acq_rel)) {
+            body(count * part / parts, count * (part + 1) / parts, static_cast<int>(part));
+            pending_.fetch_sub(1, std::memory_order_acq_rel);
+        }
     if (!spin_until(spin_, [this] { return pending_.load(std::memory_order_acquire) == 0; })) {
         std::unique_lock<std::mutex> lock(mutex_);
         done_.wait(lock, [this] { return pending_.load(std::memory_order_acquire) == 0; });
     }
+    std::lock_guard<std::mutex> lock(mutex_);  // a worker waking late finds no body (and its part taken)
     body_ = nullptr;
 }
 
@@ -84,11 +93,14 @@ void ThreadPool::worker_loop(int part) {
         const std::function<void(size_t, size_t, int)>* body;
         size_t count;
         {
+            // Taken under the lock: the caller resets taken_ for its next body only under it, after every
+            // taken part of this one is done, so `body` stays valid while this part runs.
             std::lock_guard<std::mutex> lock(mutex_);
             if (stopping_) return;
             seen = generation_.load(std::memory_order_relaxed);
             body = body_;
             count = count_;
+            if (!body || taken_[part].exchange(true, std::memory_order_acq_rel)) continue;  // the caller ran it
         }
         const size_t parts = static_cast<size_t>(size());
         (*body)(count * part / parts, count * (part + 1) / parts, part);

@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -24,7 +25,9 @@ public:
     int size() const { return static_cast<int>(workers_.size()) + 1; }
 
     // Calls body(begin, end, part) on size() contiguous parts of [0, count) at once and returns when all are
-    // done. Runs inline when count < min_parallel_count. body must not throw.
+    // done. Runs inline when count < min_parallel_count. body must not throw. Part p is always the same
+    // range, run once, by worker p or, when that worker has not taken it by the time the caller's own part
+    // is done, by the caller: a worker the scheduler has not run (a busy machine) delays nothing.
     void parallel_for(size_t count, const std::function<void(size_t, size_t, int)>& body, size_t min_parallel_count = 1);
 
 private:
@@ -36,7 +39,8 @@ private:
     const std::function<void(size_t, size_t, int)>* body_ = nullptr;
     size_t count_ = 0;
     std::atomic<unsigned long> generation_{0};  // bumped per parallel_for (and to stop), under mutex_
-    std::atomic<int> pending_{0};               // workers still running the current body
+    std::atomic<int> pending_{0};               // parts of the current body not yet done, the caller's aside
+    std::unique_ptr<std::atomic<bool>[]> taken_;  // per part: someone runs it (reset under mutex_ per body)
     bool stopping_ = false;
     bool spin_ = true;  // waiting threads spin before they sleep (not with more threads than cores)
 };

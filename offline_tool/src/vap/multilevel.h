@@ -1,0 +1,33 @@
+// multilevel.h: the coarse-to-fine start of LS best improvement (docs/vap.md, "The multilevel start").
+// The mesh's vertices are clustered on a grid in view coordinates; the clusters' representatives and the
+// triangles between distinct clusters make a coarser instance with the same corners, weights and image.
+// Its local optimum, each fine vertex given its cluster's corner, starts the search one level finer.
+#pragma once
+
+#include "vap/instance.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace seamless::vap {
+
+// Each coarser level has about 1 / kMultilevelRatio of the vertices of the one above.
+constexpr int kMultilevelRatio = 4;
+
+struct CoarseLevel {
+    // The representatives (the member nearest its cluster's mean, ties to the lowest index) in view
+    // coordinates under the identity view, the clusters' triangles and the fine instance's options.
+    std::unique_ptr<Instance> instance;
+    std::vector<int32_t> cluster;  // fine vertex -> its cluster, the coarse vertex
+};
+
+// `fine` clustered into at most `target_vertices` clusters (the finest grid that gives no more). Empty
+// when `fine` has no coverage model (no triangles), when clustering leaves as many vertices, or when the
+// coarse instance is degenerate.
+std::optional<CoarseLevel> coarsen(const Instance& fine, int target_vertices);
+
+// The fine assignment: each vertex takes its cluster's corner.
+Assignment prolong(const CoarseLevel& level, const Assignment& coarse);
+
+}  // namespace seamless::vap
