@@ -241,15 +241,27 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
     size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around
     EXPECT_EQ(predict_bake_memory(size).peak(), ~0ull);
-    // The limit: 256 MiB of gain tables over the full neighbourhood admits 65,536 vertices of 256 corners
-    // (16 B a pair, 48 B a row), not one more.
+    // Below 2,000 vertices no multilevel start; from there its coarser levels (a quarter each, down to the
+    // first below 2,000): each level's corner table and candidate lists, and the largest level's gain table.
+    EXPECT_EQ(budget.multilevel, 0u);
+    BakeSize levels = lists;
+    levels.vertices = 40000;  // levels of 10,000, 2,500 and 625 vertices
+    levels.corners = 300;
+    const MemoryBudget leveled = predict_bake_memory(levels);
+    EXPECT_EQ(leveled.multilevel, 3u * 300u * 300u * 8u + (10000u + 2500u + 625u) * 16u * 4u +
+                                      10000u * 16u * (16u + 49u) + 10000u * (48u + 120u) + 2u * 301u * 17u * 8u);
+    EXPECT_EQ(leveled.solver_tables(), 2 * (leveled.corner_pairs + leveled.candidate_lists) + leveled.gain_table +
+                                           leveled.multilevel + leveled.coverage);
+    // The limit: 256 MiB of gain tables over the full neighbourhood, and its multilevel start (levels of
+    // 16,384, 4,096 and 1,024 vertices), admit 65,536 vertices of 256 corners (16 B a pair, 48 B a row), not
+    // one more.
     MemoryLimits limits;
     BakeSize big;
     big.vertices = 65536;
     big.corners = 256;
     big.gain_table = true;
     const uint64_t corner_table = 256u * 256u * 8u;
-    limits.max_table_bytes = 65536ull * (256u * 16u + 48u) + corner_table;
+    limits.max_table_bytes = 65536ull * (256u * 16u + 48u) + corner_table + 3 * corner_table + 16384ull * (256u * 16u + 48u);
     EXPECT_NO_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"));
     big.vertices = 65537;
     EXPECT_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"), InputError);

@@ -5,6 +5,8 @@
 
 #include "io/input_error.h"
 #include "vap/gain_table.h"
+#include "vap/multilevel.h"
+#include "vap/search.h"
 #include "vap/instance.h"
 
 #include <algorithm>
@@ -68,7 +70,7 @@ std::string size_text(uint64_t bytes) {
 }  // namespace
 
 uint64_t MemoryBudget::solver_tables() const {
-    return add(mul(instances, add(corner_pairs, candidate_lists)), add(gain_table, coverage));
+    return add(mul(instances, add(corner_pairs, candidate_lists)), add(add(gain_table, multilevel), coverage));
 }
 
 uint64_t MemoryBudget::peak() const {
@@ -83,12 +85,24 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     budget.instances = std::max<uint64_t>(size.instances, 1);
     budget.corner_pairs = n <= uint64_t(vap::Instance::kCornerTableMax) ? mul(mul(n, n), sizeof(double)) : 0;
     budget.candidate_lists = k < n ? mul(mul(m, k), sizeof(int32_t)) : 0;
-    if (size.gain_table) {
-        budget.gain_table = add(mul(mul(m, k), 2 * sizeof(double)), mul(m, kScanRowBytes));
-        if (size.fidelity) budget.gain_table = add(budget.gain_table, add(mul(mul(m, k), kCachedChangeBytes), mul(m, kRowStateBytes)));
+    // The gain table of an instance of `vertices` vertices.
+    const auto gain_table_bytes = [&](uint64_t vertices) {
+        uint64_t bytes = add(mul(mul(vertices, k), 2 * sizeof(double)), mul(vertices, kScanRowBytes));
+        if (size.fidelity) bytes = add(bytes, add(mul(mul(vertices, k), kCachedChangeBytes), mul(vertices, kRowStateBytes)));
         if (k < n) {  // each thread's by-corner runs of the build
             const uint64_t runs = std::min<uint64_t>(mul(n + 1, k + 1), vap::kGainTableBuildRunsMax);
-            budget.gain_table = add(budget.gain_table, mul(threads, mul(runs, sizeof(double))));
+            bytes = add(bytes, mul(threads, mul(runs, sizeof(double))));
+        }
+        return bytes;
+    };
+    if (size.gain_table) {
+        budget.gain_table = gain_table_bytes(m);
+        if (m >= static_cast<uint64_t>(vap::kMultilevelMinVertices)) {
+            for (uint64_t level = m / vap::kMultilevelRatio;; level /= vap::kMultilevelRatio) {
+                budget.multilevel = add(budget.multilevel, add(budget.corner_pairs, k < n ? mul(mul(level, k), sizeof(int32_t)) : 0));
+                if (level < static_cast<uint64_t>(vap::kMultilevelMinVertices)) break;
+            }
+            budget.multilevel = add(budget.multilevel, gain_table_bytes(m / vap::kMultilevelRatio));
         }
     }
     budget.coverage = mul(size.grid_pixels, kCoverageBytesPerPixel);
@@ -127,6 +141,7 @@ void check_solver_tables(const MemoryBudget& budget, const BakeSize& size, const
          mul(budget.instances, budget.corner_pairs), "fewer corners (--max-corners)"},
         {"the candidate lists" + per_instance, mul(budget.instances, budget.candidate_lists), "fewer --candidates"},
         {"the gain tables", budget.gain_table, "fewer --candidates or corners"},
+        {"the multilevel start's coarser levels", budget.multilevel, "fewer --candidates or corners"},
         {"the coverage grid", budget.coverage, "a smaller --coverage-size"},
     };
     std::string tables;

@@ -39,6 +39,9 @@ struct MemoryBudget {
     uint64_t candidate_lists = 0;  // per instance: m x k corner indices, 4 m k (0 with the full neighbourhood)
     uint64_t gain_table = 0;    // D and the snap table, m x k doubles each, and with fidelity the cached pixel
                                 // changes (17 B each) and per-vertex parts: 16 m k (+ 17 m k + 17 m); 0 without it
+    uint64_t multilevel = 0;    // ls-best's multilevel start (vap/multilevel.h) from 2,000 vertices: every coarser
+                                // level's corner pairs and candidate lists, and the largest one's gain table
+                                // (freed before the full table's build, but the allocator may keep its pages)
     uint64_t coverage = 0;      // the flat state's pixel counts, prefix sums and summed-area tables (24 B a grid
                                 // pixel), and with fidelity the best-move scan's fan buffers (8 of 12 B a pixel)
     uint64_t image_decode = 0;  // corner detection (the colour regions, or Shi-Tomasi's), the foreground mask, beyond
@@ -47,7 +50,7 @@ struct MemoryBudget {
     uint64_t resident = 0;      // what lives through the whole bake: the process, file bytes, the image (its pixels,
                                 // grey and colour copies, background region), mesh
     uint64_t instances = 1;
-    uint64_t solver_tables() const;  // instances x (corner_pairs + candidate_lists) + gain_table + coverage
+    uint64_t solver_tables() const;  // instances x (corner_pairs + candidate_lists) + gain_table + multilevel + coverage
     uint64_t peak() const;      // resident + max(image_decode, solver_tables(), corner_pairs + preview)
 };
 
