@@ -48,10 +48,15 @@ find_package(SeamlessOpenCV REQUIRED)
 find_package(tinyobjloader REQUIRED)
 # tinygltf: only the header of Debian's libtinygltf-dev; src/io/tinygltf_impl.cpp compiles it.
 find_path(SEAMLESS_TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
-find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression decoding
+find_package(meshoptimizer REQUIRED)  # EXT_meshopt_compression decoding, the compact .seam layout
 find_package(draco REQUIRED)          # KHR_draco_mesh_compression decoding
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+
+# The compact .seam layout's encoder (reordering, quantisation, meshoptimizer's codecs): the writer and
+# meshoptimizer only, so the runtime's tests of compact files link it without the rest of the baker.
+add_library(seamless_seam_compact STATIC src/io/seam_compact.cpp)
+target_link_libraries(seamless_seam_compact PUBLIC seamless_seam_writer PRIVATE meshoptimizer::meshoptimizer)
 
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
@@ -76,7 +81,7 @@ add_library(seamless_bake_core STATIC
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(seamless_bake_core SYSTEM PUBLIC ${SEAMLESS_TINYGLTF_INCLUDE_DIR})
-target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_writer seamless::runtime seamless::platform
+target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_writer seamless_seam_compact seamless::runtime seamless::platform
   SeamlessOpenCV::OpenCV tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
   PRIVATE meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
@@ -99,3 +104,4 @@ target_link_libraries(seamless-silhouette PRIVATE seamless_bake_core CLI11::CLI1
 # The end-frame score and a reference view search (scripts/measure-views, docs/BENCHMARKS.md).
 add_executable(seamless-view-score tools/view_score.cpp)
 target_link_libraries(seamless-view-score PRIVATE seamless_bake_core CLI11::CLI11)
+set_source_files_properties(src/io/seam_compact.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)  # the reader's float rules

@@ -1,4 +1,5 @@
-# seamless::runtime: what ships on devices. Standard library, GLES, stb_image and GLM only.
+# seamless::runtime: what ships on devices. Standard library, GLES, stb_image, GLM and meshoptimizer's
+# decoders (third_party/meshoptimizer, compiled in by src/meshopt_codecs.cpp) only.
 #
 # Two libraries, each static and shared (the shared ones export the SEAM_API functions only, with a SONAME
 # of the major version: libseamless.so.0):
@@ -13,6 +14,7 @@ set(SEAMLESS_RUNTIME_SOURCES
   src/stagger.cpp
   src/interpolate.cpp
   src/camera.cpp
+  src/meshopt_codecs.cpp
 )
 set(SEAMLESS_RUNTIME_GLES_SOURCES
   src/gles_renderer.cpp
@@ -33,6 +35,9 @@ endif()
 # The reader decodes the same floats on every target: without this, AArch64 compilers fuse QPOS's
 # min + code * scale into one FMA, which rounds differently (and can turn an overflow into a finite value).
 set_source_files_properties(src/seam_reader.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# meshoptimizer's codecs as upstream wrote them (no warnings of ours); each function in its own section, so
+# that the linker drops the encoders nothing calls.
+set_source_files_properties(src/meshopt_codecs.cpp PROPERTIES COMPILE_OPTIONS "-w;-ffunction-sections;-fdata-sections")
 
 function(seamless_runtime_target name kind sources output)
   add_library(${name} ${kind} ${sources})
@@ -45,6 +50,7 @@ function(seamless_runtime_target name kind sources output)
   if("${kind}" STREQUAL "SHARED")
     set_target_properties(${name} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
     target_link_libraries(${name} PRIVATE m)
+    target_link_options(${name} PRIVATE LINKER:--gc-sections)
     # Every symbol a shared runtime needs from elsewhere is named at link time (not under the sanitizers:
     # their runtime is linked into the executables only, so a sanitized library has undefined references).
     if(NOT SEAMLESS_SANITIZE)

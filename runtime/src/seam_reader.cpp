@@ -8,6 +8,7 @@
 #include "runtime_alloc.h"
 #include "validate.h"
 #include "seam_reader_steps.h"
+#include "meshopt_codecs.h"
 
 #include <cerrno>
 #include <cmath>
@@ -28,6 +29,7 @@ struct seam_asset {
     seam_info info;
     void* owned_bytes;       // copy of the file, or NULL when borrowed
     float* owned_positions;  // dequantised flat + target (quantised files), or NULL
+    void* owned_arrays;      // every decoded array of a compact file, or NULL
     const float* flat;
     const float* target;
     const float* uvs;
@@ -76,7 +78,8 @@ using namespace seam_runtime::reader;
 
 const uint32_t kKnownTags[kSectionKinds] = {SEAM_TAG_FLAT, SEAM_TAG_TRGT, SEAM_TAG_QPOS, SEAM_TAG_UV00,
                                             SEAM_TAG_TRIS, SEAM_TAG_ASGN, SEAM_TAG_CORN, SEAM_TAG_META,
-                                            SEAM_TAG_IMAG, SEAM_TAG_STAG, SEAM_TAG_VIEW};
+                                            SEAM_TAG_IMAG, SEAM_TAG_STAG, SEAM_TAG_VIEW, SEAM_TAG_CVTX,
+                                            SEAM_TAG_CIDX, SEAM_TAG_FMAP};
 
 // Checks that a float array (read through memcpy, so any alignment) is finite and, when asked, in [lo, hi].
 bool floats_ok(const uint8_t* p, uint64_t count, bool ranged, float lo, float hi, uint64_t* bad_index) {
@@ -100,6 +103,19 @@ void copy_name(char out[17], const uint8_t* field) {
 
 bool quantized(const Header& h) { return (h.flags & SEAM_FLAG_QUANTIZED) != 0; }
 bool has_image(const Header& h) { return (h.flags & SEAM_FLAG_HAS_IMAGE) != 0; }
+bool compact(const Header& h) { return (h.flags & SEAM_FLAG_COMPACT) != 0; }
+
+// The smallest vertex stream meshoptimizer's codec (version 0) makes for `m` vertices of
+// SEAM_CVTX_VERTEX_SIZE bytes: a header byte; per block of 256 vertices and per byte of a vertex one
+// 2-bit header for each group of 16 (rounded up to whole bytes); the 32-byte tail.
+uint64_t smallest_vertex_stream(uint64_t m) {
+    const uint64_t block = 256, full = m / block, rest = m % block;
+    const uint64_t header_bytes = full * 4 + (rest ? ((rest + 15) / 16 + 3) / 4 : 0);
+    return 1 + SEAM_CVTX_VERTEX_SIZE * header_bytes + 32;
+}
+// The smallest index stream the codec makes for t triangles: a header byte, a byte per triangle, the
+// 16-byte table.
+uint64_t smallest_index_stream(uint64_t t) { return 1 + t + 16; }
 
 }  // namespace
 
@@ -196,10 +212,24 @@ seam_result check_section_set(const Header& header, const Sections& sections, se
         int index;
         const char* name;
     };
-    const Required required[] = {{kUv, "UV00"}, {kTriangles, "TRIS"}, {kAssignment, "ASGN"}, {kCorners, "CORN"}, {kMeta, "META"}};
-    for (const Required& r : required)
-        if (!s[r.index].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "%s section: required but absent", r.name);
-    if (quantized(header)) {
+    if (compact(header)) {
+        if (quantized(header)) return fail(d, SEAM_ERROR_MALFORMED, "header: the quantised and compact flags are both set");
+        const Required required[] = {{kCompactVertices, "CVTX"}, {kCompactIndices, "CIDX"}, {kFlatMap, "FMAP"}, {kCorners, "CORN"}, {kMeta, "META"}};
+        for (const Required& r : required)
+            if (!s[r.index].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "%s section: required in a compact file but absent", r.name);
+        const Required derived[] = {{kFlat, "FLAT"}, {kTarget, "TRGT"}, {kQuantized, "QPOS"}, {kUv, "UV00"}, {kTriangles, "TRIS"}, {kAssignment, "ASGN"}};
+        for (const Required& r : derived)
+            if (s[r.index].present) return fail(d, SEAM_ERROR_MALFORMED, "%s section: present in a compact file", r.name);
+    } else {
+        const Required required[] = {{kUv, "UV00"}, {kTriangles, "TRIS"}, {kAssignment, "ASGN"}, {kCorners, "CORN"}, {kMeta, "META"}};
+        for (const Required& r : required)
+            if (!s[r.index].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "%s section: required but absent", r.name);
+        const Required compact_only[] = {{kCompactVertices, "CVTX"}, {kCompactIndices, "CIDX"}, {kFlatMap, "FMAP"}};
+        for (const Required& r : compact_only)
+            if (s[r.index].present) return fail(d, SEAM_ERROR_MALFORMED, "%s section: present but the compact flag is not set", r.name);
+    }
+    if (compact(header)) {
+    } else if (quantized(header)) {
         if (!s[kQuantized].present)
             return fail(d, SEAM_ERROR_MISSING_SECTION, "QPOS section: the quantised flag is set but it is absent");
         if (s[kFlat].present || s[kTarget].present)
@@ -220,15 +250,27 @@ seam_result check_section_sizes(const Header& header, const Sections& sections, 
     const Section* s = sections.at;
     const uint64_t m = header.vertex_count, t = header.triangle_count, n = header.corner_count;
     seam_result r;
-    if (quantized(header)) {
-        if ((r = check_size(d, s[kQuantized], 24 + m * 12, "QPOS")) != SEAM_OK) return r;
+    if (compact(header)) {
+        const uint64_t vertices = SEAM_CVTX_HEADER_SIZE + smallest_vertex_stream(m);
+        if (s[kCompactVertices].size < vertices)
+            return fail(d, SEAM_ERROR_MALFORMED, "CVTX section: %u bytes, %u vertices need at least %llu",
+                        s[kCompactVertices].size, header.vertex_count, static_cast<unsigned long long>(vertices));
+        if (s[kCompactIndices].size < smallest_index_stream(t))
+            return fail(d, SEAM_ERROR_MALFORMED, "CIDX section: %u bytes, %u triangles need at least %llu",
+                        s[kCompactIndices].size, header.triangle_count, static_cast<unsigned long long>(smallest_index_stream(t)));
+        if (s[kFlatMap].size < SEAM_FMAP_SIZE)
+            return fail(d, SEAM_ERROR_MALFORMED, "FMAP section: %u bytes, at least %d needed", s[kFlatMap].size, SEAM_FMAP_SIZE);
     } else {
-        if ((r = check_size(d, s[kFlat], m * 12, "FLAT")) != SEAM_OK) return r;
-        if ((r = check_size(d, s[kTarget], m * 12, "TRGT")) != SEAM_OK) return r;
+        if (quantized(header)) {
+            if ((r = check_size(d, s[kQuantized], 24 + m * 12, "QPOS")) != SEAM_OK) return r;
+        } else {
+            if ((r = check_size(d, s[kFlat], m * 12, "FLAT")) != SEAM_OK) return r;
+            if ((r = check_size(d, s[kTarget], m * 12, "TRGT")) != SEAM_OK) return r;
+        }
+        if ((r = check_size(d, s[kUv], m * 8, "UV00")) != SEAM_OK) return r;
+        if ((r = check_size(d, s[kTriangles], t * 12, "TRIS")) != SEAM_OK) return r;
+        if ((r = check_size(d, s[kAssignment], m * 4, "ASGN")) != SEAM_OK) return r;
     }
-    if ((r = check_size(d, s[kUv], m * 8, "UV00")) != SEAM_OK) return r;
-    if ((r = check_size(d, s[kTriangles], t * 12, "TRIS")) != SEAM_OK) return r;
-    if ((r = check_size(d, s[kAssignment], m * 4, "ASGN")) != SEAM_OK) return r;
     if ((r = check_size(d, s[kCorners], n * 8, "CORN")) != SEAM_OK) return r;
     if (s[kStagger].present && (r = check_size(d, s[kStagger], m * 4, "STAG")) != SEAM_OK) return r;
     if (s[kMeta].size < SEAM_META_SIZE)
@@ -240,6 +282,7 @@ seam_result check_section_sizes(const Header& header, const Sections& sections, 
 }
 
 seam_result check_indices(const Header& header, const Sections& sections, seam_diagnostic* d) {
+    if (compact(header)) return SEAM_OK;  // decode_compact checks them as it decodes them
     const uint64_t m = header.vertex_count, t = header.triangle_count;
     const uint8_t* tris = sections.at[kTriangles].data;
     if (const uint64_t i = seam_runtime::first_index_at_least(tris, t * 3, header.vertex_count); i < t * 3)
@@ -256,7 +299,17 @@ seam_result check_values(const Header& header, const Sections& sections, seam_di
     const Section* s = sections.at;
     const uint64_t m = header.vertex_count, n = header.corner_count;
     uint64_t bad = 0;
-    if (!quantized(header)) {
+    if (compact(header)) {
+        if (!floats_ok(s[kCompactVertices].data, 4, false, 0, 0, &bad))
+            return fail(d, SEAM_ERROR_MALFORMED, "CVTX section: origin/step value %llu is not finite", static_cast<unsigned long long>(bad));
+        float step;
+        memcpy(&step, s[kCompactVertices].data + 12, sizeof step);
+        if (!(step >= 0)) return fail(d, SEAM_ERROR_MALFORMED, "CVTX section: step %g is negative", static_cast<double>(step));
+        double map[9];
+        memcpy(map, s[kFlatMap].data, sizeof map);
+        for (int i = 0; i < 9; ++i)
+            if (!std::isfinite(map[i])) return fail(d, SEAM_ERROR_MALFORMED, "FMAP section: value %d is not finite", i);
+    } else if (!quantized(header)) {
         if (!floats_ok(s[kFlat].data, m * 3, false, 0, 0, &bad))
             return fail(d, SEAM_ERROR_MALFORMED, "FLAT section: coordinate %llu is not finite", static_cast<unsigned long long>(bad));
         if (!floats_ok(s[kTarget].data, m * 3, false, 0, 0, &bad))
@@ -270,7 +323,7 @@ seam_result check_values(const Header& header, const Sections& sections, seam_di
         for (int a = 0; a < 3; ++a)
             if (!(box[3 + a] >= box[a])) return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: box max < min on axis %d", a);
     }
-    if (!floats_ok(s[kUv].data, m * 2, true, 0.0f, 1.0f, &bad))
+    if (!compact(header) && !floats_ok(s[kUv].data, m * 2, true, 0.0f, 1.0f, &bad))
         return fail(d, SEAM_ERROR_MALFORMED, "UV00 section: value %llu is not in [0, 1]", static_cast<unsigned long long>(bad));
     if (!floats_ok(s[kCorners].data, n * 2, false, 0, 0, &bad))
         return fail(d, SEAM_ERROR_MALFORMED, "CORN section: value %llu is not finite", static_cast<unsigned long long>(bad));
@@ -346,6 +399,75 @@ seam_result decode_quantized(const Header& header, const Section& qpos, const Al
     return SEAM_OK;
 }
 
+seam_result decode_compact(const Header& header, const Sections& sections, const seam_info& info, const Allocator& allocator,
+                           CompactArrays* out, seam_diagnostic* d) {
+    memset(out, 0, sizeof *out);
+    const uint64_t m = header.vertex_count, t = header.triangle_count, n = header.corner_count;
+    // m <= 2^24 and t <= 2^25: 36 m + 12 t bytes < 2^30, which fits a 32-bit size_t too.
+    const uint64_t floats = m * 8, words = m + t * 3;
+    const uint64_t bytes = (floats + words) * 4;
+    if (bytes > SIZE_MAX) return fail(d, SEAM_ERROR_LIMIT, "CVTX section: %llu decoded bytes exceed the address space", static_cast<unsigned long long>(bytes));
+    out->block = allocator.allocate(static_cast<size_t>(bytes));
+    if (!out->block) return fail(d, SEAM_ERROR_OUT_OF_MEMORY, "CVTX section: cannot allocate %llu bytes for %u vertices", static_cast<unsigned long long>(bytes), header.vertex_count);
+    float* base = static_cast<float*>(out->block);
+    out->flat = base;
+    out->target = base + m * 3;
+    out->uvs = base + m * 6;
+    out->assignment = reinterpret_cast<uint32_t*>(base + m * 8);
+    out->indices = out->assignment + m;
+
+    // The vertex stream decodes into the UV array (8 bytes a vertex there too); each vertex's UV then
+    // overwrites its own code only once the code is read.
+    const Section& cvtx = sections.at[kCompactVertices];
+    uint8_t* codes = reinterpret_cast<uint8_t*>(out->uvs);
+    if (seam_meshopt_decodeVertexBuffer(codes, static_cast<size_t>(m), SEAM_CVTX_VERTEX_SIZE, cvtx.data + SEAM_CVTX_HEADER_SIZE,
+                                        cvtx.size - SEAM_CVTX_HEADER_SIZE) != 0)
+        return fail(d, SEAM_ERROR_MALFORMED, "CVTX section: the vertex stream does not decode (%u bytes for %u vertices)",
+                    cvtx.size - SEAM_CVTX_HEADER_SIZE, header.vertex_count);
+    const Section& cidx = sections.at[kCompactIndices];
+    if (seam_meshopt_decodeIndexBuffer(out->indices, static_cast<size_t>(t * 3), 4, cidx.data, cidx.size) != 0)
+        return fail(d, SEAM_ERROR_MALFORMED, "CIDX section: the index stream does not decode (%u bytes for %u triangles)",
+                    cidx.size, header.triangle_count);
+    if (const uint64_t i = seam_runtime::first_index_at_least(reinterpret_cast<const uint8_t*>(out->indices), t * 3, header.vertex_count); i < t * 3)
+        return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "CIDX section: triangle %llu uses vertex %u, vertex_count is %u",
+                    static_cast<unsigned long long>(i / 3), out->indices[i], header.vertex_count);
+
+    float origin[3], step;
+    memcpy(origin, cvtx.data, sizeof origin);
+    memcpy(&step, cvtx.data + 12, sizeof step);
+    double map[9];
+    memcpy(map, sections.at[kFlatMap].data, sizeof map);
+    const float* corners = reinterpret_cast<const float*>(sections.at[kCorners].data);
+    const double width = info.image_width, height = info.image_height;
+    for (uint64_t i = 0; i < m; ++i) {
+        uint16_t code[4];
+        memcpy(code, codes + i * SEAM_CVTX_VERTEX_SIZE, sizeof code);
+        if (code[3] >= n)
+            return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "CVTX section: vertex %llu uses corner %u, corner_count is %u",
+                        static_cast<unsigned long long>(i), code[3], header.corner_count);
+        out->assignment[i] = code[3];
+        // The corner's pixel position through FMAP, in double as the baker computes it, then rounded once.
+        const double x = corners[2 * code[3]], y = corners[2 * code[3] + 1];
+        float* flat = out->flat + i * 3;
+        float* target = out->target + i * 3;
+        for (int a = 0; a < 3; ++a) {
+            target[a] = origin[a] + static_cast<float>(code[a]) * step;
+            flat[a] = static_cast<float>(map[a] + x * map[3 + a] + y * map[6 + a]);
+        }
+        float* uv = out->uvs + i * 2;
+        const float u = static_cast<float>((x + 0.5) / width), v = static_cast<float>((y + 0.5) / height);
+        uv[0] = u < 0.0f ? 0.0f : u > 1.0f ? 1.0f : u;
+        uv[1] = v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v;
+    }
+    // A finite origin, step or map can still overflow to infinity (checked once, over the arrays).
+    uint64_t bad = 0;
+    if (!floats_ok(reinterpret_cast<const uint8_t*>(out->target), m * 3, false, 0, 0, &bad))
+        return fail(d, SEAM_ERROR_MALFORMED, "CVTX section: coordinate %llu decodes to a non-finite value", static_cast<unsigned long long>(bad));
+    if (!floats_ok(reinterpret_cast<const uint8_t*>(out->flat), m * 3, false, 0, 0, &bad))
+        return fail(d, SEAM_ERROR_MALFORMED, "FMAP section: flat coordinate %llu is not finite", static_cast<unsigned long long>(bad));
+    return SEAM_OK;
+}
+
 void compute_bounds(const float* flat, const float* target, uint32_t vertex_count, float bounds_min[3], float bounds_max[3]) {
     seam_runtime::position_bounds(flat, target, vertex_count, bounds_min, bounds_max);
 }
@@ -377,16 +499,30 @@ seam_result parse(const uint8_t* bytes, size_t size, seam_asset* asset, seam_dia
     info.vertex_count = header.vertex_count;
     info.triangle_count = header.triangle_count;
     info.corner_count = header.corner_count;
-    info.quantized = quantized(header);
+    info.quantized = quantized(header) || compact(header);
     info.has_image = has_image(header);
     info.has_stagger = s[kStagger].present;
-    asset->uvs = reinterpret_cast<const float*>(s[kUv].data);
-    asset->indices = reinterpret_cast<const uint32_t*>(s[kTriangles].data);
-    asset->assignment = reinterpret_cast<const uint32_t*>(s[kAssignment].data);
     asset->corners = reinterpret_cast<const float*>(s[kCorners].data);
     asset->stagger = s[kStagger].present ? reinterpret_cast<const float*>(s[kStagger].data) : nullptr;
     asset->image = info.has_image ? s[kImage].data : nullptr;
     asset->image_size = info.has_image ? s[kImage].size : 0;
+    if (compact(header)) {
+        CompactArrays arrays;
+        // The asset owns the block from here, so seam_asset_free releases it on failure too.
+        r = decode_compact(header, sections, info, asset->allocator, &arrays, d);
+        asset->owned_arrays = arrays.block;
+        if (r != SEAM_OK) return r;
+        asset->flat = arrays.flat;
+        asset->target = arrays.target;
+        asset->uvs = arrays.uvs;
+        asset->assignment = arrays.assignment;
+        asset->indices = arrays.indices;
+        compute_bounds(asset->flat, asset->target, header.vertex_count, info.bounds_min, info.bounds_max);
+        return SEAM_OK;
+    }
+    asset->uvs = reinterpret_cast<const float*>(s[kUv].data);
+    asset->indices = reinterpret_cast<const uint32_t*>(s[kTriangles].data);
+    asset->assignment = reinterpret_cast<const uint32_t*>(s[kAssignment].data);
     if (!info.quantized) {
         asset->flat = reinterpret_cast<const float*>(s[kFlat].data);
         asset->target = reinterpret_cast<const float*>(s[kTarget].data);
@@ -478,8 +614,8 @@ seam_result seam_asset_load_memory(const void* data, size_t size, const seam_loa
     const bool aligned = (reinterpret_cast<uintptr_t>(data) % 4) == 0;
     const uint8_t* bytes = static_cast<const uint8_t*>(data);
     bool borrow = (options->flags & SEAM_LOAD_BORROW) && aligned;
-    if (borrow && size >= SEAM_HEADER_SIZE && (read_u32(bytes + SEAM_OFFSET_FLAGS) & SEAM_FLAG_QUANTIZED))
-        borrow = false;  // quantised positions are decoded anyway; the rest must then be copied to stay aligned
+    if (borrow && size >= SEAM_HEADER_SIZE && (read_u32(bytes + SEAM_OFFSET_FLAGS) & (SEAM_FLAG_QUANTIZED | SEAM_FLAG_COMPACT)))
+        borrow = false;  // quantised and compact positions are decoded anyway; the rest is then copied to stay aligned
     if (!borrow && size > 0) {
         void* copy = allocator.allocate(size);
         if (!copy) {
@@ -557,7 +693,7 @@ seam_result seam_asset_load_file(const char* path, const seam_load_options* opti
         return fail(diagnostic, result, "%s: %s", path, inner.message);
     }
     if ((*out)->owned_bytes) {
-        allocator.release(buffer);  // it was copied (quantised file)
+        allocator.release(buffer);  // it was copied (quantised or compact file)
     } else {
         (*out)->owned_bytes = buffer;  // adopt the read buffer
         (*out)->info.borrowed = 0;
@@ -569,6 +705,7 @@ void seam_asset_free(seam_asset* asset) {
     if (!asset) return;
     const seam_runtime::Allocator allocator = asset->allocator;
     if (asset->owned_positions) allocator.release(asset->owned_positions);
+    if (asset->owned_arrays) allocator.release(asset->owned_arrays);
     if (asset->owned_bytes) allocator.release(asset->owned_bytes);
     allocator.release(asset);
 }

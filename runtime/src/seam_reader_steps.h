@@ -27,7 +27,10 @@ struct Section {
     bool present;
 };
 
-enum SectionIndex { kFlat, kTarget, kQuantized, kUv, kTriangles, kAssignment, kCorners, kMeta, kImage, kStagger, kView, kSectionKinds };
+enum SectionIndex {
+    kFlat, kTarget, kQuantized, kUv, kTriangles, kAssignment, kCorners, kMeta, kImage, kStagger, kView,
+    kCompactVertices, kCompactIndices, kFlatMap, kSectionKinds
+};
 
 struct Sections {
     Section at[kSectionKinds];
@@ -49,19 +52,22 @@ seam_result check_checksum(const uint8_t* bytes, size_t size, seam_diagnostic* d
 // once (unknown ones skipped).
 seam_result find_sections(const uint8_t* bytes, size_t size, const Header& header, Sections* sections, seam_diagnostic* d);
 
-// Step 6, presence: the required sections are there, and the quantised and image flags agree with the
-// sections present.
+// Step 6, presence: the required sections are there, and the quantised, compact and image flags agree with
+// the sections present (a compact file has CVTX, CIDX and FMAP and none of FLAT, TRGT, QPOS, UV00, TRIS,
+// ASGN; the quantised and compact flags never together).
 seam_result check_section_set(const Header& header, const Sections& sections, seam_diagnostic* d);
 
-// Step 6, sizes: every known section's size is what the counts demand (META and VIEW at least their size;
-// IMAG not empty).
+// Step 6, sizes: every known section's size is what the counts demand (META, VIEW and FMAP at least their
+// size; IMAG not empty; CVTX and CIDX at least the smallest streams the codecs make for the counts, so that
+// decoding allocates at most a bounded multiple of the file's size).
 seam_result check_section_sizes(const Header& header, const Sections& sections, seam_diagnostic* d);
 
-// Step 7, indices: every triangle index < vertex_count, every assignment < corner_count.
+// Step 7, indices: every triangle index < vertex_count, every assignment < corner_count (a compact file's
+// are checked as decode_compact decodes them).
 seam_result check_indices(const Header& header, const Sections& sections, seam_diagnostic* d);
 
 // Step 7, values: positions, corners and the QPOS box finite (the box's max >= min), UVs and stagger keys
-// in [0, 1].
+// in [0, 1]; a compact file's CVTX origin and step finite (step >= 0) and FMAP finite.
 seam_result check_values(const Header& header, const Sections& sections, seam_diagnostic* d);
 
 // Step 7, META: fills the metadata fields of *info (objective, weights, seed, image size, options, names);
@@ -78,6 +84,25 @@ seam_result read_view(const Section& view, seam_info* info, seam_diagnostic* d);
 // value (a box too large for float) is SEAM_ERROR_MALFORMED.
 seam_result decode_quantized(const Header& header, const Section& qpos, const Allocator& allocator, float** positions,
                              seam_diagnostic* d);
+
+// The decoded arrays of a compact file, in one allocation (the caller frees `block`, also on failure).
+struct CompactArrays {
+    void* block;
+    float* flat;        // vertex_count * 3
+    float* target;      // vertex_count * 3
+    float* uvs;         // vertex_count * 2
+    uint32_t* assignment;  // vertex_count
+    uint32_t* indices;  // triangle_count * 3
+};
+
+// Compact (after check_values and read_meta, whose image size the UVs use): decodes CVTX's vertex stream
+// and CIDX's index stream (meshoptimizer's codecs) into a new block from `allocator` and derives the flat
+// positions (FMAP of each vertex's corner) and UVs (docs/format.md, "The compact layout"). A stream the
+// codec refuses, or a position or flat coordinate that decodes to a non-finite value, is
+// SEAM_ERROR_MALFORMED; a corner >= corner_count or a triangle index >= vertex_count is
+// SEAM_ERROR_INDEX_OUT_OF_RANGE.
+seam_result decode_compact(const Header& header, const Sections& sections, const seam_info& info, const Allocator& allocator,
+                           CompactArrays* out, seam_diagnostic* d);
 
 // The box of the flat and target positions together.
 void compute_bounds(const float* flat, const float* target, uint32_t vertex_count, float bounds_min[3], float bounds_max[3]);

@@ -14,7 +14,8 @@ function(seamless_bake_test_executable name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-seamless_bake_test_executable(bake_tests bake_cli_test.cpp cross_mesh_test.cpp image_strips_test.cpp view_bake_test.cpp)
+seamless_bake_test_executable(bake_tests bake_cli_test.cpp cross_mesh_test.cpp image_strips_test.cpp view_bake_test.cpp
+                              compact_bake_test.cpp)
 seamless_bake_test_executable(bake_bad_input_tests bad_input_test.cpp limits_test.cpp)  # every bad input, the limits
 target_link_libraries(bake_bad_input_tests PRIVATE seamless_gltf_test_files)              # its hostile glTF files
 seamless_bake_test_executable(bake_kill_tests kill_test.cpp)                            # nothing left behind

@@ -28,6 +28,24 @@ seamless_replay_kept_corpus(seam_fuzz_replay_tests seam_reader_fuzz SeamReaderKe
 gtest_discover_tests(seam_fuzz_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS runtime)
 
+# The compact layout's decoder: its seeds (compact_corpus/) replayed always, cross builds included; where
+# the compact encoder is built, the generator make_compact_seeds and the check that the seeds are its own.
+add_executable(seam_compact_replay_tests seam_compact_replay_test.cpp seam_compact_fuzz.cpp)
+target_link_libraries(seam_compact_replay_tests PRIVATE seamless::runtime GTest::gtest_main)
+target_include_directories(seam_compact_replay_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(seam_compact_replay_tests PRIVATE SEAM_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+if(TARGET seamless_seam_compact)
+  add_library(seam_compact_seeds STATIC compact_seeds.cpp)
+  target_link_libraries(seam_compact_seeds PUBLIC seamless_seam_compact seamless_test_support)
+  target_include_directories(seam_compact_seeds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(make_compact_seeds make_compact_seeds.cpp)
+  target_link_libraries(make_compact_seeds PRIVATE seam_compact_seeds)
+  target_link_libraries(seam_compact_replay_tests PRIVATE seam_compact_seeds)
+  target_compile_definitions(seam_compact_replay_tests PRIVATE SEAM_COMPACT_SEEDS=1)
+endif()
+seamless_replay_kept_corpus(seam_compact_replay_tests seam_compact_fuzz SeamCompactKept)
+gtest_discover_tests(seam_compact_replay_tests TEST_PREFIX "fuzz." DISCOVERY_TIMEOUT 120 PROPERTIES LABELS runtime)
+
 # The baker's own input handling (OBJ checks, corners JSON): replayed always, fuzzed with SEAMLESS_FUZZ.
 if(TARGET seamless_bake_core)
   add_executable(bake_inputs_replay_tests bake_inputs_replay_test.cpp bake_inputs_fuzz.cpp)
@@ -66,10 +84,17 @@ if(SEAMLESS_FUZZ)
     # The reader is compiled into the target itself, instrumented for coverage and sanitised (the
     # project's runtime library is built without -fsanitize=fuzzer).
     add_executable(seam_reader_fuzz seam_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/seam_reader.cpp
-                                    ${PROJECT_SOURCE_DIR}/runtime/src/crc32.cpp)
+                                    ${PROJECT_SOURCE_DIR}/runtime/src/crc32.cpp ${PROJECT_SOURCE_DIR}/runtime/src/meshopt_codecs.cpp)
     target_include_directories(seam_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src)
     target_compile_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS} -fno-exceptions -fno-rtti)
     target_link_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
+    # The compact decoder the same way, with meshoptimizer's codecs compiled in and instrumented too.
+    add_executable(seam_compact_fuzz seam_compact_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/seam_reader.cpp
+                                     ${PROJECT_SOURCE_DIR}/runtime/src/crc32.cpp ${PROJECT_SOURCE_DIR}/runtime/src/meshopt_codecs.cpp)
+    target_include_directories(seam_compact_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src
+                                                         ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(seam_compact_fuzz PRIVATE ${SEAM_FUZZ_FLAGS} -fno-exceptions -fno-rtti)
+    target_link_options(seam_compact_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
     # The baker's loaders, compiled into the target for coverage (their objects take precedence over the
     # bake core's copies); OpenCV, tinyobjloader and nlohmann-json come from the bake core's interface.
     seamless_baker_fuzz_target(bake_inputs_fuzz bake_inputs_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/obj_mesh.cpp

@@ -6,6 +6,7 @@
 #include "bake/report.h"
 #include "io/atomic_file.h"
 #include "io/gltf_writer.h"
+#include "io/seam_compact.h"
 #include "io/input_error.h"
 #include "io/mesh_input.h"
 #include "io/seam_writer.h"
@@ -78,6 +79,14 @@ SeamContents transition_contents(const BakeOptions& options, const vap::Instance
     c.algorithm = best.algorithm;
     c.tool_version = SEAMLESS_VERSION;
     c.quantize = options.quantize;
+    // The flat mapping (docs/format.md, FMAP): flat_corner_view's layout taken to mesh coordinates by R^T.
+    const vap::ViewRotation& view = instance.options().view;
+    const double flip = instance.options().flip_y ? -1.0 : 1.0;
+    const vap::Vec3 origin = view.to_mesh({instance.layout_x(), instance.layout_y(), instance.flat_depth()});
+    const vap::Vec3 x_axis = view.to_mesh({instance.layout_scale(), 0, 0});
+    const vap::Vec3 y_axis = view.to_mesh({0, flip * instance.layout_scale(), 0});
+    c.flat_map = FlatMap{origin.x, origin.y, origin.z, x_axis.x, x_axis.y, x_axis.z, y_axis.x, y_axis.y, y_axis.z};
+    if (options.compact && !options.quantize) return make_compact(c, options.position_bits).contents;
     return c;
 }
 

@@ -56,7 +56,9 @@ struct BakeOptions {
     vap::AnnealingOptions annealing;
     vap::IteratedLocalSearchOptions ils;
     bool embed_image = false;
-    bool quantize = false;
+    bool quantize = false;         // --layout quantized (QPOS)
+    bool compact = true;           // --layout compact, the default (docs/format.md, "The compact layout")
+    int position_bits = 14;        // compact: the target grid's bits (make_compact)
     std::string gltf_path;         // empty: no glTF; else .glb, or .gltf with a .bin beside it
     seam_easing gltf_easing = seam_easing_linear();  // the glTF's weight animation
     std::string gltf_easing_name = "linear";

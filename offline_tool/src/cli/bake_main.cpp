@@ -157,7 +157,18 @@ int main(int argc, char** argv) {
                                                           "also render a PNG contact sheet of the transition, t = 0 to 1 (headless EGL)"));
     app.add_option("--preview-frames", options.preview_frames, "frames in the preview sheet")->check(CLI::Range(2, 64));
     app.add_option("--preview-size", options.preview_size, "pixels per preview frame")->check(CLI::Range(16, 2048));
-    app.add_flag("--quantize", options.quantize, "store positions as 16-bit integers");
+    std::string layout = "compact";
+    CLI::Option* layout_option =
+        app.add_option("--layout", layout,
+                       "the .seam layout: compact (default; 1.2, quantised and compressed, docs/format.md), quantized "
+                       "(QPOS, 16-bit positions) or raw (float positions, 1.0/1.1)")
+            ->check(CLI::IsMember({"raw", "quantized", "compact"}));
+    app.add_flag("--quantize", options.quantize, "the same as --layout quantized")->excludes(layout_option);
+    app.add_option("--position-bits", options.position_bits,
+                   "compact layout: bits of the target positions' grid over the box's largest side (13 or more keeps "
+                   "the error below 1/4096 of it)")
+        ->check(CLI::Range(8, 16))
+        ->capture_default_str();
     file_options.emplace_back("--gltf", app.add_option("--gltf", options.gltf_path,
                                                        "also write the transition as glTF 2.0: OUT.glb, or OUT.gltf with OUT.bin beside it"));
     app.add_option("--gltf-ease", options.gltf_easing_name, "the easing of the glTF's animation: " SEAMLESS_EASING_NAMES)
@@ -205,6 +216,8 @@ int main(int argc, char** argv) {
         if (detector == entry.name) options.corners.detector = entry.detector;
     if (harris) options.corners.detector = bake::Detector::Harris;
     options.limits.max_table_bytes = max_table_mib << 20;
+    if (layout == "quantized") options.quantize = true;
+    options.compact = layout == "compact" && !options.quantize;
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
     options.mesh_up = mesh_up == "z" ? vap::MeshUp::Z : vap::MeshUp::Y;

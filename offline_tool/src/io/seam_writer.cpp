@@ -96,7 +96,9 @@ std::vector<uint8_t> encode_seam(const SeamContents& c) {
     if (legacy < 0 && seam_view_problem(rows, nullptr, nullptr) != 0)
         throw std::invalid_argument("the view is not a rotation (docs/format.md, VIEW)");
     const int view_axis = legacy >= 0 ? legacy : seam_nearest_axis(rows[2]);
-    const uint16_t version_minor = legacy >= 0 ? 0 : 1;
+    if (c.compact && c.quantize) throw std::invalid_argument("a .seam is either quantised or compact, not both");
+    // The lowest minor whose sections the file uses: 2 for the compact layout, 1 for VIEW.
+    const uint16_t version_minor = c.compact ? 2 : legacy >= 0 ? 0 : 1;
 
     ByteWriter out;
     out.raw("SEAM", 4);
@@ -107,14 +109,26 @@ std::vector<uint8_t> encode_seam(const SeamContents& c) {
     out.u32(static_cast<uint32_t>(m));
     out.u32(static_cast<uint32_t>(t));
     out.u32(static_cast<uint32_t>(n));
-    const uint32_t flags = (c.quantize ? SEAM_FLAG_QUANTIZED : 0u) | (c.image.empty() ? 0u : SEAM_FLAG_HAS_IMAGE);
+    const uint32_t flags = (c.quantize ? SEAM_FLAG_QUANTIZED : 0u) | (c.image.empty() ? 0u : SEAM_FLAG_HAS_IMAGE) |
+                           (c.compact ? SEAM_FLAG_COMPACT : 0u);
     out.u32(flags);
     out.u32(0);  // section_count, patched below
     out.u32(0);  // checksum, patched below
 
     SectionWriter sections{out};
     const auto floats = [](const std::vector<float>& v) { return [&v](ByteWriter& w) { w.raw(v.data(), v.size() * 4); }; };
-    if (c.quantize) {
+    if (c.compact) {
+        const SeamCompact& k = *c.compact;
+        sections.section(SEAM_TAG_CVTX, [&](ByteWriter& w) {
+            for (float v : k.origin) w.f32(v);
+            w.f32(k.step);
+            w.raw(k.vertex_stream.data(), k.vertex_stream.size());
+        });
+        sections.section(SEAM_TAG_CIDX, [&](ByteWriter& w) { w.raw(k.index_stream.data(), k.index_stream.size()); });
+        sections.section(SEAM_TAG_FMAP, [&](ByteWriter& w) {
+            for (double v : k.flat_map) w.f64(v);
+        });
+    } else if (c.quantize) {
         sections.section(SEAM_TAG_QPOS, [&](ByteWriter& w) {
             float lo[3], hi[3];
             for (int a = 0; a < 3; ++a) {
@@ -133,9 +147,11 @@ std::vector<uint8_t> encode_seam(const SeamContents& c) {
         sections.section(SEAM_TAG_FLAT, floats(c.flat));
         sections.section(SEAM_TAG_TRGT, floats(c.target));
     }
-    sections.section(SEAM_TAG_UV00, floats(c.uvs));
-    sections.section(SEAM_TAG_TRIS, [&](ByteWriter& w) { w.raw(c.indices.data(), c.indices.size() * 4); });
-    sections.section(SEAM_TAG_ASGN, [&](ByteWriter& w) { w.raw(c.assignment.data(), c.assignment.size() * 4); });
+    if (!c.compact) {
+        sections.section(SEAM_TAG_UV00, floats(c.uvs));
+        sections.section(SEAM_TAG_TRIS, [&](ByteWriter& w) { w.raw(c.indices.data(), c.indices.size() * 4); });
+        sections.section(SEAM_TAG_ASGN, [&](ByteWriter& w) { w.raw(c.assignment.data(), c.assignment.size() * 4); });
+    }
     sections.section(SEAM_TAG_CORN, floats(c.corners));
     sections.section(SEAM_TAG_META, [&](ByteWriter& w) {
         w.f64(c.objective);

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,20 @@ using SeamView = std::array<double, 9>;
 SeamView legacy_view(int axis);
 // 0, 1 or 2 when `view` is exactly legacy_view of that axis, else -1.
 int legacy_axis_of(const SeamView& view);
+
+// The flat mapping (FMAP, docs/format.md): the flat position of a corner at pixel (x, y) is
+// origin + x * x_axis + y * y_axis, in mesh coordinates, row by row: origin[3], x_axis[3], y_axis[3].
+using FlatMap = std::array<double, 9>;
+
+// The compact layout's streams (docs/format.md, "The compact layout"), as make_compact (seam_compact.h)
+// encodes them; encode_seam lays them out.
+struct SeamCompact {
+    std::array<float, 3> origin{};       // target = origin + q * step, per axis
+    float step = 0;
+    std::vector<uint8_t> vertex_stream;  // meshoptimizer vertex codec: u16 q[3], u16 corner a vertex
+    std::vector<uint8_t> index_stream;   // meshoptimizer index codec (version 1), 32-bit indices
+    FlatMap flat_map{};
+};
 
 // Everything a .seam file stores. Sizes must agree: flat/target m*3, uvs m*2, assignment m, corners n*2,
 // indices T*3, stagger empty or m. encode_seam asserts them (a caller bug, not bad input).
@@ -37,6 +52,12 @@ struct SeamContents {
     std::string algorithm;     // at most 16 characters kept
     std::string tool_version;  // at most 16 characters kept
     bool quantize = false;     // QPOS instead of FLAT + TRGT
+    // How the flat positions and UVs follow from each vertex's corner (the baker sets it): what the compact
+    // layout stores instead of them.
+    std::optional<FlatMap> flat_map;
+    // Set (by make_compact): the compact layout, format 1.2: CVTX + CIDX + FMAP instead of FLAT, TRGT,
+    // QPOS, UV00, TRIS and ASGN; `quantize` must then be false.
+    std::optional<SeamCompact> compact;
 };
 
 // Throws std::invalid_argument when contents.view is not a rotation (seam_view_problem), the reader's rule.

@@ -109,6 +109,12 @@ public:
     // corners' box and the mesh's have one aspect. View and mesh coordinates.
     Vec3 flat_corner_view(int c) const;
     Vec3 flat_corner_mesh(int c) const { return view_to_mesh(flat_corner_view(c)); }
+    // flat_corner_view's layout: view = (layout_x + layout_scale * x, layout_y + flip * layout_scale * y,
+    // flat_depth) for a corner at pixel (x, y), flip -1 when y is flipped, else 1.
+    double layout_scale() const { return layout_scale_; }
+    double layout_x() const { return layout_x_; }
+    double layout_y() const { return layout_y_; }
+    double flat_depth() const { return gz_.empty() ? 0.0 : gz_[0]; }
     // g(c) in the mesh file's coordinates.
     Vec3 mapped_corner_mesh(int c) const { return view_to_mesh(mapped_corner_view(c)); }
     Vec3 view_to_mesh(Vec3 view) const { return options_.view.to_mesh(view); }

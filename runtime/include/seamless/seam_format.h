@@ -44,7 +44,8 @@ enum {
 /* header flags */
 #define SEAM_FLAG_QUANTIZED (1u << 0)
 #define SEAM_FLAG_HAS_IMAGE (1u << 1)
-#define SEAM_KNOWN_FLAGS (SEAM_FLAG_QUANTIZED | SEAM_FLAG_HAS_IMAGE)
+#define SEAM_FLAG_COMPACT (1u << 2) /* 1.2: CVTX + CIDX + FMAP instead of FLAT/TRGT/QPOS, UV00, TRIS, ASGN */
+#define SEAM_KNOWN_FLAGS (SEAM_FLAG_QUANTIZED | SEAM_FLAG_HAS_IMAGE | SEAM_FLAG_COMPACT)
 
 /* META options bits */
 #define SEAM_META_FLIP_Y (1u << 0)
@@ -62,6 +63,16 @@ enum {
 #define SEAM_TAG_IMAG SEAM_FOURCC('I', 'M', 'A', 'G')
 #define SEAM_TAG_STAG SEAM_FOURCC('S', 'T', 'A', 'G')
 #define SEAM_TAG_VIEW SEAM_FOURCC('V', 'I', 'E', 'W') /* 1.1 */
+#define SEAM_TAG_CVTX SEAM_FOURCC('C', 'V', 'T', 'X') /* 1.2, compact: target positions + assignment */
+#define SEAM_TAG_CIDX SEAM_FOURCC('C', 'I', 'D', 'X') /* 1.2, compact: triangles */
+#define SEAM_TAG_FMAP SEAM_FOURCC('F', 'M', 'A', 'P') /* 1.2, compact: the flat mapping */
+
+/* The compact layout (docs/format.md, "The compact layout"). */
+enum {
+    SEAM_CVTX_HEADER_SIZE = 16,  /* f32 origin[3], f32 step; then the vertex stream */
+    SEAM_CVTX_VERTEX_SIZE = 8,   /* u16 q[3], u16 corner: one decoded vertex of the stream */
+    SEAM_FMAP_SIZE = 72          /* f64 origin[3], f64 x_axis[3], f64 y_axis[3] */
+};
 
 /* ---- The view (docs/format.md, VIEW): R, mesh -> view coordinates (view = R p), row-major; its rows are
  * unit vectors in mesh coordinates: screen-right, screen-up, towards the viewer. */

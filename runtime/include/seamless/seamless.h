@@ -49,7 +49,7 @@ extern "C" {
 
 /* The .seam format version this runtime implements (docs/format.md); it reads any minor of this major. */
 #define SEAM_FORMAT_VERSION_MAJOR 1
-#define SEAM_FORMAT_VERSION_MINOR 1
+#define SEAM_FORMAT_VERSION_MINOR 2
 
 typedef enum seam_result {
     SEAM_OK = 0,
