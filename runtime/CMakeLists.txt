@@ -44,7 +44,9 @@ function(seamless_runtime_target name kind sources output)
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+  # No exceptions, so no unwind tables either (they are for unwinding through C++ frames; debuggers use the
+  # debug information): 5 KB of the core's 64 KB first page on AArch64 (docs/runtime.md, "Measured numbers").
+  target_compile_options(${name} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti -fno-asynchronous-unwind-tables -fno-unwind-tables>)
   set_target_properties(${name} PROPERTIES CXX_VISIBILITY_PRESET hidden C_VISIBILITY_PRESET hidden
                                            VISIBILITY_INLINES_HIDDEN ON OUTPUT_NAME ${output})
   if("${kind}" STREQUAL "SHARED")

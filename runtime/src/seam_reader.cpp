@@ -227,18 +227,17 @@ seam_result check_section_set(const Header& header, const Sections& sections, se
         const Required compact_only[] = {{kCompactVertices, "CVTX"}, {kCompactIndices, "CIDX"}, {kFlatMap, "FMAP"}};
         for (const Required& r : compact_only)
             if (s[r.index].present) return fail(d, SEAM_ERROR_MALFORMED, "%s section: present but the compact flag is not set", r.name);
-    }
-    if (compact(header)) {
-    } else if (quantized(header)) {
-        if (!s[kQuantized].present)
-            return fail(d, SEAM_ERROR_MISSING_SECTION, "QPOS section: the quantised flag is set but it is absent");
-        if (s[kFlat].present || s[kTarget].present)
-            return fail(d, SEAM_ERROR_MALFORMED, "FLAT/TRGT sections: present in a quantised file");
-    } else {
-        if (!s[kFlat].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "FLAT section: required but absent");
-        if (!s[kTarget].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "TRGT section: required but absent");
-        if (s[kQuantized].present)
-            return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: present but the quantised flag is not set");
+        if (quantized(header)) {
+            if (!s[kQuantized].present)
+                return fail(d, SEAM_ERROR_MISSING_SECTION, "QPOS section: the quantised flag is set but it is absent");
+            if (s[kFlat].present || s[kTarget].present)
+                return fail(d, SEAM_ERROR_MALFORMED, "FLAT/TRGT sections: present in a quantised file");
+        } else {
+            if (!s[kFlat].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "FLAT section: required but absent");
+            if (!s[kTarget].present) return fail(d, SEAM_ERROR_MISSING_SECTION, "TRGT section: required but absent");
+            if (s[kQuantized].present)
+                return fail(d, SEAM_ERROR_MALFORMED, "QPOS section: present but the quantised flag is not set");
+        }
     }
     if (has_image(header) != s[kImage].present)
         return fail(d, SEAM_ERROR_MALFORMED, "IMAG section: %s but the image flag is %s",
@@ -403,9 +402,9 @@ seam_result decode_compact(const Header& header, const Sections& sections, const
                            CompactArrays* out, seam_diagnostic* d) {
     memset(out, 0, sizeof *out);
     const uint64_t m = header.vertex_count, t = header.triangle_count, n = header.corner_count;
-    // m <= 2^24 and t <= 2^25: 36 m + 12 t bytes < 2^30, which fits a 32-bit size_t too.
-    const uint64_t floats = m * 8, words = m + t * 3;
-    const uint64_t bytes = (floats + words) * 4;
+    // The arrays, then a table of each corner's flat position and UV (5 floats) used while decoding.
+    // m <= 2^24, t <= 2^25, n <= 2^16: 36 m + 12 t + 20 n bytes < 2^31, which fits a 32-bit size_t too.
+    const uint64_t bytes = (m * 8 + m + t * 3 + n * 5) * 4;
     if (bytes > SIZE_MAX) return fail(d, SEAM_ERROR_LIMIT, "CVTX section: %llu decoded bytes exceed the address space", static_cast<unsigned long long>(bytes));
     out->block = allocator.allocate(static_cast<size_t>(bytes));
     if (!out->block) return fail(d, SEAM_ERROR_OUT_OF_MEMORY, "CVTX section: cannot allocate %llu bytes for %u vertices", static_cast<unsigned long long>(bytes), header.vertex_count);
@@ -415,6 +414,26 @@ seam_result decode_compact(const Header& header, const Sections& sections, const
     out->uvs = base + m * 6;
     out->assignment = reinterpret_cast<uint32_t*>(base + m * 8);
     out->indices = out->assignment + m;
+    float* table = reinterpret_cast<float*>(out->indices + t * 3);
+
+    // Each corner's flat position (FMAP) and UV, computed once, in double as the baker does, rounded once.
+    double map[9];
+    memcpy(map, sections.at[kFlatMap].data, sizeof map);
+    const float* corners = reinterpret_cast<const float*>(sections.at[kCorners].data);
+    const double width = info.image_width, height = info.image_height;
+    for (uint64_t c = 0; c < n; ++c) {
+        const double x = corners[2 * c], y = corners[2 * c + 1];
+        float* entry = table + c * 5;
+        for (int a = 0; a < 3; ++a) entry[a] = static_cast<float>(map[a] + x * map[3 + a] + y * map[6 + a]);
+        const float u = static_cast<float>((x + 0.5) / width), v = static_cast<float>((y + 0.5) / height);
+        entry[3] = u < 0.0f ? 0.0f : u > 1.0f ? 1.0f : u;
+        entry[4] = v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v;
+    }
+    uint64_t bad = 0;
+    for (uint64_t c = 0; c < n; ++c)
+        if (!floats_ok(reinterpret_cast<const uint8_t*>(table + c * 5), 3, false, 0, 0, &bad))
+            return fail(d, SEAM_ERROR_MALFORMED, "FMAP section: flat coordinate %llu of corner %llu is not finite",
+                        static_cast<unsigned long long>(bad), static_cast<unsigned long long>(c));
 
     // The vertex stream decodes into the UV array (8 bytes a vertex there too); each vertex's UV then
     // overwrites its own code only once the code is read.
@@ -435,10 +454,6 @@ seam_result decode_compact(const Header& header, const Sections& sections, const
     float origin[3], step;
     memcpy(origin, cvtx.data, sizeof origin);
     memcpy(&step, cvtx.data + 12, sizeof step);
-    double map[9];
-    memcpy(map, sections.at[kFlatMap].data, sizeof map);
-    const float* corners = reinterpret_cast<const float*>(sections.at[kCorners].data);
-    const double width = info.image_width, height = info.image_height;
     for (uint64_t i = 0; i < m; ++i) {
         uint16_t code[4];
         memcpy(code, codes + i * SEAM_CVTX_VERTEX_SIZE, sizeof code);
@@ -446,25 +461,19 @@ seam_result decode_compact(const Header& header, const Sections& sections, const
             return fail(d, SEAM_ERROR_INDEX_OUT_OF_RANGE, "CVTX section: vertex %llu uses corner %u, corner_count is %u",
                         static_cast<unsigned long long>(i), code[3], header.corner_count);
         out->assignment[i] = code[3];
-        // The corner's pixel position through FMAP, in double as the baker computes it, then rounded once.
-        const double x = corners[2 * code[3]], y = corners[2 * code[3] + 1];
+        const float* entry = table + static_cast<size_t>(code[3]) * 5;
         float* flat = out->flat + i * 3;
         float* target = out->target + i * 3;
         for (int a = 0; a < 3; ++a) {
             target[a] = origin[a] + static_cast<float>(code[a]) * step;
-            flat[a] = static_cast<float>(map[a] + x * map[3 + a] + y * map[6 + a]);
+            flat[a] = entry[a];
         }
-        float* uv = out->uvs + i * 2;
-        const float u = static_cast<float>((x + 0.5) / width), v = static_cast<float>((y + 0.5) / height);
-        uv[0] = u < 0.0f ? 0.0f : u > 1.0f ? 1.0f : u;
-        uv[1] = v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v;
+        out->uvs[i * 2] = entry[3];
+        out->uvs[i * 2 + 1] = entry[4];
     }
-    // A finite origin, step or map can still overflow to infinity (checked once, over the arrays).
-    uint64_t bad = 0;
+    // A finite origin and step can still overflow to infinity (checked once, over the array).
     if (!floats_ok(reinterpret_cast<const uint8_t*>(out->target), m * 3, false, 0, 0, &bad))
         return fail(d, SEAM_ERROR_MALFORMED, "CVTX section: coordinate %llu decodes to a non-finite value", static_cast<unsigned long long>(bad));
-    if (!floats_ok(reinterpret_cast<const uint8_t*>(out->flat), m * 3, false, 0, 0, &bad))
-        return fail(d, SEAM_ERROR_MALFORMED, "FMAP section: flat coordinate %llu is not finite", static_cast<unsigned long long>(bad));
     return SEAM_OK;
 }
 

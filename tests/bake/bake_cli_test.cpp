@@ -133,8 +133,10 @@ Recomputed recompute(const std::vector<std::array<double, 2>>& c, const std::vec
 }
 
 TEST_F(BakeTest, CrossExampleBakesAndReadsBack) {
+    // The raw layout keeps the mesh's vertex order, so the file compares with the OBJ vertex by vertex (the
+    // default compact layout against the raw one: CompactBake.*).
     const BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("cross.seam") + " --report " + path("r.json") +
-                         " --algo all --quiet");
+                         " --algo all --quiet --layout raw");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const json report = read_json(path("r.json"));
     EXPECT_EQ(report["inputs"]["vertex_count"], 24);
@@ -206,7 +208,7 @@ TEST_F(BakeTest, UnseenCaseObjectivesMatchAnIndependentRecomputation) {
 
 TEST_F(BakeTest, QuantisedPositionsReadBackWithinOneStep) {
     ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("q.seam") + " --quantize --embed-image -q").exit_code, 0);
-    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q").exit_code, 0);
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q --layout raw").exit_code, 0);
     seam_asset *q = nullptr, *f = nullptr;
     ASSERT_EQ(seam_asset_load_file(path("q.seam").c_str(), nullptr, &q, nullptr), SEAM_OK);
     ASSERT_EQ(seam_asset_load_file(path("f.seam").c_str(), nullptr, &f, nullptr), SEAM_OK);
@@ -242,7 +244,7 @@ TEST_F(BakeTest, SameInputsGiveByteIdenticalFilesWhateverTheThreads) {
     ASSERT_EQ(run_bake(common + "--threads 3 -o " + path("c.seam")).exit_code, 0);
     EXPECT_EQ(read_bytes(path("a.seam")), read_bytes(path("b.seam")));
     EXPECT_EQ(read_bytes(path("b.seam")), read_bytes(path("c.seam")));
-    EXPECT_GT(read_bytes(path("a.seam")).size(), 1600u * 12);
+    EXPECT_GT(read_bytes(path("a.seam")).size(), 1600u * 2);  // every vertex, at a few bytes each (compact layout)
 }
 
 TEST_F(BakeTest, TransparentBackgroundCountsAsBackground) {
@@ -393,7 +395,7 @@ TEST_F(BakeTest, AMeshFromAPipeBakes) {
                              " -o " + path("p.seam");
     const int status = std::system((bake + " & cat " + kCrossObj + " > " + path("mesh.obj") + "; wait $!").c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
-    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q").exit_code, 0);
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q --layout raw").exit_code, 0);
     EXPECT_EQ(read_bytes(path("p.seam")), read_bytes(path("f.seam"))) << "the same file as from the OBJ itself";
 }
 

@@ -136,16 +136,16 @@ double recompute_f(const std::vector<std::array<double, 2>>& c, const std::vecto
 }
 
 // The files the baker wrote with --up before views were rotations (at 639042a), as CRC-32 of the bytes
-// with the tool version left out, and their sizes.
+// with the tool version left out, and their sizes: the raw and quantised layouts still write them.
 TEST_F(ViewBake, UpBakesWriteTheBytesOfTheThreeAxisBaker) {
     const struct {
         std::vector<std::string> options;
         size_t size;
         uint32_t crc;
-    } golden[] = {{{"--up", "z", "--embed-image"}, 5080, 0x9f1f2babu},
+    } golden[] = {{{"--up", "z", "--embed-image", "--layout", "raw"}, 5080, 0x9f1f2babu},
                   {{"--up", "y", "--quantize"}, 1408, 0x1bebf7b6u},
-                  {{"--up", "x", "--algo", "all", "--seed", "3"}, 1680, 0xb2ced31au},
-                  {{"--up", "auto"}, 1680, 0xaf7ecda1u}};
+                  {{"--up", "x", "--algo", "all", "--seed", "3", "--layout", "raw"}, 1680, 0xb2ced31au},
+                  {{"--up", "auto", "--layout", "raw"}, 1680, 0xaf7ecda1u}};
     for (const auto& g : golden) {
         std::vector<std::string> args = {kCrossPng, kCrossObj, "-o", path("cross.seam")};
         args.insert(args.end(), g.options.begin(), g.options.end());
@@ -179,12 +179,12 @@ TEST_F(ViewBake, TheDefaultEndsOnTheViewTheImageShows) {
         for (int k = 0; k < 3; ++k) chosen.m[r][k] = view["matrix"][r][k].get<double>();
     for (int k = 0; k < 3; ++k) EXPECT_EQ(view["direction"][k].get<double>(), chosen.m[2][k]);
 
-    // The file carries the same rotation (format 1.1, VIEW).
+    // The file carries the same rotation (VIEW; in the default compact layout, format 1.2).
     seam_asset* asset = nullptr;
     ASSERT_EQ(seam_asset_load_file(path("box.seam").c_str(), nullptr, &asset, nullptr), SEAM_OK);
     seam_info info;
     seam_asset_get_info(asset, &info);
-    EXPECT_EQ(info.version_minor, 1);
+    EXPECT_EQ(info.version_minor, 2);
     EXPECT_TRUE(info.has_view);
     for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) EXPECT_EQ(info.view[r][k], chosen.m[r][k]);
@@ -222,7 +222,8 @@ TEST_F(ViewBake, NamedViewsAndAnglesAreTaken) {
                  {{"--view", "30,10,5"}, 1, vap::view_from_angles(vap::MeshUp::Y, 30, 10, 5)},
                  {{"--view", "front", "--mesh-up", "z"}, 1, *vap::named_view(vap::MeshUp::Z, "front")}};
     for (const auto& c : cases) {
-        std::vector<std::string> args = {kCrossPng, kCrossObj, "-o", path("cross.seam"), "--report", path("cross.json")};
+        // The raw layout: a legacy view stays 1.0 bytes, any other adds VIEW (1.1).
+        std::vector<std::string> args = {kCrossPng, kCrossObj, "-o", path("cross.seam"), "--report", path("cross.json"), "--layout", "raw"};
         args.insert(args.end(), c.options.begin(), c.options.end());
         const st::ChildRun run = bake(args);
         ASSERT_EQ(run.exit_code, 0) << run.err;

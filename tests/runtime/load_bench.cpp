@@ -4,7 +4,7 @@
 //   load_bench --compact FILE   loads a compact FILE: GB/s of decoded output (the arrays the API returns:
 //                               36 B a vertex + 12 B a triangle), and memcpy of as many bytes, in one run
 //   load_bench --write-compact N FILE   (built with SEAM_BENCH_WRITE_COMPACT: the baker's encoder, host only)
-//                               writes the compact file of an N x N grid (N <= 256) for --compact
+//                               writes the compact file of an N x N grid (64 corners) for --compact
 #include "io/seam_writer.h"
 #include "seam_samples.h"
 #include "seamless/seamless.h"
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
 #ifdef SEAM_BENCH_WRITE_COMPACT
     if (argc == 4 && strcmp(argv[1], "--write-compact") == 0) {
         const std::vector<uint8_t> file = seamless::bake::encode_seam(
-            seamless::bake::make_compact(seamless::testing::mappable_grid_contents(std::clamp(atoi(argv[2]), 2, 256), 0.5f, 1024)).contents);
+            seamless::bake::make_compact(seamless::testing::mappable_grid_contents(std::max(2, atoi(argv[2])), 0.5f, 1024, 8)).contents);
         FILE* out = fopen(argv[3], "wb");
         if (!out || fwrite(file.data(), 1, file.size(), out) != file.size() || fclose(out) != 0) return 2;
         return 0;

@@ -14,27 +14,32 @@
 
 namespace seamless::testing {
 
-// An n x n grid (n <= 256), one corner per vertex at pixel (x, y) * (size - 1) / (n - 1) of a size^2 image,
-// the flat state that image laid on [-2, 2]^2 (y up), the target a height field over it plus a small
-// per-vertex wobble, two triangles a cell.
-inline bake::SeamContents mappable_grid_contents(int n, float amplitude, uint32_t image_size) {
+// An n x n grid of vertices over [-2, 2]^2 and a k x k lattice of corners over a size^2 image (k = n when 0;
+// k <= 256): vertex (x, y) is assigned the lattice corner nearest to it, its flat position is that corner's
+// through the flat mapping (the image laid on [-2, 2]^2, y up), the target a height field over the
+// vertex's own grid position plus a small wobble; two triangles a cell.
+inline bake::SeamContents mappable_grid_contents(int n, float amplitude, uint32_t image_size, int k = 0) {
     bake::SeamContents c;
+    if (k <= 0) k = n;
     const double unit = 4.0 / (image_size - 1);
     c.flat_map = bake::FlatMap{-2, 2, 0, unit, 0, 0, 0, -unit, 0};
     const bake::FlatMap& map = *c.flat_map;
+    for (int y = 0; y < k; ++y)
+        for (int x = 0; x < k; ++x)
+            c.corners.insert(c.corners.end(), {static_cast<float>(x * (image_size - 1.0) / (k - 1)),
+                                               static_cast<float>(y * (image_size - 1.0) / (k - 1))});
     for (int y = 0; y < n; ++y)
         for (int x = 0; x < n; ++x) {
-            const float px = static_cast<float>(x * (image_size - 1.0) / (n - 1)), py = static_cast<float>(y * (image_size - 1.0) / (n - 1));
-            c.corners.insert(c.corners.end(), {px, py});
-            float flat[3];
-            for (int a = 0; a < 3; ++a) flat[a] = static_cast<float>(map[a] + static_cast<double>(px) * map[3 + a] + static_cast<double>(py) * map[6 + a]);
-            c.flat.insert(c.flat.end(), flat, flat + 3);
+            const int cx = static_cast<int>(std::lround(x * (k - 1.0) / (n - 1))), cy = static_cast<int>(std::lround(y * (k - 1.0) / (n - 1)));
+            const uint32_t corner = static_cast<uint32_t>(cy * k + cx);
+            const double px = c.corners[2 * corner], py = c.corners[2 * corner + 1];
+            for (int a = 0; a < 3; ++a) c.flat.push_back(static_cast<float>(map[a] + px * map[3 + a] + py * map[6 + a]));
+            const float u = static_cast<float>(x) / (n - 1) * 4 - 2, v = 2 - static_cast<float>(y) / (n - 1) * 4;
             const float wobble = 0.01f * std::sin(static_cast<float>(x * 7 + y * 13));
-            c.target.insert(c.target.end(), {flat[0] + wobble, flat[1] - wobble,
-                                             amplitude * std::sin(flat[0] * 1.7f) * std::cos(flat[1] * 2.3f)});
-            c.uvs.push_back(std::clamp(static_cast<float>((static_cast<double>(px) + 0.5) / image_size), 0.0f, 1.0f));
-            c.uvs.push_back(std::clamp(static_cast<float>((static_cast<double>(py) + 0.5) / image_size), 0.0f, 1.0f));
-            c.assignment.push_back(static_cast<uint32_t>(y * n + x));
+            c.target.insert(c.target.end(), {u + wobble, v - wobble, amplitude * std::sin(u * 1.7f) * std::cos(v * 2.3f)});
+            c.uvs.push_back(std::clamp(static_cast<float>((px + 0.5) / image_size), 0.0f, 1.0f));
+            c.uvs.push_back(std::clamp(static_cast<float>((py + 0.5) / image_size), 0.0f, 1.0f));
+            c.assignment.push_back(corner);
         }
     for (int y = 0; y + 1 < n; ++y)
         for (int x = 0; x + 1 < n; ++x) {

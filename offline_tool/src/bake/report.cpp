@@ -73,6 +73,8 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                                        {"size", options.coverage_size}}},
                          {"neighbourhood", {{"candidates", outcome.candidate_count},
                                             {"complete", outcome.candidate_count == outcome.corner_count}}},
+                         {"layout", options.quantize ? "quantized" : options.compact ? "compact" : "raw"},
+                         {"position_bits", options.compact && !options.quantize ? json(options.position_bits) : json(nullptr)},
                          {"seed", options.seed},
                          {"eval", options.evaluator == vap::EvaluatorKind::Full ? "full" : "incremental"},
                          {"time_limit", options.time_limit_seconds},
