@@ -85,7 +85,8 @@ seam_result read_view(const Section& view, seam_info* info, seam_diagnostic* d);
 seam_result decode_quantized(const Header& header, const Section& qpos, const Allocator& allocator, float** positions,
                              seam_diagnostic* d);
 
-// The decoded arrays of a compact file, in one allocation (the caller frees `block`, also on failure).
+// The decoded arrays of a compact file, in one allocation (the caller frees `block`, also on failure); the
+// block also holds, after them, a table of each corner's flat position and UV (20 bytes a corner).
 struct CompactArrays {
     void* block;
     float* flat;        // vertex_count * 3

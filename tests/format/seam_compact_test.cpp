@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -203,6 +204,31 @@ TEST(SeamCompact, UnusedVerticesStaggerKeysAndNoTriangles) {
     ASSERT_EQ(none.result, SEAM_OK) << none.message;
     seam_asset_get_info(none.asset, &info);
     EXPECT_EQ(info.triangle_count, 0u);
+}
+
+TEST(SeamCompact, HighValenceMeshesTakeTheFifoOrderAndRoundTrip) {
+    // 20,000 copies of the grid's two triangles: valences far above the vertex cache optimiser's range.
+    SeamContents c = mappable_grid_contents(2, 0.5f, 64);
+    const std::vector<uint32_t> two = c.indices;
+    for (int k = 0; k < 20000; ++k) c.indices.insert(c.indices.end(), two.begin(), two.end());
+    const CompactResult r = make_compact(c);
+    Loaded l(encode_seam(r.contents));
+    ASSERT_EQ(l.result, SEAM_OK) << l.message;
+    seam_info info;
+    seam_asset_get_info(l.asset, &info);
+    ASSERT_EQ(info.triangle_count, c.indices.size() / 3);
+    std::vector<std::vector<uint32_t>> given, loaded;
+    for (size_t k = 0; k < info.triangle_count; ++k) {
+        std::vector<uint32_t> a(c.indices.begin() + 3 * k, c.indices.begin() + 3 * k + 3), b(3);
+        for (int j = 0; j < 3; ++j) b[j] = r.order[seam_asset_indices(l.asset)[3 * k + j]];
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        given.push_back(a);
+        loaded.push_back(b);
+    }
+    std::sort(given.begin(), given.end());
+    std::sort(loaded.begin(), loaded.end());
+    EXPECT_EQ(given, loaded);
 }
 
 TEST(SeamCompact, MakeCompactRefusesWhatItCannotStore) {

@@ -1,7 +1,7 @@
 // load_bench: the whole load of a ~600 KB .seam (a 100 x 100 grid, 10,000 vertices) through the public API
 // only, so that scripts/bench-load can build it against an older reader too and compare both in one run.
 //   load_bench [N]   prints: bytes, then GB/s of seam_asset_load_memory + seam_asset_free, copied and borrowed
-//   load_bench --compact FILE   loads a compact FILE: GB/s of decoded output (the arrays the API returns:
+//   load_bench --compact FILE   loads a compact FILE (best of 31): GB/s of decoded output (the arrays the API returns:
 //                               36 B a vertex + 12 B a triangle), and memcpy of as many bytes, in one run
 //   load_bench --write-compact N FILE   (built with SEAM_BENCH_WRITE_COMPACT: the baker's encoder, host only)
 //                               writes the compact file of an N x N grid (64 corners) for --compact
@@ -24,11 +24,11 @@
 
 namespace {
 
-// Best of 7 runs of `calls` calls of f, in seconds a call.
+// Best of `repeats` runs of `calls` calls of f, in seconds a call.
 template <typename F>
-double best_seconds(int calls, F f) {
+double best_seconds(int calls, F f, int repeats = 7) {
     double best = 1e30;
-    for (int repeat = 0; repeat < 7; ++repeat) {
+    for (int repeat = 0; repeat < repeats; ++repeat) {
         const auto start = std::chrono::steady_clock::now();
         for (int i = 0; i < calls; ++i) f();
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / calls);
@@ -38,9 +38,11 @@ double best_seconds(int calls, F f) {
 
 int compact_bench(const char* path) {
     FILE* in = fopen(path, "rb");
-    if (!in) return 2;
-    std::vector<uint32_t> aligned(1 << 26);
-    const size_t size = fread(aligned.data(), 1, aligned.size() * 4, in);
+    if (!in || fseek(in, 0, SEEK_END) != 0) return 2;
+    const long length = ftell(in);
+    if (length <= 0 || fseek(in, 0, SEEK_SET) != 0) return 2;
+    std::vector<uint32_t> aligned((static_cast<size_t>(length) + 3) / 4);  // aligned, as a host reads a file
+    const size_t size = fread(aligned.data(), 1, static_cast<size_t>(length), in);
     fclose(in);
     seam_asset* asset = nullptr;
     seam_diagnostic d;
@@ -52,17 +54,18 @@ int compact_bench(const char* path) {
     seam_asset_get_info(asset, &info);
     seam_asset_free(asset);
     const size_t decoded = static_cast<size_t>(info.vertex_count) * 36 + static_cast<size_t>(info.triangle_count) * 12;
-    const int calls = std::max(10, static_cast<int>(2e8 / static_cast<double>(decoded)));
+    // Short timed windows, many of them: on a shared machine the best window is the one nobody preempted.
+    const int calls = std::max(2, static_cast<int>(2e7 / static_cast<double>(decoded)));
     const double load = best_seconds(calls, [&] {
         seam_asset* a = nullptr;
         if (seam_asset_load_memory(aligned.data(), size, nullptr, &a, nullptr) != SEAM_OK) exit(1);
         seam_asset_free(a);
-    });
+    }, 31);
     std::vector<uint8_t> from(decoded, 1), to(decoded);
     const double copy = best_seconds(calls, [&] {
         memcpy(to.data(), from.data(), decoded);
         asm volatile("" : : "r"(to.data()) : "memory");
-    });
+    }, 31);
     printf("%zu bytes, %u vertices, %u triangles, %zu decoded bytes: load %.3f GB/s decoded (%.1f us), memcpy %.3f GB/s (%.1f us)\n",
            size, info.vertex_count, info.triangle_count, decoded, decoded / load / 1e9, load * 1e6, decoded / copy / 1e9, copy * 1e6);
     return 0;

@@ -50,8 +50,19 @@ CompactResult make_compact(const SeamContents& c, int position_bits) {
 
     // Triangles for the vertex cache, then vertices in the order the triangles first use them; vertices no
     // triangle uses keep their relative order after those.
+    // meshopt_optimizeVertexCache rescores the triangles of every vertex in its cache at each step, so its
+    // time grows with the square of a vertex's valence (a million copies of one triangle took minutes);
+    // where the valences' squares exceed 256 a triangle on average, the FIFO optimiser (Tipsify, linear
+    // time, slightly larger streams) orders them instead. Ordinary meshes sum to about 20 a triangle.
     std::vector<uint32_t> indices(c.indices.size());
-    if (t) meshopt_optimizeVertexCache(indices.data(), c.indices.data(), indices.size(), m);
+    std::vector<uint64_t> valence(m, 0);
+    for (uint32_t index : c.indices) ++valence[index];
+    double squares = 0;
+    for (uint64_t v : valence) squares += static_cast<double>(v) * static_cast<double>(v);
+    if (t && squares <= 256.0 * static_cast<double>(t))
+        meshopt_optimizeVertexCache(indices.data(), c.indices.data(), indices.size(), m);
+    else if (t)
+        meshopt_optimizeVertexCacheFifo(indices.data(), c.indices.data(), indices.size(), m, 16);
     std::vector<uint32_t> remap(m);
     size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), indices.data(), indices.size(), m);
     for (size_t i = 0; i < m; ++i)
