@@ -395,7 +395,7 @@ TEST_F(BakeTest, AMeshFromAPipeBakes) {
                              " -o " + path("p.seam");
     const int status = std::system((bake + " & cat " + kCrossObj + " > " + path("mesh.obj") + "; wait $!").c_str());
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
-    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q --layout raw").exit_code, 0);
+    ASSERT_EQ(run_bake(kCrossPng + " " + kCrossObj + " -o " + path("f.seam") + " -q").exit_code, 0);
     EXPECT_EQ(read_bytes(path("p.seam")), read_bytes(path("f.seam"))) << "the same file as from the OBJ itself";
 }
 
