@@ -1,5 +1,6 @@
 # seamless::runtime: what ships on devices. Standard library, GLES, stb_image, GLM and meshoptimizer's
-# decoders (third_party/meshoptimizer, compiled in by src/meshopt_codecs.cpp) only.
+# decoders (Debian's meshoptimizer 0.18 sources, cmake/MeshoptimizerSource.cmake, compiled in by
+# src/meshopt_codecs.cpp) only.
 #
 # Two libraries, each static and shared (the shared ones export the SEAM_API functions only, with a SONAME
 # of the major version: libseamless.so.0):
@@ -37,7 +38,9 @@ endif()
 set_source_files_properties(src/seam_reader.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # meshoptimizer's codecs as upstream wrote them (no warnings of ours); each function in its own section, so
 # that the linker drops the encoders nothing calls.
+include(${PROJECT_SOURCE_DIR}/cmake/MeshoptimizerSource.cmake)
 set_source_files_properties(src/meshopt_codecs.cpp PROPERTIES COMPILE_OPTIONS "-w;-ffunction-sections;-fdata-sections")
+set_source_files_properties(src/meshopt_codecs.cpp PROPERTIES INCLUDE_DIRECTORIES "${SEAMLESS_MESHOPT_SOURCE_DIR}")
 
 function(seamless_runtime_target name kind sources output)
   add_library(${name} ${kind} ${sources})

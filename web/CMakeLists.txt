@@ -11,7 +11,8 @@ file(GLOB seamless_web_inputs CONFIGURE_DEPENDS
 set(SEAMLESS_WEB_PACKAGE_DIR ${CMAKE_BINARY_DIR}/web/package CACHE INTERNAL "the built npm package")
 add_custom_command(
   OUTPUT ${SEAMLESS_WEB_PACKAGE_DIR}/seamless_wasm.wasm ${SEAMLESS_WEB_PACKAGE_DIR}/seamless_wasm.mjs
-  COMMAND ${CMAKE_COMMAND} -E env SEAMLESS_WEB_BUILD_DIR=${CMAKE_BINARY_DIR}/web ${PROJECT_SOURCE_DIR}/scripts/build-web
+  COMMAND ${CMAKE_COMMAND} -E env SEAMLESS_WEB_BUILD_DIR=${CMAKE_BINARY_DIR}/web
+          SEAMLESS_MESHOPT_SOURCE_DIR=${SEAMLESS_MESHOPT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scripts/build-web
   DEPENDS ${seamless_web_inputs} ${PROJECT_SOURCE_DIR}/scripts/build-web
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMENT "Building the web package (Emscripten)"

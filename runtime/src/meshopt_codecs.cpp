@@ -1,4 +1,5 @@
-// meshopt_codecs.cpp: compiles meshoptimizer 0.18's codecs (runtime/third_party/meshoptimizer, unmodified)
+// meshopt_codecs.cpp: compiles meshoptimizer 0.18's codecs (the sources of Debian's
+// meshoptimizer 0.18+dfsg package, fetched by cmake/MeshoptimizerSource.cmake, unmodified)
 // into the runtime with every external name renamed: the public functions get a seam_ prefix
 // (meshopt_codecs.h) and the internal namespace `meshopt` becomes `seam_meshopt`. The encoders come along
 // but nothing calls them; the shared library drops them (--gc-sections) and exports neither.
@@ -17,5 +18,5 @@
 
 #include "meshopt_codecs.h"
 
-#include "../third_party/meshoptimizer/vertexcodec.cpp"
-#include "../third_party/meshoptimizer/indexcodec.cpp"
+#include "vertexcodec.cpp"  // from SEAMLESS_MESHOPT_SOURCE_DIR
+#include "indexcodec.cpp"

@@ -1,4 +1,5 @@
-// meshopt_codecs.h: meshoptimizer 0.18's vertex and index decoders (runtime/third_party/meshoptimizer, MIT),
+// meshopt_codecs.h: meshoptimizer 0.18's vertex and index decoders (MIT; the sources of
+// Debian's meshoptimizer 0.18 package, cmake/MeshoptimizerSource.cmake),
 // compiled into the runtime under the names below by meshopt_codecs.cpp, so that they never clash with
 // a libmeshoptimizer an application links too (docs/runtime.md, "The compact layout's decoder").
 // Both are safe for untrusted streams: they read only [buffer, buffer + buffer_size), write only the

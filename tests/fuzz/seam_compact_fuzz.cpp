@@ -1,5 +1,5 @@
 // seam_compact_fuzz.cpp: the libFuzzer target of the compact layout's decoder (runtime/src/seam_reader.cpp,
-// decode_compact; meshoptimizer's codecs in runtime/third_party). The input is two streams and their counts
+// decode_compact; meshoptimizer's codecs, runtime/src/meshopt_codecs.cpp). The input is two streams and their counts
 // (compact_fuzz_input.h); the target builds a valid compact file around them, so that every input reaches
 // the decoder, and loads it from the very end of a heap block (ASan sees a read of one byte past it).
 // On SEAM_OK every decoded array is read and checked against docs/format.md: indices < vertex_count,

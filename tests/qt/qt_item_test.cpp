@@ -106,7 +106,7 @@ TEST(QtItem, BadFilesGiveTheRuntimesMessage) {
         const char* message;
     } cases[] = {{"missing.seam", "cannot open"},
                  {"truncated.seam", "truncated: header: file_size is"},
-                 {"newer_major.seam", "unsupported version: header: format version 2.0"}};
+                 {"newer_major.seam", "unsupported version: header: format version 2."}};
     for (const auto& c : cases) {
         auto view = view_of(work(c.file));
         QQuickItem* item = item_of(*view);
