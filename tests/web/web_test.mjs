@@ -118,20 +118,32 @@ try {
     console.log(`web bench: ${path.basename(benchFile)}: ${ms.info.vertexCount} vertices, ${ms.info.triangleCount} triangles, ` +
       `256x256 canvas, seek + draw + gl.finish: ${ms.mean.toFixed(2)} ms a frame (mean of 200)`);
   } else {
-    // Frames against seamless-play's.
-    await page.evaluate(async () => {
-      window.t = await window.seamless.load(document.getElementById('c'), '/work/cross.seam', { preserveDrawingBuffer: true });
-    });
-    for (const p of ['0', '0.5', '1']) {
-      const result = await page.evaluate(async ([progress, png]) => {
-        window.t.seek(Number(progress));
-        return await (0, eval)('(' + png.fn + ')')(png.url);
-      }, [p, { fn: pagePsnr.toString(), url: `/work/play_t${p}.png` }]);
-      if (result.error) failures.push(`progress ${p}: ${result.error}`);
-      else if (!(result.psnr >= kMinPsnr)) failures.push(`progress ${p}: PSNR ${result.psnr.toFixed(2)} dB against seamless-play, below ${kMinPsnr}`);
-      else console.log(`web test: progress ${p}: PSNR ${result.psnr.toFixed(2)} dB against seamless-play`);
+    // Frames against seamless-play's, on WebGL 2 and on WebGL 1 (a fresh canvas each: one context a canvas).
+    for (const webgl of [2, 1]) {
+      const version = await page.evaluate(async (v) => {
+        const old = document.getElementById('c');
+        const canvas = document.createElement('canvas');
+        canvas.width = old.width;
+        canvas.height = old.height;
+        old.replaceWith(canvas);
+        canvas.id = 'c';
+        window.t = await window.seamless.load(canvas, '/work/cross.seam', { preserveDrawingBuffer: true, webglVersion: v });
+        return [window.t.info.webglVersion, window.t.info.rendererGles];
+      }, webgl);
+      if (version[0] !== webgl) failures.push(`asked for WebGL ${webgl}, got a WebGL ${version[0]} context`);
+      else console.log(`web test: WebGL ${webgl}: the renderer's GLES ${version[1]} path`);
+      for (const p of ['0', '0.5', '1']) {
+        const result = await page.evaluate(async ([progress, png]) => {
+          window.t.seek(Number(progress));
+          return await (0, eval)('(' + png.fn + ')')(png.url);
+        }, [p, { fn: pagePsnr.toString(), url: `/work/play_t${p}.png` }]);
+        const what = `WebGL ${webgl}, progress ${p}`;
+        if (result.error) failures.push(`${what}: ${result.error}`);
+        else if (!(result.psnr >= kMinPsnr)) failures.push(`${what}: PSNR ${result.psnr.toFixed(2)} dB against seamless-play, below ${kMinPsnr}`);
+        else console.log(`web test: ${what}: PSNR ${result.psnr.toFixed(2)} dB against seamless-play`);
+      }
+      await page.evaluate(() => window.t.dispose());
     }
-    await page.evaluate(() => window.t.dispose());
 
     // Bad input: rejected promises carrying the runtime's message.
     const bad = [

@@ -26,6 +26,9 @@ export interface LoadOptions {
   smoothNormals?: boolean;
   /** false: draw the flat state in the mesh colour, not the embedded image. */
   texture?: boolean;
+  /** 1: draw with WebGL 1 (the renderer's GLES 2 path) even where WebGL 2 exists (default 2; WebGL 1 is the
+   *  fallback where the browser has no WebGL 2). */
+  webglVersion?: 1 | 2;
   /** Keep the drawing buffer after compositing (to read the canvas back, e.g. in tests). */
   preserveDrawingBuffer?: boolean;
 }
@@ -35,6 +38,10 @@ export interface TransitionInfo {
   triangleCount: number;
   imageWidth: number;
   imageHeight: number;
+  /** The WebGL version of its context. */
+  webglVersion: 1 | 2;
+  /** The runtime renderer's path: 3 (GLES 3 features: vertex arrays, 32-bit indices) or 2. */
+  rendererGles: 2 | 3;
 }
 
 export class Transition {

@@ -1,4 +1,4 @@
-// seamless-transition: a .seam transition in a WebGL 2 canvas (index.d.ts documents the API).
+// seamless-transition: a .seam transition in a WebGL 2 (or 1) canvas (index.d.ts documents the API).
 // The WebAssembly module (seamless_wasm.*, built by scripts/build-web) is the C runtime itself; this file
 // only moves bytes into it, drives its player from requestAnimationFrame and turns its errors into
 // rejected promises and thrown Errors with the runtime's message.
@@ -64,7 +64,12 @@ export class Transition {
     module._sw_info(handle, p);
     info.set(module.HEAPU32.subarray(p >> 2, (p >> 2) + 4));
     module._free(p);
-    this.info = { vertexCount: info[0], triangleCount: info[1], imageWidth: info[2], imageHeight: info[3] };
+    const path = module._malloc(4);
+    const webglVersion = module._sw_webgl_version(handle, path);
+    const rendererGles = module.HEAP32[path >> 2];
+    module._free(path);
+    this.info = { vertexCount: info[0], triangleCount: info[1], imageWidth: info[2], imageHeight: info[3],
+      webglVersion, rendererGles };
     const bg = options.background ?? [255, 255, 255, 255];
     module._sw_set_background(handle, bg[0], bg[1], bg[2], bg[3] ?? 255, options.contrastBackground === false ? 0 : 1);
     if (options.easing) this.easing = options.easing;
@@ -184,7 +189,8 @@ export class Transition {
   }
 }
 
-/** Loads a .seam (an ArrayBuffer, a typed array, or a URL to fetch) into a WebGL 2 context on `canvas`.
+/** Loads a .seam (an ArrayBuffer, a typed array, or a URL to fetch) into a WebGL 2 context on `canvas`
+ *  (WebGL 1 where there is no WebGL 2, or with options.webglVersion 1).
  *  Rejects with the runtime's message when the file does not load (truncated, damaged, a newer major
  *  version) or the canvas has no WebGL 2. */
 export async function load(canvas, source, options = {}) {
@@ -204,7 +210,7 @@ export async function load(canvas, source, options = {}) {
   const source_ = STAGGER_SOURCES[options.staggerSource ?? (stagger > 0 ? 'height' : 'none')];
   if (source_ === undefined) throw new Error(`seamless: unknown staggerSource "${options.staggerSource}"`);
   const handle = module._sw_create(selectorPtr, data, bytes.length, flags, options.crossfadeSpan ?? 0, source_, stagger,
-    options.tilt ?? 0.6, options.preserveDrawingBuffer ? 1 : 0);
+    options.tilt ?? 0.6, options.preserveDrawingBuffer ? 1 : 0, options.webglVersion === 1 ? 1 : 2);
   module._free(data);
   module._free(selectorPtr);
   if (!handle) throw new Error('seamless: ' + module.UTF8ToString(module._sw_last_error()));

@@ -55,11 +55,12 @@ extern "C" {
 
 EMSCRIPTEN_KEEPALIVE const char* sw_last_error(void) { return g_error; }
 
-// Loads `size` bytes of a .seam into a WebGL 2 context on the canvas `selector` ("#id"). flags: SEAM_RENDER_*;
-// stagger_source 0 for none. The bytes are the caller's; the asset keeps its own copy.
+// Loads `size` bytes of a .seam into a WebGL context on the canvas `selector` ("#id"): WebGL 2 (the
+// renderer's GLES 3 path) unless webgl_version is 1 or the browser has none, then WebGL 1 (its GLES 2 path).
+// flags: SEAM_RENDER_*; stagger_source 0 for none. The bytes are the caller's; the asset keeps its own copy.
 EMSCRIPTEN_KEEPALIVE Transition* sw_create(const char* selector, const uint8_t* data, uint32_t size, uint32_t flags,
                                            float crossfade_span, int32_t stagger_source, float stagger, float tilt,
-                                           int32_t preserve_drawing_buffer) {
+                                           int32_t preserve_drawing_buffer, int32_t webgl_version) {
     g_error[0] = 0;
     Transition* t = new (std::nothrow) Transition;
     if (!t) return set_error("out of memory", nullptr), nullptr;
@@ -73,7 +74,7 @@ EMSCRIPTEN_KEEPALIVE Transition* sw_create(const char* selector, const uint8_t* 
     }
     EmscriptenWebGLContextAttributes attributes;
     emscripten_webgl_init_context_attributes(&attributes);
-    attributes.majorVersion = 2;
+    attributes.majorVersion = webgl_version == 1 ? 1 : 2;
     attributes.minorVersion = 0;
     attributes.alpha = 1;
     attributes.depth = 1;
@@ -81,9 +82,13 @@ EMSCRIPTEN_KEEPALIVE Transition* sw_create(const char* selector, const uint8_t* 
     attributes.premultipliedAlpha = 0;
     attributes.preserveDrawingBuffer = preserve_drawing_buffer ? 1 : 0;
     t->context = emscripten_webgl_create_context(selector, &attributes);
+    if (t->context <= 0 && attributes.majorVersion == 2) {
+        attributes.majorVersion = 1;
+        t->context = emscripten_webgl_create_context(selector, &attributes);
+    }
     if (t->context <= 0) {
         t->context = 0;
-        set_error("no WebGL 2 context on", selector);
+        set_error("no WebGL context on", selector);
         delete t;
         return nullptr;
     }
@@ -124,6 +129,14 @@ EMSCRIPTEN_KEEPALIVE Transition* sw_create(const char* selector, const uint8_t* 
 }
 
 EMSCRIPTEN_KEEPALIVE void sw_destroy(Transition* t) { delete t; }
+
+// The WebGL version of the transition's context (1 or 2) and, in renderer_gles, the renderer's path (2 or 3).
+EMSCRIPTEN_KEEPALIVE int32_t sw_webgl_version(const Transition* t, int32_t* renderer_gles) {
+    EmscriptenWebGLContextAttributes attributes;
+    emscripten_webgl_get_context_attributes(t->context, &attributes);
+    if (renderer_gles) *renderer_gles = seam_renderer_gles_version(t->renderer);
+    return attributes.majorVersion;
+}
 
 // Counts of the loaded asset: out[0..3] = vertices, triangles, image width, image height.
 EMSCRIPTEN_KEEPALIVE void sw_info(const Transition* t, uint32_t* out) {
