@@ -118,8 +118,13 @@ try {
     console.log(`web bench: ${path.basename(benchFile)}: ${ms.info.vertexCount} vertices, ${ms.info.triangleCount} triangles, ` +
       `256x256 canvas, seek + draw + gl.finish: ${ms.mean.toFixed(2)} ms a frame (mean of 200)`);
   } else {
-    // Frames against seamless-play's, on WebGL 2 and on WebGL 1 (a fresh canvas each: one context a canvas).
+    // Frames against seamless-play's, on WebGL 2 and on WebGL 1, each in a page of its own (Emscripten's GL
+    // library caches glGetString per module, so one page's transitions share a WebGL version).
     for (const webgl of [2, 1]) {
+      if (webgl === 1) {
+        await page.goto(origin + '/');
+        await page.evaluate(async () => { window.seamless = await import('/pkg/index.mjs'); });
+      }
       const version = await page.evaluate(async (v) => {
         const old = document.getElementById('c');
         const canvas = document.createElement('canvas');
@@ -131,6 +136,7 @@ try {
         return [window.t.info.webglVersion, window.t.info.rendererGles];
       }, webgl);
       if (version[0] !== webgl) failures.push(`asked for WebGL ${webgl}, got a WebGL ${version[0]} context`);
+      else if (version[1] !== webgl + 1) failures.push(`WebGL ${webgl}: the renderer took its GLES ${version[1]} path, not ${webgl + 1}`);
       else console.log(`web test: WebGL ${webgl}: the renderer's GLES ${version[1]} path`);
       for (const p of ['0', '0.5', '1']) {
         const result = await page.evaluate(async ([progress, png]) => {

@@ -16,6 +16,17 @@
 #include <new>
 #include <vector>
 
+// The renderer declares its GLES 3 entry points weak (a GLES 2-only libGLESv2 lacks them), and a weak
+// reference alone does not make the linker import Emscripten's: named here, they are, and on WebGL 2 the
+// renderer takes its GLES 3 path (vertex arrays, 32-bit indices). glMapBufferRange is Emscripten's
+// write-only emulation: seam_renderer_capture_positions does not work on the web.
+extern "C" EMSCRIPTEN_KEEPALIVE const void* const sw_gles3_entry_points[] = {
+    reinterpret_cast<const void*>(&glBindVertexArray),     reinterpret_cast<const void*>(&glGenVertexArrays),
+    reinterpret_cast<const void*>(&glDeleteVertexArrays),  reinterpret_cast<const void*>(&glTransformFeedbackVaryings),
+    reinterpret_cast<const void*>(&glBeginTransformFeedback), reinterpret_cast<const void*>(&glEndTransformFeedback),
+    reinterpret_cast<const void*>(&glBindBufferBase),      reinterpret_cast<const void*>(&glMapBufferRange),
+    reinterpret_cast<const void*>(&glUnmapBuffer)};
+
 namespace {
 
 using seamless::platform::PreviewOptions;
