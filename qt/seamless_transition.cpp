@@ -12,7 +12,6 @@
 #include <QQmlFile>
 #include <QQuickWindow>
 #include <QSGRenderNode>
-#include <QtMath>
 
 #include <GLES2/gl2.h>
 
@@ -217,7 +216,6 @@ void SeamlessTransition::load() {
 
 void SeamlessTransition::setProgress(qreal progress) {
     progress = std::isfinite(progress) ? std::clamp(progress, qreal(0), qreal(1)) : 0;
-    if (qFuzzyCompare(progress + 1, progress_ + 1) && progress != 0 && progress != 1) return;
     if (progress == progress_) return;
     progress_ = progress;
     emit progressChanged();
