@@ -86,6 +86,8 @@ if(SEAMLESS_FUZZ)
     add_executable(seam_reader_fuzz seam_reader_fuzz.cpp ${PROJECT_SOURCE_DIR}/runtime/src/seam_reader.cpp
                                     ${PROJECT_SOURCE_DIR}/runtime/src/crc32.cpp ${PROJECT_SOURCE_DIR}/runtime/src/meshopt_codecs.cpp)
     target_include_directories(seam_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src)
+    # meshoptimizer's codecs (cmake/MeshoptimizerSource.cmake), as system headers: upstream's code, not ours.
+    target_include_directories(seam_reader_fuzz SYSTEM PRIVATE ${SEAMLESS_MESHOPT_SOURCE_DIR})
     target_compile_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS} -fno-exceptions -fno-rtti)
     target_link_options(seam_reader_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
     # The compact decoder the same way, with meshoptimizer's codecs compiled in and instrumented too.
@@ -93,6 +95,7 @@ if(SEAMLESS_FUZZ)
                                      ${PROJECT_SOURCE_DIR}/runtime/src/crc32.cpp ${PROJECT_SOURCE_DIR}/runtime/src/meshopt_codecs.cpp)
     target_include_directories(seam_compact_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include ${PROJECT_SOURCE_DIR}/runtime/src
                                                          ${CMAKE_CURRENT_SOURCE_DIR})
+    target_include_directories(seam_compact_fuzz SYSTEM PRIVATE ${SEAMLESS_MESHOPT_SOURCE_DIR})
     target_compile_options(seam_compact_fuzz PRIVATE ${SEAM_FUZZ_FLAGS} -fno-exceptions -fno-rtti)
     target_link_options(seam_compact_fuzz PRIVATE ${SEAM_FUZZ_FLAGS})
     # The baker's loaders, compiled into the target for coverage (their objects take precedence over the
