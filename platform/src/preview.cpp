@@ -11,10 +11,6 @@
 #include <memory>
 
 namespace seamless::platform {
-namespace {
-
-
-}  // namespace
 
 PreviewRenderer::~PreviewRenderer() {
     seam_renderer_destroy(renderer_);
