@@ -26,3 +26,4 @@ target_compile_definitions(seamless-qt-demo PRIVATE SEAMLESS_QML_BUILD_DIR="${SE
   SEAMLESS_QML_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/qt6/qml")
 add_dependencies(seamless-qt-demo seamless_qtplugin)
 install(TARGETS seamless-qt-demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT qt)
+install(FILES seamless_graphics.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/seamless COMPONENT qt)

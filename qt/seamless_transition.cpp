@@ -230,6 +230,7 @@ void SeamlessTransition::setEasing(const QString& easing) {
     }
     if (easing == easing_) return;
     easing_ = easing;
+    easing_value_ = parsed;
     emit easingChanged();
     update();
 }
@@ -311,7 +312,7 @@ QSGNode* SeamlessTransition::updatePaintNode(QSGNode* old, UpdatePaintNodeData*)
     asset_changed_ = false;
     s.frame.progress = float(progress_);
     s.frame.stagger = float(stagger_);
-    seamless::platform::parse_easing_name(easing_.toStdString(), &s.frame.easing);
+    s.frame.easing = easing_value_;
     s.flags = SEAM_RENDER_TINT_FROM_IMAGE | SEAM_RENDER_ALPHA_BLEND | (crossfade_ ? uint32_t(SEAM_RENDER_CROSSFADE) : 0u);
     s.tilt = float(tilt_);
     s.item_size = size();

@@ -4,6 +4,8 @@
 // as seamless-play frames it (platform's preview_camera), so progress 0 shows the embedded image exactly.
 #pragma once
 
+#include "seamless/seamless.h"  // seam_asset, seam_easing
+
 #include <QQuickItem>
 #include <QString>
 #include <QUrl>
@@ -11,8 +13,6 @@
 #include <QtQml/qqmlregistration.h>
 
 #include <memory>
-
-struct seam_asset;
 
 class SeamlessTransition : public QQuickItem {
     Q_OBJECT
@@ -98,6 +98,7 @@ private:
     QUrl source_;
     qreal progress_ = 0, stagger_ = 0, tilt_ = 0.6, duration_ = 0.6;
     QString easing_ = QStringLiteral("linear");
+    seam_easing easing_value_{};          // easing_ parsed (all zero: linear)
     bool crossfade_ = false;
     int direction_ = 1;
     Status status_ = Null;

@@ -1,7 +1,6 @@
-# web/: the runtime compiled to WebAssembly (WebGL 2) as the npm package seamless-transition, built by
+# web/: the runtime compiled to WebAssembly (WebGL 2 or 1) as the npm package seamless-transition, built by
 # scripts/build-web with Emscripten into ${CMAKE_BINARY_DIR}/web/package. Its browser test is tests/web.
-find_program(SEAMLESS_EMCC emcc)
-if(NOT SEAMLESS_EMCC)
+if(NOT SEAMLESS_EMCC)  # found (or not) by the top-level CMakeLists.txt
   message(FATAL_ERROR "SEAMLESS_BUILD_WEB needs Emscripten's emcc (scripts/setup installs Debian's emscripten)")
 endif()
 file(GLOB seamless_web_inputs CONFIGURE_DEPENDS

@@ -1,23 +1,18 @@
 // seamless-qt-demo [FILE.seam...]: a grid of icons that turn into their meshes on click, and back on the
 // next click (Main.qml). Without files it shows every .seam in the working directory.
+#include "../seamless_graphics.h"
+
 #include <QDir>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QQmlApplicationEngine>
 #include <QQmlContext>
 #include <QQuickWindow>
-#include <QSurfaceFormat>
 #include <QUrl>
 #include <QCoreApplication>
 
 int main(int argc, char** argv) {
-    // SeamlessTransition draws with GLES through the scene graph's OpenGL context: an OpenGL ES 3 one
-    // (docs/runtime.md, "In Qt Quick").
-    QQuickWindow::setGraphicsApi(QSGRendererInterface::OpenGL);
-    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
-    format.setRenderableType(QSurfaceFormat::OpenGLES);
-    format.setVersion(3, 0);
-    QSurfaceFormat::setDefaultFormat(format);
+    seamless_use_gles_scene_graph();  // SeamlessTransition's GLES context
     QGuiApplication app(argc, argv);
     QStringList files;
     for (const QString& arg : app.arguments().mid(1)) files << QUrl::fromLocalFile(QFileInfo(arg).absoluteFilePath()).toString();

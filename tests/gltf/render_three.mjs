@@ -11,10 +11,9 @@
 // Serves the files from 127.0.0.1 only. Exit 0 on success, 1 on any failure (message on stderr).
 import fs from 'node:fs';
 import http from 'node:http';
-import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
+import { launchChromium } from './headless_chromium.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const threeDir = path.join(here, 'node_modules', 'three');
@@ -94,18 +93,12 @@ const server = http.createServer((req, res) => {
   fs.createReadStream(file).pipe(res);
 });
 
-let context = null, profile = null, failed = false;
+let browser = null, failed = false;
 try {
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   const origin = `http://127.0.0.1:${server.address().port}`;
-  profile = fs.mkdtempSync(path.join(os.tmpdir(), 'seamless-chromium-'));
-  context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.SEAMLESS_CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-           '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  });
-  const page = await context.newPage();
+  browser = await launchChromium();
+  const page = await browser.context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(origin + '/');
@@ -123,8 +116,7 @@ try {
   console.error('render_three.mjs: ' + (e && e.stack ? e.stack : e));
   failed = true;
 } finally {
-  if (context) await context.close();
+  if (browser) await browser.close();
   server.close();
-  if (profile) fs.rmSync(profile, { recursive: true, force: true });
 }
 process.exit(failed ? 1 : 0);

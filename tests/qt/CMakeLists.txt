@@ -6,6 +6,7 @@ endif()
 find_package(Qt6 REQUIRED COMPONENTS Test)
 add_executable(qt_item_tests qt_item_test.cpp)
 target_link_libraries(qt_item_tests PRIVATE Qt6::Quick Qt6::Test GTest::gtest)
+target_include_directories(qt_item_tests PRIVATE ${PROJECT_SOURCE_DIR}/qt)
 add_dependencies(qt_item_tests seamless_qtplugin)
 target_compile_definitions(qt_item_tests PRIVATE SEAMLESS_QT_DEMO_QML="${PROJECT_SOURCE_DIR}/qt/demo/Main.qml"
   SEAMLESS_QML_IMPORT_DIR="${SEAMLESS_QML_IMPORT_DIR}")

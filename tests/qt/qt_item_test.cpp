@@ -3,6 +3,8 @@
 // status and errorString, and the demo (qt/demo/Main.qml): a click on an icon plays it to its end.
 // Files are made by the ctest driver (run_qt_test.sh) in SEAMLESS_QT_WORK: cross.seam, truncated.seam,
 // newer_major.seam, play_t0.png, play_t0.5.png, play_t1.png.
+#include "seamless_graphics.h"
+
 #include <gtest/gtest.h>
 
 #include <QElapsedTimer>
@@ -16,7 +18,6 @@
 #include <QQuickItem>
 #include <QQuickView>
 #include <QQuickWindow>
-#include <QSurfaceFormat>
 #include <QTest>
 
 #include <cmath>
@@ -142,12 +143,7 @@ TEST(QtItem, DemoClickPlaysToTheEnd) {
 }
 
 int main(int argc, char** argv) {
-    // SeamlessTransition draws through the scene graph's OpenGL context (docs/runtime.md, "In Qt Quick").
-    QQuickWindow::setGraphicsApi(QSGRendererInterface::OpenGL);
-    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
-    format.setRenderableType(QSurfaceFormat::OpenGLES);
-    format.setVersion(3, 0);
-    QSurfaceFormat::setDefaultFormat(format);
+    seamless_use_gles_scene_graph();  // as an application does (qt/seamless_graphics.h)
     QGuiApplication app(argc, argv);
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();

@@ -1,22 +1,19 @@
 // web_test.mjs PACKAGE_DIR DEMO_DIR WORK_DIR: the web package (scripts/build-web) in Debian's headless
-// Chromium (driven by npm playwright-core, tests/gltf's node modules). WORK_DIR holds what the ctest
-// driver (tests/web/CMakeLists.txt) made beforehand: cross.seam, truncated.seam, newer_major.seam and
-// seamless-play's frames play_t0.png, play_t0.5.png, play_t1.png (256 x 256, its default camera).
+// Chromium (tests/gltf/headless_chromium.mjs). WORK_DIR holds tests/support/make_binding_files.sh's files:
+// cross.seam, truncated.seam, newer_major.seam and seamless-play's frames play_t0.png, play_t0.5.png,
+// play_t1.png (256 x 256, its default camera).
 // Checks, each a failure message on stderr and exit 1:
-//   - the canvas at progress 0, 0.5 and 1 against seamless-play's frame: PSNR >= 30 dB over the widget;
+//   - the canvas at progress 0, 0.5 and 1 against seamless-play's frame, on WebGL 2 (the renderer's GLES 3
+//     path) and WebGL 1 (its GLES 2 path): PSNR >= 30 dB over the widget;
 //   - a truncated file, a newer major version and a missing URL reject load() with the runtime's message
 //     (or the HTTP status), and the page raises no error;
 //   - the demo page: pressing its button plays the transition to its end (progress 1, the promise resolves).
 // With --bench VERTICES_SEAM: prints the mean frame time of that file's transition drawn 200 times instead.
 import fs from 'node:fs';
 import http from 'node:http';
-import os from 'node:os';
 import path from 'node:path';
-import { createRequire } from 'node:module';
-import { fileURLToPath } from 'node:url';
+import { launchChromium } from '../gltf/headless_chromium.mjs';
 
-const here = path.dirname(fileURLToPath(import.meta.url));
-const { chromium } = createRequire(path.join(here, '..', 'gltf', 'package.json'))('playwright-core');
 const [packageDir, demoDir, workDir] = process.argv.slice(2, 5).map((p) => path.resolve(p));
 const benchIndex = process.argv.indexOf('--bench');
 const benchFile = benchIndex > 0 ? path.resolve(process.argv[benchIndex + 1]) : null;
@@ -81,18 +78,12 @@ async function pagePsnr(pngUrl) {
 }
 
 const failures = [];
-let context = null, profile = null;
+let browser = null;
 try {
   await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
   const origin = `http://127.0.0.1:${server.address().port}`;
-  profile = fs.mkdtempSync(path.join(os.tmpdir(), 'seamless-chromium-'));
-  context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.SEAMLESS_CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-  });
-  const page = await context.newPage();
+  browser = await launchChromium();
+  const page = await browser.context.newPage();
   const pageErrors = [];
   page.on('pageerror', (e) => pageErrors.push(e.message));
   await page.goto(origin + '/');
@@ -172,7 +163,7 @@ try {
     }
 
     // The demo: its button plays the transition to its end.
-    const demo = await context.newPage();
+    const demo = await browser.context.newPage();
     demo.on('pageerror', (e) => pageErrors.push('demo: ' + e.message));
     await demo.goto(origin + '/demo/index.html');
     await demo.waitForFunction(() => window.transition || window.loadError, null, { timeout: 30000 });
@@ -191,9 +182,8 @@ try {
 } catch (e) {
   failures.push(e && e.stack ? e.stack : String(e));
 } finally {
-  if (context) await context.close();
+  if (browser) await browser.close();
   server.close();
-  if (profile) fs.rmSync(profile, { recursive: true, force: true });
 }
 for (const f of failures) console.error('web test: FAILED: ' + f);
 process.exit(failures.length ? 1 : 0);

@@ -10,7 +10,8 @@ function wasm() {
   return wasmPromise;
 }
 
-// seam_easing_kind and the CSS presets (seamless.h).
+// seam_easing_kind and the CSS presets (seamless.h): a subset of platform's easing_name.h, kept here because
+// parsing names in the module would bring sscanf and std::string into it (9 KB of gzipped WebAssembly).
 const EASING_KINDS = { linear: 0, smoothstep: 1, cubicBezier: 2, spring: 3 };
 const EASING_PRESETS = {
   linear: [0, 0, 0, 0, 0],
