@@ -8,7 +8,14 @@ if(NOT TARGET seamless-bake OR NOT TARGET seamless::platform)
   return()
 endif()
 set(consumer_dir ${CMAKE_BINARY_DIR}/consumer)
-set(consumer_args -DSEAMLESS_BUILD_DIR=${CMAKE_BINARY_DIR} -DCONSUMER_DIR=${consumer_dir}
+# The headers an install must hold, no more: the runtime's, and the Qt module's when it is built.
+set(public_headers seamless/seam_format.h seamless/seamless.h seamless/seamless.hpp)
+if(TARGET seamless_qtplugin)
+  list(APPEND public_headers seamless/seamless_graphics.h)
+endif()
+string(REPLACE ";" "," public_headers "${public_headers}")
+set(consumer_args -DPUBLIC_HEADERS=${public_headers}
+  -DSEAMLESS_BUILD_DIR=${CMAKE_BINARY_DIR} -DCONSUMER_DIR=${consumer_dir}
   -DPROJECT_TEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/project -DEXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples -DC_COMPILER=${CMAKE_C_COMPILER})
 foreach(step install cmake_package host_loop pkg_config)
   add_test(NAME consumer.${step} COMMAND ${CMAKE_COMMAND} ${consumer_args} -DSTEP=${step}

@@ -35,8 +35,11 @@ if(STEP STREQUAL "install")
   file(REMOVE_RECURSE ${prefix})
   run(COMMAND ${CMAKE_COMMAND} --install ${SEAMLESS_BUILD_DIR} --prefix ${prefix})
   file(GLOB_RECURSE installed_headers RELATIVE ${prefix}/include ${prefix}/include/*)
-  if(NOT installed_headers STREQUAL "seamless/seam_format.h;seamless/seamless.h;seamless/seamless.hpp")
-    message(FATAL_ERROR "installed headers are not exactly the public ones: ${installed_headers}")
+  string(REPLACE "," ";" public_headers "${PUBLIC_HEADERS}")
+  list(SORT installed_headers)
+  list(SORT public_headers)
+  if(NOT installed_headers STREQUAL public_headers)
+    message(FATAL_ERROR "installed headers are not exactly the public ones (${public_headers}): ${installed_headers}")
   endif()
   foreach(file bin/seamless-bake bin/seamless-play lib/libseamless.a lib/libseamless_gles.a lib/libseamless.so.0
                lib/libseamless_gles.so.0 lib/pkgconfig/seamless.pc lib/pkgconfig/seamless-gles.pc
