@@ -145,7 +145,13 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
         ++*scored;
         return;
     }
-    const std::vector<double> s = scorer.score_rolls(base, size, pose->roll - step, step, 3);
+    // On the final grid each roll is drawn as its own view (as the ranking scores it); coarser, the rolls
+    // turn one drawing.
+    std::vector<double> s;
+    if (size >= kViewFinalSize)
+        for (int k = -1; k <= 1; ++k) s.push_back(scorer.score(view_from_angles(up, pose->azimuth, pose->elevation, pose->roll + k * step), size));
+    else
+        s = scorer.score_rolls(base, size, pose->roll - step, step, 3);
     *scored += 3;
     int best = 1;
     for (int k : {0, 2})
@@ -154,21 +160,22 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
     pose->score = s[best];
 }
 
-// Pattern search from `pose` at the refinement size: the direction moves by `step` degrees in azimuth or
-// elevation, the roll follows; the step halves when no move helps, down to half a degree.
-Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, const std::function<bool()>& stopped, int* scored) {
-    double step = 8;
-    best_of_rolls(scorer, up, &pose, step, kViewRefineSize, scored);
-    for (int round = 0; round < 48 && step >= 0.5 && !(stopped && stopped()); ++round) {
+// Pattern search from `pose` at grid size `size`: the direction moves by `step` degrees in azimuth or
+// elevation, the roll follows (or the roll alone moves by `step`); the step halves when no move helps,
+// down to `last_step`.
+Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, double step, double last_step,
+            const std::function<bool()>& stopped, int* scored) {
+    best_of_rolls(scorer, up, &pose, step, size, scored);
+    for (int round = 0; round < 48 && step >= last_step && !(stopped && stopped()); ++round) {
         Pose best = pose;
-        const double moves[4][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}};
+        const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
         for (const auto& move : moves) {
             Pose next = pose;
             next.azimuth = std::remainder(pose.azimuth + move[0], 360.0);
             const double highest = pose.upright_only ? kUprightElevation : 90.0;
             next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
             if (next.elevation == pose.elevation && move[1] != 0) continue;
-            best_of_rolls(scorer, up, &next, step, kViewRefineSize, scored);
+            best_of_rolls(scorer, up, &next, step, size, scored);
             if (next.score > best.score) best = next;
         }
         if (best.score > pose.score) pose = best;
@@ -324,9 +331,11 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     pick(false, 8);
     pick(true, 4);
 
-    // Stage 2: each seed refined.
     std::vector<int> refine_scored(seeds.size(), 0);
-    for_each_index(options.pool, seeds.size(), [&](size_t k) { seeds[k] = refine(scorer, up, seeds[k], options.stopped, &refine_scored[k]); });
+    // Stage 2: each seed refined.
+    for_each_index(options.pool, seeds.size(), [&](size_t k) {
+        seeds[k] = refine(scorer, up, seeds[k], kViewRefineSize, 8, 0.5, options.stopped, &refine_scored[k]);
+    });
     for (int s : refine_scored) result.views_scored += s;
 
     // Stage 3: the 24 axis-aligned views and the refined seeds, fine; near duplicates dropped.
@@ -348,7 +357,7 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     std::stable_sort(result.ranked.begin(), result.ranked.end(),
                      [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; });
 
-    // The preference: within the margin of the best and no worse than the best axis-aligned view, the first
+    // The preference: within kViewPreferMargin of the best and no worse than the best axis-aligned view, the first
     // class that has members; near ties within it.
     const double best = result.ranked.front().score;
     double best_axis = 0;
@@ -369,6 +378,27 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
             if (c.score >= floor && in_class(c) && c.score >= class_best - kViewTieMargin) result.preferred.push_back(c);
         break;
     }
+
+    // Stage 4: the preferred views that are not axis-aligned polished on the final grid, staying in their
+    // class (an upright view stays upright), so that the one written is a local best where it was ranked,
+    // not where the refinement's coarser grid put it. A polished view only gains, so it stays preferred.
+    std::vector<int> polish_scored(result.preferred.size(), 0);
+    for_each_index(options.pool, result.preferred.size(), [&](size_t k) {
+        ViewCandidate& c = result.preferred[k];
+        if (c.axis_aligned) return;
+        const ViewAngles a = view_angles(up, c.view);
+        Pose pose{a.azimuth, a.elevation, c.upright ? 0.0 : a.roll, c.score, c.upright};
+        pose = refine(scorer, up, pose, kViewFinalSize, 1, 0.25, options.stopped, &polish_scored[k]);
+        if (pose.score <= c.score) return;
+        for (ViewCandidate& r : result.ranked)
+            if (r.view == c.view) r.view = pose_view(up, pose), r.score = pose.score;  // the ranking shows it too
+        c.view = pose_view(up, pose);
+        c.score = pose.score;
+    });
+    for (int s : polish_scored) result.views_scored += s;
+    const auto by_score = [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; };
+    std::stable_sort(result.preferred.begin(), result.preferred.end(), by_score);
+    std::stable_sort(result.ranked.begin(), result.ranked.end(), by_score);
     return result;
 }
 
