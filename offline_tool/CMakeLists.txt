@@ -87,7 +87,7 @@ target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_write
   PRIVATE meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
 
-add_executable(seamless-bake src/cli/bake_main.cpp)
+add_executable(seamless-bake src/cli/bake_main.cpp src/cli/help_formatter.cpp)
 target_link_libraries(seamless-bake PRIVATE seamless_bake_core CLI11::CLI11)
 add_executable(seamless::bake ALIAS seamless-bake)
 

@@ -744,8 +744,15 @@ TEST_F(BakeTest, AnObjNamedLikeAnotherFormatIsRead) {
 }
 
 TEST_F(BakeTest, HelpAndVersion) {
-    const BakeRun help = run_bake("--help");
-    EXPECT_EQ(help.exit_code, 0);
+    ASSERT_EQ(std::system((std::string(SEAMLESS_BAKE_EXE) + " --help >" + path("help.txt")).c_str()), 0);
+    std::ifstream help_file(path("help.txt"));
+    const std::string help(std::istreambuf_iterator<char>(help_file), {});
+    // Value names and defaults a reader can use, not CLI11's type and validator labels.
+    for (const char* noise : {"TEXT:", "FLOAT:", "INT:", "UINT", "=[]", "1099511627776", "NONNEGATIVE", "POSITIVE", "Excludes:"})
+        EXPECT_EQ(help.find(noise), std::string::npos) << noise << "\n" << help;
+    for (const char* shown : {"--algo greedy|ls-first|ls-best|sa|ils|all ...", "--time-limit NUMBER", "--threads N", "(default 0.5)",
+                              "--view TEXT", "Not with --up.", "-o,--output TEXT", "(required)", "(default 14)"})
+        EXPECT_NE(help.find(shown), std::string::npos) << shown << "\n" << help;
     const BakeRun version = run_bake("--version");
     EXPECT_EQ(version.exit_code, 0);
 }

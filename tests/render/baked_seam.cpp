@@ -6,12 +6,13 @@
 
 namespace seamless::render_testing {
 
-std::vector<uint8_t> baked_seam(const std::string& image_path, const std::string& obj_path, const std::string& output_path) {
+std::vector<uint8_t> baked_seam(const std::string& image_path, const std::string& obj_path, const std::string& output_path,
+                                bool embed_image) {
     bake::BakeOptions o;
     o.image_path = image_path;
     o.mesh_path = obj_path;
     o.output_path = output_path;
-    o.embed_image = true;
+    o.embed_image = embed_image;
     o.threads = 1;
     bake::bake(o);
     return rt_testing::read_file(output_path);

@@ -6,6 +6,7 @@
 #include "seam_samples.h"
 #include "seam_test_assets.h"
 #include "test_dir.h"
+#include "seamless/seamless.h"
 #include "seamless_platform/headless_gl.h"
 
 #include <gtest/gtest.h>
@@ -365,6 +366,38 @@ TEST_F(SeamlessPlay, SignedZeroAndTinyTimesAreZero) {
     EXPECT_TRUE(fs::exists(out / "frame_000_t0.000.png")) << r.output;
     EXPECT_TRUE(fs::exists(out / "frame_001_t0.000.png")) << r.output;
     EXPECT_EQ(run(seam_ + " --t 1e40 -o " + out.string()).code, 2);
+}
+
+TEST_F(SeamlessPlay, HelpListsEveryOptionWithItsDefaultAndVersionPrintsIt) {
+    const PlayResult help = run("--help");
+    EXPECT_EQ(help.code, 0);
+    for (const char* option : {"--t T", "--frames N", "--size WxH", "-o, --output DIR", "--sheet SHEET.png", "--ease ", "--stagger ",
+                               "--stagger-amount S", "--tilt RADIANS", "--smooth", "--no-texture", "--perspective", "--crossfade",
+                               "--crossfade-span S", "--version", "-h, --help"})
+        EXPECT_NE(help.output.find(std::string("  ") + option), std::string::npos) << option << "\n" << help.output;
+    EXPECT_NE(help.output.find("(default 0.6)"), std::string::npos) << "the tilt's default, from PreviewOptions";
+    EXPECT_NE(help.output.find("(default 256x256)"), std::string::npos);
+    const PlayResult version = run("--version");
+    EXPECT_EQ(version.code, 0);
+    EXPECT_EQ(version.output.rfind("seamless-play " + std::to_string(SEAM_VERSION_MAJOR) + "." + std::to_string(SEAM_VERSION_MINOR) + ".", 0), 0u)
+        << version.output;
+    // A bad option points at --help rather than repeating it.
+    const PlayResult bad = run(seam_ + " --bogus");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.output.find("unknown option --bogus"), std::string::npos) << bad.output;
+    EXPECT_NE(bad.output.find("--help"), std::string::npos) << bad.output;
+}
+
+TEST_F(SeamlessPlay, CrossfadeWithoutAnImageWarns) {
+    const std::string plain = (dir_ / "plain.seam").string();
+    baked_seam(cross_png(), cross_obj(), plain, /*embed_image=*/false);
+    const fs::path out = dir_ / "frames";
+    const PlayResult r = run(plain + " --crossfade --t 0 -o " + out.string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("warning: " + plain + " has no embedded image"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(out / "frame_000_t0.000.png"));
+    // With an image there is nothing to warn about.
+    EXPECT_EQ(run(seam_ + " --crossfade --t 0 -o " + out.string()).output.find("warning"), std::string::npos);
 }
 
 TEST_F(SeamlessPlay, BadUsageIsExit2) {

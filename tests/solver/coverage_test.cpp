@@ -251,7 +251,14 @@ INSTANTIATE_TEST_SUITE_P(Kinds, FidelityMatchesFull,
                                            Case{30, 12, 5, 2, EvaluatorKind::GainTable},
                                            Case{60, 40, 8, 1, EvaluatorKind::Direct},
                                            Case{60, 40, 8, 2, EvaluatorKind::GainTable},
-                                           Case{20, 9, 0, 1, EvaluatorKind::Full}));
+                                           Case{20, 9, 0, 1, EvaluatorKind::Full}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                             const Case& c = info.param;
+                             const char* kind = c.kind == EvaluatorKind::Direct ? "Direct" : c.kind == EvaluatorKind::GainTable ? "GainTable" : "Full";
+                             return std::string(kind) + "_m" + std::to_string(c.m) + "_n" + std::to_string(c.n) + "_" +
+                                    (c.candidates ? std::to_string(c.candidates) + "candidates" : std::string("allCorners")) + "_" +
+                                    std::to_string(c.threads) + "threads";
+                         });
 
 // Near a good cover the scan prices few entries and bounds the rest (the pixel-by-pixel counts, the
 // cached parts of bounds): its best move must still be the best of a full scan, move after move, and the

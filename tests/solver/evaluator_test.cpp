@@ -57,7 +57,13 @@ INSTANTIATE_TEST_SUITE_P(Sizes, IncrementalMatchesFull,
                                            Case{6, 14, 1, EvaluatorKind::GainTable},  // more corners than vertices: R moves a lot
                                            Case{40, 9, 1, EvaluatorKind::Direct}, Case{40, 9, 2, EvaluatorKind::GainTable},
                                            Case{200, 100, 2, EvaluatorKind::GainTable},  // past the parallel threshold
-                                           Case{200, 100, 1, EvaluatorKind::Direct}));
+                                           Case{200, 100, 1, EvaluatorKind::Direct}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                             const Case& c = info.param;
+                             const char* kind = c.kind == EvaluatorKind::Direct ? "Direct" : c.kind == EvaluatorKind::GainTable ? "GainTable" : "Full";
+                             return std::string(kind) + "_m" + std::to_string(c.m) + "_n" + std::to_string(c.n) + "_" +
+                                    std::to_string(c.threads) + "threads";
+                         });
 
 TEST(GainTable, BestMoveEqualsTheFullScan) {
     for (unsigned seed = 0; seed < 5; ++seed) {

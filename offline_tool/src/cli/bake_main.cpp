@@ -4,6 +4,7 @@
 // every message.
 #include "bake/bake.h"
 #include "cli/exit_codes.h"
+#include "cli/help_formatter.h"
 #include "io/input_error.h"
 #include "io/gltf_writer.h"
 #include "io/mesh_input.h"
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
                  "usage, 3 an output could not be written, 4 internal error (a bug: please report it), 5 out of "
                  "memory, 130 interrupted (best found so far written). docs/errors.md lists every message."};
     app.set_version_flag("--version", std::string("seamless-bake ") + SEAMLESS_VERSION);
+    app.formatter(std::make_shared<cli::HelpFormatter>());
     app.option_defaults()->always_capture_default();
     // The options that name a file, each with the name its message uses.
     std::vector<std::pair<const char*, CLI::Option*>> file_options;
