@@ -68,10 +68,12 @@ add_library(seamless_bake_core STATIC
   src/io/atomic_file.cpp
   src/io/contour_corners.cpp
   src/io/gltf_accessors.cpp
+  src/io/gltf_buffer.cpp
   src/io/gltf_draco.cpp
   src/io/gltf_files.cpp
   src/io/gltf_json_checks.cpp
   src/io/gltf_mesh.cpp
+  src/io/gltf_quantized.cpp
   src/io/gltf_writer.cpp
   src/io/image_corners.cpp
   src/io/image_header.cpp

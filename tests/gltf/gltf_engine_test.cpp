@@ -1,7 +1,8 @@
 // A real engine plays the export: three.js (GLTFLoader) in Debian's headless Chromium renders the baked
-// .glb/.gltf at morph weights 0 and 1 with seamless-play's cameras (platform/preview.h, preview_camera);
-// the silhouettes must match seamless-play's frames of the same .seam (IoU >= 0.97), weight 0 must show the
-// image, and the file's animation, played by three.js's AnimationMixer, must follow the chosen easing.
+// .glb/.gltf, float and meshopt-compressed, at morph weights 0, 0.5 and 1 with seamless-play's cameras
+// (platform/preview.h, preview_camera); the silhouettes must match seamless-play's frames of the same .seam
+// (IoU >= 0.97) and a meshopt export's three.js frames its float twin's (IoU >= 0.99), weight 0 must show
+// the image, and the file's animation, played by three.js's AnimationMixer, must follow the chosen easing.
 #include "gltf_tools.h"
 #include "prism_case.h"
 #include "seamless/seamless.h"
@@ -106,10 +107,16 @@ TEST_F(GltfEngine, ThreeJsInChromiumMatchesSeamlessPlay) {
     };
     const TexturedCase star = textured_star(dir_.string());
     const std::string cross_png = std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.png";
+    const std::string star_args = star.image + " " + star.mesh + " --corners " + star.corners;
+    const std::string cross_args = cross_png + " " + std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.obj";
+    // Each transition as a float export and as a meshopt one (KHR_mesh_quantization + EXT_meshopt_compression).
     const std::vector<Case> cases = {
-        {"star", star.image, star.image + " " + star.mesh + " --corners " + star.corners, path("star.glb"), "ease-in-out"},
-        {"cross", cross_png, cross_png + " " + std::string(SEAMLESS_EXAMPLES_DIR) + "/cross/cross.obj", path("cross.gltf"), "spring"},
+        {"star", star.image, star_args, path("star.glb"), "ease-in-out"},
+        {"cross", cross_png, cross_args, path("cross.gltf"), "spring"},
+        {"star_meshopt", star.image, star_args + " --gltf-compress meshopt", path("star_meshopt.glb"), "ease-in-out"},
+        {"cross_meshopt", cross_png, cross_args + " --gltf-compress meshopt", path("cross_meshopt.gltf"), "spring"},
     };
+    const std::vector<float> weights = {0.0f, 0.5f, 1.0f};
     json job = {{"width", 256}, {"height", 256}, {"background", {255, 255, 255}}, {"cases", json::array()}};
     const std::vector<double> times = {0.0, 0.3, 0.75, 1.2, 1.5};  // seconds of a 1.5 s animation
     for (const Case& c : cases) {
@@ -117,12 +124,12 @@ TEST_F(GltfEngine, ThreeJsInChromiumMatchesSeamlessPlay) {
         const CommandRun baked = bake(c.bake_args + " -o " + seam + " --embed-image --report " + path(c.name + ".json") +
                                       " --gltf " + c.gltf + " --gltf-ease " + c.ease + " --gltf-duration 1.5");
         ASSERT_EQ(baked.exit_code, 0) << baked.output;
-        const CommandRun played = run_command(std::string(SEAMLESS_PLAY_EXE) + " " + seam + " --t 0 --t 1 --size 256x256 -o " +
+        const CommandRun played = run_command(std::string(SEAMLESS_PLAY_EXE) + " " + seam + " --t 0 --t 0.5 --t 1 --size 256x256 -o " +
                                               path(c.name + "_play"));
         ASSERT_EQ(played.exit_code, 0) << played.output;
         json frames = json::array();
-        for (int w = 0; w <= 1; ++w)
-            frames.push_back({{"weight", w}, {"view_projection", camera_at(seam, static_cast<float>(w))},
+        for (size_t w = 0; w < weights.size(); ++w)
+            frames.push_back({{"weight", weights[w]}, {"view_projection", camera_at(seam, weights[w])},
                               {"output", path(c.name + "_three_w" + std::to_string(w) + ".png")}});
         job["cases"].push_back({{"file", c.gltf}, {"frames", frames}, {"animation_times", times}});
     }
@@ -141,13 +148,17 @@ TEST_F(GltfEngine, ThreeJsInChromiumMatchesSeamlessPlay) {
         SCOPED_TRACE(c.name);
         const json result = json::parse(line);
         const Rgba play0 = read_png(path(c.name + "_play/frame_000_t0.000.png"));
-        const Rgba play1 = read_png(path(c.name + "_play/frame_001_t1.000.png"));
+        const Rgba play_half = read_png(path(c.name + "_play/frame_001_t0.500.png"));
+        const Rgba play1 = read_png(path(c.name + "_play/frame_002_t1.000.png"));
         const Rgba three0 = read_png(path(c.name + "_three_w0.png"));
-        const Rgba three1 = read_png(path(c.name + "_three_w1.png"));
+        const Rgba three_half = read_png(path(c.name + "_three_w1.png"));
+        const Rgba three1 = read_png(path(c.name + "_three_w2.png"));
         ASSERT_EQ(three0.width, 256);
         ASSERT_EQ(three0.height, 256);
         const double iou0 = iou(silhouette(three0), silhouette(play0)), iou1 = iou(silhouette(three1), silhouette(play1));
+        const double iou_half = iou(silhouette(three_half), silhouette(play_half));
         EXPECT_GE(iou0, 0.97);
+        EXPECT_GE(iou_half, 0.97);
         EXPECT_GE(iou1, 0.97);
         // Weight 1 is not weight 0 (the tilted camera sees the prism's sides).
         EXPECT_LT(iou(silhouette(three0), silhouette(three1)), 0.95);
@@ -183,8 +194,8 @@ TEST_F(GltfEngine, ThreeJsInChromiumMatchesSeamlessPlay) {
         ASSERT_GT(inside, 5000u);
         EXPECT_LT(sum / static_cast<double>(pixels), 1.0) << "mean of the largest channel difference";
         EXPECT_LT(static_cast<double>(off) / static_cast<double>(inside), 0.001) << "interior pixels more than 8 levels off";
-        std::printf("%s: IoU t=0 %.4f, t=1 %.4f; weight 0 vs image: mean %.3f levels, interior %.3f%% over 8\n",
-                    c.name.c_str(), iou0, iou1, sum / static_cast<double>(pixels),
+        std::printf("%s: IoU t=0 %.4f, t=0.5 %.4f, t=1 %.4f; weight 0 vs image: mean %.3f levels, interior %.3f%% over 8\n",
+                    c.name.c_str(), iou0, iou_half, iou1, sum / static_cast<double>(pixels),
                     100.0 * static_cast<double>(off) / static_cast<double>(inside));
 
         // The animation three.js plays: 1.5 s, the easing at each time (keys are linear between samples).
@@ -200,6 +211,14 @@ TEST_F(GltfEngine, ThreeJsInChromiumMatchesSeamlessPlay) {
         EXPECT_EQ(result["extras"]["seamless"]["algorithm"], report["best"]["algorithm"]);
     }
     EXPECT_EQ(k, cases.size()) << three.output;
+    // The meshopt export draws what its float twin draws, at every weight.
+    for (const std::string name : {"star", "cross"})
+        for (size_t w = 0; w < weights.size(); ++w) {
+            const std::string frame = "_three_w" + std::to_string(w) + ".png";
+            const double same = iou(silhouette(read_png(path(name + frame))), silhouette(read_png(path(name + "_meshopt" + frame))));
+            std::printf("%s: meshopt vs float IoU at weight %.1f: %.4f\n", name.c_str(), weights[w], same);
+            EXPECT_GE(same, 0.99) << name << " weight " << weights[w];
+        }
 }
 
 }  // namespace

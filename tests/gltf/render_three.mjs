@@ -5,6 +5,7 @@
 //    "cases": [{"file": "/abs/x.glb",
 //               "frames": [{"weight": w, "view_projection": [16 floats, column-major], "output": "/abs/f.png"}],
 //               "animation_times": [seconds...]}]}
+// EXT_meshopt_compression files are decoded by three.js's own MeshoptDecoder (three/addons/libs).
 // Each frame sets the morph weight and draws with view_projection as the camera (world = view space).
 // Prints one JSON line per case: {file, animation_duration, weights_at_times, extras} (the first
 // animation played with an AnimationMixer at each time, and the mesh's extras as three.js reads them).
@@ -29,13 +30,14 @@ const page_html = `<!doctype html><html><head><meta charset="utf-8">
 </head><body style="margin:0"><canvas id="c"></canvas><script type="module">
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 window.renderCase = async (job, c) => {
   const canvas = document.getElementById('c');
   const renderer = new THREE.WebGLRenderer({ canvas, antialias: false, preserveDrawingBuffer: true, alpha: false });
   renderer.setPixelRatio(1);
   renderer.setSize(job.width, job.height, false);
   renderer.setClearColor(new THREE.Color().setRGB(job.background[0] / 255, job.background[1] / 255, job.background[2] / 255, THREE.SRGBColorSpace), 1);
-  const gltf = await new GLTFLoader().loadAsync(c.url);
+  const gltf = await new GLTFLoader().setMeshoptDecoder(MeshoptDecoder).loadAsync(c.url);
   let mesh = null;
   gltf.scene.traverse((o) => { if (o.isMesh && !mesh) mesh = o; });
   if (!mesh || !mesh.morphTargetInfluences) throw new Error('no morphed mesh in ' + c.url);

@@ -551,6 +551,8 @@ BakeOutcome bake(const BakeOptions& given) {
         transition.easing = options.gltf_easing;
         transition.easing_name = options.gltf_easing_name;
         transition.duration_seconds = options.gltf_duration_seconds;
+        transition.compression = options.gltf_compression;
+        transition.position_bits = options.gltf_position_bits;
         const GltfFiles gltf = encode_gltf(transition, options.gltf_path);
         if (!gltf.bin_path.empty()) files.push_back(std::make_unique<AtomicFile>(gltf.bin_path, gltf.bin));
         files.push_back(std::make_unique<AtomicFile>(options.gltf_path, gltf.main));

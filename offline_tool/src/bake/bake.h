@@ -5,6 +5,7 @@
 
 #include "bake/fidelity.h"
 #include "bake/memory_budget.h"
+#include "io/gltf_writer.h"
 #include "io/image_corners.h"
 #include "seamless/seamless.h"
 #include "vap/algorithm_table.h"
@@ -63,6 +64,8 @@ struct BakeOptions {
     seam_easing gltf_easing = seam_easing_linear();  // the glTF's weight animation
     std::string gltf_easing_name = "linear";
     double gltf_duration_seconds = 1.0;
+    GltfCompression gltf_compression = GltfCompression::None;  // --gltf-compress (docs/gltf.md)
+    int gltf_position_bits = kGltfDefaultPositionBits;         // --gltf-position-bits (gltf_quantized.h)
     MemoryLimits limits;           // --max-image-pixels, --max-table-memory
     const std::atomic<bool>* interrupt = nullptr;
     // Progress: algorithm or phase, seconds since the bake began, the time limit (0: none), best searched F

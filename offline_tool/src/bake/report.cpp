@@ -60,6 +60,7 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
     json view_trials = json::array();
     for (const ViewTrial& trial : outcome.view_trials)
         view_trials.push_back({{"up", vap::up_axis_name(trial.up)}, {"view_iou", trial.view_iou}, {"greedy_iou", trial.greedy_iou}});
+    const bool meshopt = options.gltf_compression == GltfCompression::Meshopt;
     report["options"] = {{"w1", instance.w1()},
                          {"w2", instance.w2()},
                          {"w3", options.instance.w3},
@@ -75,6 +76,8 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                                             {"complete", outcome.candidate_count == outcome.corner_count}}},
                          {"layout", options.quantize ? "quantized" : options.compact ? "compact" : "raw"},
                          {"position_bits", options.compact && !options.quantize ? json(options.position_bits) : json(nullptr)},
+                         {"gltf_compress", options.gltf_path.empty() ? json(nullptr) : json(meshopt ? "meshopt" : "none")},
+                         {"gltf_position_bits", !options.gltf_path.empty() && meshopt ? json(options.gltf_position_bits) : json(nullptr)},
                          {"seed", options.seed},
                          {"eval", options.evaluator == vap::EvaluatorKind::Full ? "full" : "incremental"},
                          {"time_limit", options.time_limit_seconds},

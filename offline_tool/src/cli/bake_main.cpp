@@ -178,6 +178,17 @@ int main(int argc, char** argv) {
         });
     app.add_option("--gltf-duration", options.gltf_duration_seconds, "seconds of the glTF's animation")
         ->check(CLI::Range(1e-3, 3600.0));
+    std::string gltf_compress = "none";
+    app.add_option("--gltf-compress", gltf_compress,
+                   "none (float attributes, any glTF loader) or meshopt (KHR_mesh_quantization + "
+                   "EXT_meshopt_compression, both required; docs/gltf.md)")
+        ->check(CLI::IsMember({"none", "meshopt"}))
+        ->capture_default_str();
+    app.add_option("--gltf-position-bits", options.gltf_position_bits,
+                   "meshopt: bits of the positions' grid over the largest side of the box of both states (a "
+                   "coordinate moves by at most half a step)")
+        ->check(CLI::Range(bake::kGltfMinPositionBits, bake::kGltfMaxPositionBits))
+        ->capture_default_str();
     app.add_option("--max-image-pixels", options.limits.max_image_pixels,
                    "refuse images with more pixels (checked from the header, before decoding)")
         ->check(CLI::PositiveNumber)
@@ -218,6 +229,7 @@ int main(int argc, char** argv) {
     options.limits.max_table_bytes = max_table_mib << 20;
     if (layout == "quantized") options.quantize = true;
     options.compact = layout == "compact" && !options.quantize;
+    options.gltf_compression = gltf_compress == "meshopt" ? bake::GltfCompression::Meshopt : bake::GltfCompression::None;
     options.instance.w1 = w1;
     options.instance.flip_y = !no_flip_y;
     options.mesh_up = mesh_up == "z" ? vap::MeshUp::Z : vap::MeshUp::Y;

@@ -569,6 +569,12 @@ Mesh load_checked(const std::string& path) {
 
 }  // namespace
 
+tinygltf::Model load_gltf_model(const std::string& path) {
+    std::vector<std::string> side_files;
+    MeshLoadSize load_size;
+    return parse_gltf(path, &side_files, &load_size);
+}
+
 Mesh load_gltf_mesh(const std::string& path) {
     try {
         Mesh mesh = load_checked(path);

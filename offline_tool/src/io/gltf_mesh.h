@@ -2,6 +2,7 @@
 #pragma once
 
 #include "io/obj_mesh.h"
+#include "io/tinygltf.h"
 
 #include <string>
 
@@ -23,5 +24,11 @@ namespace seamless::bake {
 // index outside its primitive's vertices, a non-finite position, or more vertices than a .seam file holds
 // (docs/errors.md, rows G1 to G16); std::bad_alloc when the machine lacks the memory (exit code 5).
 Mesh load_gltf_mesh(const std::string& path);
+
+// The file as load_gltf_mesh parses it, before the scene is walked: every check and limit applied, the
+// parts the loader does not read removed (materials, textures, images, animations, cameras, extras; see
+// docs/gltf.md), buffers in place; read its accessors with AccessorReader (gltf_accessors.h). Throws as
+// load_gltf_mesh does.
+tinygltf::Model load_gltf_model(const std::string& path);
 
 }  // namespace seamless::bake

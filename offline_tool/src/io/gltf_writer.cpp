@@ -1,6 +1,8 @@
 // gltf_writer.cpp: the glTF export (gltf_writer.h), as a tinygltf model serialised by tinygltf's writer.
 #include "io/gltf_writer.h"
 
+#include "io/gltf_buffer.h"
+#include "io/gltf_quantized.h"
 #include "io/input_error.h"
 #include "io/tinygltf.h"
 
@@ -19,7 +21,6 @@ namespace seamless::bake {
 
 namespace {
 
-constexpr int kArrayBuffer = 34962, kElementArrayBuffer = 34963;
 constexpr int kLinear = 9729, kClampToEdge = 33071;
 
 // Keys per second of an eased weight animation, and the bounds on their count (linear needs two).
@@ -89,72 +90,6 @@ void place_view_camera(const SeamContents& s, tinygltf::Node* node) {
     node->rotation = {q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm};
 }
 
-// Buffer 0 of `model`, filled view by view, each view 4-byte aligned.
-class BufferBuilder {
-public:
-    explicit BufferBuilder(tinygltf::Model* model) : model_(model) { model_->buffers.resize(1); }
-
-    int view(const void* data, size_t size, int target) {
-        std::vector<unsigned char>& bytes = model_->buffers[0].data;
-        while (bytes.size() % 4 != 0) bytes.push_back(0);
-        tinygltf::BufferView v;
-        v.buffer = 0;
-        v.byteOffset = bytes.size();
-        v.byteLength = size;
-        v.target = target;
-        const unsigned char* p = static_cast<const unsigned char*>(data);
-        bytes.insert(bytes.end(), p, p + size);
-        model_->bufferViews.push_back(v);
-        return static_cast<int>(model_->bufferViews.size() - 1);
-    }
-
-    // A float accessor of `components` per element over `values`, with min and max when asked.
-    int floats(const std::vector<float>& values, int components, int target, bool bounds) {
-        const size_t count = values.size() / static_cast<size_t>(components);
-        tinygltf::Accessor a;
-        a.bufferView = view(values.data(), values.size() * sizeof(float), target);
-        a.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
-        a.count = count;
-        a.type = components == 1 ? TINYGLTF_TYPE_SCALAR : components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3;
-        if (bounds && count > 0) {
-            a.minValues.assign(static_cast<size_t>(components), INFINITY);
-            a.maxValues.assign(static_cast<size_t>(components), -INFINITY);
-            for (size_t k = 0; k < count; ++k)
-                for (int c = 0; c < components; ++c) {
-                    const double v = values[k * components + c];
-                    a.minValues[c] = std::min(a.minValues[c], v);
-                    a.maxValues[c] = std::max(a.maxValues[c], v);
-                }
-        }
-        return accessor(a);
-    }
-
-    // Triangle indices as UNSIGNED_SHORT when every index fits below 65535 (the reserved restart value),
-    // else UNSIGNED_INT.
-    int indices(const std::vector<uint32_t>& indices, size_t vertex_count) {
-        tinygltf::Accessor a;
-        a.count = indices.size();
-        a.type = TINYGLTF_TYPE_SCALAR;
-        if (vertex_count <= 65535) {
-            std::vector<uint16_t> narrow(indices.begin(), indices.end());
-            a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-            a.bufferView = view(narrow.data(), narrow.size() * 2, kElementArrayBuffer);
-        } else {
-            a.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
-            a.bufferView = view(indices.data(), indices.size() * 4, kElementArrayBuffer);
-        }
-        return accessor(a);
-    }
-
-private:
-    int accessor(const tinygltf::Accessor& a) {
-        model_->accessors.push_back(a);
-        return static_cast<int>(model_->accessors.size() - 1);
-    }
-
-    tinygltf::Model* model_;
-};
-
 // Area-weighted vertex normals of the target state; `fallback` for a vertex no triangle with area touches.
 std::vector<float> target_normals(const SeamContents& s, const float fallback[3]) {
     const size_t m = s.target.size() / 3;
@@ -216,53 +151,30 @@ std::string uri_encode(const std::string& name) {
 
 tinygltf::Value number(double v) { return tinygltf::Value(v); }
 
-}  // namespace
-
-bool is_gltf_json_path(const std::string& path) {
-    std::string extension = std::filesystem::path(path).extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return extension == ".gltf";
-}
-
-GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path) {
-    assert(transition.seam && transition.duration_seconds > 0);
-    const SeamContents& s = *transition.seam;
+// The geometry as floats: POSITION = flat, NORMAL = the flat normal, TEXCOORD_0, the morph target
+// (target - flat, target normal - flat normal) and the triangles.
+void add_float_geometry(const SeamContents& s, const GltfNormals& normals, BufferBuilder* buffer, tinygltf::Primitive* p) {
     const size_t m = s.flat.size() / 3;
-    assert(s.target.size() == m * 3 && s.uvs.size() == m * 2 && s.indices.size() % 3 == 0);
-
-    tinygltf::Model model;
-    model.asset.version = "2.0";
-    model.asset.generator = "seamless-bake " + s.tool_version;
-    BufferBuilder buffer(&model);
-
-    // The flat state lies in the view's image plane; its normal points at the viewer (R's row 2).
-    const float flat_normal[3] = {static_cast<float>(s.view[6]), static_cast<float>(s.view[7]), static_cast<float>(s.view[8])};
-    std::vector<float> normals(m * 3), position_delta(m * 3), normal_delta(m * 3);
-    const std::vector<float> target_n = target_normals(s, flat_normal);
+    std::vector<float> flat_normals(m * 3), position_delta(m * 3), normal_delta(m * 3);
     for (size_t i = 0; i < m; ++i)
         for (int axis = 0; axis < 3; ++axis) {
-            normals[3 * i + axis] = flat_normal[axis];
+            flat_normals[3 * i + axis] = normals.flat[axis];
             position_delta[3 * i + axis] = s.target[3 * i + axis] - s.flat[3 * i + axis];
-            normal_delta[3 * i + axis] = target_n[3 * i + axis] - flat_normal[axis];
+            normal_delta[3 * i + axis] = normals.target[3 * i + axis] - normals.flat[axis];
         }
-
-    tinygltf::Primitive primitive;
-    primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.attributes["POSITION"] = buffer.floats(s.flat, 3, kArrayBuffer, true);
-    primitive.attributes["NORMAL"] = buffer.floats(normals, 3, kArrayBuffer, false);
-    primitive.attributes["TEXCOORD_0"] = buffer.floats(s.uvs, 2, kArrayBuffer, false);
+    p->attributes["POSITION"] = buffer->floats(s.flat, 3, kGltfArrayBuffer, true);
+    p->attributes["NORMAL"] = buffer->floats(flat_normals, 3, kGltfArrayBuffer, false);
+    p->attributes["TEXCOORD_0"] = buffer->floats(s.uvs, 2, kGltfArrayBuffer, false);
     std::map<std::string, int> target;
-    target["POSITION"] = buffer.floats(position_delta, 3, kArrayBuffer, true);
-    target["NORMAL"] = buffer.floats(normal_delta, 3, kArrayBuffer, false);
-    primitive.targets.push_back(target);
-    if (s.indices.empty()) primitive.mode = TINYGLTF_MODE_POINTS;  // vertices only: nothing to fill
-    else primitive.indices = buffer.indices(s.indices, m);
-    primitive.material = 0;
+    target["POSITION"] = buffer->floats(position_delta, 3, kGltfArrayBuffer, true);
+    target["NORMAL"] = buffer->floats(normal_delta, 3, kGltfArrayBuffer, false);
+    p->targets.push_back(target);
+    if (!s.indices.empty()) p->indices = buffer->indices(s.indices, m, false);
+}
 
-    tinygltf::Mesh mesh;
-    mesh.name = "seamless";
-    mesh.primitives.push_back(primitive);
-    mesh.weights = {0.0};
+// The mesh's extras: targetNames and the objective, the search and the view (gltf_writer.h).
+tinygltf::Value mesh_extras(const GltfTransition& transition) {
+    const SeamContents& s = *transition.seam;
     tinygltf::Value::Object seamless;
     seamless["objective"] = number(s.objective);
     seamless["f1"] = number(s.f1);
@@ -291,43 +203,65 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     tinygltf::Value::Object extras;
     extras["targetNames"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(std::string("target"))});
     extras["seamless"] = tinygltf::Value(seamless);
-    mesh.extras = tinygltf::Value(extras);
-    model.meshes.push_back(mesh);
+    return tinygltf::Value(extras);
+}
 
+// The mesh and its node (node 0), and the scene with the view camera (node 1) when asked.
+void add_mesh_and_scene(const GltfTransition& transition, BufferBuilder* buffer, tinygltf::Model* model) {
+    const SeamContents& s = *transition.seam;
+    GltfNormals normals;
+    // The flat state lies in the view's image plane; its normal points at the viewer (R's row 2).
+    for (int a = 0; a < 3; ++a) normals.flat[a] = static_cast<float>(s.view[6 + a]);
+    normals.target = target_normals(s, normals.flat);
+    tinygltf::Primitive primitive;
     tinygltf::Node node;
     node.name = "seamless";
     node.mesh = 0;
-    model.nodes.push_back(node);
+    if (transition.compression == GltfCompression::Meshopt)
+        add_quantized_geometry(s, normals, transition.position_bits, buffer, &primitive, &node);
+    else
+        add_float_geometry(s, normals, buffer, &primitive);
+    primitive.mode = s.indices.empty() ? TINYGLTF_MODE_POINTS : TINYGLTF_MODE_TRIANGLES;  // vertices only: nothing to fill
+    primitive.material = 0;
+    tinygltf::Mesh mesh;
+    mesh.name = "seamless";
+    mesh.primitives.push_back(primitive);
+    mesh.weights = {0.0};
+    mesh.extras = mesh_extras(transition);
+    model->meshes.push_back(mesh);
+    model->nodes.push_back(node);
     tinygltf::Scene scene;
     scene.nodes = {0};
     if (transition.view_camera) {
-        model.cameras.push_back(view_camera(s));
+        model->cameras.push_back(view_camera(s));
         tinygltf::Node camera;
         camera.name = "seamless view";
         camera.camera = 0;
         place_view_camera(s, &camera);
-        model.nodes.push_back(camera);
+        model->nodes.push_back(camera);
         scene.nodes.push_back(1);
     }
-    model.scenes.push_back(scene);
-    model.defaultScene = 0;
+    model->scenes.push_back(scene);
+    model->defaultScene = 0;
+}
 
-    // The image: an unlit, double-sided base colour texture sampled as the runtime samples it.
+// The image: an unlit, double-sided base colour texture sampled as the runtime samples it.
+void add_material(const GltfTransition& transition, BufferBuilder* buffer, tinygltf::Model* model) {
     tinygltf::Image image;
     std::vector<uint8_t> image_bytes;
     gltf_image(transition.image, &image_bytes, &image.mimeType);
-    image.bufferView = buffer.view(image_bytes.data(), image_bytes.size(), 0);
-    model.images.push_back(image);
+    image.bufferView = buffer->view(image_bytes.data(), image_bytes.size(), 0);
+    model->images.push_back(image);
     tinygltf::Sampler sampler;
     sampler.magFilter = kLinear;
     sampler.minFilter = kLinear;
     sampler.wrapS = kClampToEdge;
     sampler.wrapT = kClampToEdge;
-    model.samplers.push_back(sampler);
+    model->samplers.push_back(sampler);
     tinygltf::Texture texture;
     texture.source = 0;
     texture.sampler = 0;
-    model.textures.push_back(texture);
+    model->textures.push_back(texture);
     tinygltf::Material material;
     material.name = "image";
     material.pbrMetallicRoughness.baseColorTexture.index = 0;
@@ -335,10 +269,11 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     material.pbrMetallicRoughness.roughnessFactor = 1.0;
     material.doubleSided = true;  // the flat state shows the image whichever way a triangle faces
     material.extensions["KHR_materials_unlit"] = tinygltf::Value(tinygltf::Value::Object{});
-    model.materials.push_back(material);
-    model.extensionsUsed.push_back("KHR_materials_unlit");
+    model->materials.push_back(material);
+}
 
-    // The morph weight from 0 to 1: the easing sampled at kKeysPerSecond, interpolated linearly between.
+// The morph weight from 0 to 1: the easing sampled at kKeysPerSecond, interpolated linearly between.
+void add_animation(const GltfTransition& transition, BufferBuilder* buffer, tinygltf::Model* model) {
     const bool linear = transition.easing.kind == SEAM_EASING_LINEAR;
     const int intervals =
         linear ? 1
@@ -351,8 +286,8 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
         weights.push_back(seam_ease(&transition.easing, x));
     }
     tinygltf::AnimationSampler animation_sampler;
-    animation_sampler.input = buffer.floats(times, 1, 0, true);
-    animation_sampler.output = buffer.floats(weights, 1, 0, false);
+    animation_sampler.input = buffer->floats(times, 1, 0, true);
+    animation_sampler.output = buffer->floats(weights, 1, 0, false);
     animation_sampler.interpolation = "LINEAR";
     tinygltf::AnimationChannel channel;
     channel.sampler = 0;
@@ -362,28 +297,64 @@ GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path)
     animation.name = "transition";
     animation.samplers.push_back(animation_sampler);
     animation.channels.push_back(channel);
-    model.animations.push_back(animation);
+    model->animations.push_back(animation);
+}
 
-    tinygltf::TinyGLTF writer;
+// The file(s): tinygltf serialises the JSON (buffer 0's bytes taken out), the buffers and the views'
+// extensions are written into it (BufferBuilder::finish_json), then a GLB gets buffer 0 as its BIN chunk
+// and a .gltf names the .bin beside it.
+GltfFiles serialise(tinygltf::Model* model, const BufferBuilder& buffer, const std::string& path) {
     GltfFiles files;
+    files.bin = std::move(model->buffers[0].data);
+    model->buffers[0].data.clear();
     std::ostringstream out;
+    tinygltf::TinyGLTF().WriteGltfSceneToStream(model, out, false, false);
+    nlohmann::json doc = nlohmann::json::parse(out.str());
     if (!is_gltf_json_path(path)) {
-        writer.WriteGltfSceneToStream(&model, out, false, true);
-    } else {
-        // tinygltf embeds a buffer as a data URI when it writes to a stream; the buffer goes to the .bin
-        // instead, and the JSON names it.
-        files.bin = std::move(model.buffers[0].data);
-        model.buffers[0].data.clear();
-        writer.WriteGltfSceneToStream(&model, out, false, false);
-        nlohmann::json doc = nlohmann::json::parse(out.str());
-        const std::filesystem::path bin = std::filesystem::path(path).replace_extension(".bin");
-        files.bin_path = bin.string();
-        doc["buffers"][0] = {{"byteLength", files.bin.size()}, {"uri", uri_encode(bin.filename().string())}};
-        out.str(doc.dump(2) + "\n");
+        buffer.finish_json(&doc, files.bin.size(), "");
+        files.main = glb_container(doc.dump(), files.bin);
+        files.bin.clear();
+        return files;
     }
-    const std::string text = out.str();
+    const std::filesystem::path bin = std::filesystem::path(path).replace_extension(".bin");
+    files.bin_path = bin.string();
+    buffer.finish_json(&doc, files.bin.size(), uri_encode(bin.filename().string()));
+    const std::string text = doc.dump(2) + "\n";
     files.main.assign(text.begin(), text.end());
     return files;
+}
+
+}  // namespace
+
+bool is_gltf_json_path(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return extension == ".gltf";
+}
+
+GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path) {
+    assert(transition.seam && transition.duration_seconds > 0);
+    const SeamContents& s = *transition.seam;
+    assert(!s.flat.empty() && s.target.size() == s.flat.size() && s.uvs.size() * 3 == s.flat.size() * 2 &&
+           s.indices.size() % 3 == 0);
+
+    tinygltf::Model model;
+    model.asset.version = "2.0";
+    model.asset.generator = "seamless-bake " + s.tool_version;
+    BufferBuilder buffer(&model);
+    add_mesh_and_scene(transition, &buffer, &model);
+    add_material(transition, &buffer, &model);
+    add_animation(transition, &buffer, &model);
+    model.extensionsUsed.push_back("KHR_materials_unlit");
+    if (transition.compression == GltfCompression::Meshopt) {
+        // Neither is optional: the quantised attributes need KHR_mesh_quantization, and the fallback
+        // buffer holds no data.
+        for (const char* name : {"KHR_mesh_quantization", "EXT_meshopt_compression"}) {
+            model.extensionsUsed.push_back(name);
+            model.extensionsRequired.push_back(name);
+        }
+    }
+    return serialise(&model, buffer, path);
 }
 
 }  // namespace seamless::bake

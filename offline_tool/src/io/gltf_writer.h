@@ -11,6 +11,14 @@
 
 namespace seamless::bake {
 
+// How the geometry is stored: float attributes, or (Meshopt) KHR_mesh_quantization attributes whose buffer
+// views are EXT_meshopt_compression streams (gltf_quantized.h, docs/gltf.md).
+enum class GltfCompression { None, Meshopt };
+
+// Bits of a Meshopt export's position grid (gltf_quantized.h): 15 at most, so that a morph delta (a
+// difference of two grid coordinates) fits a SHORT.
+constexpr int kGltfMinPositionBits = 8, kGltfMaxPositionBits = 15, kGltfDefaultPositionBits = 14;
+
 struct GltfTransition {
     const SeamContents* seam = nullptr;  // flat, target, uvs, indices and metadata, as the .seam stores them
     // A camera node looking along the seam's view (its R), so that an engine opens on the end view; off for
@@ -21,6 +29,8 @@ struct GltfTransition {
     seam_easing easing = seam_easing_linear();  // sampled into the morph weight animation
     std::string easing_name = "linear";         // recorded in extras
     double duration_seconds = 1.0;              // > 0
+    GltfCompression compression = GltfCompression::None;
+    int position_bits = kGltfDefaultPositionBits;  // Meshopt: bits of the position grid
 };
 
 struct GltfFiles {
@@ -39,8 +49,10 @@ bool is_gltf_json_path(const std::string& path);
 // keys); the objective (f, F and their terms), the algorithm and the weights in the mesh's
 // extras.seamless (the view as "up" for a legacy view, else as "view", R row-major); with view_camera, an
 // orthographic camera node framing the target along the view. `path` decides the
-// container (is_gltf_json_path) and the .bin name. Throws InputError when the image cannot be decoded
-// for re-encoding as PNG.
+// container (is_gltf_json_path) and the .bin name. With GltfCompression::Meshopt the attributes are
+// quantised (the node's translation and scale dequantise the positions) and every vertex stream and the
+// triangles are meshoptimizer streams; both extensions are required (no fallback data). Throws
+// InputError when the image cannot be decoded for re-encoding as PNG.
 GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path);
 
 }  // namespace seamless::bake
