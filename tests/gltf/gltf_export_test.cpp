@@ -1,7 +1,9 @@
 // The glTF export (--gltf, offline_tool/src/io/gltf_writer.h): every exported file of several cases
 // passes the Khronos glTF-Validator with 0 errors and 0 warnings, and reads back (tinygltf) as the same
 // transition as the .seam beside it: flat base, target - flat morph target, the .seam's UVs and
-// triangles, the image, the eased weight animation, the objective in extras. Written atomically.
+// triangles, the image, the eased weight animation, the objective in extras. Written atomically. The
+// meshopt export (--gltf-compress meshopt) keeps every vertex, passes the validator as it is and with its
+// views decoded, and holds both states within its stated bound of the float export (docs/gltf.md).
 #include "gltf_builder.h"
 #include "gltf_tools.h"
 #include "io/gltf_accessors.h"
