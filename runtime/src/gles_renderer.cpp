@@ -8,7 +8,9 @@
 #include "easing_internal.h"
 #include "frame_rules.h"
 #include "gles_shaders.h"
+#ifndef SEAM_NO_IMAGE_DECODER
 #include "image_decode.h"
+#endif
 #include "render_geometry.h"
 #include "runtime_alloc.h"
 
@@ -301,19 +303,44 @@ seam_result upload_geometry(seam_renderer* r, const seam_asset* asset, const flo
     return result;
 }
 
+// The RGBA8 image (rows top first) as the texture; with SEAM_RENDER_TINT_FROM_IMAGE also the mesh's colour.
+void upload_texture(seam_renderer* r, const seam_asset* asset, uint32_t flags, const unsigned char* rgba, int w, int h) {
+    if (flags & SEAM_RENDER_TINT_FROM_IMAGE) seam_runtime::mean_image_colour(asset, rgba, w, h, r->color);
+    glGenTextures(1, &r->texture);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r->texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    r->textured = 1;
+}
+
+GLint max_texture_size() {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    return max_size;
+}
+
+#ifdef SEAM_NO_IMAGE_DECODER
+seam_result decode_and_upload_image(seam_renderer*, const seam_asset*, const seam_renderer_options&, const seam_info&,
+                                    seam_diagnostic* d) {
+    return fail(d, SEAM_ERROR_IMAGE, "IMAG section: this runtime has no image decoder (SEAM_NO_IMAGE_DECODER): "
+                                     "decode the image and give its pixels to seam_renderer_create_with_pixels");
+}
+#else
 // The IMAG image as the texture: its size checked from the header against META and the texture limit
 // before anything is decoded, then decoded (through the renderer's allocator) and uploaded.
-seam_result upload_image(seam_renderer* r, const seam_asset* asset, const seam_renderer_options& o, const seam_info& info,
-                         seam_diagnostic* d) {
+seam_result decode_and_upload_image(seam_renderer* r, const seam_asset* asset, const seam_renderer_options& o,
+                                    const seam_info& info, seam_diagnostic* d) {
     size_t image_size = 0;
     const void* image = seam_asset_image(asset, &image_size);
-    if (!image || (o.flags & SEAM_RENDER_NO_TEXTURE)) return SEAM_OK;
     int w = 0, h = 0;
     if (!seam_image_dimensions(image, image_size, o.allocator, &w, &h))
         return fail(d, SEAM_ERROR_IMAGE, "IMAG section: not a PNG or JPEG header (or above 16384 px a side)");
-    GLint max_size = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-    seam_result result = seam_runtime::check_image_size(info, w, h, max_size, d);
+    seam_result result = seam_runtime::check_image_size(info, w, h, max_texture_size(), d);
     if (result != SEAM_OK) return result;
     int decoded_w = 0, decoded_h = 0;
     unsigned char* pixels = seam_decode_image_rgba(image, image_size, o.allocator, &decoded_w, &decoded_h);
@@ -324,19 +351,23 @@ seam_result upload_image(seam_renderer* r, const seam_asset* asset, const seam_r
         return fail(d, SEAM_ERROR_IMAGE, "IMAG section: the header says %dx%d but the image decodes to %dx%d", w, h,
                     decoded_w, decoded_h);
     }
-    if (o.flags & SEAM_RENDER_TINT_FROM_IMAGE) seam_runtime::mean_image_colour(asset, pixels, w, h, r->color);
-    glGenTextures(1, &r->texture);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, r->texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    upload_texture(r, asset, o.flags, pixels, w, h);
     seam_free_image(pixels, o.allocator);
-    r->textured = 1;
     return SEAM_OK;
+}
+#endif
+
+// The texture, unless there is no IMAG or SEAM_RENDER_NO_TEXTURE: from the host's pixels (checked
+// against META and the limits as a decoded image's header is), or decoded from IMAG.
+seam_result upload_image(seam_renderer* r, const seam_asset* asset, const seam_renderer_options& o, const seam_info& info,
+                         const seam_image_pixels* pixels, seam_diagnostic* d) {
+    if (!seam_asset_image(asset, nullptr) || (o.flags & SEAM_RENDER_NO_TEXTURE)) return SEAM_OK;
+    if (!pixels) return decode_and_upload_image(r, asset, o, info, d);
+    const auto side = [](uint32_t v) { return v > 0x7fffffffu ? 0x7fffffff : static_cast<int>(v); };
+    const int w = side(pixels->width), h = side(pixels->height);
+    const seam_result result = seam_runtime::check_image_size(info, w, h, max_texture_size(), d);
+    if (result == SEAM_OK) upload_texture(r, asset, o.flags, pixels->rgba, w, h);
+    return result;
 }
 
 // Quad vertex: position, uv.
@@ -448,16 +479,9 @@ void draw_image_quad(const seam_renderer* r, const seam_camera* camera, float op
     }
 }
 
-}  // namespace
-
-extern "C" {
-
-seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options, seam_renderer** out,
-                                 seam_diagnostic* diagnostic) {
-    if (diagnostic) diagnostic->message[0] = '\0';
-    if (!out) return seam_runtime::null_argument(diagnostic, "seam_renderer_create", "out");
-    *out = nullptr;
-    if (!asset) return seam_runtime::null_argument(diagnostic, "seam_renderer_create", "asset");
+// Both creations after their argument checks: asset and out are not NULL, *out is NULL.
+seam_result create_renderer(const seam_asset* asset, const seam_renderer_options* options, const seam_image_pixels* pixels,
+                            seam_renderer** out, seam_diagnostic* diagnostic) {
     seam_renderer_options o;
     memset(&o, 0, sizeof o);
     if (options) o = *options;
@@ -500,7 +524,7 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     if (context_gles >= 3) glBindVertexArray(0);  // never record into the host's vertex array object
     result = build_program(r, diagnostic);
     if (result == SEAM_OK) result = upload_geometry(r, asset, o.stagger_keys, plan, diagnostic);
-    if (result == SEAM_OK) result = upload_image(r, asset, o, info, diagnostic);
+    if (result == SEAM_OK) result = upload_image(r, asset, o, info, pixels, diagnostic);
     if (result == SEAM_OK && (o.flags & SEAM_RENDER_CROSSFADE) && r->textured)
         result = build_crossfade(r, asset, o.crossfade_span, diagnostic);
     if (result == SEAM_OK && glGetError() != GL_NO_ERROR)
@@ -512,6 +536,33 @@ seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_op
     }
     *out = r;
     return SEAM_OK;
+}
+
+}  // namespace
+
+extern "C" {
+
+seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options, seam_renderer** out,
+                                 seam_diagnostic* diagnostic) {
+    if (diagnostic) diagnostic->message[0] = '\0';
+    if (!out) return seam_runtime::null_argument(diagnostic, "seam_renderer_create", "out");
+    *out = nullptr;
+    if (!asset) return seam_runtime::null_argument(diagnostic, "seam_renderer_create", "asset");
+    return create_renderer(asset, options, nullptr, out, diagnostic);
+}
+
+seam_result seam_renderer_create_with_pixels(const seam_asset* asset, const seam_renderer_options* options,
+                                             const seam_image_pixels* pixels, seam_renderer** out,
+                                             seam_diagnostic* diagnostic) {
+    const char* const function = "seam_renderer_create_with_pixels";
+    if (diagnostic) diagnostic->message[0] = '\0';
+    if (!out) return seam_runtime::null_argument(diagnostic, function, "out");
+    *out = nullptr;
+    if (!asset) return seam_runtime::null_argument(diagnostic, function, "asset");
+    if (pixels && !pixels->rgba) return seam_runtime::null_argument(diagnostic, function, "pixels->rgba");
+    if (pixels && !seam_asset_image(asset, nullptr))
+        return fail(diagnostic, SEAM_ERROR_INVALID_ARGUMENT, "%s: pixels given for an asset without an IMAG section", function);
+    return create_renderer(asset, options, pixels, out, diagnostic);
 }
 
 void seam_renderer_destroy(seam_renderer* r) {

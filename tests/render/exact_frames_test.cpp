@@ -1,8 +1,9 @@
 // Exact frames through real Mesa EGL: SEAM_RENDER_CROSSFADE makes t = 0 the embedded image pixel for pixel
 // whatever the matching, and fades it out over its span; NaN and infinite progress and stagger give the
 // promised positions on the GPU (GLES 3 transform feedback) and the promised pixels on the GLES 2 path; the
-// embedded image's size is checked against META and SEAM_MAX_IMAGE_PIXELS before it is decoded; easings
-// filled by hand and NULL arguments. Also the renderer's GL-free creation steps on their own
+// embedded image's size is checked against META and SEAM_MAX_IMAGE_PIXELS before it is decoded, and pixels
+// the host decoded itself are the texture (seam_renderer_create_with_pixels); easings filled by hand and NULL
+// arguments. Also the renderer's GL-free creation steps on their own
 // (runtime/src/render_geometry.h).
 #include "render_fixture.h"
 #include "render_geometry.h"
@@ -433,6 +434,54 @@ TEST_F(EmbeddedImage, MorePixelsThanTheLimitAreRefusedBeforeDecoding) {
     EXPECT_EQ(seam_runtime::check_image_size(info, 4096, 4096, 16384, nullptr), SEAM_OK);
     info.image_width = 4097;
     EXPECT_EQ(seam_runtime::check_image_size(info, 4097, 4096, 16384, nullptr), SEAM_ERROR_IMAGE);
+}
+
+// seam_renderer_create_with_pixels: the host's decoded pixels are the texture (not IMAG's, which it does
+// not decode), checked against META as a header is; NULL pixels are seam_renderer_create.
+TEST_F(EmbeddedImage, HostPixelsAreTheTexture) {
+    const Picture picture;
+    Loaded a(half_cover(picture));
+    const seam_camera cam = straight_camera(a.asset);
+    seam_renderer_options o{};
+    o.flags = SEAM_RENDER_CROSSFADE;
+    std::vector<uint8_t> inverted = picture.rgba;
+    for (size_t i = 0; i < inverted.size(); ++i)
+        if (i % 4 != 3) inverted[i] = static_cast<uint8_t>(255 - inverted[i]);
+    seam_diagnostic d;
+    for (uint32_t path : {0u, static_cast<uint32_t>(SEAM_RENDER_FORCE_GLES2)}) {
+        o.flags = SEAM_RENDER_CROSSFADE | path;
+        const seam_image_pixels host = {inverted.data(), kSide, kSide};
+        seam_renderer* r = nullptr;
+        ASSERT_EQ(seam_renderer_create_with_pixels(a.asset, &o, &host, &r, &d), SEAM_OK) << d.message;
+        EXPECT_LE(largest_difference(draw(r, frame_at(0), cam, kSide, kSide, kGrey), inverted), 1) << "path " << path;
+        seam_renderer_destroy(r);
+        seam_renderer* decoded = renderer(a.asset, o.flags);
+        ASSERT_EQ(seam_renderer_create_with_pixels(a.asset, &o, nullptr, &r, &d), SEAM_OK) << d.message;
+        for (float t : {0.0f, 0.5f})
+            EXPECT_EQ(draw(r, frame_at(t), cam, kSide, kSide, kGrey), draw(decoded, frame_at(t), cam, kSide, kSide, kGrey))
+                << "path " << path << " progress " << t;
+        seam_renderer_destroy(r);
+        seam_renderer_destroy(decoded);
+    }
+    const seam_image_pixels narrow = {inverted.data(), kSide / 2, kSide};
+    seam_renderer* r = reinterpret_cast<seam_renderer*>(1);
+    EXPECT_EQ(seam_renderer_create_with_pixels(a.asset, &o, &narrow, &r, &d), SEAM_ERROR_IMAGE);
+    EXPECT_EQ(r, nullptr);
+    EXPECT_STREQ(d.message, "IMAG section: the image is 32x64 but META says 64x64");
+    o.flags = SEAM_RENDER_NO_TEXTURE;
+    EXPECT_EQ(seam_renderer_create_with_pixels(a.asset, &o, &narrow, &r, &d), SEAM_OK) << "ignored without a texture";
+    seam_renderer_destroy(r);
+    const seam_image_pixels missing = {nullptr, kSide, kSide};
+    EXPECT_EQ(seam_renderer_create_with_pixels(a.asset, nullptr, &missing, &r, &d), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_STREQ(d.message, "seam_renderer_create_with_pixels: pixels->rgba is NULL");
+    Loaded plain(seamless::testing::quad_contents());
+    const seam_image_pixels host = {inverted.data(), kSide, kSide};
+    EXPECT_EQ(seam_renderer_create_with_pixels(plain.asset, nullptr, &host, &r, &d), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_STREQ(d.message, "seam_renderer_create_with_pixels: pixels given for an asset without an IMAG section");
+    EXPECT_EQ(seam_renderer_create_with_pixels(nullptr, nullptr, &host, &r, &d), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_STREQ(d.message, "seam_renderer_create_with_pixels: asset is NULL");
+    EXPECT_EQ(seam_renderer_create_with_pixels(a.asset, nullptr, &host, nullptr, &d), SEAM_ERROR_INVALID_ARGUMENT);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
 // ---- the GL-free creation steps (render_geometry.h) ----

@@ -1,7 +1,8 @@
 // seamless-transition: a .seam transition in a WebGL 2 (or 1) canvas (index.d.ts documents the API).
-// The WebAssembly module (seamless_wasm.*, built by scripts/build-web) is the C runtime itself; this file
-// only moves bytes into it, drives its player from requestAnimationFrame and turns its errors into
-// rejected promises and thrown Errors with the runtime's message.
+// The WebAssembly module (seamless_wasm.*, built by scripts/build-web) is the C runtime itself, without an
+// image decoder; this file moves bytes into it, decodes the file's embedded image with the browser's own
+// decoder for it, drives its player from requestAnimationFrame and turns its errors into rejected promises
+// and thrown Errors with the runtime's message.
 import createSeamlessWasm from './seamless_wasm.mjs';
 
 let wasmPromise = null;
@@ -34,6 +35,34 @@ async function bytesOf(source) {
   const response = await fetch(source);
   if (!response.ok) throw new Error(`seamless: cannot fetch ${source}: HTTP ${response.status}`);
   return new Uint8Array(await response.arrayBuffer());
+}
+
+// The embedded image's pixels as seam_image_pixels wants them: RGBA8, straight alpha, rows top first, decoded
+// as the bytes are (no colour-space conversion, as stb_image in the native runtime). A 2D canvas keeps
+// premultiplied pixels, so where alpha is below 255 the colour is within half a level of the PNG's once
+// blended by that alpha.
+async function decodeImage(bytes) {
+  let bitmap;
+  try {
+    bitmap = await createImageBitmap(new Blob([bytes]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+  } catch (e) {
+    // The message the runtime gives for SEAM_ERROR_IMAGE (seam_result_string), with the browser's reason.
+    throw new Error(`seamless: image decode failed: IMAG section: the browser cannot decode the embedded image (${e.message})`);
+  }
+  const { width, height } = bitmap;
+  const canvas = globalThis.OffscreenCanvas ? new OffscreenCanvas(width, height)
+    : Object.assign(document.createElement('canvas'), { width, height });
+  const context = canvas.getContext('2d', { willReadFrequently: true });
+  context.drawImage(bitmap, 0, 0);
+  bitmap.close();
+  return context.getImageData(0, 0, width, height);
+}
+
+// Copies `bytes` into the module's memory; the caller frees the pointer.
+function copyIn(module, bytes) {
+  const p = module._malloc(Math.max(1, bytes.length));
+  module.HEAPU8.set(bytes, p);
+  return p;
 }
 
 function easingArgs(easing) {
@@ -196,24 +225,42 @@ export class Transition {
  *  version) or the canvas has no WebGL 2. */
 export async function load(canvas, source, options = {}) {
   const [module, bytes] = await Promise.all([wasm(), bytesOf(source)]);
-  if (!canvas.id) canvas.id = `seamless-canvas-${++canvasIds}`;
-  const selector = '#' + canvas.id;
-  const selectorBytes = module.lengthBytesUTF8(selector) + 1;
-  const selectorPtr = module._malloc(selectorBytes);
-  module.stringToUTF8(selector, selectorPtr, selectorBytes);
-  const data = module._malloc(Math.max(1, bytes.length));
-  module.HEAPU8.set(bytes, data);
+  const fail = () => new Error('seamless: ' + module.UTF8ToString(module._sw_last_error()));
+  const data = copyIn(module, bytes);
+  const asset = module._sw_load(data, bytes.length);
+  module._free(data);
+  if (!asset) throw fail();
   let flags = RENDER_TINT_FROM_IMAGE | RENDER_ALPHA_BLEND;
   if (options.crossfade) flags |= RENDER_CROSSFADE;
   if (options.smoothNormals) flags |= RENDER_SMOOTH_NORMALS;
   if (options.texture === false) flags |= RENDER_NO_TEXTURE;
   const stagger = options.stagger ?? 0;
   const source_ = STAGGER_SOURCES[options.staggerSource ?? (stagger > 0 ? 'height' : 'none')];
-  if (source_ === undefined) throw new Error(`seamless: unknown staggerSource "${options.staggerSource}"`);
-  const handle = module._sw_create(selectorPtr, data, bytes.length, flags, options.crossfadeSpan ?? 0, source_, stagger,
-    options.tilt ?? 0.6, options.preserveDrawingBuffer ? 1 : 0, options.webglVersion === 1 ? 1 : 2);
-  module._free(data);
+  let image = null;
+  try {
+    if (source_ === undefined) throw new Error(`seamless: unknown staggerSource "${options.staggerSource}"`);
+    const sizePtr = module._malloc(4);
+    const imagePtr = module._seam_asset_image(asset, sizePtr);
+    const imageSize = module.HEAPU32[sizePtr >> 2];
+    module._free(sizePtr);
+    // A copy: the module's memory may grow (and its views detach) while the browser decodes.
+    if (imagePtr && !(flags & RENDER_NO_TEXTURE)) image = await decodeImage(module.HEAPU8.slice(imagePtr, imagePtr + imageSize));
+  } catch (e) {
+    module._seam_asset_free(asset);
+    throw e;
+  }
+  if (!canvas.id) canvas.id = `seamless-canvas-${++canvasIds}`;
+  const selector = '#' + canvas.id;
+  const selectorBytes = module.lengthBytesUTF8(selector) + 1;
+  const selectorPtr = module._malloc(selectorBytes);
+  module.stringToUTF8(selector, selectorPtr, selectorBytes);
+  const pixels = image ? copyIn(module, image.data) : 0;
+  // sw_create owns the asset from here, also when it fails.
+  const handle = module._sw_create(selectorPtr, asset, pixels, image ? image.width : 0, image ? image.height : 0, flags,
+    options.crossfadeSpan ?? 0, source_, stagger, options.tilt ?? 0.6, options.preserveDrawingBuffer ? 1 : 0,
+    options.webglVersion === 1 ? 1 : 2);
+  if (pixels) module._free(pixels);
   module._free(selectorPtr);
-  if (!handle) throw new Error('seamless: ' + module.UTF8ToString(module._sw_last_error()));
+  if (!handle) throw fail();
   return new Transition(module, handle, canvas, options);
 }

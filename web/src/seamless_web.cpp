@@ -18,8 +18,11 @@
 
 // The renderer declares its GLES 3 entry points weak (a GLES 2-only libGLESv2 lacks them), and a weak
 // reference alone does not make the linker import Emscripten's: named here, they are, and on WebGL 2 the
-// renderer takes its GLES 3 path (vertex arrays, 32-bit indices). glMapBufferRange is Emscripten's
-// write-only emulation: seam_renderer_capture_positions does not work on the web.
+// renderer takes its GLES 3 path (vertex arrays, 32-bit indices). WebGL 2 cannot map a buffer for reading
+// (Emscripten emulates write-only mapping, and only with FULL_ES3's 2 KB of gzipped JavaScript): these two
+// map nothing, so seam_renderer_capture_positions returns SEAM_ERROR_GL on the web.
+extern "C" void* glMapBufferRange(GLenum, GLintptr, GLsizeiptr, GLbitfield) { return nullptr; }
+extern "C" GLboolean glUnmapBuffer(GLenum) { return GL_FALSE; }
 extern "C" EMSCRIPTEN_KEEPALIVE const void* const sw_gles3_entry_points[] = {
     reinterpret_cast<const void*>(&glBindVertexArray),     reinterpret_cast<const void*>(&glGenVertexArrays),
     reinterpret_cast<const void*>(&glDeleteVertexArrays),  reinterpret_cast<const void*>(&glTransformFeedbackVaryings),
@@ -66,23 +69,35 @@ extern "C" {
 
 EMSCRIPTEN_KEEPALIVE const char* sw_last_error(void) { return g_error; }
 
-// Loads `size` bytes of a .seam into a WebGL context on the canvas `selector` ("#id"): WebGL 2 (the
-// renderer's GLES 3 path) unless webgl_version is 1 or the browser has none, then WebGL 1 (its GLES 2 path).
-// flags: SEAM_RENDER_*; stagger_source 0 for none. The bytes are the caller's; the asset keeps its own copy.
-EMSCRIPTEN_KEEPALIVE Transition* sw_create(const char* selector, const uint8_t* data, uint32_t size, uint32_t flags,
-                                           float crossfade_span, int32_t stagger_source, float stagger, float tilt,
-                                           int32_t preserve_drawing_buffer, int32_t webgl_version) {
+// Loads `size` bytes of a .seam (the caller's; the asset keeps its own copy); NULL with sw_last_error if they
+// do not load. The host then decodes its IMAG image (seam_asset_image) and calls sw_create.
+EMSCRIPTEN_KEEPALIVE seam_asset* sw_load(const uint8_t* data, uint32_t size) {
     g_error[0] = 0;
-    Transition* t = new (std::nothrow) Transition;
-    if (!t) return set_error("out of memory", nullptr), nullptr;
+    seam_asset* asset = nullptr;
     seam_diagnostic d{};
     seam_load_options load{};
-    const seam_result loaded = seam_asset_load_memory(data, size, &load, &t->asset, &d);
-    if (loaded != SEAM_OK) {
-        set_error(seam_result_string(loaded), d.message);
-        delete t;
-        return nullptr;
+    const seam_result loaded = seam_asset_load_memory(data, size, &load, &asset, &d);
+    if (loaded != SEAM_OK) set_error(seam_result_string(loaded), d.message);
+    return asset;
+}
+
+// Puts `asset` (sw_load's; the transition owns it from here, also when this fails) into a WebGL context on
+// the canvas `selector` ("#id"): WebGL 2 (the renderer's GLES 3 path) unless webgl_version is 1 or the
+// browser has none, then WebGL 1 (its GLES 2 path). rgba: NULL, or the IMAG image decoded by the browser,
+// width * height RGBA8 texels, rows top first (seam_image_pixels; the module has no image decoder).
+// flags: SEAM_RENDER_*; stagger_source 0 for none.
+EMSCRIPTEN_KEEPALIVE Transition* sw_create(const char* selector, seam_asset* asset, const uint8_t* rgba, uint32_t width,
+                                           uint32_t height, uint32_t flags, float crossfade_span, int32_t stagger_source,
+                                           float stagger, float tilt, int32_t preserve_drawing_buffer,
+                                           int32_t webgl_version) {
+    g_error[0] = 0;
+    Transition* t = new (std::nothrow) Transition;
+    if (!t) {
+        seam_asset_free(asset);
+        return set_error("out of memory", nullptr), nullptr;
     }
+    t->asset = asset;
+    seam_diagnostic d{};
     EmscriptenWebGLContextAttributes attributes;
     emscripten_webgl_init_context_attributes(&attributes);
     attributes.majorVersion = webgl_version == 1 ? 1 : 2;
@@ -123,7 +138,8 @@ EMSCRIPTEN_KEEPALIVE Transition* sw_create(const char* selector, const uint8_t* 
     ro.flags = flags;
     ro.crossfade_span = crossfade_span;
     ro.stagger_keys = keys.empty() ? nullptr : keys.data();
-    const seam_result created = seam_renderer_create(t->asset, &ro, &t->renderer, &d);
+    const seam_image_pixels pixels = {rgba, width, height};
+    const seam_result created = seam_renderer_create_with_pixels(t->asset, &ro, rgba ? &pixels : nullptr, &t->renderer, &d);
     if (created != SEAM_OK) {
         set_error(seam_result_string(created), d.message);
         delete t;

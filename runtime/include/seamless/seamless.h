@@ -406,6 +406,26 @@ typedef struct seam_renderer seam_renderer;
  * (errors the host left pending are cleared first, not reported as the renderer's). */
 SEAM_API seam_result seam_renderer_create(const seam_asset* asset, const seam_renderer_options* options,
                                           seam_renderer** out, seam_diagnostic* diagnostic);
+
+/* The IMAG image decoded by the host (a browser's or the platform's image decoder, from the bytes
+ * seam_asset_image gives): width * height RGBA8 texels, straight (not premultiplied) alpha, rows top first,
+ * no padding between them. */
+typedef struct seam_image_pixels {
+    const uint8_t* rgba;
+    uint32_t width, height;
+} seam_image_pixels;
+
+/* seam_renderer_create, with the texture uploaded from `pixels` (read during the call, not kept) instead of
+ * IMAG decoded by stb_image. pixels NULL: exactly seam_renderer_create. Their size is checked as a decoded
+ * image's header is: SEAM_ERROR_IMAGE if it is not META's image_width x image_height, has more than
+ * SEAM_MAX_IMAGE_PIXELS pixels or exceeds GL_MAX_TEXTURE_SIZE. With SEAM_RENDER_NO_TEXTURE they are ignored.
+ * SEAM_ERROR_INVALID_ARGUMENT for pixels->rgba NULL or an asset without IMAG; otherwise as seam_renderer_create.
+ * A runtime built with SEAM_NO_IMAGE_DECODER defined (the web build: stb_image left out) decodes nothing:
+ * there, creating a textured renderer of an asset with IMAG needs this call, and seam_renderer_create
+ * returns SEAM_ERROR_IMAGE for it (SEAM_RENDER_NO_TEXTURE still works). */
+SEAM_API seam_result seam_renderer_create_with_pixels(const seam_asset* asset, const seam_renderer_options* options,
+                                                      const seam_image_pixels* pixels, seam_renderer** out,
+                                                      seam_diagnostic* diagnostic);
 /* Deletes the GL objects and frees the renderer; NULL is allowed. */
 SEAM_API void seam_renderer_destroy(seam_renderer* renderer);
 /* Draws one frame into the bound framebuffer and viewport (depth test on; the caller clears). Per frame:
