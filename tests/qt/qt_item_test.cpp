@@ -1,12 +1,14 @@
 // The QML type SeamlessTransition (qt/) in a real window (Xvfb, Mesa): its frames at progress 0, 0.5 and 1
 // against seamless-play's of the same file and size (PSNR >= 30 dB over the item), its errors through
-// status and errorString, and the demo (qt/demo/Main.qml): a click on an icon plays it to its end.
+// status and errorString, the demo (qt/demo/Main.qml): a click on an icon plays it to its end, and the QML
+// snippet of docs/runtime.md ("In Qt Quick"), read from there: it loads, shows the image and plays on a tap.
 // Files are made by the ctest driver (run_qt_test.sh) in SEAMLESS_QT_WORK: cross.seam, truncated.seam,
 // newer_major.seam, play_t0.png, play_t0.5.png, play_t1.png.
 #include "seamless_graphics.h"
 
 #include <gtest/gtest.h>
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QGuiApplication>
@@ -25,6 +27,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -81,6 +84,51 @@ QQuickItem* find_item(QQuickItem* root, const QString& name) {
 }
 
 QQuickItem* item_of(QQuickView& view) { return view.rootObject()->findChild<QQuickItem*>(QStringLiteral("item")); }
+
+// The first ```qml block after the marker comment naming QtItem.DocsSnippetPlays in docs/runtime.md, as
+// written there; empty when the marker or the block is missing.
+QByteArray docs_snippet() {
+    QFile docs(QStringLiteral(SEAMLESS_RUNTIME_DOC));
+    if (!docs.open(QIODevice::ReadOnly)) return {};
+    const QByteArray text = docs.readAll(), open = "```qml\n";
+    const qsizetype marker = text.indexOf("QtItem.DocsSnippetPlays");
+    const qsizetype start = marker < 0 ? -1 : text.indexOf(open, marker);
+    const qsizetype end = start < 0 ? -1 : text.indexOf("\n```", start);
+    return end < 0 ? QByteArray() : text.mid(start + open.size(), end + 1 - start - open.size());
+}
+
+// The share of `image`'s pixels that differ from its top-left one: 0 for a blank frame.
+double drawn_share(const QImage& image) {
+    const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+    const QRgb corner = rgb.pixel(0, 0);
+    qint64 differ = 0;
+    for (int y = 0; y < rgb.height(); ++y)
+        for (int x = 0; x < rgb.width(); ++x) differ += rgb.pixel(x, y) != corner;
+    return double(differ) / (double(rgb.width()) * rgb.height());
+}
+
+// While alive: collects the QML warnings and errors from files whose URL contains `file`, for a test to
+// check; every message still goes to Qt's handler too.
+class QmlMessages {
+public:
+    explicit QmlMessages(const QString& file) {
+        file_ = file;
+        messages_.clear();
+        previous_ = qInstallMessageHandler(collect);
+    }
+    ~QmlMessages() { qInstallMessageHandler(previous_); }
+    const std::vector<std::string>& messages() const { return messages_; }
+
+private:
+    static void collect(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+        if (type != QtDebugMsg && type != QtInfoMsg && context.file && QString::fromUtf8(context.file).contains(file_))
+            messages_.push_back(message.toStdString());
+        if (previous_) previous_(type, context, message);
+    }
+    static inline QString file_;
+    static inline std::vector<std::string> messages_;
+    static inline QtMessageHandler previous_ = nullptr;
+};
 
 }  // namespace
 
@@ -140,6 +188,47 @@ TEST(QtItem, DemoClickPlaysToTheEnd) {
     EXPECT_TRUE(wait_until([&] { return finished.count() == 1; }, 10000));
     EXPECT_EQ(icon->property("progress").toDouble(), 1.0);
     EXPECT_FALSE(icon->property("running").toBool());
+}
+
+// docs/runtime.md's QML snippet, as written there, in a file beside the cup.seam it names: it loads without
+// a QML error, shows the image at progress 0, and its tap plays the transition to the mesh (finished(),
+// progress 1, a different frame), with no QML warning on the way.
+TEST(QtItem, DocsSnippetPlays) {
+    const QByteArray snippet = docs_snippet();
+    ASSERT_FALSE(snippet.isEmpty()) << "no ```qml block after the QtItem.DocsSnippetPlays marker in " SEAMLESS_RUNTIME_DOC;
+    const QString dir = work("snippet");
+    ASSERT_TRUE(QDir().mkpath(dir));
+    QFile::remove(dir + "/cup.seam");
+    ASSERT_TRUE(QFile::copy(work("cross.seam"), dir + "/cup.seam"));
+    QFile file(dir + "/Snippet.qml");
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    file.write(snippet);
+    file.close();
+    QmlMessages qml(QStringLiteral("Snippet.qml"));
+    {
+        QQuickView view;
+        view.engine()->addImportPath(QStringLiteral(SEAMLESS_QML_IMPORT_DIR));
+        view.setSource(QUrl::fromLocalFile(file.fileName()));
+        ASSERT_EQ(view.status(), QQuickView::Ready) << (view.errors().isEmpty() ? "" : view.errors().first().toString().toStdString());
+        QQuickItem* item = view.rootObject();
+        ASSERT_NE(item, nullptr);
+        view.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+        ASSERT_TRUE(wait_until([&] { return item->property("status").toInt() != 0; }, 5000));
+        ASSERT_EQ(item->property("status").toInt(), 1) << item->property("errorString").toString().toStdString();  // Ready
+        const QImage image = view.grabWindow();
+        image.save(work("snippet_t0.png"));
+        EXPECT_GT(drawn_share(image), 0.05) << "progress 0 shows nothing (snippet_t0.png)";
+        QSignalSpy finished(item, SIGNAL(finished()));
+        QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, QPoint(int(item->width() / 2), int(item->height() / 2)));
+        EXPECT_TRUE(wait_until([&] { return finished.count() == 1; }, 10000)) << "the tap did not play it to its end";
+        EXPECT_EQ(item->property("progress").toDouble(), 1.0);
+        const QImage mesh = view.grabWindow();
+        mesh.save(work("snippet_t1.png"));
+        EXPECT_GT(drawn_share(mesh), 0.05) << "progress 1 shows nothing (snippet_t1.png)";
+        EXPECT_LT(psnr(image, mesh), 30.0) << "the frame did not change (snippet_t0.png, snippet_t1.png)";
+    }
+    for (const std::string& m : qml.messages()) ADD_FAILURE() << "QML: " << m;
 }
 
 int main(int argc, char** argv) {
