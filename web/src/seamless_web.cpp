@@ -19,7 +19,7 @@
 // The renderer declares its GLES 3 entry points weak (a GLES 2-only libGLESv2 lacks them), and a weak
 // reference alone does not make the linker import Emscripten's: named here, they are, and on WebGL 2 the
 // renderer takes its GLES 3 path (vertex arrays, 32-bit indices). WebGL 2 cannot map a buffer for reading
-// (Emscripten emulates write-only mapping, and only with FULL_ES3's 2 KB of gzipped JavaScript): these two
+// (Emscripten emulates write-only mapping, only with FULL_ES3, which the module is built without): these two
 // map nothing, so seam_renderer_capture_positions returns SEAM_ERROR_GL on the web.
 extern "C" void* glMapBufferRange(GLenum, GLintptr, GLsizeiptr, GLbitfield) { return nullptr; }
 extern "C" GLboolean glUnmapBuffer(GLenum) { return GL_FALSE; }
