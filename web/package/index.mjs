@@ -38,9 +38,10 @@ async function bytesOf(source) {
 }
 
 // The embedded image's pixels as seam_image_pixels wants them: RGBA8, straight alpha, rows top first, decoded
-// as the bytes are (no colour-space conversion, as stb_image in the native runtime). A 2D canvas keeps
-// premultiplied pixels, so where alpha is below 255 the colour is within half a level of the PNG's once
-// blended by that alpha.
+// as the bytes are (no colour-space conversion, as stb_image in the native runtime). Opaque pixels are
+// exact; a 2D canvas keeps premultiplied pixels, so where alpha is below 255 the colour is within one level
+// of the file's once blended by that alpha (docs/runtime.md, "On the web"). Not a scratch WebGL context:
+// it would count against the browser's limit of live contexts.
 async function decodeImage(bytes) {
   let bitmap;
   try {
