@@ -1,9 +1,10 @@
 // The QML type SeamlessTransition (qt/) in a real window (Xvfb, Mesa): its frames at progress 0, 0.5 and 1
-// against seamless-play's of the same file and size (PSNR >= 30 dB over the item), its errors through
-// status and errorString, the demo (qt/demo/Main.qml): a click on an icon plays it to its end, and the QML
-// snippet of docs/runtime.md ("In Qt Quick"), read from there: it loads, shows the image and plays on a tap.
+// against seamless-play's of the same file and size (PSNR >= 30 dB over the item), its errors (the
+// reader's and the renderer's) through status and errorString, the demo (qt/demo/Main.qml): a click on an
+// icon plays it to its end, and the QML snippet of docs/runtime.md ("In Qt Quick"), read from there: it
+// loads, shows the image and plays on a tap.
 // Files are made by the ctest driver (run_qt_test.sh) in SEAMLESS_QT_WORK: cross.seam, truncated.seam,
-// newer_major.seam, play_t0.png, play_t0.5.png, play_t1.png.
+// newer_major.seam, wrong_size.seam, play_t0.png, play_t0.5.png, play_t1.png.
 #include "seamless_graphics.h"
 
 #include <gtest/gtest.h>
@@ -155,12 +156,18 @@ TEST(QtItem, BadFilesGiveTheRuntimesMessage) {
         const char* message;
     } cases[] = {{"missing.seam", "cannot open"},
                  {"truncated.seam", "truncated: header: file_size is"},
-                 {"newer_major.seam", "unsupported version: header: format version 2."}};
+                 {"newer_major.seam", "unsupported version: header: format version 2."},
+                 {"wrong_size.seam", "IMAG section: the image is 256x256 but META says 255x256"}};
     for (const auto& c : cases) {
         auto view = view_of(work(c.file));
         QQuickItem* item = item_of(*view);
         ASSERT_NE(item, nullptr);
-        EXPECT_EQ(item->property("status").toInt(), 2) << c.file;  // SeamlessTransition.Error
+        // A file that loads but whose renderer cannot be made is reported from the render thread, at the
+        // frame after the one that tried: frames are asked for until then.
+        EXPECT_TRUE(wait_until([&] {
+            item->update();
+            return item->property("status").toInt() == 2;  // SeamlessTransition.Error
+        }, 5000)) << c.file;
         const QString error = item->property("errorString").toString();
         EXPECT_TRUE(error.contains(c.file)) << error.toStdString();
         EXPECT_TRUE(error.contains(c.message)) << error.toStdString();

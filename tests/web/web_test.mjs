@@ -1,12 +1,13 @@
 // web_test.mjs PACKAGE_DIR DEMO_DIR WORK_DIR: the web package (scripts/build-web) in Debian's headless
 // Chromium (tests/gltf/headless_chromium.mjs). WORK_DIR holds tests/support/make_binding_files.sh's files:
-// cross.seam, truncated.seam, newer_major.seam and seamless-play's frames play_t0.png, play_t0.5.png,
+// cross.seam, truncated.seam, newer_major.seam, wrong_size.seam and seamless-play's frames play_t0.png, play_t0.5.png,
 // play_t1.png (256 x 256, its default camera).
 // Checks, each a failure message on stderr and exit 1:
 //   - the canvas at progress 0, 0.5 and 1 against seamless-play's frame, on WebGL 2 (the renderer's GLES 3
 //     path) and WebGL 1 (its GLES 2 path): PSNR >= 30 dB over the widget;
-//   - a truncated file, a newer major version and a missing URL reject load() with the runtime's message
-//     (or the HTTP status), and the page raises no error;
+//   - a truncated file, a newer major version, an embedded image (decoded by the browser) of another size
+//     than META's and a missing URL reject load() with the runtime's message (or the HTTP status), and the
+//     page raises no error;
 //   - the demo page: pressing its button plays the transition to its end (progress 1, the promise resolves).
 // With --bench VERTICES_SEAM: prints the mean frame time of that file's transition drawn 200 times instead.
 import fs from 'node:fs';
@@ -146,6 +147,7 @@ try {
     const bad = [
       ['truncated.seam', /truncated|too small|size|header/i],
       ['newer_major.seam', /version/i],
+      ['wrong_size.seam', /^seamless: image decode failed: IMAG section: the image is 256x256 but META says 255x256$/],
       ['missing.seam', /cannot fetch .*missing\.seam: HTTP 404/],
     ];
     for (const [file, expected] of bad) {

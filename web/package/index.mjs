@@ -41,8 +41,9 @@ async function bytesOf(source) {
 // as the bytes are (no colour-space conversion, as stb_image in the native runtime). Opaque pixels are
 // exact; a 2D canvas keeps premultiplied pixels, so where alpha is below 255 the colour is within one level
 // of the file's once blended by that alpha (docs/runtime.md, "On the web"). Not a scratch WebGL context:
-// it would count against the browser's limit of live contexts.
-async function decodeImage(bytes) {
+// it would count against the browser's limit of live contexts. check(width, height) throws for a size the
+// renderer refuses, before any copy of the pixels is made.
+async function decodeImage(bytes, check) {
   let bitmap;
   try {
     bitmap = await createImageBitmap(new Blob([bytes]), { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
@@ -51,12 +52,16 @@ async function decodeImage(bytes) {
     throw new Error(`seamless: image decode failed: IMAG section: the browser cannot decode the embedded image (${e.message})`);
   }
   const { width, height } = bitmap;
-  const canvas = globalThis.OffscreenCanvas ? new OffscreenCanvas(width, height)
-    : Object.assign(document.createElement('canvas'), { width, height });
-  const context = canvas.getContext('2d', { willReadFrequently: true });
-  context.drawImage(bitmap, 0, 0);
-  bitmap.close();
-  return context.getImageData(0, 0, width, height);
+  try {
+    check(width, height);
+    const canvas = globalThis.OffscreenCanvas ? new OffscreenCanvas(width, height)
+      : Object.assign(document.createElement('canvas'), { width, height });
+    const context = canvas.getContext('2d', { willReadFrequently: true });
+    context.drawImage(bitmap, 0, 0);
+    return context.getImageData(0, 0, width, height);
+  } finally {
+    bitmap.close();
+  }
 }
 
 // Copies `bytes` into the module's memory; the caller frees the pointer.
@@ -245,7 +250,10 @@ export async function load(canvas, source, options = {}) {
     const imageSize = module.HEAPU32[sizePtr >> 2];
     module._free(sizePtr);
     // A copy: the module's memory may grow (and its views detach) while the browser decodes.
-    if (imagePtr && !(flags & RENDER_NO_TEXTURE)) image = await decodeImage(module.HEAPU8.slice(imagePtr, imagePtr + imageSize));
+    const fits = (width, height) => {
+      if (!module._sw_image_fits(asset, width, height)) throw fail();
+    };
+    if (imagePtr && !(flags & RENDER_NO_TEXTURE)) image = await decodeImage(module.HEAPU8.slice(imagePtr, imagePtr + imageSize), fits);
   } catch (e) {
     module._seam_asset_free(asset);
     throw e;

@@ -5,6 +5,7 @@
 // Errors: a function that fails returns 0 and leaves the runtime's message in sw_last_error().
 #include "seamless/seamless.h"
 #include "seamless_platform/preview.h"
+#include "render_geometry.h"  // the renderer's image-size rule (runtime/src; the module is built with the runtime)
 
 #include <emscripten/emscripten.h>
 #include <emscripten/html5.h>
@@ -70,7 +71,8 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE const char* sw_last_error(void) { return g_error; }
 
 // Loads `size` bytes of a .seam (the caller's; the asset keeps its own copy); NULL with sw_last_error if they
-// do not load. The host then decodes its IMAG image (seam_asset_image) and calls sw_create.
+// do not load. The host then decodes its IMAG image (seam_asset_image), checks it (sw_image_fits) and calls
+// sw_create.
 EMSCRIPTEN_KEEPALIVE seam_asset* sw_load(const uint8_t* data, uint32_t size) {
     g_error[0] = 0;
     seam_asset* asset = nullptr;
@@ -79,6 +81,19 @@ EMSCRIPTEN_KEEPALIVE seam_asset* sw_load(const uint8_t* data, uint32_t size) {
     const seam_result loaded = seam_asset_load_memory(data, size, &load, &asset, &d);
     if (loaded != SEAM_OK) set_error(seam_result_string(loaded), d.message);
     return asset;
+}
+
+// 1 when a decoded image of width x height may be the asset's texture: the renderer's rule (META's size, at
+// most SEAM_MAX_IMAGE_PIXELS; GL_MAX_TEXTURE_SIZE is checked at sw_create, in the context). Else 0 with
+// sw_last_error. The host asks before it copies the browser's decoded pixels anywhere.
+EMSCRIPTEN_KEEPALIVE int32_t sw_image_fits(const seam_asset* asset, int32_t width, int32_t height) {
+    g_error[0] = 0;
+    seam_info info;
+    seam_asset_get_info(asset, &info);
+    seam_diagnostic d{};
+    const seam_result r = seam_runtime::check_image_size(info, width, height, INT32_MAX, &d);
+    if (r != SEAM_OK) set_error(seam_result_string(r), d.message);
+    return r == SEAM_OK;
 }
 
 // Puts `asset` (sw_load's; the transition owns it from here, also when this fails) into a WebGL context on
