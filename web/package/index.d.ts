@@ -68,6 +68,7 @@ export class Transition {
 }
 
 /** Loads a .seam into a WebGL 2 context on canvas. Rejects with an Error carrying the runtime's message
- *  when the file does not load (missing, truncated, damaged, a newer major version) or there is no WebGL 2. */
+ *  when the file does not load (missing, truncated, damaged, a newer major version), its embedded image does
+ *  not decode in the browser or is not the size the file says, or there is no WebGL 2. */
 export function load(canvas: HTMLCanvasElement, source: ArrayBuffer | ArrayBufferView | string | URL,
   options?: LoadOptions): Promise<Transition>;
