@@ -45,9 +45,7 @@ if(SEAMLESS_EGL_INCLUDE_DIR AND SEAMLESS_EGL_LIBRARY AND SEAMLESS_GLESV2_LIBRARY
   set(seamless_have_egl ON)
 endif()
 option(SEAMLESS_BUILD_PLATFORM "Build platform/ (headless EGL), seamless-play and the render tests" ${seamless_have_egl})
-if(SEAMLESS_BUILD_PLATFORM)
-  add_subdirectory(platform)
-endif()
+add_subdirectory(platform)  # the easing names always; EGL and the preview with SEAMLESS_BUILD_PLATFORM
 # web/: the runtime for the web (Emscripten), where emcc is found; not in cross or sanitizer builds.
 find_program(SEAMLESS_EMCC emcc)
 set(seamless_have_emcc OFF)

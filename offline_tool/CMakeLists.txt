@@ -62,11 +62,12 @@ target_link_libraries(seamless_seam_compact PUBLIC seamless_seam_writer PRIVATE 
 add_library(seamless_bake_core STATIC
   src/bake/bake.cpp
   src/bake/fidelity.cpp
+  src/corners/foreground.cpp
+  src/corners/image_tools.cpp
   src/bake/memory_budget.cpp
-  src/cli/exit_codes.cpp
   src/bake/report.cpp
   src/io/atomic_file.cpp
-  src/io/contour_corners.cpp
+  src/corners/contour_corners.cpp
   src/io/gltf_accessors.cpp
   src/io/gltf_buffer.cpp
   src/io/gltf_draco.cpp
@@ -75,7 +76,7 @@ add_library(seamless_bake_core STATIC
   src/io/gltf_mesh.cpp
   src/io/gltf_quantized.cpp
   src/io/gltf_writer.cpp
-  src/io/image_corners.cpp
+  src/corners/image_corners.cpp
   src/io/image_header.cpp
   src/io/input_error.cpp
   src/io/mesh_input.cpp
@@ -84,13 +85,24 @@ add_library(seamless_bake_core STATIC
 )
 target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(seamless_bake_core SYSTEM PUBLIC ${SEAMLESS_TINYGLTF_INCLUDE_DIR})
-target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_writer seamless_seam_compact seamless::runtime seamless::platform
-  SeamlessOpenCV::OpenCV tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
+target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_writer seamless_seam_compact seamless::runtime
+  seamless::easing_names SeamlessOpenCV::OpenCV tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
   PRIVATE meshoptimizer::meshoptimizer draco::draco)
+# --preview renders through platform/ (headless EGL); without it (SEAMLESS_BUILD_PLATFORM=OFF) the baker
+# refuses --preview.
+if(TARGET seamless::platform)
+  target_link_libraries(seamless_bake_core PUBLIC seamless::platform)
+  target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_HAVE_PREVIEW=1)
+else()
+  target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_HAVE_PREVIEW=0)
+endif()
 target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
 
-add_executable(seamless-bake src/cli/bake_main.cpp src/cli/help_formatter.cpp)
-target_link_libraries(seamless-bake PRIVATE seamless_bake_core CLI11::CLI11)
+# cli/: the command line, only in the executable (and the tests of its exit codes).
+add_library(seamless_bake_cli STATIC src/cli/exit_codes.cpp src/cli/help_formatter.cpp)
+target_link_libraries(seamless_bake_cli PUBLIC seamless_bake_core CLI11::CLI11)
+add_executable(seamless-bake src/cli/bake_main.cpp)
+target_link_libraries(seamless-bake PRIVATE seamless_bake_cli)
 add_executable(seamless::bake ALIAS seamless-bake)
 
 # Benchmarks (not run by ctest): scripts/bench runs it and docs/BENCHMARKS.md records its output.

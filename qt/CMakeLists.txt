@@ -22,6 +22,7 @@ install(FILES ${CMAKE_BINARY_DIR}/qml/Seamless/qmldir ${CMAKE_BINARY_DIR}/qml/Se
 qt_add_executable(seamless-qt-demo demo/main.cpp)
 qt_add_qml_module(seamless-qt-demo URI SeamlessDemo VERSION 1.0 QML_FILES demo/Main.qml NO_RESOURCE_TARGET_PATH)
 target_link_libraries(seamless-qt-demo PRIVATE Qt6::Quick)
+target_include_directories(seamless-qt-demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # seamless_graphics.h
 target_compile_definitions(seamless-qt-demo PRIVATE SEAMLESS_QML_BUILD_DIR="${SEAMLESS_QML_IMPORT_DIR}"
   SEAMLESS_QML_INSTALL_DIR="${CMAKE_INSTALL_LIBDIR}/qt6/qml")
 add_dependencies(seamless-qt-demo seamless_qtplugin)

@@ -39,10 +39,10 @@ if(TARGET seamless_bake_core)
   add_subdirectory(support)
 endif()
 
-foreach(suite format solver bake corners gltf runtime render web qt fuzz consumer)
+foreach(suite layout format solver bake corners gltf runtime render web qt fuzz consumer)
   # The consumer projects build against the installed package without the sanitizers' flags: they test
-  # the packaging, in the plain build only.
-  if(suite STREQUAL "consumer" AND SEAMLESS_SANITIZE)
+  # the packaging, in the plain build only; the walls are the sources', checked once, there too.
+  if((suite STREQUAL "consumer" OR suite STREQUAL "layout") AND (SEAMLESS_SANITIZE OR CMAKE_CROSSCOMPILING))
     continue()
   endif()
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt")

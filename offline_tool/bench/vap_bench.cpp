@@ -4,7 +4,7 @@
 // evaluation that hits its time limit still gives a ratio. Usage:
 //   seamless-vap-bench [--full-limit SECONDS] [--limit SECONDS] [--cases cross,dodecahedron,plane,map]
 //   seamless-vap-bench --write-cases DIR   (writes DIR/NAME.obj and DIR/NAME.corners.json for seamless-bake)
-#include "io/image_corners.h"
+#include "corners/image_corners.h"
 #include "io/obj_mesh.h"
 #include "vap/algorithm_table.h"
 #include "vap/thread_pool.h"

@@ -20,7 +20,7 @@
 // (about +Y, from +Z towards +X) and elevation (towards +Y), in degrees: d = (sin az cos el, sin el,
 // cos az cos el).
 #include "bake/fidelity.h"
-#include "io/image_corners.h"
+#include "corners/image_corners.h"
 #include "io/input_error.h"
 #include "io/mesh_input.h"
 

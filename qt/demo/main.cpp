@@ -1,6 +1,6 @@
 // seamless-qt-demo [FILE.seam...]: a grid of icons that turn into their meshes on click, and back on the
 // next click (Main.qml). Without files it shows every .seam in the working directory.
-#include "../seamless_graphics.h"
+#include "seamless_graphics.h"
 
 #include <QDir>
 #include <QFileInfo>

@@ -329,7 +329,11 @@ TEST_F(BakeTest, BadInputsGiveTheirExitCodeAMessageAndNoOutput) {
         {kCrossPng + " " + kCrossObj + " --algo magic", 2, "", "algo"},
         {kCrossPng + " " + kCrossObj + " --no-such-option", 2, "", "no-such-option"},
         {kCrossPng, 2, "", "mesh"},
+#if SEAMLESS_HAVE_PREVIEW
         {kCrossPng + " " + kCrossObj + " --preview " + path("sheet.jpg"), 2, "sheet.jpg", "written as PNG"},
+#else
+        {kCrossPng + " " + kCrossObj + " --preview " + path("sheet.png"), 2, "--preview", "built without it"},
+#endif
     };
     for (const Case& c : cases) {
         for (bool existing : {false, true}) {
@@ -589,6 +593,7 @@ TEST_F(BakeTest, CtrlCStopsTheSearchAndWritesTheBestFound) {
     seam_asset_free(asset);
 }
 
+#if SEAMLESS_HAVE_PREVIEW
 TEST_F(BakeTest, PreviewRendersAContactSheetThroughHeadlessEgl) {
     const BakeRun run = run_bake(kCrossPng + " " + kCrossObj + " -o " + path("p.seam") + " --embed-image --preview " +
                                  path("sheet.png") + " --preview-frames 5 --preview-size 96 -q");
@@ -608,6 +613,7 @@ TEST_F(BakeTest, PreviewRendersAContactSheetThroughHeadlessEgl) {
         EXPECT_GT(coloured, 96 * 96 / 10) << "frame " << frame;
     }
 }
+#endif
 
 // docs/vap.md, "The flat state": the flat state is the image's layout at one scale on both axes, so a
 // wide image (a 300 x 100 px bar) and a cube (a square footprint) give a flat state of the bar's aspect and

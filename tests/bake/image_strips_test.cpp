@@ -2,14 +2,15 @@
 // image needs no full-sized float temporaries. These tests draw images of several strips, with shapes and
 // anti-aliased edges across the strips' boundaries, and compare both against the same rules applied to the
 // whole image at once (docs/vap.md, "The foreground F"; offline_tool/README.md, transparent images).
-#include "bake/fidelity.h"
-#include "io/image_corners.h"
+#include "corners/foreground.h"
+#include "corners/image_corners.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -87,17 +88,20 @@ TEST(ImageStrips, TheColourRuleGivesTheWholeImagesMask) {
         const bake::LoadedImage loaded = bake::load_image(path);
         for (const int grid_size : {512, 4096}) {  // a reduced grid, and the image's own size
             const bake::Foreground foreground = bake::image_foreground(loaded, grid_size);
-            EXPECT_EQ(foreground.background, cv::Vec3b(235, 235, 235));
+            EXPECT_EQ(foreground.background, (std::array<uint8_t, 3>{235, 235, 235}));
             cv::Mat bgr;
             if (type == CV_8UC1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR); else bgr = image;
-            const std::vector<uint8_t> want = on_the_grid(whole_image_mask(bgr, foreground.background), grid_size);
+            const cv::Vec3b background(foreground.background[0], foreground.background[1], foreground.background[2]);
+            const std::vector<uint8_t> want = on_the_grid(whole_image_mask(bgr, background), grid_size);
             ASSERT_EQ(foreground.target.foreground.size(), want.size());
             EXPECT_TRUE(foreground.target.foreground == want) << (type == CV_8UC3 ? "RGB" : "grey") << ", grid " << grid_size;
             EXPECT_GT(std::count(want.begin(), want.end(), 1), 1000) << "the drawing has a foreground";
             // The PSNR's colour: the image itself on the grid.
+            const cv::Mat grid_colour(foreground.target.height, foreground.target.width, CV_8UC3,
+                                      const_cast<uint8_t*>(foreground.colour.data()));
             cv::Mat colour;
-            cv::resize(bgr, colour, foreground.colour.size(), 0, 0, cv::INTER_AREA);
-            EXPECT_EQ(cv::norm(colour, foreground.colour, cv::NORM_INF), 0.0);
+            cv::resize(bgr, colour, grid_colour.size(), 0, 0, cv::INTER_AREA);
+            EXPECT_EQ(cv::norm(colour, grid_colour, cv::NORM_INF), 0.0);
         }
         fs::remove(path);
     }

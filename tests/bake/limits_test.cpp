@@ -131,7 +131,9 @@ TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
         {"gain_table", 8000, 200, Image::Cross, 256, "ls-best", {}},      // 53 MB of gain tables over the full neighbourhood
         {"candidate_lists", 12000, 3000, Image::Cross, 256, "ls-best", {}},  // candidate lists and their gain tables
         {"image", 24, 0, Image::DrawnCross, 3000, "greedy", {}},          // 9 megapixels decoded and searched for corners
+#if SEAMLESS_HAVE_PREVIEW
         {"preview", 24, 0, Image::Cross, 256, "greedy", {"--preview-frames", "16", "--preview-size", "512"}},  // a GL context, 16 frames of 512^2
+#endif
         {"shi_tomasi", 24, 0, Image::Texture, 3000, "greedy", {"--detector", "shi-tomasi", "--max-corners", "2000"}},
         {"colour_regions", 24, 0, Image::Noise, 2048, "greedy", {"--max-corners", "2000"}},
         {"jpeg", 24, 0, Image::JpegCross, 3000, "greedy", {}},

@@ -2,8 +2,8 @@
 // runs it (PNG, or with --jpeg a JPEG, file -> load_image -> detect_corners), against the map's true vertices: how many found
 // within 0.5 px / 1.5 px, spurious corners, and the time per phase (median of --repeat runs). Not run by
 // ctest; docs/BENCHMARKS.md records its output.
-#include "io/contour_corners.h"
-#include "io/image_corners.h"
+#include "corners/contour_corners.h"
+#include "corners/image_corners.h"
 #include "map_case.h"
 
 #include <CLI/CLI.hpp>

@@ -2,8 +2,8 @@
 // vertex found within 0.5 px, nothing found where there is no vertex, with and without anti-aliasing,
 // on polygons at many angles, stars, shapes with holes, rounded rectangles and maps of many footprints
 // (issue 7, part 1). Images go through real PNG files and load_image, as the baker reads them.
-#include "io/contour_corners.h"
-#include "io/image_corners.h"
+#include "corners/contour_corners.h"
+#include "corners/image_corners.h"
 #include "io/input_error.h"
 #include "map_case.h"
 

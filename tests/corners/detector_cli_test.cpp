@@ -133,7 +133,8 @@ TEST_F(DetectorCliTest, BadDetectorIsBadUsageAndHelpShowsTheDefaults) {
     EXPECT_FALSE(fs::exists(path("map.seam")));
     const ToolRun help = run(SEAMLESS_BAKE_EXE, "--help");
     EXPECT_EQ(help.exit_code, 0);
-    EXPECT_NE(help.out.find("=auto"), std::string::npos) << help.out;
+    EXPECT_NE(help.out.find("--detector auto|contour|shi-tomasi|harris"), std::string::npos) << help.out;
+    EXPECT_NE(help.out.find("(default auto)"), std::string::npos) << help.out;
     EXPECT_NE(help.out.find("--max-corners"), std::string::npos);
 }
 

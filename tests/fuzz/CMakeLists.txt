@@ -101,9 +101,9 @@ if(SEAMLESS_FUZZ)
     # The baker's loaders, compiled into the target for coverage (their objects take precedence over the
     # bake core's copies); OpenCV, tinyobjloader and nlohmann-json come from the bake core's interface.
     seamless_baker_fuzz_target(bake_inputs_fuzz bake_inputs_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/obj_mesh.cpp
-                                                ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
+                                                ${PROJECT_SOURCE_DIR}/offline_tool/src/corners/image_corners.cpp)
     seamless_baker_fuzz_target(image_header_fuzz image_header_fuzz.cpp ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_header.cpp
-                                                 ${PROJECT_SOURCE_DIR}/offline_tool/src/io/image_corners.cpp)
+                                                 ${PROJECT_SOURCE_DIR}/offline_tool/src/corners/image_corners.cpp)
   endif()
 endif()
 

@@ -1,10 +1,10 @@
 // bake_inputs_fuzz.cpp: the fuzz target of the baker's own handling of untrusted input files: the OBJ
 // checks around tinyobjloader (offline_tool/src/io/obj_mesh.cpp) and the corners JSON
-// (offline_tool/src/io/image_corners.cpp). The first byte picks the parser (odd: OBJ, even: JSON); the rest
+// (offline_tool/src/corners/image_corners.cpp). The first byte picks the parser (odd: OBJ, even: JSON); the rest
 // is written to a file, since both loaders take paths. Bad input must end as an InputError; any other
 // exception, a crash or a broken contract of the result is a finding.
 #include "fuzz_scratch.h"
-#include "io/image_corners.h"
+#include "corners/image_corners.h"
 #include "io/input_error.h"
 #include "io/obj_mesh.h"
 

@@ -6,7 +6,7 @@
 // limit, and never decodes an image the header check refused (libFuzzer's -malloc_limit_mb catches a
 // decoder allocating for pixels the check did not see). A broken contract aborts.
 #include "fuzz_scratch.h"
-#include "io/image_corners.h"
+#include "corners/image_corners.h"
 #include "io/image_header.h"
 #include "io/input_error.h"
 

@@ -26,19 +26,22 @@ gtest_discover_tests(gltf_input_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60)
 
 set(SEAMLESS_GLTF_TOOL_DEFINITIONS
   SEAMLESS_BAKE_EXE="$<TARGET_FILE:seamless-bake>"
-  SEAMLESS_PLAY_EXE="$<TARGET_FILE:seamless-play>"
   SEAMLESS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   SEAMLESS_GLTF_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-add_executable(gltf_engine_tests gltf_engine_test.cpp)
-target_link_libraries(gltf_engine_tests PRIVATE seamless_bake_core seamless_test_prism_case seamless::platform GTest::gtest_main)
-target_compile_definitions(gltf_engine_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
-add_dependencies(gltf_engine_tests seamless-bake seamless-play)
-gtest_discover_tests(gltf_engine_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The engines against seamless-play's frames: with platform/ only.
+if(TARGET seamless-play)
+  add_executable(gltf_engine_tests gltf_engine_test.cpp)
+  target_link_libraries(gltf_engine_tests PRIVATE seamless_bake_core seamless_test_prism_case seamless::platform GTest::gtest_main)
+  target_compile_definitions(gltf_engine_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS}
+    SEAMLESS_PLAY_EXE="$<TARGET_FILE:seamless-play>")
+  add_dependencies(gltf_engine_tests seamless-bake seamless-play)
+  gtest_discover_tests(gltf_engine_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
 
 add_executable(gltf_export_tests gltf_export_test.cpp)
 target_link_libraries(gltf_export_tests PRIVATE seamless_bake_core seamless_gltf_test_files seamless_test_prism_case
-  seamless::platform GTest::gtest_main)
+  seamless::easing_names GTest::gtest_main)
 target_compile_definitions(gltf_export_tests PRIVATE ${SEAMLESS_GLTF_TOOL_DEFINITIONS})
 add_dependencies(gltf_export_tests seamless-bake)
 gtest_discover_tests(gltf_export_tests TEST_PREFIX "gltf." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,7 +1,7 @@
 # Render tests: the GLES path through real Mesa EGL (llvmpipe), headless. A test that cannot create a
 # context fails; none is skipped. Also seamless-play end to end. They bake with the real pipeline and draw
-# prism cases (OpenCV), so they need the offline tool.
-if(NOT TARGET seamless_bake_core)
+# prism cases (OpenCV), so they need the offline tool, and platform/.
+if(NOT TARGET seamless_bake_core OR NOT TARGET seamless::platform)
   return()
 endif()
 add_library(seamless_render_test_assets STATIC baked_seam.cpp)

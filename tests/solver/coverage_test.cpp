@@ -207,6 +207,10 @@ struct Case {
     int m, n, candidates, threads;
     EvaluatorKind kind;
 };
+// How ctest lists a case: its parameters, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) {
+    *os << "m " << c.m << ", n " << c.n << ", " << c.candidates << " candidates, " << c.threads << " threads";
+}
 
 class FidelityMatchesFull : public ::testing::TestWithParam<Case> {};
 

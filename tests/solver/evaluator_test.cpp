@@ -19,6 +19,8 @@ struct Case {
     int m, n, threads;
     EvaluatorKind kind;
 };
+// How ctest lists a case: its parameters, not its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << "m " << c.m << ", n " << c.n << ", " << c.threads << " threads"; }
 
 class IncrementalMatchesFull : public ::testing::TestWithParam<Case> {};
 

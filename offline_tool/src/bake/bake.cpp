@@ -4,6 +4,7 @@
 #include "bake/bake.h"
 
 #include "bake/report.h"
+#include "corners/image_tools.h"
 #include "io/atomic_file.h"
 #include "io/gltf_writer.h"
 #include "io/seam_compact.h"
@@ -13,12 +14,12 @@
 #include "vap/algorithm_table.h"
 #include "seamless/seam_format.h"
 #include "seamless/seamless.h"
+#if SEAMLESS_HAVE_PREVIEW
 #include "seamless_platform/preview.h"
+#endif
 #include "vap/thread_pool.h"
 
 #include <meshoptimizer.h>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -105,6 +106,11 @@ seam_asset* load_encoded(const std::vector<uint8_t>& seam) {
 // exactly as a device would play it, with a strip under the frames that names the result and its figures,
 // into PNG bytes.
 std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vector<uint8_t>& seam, const std::string& label) {
+#if !SEAMLESS_HAVE_PREVIEW
+    (void)seam, (void)label;
+    throw OutputError(options.preview_path, "cannot render the preview: this baker was built without platform/ "
+                                            "(SEAMLESS_BUILD_PLATFORM=OFF)");
+#else
     seam_asset* asset = load_encoded(seam);
     platform::SheetOptions sheet;
     sheet.frames = options.preview_frames;
@@ -114,16 +120,10 @@ std::vector<uint8_t> render_preview(const BakeOptions& options, const std::vecto
     const bool ok = platform::render_contact_sheet_png(asset, sheet, &png, &error);
     seam_asset_free(asset);
     if (!ok) throw OutputError(options.preview_path, "cannot render the preview: " + error);
-    const cv::Mat rendered = cv::imdecode(png, cv::IMREAD_UNCHANGED);
-    if (rendered.empty()) throw OutputError(options.preview_path, "cannot read back the rendered preview");
-    const int strip = 18;
-    cv::Mat labelled(rendered.rows + strip, rendered.cols, rendered.type(), cv::Scalar::all(255));
-    rendered.copyTo(labelled(cv::Rect(0, 0, rendered.cols, rendered.rows)));
-    cv::putText(labelled, label, cv::Point(4, rendered.rows + strip - 5), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                cv::Scalar(0, 0, 0, 255), 1, cv::LINE_AA);
-    png.clear();
-    if (!cv::imencode(".png", labelled, png)) throw OutputError(options.preview_path, "cannot encode the labelled preview");
-    return png;
+    std::vector<uint8_t> labelled = captioned_png(png, label);
+    if (labelled.empty()) throw OutputError(options.preview_path, "cannot label the rendered preview");
+    return labelled;
+#endif
 }
 
 // Whether every triangle of the mesh has zero area (its corners on a line, up to 1e-12 of the angle's sine):
@@ -260,22 +260,6 @@ std::vector<uint32_t> simplified_for_view_search(const Mesh& mesh) {
     return simplified;
 }
 
-// The one colour every pixel of `pixels` has (its channels, as "(90, 90, 90)"), or "" when two differ.
-// Stops at the first pixel that differs from the first, so an image with anything in it costs a few rows.
-std::string one_flat_colour(const cv::Mat& pixels) {
-    if (pixels.empty() || pixels.depth() != CV_8U) return {};
-    const size_t bytes = static_cast<size_t>(pixels.cols) * pixels.elemSize(), step = pixels.elemSize();
-    const uint8_t* first = pixels.ptr<uint8_t>(0);
-    for (int y = 0; y < pixels.rows; ++y) {
-        const uint8_t* row = pixels.ptr<uint8_t>(y);
-        for (size_t x = 0; x < bytes; x += step)
-            if (std::memcmp(row + x, first, step) != 0) return {};
-    }
-    std::string colour = "(";
-    for (size_t c = 0; c < step; ++c) colour += (c ? ", " : "") + std::to_string(first[c]);
-    return colour + ")";
-}
-
 // A path's normal form as a file name: made absolute (a bare relative name too), through the links of its
 // existing part, without "." and "..": two spellings of one file that does not exist yet compare equal.
 std::filesystem::path file_name_form(const std::string& path, std::error_code& error) {
@@ -341,7 +325,7 @@ BakeOutcome bake(const BakeOptions& given) {
     if (!from_file) {
         // Nothing to detect in one flat colour (an image bomb: 8000 x 8000 zeros in a 60 KB PNG took 15 s of
         // CPU and 1.7 GB to find no corner).
-        if (const std::string colour = one_flat_colour(image.pixels); !colour.empty())
+        if (const std::string colour = one_flat_colour(image); !colour.empty())
             throw InputError(options.image_path, "found 0 corner(s); at least 2 distinct corners are needed (the image is one "
                                                  "flat colour, every pixel " + colour + " in the decoder's channel order: "
                                                  "nothing to detect; give --corners FILE.json)");
@@ -382,7 +366,9 @@ BakeOutcome bake(const BakeOptions& given) {
     size.mesh_loading = gltf_load_bytes(mesh.load_size);
     size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
                       std::any_of(options.algorithms.begin(), options.algorithms.end(),
-                                  [](const std::string& name) { return name != "greedy"; });
+                                  [](const std::string& name) {
+                                      return name != vap::algorithm_name(vap::AlgorithmId::Greedy);
+                                  });
     size.candidates = static_cast<uint64_t>(
         vap::candidate_count_for(static_cast<int>(size.corners), options.instance.candidates, options.instance.w3 > 0));
     const GridSize grid = working_grid(image.width, image.height, options.coverage_size);
@@ -547,7 +533,8 @@ BakeOutcome bake(const BakeOptions& given) {
         transition.w3 = instance->w3();
         transition.f3 = best.value.f3;
         transition.searched = best.value.searched;
-        transition.image = image.file_bytes;
+        if (!gltf_image_bytes(image.file_bytes, &transition.image, &transition.image_mime))
+            throw InputError(options.image_path, "the image cannot be re-encoded as PNG for the glTF output");
         transition.easing = options.gltf_easing;
         transition.easing_name = options.gltf_easing_name;
         transition.duration_seconds = options.gltf_duration_seconds;

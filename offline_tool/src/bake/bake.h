@@ -6,7 +6,7 @@
 #include "bake/fidelity.h"
 #include "bake/memory_budget.h"
 #include "io/gltf_writer.h"
-#include "io/image_corners.h"
+#include "corners/image_corners.h"
 #include "seamless/seamless.h"
 #include "vap/algorithm_table.h"
 #include "vap/view_search.h"

@@ -149,8 +149,6 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     return budget;
 }
 
-uint64_t max_image_file_bytes(const MemoryLimits& limits) { return add(mul(limits.max_image_pixels, 8), 16ull << 20); }
-
 void check_solver_tables(const MemoryBudget& budget, const BakeSize& size, const MemoryLimits& limits,
                          const std::string& corner_source) {
     if (budget.solver_tables() <= limits.max_table_bytes) return;

@@ -1,19 +1,15 @@
-// memory_budget.h: a bake's memory, predicted from its sizes before anything large is allocated, and the
-// limits the input-sized allocations are checked against. The one place that knows how much the solver's
+// memory_budget.h: a bake's memory, predicted from its sizes before anything large is allocated, against
+// the limits of io/input_limits.h. The one place that knows how much the solver's
 // tables, the image and the mesh take; docs/errors.md ("Memory") states the same formula.
 #pragma once
 
-#include "io/obj_mesh.h"
+#include "io/input_limits.h"
+#include "io/mesh.h"
 
 #include <cstdint>
 #include <string>
 
 namespace seamless::bake {
-
-struct MemoryLimits {
-    uint64_t max_image_pixels = 64ull << 20;  // --max-image-pixels: 64 Mi pixels (8192 x 8192)
-    uint64_t max_table_bytes = 4ull << 30;    // --max-table-memory (MiB): the solver's tables together
-};
 
 // What the prediction is made from.
 struct BakeSize {
@@ -75,9 +71,6 @@ uint64_t gltf_load_bytes(const MeshLoadSize& size);
 
 MemoryBudget predict_bake_memory(const BakeSize& size);
 
-// The largest image file load_image reads: 8 bytes for every pixel --max-image-pixels allows (an
-// uncompressed 16-bit RGBA file) plus 16 MiB of metadata.
-uint64_t max_image_file_bytes(const MemoryLimits& limits);
 
 // Throws InputError naming `corner_source`, the tables' sizes, the limit and --max-table-memory when the
 // solver's tables would exceed limits.max_table_bytes.

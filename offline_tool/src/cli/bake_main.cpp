@@ -9,7 +9,9 @@
 #include "io/gltf_writer.h"
 #include "io/mesh_input.h"
 #include "seamless_platform/easing_name.h"
+#if SEAMLESS_HAVE_PREVIEW
 #include "seamless_platform/headless_gl.h"
+#endif
 
 #include <CLI/CLI.hpp>
 
@@ -261,15 +263,24 @@ int main(int argc, char** argv) {
             return bake::kExitBadUsage;
         }
     }
+#if SEAMLESS_HAVE_PREVIEW
     if (!options.preview_path.empty() && platform::names_another_image_format(options.preview_path)) {
         std::cerr << "seamless-bake: --preview " << options.preview_path
                   << ": the preview sheet is written as PNG; give it a .png name\n";
         return bake::kExitBadUsage;
     }
+#endif
     if (const std::string conflict = bake::output_conflict(options); !conflict.empty()) {
         std::cerr << "seamless-bake: " << conflict << "\n";
         return bake::kExitBadUsage;
     }
+#if !SEAMLESS_HAVE_PREVIEW
+    if (!options.preview_path.empty()) {
+        std::cerr << "seamless-bake: --preview needs platform/ (headless EGL), and this baker was built without it "
+                     "(SEAMLESS_BUILD_PLATFORM=OFF)\n";
+        return bake::kExitBadUsage;
+    }
+#endif
     options.evaluator = eval == "full" ? vap::EvaluatorKind::Full : vap::EvaluatorKind::GainTable;
     if (!algorithms.empty()) {
         options.algorithms.clear();

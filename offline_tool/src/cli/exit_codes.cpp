@@ -1,9 +1,8 @@
 // exit_codes.cpp: see exit_codes.h.
 #include "cli/exit_codes.h"
 
+#include "corners/image_tools.h"
 #include "io/input_error.h"
-
-#include <opencv2/core.hpp>
 
 #include <new>
 
@@ -26,14 +25,11 @@ int exit_code_for_exception(std::exception_ptr error, std::string* message) {
     } catch (const std::bad_alloc&) {
         *message = kOutOfMemory;
         return kExitOutOfMemory;
-    } catch (const cv::Exception& e) {  // OpenCV reports a failed allocation as its own error code
-        if (e.code == cv::Error::StsNoMem) {
+    } catch (const std::exception& e) {
+        if (is_image_code_out_of_memory(e)) {  // OpenCV reports a failed allocation as its own error code
             *message = kOutOfMemory;
             return kExitOutOfMemory;
         }
-        *message = std::string("internal error: ") + e.what() + kPleaseReport;
-        return kExitInternalError;
-    } catch (const std::exception& e) {
         *message = std::string("internal error: ") + e.what() + kPleaseReport;
         return kExitInternalError;
     } catch (...) {

@@ -1,7 +1,7 @@
 // gltf_mesh.h: glTF 2.0 input (.gltf with embedded, data-URI or external buffers, .glb) through tinygltf.
 #pragma once
 
-#include "io/obj_mesh.h"
+#include "io/mesh.h"
 #include "io/tinygltf.h"
 
 #include <string>

@@ -7,7 +7,6 @@
 #include "io/tinygltf.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cassert>
@@ -112,25 +111,6 @@ std::vector<float> target_normals(const SeamContents& s, const float fallback[3]
             out[3 * i + axis] = length > 0 && std::isfinite(length) ? static_cast<float>(n[axis] / length) : fallback[axis];
     }
     return out;
-}
-
-// The image as glTF takes it: PNG and JPEG as they are, anything else re-encoded as PNG.
-void gltf_image(const std::vector<uint8_t>& file, std::vector<uint8_t>* bytes, std::string* mime) {
-    static const uint8_t kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
-    if (file.size() >= 8 && std::memcmp(file.data(), kPng, 8) == 0) {
-        *bytes = file;
-        *mime = "image/png";
-        return;
-    }
-    if (file.size() >= 3 && file[0] == 0xFF && file[1] == 0xD8 && file[2] == 0xFF) {
-        *bytes = file;
-        *mime = "image/jpeg";
-        return;
-    }
-    const cv::Mat decoded = cv::imdecode(file, cv::IMREAD_UNCHANGED);
-    if (decoded.empty() || !cv::imencode(".png", decoded, *bytes))
-        throw InputError("", "the image cannot be re-encoded as PNG for the glTF output");
-    *mime = "image/png";
 }
 
 // `name` as a URI reference: unreserved characters as they are, every other byte percent-encoded.
@@ -248,9 +228,8 @@ void add_mesh_and_scene(const GltfTransition& transition, BufferBuilder* buffer,
 // The image: an unlit, double-sided base colour texture sampled as the runtime samples it.
 void add_material(const GltfTransition& transition, BufferBuilder* buffer, tinygltf::Model* model) {
     tinygltf::Image image;
-    std::vector<uint8_t> image_bytes;
-    gltf_image(transition.image, &image_bytes, &image.mimeType);
-    image.bufferView = buffer->view(image_bytes.data(), image_bytes.size(), 0);
+    image.mimeType = transition.image_mime;
+    image.bufferView = buffer->view(transition.image.data(), transition.image.size(), 0);
     model->images.push_back(image);
     tinygltf::Sampler sampler;
     sampler.magFilter = kLinear;

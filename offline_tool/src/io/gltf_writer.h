@@ -25,7 +25,8 @@ struct GltfTransition {
     // --up bakes, whose glTF is as before views were rotations.
     bool view_camera = false;
     double w3 = 0, f3 = 0, searched = 0;  // the fidelity term's weight and value, the searched F (docs/vap.md)
-    std::vector<uint8_t> image;          // the image file's bytes (any format OpenCV reads; PNG and JPEG kept as is)
+    std::vector<uint8_t> image;          // the image as glTF takes it, PNG or JPEG (corners/image_tools.h)
+    std::string image_mime = "image/png";  // "image/png" or "image/jpeg"
     seam_easing easing = seam_easing_linear();  // sampled into the morph weight animation
     std::string easing_name = "linear";         // recorded in extras
     double duration_seconds = 1.0;              // > 0
@@ -51,8 +52,7 @@ bool is_gltf_json_path(const std::string& path);
 // orthographic camera node framing the target along the view. `path` decides the
 // container (is_gltf_json_path) and the .bin name. With GltfCompression::Meshopt the attributes are
 // quantised (the node's translation and scale dequantise the positions) and every vertex stream and the
-// triangles are meshoptimizer streams; both extensions are required (no fallback data). Throws
-// InputError when the image cannot be decoded for re-encoding as PNG.
+// triangles are meshoptimizer streams; both extensions are required (no fallback data).
 GltfFiles encode_gltf(const GltfTransition& transition, const std::string& path);
 
 }  // namespace seamless::bake

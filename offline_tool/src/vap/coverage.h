@@ -8,14 +8,14 @@
 // move re-rasterises only the moved vertex's triangles (old -1, new +1), never the whole mesh.
 #pragma once
 
+#include "vap/assignment.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 namespace seamless::vap {
-
-using Assignment = std::vector<int32_t>;
 
 // The image's foreground on the working grid. Grid pixel (x, y) covers image coordinates
 // [x / scale - 0.5, (x + 1) / scale - 0.5) (image pixel centres sit at integers), row-major.

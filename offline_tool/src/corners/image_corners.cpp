@@ -1,7 +1,7 @@
 // image_corners.cpp: image loading and corner detection with OpenCV; corner files with nlohmann-json.
-#include "io/image_corners.h"
+#include "corners/image_corners.h"
 
-#include "io/contour_corners.h"
+#include "corners/contour_corners.h"
 #include "io/image_header.h"
 #include "io/mesh_input.h"
 #include "io/input_error.h"

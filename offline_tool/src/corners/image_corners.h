@@ -2,8 +2,8 @@
 // image's regions (contour_corners.h), or Shi-Tomasi / Harris for photographic ones, all sub-pixel.
 #pragma once
 
-#include "bake/memory_budget.h"
 #include "io/image_header.h"
+#include "io/input_limits.h"
 
 #include <opencv2/core.hpp>
 
@@ -83,7 +83,7 @@ struct CornerDetection {
     uint64_t colour_regions = 0;   // auto and contour: the regions the image was cut into (memory: about 44 B each)
     // With auto and contour: the flat colour region (gradient bands merged) that holds the most of the
     // border's pixels of its dominant colour (border_colour), 255 in it (8-bit, the image's size); empty otherwise or when no region is flat. The
-    // foreground counts it as background (bake/fidelity.h).
+    // foreground counts it as background (corners/foreground.h).
     cv::Mat background_region;
 };
 

@@ -3,7 +3,7 @@
 // coverage of a region at anti-aliased pixels, the sub-pixel edge points, line fits that know how a pixel
 // edge point is uncertain (cv::fitLine takes no weights and knows no staircase), and the merging of the
 // vertices that approxPolyDP leaves on a staircase.
-#include "io/contour_corners.h"
+#include "corners/contour_corners.h"
 
 #include <opencv2/imgproc.hpp>
 
