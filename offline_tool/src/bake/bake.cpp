@@ -339,8 +339,8 @@ BakeOutcome bake(const BakeOptions& given) {
     const bool from_file = !options.corners_path.empty();
     const std::string& corner_source = from_file ? options.corners_path : options.image_path;
     if (!from_file) {
-        // Nothing to detect in one flat colour (an image bomb: 8000 x 8000 zeros in a 60 KB PNG took 15 s of
-        // CPU and 1.7 GB to find no corner).
+        // Nothing to detect in one flat colour (an image bomb: 8000 x 8000 zeros in a 60 KB PNG; docs/errors.md,
+        // row 31b, has what detecting it would cost).
         if (const std::string colour = one_flat_colour(image.pixels); !colour.empty())
             throw InputError(options.image_path, "found 0 corner(s); at least 2 distinct corners are needed (the image is one "
                                                  "flat colour, every pixel " + colour + " in the decoder's channel order: "

@@ -37,7 +37,7 @@ constexpr uint64_t kCoverageBytesPerPixel = 28;  // counts 4, three row prefix s
 constexpr uint64_t kFanBuffersBytesPerPixel = vap::kPricersPerThread * 8;
 constexpr uint64_t kGlContextBytes = 96ull << 20;  // the preview's headless EGL context (Mesa llvmpipe)
 constexpr uint64_t kPreviewSheetCopies = 3;        // the sheet's pixels, the PNG encoder's filtered rows, the PNG
-// The image, measured on 8192² and 4096² images (peak RSS less the process and the file; docs/errors.md):
+// The image (the factors measured on 8192² and 4096² images are in docs/errors.md, "Memory"):
 // what every bake keeps of it a pixel, then what its phase takes beyond that, by detector.
 // Kept: the 8-bit pixels (1, 3 or 4 B), the grey image (1 B; the pixels themselves when grey) and the colour
 // one (3 B; the pixels themselves when RGB, composited when RGBA), the detector's background region (1 B).
@@ -45,21 +45,18 @@ uint64_t kept_image_bytes_per_pixel(uint64_t channels) { return channels == 1 ? 
 // Segmenting into colour regions (auto, contour), beyond the kept image: the labels (4 B) and the fill mask
 // (1 B), the contour detector's coverage of a region over its box (float) and masks, a JPEG's mean-shift copy
 // (3 B) and its pyramid; without the detector (--corners), the foreground mask (float) and its strips.
-// Measured: 10.8 B a pixel (PNG, 8-bit grey, RGB and RGBA), 13.8 (JPEG).
 constexpr uint64_t kSegmentationBytesPerPixel = 16;
 // Each colour region: its first colour (24 B), area (4 B), box (16 B) and flags, and the vectors' growth.
-// Measured on noise (a region a pixel): 42.4 B.
 constexpr uint64_t kBytesPerColourRegion = 48;
 // Shi-Tomasi and Harris (the regions freed before them), beyond the kept image: the padded grey image (1 B),
 // cornerMinEigenVal's derivatives and covariance (float: 8 + 12 B), the eigenvalues and their dilation
-// (float: 4 + 4 B). Measured: 25.6 B a pixel.
+// (float: 4 + 4 B).
 constexpr uint64_t kFeatureBytesPerPixel = 28;
 constexpr uint64_t kMeshTextCopies = 3;          // the OBJ text, tinyobjloader's stream copy, its line buffers
 constexpr uint64_t kBytesPerVertex = 256;        // tinyobjloader, Mesh, the instance, results, .seam contents
 // Per triangle: tinyobjloader's face records (36 B of indices, 9 B of counts and ids), the loader's
 // resolved faces (20 B), the Mesh's indices (12 B), the distinct triangles the view search and the coverage
-// model keep (24 B while they are sorted). Measured: 1,000,000 copies of one triangle, 14.4 MiB beyond the
-// text.
+// model keep (24 B while they are sorted).
 constexpr uint64_t kBytesPerTriangle = 64;
 // The glTF loader (gltf_load_bytes), measured on files where each part dominates (docs/errors.md, "Memory")
 // and rounded up.

@@ -297,10 +297,10 @@ void detect_features(const cv::Mat& gray, const CornerOptions& options, CornerDe
 // A JPEG rings at every edge: its flat regions' borders fray into specks, which the outlines turn into
 // spurious vertices (a 10-point star at quality 90 gave 87). Mean-shift filtering flattens the ringing and
 // keeps the edges; with these radii (px, and RGB distance) the Cross saved at quality 90 or 30 gives its 12
-// vertices within 0.5 px of the PNG's (BakeTest.AJpegsOutlinesGiveItsVertices), a JPEG map 96-98 % of its
-// vertices (docs/BENCHMARKS.md, seamless-corner-bench --jpeg). The outline detector and auto's flat share
-// read the filtered pixels (a JPEG map's share is 0.44 unfiltered: auto took Shi-Tomasi, and 80 % of the
-// vertices); the feature detectors read the file's.
+// vertices within 0.5 px of the PNG's (BakeTest.AJpegsOutlinesGiveItsVertices); maps: docs/BENCHMARKS.md,
+// "Corner detection" (seamless-corner-bench --jpeg). The outline detector and auto's flat share read the
+// filtered pixels (unfiltered, a JPEG map's share falls below auto's threshold); the feature detectors read
+// the file's.
 constexpr double kJpegSpatialRadius = 6, kJpegColourRadius = 48;
 cv::Mat without_ringing(const cv::Mat& colour) {
     cv::Mat bgr, filtered;

@@ -31,13 +31,13 @@ namespace {
 // Below this many table entries a pass runs on the calling thread: waking workers costs more.
 constexpr size_t kParallelEntries = 16384;
 // With f3 the scan's passes run on the calling thread below this many rows to evaluate (such a row costs
-// about as much as a hundred entries of apply's pass, 160 ns on the teapot; without f3, about its k entries).
+// far more than an entry of apply's pass: docs/BENCHMARKS.md, "Dense content"; without f3, about its k
+// entries).
 constexpr size_t kParallelFidelityRows = 64;
 // The choice of those rows (a bound a row) runs on the calling thread below this many rows.
 constexpr size_t kParallelSelectRows = 4096;
 // No cache line is written by two threads: per-thread records are aligned to it and per-thread buffers
-// reach this far beyond what they hold (with two threads sharing a line of their buffers, the second
-// thread's half of apply's pass took a third longer than the first's).
+// reach this far beyond what they hold (two threads writing one line slow each other's passes).
 constexpr size_t kCacheLine = 64;
 template <typename T>
 struct alignas(kCacheLine) OnItsOwnLine {
