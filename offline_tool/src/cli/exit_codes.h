@@ -1,5 +1,5 @@
 // exit_codes.h: seamless-bake's exit codes and the mapping from what a bake throws to a code and a message
-// (offline_tool/README.md, "Exit codes"; docs/errors.md lists every message).
+// (docs/errors.md, "Exit codes", the one table of them, and every message).
 #pragma once
 
 #include <exception>

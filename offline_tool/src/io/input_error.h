@@ -1,5 +1,5 @@
 // input_error.h: the offline tool's one exception for bad input. The CLI turns it into a message on
-// stderr that names the file and exit code 1 (docs: offline_tool/README.md, "Exit codes").
+// stderr that names the file and exit code 1 (docs/errors.md, "Exit codes").
 #pragma once
 
 #include <stdexcept>
