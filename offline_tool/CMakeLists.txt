@@ -1,5 +1,5 @@
 # The offline tool, in three layers:
-#   seamless_vap          the VAP solver (shared/spec/vap.md): standard library and threads only, no I/O
+#   seamless_vap          the VAP solver (docs/vap.md): standard library and threads only, no I/O
 #   seamless_seam_writer  the .seam encoder: standard library and the runtime's format header only
 #   seamless_bake_core    inputs (OBJ, glTF, image, corners), the bake pipeline, its report and the glTF
 #                         export, on top of both; OpenCV, tinyobjloader, tinygltf, meshoptimizer, Draco and

@@ -1,5 +1,5 @@
 // seamless-bake as a user runs it: the Cross example, a case never seen before checked by an independent
-// recomputation of vap.md, read-back of the .seam, determinism, and every bad input with its exit code,
+// recomputation of docs/vap.md, read-back of the .seam, determinism, and every bad input with its exit code,
 // its message and no output file.
 #include "io/obj_mesh.h"
 #include "bake_process.h"
@@ -80,7 +80,7 @@ std::vector<uint8_t> read_bytes(const std::string& path) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// vap.md written out once more, independently of offline_tool/src/vap: f1, f2 and f of an assignment.
+// docs/vap.md written out once more, independently of offline_tool/src/vap: f1, f2 and f of an assignment.
 struct Recomputed {
     double f1, f2, f;
 };

@@ -99,7 +99,7 @@ void draw_box_seen(const vap::ViewRotation& view, const std::string& path) {
     ASSERT_TRUE(cv::imwrite(path, image));
 }
 
-// f (vap.md eq. 4.4) of `assignment`, from the mesh file's vertices turned by `view` and the corners:
+// f (docs/vap.md eq. 4.4) of `assignment`, from the mesh file's vertices turned by `view` and the corners:
 // written out here, apart from offline_tool/src/vap.
 double recompute_f(const std::vector<std::array<double, 2>>& c, const std::vector<std::array<double, 3>>& v,
                    const std::vector<int>& a, double w1) {

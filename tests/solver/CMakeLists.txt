@@ -1,4 +1,4 @@
-# The VAP solver against shared/spec/vap.md: objective, incremental evaluation, algorithms.
+# The VAP solver against docs/vap.md: objective, incremental evaluation, algorithms.
 if(NOT TARGET seamless_vap)
   return()
 endif()

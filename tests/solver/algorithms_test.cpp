@@ -1,4 +1,4 @@
-// The greedy start and the meta-heuristics of vap.md sections 4.4-4.5 and eqs. 4.6-4.7.
+// The greedy start and the meta-heuristics of docs/vap.md sections 4.4-4.5 and eqs. 4.6-4.7.
 #include "random_instance.h"
 #include "vap/algorithms.h"
 #include "vap/thread_pool.h"

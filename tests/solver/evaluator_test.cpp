@@ -1,4 +1,4 @@
-// Incremental evaluation (Direct, GainTable) against full re-evaluation (vap.md eqs. 4.1-4.4), after
+// Incremental evaluation (Direct, GainTable) against full re-evaluation (docs/vap.md eqs. 4.1-4.4), after
 // thousands of random moves on random instances of several sizes, single- and multi-threaded.
 #include "random_instance.h"
 #include "vap/evaluator.h"

@@ -1,4 +1,4 @@
-// The goal function on tiny cases computed by hand from vap.md eqs. 4.1-4.4 and 4.2.
+// The goal function on tiny cases computed by hand from docs/vap.md eqs. 4.1-4.4 and 4.2.
 #include "random_instance.h"
 #include "vap/objective.h"
 #include "vap/thread_pool.h"
@@ -13,7 +13,7 @@ using namespace seamless::vap;
 namespace {
 
 // Two corners 10 px apart, two vertices 1 unit apart: the corner box's y and the mesh box's y are both
-// degenerate (vap.md: mapped to the middle of the other box). Dc = 100, Dv = 1, g(c0) = v0, g(c1) = v1.
+// degenerate (docs/vap.md: mapped to the middle of the other box). Dc = 100, Dv = 1, g(c0) = v0, g(c1) = v1.
 Instance two_by_two() { return Instance({0, 0, 10, 0}, {0, 0, 0, 1, 0, 0}, InstanceOptions{}); }
 
 TEST(Objective, TwoVerticesPerfectMatchIsZero) {

@@ -1,5 +1,5 @@
 // report.h: the --report JSON (offline_tool/README.md, "The report"). Every objective in it can be
-// recomputed from its corners, the assignment and the mesh by vap.md alone.
+// recomputed from its corners, the assignment and the mesh by docs/vap.md alone.
 #pragma once
 
 #include "bake/bake.h"

@@ -30,7 +30,7 @@ struct MeshLoadSize {
 };
 
 struct Mesh {
-    // x y z per vertex (what vap.md calls V): an OBJ's `v` records in file order, a glTF's welded vertices
+    // x y z per vertex (what docs/vap.md calls V): an OBJ's `v` records in file order, a glTF's welded vertices
     // (gltf_mesh.h).
     std::vector<double> positions;
     std::vector<uint32_t> indices;  // faces triangulated, 3 per triangle, 0-based, each < vertex_count()

@@ -1,4 +1,4 @@
-// algorithms.h: the greedy start and the four meta-heuristics of vap.md (sections 4.4, 4.5).
+// algorithms.h: the greedy start and the four meta-heuristics of docs/vap.md (sections 4.4, 4.5).
 // Each returns no worse than its start and re-evaluates its result in full.
 #pragma once
 

@@ -1,4 +1,4 @@
-// greedy.cpp: the initial solution of vap.md section 4.4.
+// greedy.cpp: the initial solution of docs/vap.md section 4.4.
 #include "vap/algorithm_table.h"
 
 #include <chrono>

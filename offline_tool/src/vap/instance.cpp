@@ -1,4 +1,4 @@
-// instance.cpp: precomputes everything of vap.md that does not depend on the assignment.
+// instance.cpp: precomputes everything of docs/vap.md that does not depend on the assignment.
 #include "vap/instance.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// instance.h: one Vertex Assignment Problem (shared/spec/vap.md, "Inputs" and eq. 4.2): the corners, the
+// instance.h: one Vertex Assignment Problem (docs/vap.md, "Inputs" and eq. 4.2): the corners, the
 // mesh vertices in view coordinates, the corner-to-mesh map g and the normalisers Dc, Dv and R's parts.
 #pragma once
 
@@ -33,7 +33,7 @@ struct InstanceOptions {
     int candidates = 0;   // k, corners each vertex may move to; 0: the default (above); >= n: all
 };
 
-// Thrown when vap.md calls the problem degenerate: Dc = 0 (fewer than two distinct corners) or Dv = 0.
+// Thrown when docs/vap.md calls the problem degenerate: Dc = 0 (fewer than two distinct corners) or Dv = 0.
 class DegenerateInstance : public std::runtime_error {
 public:
     enum class Part { Corners, Mesh };

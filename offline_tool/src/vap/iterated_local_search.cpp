@@ -1,4 +1,4 @@
-// iterated_local_search.cpp: ILS (vap.md section 4.5): descend, then {perturb with 10 + m/100 random moves;
+// iterated_local_search.cpp: ILS (docs/vap.md section 4.5): descend, then {perturb with 10 + m/100 random moves;
 // descend; keep the result if it beats the best, else go back to the best} until `patience` rounds in a
 // row bring no improvement.
 #include "vap/algorithm_table.h"

@@ -1,4 +1,4 @@
-// local_search.cpp: LS first improvement and LS best improvement (vap.md section 4.5).
+// local_search.cpp: LS first improvement and LS best improvement (docs/vap.md section 4.5).
 #include "vap/local_search.h"
 
 #include "vap/algorithm_table.h"

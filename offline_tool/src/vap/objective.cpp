@@ -1,4 +1,4 @@
-// objective.cpp: eqs. 4.1, 4.3, 4.4 of vap.md and f3 of docs/vap.md, term by term.
+// objective.cpp: eqs. 4.1, 4.3, 4.4 and f3 of docs/vap.md, term by term.
 #include "vap/objective.h"
 
 #include "vap/thread_pool.h"

@@ -1,4 +1,4 @@
-// search.h: what every algorithm of vap.md takes and returns: limits, stop reasons, results.
+// search.h: what every algorithm of docs/vap.md takes and returns: limits, stop reasons, results.
 #pragma once
 
 #include "vap/evaluator.h"

@@ -1,4 +1,4 @@
-// simulated_annealing.cpp: SA with the Lundy-Mees schedule (vap.md section 4.5, eqs. 4.6-4.7).
+// simulated_annealing.cpp: SA with the Lundy-Mees schedule (docs/vap.md section 4.5, eqs. 4.6-4.7).
 //
 // Defaults derived from the instance when not given (documented in offline_tool/README.md):
 //   sample 1,000 random neighbours of the start (or all, when fewer) and take the 10th percentile p10 of
