@@ -199,23 +199,23 @@ TEST(ViewSearch, AZUpMeshIsUprightInItsOwnConvention) {
     EXPECT_GT(found.preferred.front().score, 0.95);
 }
 
-TEST(ViewSearch, TheChosenViewIsALocalBestOnTheFinalGrid) {
-    // Polished where it is ranked: no quarter-degree step of its azimuth, elevation or roll (roll 0 kept for
-    // an upright view) scores higher on the final grid, and the ranking carries the polished view.
-    const TestMesh mesh = prism(kL, 1.5);
-    for (const ViewRotation& truth : {view_from_angles(MeshUp::Y, 33, 17, 28), view_from_angles(MeshUp::Y, 21, 12, 4)}) {
+TEST(ViewSearch, TheChosenUprightViewIsALocalBestOnTheFinalGrid) {
+    // A drawing a few degrees off upright: the upright view preferred to it is polished where it is ranked,
+    // so no quarter-degree step of its azimuth or elevation scores higher on the final grid, and the ranking
+    // carries the polished view.
+    const TestMesh mesh = box(1, 2, 3);
+    for (const ViewRotation& truth : {view_from_angles(MeshUp::Y, 40, 20, 10), view_from_angles(MeshUp::Y, -60, 25, -8)}) {
         const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, truth), 300));
         const ViewSearchResult found = search_views(scorer, {});
         ASSERT_FALSE(found.preferred.empty());
         const ViewCandidate& chosen = found.preferred.front();
-        ASSERT_FALSE(chosen.axis_aligned);
+        ASSERT_TRUE(chosen.upright && !chosen.axis_aligned);
         EXPECT_DOUBLE_EQ(chosen.score, scorer.score(chosen.view, kViewFinalSize));
         EXPECT_TRUE(std::any_of(found.ranked.begin(), found.ranked.end(), [&](const ViewCandidate& c) { return c.view == chosen.view; }));
         const ViewAngles a = view_angles(MeshUp::Y, chosen.view);
-        for (const auto& [da, de, dr] : {std::array<double, 3>{0.25, 0, 0}, {-0.25, 0, 0}, {0, 0.25, 0}, {0, -0.25, 0}, {0, 0, 0.25}, {0, 0, -0.25}}) {
-            if (chosen.upright && dr != 0) continue;
-            const ViewRotation step = view_from_angles(MeshUp::Y, a.azimuth + da, a.elevation + de, a.roll + dr);
-            EXPECT_LE(scorer.score(step, kViewFinalSize), chosen.score + 1e-12) << da << " " << de << " " << dr;
+        for (const auto& [da, de] : {std::array<double, 2>{0.25, 0}, {-0.25, 0}, {0, 0.25}, {0, -0.25}}) {
+            const ViewRotation step = view_from_angles(MeshUp::Y, a.azimuth + da, a.elevation + de, 0);
+            EXPECT_LE(scorer.score(step, kViewFinalSize), chosen.score + 1e-12) << da << " " << de;
         }
     }
 }

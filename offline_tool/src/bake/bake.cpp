@@ -221,7 +221,7 @@ private:
 // The view search's first stages draw the mesh simplified to at most this many triangles (meshoptimizer,
 // within kViewSearchSimplifyError of the mesh's extent: under a cell of their 40- and 80-cell grids); its
 // final ranking draws the mesh itself.
-constexpr size_t kViewSearchTriangles = 20000;
+constexpr size_t kViewSearchTriangles = 4000;
 constexpr float kViewSearchSimplifyError = 0.01f;
 
 // Each triangle of `indices` once, in its first winding and place, without those with a repeated vertex:

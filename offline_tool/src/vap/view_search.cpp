@@ -379,15 +379,17 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
         break;
     }
 
-    // Stage 4: the preferred views that are not axis-aligned polished on the final grid, staying in their
-    // class (an upright view stays upright), so that the one written is a local best where it was ranked,
+    // Stage 4: the preferred upright views that are not axis-aligned polished on the final grid, kept
+    // upright (roll 0: one drawing a step), so that the one written is a local best where it was ranked,
     // not where the refinement's coarser grid put it. A polished view only gains, so it stays preferred.
+    // (Other views are the ranking's best within the margin already; polishing their rolls would draw
+    // every roll on its own, three times the cost.)
     std::vector<int> polish_scored(result.preferred.size(), 0);
     for_each_index(options.pool, result.preferred.size(), [&](size_t k) {
         ViewCandidate& c = result.preferred[k];
-        if (c.axis_aligned) return;
+        if (c.axis_aligned || !c.upright) return;
         const ViewAngles a = view_angles(up, c.view);
-        Pose pose{a.azimuth, a.elevation, c.upright ? 0.0 : a.roll, c.score, c.upright};
+        Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
         pose = refine(scorer, up, pose, kViewFinalSize, 1, 0.25, options.stopped, &polish_scored[k]);
         if (pose.score <= c.score) return;
         for (ViewCandidate& r : result.ranked)
