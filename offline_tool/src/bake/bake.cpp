@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <numeric>
 #include <vector>
@@ -308,21 +309,19 @@ std::string output_conflict(const BakeOptions& options, const std::vector<std::s
     return {};
 }
 
-BakeOutcome bake(const BakeOptions& given) {
-    BakeOptions options = given;
-    const BakeClock clock(options);
-    clock.phase("reading the mesh");
-    const Mesh mesh = load_mesh(options.mesh_path);
-    if (const std::string conflict = output_conflict(options, mesh.side_files); !conflict.empty())
-        throw OutputError(options.output_path, conflict + "; nothing was written");
-    const LoadedImage image = load_image(options.image_path, options.limits);
-    if (options.embed_image && image.format != ImageFormat::Png && image.format != ImageFormat::Jpeg)
-        throw InputError(options.image_path, std::string("--embed-image stores PNG or JPEG images only (the runtime "
-                                                         "decodes those); this one is ") +
-                                                 image_format_name(image.format));
-    const bool from_file = !options.corners_path.empty();
-    const std::string& corner_source = from_file ? options.corners_path : options.image_path;
-    if (!from_file) {
+// The corners the bake matches to: detected in the image, or read from --corners. Throws InputError for
+// a one-colour image (nothing to detect), fewer than 2 corners or more than a .seam file holds.
+struct CornerInput {
+    CornerDetection detection;  // empty with --corners
+    std::vector<double> corners;
+    bool from_file = false;
+    std::string source;         // the file the corners come from, for messages
+};
+CornerInput read_corners(const BakeOptions& options, const LoadedImage& image, const BakeClock& clock) {
+    CornerInput in;
+    in.from_file = !options.corners_path.empty();
+    in.source = in.from_file ? options.corners_path : options.image_path;
+    if (!in.from_file) {
         // Nothing to detect in one flat colour (an image bomb: 8000 x 8000 zeros in a 60 KB PNG; docs/errors.md,
         // row 31b, has what detecting it would cost).
         if (const std::string colour = one_flat_colour(image); !colour.empty())
@@ -330,45 +329,50 @@ BakeOutcome bake(const BakeOptions& given) {
                                                  "flat colour, every pixel " + colour + " in the decoder's channel order: "
                                                  "nothing to detect; give --corners FILE.json)");
         clock.phase("detecting corners");
+        in.detection = detect_corners(image, options.corners);
+        in.corners = in.detection.corners;
+    } else {
+        in.corners = load_corners_json(options.corners_path, image.width, image.height);
     }
-    const CornerDetection detection = from_file ? CornerDetection{} : detect_corners(image, options.corners);
-    const std::vector<double> corners =
-        from_file ? load_corners_json(options.corners_path, image.width, image.height) : detection.corners;
-    if (corners.size() / 2 < 2)
-        throw InputError(corner_source, "found " + std::to_string(corners.size() / 2) +
-                                            " corner(s); at least 2 distinct corners are needed" +
-                                            (from_file ? ""
-                                             : detection.method == Detector::Contour
-                                                 ? " (the contour detector found no more outline vertices; try --detector shi-tomasi or give --corners FILE.json)"
-                                             : detection.contour_vertices >= 0
-                                                 ? " (--detector auto: the outlines gave " + std::to_string(detection.contour_vertices) +
-                                                       " vertices, so shi-tomasi instead; try a lower --quality or give --corners FILE.json)"
-                                                 : " (try a lower --quality or give --corners FILE.json)"));
-    if (corners.size() / 2 > SEAM_MAX_CORNERS)
-        throw InputError(corner_source, std::to_string(corners.size() / 2) + " corners, more than the " +
-                                            std::to_string(SEAM_MAX_CORNERS) + " a .seam file holds" +
-                                            (from_file ? std::string()
-                                                       : " (--max-corners " + std::to_string(SEAM_MAX_CORNERS) +
-                                                             " keeps the strongest; a larger --min-distance gives fewer)"));
+    const CornerDetection& detection = in.detection;
+    const size_t count = in.corners.size() / 2;
+    if (count < 2)
+        throw InputError(in.source, "found " + std::to_string(count) + " corner(s); at least 2 distinct corners are needed" +
+                                        (in.from_file ? ""
+                                         : detection.method == Detector::Contour
+                                             ? " (the contour detector found no more outline vertices; try --detector shi-tomasi or give --corners FILE.json)"
+                                         : detection.contour_vertices >= 0
+                                             ? " (--detector auto: the outlines gave " + std::to_string(detection.contour_vertices) +
+                                                   " vertices, so shi-tomasi instead; try a lower --quality or give --corners FILE.json)"
+                                             : " (try a lower --quality or give --corners FILE.json)"));
+    if (count > SEAM_MAX_CORNERS)
+        throw InputError(in.source, std::to_string(count) + " corners, more than the " + std::to_string(SEAM_MAX_CORNERS) +
+                                        " a .seam file holds" +
+                                        (in.from_file ? std::string()
+                                                      : " (--max-corners " + std::to_string(SEAM_MAX_CORNERS) +
+                                                            " keeps the strongest; a larger --min-distance gives fewer)"));
+    return in;
+}
 
-    // The solver's tables are the bake's largest allocations: refuse what exceeds the limit before any.
+// The bake's memory predicted from its sizes (memory_budget.h); throws InputError when the solver's tables,
+// its largest allocations, would exceed the limit, before any of them is made.
+MemoryBudget check_memory(const BakeOptions& options, const Mesh& mesh, const LoadedImage& image, const CornerInput& in) {
     BakeSize size;
     size.vertices = mesh.vertex_count();
     size.triangles = mesh.triangle_count();
-    size.corners = corners.size() / 2;
+    size.corners = in.corners.size() / 2;
     size.image_pixels = static_cast<uint64_t>(image.width) * static_cast<uint64_t>(image.height);
     size.image_file_bytes = image.file_bytes.size();
     size.image_channels = static_cast<uint64_t>(image.pixels.channels());
-    size.colour_regions = detection.colour_regions;
-    size.feature_detector = !from_file && detection.method != Detector::Contour;
+    size.colour_regions = in.detection.colour_regions;
+    size.feature_detector = !in.from_file && in.detection.method != Detector::Contour;
     // The OBJ's text stays resident (its three copies); a glTF's loader freed what it held when it returned.
     size.mesh_file_bytes = mesh.load_size.file_bytes > 0 ? 0 : mesh_file_bytes(options.mesh_path);
     size.mesh_loading = gltf_load_bytes(mesh.load_size);
     size.gain_table = options.evaluator == vap::EvaluatorKind::GainTable &&
-                      std::any_of(options.algorithms.begin(), options.algorithms.end(),
-                                  [](const std::string& name) {
-                                      return name != vap::algorithm_name(vap::AlgorithmId::Greedy);
-                                  });
+                      std::any_of(options.algorithms.begin(), options.algorithms.end(), [](const std::string& name) {
+                          return name != vap::algorithm_name(vap::AlgorithmId::Greedy);
+                      });
     size.candidates = static_cast<uint64_t>(
         vap::candidate_count_for(static_cast<int>(size.corners), options.instance.candidates, options.instance.w3 > 0));
     const GridSize grid = working_grid(image.width, image.height, options.coverage_size);
@@ -381,86 +385,160 @@ BakeOutcome bake(const BakeOptions& given) {
         size.preview_size = static_cast<uint64_t>(options.preview_size);
     }
     const MemoryBudget budget = predict_bake_memory(size);
-    check_solver_tables(budget, size, options.limits, corner_source);
+    check_solver_tables(budget, size, options.limits, in.source);
+    return budget;
+}
+
+// What choosing the view needs: the instance of a view, and the greedy flat state's IoU of an instance.
+struct ViewChoice {
+    const BakeOptions& options;
+    const Mesh& mesh;
+    const Foreground& foreground;
+    const vap::CoverageModel& coverage;
+    const BakeClock& clock;
+    vap::ThreadPool& pool;
+    std::function<std::unique_ptr<vap::Instance>(const vap::ViewRotation&)> make_instance;
+    double greedy_iou(const vap::Instance& trial) const { return vap::Coverage(coverage, vap::greedy_assignment(trial)).iou(); }
+};
+
+// --view auto: the views whose silhouettes look most like the image (view_search.h); near ties go to the
+// one whose greedy flat state covers the image best (the first of equals).
+std::unique_ptr<vap::Instance> searched_view(const ViewChoice& v, BakeOutcome* outcome) {
+    v.clock.phase("choosing the view");
+    const auto began = std::chrono::steady_clock::now();
+    vap::ViewSearchOptions search;
+    search.mesh_up = v.options.mesh_up;
+    search.stopped = [&] { return v.clock.stopped(); };
+    search.pool = &v.pool;
+    const vap::SilhouetteScorer scorer(v.mesh.positions, v.mesh.indices, v.foreground.target, simplified_for_view_search(v.mesh));
+    const vap::ViewSearchResult found = vap::search_views(scorer, search);
+    ViewSearchOutcome& report = outcome->view_search;
+    report.ranked = found.ranked;
+    report.views_scored = found.views_scored;
+    const size_t ties = std::min<size_t>(found.preferred.size(), kViewTiesTried);
+    std::unique_ptr<vap::Instance> instance;
+    double best_iou = -1;
+    for (size_t k = 0; k < ties; ++k) {
+        if (instance && v.clock.stopped()) break;
+        auto trial = v.make_instance(found.preferred[k].view);
+        const double iou = ties > 1 ? v.greedy_iou(*trial) : -1;
+        if (ties > 1) report.tie_greedy_iou.push_back(iou);
+        if (!instance || iou > best_iou) {
+            instance = std::move(trial);
+            best_iou = iou;
+            outcome->view = found.preferred[k].view;
+        }
+    }
+    for (size_t k = 0; k < report.ranked.size(); ++k)
+        if (report.ranked[k].view == outcome->view) report.chosen = k;
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    return instance;
+}
+
+// --up auto: each --up view, by how well the mesh seen along it matches the image (its triangles where g's
+// rule backwards lays them, every vertex where it lies), then how well its greedy flat state covers it. The
+// first of the best wins (z, then y, then x). Past the time limit (or on Ctrl-C) the axes not yet tried are
+// left out.
+std::unique_ptr<vap::Instance> tried_up_view(const ViewChoice& v, BakeOutcome* outcome) {
+    vap::Assignment own_place(v.mesh.vertex_count());
+    std::iota(own_place.begin(), own_place.end(), 0);
+    std::unique_ptr<vap::Instance> instance;
+    for (vap::UpAxis up : {vap::UpAxis::Z, vap::UpAxis::Y, vap::UpAxis::X}) {
+        if (instance && v.clock.stopped()) break;
+        auto trial = v.make_instance(vap::legacy_view(up));
+        const vap::CoverageModel seen(trial->vertices_in_image(), static_cast<int>(v.mesh.vertex_count()), v.mesh.indices,
+                                      v.foreground.target);
+        const ViewTrial tried{up, vap::Coverage(seen, own_place).iou(), v.greedy_iou(*trial)};
+        outcome->view_trials.push_back(tried);
+        if (!instance || tried.better_than(outcome->view_trials[outcome->up_index()])) {
+            instance = std::move(trial);
+            outcome->view = vap::legacy_view(up);
+        }
+    }
+    return instance;
+}
+
+// Every output encoded and written to its temporary, then all put in place together (commit_together).
+void write_outputs(const BakeOptions& options, const vap::Instance& instance, const Mesh& mesh, const LoadedImage& image,
+                   const BakeOutcome& outcome) {
+    const vap::SearchResult& best = outcome.results[outcome.best];
+    const SeamContents contents = transition_contents(options, instance, mesh, image, best);
+    const std::vector<uint8_t> seam = encode_seam(contents);
+    seam_asset_free(load_encoded(seam));  // never write a file the runtime would refuse
+    std::vector<std::unique_ptr<AtomicFile>> files;
+    files.push_back(std::make_unique<AtomicFile>(options.output_path, seam));
+    if (!options.report_path.empty()) {
+        const std::string text = report_json(options, instance, outcome);
+        files.push_back(std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end())));
+    }
+    if (!options.preview_path.empty()) {
+        char label[160];
+        std::snprintf(label, sizeof label, "%s   f = %.5f   IoU %.4f   PSNR %.1f dB   (t = 0 .. 1)", best.algorithm.c_str(),
+                      best.value.f, outcome.fidelity[outcome.best].iou, outcome.fidelity[outcome.best].psnr);
+        files.push_back(std::make_unique<AtomicFile>(options.preview_path, render_preview(options, seam, label)));
+    }
+    if (!options.gltf_path.empty()) {
+        GltfTransition transition;
+        transition.seam = &contents;
+        transition.view_camera = options.view_mode == ViewMode::Search || options.view_mode == ViewMode::Given;
+        transition.w3 = instance.w3();
+        transition.f3 = best.value.f3;
+        transition.searched = best.value.searched;
+        if (!gltf_image_bytes(image.file_bytes, &transition.image, &transition.image_mime))
+            throw InputError(options.image_path, "the image cannot be re-encoded as PNG for the glTF output");
+        transition.easing = options.gltf_easing;
+        transition.easing_name = options.gltf_easing_name;
+        transition.duration_seconds = options.gltf_duration_seconds;
+        transition.compression = options.gltf_compression;
+        transition.position_bits = options.gltf_position_bits;
+        const GltfFiles gltf = encode_gltf(transition, options.gltf_path);
+        if (!gltf.bin_path.empty()) files.push_back(std::make_unique<AtomicFile>(gltf.bin_path, gltf.bin));
+        files.push_back(std::make_unique<AtomicFile>(options.gltf_path, gltf.main));
+    }
+    std::vector<AtomicFile*> all;
+    for (const auto& file : files) all.push_back(file.get());
+    commit_together(all);
+}
+
+BakeOutcome bake(const BakeOptions& given) {
+    BakeOptions options = given;
+    const BakeClock clock(options);
+    clock.phase("reading the mesh");
+    const Mesh mesh = load_mesh(options.mesh_path);
+    if (const std::string conflict = output_conflict(options, mesh.side_files); !conflict.empty())
+        throw OutputError(options.output_path, conflict + "; nothing was written");
+    const LoadedImage image = load_image(options.image_path, options.limits);
+    if (options.embed_image && image.format != ImageFormat::Png && image.format != ImageFormat::Jpeg)
+        throw InputError(options.image_path, std::string("--embed-image stores PNG or JPEG images only (the runtime "
+                                                         "decodes those); this one is ") +
+                                                 image_format_name(image.format));
+    const CornerInput in = read_corners(options, image, clock);
+    const MemoryBudget budget = check_memory(options, mesh, image, in);
 
     // The fidelity model: the image's foreground on the working grid, the mesh's triangles.
     clock.phase("setting up");
-    const Foreground foreground = image_foreground(image, options.coverage_size, detection.background_region);
-    const auto coverage = std::make_shared<const vap::CoverageModel>(corners, static_cast<int>(mesh.vertex_count()),
+    const Foreground foreground = image_foreground(image, options.coverage_size, in.detection.background_region);
+    const auto coverage = std::make_shared<const vap::CoverageModel>(in.corners, static_cast<int>(mesh.vertex_count()),
                                                                      mesh.indices, foreground.target);
-    const auto make_instance = [&](const vap::ViewRotation& view) {
+    vap::ThreadPool pool(options.threads);
+    const ViewChoice choice{options, mesh, foreground, *coverage, clock, pool, [&](const vap::ViewRotation& view) {
         vap::InstanceOptions instance_options = options.instance;
         instance_options.view = view;
         try {
-            return std::make_unique<vap::Instance>(corners, mesh.positions, instance_options, coverage);
+            return std::make_unique<vap::Instance>(in.corners, mesh.positions, instance_options, coverage);
         } catch (const vap::DegenerateInstance& e) {
-            throw InputError(e.part == vap::DegenerateInstance::Part::Corners ? corner_source : options.mesh_path,
+            throw InputError(e.part == vap::DegenerateInstance::Part::Corners ? in.source : options.mesh_path,
                              std::string("degenerate problem: ") + e.what());
         }
-    };
-    const auto greedy_iou = [&](const vap::Instance& trial) {
-        return vap::Coverage(*coverage, vap::greedy_assignment(trial)).iou();
-    };
-    vap::ThreadPool pool(options.threads);
+    }};
     BakeOutcome outcome;
     std::unique_ptr<vap::Instance> instance;
     switch (options.view_mode) {
-        case ViewMode::Search: {
-            // The views whose silhouettes look most like the image (view_search.h); near ties go to the
-            // one whose greedy flat state covers the image best (the first of equals).
-            clock.phase("choosing the view");
-            const auto began = std::chrono::steady_clock::now();
-            vap::ViewSearchOptions search;
-            search.mesh_up = options.mesh_up;
-            search.stopped = [&] { return clock.stopped(); };
-            search.pool = &pool;
-            const vap::SilhouetteScorer scorer(mesh.positions, mesh.indices, foreground.target, simplified_for_view_search(mesh));
-            const vap::ViewSearchResult found = vap::search_views(scorer, search);
-            ViewSearchOutcome& report = outcome.view_search;
-            report.ranked = found.ranked;
-            report.views_scored = found.views_scored;
-            const size_t ties = std::min<size_t>(found.preferred.size(), kViewTiesTried);
-            double best_iou = -1;
-            for (size_t k = 0; k < ties; ++k) {
-                if (instance && clock.stopped()) break;
-                auto trial = make_instance(found.preferred[k].view);
-                const double iou = ties > 1 ? greedy_iou(*trial) : -1;
-                if (ties > 1) report.tie_greedy_iou.push_back(iou);
-                if (!instance || iou > best_iou) {
-                    instance = std::move(trial);
-                    best_iou = iou;
-                    outcome.view = found.preferred[k].view;
-                }
-            }
-            for (size_t k = 0; k < report.ranked.size(); ++k)
-                if (report.ranked[k].view == outcome.view) report.chosen = k;
-            report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-            break;
-        }
-        case ViewMode::UpTrial: {
-            // Each --up view: how well the mesh seen along it matches the image (its triangles where g's
-            // rule backwards lays them, every vertex where it lies), then how well its greedy flat state
-            // covers it. The first of the best wins (z, then y, then x). Past the time limit (or on Ctrl-C)
-            // the axes not yet tried are left out.
-            vap::Assignment own_place(mesh.vertex_count());
-            std::iota(own_place.begin(), own_place.end(), 0);
-            for (vap::UpAxis up : {vap::UpAxis::Z, vap::UpAxis::Y, vap::UpAxis::X}) {
-                if (instance && clock.stopped()) break;
-                auto trial = make_instance(vap::legacy_view(up));
-                const vap::CoverageModel seen(trial->vertices_in_image(), static_cast<int>(mesh.vertex_count()), mesh.indices,
-                                              foreground.target);
-                const ViewTrial tried{up, vap::Coverage(seen, own_place).iou(), greedy_iou(*trial)};
-                outcome.view_trials.push_back(tried);
-                if (!instance || tried.better_than(outcome.view_trials[outcome.up_index()])) {
-                    instance = std::move(trial);
-                    outcome.view = vap::legacy_view(up);
-                }
-            }
-            break;
-        }
+        case ViewMode::Search: instance = searched_view(choice, &outcome); break;
+        case ViewMode::UpTrial: instance = tried_up_view(choice, &outcome); break;
         case ViewMode::Given:
         case ViewMode::Up:
-            instance = make_instance(options.instance.view);
+            instance = choice.make_instance(options.instance.view);
             outcome.view = options.instance.view;
             break;
     }
@@ -479,7 +557,7 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.candidate_count = instance->candidate_count();
     outcome.image_width = image.width;
     outcome.image_height = image.height;
-    outcome.detection = detection;
+    outcome.detection = in.detection;
     outcome.detection.corners.clear();  // the instance holds them
     for (size_t k = 0; k < options.algorithms.size(); ++k) {
         const std::string& name = options.algorithms[k];
@@ -508,45 +586,7 @@ BakeOutcome bake(const BakeOptions& given) {
     rusage usage{};
     if (getrusage(RUSAGE_SELF, &usage) == 0) outcome.peak_bytes = static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // KiB on Linux
     add_warnings(options, mesh, &outcome);
-
-    const vap::SearchResult& best = outcome.results[outcome.best];
-    const SeamContents contents = transition_contents(options, *instance, mesh, image, best);
-    const std::vector<uint8_t> seam = encode_seam(contents);
-    seam_asset_free(load_encoded(seam));  // never write a file the runtime would refuse
-    // Every output is written to its temporary first; only then are they put in place, together.
-    std::vector<std::unique_ptr<AtomicFile>> files;
-    files.push_back(std::make_unique<AtomicFile>(options.output_path, seam));
-    if (!options.report_path.empty()) {
-        const std::string text = report_json(options, *instance, outcome);
-        files.push_back(std::make_unique<AtomicFile>(options.report_path, std::vector<uint8_t>(text.begin(), text.end())));
-    }
-    if (!options.preview_path.empty()) {
-        char label[160];
-        std::snprintf(label, sizeof label, "%s   f = %.5f   IoU %.4f   PSNR %.1f dB   (t = 0 .. 1)", best.algorithm.c_str(),
-                      best.value.f, outcome.fidelity[outcome.best].iou, outcome.fidelity[outcome.best].psnr);
-        files.push_back(std::make_unique<AtomicFile>(options.preview_path, render_preview(options, seam, label)));
-    }
-    if (!options.gltf_path.empty()) {
-        GltfTransition transition;
-        transition.seam = &contents;
-        transition.view_camera = options.view_mode == ViewMode::Search || options.view_mode == ViewMode::Given;
-        transition.w3 = instance->w3();
-        transition.f3 = best.value.f3;
-        transition.searched = best.value.searched;
-        if (!gltf_image_bytes(image.file_bytes, &transition.image, &transition.image_mime))
-            throw InputError(options.image_path, "the image cannot be re-encoded as PNG for the glTF output");
-        transition.easing = options.gltf_easing;
-        transition.easing_name = options.gltf_easing_name;
-        transition.duration_seconds = options.gltf_duration_seconds;
-        transition.compression = options.gltf_compression;
-        transition.position_bits = options.gltf_position_bits;
-        const GltfFiles gltf = encode_gltf(transition, options.gltf_path);
-        if (!gltf.bin_path.empty()) files.push_back(std::make_unique<AtomicFile>(gltf.bin_path, gltf.bin));
-        files.push_back(std::make_unique<AtomicFile>(options.gltf_path, gltf.main));
-    }
-    std::vector<AtomicFile*> all;
-    for (const auto& file : files) all.push_back(file.get());
-    commit_together(all);
+    write_outputs(options, *instance, mesh, image, outcome);
     return outcome;
 }
 
