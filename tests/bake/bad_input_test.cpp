@@ -291,6 +291,24 @@ const std::vector<BadInput>& bad_inputs() {
                               gltf_triangle([](nlohmann::json& doc) { doc["meshes"][0]["primitives"][0]["indices"] = -7; }).glb());
          },
          1, "negative.glb", {"meshes[0].primitives[0].indices is -7; it must be an integer from 0 to 2147483647"}},
+        {"glb_bin_chunk_past_the_glb",  // tinygltf bounds it without its 8-byte header: read past the file
+         [](const Workspace& w) {
+             std::vector<uint8_t> glb = gltf_triangle().glb();
+             const size_t bin = 20 + (glb[12] | glb[13] << 8 | glb[14] << 16 | size_t(glb[15]) << 24);
+             glb[bin] += 8;  // the BIN chunk's length, 8 bytes more than the file holds after its header
+             return gltf_case(w, "bin.glb", glb);
+         },
+         1, "bin.glb", {"its second chunk of", "bytes runs past the"}},
+        {"glb_bin_chunk_header_cut",
+         [](const Workspace& w) {
+             std::vector<uint8_t> glb = gltf_triangle().glb();
+             const size_t bin = 20 + (glb[12] | glb[13] << 8 | glb[14] << 16 | size_t(glb[15]) << 24);
+             glb.resize(bin + 4);
+             glb[8] = static_cast<uint8_t>(glb.size()), glb[9] = static_cast<uint8_t>(glb.size() >> 8);
+             glb[10] = glb[11] = 0;
+             return gltf_case(w, "cut.glb", glb);
+         },
+         1, "cut.glb", {"4 bytes are left, too few for a chunk's 8-byte header"}},
         {"glb_header_version_1",
          [](const Workspace& w) {
              std::vector<uint8_t> glb = gltf_triangle().glb();

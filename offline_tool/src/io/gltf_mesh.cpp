@@ -244,6 +244,18 @@ size_t glb_json_chunk(const std::vector<unsigned char>& bytes, const std::string
     if (*json_length > total - 20)
         throw InputError(path, unreadable + "its JSON chunk of " + std::to_string(*json_length) + " bytes runs past the " +
                                    std::to_string(total) + " bytes of the GLB");
+    // The BIN chunk, checked here whole: tinygltf 2.7 bounds its length without its 8-byte header and so
+    // reads up to 8 bytes past the file (a fuzz finding, errors.md row G3b).
+    const size_t bin_header = 20 + *json_length;
+    if (bin_header < total) {
+        if (total - bin_header < 8)
+            throw InputError(path, unreadable + "after its JSON chunk " + std::to_string(total - bin_header) +
+                                       " bytes are left, too few for a chunk's 8-byte header");
+        const size_t bin_length = read_u32(&bytes[bin_header]);
+        if (bin_length > total - bin_header - 8)
+            throw InputError(path, unreadable + "its second chunk of " + std::to_string(bin_length) + " bytes runs past the " +
+                                       std::to_string(total) + " bytes of the GLB");
+    }
     return total;
 }
 
