@@ -98,6 +98,17 @@ Validation validate(const std::vector<std::string>& files) {
     return v;
 }
 
+// The validator reports every one of `files`, each with no error and no warning.
+void expect_valid(const std::vector<std::string>& files) {
+    const Validation v = validate(files);
+    EXPECT_EQ(v.exit_code, 0) << v.output;
+    ASSERT_EQ(v.reports.size(), files.size()) << v.output;
+    for (const json& r : v.reports) {
+        EXPECT_EQ(r["errors"], 0) << r.dump();
+        EXPECT_EQ(r["warnings"], 0) << r.dump();
+    }
+}
+
 class GltfExport : public ScratchTest {
 protected:
     struct Baked {
@@ -451,13 +462,7 @@ TEST_F(GltfExport, EveryExportPassesTheKhronosValidatorAndReadsBackAsTheSeam) {
         }
     }
 
-    const Validation v = validate(files);
-    EXPECT_EQ(v.exit_code, 0) << v.output;
-    ASSERT_EQ(v.reports.size(), files.size()) << v.output;
-    for (const json& r : v.reports) {
-        EXPECT_EQ(r["errors"], 0) << r.dump();
-        EXPECT_EQ(r["warnings"], 0) << r.dump();
-    }
+    expect_valid(files);
 }
 
 TEST_F(GltfExport, MeshoptKeepsEveryVertexAndAgreesWithTheFloatExportWithinItsBound) {
@@ -508,13 +513,7 @@ TEST_F(GltfExport, MeshoptKeepsEveryVertexAndAgreesWithTheFloatExportWithinItsBo
                 bound_at[14], error_at[8], bound_at[8]);
     // The grid decides the error: 8 bits move coordinates by more than the 14-bit bound allows.
     EXPECT_GT(error_at[8], bound_at[14]);
-    const Validation v = validate(files);
-    EXPECT_EQ(v.exit_code, 0) << v.output;
-    ASSERT_EQ(v.reports.size(), files.size()) << v.output;
-    for (const json& r : v.reports) {
-        EXPECT_EQ(r["errors"], 0) << r.dump();
-        EXPECT_EQ(r["warnings"], 0) << r.dump();
-    }
+    expect_valid(files);
 }
 
 TEST_F(GltfExport, MeshoptExportsPassTheValidatorAndReadBackAsTheSeam) {
@@ -559,13 +558,7 @@ TEST_F(GltfExport, MeshoptExportsPassTheValidatorAndReadBackAsTheSeam) {
         files.push_back(copy);
         check_against_seam(this, copy, b.seam, b.report, b.image, b.ease, b.duration, false, meshopt_precision(b.seam, bits));
     }
-    const Validation v = validate(files);
-    EXPECT_EQ(v.exit_code, 0) << v.output;
-    ASSERT_EQ(v.reports.size(), files.size()) << v.output;
-    for (const json& r : v.reports) {
-        EXPECT_EQ(r["errors"], 0) << r.dump();
-        EXPECT_EQ(r["warnings"], 0) << r.dump();
-    }
+    expect_valid(files);
 }
 
 TEST_F(GltfExport, TheValidatorCatchesABrokenFile) {
