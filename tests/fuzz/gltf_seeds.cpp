@@ -169,6 +169,12 @@ std::vector<std::pair<std::string, std::vector<uint8_t>>> gltf_seeds() {
         std::vector<uint8_t> v1 = b.glb();
         v1[4] = 1;
         seeds.emplace_back("glb_version_1.glb", v1);
+        // The BIN chunk's length 8 bytes more than the GLB holds after its header (tinygltf's bound misses the
+        // header: the fuzz finding of errors.md row G3b).
+        std::vector<uint8_t> bin_past = b.glb();
+        const size_t bin = 20 + (bin_past[12] | bin_past[13] << 8 | bin_past[14] << 16 | size_t(bin_past[15]) << 24);
+        bin_past[bin] = static_cast<uint8_t>(bin_past[bin] + 8);
+        seeds.emplace_back("glb_bin_chunk_past_the_glb.glb", bin_past);
         outside.doc["buffers"] = {{{"uri", "../secret/cross.bin"}, {"byteLength", outside.bin.size()}}};
         const std::string text = outside.doc.dump();
         seeds.emplace_back("buffer_outside_the_folder.gltf", std::vector<uint8_t>(text.begin(), text.end()));
