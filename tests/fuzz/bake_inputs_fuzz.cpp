@@ -38,8 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         } else {
             const std::vector<double> corners = seamless::bake::load_corners_json(path, 64, 48);
             check(corners.size() % 2 == 0);
+            // Inside the 64 x 48 image: [-0.5, 63.5] x [-0.5, 47.5], pixel centres at integers (image_corners.h).
             for (size_t k = 0; k < corners.size(); k += 2)
-                check(corners[k] >= 0 && corners[k] <= 64 && corners[k + 1] >= 0 && corners[k + 1] <= 48);
+                check(corners[k] >= -0.5 && corners[k] <= 63.5 && corners[k + 1] >= -0.5 && corners[k + 1] <= 47.5);
         }
     } catch (const seamless::bake::InputError&) {
         // the documented outcome of bad input

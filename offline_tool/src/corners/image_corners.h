@@ -91,8 +91,8 @@ struct CornerDetection {
 // first, refined with cornerSubPix. Auto decides by flat_share (kFlatShareForContour).
 CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& options);
 
-// Reads {"corners": [[x, y], ...]} (pixels). Throws InputError naming the file for bad JSON, a bad entry,
-// or a corner outside the image.
+// Reads {"corners": [[x, y], ...]} (pixels, centres at integers). Throws InputError naming the file for bad
+// JSON, a bad entry, or a corner outside the image: beyond [-0.5, width - 0.5] x [-0.5, height - 0.5].
 std::vector<double> load_corners_json(const std::string& path, int image_width, int image_height);
 
 }  // namespace seamless::bake
