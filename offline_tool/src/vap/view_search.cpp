@@ -145,13 +145,7 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
         ++*scored;
         return;
     }
-    // On the final grid each roll is drawn as its own view (as the ranking scores it); coarser, the rolls
-    // turn one drawing.
-    std::vector<double> s;
-    if (size >= kViewFinalSize)
-        for (int k = -1; k <= 1; ++k) s.push_back(scorer.score(view_from_angles(up, pose->azimuth, pose->elevation, pose->roll + k * step), size));
-    else
-        s = scorer.score_rolls(base, size, pose->roll - step, step, 3);
+    const std::vector<double> s = scorer.score_rolls(base, size, pose->roll - step, step, 3);
     *scored += 3;
     int best = 1;
     for (int k : {0, 2})
@@ -170,6 +164,7 @@ Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, doub
         Pose best = pose;
         const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
         for (const auto& move : moves) {
+            if (pose.upright_only && move[0] == 0 && move[1] == 0) continue;  // its roll stays 0
             Pose next = pose;
             next.azimuth = std::remainder(pose.azimuth + move[0], 360.0);
             const double highest = pose.upright_only ? kUprightElevation : 90.0;
