@@ -54,7 +54,8 @@ void print_help(FILE* out) {
           "Renders frames of a .seam transition headless (EGL) to PNG files; prints the view and each file written.\n"
           "Exit codes: 0 success, 1 the file cannot be loaded (or lacks what an option needs), 2 bad usage,\n"
           "3 rendering or writing failed.\n\nOptions:\n", out);
-    const std::string tilt = std::to_string(seamless::platform::PreviewOptions{}.tilt).substr(0, 3);
+    char tilt[32];
+    snprintf(tilt, sizeof tilt, "%g", static_cast<double>(seamless::platform::PreviewOptions{}.tilt));
     for (const OptionHelp& o : kOptions) {
         std::string help = o.help;
         if (const size_t at = help.find("%TILT%"); at != std::string::npos) help.replace(at, 6, tilt);

@@ -39,6 +39,15 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir_); }
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    // The report's predicted peak (out.json) is at least the measured one and at most `slack` times it.
+    void expect_prediction_bounds(const std::string& name, long peak_rss_kib, double slack) const {
+        std::ifstream report(path("out.json"));
+        const double predicted = nlohmann::json::parse(report)["memory"]["predicted_peak_bytes"].get<double>();
+        const double measured = static_cast<double>(peak_rss_kib) * 1024;
+        std::printf("%s: predicted %.1f MB, measured %.1f MB\n", name.c_str(), predicted / 1e6, measured / 1e6);
+        EXPECT_GE(predicted, measured) << name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
+        EXPECT_LE(predicted, slack * measured) << name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
+    }
     fs::path dir_;
 };
 
@@ -181,12 +190,7 @@ TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
         }
         const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, args, path("stderr.txt"));
         ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
-        std::ifstream report(path("out.json"));
-        const double predicted = nlohmann::json::parse(report)["memory"]["predicted_peak_bytes"].get<double>();
-        const double measured = static_cast<double>(run.peak_rss_kib) * 1024;
-        std::printf("%s: predicted %.1f MB, measured %.1f MB\n", c.name.c_str(), predicted / 1e6, measured / 1e6);
-        EXPECT_GE(predicted, measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
-        EXPECT_LE(predicted, 1.6 * measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
+        expect_prediction_bounds(c.name, run.peak_rss_kib, 1.6);
     }
 }
 
@@ -245,12 +249,7 @@ TEST_F(LimitsTest, PredictedPeakBoundsTheGltfLoadersPeak) {
             SEAMLESS_BAKE_EXE, {kCrossPng, c.file, "-o", path("out.seam"), "--report", path("out.json"), "-q", "--algo", "greedy", "--view", "front"},
             path("stderr.txt"));
         ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
-        std::ifstream report(path("out.json"));
-        const double predicted = nlohmann::json::parse(report)["memory"]["predicted_peak_bytes"].get<double>();
-        const double measured = static_cast<double>(run.peak_rss_kib) * 1024;
-        std::printf("%s: predicted %.1f MB, measured %.1f MB\n", c.name.c_str(), predicted / 1e6, measured / 1e6);
-        EXPECT_GE(predicted, measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
-        EXPECT_LE(predicted, 2.0 * measured) << c.name << ": predicted " << predicted / 1e6 << " MB, measured " << measured / 1e6;
+        expect_prediction_bounds(c.name, run.peak_rss_kib, 2.0);
     }
 }
 

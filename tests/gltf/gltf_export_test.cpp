@@ -360,6 +360,17 @@ DecodedExport decode_export(const std::string& file) {
     return d;
 }
 
+// Two triangles a cell of a columns x rows grid of vertices, row-major, wound alike.
+std::vector<uint32_t> grid_triangles(int columns, int rows) {
+    std::vector<uint32_t> indices;
+    for (int y = 0; y + 1 < rows; ++y)
+        for (int x = 0; x + 1 < columns; ++x) {
+            const uint32_t a = static_cast<uint32_t>(y * columns + x), b = a + 1, c = a + columns, e = c + 1;
+            indices.insert(indices.end(), {a, b, e, a, e, c});
+        }
+    return indices;
+}
+
 // A grid transition whose flat state puts each 2 x 2 block of vertices on one point (as the vertices
 // matched to one corner are), with a target off any grid.
 seamless::bake::SeamContents block_transition(int columns, int rows) {
@@ -372,11 +383,7 @@ seamless::bake::SeamContents block_transition(int columns, int rows) {
             s.uvs.insert(s.uvs.end(), {(fx + 0.5f) / columns, (fy + 0.5f) / rows});
             s.assignment.push_back(static_cast<uint32_t>((y / 2) * ((columns + 1) / 2) + x / 2));
         }
-    for (int y = 0; y + 1 < rows; ++y)
-        for (int x = 0; x + 1 < columns; ++x) {
-            const uint32_t a = static_cast<uint32_t>(y * columns + x), b = a + 1, c = a + columns, e = c + 1;
-            s.indices.insert(s.indices.end(), {a, b, e, a, e, c});
-        }
+    s.indices = grid_triangles(columns, rows);
     s.corners = {0, 0, 1, 1};
     s.algorithm = "greedy";
     s.tool_version = "test";
@@ -439,11 +446,7 @@ TEST_F(GltfExport, EveryExportPassesTheKhronosValidatorAndReadsBackAsTheSeam) {
                 s.uvs.insert(s.uvs.end(), {(x + 0.5f) / columns, (y + 0.5f) / rows});
                 s.assignment.push_back(0);
             }
-        for (int y = 0; triangles && y + 1 < rows; ++y)
-            for (int x = 0; x + 1 < columns; ++x) {
-                const uint32_t a = static_cast<uint32_t>(y * columns + x), b = a + 1, c = a + columns, e = c + 1;
-                s.indices.insert(s.indices.end(), {a, b, e, a, e, c});
-            }
+        if (triangles) s.indices = grid_triangles(columns, rows);
         s.corners = {0, 0, 1, 1};
         s.algorithm = "greedy";
         s.tool_version = "test";

@@ -484,7 +484,7 @@ void write_outputs(const BakeOptions& options, const vap::Instance& instance, co
         transition.w3 = instance.w3();
         transition.f3 = best.value.f3;
         transition.searched = best.value.searched;
-        if (!gltf_image_bytes(image.file_bytes, &transition.image, &transition.image_mime))
+        if (!gltf_image_bytes(image, &transition.image, &transition.image_mime))
             throw InputError(options.image_path, "the image cannot be re-encoded as PNG for the glTF output");
         transition.easing = options.gltf_easing;
         transition.easing_name = options.gltf_easing_name;

@@ -35,19 +35,13 @@ std::vector<uint8_t> captioned_png(const std::vector<uint8_t>& png, const std::s
     return out;
 }
 
-bool gltf_image_bytes(const std::vector<uint8_t>& file, std::vector<uint8_t>* bytes, std::string* mime) {
-    static const uint8_t kPng[] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
-    if (file.size() >= 8 && std::memcmp(file.data(), kPng, 8) == 0) {
-        *bytes = file;
-        *mime = "image/png";
+bool gltf_image_bytes(const LoadedImage& image, std::vector<uint8_t>* bytes, std::string* mime) {
+    if (image.format == ImageFormat::Png || image.format == ImageFormat::Jpeg) {
+        *bytes = image.file_bytes;
+        *mime = image.format == ImageFormat::Png ? "image/png" : "image/jpeg";
         return true;
     }
-    if (file.size() >= 3 && file[0] == 0xFF && file[1] == 0xD8 && file[2] == 0xFF) {
-        *bytes = file;
-        *mime = "image/jpeg";
-        return true;
-    }
-    const cv::Mat decoded = cv::imdecode(file, cv::IMREAD_UNCHANGED);
+    const cv::Mat decoded = cv::imdecode(image.file_bytes, cv::IMREAD_UNCHANGED);  // its own depth, not the 8 bits kept
     if (decoded.empty() || !cv::imencode(".png", decoded, *bytes)) return false;
     *mime = "image/png";
     return true;

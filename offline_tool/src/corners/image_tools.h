@@ -20,10 +20,10 @@ std::string one_flat_colour(const LoadedImage& image);
 // be decoded or the result encoded.
 std::vector<uint8_t> captioned_png(const std::vector<uint8_t>& png, const std::string& caption, int strip = 18);
 
-// The image file as glTF takes it: PNG and JPEG as they are, anything else (BMP, WebP, PNM) re-encoded as
-// PNG; *mime set to "image/png" or "image/jpeg". False when a file of another format cannot be decoded or
-// encoded.
-bool gltf_image_bytes(const std::vector<uint8_t>& file, std::vector<uint8_t>* bytes, std::string* mime);
+// The image file as glTF takes it: PNG and JPEG (by the format its header gave) as they are, anything else
+// (BMP, WebP, PNM) re-encoded as PNG; *mime set to "image/png" or "image/jpeg". False when a file of
+// another format cannot be decoded or encoded.
+bool gltf_image_bytes(const LoadedImage& image, std::vector<uint8_t>* bytes, std::string* mime);
 
 // Whether `error` is OpenCV's report of a failed allocation (cv::Exception with StsNoMem): out of memory,
 // as std::bad_alloc is.

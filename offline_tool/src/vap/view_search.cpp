@@ -377,8 +377,8 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     // Stage 4: the preferred upright views that are not axis-aligned polished on the final grid, kept
     // upright (roll 0: one drawing a step), so that the one written is a local best where it was ranked,
     // not where the refinement's coarser grid put it. A polished view only gains, so it stays preferred.
-    // (Other views are the ranking's best within the margin already; polishing their rolls would draw
-    // every roll on its own, three times the cost.)
+    // Other views are the ranking's best within the margin already.
+    const std::vector<ViewCandidate> unpolished = result.preferred;
     std::vector<int> polish_scored(result.preferred.size(), 0);
     for_each_index(options.pool, result.preferred.size(), [&](size_t k) {
         ViewCandidate& c = result.preferred[k];
@@ -387,11 +387,13 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
         Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
         pose = refine(scorer, up, pose, kViewFinalSize, 1, 0.25, options.stopped, &polish_scored[k]);
         if (pose.score <= c.score) return;
-        for (ViewCandidate& r : result.ranked)
-            if (r.view == c.view) r.view = pose_view(up, pose), r.score = pose.score;  // the ranking shows it too
         c.view = pose_view(up, pose);
         c.score = pose.score;
     });
+    // The ranking shows the polished views too (after the threads: each may match any entry).
+    for (size_t k = 0; k < unpolished.size(); ++k)
+        for (ViewCandidate& r : result.ranked)
+            if (r.view == unpolished[k].view) r = result.preferred[k];
     for (int s : polish_scored) result.views_scored += s;
     const auto by_score = [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; };
     std::stable_sort(result.preferred.begin(), result.preferred.end(), by_score);
