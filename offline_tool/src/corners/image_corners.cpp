@@ -81,46 +81,45 @@ std::string last_line(const std::string& text) {
     return last;
 }
 
-}  // namespace
-
-LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
+// The file's bytes, bounded by the limits before they are read; its header checked against the limits
+// before any decoder allocates for the pixels.
+std::vector<uint8_t> read_image_file(const std::string& path, const MemoryLimits& limits, ImageHeader* header) {
     refuse_directory(path, "an image file");
     std::ifstream file(path, std::ios::binary | std::ios::ate);
     if (!file) throw InputError(path, "cannot open the image file");
     const std::streamoff length = file.tellg();
     if (length < 0) throw InputError(path, "cannot read the image file");
     if (length == 0) throw InputError(path, "the image file is empty");
-    // The file is read whole (--embed-image stores it); bounded first, then the header checked before any
-    // decoder allocates for the pixels.
     const uint64_t max_file = max_image_file_bytes(limits);
     if (static_cast<uint64_t>(length) > max_file)
         throw InputError(path, "the image file has " + std::to_string(length) + " bytes, above the " +
                                    std::to_string(max_file) + " read for --max-image-pixels " +
                                    std::to_string(limits.max_image_pixels) +
                                    " (8 bytes a pixel plus 16 MiB; --max-image-pixels raises it)");
-    LoadedImage image;
-    image.path = path;
-    image.file_bytes.resize(static_cast<size_t>(length));
+    std::vector<uint8_t> bytes(static_cast<size_t>(length));
     file.seekg(0);
-    if (!file.read(reinterpret_cast<char*>(image.file_bytes.data()), length))
-        throw InputError(path, "cannot read the image file");
-    ImageHeader header;
+    if (!file.read(reinterpret_cast<char*>(bytes.data()), length)) throw InputError(path, "cannot read the image file");
     std::string problem;
-    if (!read_image_header(image.file_bytes.data(), image.file_bytes.size(), &header, &problem)) {
+    if (!read_image_header(bytes.data(), bytes.size(), header, &problem)) {
         if (is_mesh_path(path)) problem += " (this looks like a mesh: the image comes first, seamless-bake IMAGE MESH -o OUT.seam)";
         throw InputError(path, problem);
     }
-    if (header.pixels() > limits.max_image_pixels)
-        throw InputError(path, "the image is " + std::to_string(header.width) + "x" + std::to_string(header.height) +
-                                   " = " + std::to_string(header.pixels()) + " pixels, above the limit of " +
+    if (header->pixels() > limits.max_image_pixels)
+        throw InputError(path, "the image is " + std::to_string(header->width) + "x" + std::to_string(header->height) +
+                                   " = " + std::to_string(header->pixels()) + " pixels, above the limit of " +
                                    std::to_string(limits.max_image_pixels) + " (--max-image-pixels raises it)");
-    image.format = header.format;
-    if (header.format == ImageFormat::Png && !check_png_chunks(image.file_bytes.data(), image.file_bytes.size(), &problem))
+    if (header->format == ImageFormat::Png && !check_png_chunks(bytes.data(), bytes.size(), &problem))
         throw InputError(path, problem);
+    return bytes;
+}
+
+// The pixels at 8 bits a channel, of the size the header gives; the decoder's chatter kept out of stderr
+// and its last line named in the error.
+cv::Mat decode_image(const std::string& path, const std::vector<uint8_t>& bytes, const ImageHeader& header) {
     cv::Mat decoded;
     const std::string said = with_stderr_captured([&] {
         try {
-            decoded = cv::imdecode(image.file_bytes, cv::IMREAD_UNCHANGED);
+            decoded = cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
         } catch (const cv::Exception&) {
             decoded.release();
         }
@@ -140,50 +139,66 @@ LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
         decoded.convertTo(scaled, CV_8U, decoded.depth() == CV_16U ? 1.0 / 257.0 : 255.0);
         decoded = scaled;
     }
+    return decoded;
+}
+
+// A transparent background counts as background: the BGRA pixels composited over black or white, whichever
+// contrasts with the opaque pixels, into image->gray and image->colour, so that only the shape's outline
+// makes corners. Strip by strip of rows, so that the float temporaries stay small whatever the image's
+// size; each pixel's arithmetic is its own, so the strips change no value.
+void composite_over_contrasting_background(const cv::Mat& decoded, LoadedImage* image) {
+    const int strip_rows = std::max(1, kImageStripPixels / decoded.cols);
+    std::vector<cv::Mat> planes;
+    cv::Mat colour, luminance;  // a strip's, and its float temporaries below: reused from strip to strip
+    cv::Mat alpha_f, luminance_f, grey_f, colour_f, alpha3_f, composited_f;
+    const auto for_strips = [&](const auto& each) {
+        for (int top = 0; top < decoded.rows; top += strip_rows) {
+            const cv::Range rows(top, std::min(decoded.rows, top + strip_rows));
+            cv::split(decoded.rowRange(rows), planes);
+            cv::merge(std::vector<cv::Mat>{planes[0], planes[1], planes[2]}, colour);
+            cv::cvtColor(colour, luminance, cv::COLOR_BGR2GRAY);
+            each(rows, planes[3]);
+        }
+    };
+    // The opaque pixels' mean luminance, from exact integer sums.
+    uint64_t opaque = 0, opaque_luminance = 0;
+    for_strips([&](cv::Range, const cv::Mat& alpha) {
+        for (int y = 0; y < luminance.rows; ++y) {
+            const uint8_t *lum = luminance.ptr<uint8_t>(y), *alp = alpha.ptr<uint8_t>(y);
+            for (int x = 0; x < luminance.cols; ++x)
+                if (alp[x] != 0) ++opaque, opaque_luminance += lum[x];
+        }
+    });
+    const double background = opaque > 0 && 2 * opaque_luminance > 255 * opaque ? 0.0 : 255.0;  // mean > 127.5
+    image->gray.create(decoded.rows, decoded.cols, CV_8U);
+    image->colour.create(decoded.rows, decoded.cols, CV_8UC3);
+    for_strips([&](cv::Range rows, const cv::Mat& alpha) {
+        cv::Mat grey_rows = image->gray.rowRange(rows), colour_rows = image->colour.rowRange(rows);
+        alpha.convertTo(alpha_f, CV_32F, 1.0 / 255.0);
+        luminance.convertTo(luminance_f, CV_32F);
+        grey_f = luminance_f.mul(alpha_f) + (1.0 - alpha_f) * background;
+        grey_f.convertTo(grey_rows, CV_8U);
+        colour.convertTo(colour_f, CV_32FC3);
+        cv::merge(std::vector<cv::Mat>{alpha_f, alpha_f, alpha_f}, alpha3_f);
+        composited_f = colour_f.mul(alpha3_f) + (cv::Scalar::all(1.0) - alpha3_f) * background;
+        composited_f.convertTo(colour_rows, CV_8UC3);
+    });
+}
+
+}  // namespace
+
+LoadedImage load_image(const std::string& path, const MemoryLimits& limits) {
+    LoadedImage image;
+    image.path = path;
+    ImageHeader header;
+    image.file_bytes = read_image_file(path, limits, &header);  // read whole: --embed-image stores it
+    image.format = header.format;
+    const cv::Mat decoded = decode_image(path, image.file_bytes, header);
     image.width = decoded.cols;
     image.height = decoded.rows;
     image.pixels = decoded;
     if (decoded.channels() == 4) {
-        // A transparent background counts as background: composite over black or white, whichever
-        // contrasts with the opaque pixels, so that only the shape's outline makes corners. Strip by strip
-        // of rows, so that the float temporaries stay small whatever the image's size; each pixel's
-        // arithmetic is its own, so the strips change no value.
-        const int strip_rows = std::max(1, kImageStripPixels / decoded.cols);
-        std::vector<cv::Mat> planes;
-        cv::Mat colour, luminance;  // a strip's, and its float temporaries below: reused from strip to strip
-        cv::Mat alpha_f, luminance_f, grey_f, colour_f, alpha3_f, composited_f;
-        const auto for_strips = [&](const auto& each) {
-            for (int top = 0; top < decoded.rows; top += strip_rows) {
-                const cv::Range rows(top, std::min(decoded.rows, top + strip_rows));
-                cv::split(decoded.rowRange(rows), planes);
-                cv::merge(std::vector<cv::Mat>{planes[0], planes[1], planes[2]}, colour);
-                cv::cvtColor(colour, luminance, cv::COLOR_BGR2GRAY);
-                each(rows, planes[3]);
-            }
-        };
-        // The opaque pixels' mean luminance, from exact integer sums.
-        uint64_t opaque = 0, opaque_luminance = 0;
-        for_strips([&](cv::Range, const cv::Mat& alpha) {
-            for (int y = 0; y < luminance.rows; ++y) {
-                const uint8_t *lum = luminance.ptr<uint8_t>(y), *alp = alpha.ptr<uint8_t>(y);
-                for (int x = 0; x < luminance.cols; ++x)
-                    if (alp[x] != 0) ++opaque, opaque_luminance += lum[x];
-            }
-        });
-        const double background = opaque > 0 && 2 * opaque_luminance > 255 * opaque ? 0.0 : 255.0;  // mean > 127.5
-        image.gray.create(decoded.rows, decoded.cols, CV_8U);
-        image.colour.create(decoded.rows, decoded.cols, CV_8UC3);
-        for_strips([&](cv::Range rows, const cv::Mat& alpha) {
-            cv::Mat grey_rows = image.gray.rowRange(rows), colour_rows = image.colour.rowRange(rows);
-            alpha.convertTo(alpha_f, CV_32F, 1.0 / 255.0);
-            luminance.convertTo(luminance_f, CV_32F);
-            grey_f = luminance_f.mul(alpha_f) + (1.0 - alpha_f) * background;
-            grey_f.convertTo(grey_rows, CV_8U);
-            colour.convertTo(colour_f, CV_32FC3);
-            cv::merge(std::vector<cv::Mat>{alpha_f, alpha_f, alpha_f}, alpha3_f);
-            composited_f = colour_f.mul(alpha3_f) + (cv::Scalar::all(1.0) - alpha3_f) * background;
-            composited_f.convertTo(colour_rows, CV_8UC3);
-        });
+        composite_over_contrasting_background(decoded, &image);
     } else if (decoded.channels() == 3) {
         cv::cvtColor(decoded, image.gray, cv::COLOR_BGR2GRAY);
         image.colour = decoded;
