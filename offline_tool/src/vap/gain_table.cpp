@@ -217,290 +217,18 @@ public:
         }, table_.size());
     }
 
+    // One best-improvement scan, in phases (each below): the scan's state, its seed from the last scan's best
+    // moves, the rows whose bound could beat the seed, pass 1 over them, with f3 pass 2 over the moves pass 1
+    // could only bound, and the next scan's seeds.
     Move best_move(const std::function<bool()>*) override {  // O(m k): no need to stop mid-scan
-        const int m = instance_.vertex_count();
-        const double current_snap = snap_part();
-        const double pair_weight = instance_.pair_weight(), snap_weight = instance_.snap_weight();
-        const bool fidelity = fidelity_on();
-        // The fidelity values here are f3 + kCoverGuardWeight f4 (Coverage::fidelity_after).
-        const double w3 = instance_.w3(), current_fidelity = fidelity ? coverage_->fidelity_after({}) : 0.0;
-        const auto fidelity_change = [&](double fidelity_after) { return weighted_fidelity_change(fidelity_after, current_fidelity); };
-        const int part_count = pool_ ? pool_->size() : 1;
-        scanned_ = true;
-        parts_.assign(part_count, {});
-        runners_.assign(part_count, Runners{});  // a part may not run (parallel_for runs small counts inline)
-        pending_.resize(part_count);
-        row_deltas_.resize(part_count);
-        row_floors_.resize(part_count);
-        // Rounding slack for the vectorised floors (fidelity_floors: a few ulps of terms below w3 (1 +
-        // kCoverGuardWeight)): a floor less the slack bounds the move's delta below.
-        const double floor_slack = 1e-12 * (1 + w3 * (1 + kCoverGuardWeight));
-        if (fidelity) {
-            row_lowest_.resize(m);
-            kept_deltas_.resize(static_cast<size_t>(m) * k_);
-            kept_floors_.resize(static_cast<size_t>(m) * k_);
-            kept_scan_.resize(m, 0);
-            ++scans_;
-        }
-        // The lazy scan's bounds hold while R's corners and f3's totals stay as they were.
-        const CoverageChange totals = coverage_ ? coverage_->totals() : CoverageChange{};
-        if (radius_state() != seen_radius_state_ || totals.intersection != seen_totals_.intersection ||
-            totals.background != seen_totals_.background) {
-            std::fill(row_low_.begin(), row_low_.end(), -std::numeric_limits<double>::infinity());
-            seen_radius_state_ = radius_state();
-            seen_totals_ = totals;
-        }
-        const double radius_now = radius();
-        const double inverse_radius = radius_now > 0 ? 1.0 / radius_now : 0.0;
-        // Row i's lowest then, less what can have changed since: its moves' f1 parts fell by no more than
-        // pair_weight row_drift_ (apply), and a move's f2 part changes by snap_weight (1/r - 1/R) per unit
-        // of the f2 numerator (snap_part_after), at most the row's slope; with rounding slack for each
-        // move's additions (terms below 1). -infinity for a forgotten row.
-        // (The arrays and scalars are held by value, so that the choice's loop over all m rows keeps them in
-        // registers instead of reloading them through `this` after every push_back.)
-        const double moves = static_cast<double>(moves_), travel = snap_travel_;
-        const double *const low = row_low_.data(), *const drift = row_drift_.data(), *const slope = row_snap_slope_.data();
-        const double *const travelled = row_travel_.data(), *const seen = row_seen_.data();
-        const auto row_bound = [=](size_t i) {
-            return low[i] - pair_weight * drift[i] - snap_weight * slope[i] * (travel - travelled[i]) - kStaleSlack * (1 + 1e-3 * (moves - seen[i]));
-        };
-        // Keeps row i's lowest (the move to its own corner already excluded) and what the bound needs.
-        const auto remember_row = [&](size_t i, double low) {
-            const int32_t* cand = instance_.candidates(static_cast<int>(i));
-            const double left = radius_without(assignment_[i]);
-            const double inverse_left = left > 0 ? 1.0 / left : std::numeric_limits<double>::infinity();
-            double slope = 0;
-            for (int s = 0; s < k_; ++s) {
-                // 1 / max(left, r_c) as min(1 / left, 1 / r_c): the same value, division being monotonic.
-                const double inverse = std::min(inverse_left, inverse_radii_[full_ ? s : cand[s]]);
-                slope = std::max(slope, std::fabs((inverse < std::numeric_limits<double>::infinity() ? inverse : 0.0) - inverse_radius));
-            }
-            row_low_[i] = low;
-            row_drift_[i] = 0;
-            row_seen_[i] = moves;
-            row_travel_[i] = snap_travel_;
-            row_snap_slope_[i] = slope;
-        };
-        // Row i's f deltas, bit for bit the arithmetic of delta() (move_deltas), with what depends only on
-        // the row hoisted out of the loop.
-        const auto thesis_deltas = [&](size_t i, double* deltas) {
-            const int p = assignment_[i];
-            const double* row = &table_[i * k_];
-            const RowDeltas shared{row, &snap_[i * k_], full_ ? nullptr : instance_.candidates(static_cast<int>(i)),
-                                   instance_.corner_radii(), radius_without(p),
-                                   snap_sum_ - instance_.snap_distance(static_cast<int>(i), p), full_ ? row[p] : own_[i],
-                                   pair_weight, snap_weight, current_snap};
-            move_deltas(shared, deltas, k_);
-        };
-        // With f3, the scan starts from the best of the last scan's best moves but the one made (seeds_),
-        // priced exactly: a real move's exact delta, so pruning by it keeps what a scan from nothing finds.
-        Ranked seed;
+        const ScanState scan = begin_scan();
         Runners seed_runners;  // the seeds again, as the next scan's seeds when nothing better is priced
-        pricing_.resize(part_count);
-        for (PricingPart& part : pricing_) part.runners.count = 0;
-        if (fidelity) {
-            std::vector<double>& deltas = row_deltas_[0];
-            size_thread_buffer(deltas, k_);
-            for (const auto& [i, s] : seeds_) {
-                const size_t e = static_cast<size_t>(i) * k_ + s;
-                if (instance_.candidates(i)[s] == assignment_[i]) continue;
-                if (!exact_known(i, e)) price_exactly(i, s, pricing_[0].for_vertex(i));
-                thesis_deltas(static_cast<size_t>(i), deltas.data());
-                const double d = deltas[s];
-                const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), i, s, d};
-                if (exact.before(seed)) seed = exact;
-                seed_runners.offer(exact);
-            }
-        } else {  // without f3, from the best move of each of the last scan's likeliest rows (seeds_' vertices)
-            std::vector<double>& deltas = row_deltas_[0];
-            size_thread_buffer(deltas, k_);
-            for (const std::pair<int, int>& row : seeds_) {
-                const int i = row.first;
-                thesis_deltas(static_cast<size_t>(i), deltas.data());
-                exclude_own_corner(i, deltas.data());
-                remember_row(static_cast<size_t>(i), lowest(deltas.data(), k_));
-                for (int s = 0; s < k_; ++s)
-                    if (Ranked exact{deltas[s], i, s, deltas[s]}; exact.before(seed)) seed = exact;
-            }
-        }
-        // Row i's floors (fidelity_floors), +infinity where the move would not move.
-        const auto row_floors = [&](size_t i, const double* deltas, double* floors) {
-            const Coverage::FidelityTerms terms = coverage_->fidelity_terms(row_uncover_most_[i]);
-            const RowFloors row{w3, current_fidelity, terms.intersection, terms.union_left, terms.guard, terms.excess};
-            fidelity_floors(deltas, &cache_gain_[i * k_], &cache_background_[i * k_], row, floors, k_);
-            exclude_own_corner(static_cast<int>(i), floors);
-        };
-        // The rows whose bound could beat the seed, in order; the others cannot win.
-        const double reach = seed.delta + (fidelity ? floor_slack : 0.0);
-        selected_.resize(part_count);
-        for (OnItsOwnLine<std::vector<int32_t>>& part : selected_) part.value.clear();
-        const auto select = [&](size_t first, size_t last, int part) {
-            std::vector<int32_t>& chosen = selected_[part].value;
-            for (size_t i = first; i < last; ++i)
-                if (!(row_bound(i) > reach)) chosen.push_back(static_cast<int32_t>(i));
-        };
-        for_parts(static_cast<size_t>(m), select, kParallelSelectRows);
-        rows_.clear();
-        for (const OnItsOwnLine<std::vector<int32_t>>& part : selected_) rows_.insert(rows_.end(), part.value.begin(), part.value.end());
-        const size_t parallel_rows = fidelity ? kParallelFidelityRows : kParallelEntries / std::max(k_, 1);
-        const auto scan = [&](size_t first, size_t last, int part) {
-            Ranked best = seed;
-            std::vector<double>& deltas = row_deltas_[part];
-            size_thread_buffer(deltas, k_);
-            std::vector<double>& floors = row_floors_[part];
-            size_thread_buffer(floors, k_);
-            Runners& runners = runners_[part];
-            for (size_t r = first; r < last; ++r) {
-                const size_t i = rows_[r];
-                const double stale = row_bound(i);
-                if (!fidelity) {  // ties go as Ranked::before orders them (a seed may come from a later row)
-                    if (stale > best.delta) continue;
-                    thesis_deltas(i, deltas.data());
-                    exclude_own_corner(static_cast<int>(i), deltas.data());
-                    const double low = lowest(deltas.data(), k_);
-                    remember_row(i, low);
-                    runners.offer({low, static_cast<int>(i), 0, low});
-                    if (low > best.delta) continue;
-                    for (int s = 0; s < k_; ++s)
-                        if (const Ranked move{deltas[s], static_cast<int>(i), s, deltas[s]}; move.before(best)) best = move;
-                    continue;
-                }
-                if (stale > best.delta + floor_slack) {
-                    row_lowest_[i] = stale;
-                    continue;
-                }
-                thesis_deltas(i, deltas.data());
-                // Pass 1: no move (i, s) changes F by less than floors[s] (its bounds on the foreground it
-                // newly covers and the background it covers, cache_gain_ and cache_background_, with the
-                // most background any move of vertex i uncovers, row_uncover_most_, uncovered). The moves
-                // whose exact change is known and whose floor is within reach of the best are priced
-                // exactly; the rest wait for pass 2, which needs only the row's lowest floor.
-                row_floors(i, deltas.data(), floors.data());
-                const double low = lowest(floors.data(), k_);
-                row_lowest_[i] = low;
-                remember_row(i, low);
-                if (low > best.delta + floor_slack) continue;
-                std::copy_n(deltas.data(), k_, &kept_deltas_[i * k_]);  // for pass 2, which may need the row
-                std::copy_n(floors.data(), k_, &kept_floors_[i * k_]);
-                kept_scan_[i] = scans_;
-                for (int s = 0; s < k_; ++s) {
-                    const size_t e = i * k_ + s;
-                    if (floors[s] > best.delta + floor_slack || !exact_known(static_cast<int>(i), e)) continue;
-                    const double d = deltas[s];
-                    const Ranked exact{d + fidelity_change(coverage_->fidelity_after(cache_[e])), static_cast<int>(i), s, d};
-                    if (exact.before(best)) best = exact;
-                    runners.offer(exact);
-                }
-            }
-            parts_[part].value = best;
-        };
-        for_parts(rows_.size(), scan, parallel_rows);
-        moves_evaluated_ += static_cast<uint64_t>(m) * (k_ - 1);
-        Ranked best;
-        for (const OnItsOwnLine<Ranked>& part : parts_)
-            if (part.value.before(best)) best = part.value;
-        if (fidelity) {
-            // Pass 2: the rows whose lowest floor is within reach of the best of pass 1 give their moves
-            // whose exact change is not known and whose floor is within reach, each with its floor less
-            // the slack as its bound.
-            const auto gather = [&](size_t first, size_t last, int part) {
-                std::vector<Ranked>& pending = pending_[part];
-                for (size_t r = first; r < last; ++r) {
-                    const size_t i = rows_[r];
-                    if (row_lowest_[i] > best.delta + floor_slack) continue;
-                    // Pass 1 kept the row's deltas and floors: every row within reach of the best here was
-                    // within reach of its part's best there.
-                    assert(kept_scan_[i] == scans_);
-                    double* row_deltas = &kept_deltas_[i * k_];
-                    double* row_floor = &kept_floors_[i * k_];
-                    // A row whose floors count on uncovering background it may share with other fans learns
-                    // what it alone covers first: once per row, where each of its entries would meet it.
-                    // Pass 1 priced the entries exact before it; one it makes exact (kGained, now that the
-                    // fan is known to cover no pixel alone) is gathered, its floor now its price.
-                    const bool exact_gained = only_empty_[i];  // exact_known as pass 1 saw it
-                    if (!only_known_[i] && row_uncover_most_[i] > 0) {
-                        learn_uncover(static_cast<int>(i), pricing_[part].for_vertex(static_cast<int>(i)));
-                        row_floors(i, row_deltas, row_floor);
-                    }
-                    const uint8_t* state = &cache_state_[i * k_];
-                    for (int s = 0; s < k_; ++s) {
-                        if (row_floor[s] > best.delta + floor_slack || exact_given(state[s], exact_gained)) continue;
-                        // Field by field into place: a Ranked built on the stack and copied stalls on its loads.
-                        Ranked& entry = pending.emplace_back();
-                        entry.delta = row_floor[s] - floor_slack, entry.vertex = static_cast<int>(i), entry.slot = s,
-                        entry.thesis = row_deltas[s];
-                    }
-                }
-            };
-            for (std::vector<Ranked>& pending : pending_) pending.clear();
-            for_parts(rows_.size(), gather, parallel_rows);
-            // Then the gathered moves whose bound could beat the best, lowest bound first, until the next
-            // bound is above the best found (the best only falls): each is bounded again, tighter, and
-            // priced exactly if that bound still could win (price_within: a price stops, its count kept as
-            // a bound, once the empty background under the new fan shows it cannot). They go in batches,
-            // each batch split over the threads by vertex (a vertex's bookkeeping stays with one thread); a
-            // thread prunes by the best at the batch's start and its own best since, both no lower than the
-            // final best, so the batches find what one pass in order finds.
-            candidates_.clear();
-            for (const std::vector<Ranked>& pending : pending_)
-                for (const Ranked& bound : pending)
-                    if (!(bound.delta > best.delta)) candidates_.push_back(bound);
-            // Sorted only as far as the batches reach (most scans stop within the first few): the lowest
-            // `end` of them in order, the rest after them in any order.
-            const auto before = [](const Ranked& a, const Ranked& b) { return a.before(b); };
-            size_t sorted = 0;
-            const auto sort_to = [&](size_t end) {
-                if (end <= sorted) return;
-                if (end < candidates_.size()) std::nth_element(candidates_.begin() + sorted, candidates_.begin() + end, candidates_.end(), before);
-                std::sort(candidates_.begin() + sorted, candidates_.begin() + end, before);
-                sorted = end;
-            };
-            size_t batch = kFirstPricingBatch;
-            for (size_t next = 0;;) {
-                size_t last = std::min(candidates_.size(), next + batch);
-                sort_to(last);
-                if (next == last || candidates_[next].delta > best.delta) break;
-                while (last > next && candidates_[last - 1].delta > best.delta) --last;
-                const auto price = [&, next, last](size_t, size_t, int part) {
-                    Ranked local = best;
-                    for (size_t c = next; c < last; ++c) {
-                        const Ranked& bound = candidates_[c];
-                        if (bound.vertex % part_count != part || bound.delta > local.delta) continue;
-                        const int i = bound.vertex;
-                        Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
-                        const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
-                        if (bound.thesis + fidelity_change(fidelity_tighter_bound(i, bound.slot, pricer)) > local.delta) continue;
-                        if (!exact_known(i, e) && !price_within(i, bound.slot, pricer, bound.thesis, local.delta)) continue;
-                        const Ranked exact{bound.thesis + fidelity_change(coverage_->fidelity_after(cache_[e])), i, bound.slot,
-                                           bound.thesis};
-                        if (exact.before(local)) local = exact;
-                        pricing_[part].runners.offer(exact);
-                    }
-                    pricing_[part].best = local;
-                };
-                if (pool_ && part_count > 1 && last - next >= kParallelPricing)
-                    pool_->parallel_for(static_cast<size_t>(part_count), price);
-                else
-                    for (int part = 0; part < part_count; ++part) price(0, 0, part);
-                for (const PricingPart& part : pricing_)
-                    if (part.best.before(best)) best = part.best;
-                next = last;
-                batch = std::min(batch * 2, kLastPricingBatch);
-            }
-        }
-        // The next scan's seeds: the lowest of what this one offered (without f3 the rows with the lowest
-        // moves; with f3 the best exact moves), one per vertex, but the winner's.
-        offered_.clear();
-        const auto offer_all = [&](const Runners& runners) { offered_.insert(offered_.end(), runners.best, runners.best + runners.count); };
-        for (const Runners& part : runners_) offer_all(part);
-        for (const PricingPart& part : pricing_) offer_all(part.runners);
-        offer_all(seed_runners);
-        std::sort(offered_.begin(), offered_.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
-        seeds_.clear();
-        for (const Ranked& move : offered_) {
-            const bool taken = std::any_of(seeds_.begin(), seeds_.end(), [&](const auto& seed) { return seed.first == move.vertex; });
-            if (move.vertex != best.vertex && !taken && seeds_.size() < kSeeds) seeds_.emplace_back(move.vertex, move.slot);
-        }
+        const Ranked seed = scan.fidelity ? seed_priced_exactly(scan, &seed_runners) : seed_from_likeliest_rows(scan);
+        select_rows(scan, seed);
+        Ranked best = scan_rows(scan, seed);
+        moves_evaluated_ += static_cast<uint64_t>(instance_.vertex_count()) * (k_ - 1);
+        if (scan.fidelity) best = price_bounded_moves(scan, best);
+        keep_next_seeds(best, seed_runners);
         if (best.vertex < 0) return Move{};
         return {best.vertex, instance_.candidates(best.vertex)[best.slot], best.delta};
     }
@@ -544,6 +272,7 @@ private:
     bool fidelity_on() const { return coverage_ && instance_.w3() > 0; }
     // What a move adds to its delta when f3 + kCoverGuardWeight f4 goes from `current` to `after`.
     double weighted_fidelity_change(double after, double current) const { return instance_.w3() * (after - current); }
+
 
     // The next scan evaluates row i afresh (its move, or a looser bound of its own, can lower its lowest
     // by more than row_bound allows). Tighter bounds and exact prices only raise a row's floors.
@@ -1002,6 +731,347 @@ private:
     // Pricing batches grow from the first size to the last: the first holds the likely winners, and a
     // batch below kParallelPricing entries is not worth waking the threads for.
     static constexpr size_t kFirstPricingBatch = 8, kLastPricingBatch = 1024, kParallelPricing = 8;
+
+    // best_move's phases.
+    // What a scan's phases share: the state at its start.
+    struct ScanState {
+        double current_snap = 0, pair_weight = 0, snap_weight = 0;
+        bool fidelity = false;
+        // f3 + kCoverGuardWeight f4 now (Coverage::fidelity_after), and w3.
+        double w3 = 0, current_fidelity = 0;
+        int part_count = 1;
+        // Rounding slack for the vectorised floors (fidelity_floors: a few ulps of terms below w3 (1 +
+        // kCoverGuardWeight)): a floor less the slack bounds the move's delta below.
+        double floor_slack = 0;
+        double inverse_radius = 0;
+        size_t parallel_rows = 0;  // a pass over rows_ runs on the calling thread below this many
+    };
+
+    // Row i's lowest when last evaluated, less what can have changed since: its moves' f1 parts fell by no
+    // more than pair_weight row_drift_ (apply), and a move's f2 part changes by snap_weight (1/r - 1/R) per
+    // unit of the f2 numerator (snap_part_after), at most the row's slope; with rounding slack for each
+    // move's additions (terms below 1). -infinity for a forgotten row. (The arrays and scalars are held by
+    // value, so that a loop over all m rows keeps them in registers instead of reloading them through
+    // `this` after every push_back.)
+    struct RowBound {
+        const double *low, *drift, *slope, *travelled, *seen;
+        double pair_weight, snap_weight, moves, travel;
+        double operator()(size_t i) const {
+            return low[i] - pair_weight * drift[i] - snap_weight * slope[i] * (travel - travelled[i]) -
+                   kStaleSlack * (1 + 1e-3 * (moves - seen[i]));
+        }
+    };
+    RowBound row_bound() const {
+        return {row_low_.data(), row_drift_.data(), row_snap_slope_.data(), row_travel_.data(), row_seen_.data(),
+                instance_.pair_weight(), instance_.snap_weight(), static_cast<double>(moves_), snap_travel_};
+    }
+
+    // The scan's state; the per-thread buffers sized; every row's lowest forgotten when R's corners or f3's
+    // totals changed (the lazy scan's bounds hold only while they stay as they were).
+    ScanState begin_scan() {
+        const int m = instance_.vertex_count();
+        ScanState scan;
+        scan.current_snap = snap_part();
+        scan.pair_weight = instance_.pair_weight(), scan.snap_weight = instance_.snap_weight();
+        scan.fidelity = fidelity_on();
+        scan.w3 = instance_.w3(), scan.current_fidelity = scan.fidelity ? coverage_->fidelity_after({}) : 0.0;
+        scan.part_count = pool_ ? pool_->size() : 1;
+        scan.floor_slack = 1e-12 * (1 + scan.w3 * (1 + kCoverGuardWeight));
+        scan.parallel_rows = scan.fidelity ? kParallelFidelityRows : kParallelEntries / std::max(k_, 1);
+        scanned_ = true;
+        parts_.assign(scan.part_count, {});
+        runners_.assign(scan.part_count, Runners{});  // a part may not run (parallel_for runs small counts inline)
+        pending_.resize(scan.part_count);
+        row_deltas_.resize(scan.part_count);
+        row_floors_.resize(scan.part_count);
+        pricing_.resize(scan.part_count);
+        for (PricingPart& part : pricing_) part.runners.count = 0;
+        selected_.resize(scan.part_count);
+        if (scan.fidelity) {
+            row_lowest_.resize(m);
+            kept_deltas_.resize(static_cast<size_t>(m) * k_);
+            kept_floors_.resize(static_cast<size_t>(m) * k_);
+            kept_scan_.resize(m, 0);
+            ++scans_;
+        }
+        const CoverageChange totals = coverage_ ? coverage_->totals() : CoverageChange{};
+        if (radius_state() != seen_radius_state_ || totals.intersection != seen_totals_.intersection ||
+            totals.background != seen_totals_.background) {
+            std::fill(row_low_.begin(), row_low_.end(), -std::numeric_limits<double>::infinity());
+            seen_radius_state_ = radius_state();
+            seen_totals_ = totals;
+        }
+        const double radius_now = radius();
+        scan.inverse_radius = radius_now > 0 ? 1.0 / radius_now : 0.0;
+        return scan;
+    }
+
+    // A move's weighted f3 part: what it adds to the thesis' delta.
+    double fidelity_change(const ScanState& scan, double fidelity_after) const {
+        return weighted_fidelity_change(fidelity_after, scan.current_fidelity);
+    }
+
+    // Keeps row i's lowest (the move to its own corner already excluded) and what its bound needs.
+    void remember_row(const ScanState& scan, size_t i, double low) {
+        const int32_t* cand = instance_.candidates(static_cast<int>(i));
+        const double left = radius_without(assignment_[i]);
+        const double inverse_left = left > 0 ? 1.0 / left : std::numeric_limits<double>::infinity();
+        double slope = 0;
+        for (int s = 0; s < k_; ++s) {
+            // 1 / max(left, r_c) as min(1 / left, 1 / r_c): the same value, division being monotonic.
+            const double inverse = std::min(inverse_left, inverse_radii_[full_ ? s : cand[s]]);
+            slope = std::max(slope, std::fabs((inverse < std::numeric_limits<double>::infinity() ? inverse : 0.0) - scan.inverse_radius));
+        }
+        row_low_[i] = low;
+        row_drift_[i] = 0;
+        row_seen_[i] = static_cast<double>(moves_);
+        row_travel_[i] = snap_travel_;
+        row_snap_slope_[i] = slope;
+    }
+
+    // Row i's f deltas, bit for bit the arithmetic of delta() (move_deltas), with what depends only on the
+    // row hoisted out of the loop.
+    void thesis_deltas(const ScanState& scan, size_t i, double* deltas) const {
+        const int p = assignment_[i];
+        const double* row = &table_[i * k_];
+        const RowDeltas shared{row, &snap_[i * k_], full_ ? nullptr : instance_.candidates(static_cast<int>(i)),
+                               instance_.corner_radii(), radius_without(p),
+                               snap_sum_ - instance_.snap_distance(static_cast<int>(i), p), full_ ? row[p] : own_[i],
+                               scan.pair_weight, scan.snap_weight, scan.current_snap};
+        move_deltas(shared, deltas, k_);
+    }
+
+    // Row i's floors (fidelity_floors), +infinity where the move would not move.
+    void row_floors(const ScanState& scan, size_t i, const double* deltas, double* floors) const {
+        const Coverage::FidelityTerms terms = coverage_->fidelity_terms(row_uncover_most_[i]);
+        const RowFloors row{scan.w3, scan.current_fidelity, terms.intersection, terms.union_left, terms.guard, terms.excess};
+        fidelity_floors(deltas, &cache_gain_[i * k_], &cache_background_[i * k_], row, floors, k_);
+        exclude_own_corner(static_cast<int>(i), floors);
+    }
+
+    // With f3, the scan starts from the best of the last scan's best moves but the one made (seeds_),
+    // priced exactly: a real move's exact delta, so pruning by it keeps what a scan from nothing finds.
+    Ranked seed_priced_exactly(const ScanState& scan, Runners* seed_runners) {
+        Ranked seed;
+        std::vector<double>& deltas = row_deltas_[0];
+        size_thread_buffer(deltas, k_);
+        for (const auto& [i, s] : seeds_) {
+            const size_t e = static_cast<size_t>(i) * k_ + s;
+            if (instance_.candidates(i)[s] == assignment_[i]) continue;
+            if (!exact_known(i, e)) price_exactly(i, s, pricing_[0].for_vertex(i));
+            thesis_deltas(scan, static_cast<size_t>(i), deltas.data());
+            const double d = deltas[s];
+            const Ranked exact{d + fidelity_change(scan, coverage_->fidelity_after(cache_[e])), i, s, d};
+            if (exact.before(seed)) seed = exact;
+            seed_runners->offer(exact);
+        }
+        return seed;
+    }
+
+    // Without f3, the scan starts from the best move of each of the last scan's likeliest rows (seeds_'
+    // vertices).
+    Ranked seed_from_likeliest_rows(const ScanState& scan) {
+        Ranked seed;
+        std::vector<double>& deltas = row_deltas_[0];
+        size_thread_buffer(deltas, k_);
+        for (const std::pair<int, int>& row : seeds_) {
+            const int i = row.first;
+            thesis_deltas(scan, static_cast<size_t>(i), deltas.data());
+            exclude_own_corner(i, deltas.data());
+            remember_row(scan, static_cast<size_t>(i), lowest(deltas.data(), k_));
+            for (int s = 0; s < k_; ++s)
+                if (Ranked exact{deltas[s], i, s, deltas[s]}; exact.before(seed)) seed = exact;
+        }
+        return seed;
+    }
+
+    // rows_: the rows whose bound could beat the seed, in order; the others cannot win.
+    void select_rows(const ScanState& scan, const Ranked& seed) {
+        const double reach = seed.delta + (scan.fidelity ? scan.floor_slack : 0.0);
+        for (OnItsOwnLine<std::vector<int32_t>>& part : selected_) part.value.clear();
+        const RowBound bound = row_bound();
+        const auto select = [&](size_t first, size_t last, int part) {
+            std::vector<int32_t>& chosen = selected_[part].value;
+            for (size_t i = first; i < last; ++i)
+                if (!(bound(i) > reach)) chosen.push_back(static_cast<int32_t>(i));
+        };
+        for_parts(static_cast<size_t>(instance_.vertex_count()), select, kParallelSelectRows);
+        rows_.clear();
+        for (const OnItsOwnLine<std::vector<int32_t>>& part : selected_) rows_.insert(rows_.end(), part.value.begin(), part.value.end());
+    }
+
+    // Pass 1 over rows_: the best move found from the seed. Without f3 every row within reach is evaluated
+    // exactly. With f3 no move (i, s) changes F by less than floors[s] (its bounds on the foreground it
+    // newly covers and the background it covers, cache_gain_ and cache_background_, with the most
+    // background any move of vertex i uncovers, row_uncover_most_, uncovered); the moves whose exact change
+    // is known and whose floor is within reach of the best are priced exactly, the rest wait for pass 2,
+    // which needs only the row's lowest floor.
+    Ranked scan_rows(const ScanState& scan, const Ranked& seed) {
+        const RowBound bound = row_bound();
+        const auto scan_part = [&](size_t first, size_t last, int part) {
+            Ranked best = seed;
+            std::vector<double>& deltas = row_deltas_[part];
+            size_thread_buffer(deltas, k_);
+            std::vector<double>& floors = row_floors_[part];
+            size_thread_buffer(floors, k_);
+            Runners& runners = runners_[part];
+            for (size_t r = first; r < last; ++r) {
+                const size_t i = rows_[r];
+                const double stale = bound(i);
+                if (!scan.fidelity) {  // ties go as Ranked::before orders them (a seed may come from a later row)
+                    if (stale > best.delta) continue;
+                    thesis_deltas(scan, i, deltas.data());
+                    exclude_own_corner(static_cast<int>(i), deltas.data());
+                    const double low = lowest(deltas.data(), k_);
+                    remember_row(scan, i, low);
+                    runners.offer({low, static_cast<int>(i), 0, low});
+                    if (low > best.delta) continue;
+                    for (int s = 0; s < k_; ++s)
+                        if (const Ranked move{deltas[s], static_cast<int>(i), s, deltas[s]}; move.before(best)) best = move;
+                    continue;
+                }
+                if (stale > best.delta + scan.floor_slack) {
+                    row_lowest_[i] = stale;
+                    continue;
+                }
+                thesis_deltas(scan, i, deltas.data());
+                row_floors(scan, i, deltas.data(), floors.data());
+                const double low = lowest(floors.data(), k_);
+                row_lowest_[i] = low;
+                remember_row(scan, i, low);
+                if (low > best.delta + scan.floor_slack) continue;
+                std::copy_n(deltas.data(), k_, &kept_deltas_[i * k_]);  // for pass 2, which may need the row
+                std::copy_n(floors.data(), k_, &kept_floors_[i * k_]);
+                kept_scan_[i] = scans_;
+                for (int s = 0; s < k_; ++s) {
+                    const size_t e = i * k_ + s;
+                    if (floors[s] > best.delta + scan.floor_slack || !exact_known(static_cast<int>(i), e)) continue;
+                    const double d = deltas[s];
+                    const Ranked exact{d + fidelity_change(scan, coverage_->fidelity_after(cache_[e])), static_cast<int>(i), s, d};
+                    if (exact.before(best)) best = exact;
+                    runners.offer(exact);
+                }
+            }
+            parts_[part].value = best;
+        };
+        for_parts(rows_.size(), scan_part, scan.parallel_rows);
+        Ranked best;
+        for (const OnItsOwnLine<Ranked>& part : parts_)
+            if (part.value.before(best)) best = part.value;
+        return best;
+    }
+
+    // Pass 2 (with f3), first half: candidates_, the moves of the rows whose lowest floor is within reach of
+    // pass 1's best whose exact change is not known and whose floor is within reach, each with its floor
+    // less the slack as its bound.
+    void gather_bounded_moves(const ScanState& scan, const Ranked& best) {
+        const auto gather = [&](size_t first, size_t last, int part) {
+            std::vector<Ranked>& pending = pending_[part];
+            for (size_t r = first; r < last; ++r) {
+                const size_t i = rows_[r];
+                if (row_lowest_[i] > best.delta + scan.floor_slack) continue;
+                // Pass 1 kept the row's deltas and floors: every row within reach of the best here was
+                // within reach of its part's best there.
+                assert(kept_scan_[i] == scans_);
+                double* row_deltas = &kept_deltas_[i * k_];
+                double* row_floor = &kept_floors_[i * k_];
+                // A row whose floors count on uncovering background it may share with other fans learns
+                // what it alone covers first: once per row, where each of its entries would meet it.
+                // Pass 1 priced the entries exact before it; one it makes exact (kGained, now that the
+                // fan is known to cover no pixel alone) is gathered, its floor now its price.
+                const bool exact_gained = only_empty_[i];  // exact_known as pass 1 saw it
+                if (!only_known_[i] && row_uncover_most_[i] > 0) {
+                    learn_uncover(static_cast<int>(i), pricing_[part].for_vertex(static_cast<int>(i)));
+                    row_floors(scan, i, row_deltas, row_floor);
+                }
+                const uint8_t* state = &cache_state_[i * k_];
+                for (int s = 0; s < k_; ++s) {
+                    if (row_floor[s] > best.delta + scan.floor_slack || exact_given(state[s], exact_gained)) continue;
+                    // Field by field into place: a Ranked built on the stack and copied stalls on its loads.
+                    Ranked& entry = pending.emplace_back();
+                    entry.delta = row_floor[s] - scan.floor_slack, entry.vertex = static_cast<int>(i), entry.slot = s,
+                    entry.thesis = row_deltas[s];
+                }
+            }
+        };
+        for (std::vector<Ranked>& pending : pending_) pending.clear();
+        for_parts(rows_.size(), gather, scan.parallel_rows);
+        candidates_.clear();
+        for (const std::vector<Ranked>& pending : pending_)
+            for (const Ranked& bound : pending)
+                if (!(bound.delta > best.delta)) candidates_.push_back(bound);
+    }
+
+    // Pass 2, second half: the gathered moves whose bound could beat the best, lowest bound first, until the
+    // next bound is above the best found (the best only falls): each is bounded again, tighter, and priced
+    // exactly if that bound still could win (price_within: a price stops, its count kept as a bound, once
+    // the empty background under the new fan shows it cannot). They go in batches, each batch split over
+    // the threads by vertex (a vertex's bookkeeping stays with one thread); a thread prunes by the best at
+    // the batch's start and its own best since, both no lower than the final best, so the batches find what
+    // one pass in order finds. The best move of the scan.
+    Ranked price_bounded_moves(const ScanState& scan, Ranked best) {
+        gather_bounded_moves(scan, best);
+        const int part_count = scan.part_count;
+        // Sorted only as far as the batches reach (most scans stop within the first few): the lowest `end`
+        // of them in order, the rest after them in any order.
+        const auto before = [](const Ranked& a, const Ranked& b) { return a.before(b); };
+        size_t sorted = 0;
+        const auto sort_to = [&](size_t end) {
+            if (end <= sorted) return;
+            if (end < candidates_.size()) std::nth_element(candidates_.begin() + sorted, candidates_.begin() + end, candidates_.end(), before);
+            std::sort(candidates_.begin() + sorted, candidates_.begin() + end, before);
+            sorted = end;
+        };
+        size_t batch = kFirstPricingBatch;
+        for (size_t next = 0;;) {
+            size_t last = std::min(candidates_.size(), next + batch);
+            sort_to(last);
+            if (next == last || candidates_[next].delta > best.delta) break;
+            while (last > next && candidates_[last - 1].delta > best.delta) --last;
+            const auto price = [&, next, last](size_t, size_t, int part) {
+                Ranked local = best;
+                for (size_t c = next; c < last; ++c) {
+                    const Ranked& bound = candidates_[c];
+                    if (bound.vertex % part_count != part || bound.delta > local.delta) continue;
+                    const int i = bound.vertex;
+                    Coverage::Pricer& pricer = pricing_[part].for_vertex(i);
+                    const size_t e = static_cast<size_t>(i) * k_ + bound.slot;
+                    if (bound.thesis + fidelity_change(scan, fidelity_tighter_bound(i, bound.slot, pricer)) > local.delta) continue;
+                    if (!exact_known(i, e) && !price_within(i, bound.slot, pricer, bound.thesis, local.delta)) continue;
+                    const Ranked exact{bound.thesis + fidelity_change(scan, coverage_->fidelity_after(cache_[e])), i, bound.slot,
+                                       bound.thesis};
+                    if (exact.before(local)) local = exact;
+                    pricing_[part].runners.offer(exact);
+                }
+                pricing_[part].best = local;
+            };
+            if (pool_ && part_count > 1 && last - next >= kParallelPricing)
+                pool_->parallel_for(static_cast<size_t>(part_count), price);
+            else
+                for (int part = 0; part < part_count; ++part) price(0, 0, part);
+            for (const PricingPart& part : pricing_)
+                if (part.best.before(best)) best = part.best;
+            next = last;
+            batch = std::min(batch * 2, kLastPricingBatch);
+        }
+        return best;
+    }
+
+    // The next scan's seeds: the lowest of what this one offered (without f3 the rows with the lowest moves;
+    // with f3 the best exact moves), one per vertex, but the winner's.
+    void keep_next_seeds(const Ranked& best, const Runners& seed_runners) {
+        offered_.clear();
+        const auto offer_all = [&](const Runners& runners) { offered_.insert(offered_.end(), runners.best, runners.best + runners.count); };
+        for (const Runners& part : runners_) offer_all(part);
+        for (const PricingPart& part : pricing_) offer_all(part.runners);
+        offer_all(seed_runners);
+        std::sort(offered_.begin(), offered_.end(), [](const Ranked& a, const Ranked& b) { return a.before(b); });
+        seeds_.clear();
+        for (const Ranked& move : offered_) {
+            const bool taken = std::any_of(seeds_.begin(), seeds_.end(), [&](const auto& seed) { return seed.first == move.vertex; });
+            if (move.vertex != best.vertex && !taken && seeds_.size() < kSeeds) seeds_.emplace_back(move.vertex, move.slot);
+        }
+    }
 };
 
 }  // namespace
