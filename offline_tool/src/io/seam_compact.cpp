@@ -22,17 +22,11 @@ void derived_uv(float x, float y, uint32_t width, uint32_t height, float out[2])
     out[1] = std::clamp(static_cast<float>((static_cast<double>(y) + 0.5) / height), 0.0f, 1.0f);
 }
 
-CompactResult make_compact(const SeamContents& c, int position_bits) {
-    const size_t m = c.assignment.size(), n = c.corners.size() / 2, t = c.indices.size() / 3;
-    if (!c.flat_map) throw std::invalid_argument("the compact layout needs the flat mapping (SeamContents::flat_map)");
-    if (c.quantize) throw std::invalid_argument("a .seam is either quantised or compact, not both");
-    if (n > 65536) throw std::invalid_argument("the compact layout stores corners as 16-bit indices: at most 65,536");
-    if (position_bits < 8 || position_bits > 16) throw std::invalid_argument("position bits must be in [8, 16]");
-    if (m < 1 || c.flat.size() != m * 3 || c.target.size() != m * 3 || c.uvs.size() != m * 2 || c.indices.size() != t * 3)
-        throw std::invalid_argument("inconsistent transition sizes");
-    const FlatMap& map = *c.flat_map;
+namespace {
 
-    // The flat state and the UVs must be what the reader derives from each vertex's corner.
+// Refuses contents whose flat state or UVs are not what the reader derives from each vertex's corner.
+void check_flat_is_derived(const SeamContents& c, const FlatMap& map) {
+    const size_t m = c.assignment.size(), n = c.corners.size() / 2;
     const double pixel = std::max(std::hypot(map[3], map[4], map[5]), std::hypot(map[6], map[7], map[8]));
     for (size_t i = 0; i < m; ++i) {
         const uint32_t corner = c.assignment[i];
@@ -47,49 +41,46 @@ CompactResult make_compact(const SeamContents& c, int position_bits) {
             throw std::invalid_argument("vertex " + std::to_string(i) +
                                         ": its flat position or UV is not the flat mapping of its corner (use the raw layout)");
     }
+}
 
-    // Triangles for the vertex cache, then vertices in the order the triangles first use them; vertices no
-    // triangle uses keep their relative order after those.
-    // meshopt_optimizeVertexCache rescores the triangles of every vertex in its cache at each step, so its
-    // time grows with the square of a vertex's valence (a million copies of one triangle took minutes);
-    // where the valences' squares exceed 256 a triangle on average, the FIFO optimiser (Tipsify, linear
-    // time, slightly larger streams) orders them instead. Ordinary meshes sum to about 20 a triangle.
-    std::vector<uint32_t> indices(c.indices.size());
+// The triangles ordered for the vertex cache, then renumbered in the order they first use the vertices;
+// vertices no triangle uses keep their relative order after those. *order: new index -> old.
+// meshopt_optimizeVertexCache rescores the triangles of every vertex in its cache at each step, so its time
+// grows with the square of a vertex's valence (a million copies of one triangle took minutes); where the
+// valences' squares exceed 256 a triangle on average, the FIFO optimiser (Tipsify, linear time, slightly
+// larger streams) orders them instead. Ordinary meshes sum to about 20 a triangle.
+std::vector<uint32_t> cache_ordered_triangles(const std::vector<uint32_t>& given, size_t m, std::vector<uint32_t>* order) {
+    const size_t t = given.size() / 3;
+    std::vector<uint32_t> indices(given.size());
     std::vector<uint64_t> valence(m, 0);
-    for (uint32_t index : c.indices) ++valence[index];
+    for (uint32_t index : given) ++valence[index];
     double squares = 0;
     for (uint64_t v : valence) squares += static_cast<double>(v) * static_cast<double>(v);
     if (t && squares <= 256.0 * static_cast<double>(t))
-        meshopt_optimizeVertexCache(indices.data(), c.indices.data(), indices.size(), m);
+        meshopt_optimizeVertexCache(indices.data(), given.data(), indices.size(), m);
     else if (t)
-        meshopt_optimizeVertexCacheFifo(indices.data(), c.indices.data(), indices.size(), m, 16);
+        meshopt_optimizeVertexCacheFifo(indices.data(), given.data(), indices.size(), m, 16);
     std::vector<uint32_t> remap(m);
     size_t used = meshopt_optimizeVertexFetchRemap(remap.data(), indices.data(), indices.size(), m);
     for (size_t i = 0; i < m; ++i)
         if (remap[i] == ~0u) remap[i] = static_cast<uint32_t>(used++);
     for (uint32_t& index : indices) index = remap[index];
-    CompactResult result;
-    result.order.resize(m);
-    for (size_t i = 0; i < m; ++i) result.order[remap[i]] = static_cast<uint32_t>(i);
+    order->resize(m);
+    for (size_t i = 0; i < m; ++i) (*order)[remap[i]] = static_cast<uint32_t>(i);
+    return indices;
+}
 
-    SeamContents& out = result.contents;
-    out = c;
-    out.compact.emplace();
+// CVTX's vertices (docs/format.md): the target on one grid step over its box's largest side, and the
+// corner; `out`'s target, flat state and UVs set to what the reader decodes from them.
+std::vector<uint16_t> grid_vertices(const SeamContents& c, const FlatMap& map, int position_bits, SeamContents& out) {
+    const size_t m = out.assignment.size();
     SeamCompact& k = *out.compact;
-    for (size_t i = 0; i < m; ++i) {
-        const size_t from = result.order[i];
-        std::copy_n(&c.target[3 * from], 3, &out.target[3 * i]);
-        out.assignment[i] = c.assignment[from];
-        if (!c.stagger.empty()) out.stagger[i] = c.stagger[from];
-    }
-
-    // One grid step on all three axes over the target box.
     float lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
-        lo[a] = hi[a] = c.target[a];
+        lo[a] = hi[a] = out.target[a];
         for (size_t i = 0; i < m; ++i) {
-            lo[a] = std::min(lo[a], c.target[3 * i + a]);
-            hi[a] = std::max(hi[a], c.target[3 * i + a]);
+            lo[a] = std::min(lo[a], out.target[3 * i + a]);
+            hi[a] = std::max(hi[a], out.target[3 * i + a]);
         }
     }
     const double side = std::max({static_cast<double>(hi[0]) - lo[0], static_cast<double>(hi[1]) - lo[1], static_cast<double>(hi[2]) - lo[2]});
@@ -110,6 +101,35 @@ CompactResult make_compact(const SeamContents& c, int position_bits) {
         derived_flat(map, c.corners[2 * corner], c.corners[2 * corner + 1], &out.flat[3 * i]);
         derived_uv(c.corners[2 * corner], c.corners[2 * corner + 1], c.image_width, c.image_height, &out.uvs[2 * i]);
     }
+    return vertices;
+}
+
+}  // namespace
+
+CompactResult make_compact(const SeamContents& c, int position_bits) {
+    const size_t m = c.assignment.size(), n = c.corners.size() / 2, t = c.indices.size() / 3;
+    if (!c.flat_map) throw std::invalid_argument("the compact layout needs the flat mapping (SeamContents::flat_map)");
+    if (c.quantize) throw std::invalid_argument("a .seam is either quantised or compact, not both");
+    if (n > 65536) throw std::invalid_argument("the compact layout stores corners as 16-bit indices: at most 65,536");
+    if (position_bits < 8 || position_bits > 16) throw std::invalid_argument("position bits must be in [8, 16]");
+    if (m < 1 || c.flat.size() != m * 3 || c.target.size() != m * 3 || c.uvs.size() != m * 2 || c.indices.size() != t * 3)
+        throw std::invalid_argument("inconsistent transition sizes");
+    const FlatMap& map = *c.flat_map;
+    check_flat_is_derived(c, map);
+
+    CompactResult result;
+    const std::vector<uint32_t> indices = cache_ordered_triangles(c.indices, m, &result.order);
+    SeamContents& out = result.contents;
+    out = c;
+    out.compact.emplace();
+    SeamCompact& k = *out.compact;
+    for (size_t i = 0; i < m; ++i) {
+        const size_t from = result.order[i];
+        std::copy_n(&c.target[3 * from], 3, &out.target[3 * i]);
+        out.assignment[i] = c.assignment[from];
+        if (!c.stagger.empty()) out.stagger[i] = c.stagger[from];
+    }
+    const std::vector<uint16_t> vertices = grid_vertices(c, map, position_bits, out);
     k.vertex_stream.resize(meshopt_encodeVertexBufferBound(m, SEAM_CVTX_VERTEX_SIZE));
     k.vertex_stream.resize(meshopt_encodeVertexBuffer(k.vertex_stream.data(), k.vertex_stream.size(), vertices.data(), m,
                                                       SEAM_CVTX_VERTEX_SIZE));

@@ -64,6 +64,81 @@ uint16_t quantize(float v, float lo, float hi) {
     return static_cast<uint16_t>(std::clamp(q, 0.0, 65535.0));
 }
 
+// A section writer of a float array's bytes.
+auto floats_of(const std::vector<float>& v) {
+    return [&v](ByteWriter& w) { w.raw(v.data(), v.size() * 4); };
+}
+
+// The sections of the positions, UVs, triangles and assignment in the layout `c` asks for.
+void write_geometry_sections(SectionWriter& sections, const SeamContents& c) {
+    const size_t m = c.assignment.size();
+    if (c.compact) {
+        const SeamCompact& k = *c.compact;
+        sections.section(SEAM_TAG_CVTX, [&](ByteWriter& w) {
+            for (float v : k.origin) w.f32(v);
+            w.f32(k.step);
+            w.raw(k.vertex_stream.data(), k.vertex_stream.size());
+        });
+        sections.section(SEAM_TAG_CIDX, [&](ByteWriter& w) { w.raw(k.index_stream.data(), k.index_stream.size()); });
+        sections.section(SEAM_TAG_FMAP, [&](ByteWriter& w) {
+            for (double v : k.flat_map) w.f64(v);
+        });
+        return;
+    }
+    if (c.quantize) {
+        sections.section(SEAM_TAG_QPOS, [&](ByteWriter& w) {
+            float lo[3], hi[3];
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = hi[a] = c.flat[a];
+                for (size_t i = 0; i < m; ++i) {
+                    lo[a] = std::min({lo[a], c.flat[i * 3 + a], c.target[i * 3 + a]});
+                    hi[a] = std::max({hi[a], c.flat[i * 3 + a], c.target[i * 3 + a]});
+                }
+            }
+            for (float v : lo) w.f32(v);
+            for (float v : hi) w.f32(v);
+            for (const std::vector<float>* set : {&c.flat, &c.target})
+                for (size_t i = 0; i < m * 3; ++i) w.u16(quantize((*set)[i], lo[i % 3], hi[i % 3]));
+        });
+    } else {
+        sections.section(SEAM_TAG_FLAT, floats_of(c.flat));
+        sections.section(SEAM_TAG_TRGT, floats_of(c.target));
+    }
+    sections.section(SEAM_TAG_UV00, floats_of(c.uvs));
+    sections.section(SEAM_TAG_TRIS, [&](ByteWriter& w) { w.raw(c.indices.data(), c.indices.size() * 4); });
+    sections.section(SEAM_TAG_ASGN, [&](ByteWriter& w) { w.raw(c.assignment.data(), c.assignment.size() * 4); });
+}
+
+// META: the objective, the weights, the seed, the image's size, the flags with the legacy axis nearest the
+// view (for 1.0 readers), the algorithm and the tool.
+void write_meta_section(SectionWriter& sections, const SeamContents& c, int view_axis) {
+    sections.section(SEAM_TAG_META, [&](ByteWriter& w) {
+        w.f64(c.objective);
+        w.f64(c.f1);
+        w.f64(c.f2);
+        w.f64(c.w1);
+        w.f64(c.w2);
+        w.u64(c.seed);
+        w.u32(c.image_width);
+        w.u32(c.image_height);
+        w.u32((c.flip_y ? SEAM_META_FLIP_Y : 0u) | (view_axis == 1 ? SEAM_META_UP_Y : 0u) | (view_axis == 0 ? SEAM_META_UP_X : 0u));
+        w.u32(0);
+        w.name(c.algorithm);
+        w.name(c.tool_version);
+    });
+}
+
+// The header's file size, section count and checksum filled in.
+void seal(std::vector<uint8_t>& bytes, uint32_t section_count) {
+    if (bytes.size() > UINT32_MAX) throw std::length_error("the .seam file would exceed 4 GiB");
+    const uint32_t file_size = static_cast<uint32_t>(bytes.size());
+    std::memcpy(bytes.data() + SEAM_OFFSET_FILE_SIZE, &file_size, 4);
+    std::memcpy(bytes.data() + SEAM_OFFSET_SECTION_COUNT, &section_count, 4);
+    uint32_t crc = seam_crc32(0, bytes.data(), SEAM_OFFSET_CHECKSUM);
+    crc = seam_crc32(crc, bytes.data() + SEAM_HEADER_SIZE, bytes.size() - SEAM_HEADER_SIZE);
+    std::memcpy(bytes.data() + SEAM_OFFSET_CHECKSUM, &crc, 4);
+}
+
 }  // namespace
 
 SeamView legacy_view(int axis) {
@@ -116,72 +191,18 @@ std::vector<uint8_t> encode_seam(const SeamContents& c) {
     out.u32(0);  // checksum, patched below
 
     SectionWriter sections{out};
-    const auto floats = [](const std::vector<float>& v) { return [&v](ByteWriter& w) { w.raw(v.data(), v.size() * 4); }; };
-    if (c.compact) {
-        const SeamCompact& k = *c.compact;
-        sections.section(SEAM_TAG_CVTX, [&](ByteWriter& w) {
-            for (float v : k.origin) w.f32(v);
-            w.f32(k.step);
-            w.raw(k.vertex_stream.data(), k.vertex_stream.size());
-        });
-        sections.section(SEAM_TAG_CIDX, [&](ByteWriter& w) { w.raw(k.index_stream.data(), k.index_stream.size()); });
-        sections.section(SEAM_TAG_FMAP, [&](ByteWriter& w) {
-            for (double v : k.flat_map) w.f64(v);
-        });
-    } else if (c.quantize) {
-        sections.section(SEAM_TAG_QPOS, [&](ByteWriter& w) {
-            float lo[3], hi[3];
-            for (int a = 0; a < 3; ++a) {
-                lo[a] = hi[a] = c.flat[a];
-                for (size_t i = 0; i < m; ++i) {
-                    lo[a] = std::min({lo[a], c.flat[i * 3 + a], c.target[i * 3 + a]});
-                    hi[a] = std::max({hi[a], c.flat[i * 3 + a], c.target[i * 3 + a]});
-                }
-            }
-            for (float v : lo) w.f32(v);
-            for (float v : hi) w.f32(v);
-            for (const std::vector<float>* set : {&c.flat, &c.target})
-                for (size_t i = 0; i < m * 3; ++i) w.u16(quantize((*set)[i], lo[i % 3], hi[i % 3]));
-        });
-    } else {
-        sections.section(SEAM_TAG_FLAT, floats(c.flat));
-        sections.section(SEAM_TAG_TRGT, floats(c.target));
-    }
-    if (!c.compact) {
-        sections.section(SEAM_TAG_UV00, floats(c.uvs));
-        sections.section(SEAM_TAG_TRIS, [&](ByteWriter& w) { w.raw(c.indices.data(), c.indices.size() * 4); });
-        sections.section(SEAM_TAG_ASGN, [&](ByteWriter& w) { w.raw(c.assignment.data(), c.assignment.size() * 4); });
-    }
-    sections.section(SEAM_TAG_CORN, floats(c.corners));
-    sections.section(SEAM_TAG_META, [&](ByteWriter& w) {
-        w.f64(c.objective);
-        w.f64(c.f1);
-        w.f64(c.f2);
-        w.f64(c.w1);
-        w.f64(c.w2);
-        w.u64(c.seed);
-        w.u32(c.image_width);
-        w.u32(c.image_height);
-        w.u32((c.flip_y ? SEAM_META_FLIP_Y : 0u) | (view_axis == 1 ? SEAM_META_UP_Y : 0u) | (view_axis == 0 ? SEAM_META_UP_X : 0u));
-        w.u32(0);
-        w.name(c.algorithm);
-        w.name(c.tool_version);
-    });
+    write_geometry_sections(sections, c);
+    sections.section(SEAM_TAG_CORN, floats_of(c.corners));
+    write_meta_section(sections, c, view_axis);
     if (legacy < 0)
         sections.section(SEAM_TAG_VIEW, [&](ByteWriter& w) {
             for (double v : c.view) w.f64(v);
         });
-    if (!c.stagger.empty()) sections.section(SEAM_TAG_STAG, floats(c.stagger));
+    if (!c.stagger.empty()) sections.section(SEAM_TAG_STAG, floats_of(c.stagger));
     if (!c.image.empty()) sections.section(SEAM_TAG_IMAG, [&](ByteWriter& w) { w.raw(c.image.data(), c.image.size()); });
 
     std::vector<uint8_t>& bytes = out.bytes();
-    if (bytes.size() > UINT32_MAX) throw std::length_error("the .seam file would exceed 4 GiB");
-    const uint32_t file_size = static_cast<uint32_t>(bytes.size());
-    std::memcpy(bytes.data() + SEAM_OFFSET_FILE_SIZE, &file_size, 4);
-    std::memcpy(bytes.data() + SEAM_OFFSET_SECTION_COUNT, &sections.count, 4);
-    uint32_t crc = seam_crc32(0, bytes.data(), SEAM_OFFSET_CHECKSUM);
-    crc = seam_crc32(crc, bytes.data() + SEAM_HEADER_SIZE, bytes.size() - SEAM_HEADER_SIZE);
-    std::memcpy(bytes.data() + SEAM_OFFSET_CHECKSUM, &crc, 4);
+    seal(bytes, sections.count);
     return std::move(bytes);
 }
 
