@@ -175,60 +175,42 @@ float zoom_for_reach(double reach) {
     return zoom;
 }
 
-}  // namespace
-
-extern "C" {
-
-seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out, seam_diagnostic* diagnostic) {
-    if (!asset) return seam_runtime::null_argument(diagnostic, "seam_image_fit_compute", "asset");
-    if (!out) return seam_runtime::null_argument(diagnostic, "seam_image_fit_compute", "out");
-    seam_info info;
-    seam_asset_get_info(asset, &info);
-    memset(out, 0, sizeof *out);
-    const float* flat = seam_asset_flat_positions(asset);
-    const float* uv = seam_asset_uvs(asset);
-    const uint32_t m = info.vertex_count;
-    out->image_width = info.image_width;
-    out->image_height = info.image_height;
-    memcpy(out->bounds_min, info.bounds_min, sizeof out->bounds_min);
-    memcpy(out->bounds_max, info.bounds_max, sizeof out->bounds_max);
-
-    // The axes. With VIEW: R's rows. Without: unit mesh axes, the height the one along which the flat
-    // state is thinnest (it is planar), ties to the baker's up axis. In double: a float extent of a mesh
-    // near FLT_MAX overflows.
-    double lo[3], hi[3];
+// The fit's axes. With VIEW: R's rows. Without: unit mesh axes, the height the one along which the flat
+// state is thinnest (it is planar), ties to the baker's up axis. In double: a float extent of a mesh near
+// FLT_MAX overflows.
+void choose_fit_axes(const seam_info& info, const float* flat, seam_image_fit* out) {
     if (info.has_view) {
         memcpy(out->axes, info.view, sizeof out->axes);
         const int h = seam_nearest_axis(info.view[2]), a = h == 0 ? 1 : 0, b = h == 2 ? 1 : 2;
         out->axis_h = h;
         out->axis_u = fabs(info.view[0][b]) > fabs(info.view[0][a]) ? b : a;
         out->axis_v = out->axis_u == a ? b : a;
-    } else {
-        for (int a = 0; a < 3; ++a) lo[a] = hi[a] = flat[a];
-        for (uint32_t i = 0; i < m; ++i)
-            for (int a = 0; a < 3; ++a) {
-                lo[a] = fmin(lo[a], flat[i * 3 + a]);
-                hi[a] = fmax(hi[a], flat[i * 3 + a]);
-            }
-        int h = info.up_axis;
-        for (int a = 0; a < 3; ++a)
-            if (hi[a] - lo[a] < hi[h] - lo[h]) h = a;
-        out->axis_h = h;
-        out->axis_u = h == 0 ? 1 : 0;
-        out->axis_v = h == 2 ? 1 : 2;
-        out->axes[0][out->axis_u] = out->axes[1][out->axis_v] = out->axes[2][h] = 1.0;
+        return;
     }
-    // The flat state's box in the coordinates along the axes (u, v, h).
-    const double (*axes)[3] = out->axes;
-    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = seam_runtime::axis_dot(axes[k], flat);
-    for (uint32_t i = 0; i < m; ++i)
-        for (int k = 0; k < 3; ++k) {
-            const double c = seam_runtime::axis_dot(axes[k], flat + i * 3);
-            lo[k] = fmin(lo[k], c);
-            hi[k] = fmax(hi[k], c);
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) lo[a] = hi[a] = flat[a];
+    for (uint32_t i = 0; i < info.vertex_count; ++i)
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = fmin(lo[a], flat[i * 3 + a]);
+            hi[a] = fmax(hi[a], flat[i * 3 + a]);
         }
+    int h = info.up_axis;
+    for (int a = 0; a < 3; ++a)
+        if (hi[a] - lo[a] < hi[h] - lo[h]) h = a;
+    out->axis_h = h;
+    out->axis_u = h == 0 ? 1 : 0;
+    out->axis_v = h == 2 ? 1 : 2;
+    out->axes[0][out->axis_u] = out->axes[1][out->axis_v] = out->axes[2][h] = 1.0;
+}
 
-    // Least squares pixel = A (x, y, 1) over the vertices, in coordinates centred on the flat box and
+// out->to_pixels: least squares pixel = A (u, v, 1) over the vertices, with (u, v) along the fit's first
+// two axes and lo/hi the flat state's box along them; out->pixels_per_unit, and out->flat_height, the
+// mean height.
+void fit_pixels(const seam_info& info, const float* flat, const float* uv, const double lo[3], const double hi[3],
+                seam_image_fit* out) {
+    const uint32_t m = info.vertex_count;
+    const double (*axes)[3] = out->axes;
+    // In coordinates centred on the flat box and
     // scaled by its larger side, so that the singularity test is relative at any mesh scale (a 1e-9 cube
     // and a 1e30 one fit as a unit one does).
     const double mid_u = 0.5 * (lo[0] + hi[0]), mid_v = 0.5 * (lo[1] + hi[1]);
@@ -270,6 +252,39 @@ seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out,
     }
     out->pixels_per_unit = sqrt(fabs(cx[0] * cy[1] - cx[1] * cy[0]));
     if (!(out->pixels_per_unit > 0)) out->pixels_per_unit = 1;
+}
+
+}  // namespace
+
+extern "C" {
+
+seam_result seam_image_fit_compute(const seam_asset* asset, seam_image_fit* out, seam_diagnostic* diagnostic) {
+    if (!asset) return seam_runtime::null_argument(diagnostic, "seam_image_fit_compute", "asset");
+    if (!out) return seam_runtime::null_argument(diagnostic, "seam_image_fit_compute", "out");
+    seam_info info;
+    seam_asset_get_info(asset, &info);
+    memset(out, 0, sizeof *out);
+    const float* flat = seam_asset_flat_positions(asset);
+    const float* uv = seam_asset_uvs(asset);
+    const uint32_t m = info.vertex_count;
+    out->image_width = info.image_width;
+    out->image_height = info.image_height;
+    memcpy(out->bounds_min, info.bounds_min, sizeof out->bounds_min);
+    memcpy(out->bounds_max, info.bounds_max, sizeof out->bounds_max);
+
+    choose_fit_axes(info, flat, out);
+    // The flat state's box in the coordinates along the axes (u, v, h).
+    double lo[3], hi[3];
+    const double (*axes)[3] = out->axes;
+    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = seam_runtime::axis_dot(axes[k], flat);
+    for (uint32_t i = 0; i < m; ++i)
+        for (int k = 0; k < 3; ++k) {
+            const double c = seam_runtime::axis_dot(axes[k], flat + i * 3);
+            lo[k] = fmin(lo[k], c);
+            hi[k] = fmax(hi[k], c);
+        }
+
+    fit_pixels(info, flat, uv, lo, hi, out);
     return SEAM_OK;
 }
 
