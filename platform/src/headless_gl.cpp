@@ -29,37 +29,94 @@ void set_error(std::string* error, const std::string& message) {
     if (error) *error = message;
 }
 
-}  // namespace
-
-std::unique_ptr<HeadlessContext> HeadlessContext::create(const ContextOptions& options, std::string* error) {
-    std::unique_ptr<HeadlessContext> c(new HeadlessContext());
-    std::string attempts;
+// An initialised EGL display: Mesa's surfaceless platform when asked for and offered, else the default
+// display; EGL_NO_DISPLAY when neither initialises. *platform names the one used, *attempts what failed.
+EGLDisplay open_display(const ContextOptions& options, std::string* platform, std::string* attempts) {
     EGLDisplay display = EGL_NO_DISPLAY;
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!options.try_surfaceless) {
-        attempts += "surfaceless platform not tried; ";
+        *attempts += "surfaceless platform not tried; ";
     } else if (has_token(client, "EGL_MESA_platform_surfaceless")) {
         auto get_platform_display =
             reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
         if (get_platform_display) display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         if (display != EGL_NO_DISPLAY && !eglInitialize(display, nullptr, nullptr)) {
-            attempts += egl_error("surfaceless eglInitialize") + "; ";
+            *attempts += egl_error("surfaceless eglInitialize") + "; ";
             display = EGL_NO_DISPLAY;
         }
-        if (display != EGL_NO_DISPLAY) c->platform_ = "surfaceless";
+        if (display != EGL_NO_DISPLAY) *platform = "surfaceless";
     } else {
-        attempts += "no EGL_MESA_platform_surfaceless; ";
+        *attempts += "no EGL_MESA_platform_surfaceless; ";
     }
-    if (display == EGL_NO_DISPLAY) {
-        // Headless machines have no X11/Wayland display for Mesa to default to; its surfaceless platform
-        // still offers pbuffers. A caller's own EGL_PLATFORM is kept.
-        setenv("EGL_PLATFORM", "surfaceless", 0);
-        display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-        if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) {
-            set_error(error, "headless EGL: " + attempts + egl_error("default display eglInitialize"));
-            return nullptr;
+    if (display != EGL_NO_DISPLAY) return display;
+    // Headless machines have no X11/Wayland display for Mesa to default to; its surfaceless platform still
+    // offers pbuffers. A caller's own EGL_PLATFORM is kept.
+    setenv("EGL_PLATFORM", "surfaceless", 0);
+    display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) {
+        *attempts += egl_error("default display eglInitialize");
+        return EGL_NO_DISPLAY;
+    }
+    *platform = "default display";
+    return display;
+}
+
+// A GLES `major` context made current, with a 1 x 1 pbuffer unless the display takes a surfaceless one;
+// false, with what failed added to *attempts, and nothing left behind, if it cannot be had.
+bool make_current_context(EGLDisplay display, int major, bool surfaceless_ok, const char* display_extensions,
+                          EGLContext* out_context, EGLSurface* out_surface, std::string* attempts) {
+    const EGLint renderable = major >= 3 ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_ES2_BIT;
+    const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, renderable,
+                                        EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint count = 0;
+    if (!eglChooseConfig(display, config_attributes, &config, 1, &count) || count < 1) {
+        config = nullptr;
+        if (!(surfaceless_ok && has_token(display_extensions, "EGL_KHR_no_config_context"))) {
+            *attempts += "no pbuffer config for GLES " + std::to_string(major) + "; ";
+            return false;
         }
-        c->platform_ = "default display";
+    }
+    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_NONE};
+    EGLContext context = eglCreateContext(display, config ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attributes);
+    if (context == EGL_NO_CONTEXT) {
+        *attempts += egl_error(("eglCreateContext(GLES " + std::to_string(major) + ")").c_str()) + "; ";
+        return false;
+    }
+    EGLSurface surface = EGL_NO_SURFACE;
+    if (!surfaceless_ok) {
+        if (!config) {
+            eglDestroyContext(display, context);
+            return false;
+        }
+        const EGLint pbuffer_attributes[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
+        surface = eglCreatePbufferSurface(display, config, pbuffer_attributes);
+        if (surface == EGL_NO_SURFACE) {
+            *attempts += egl_error("eglCreatePbufferSurface") + "; ";
+            eglDestroyContext(display, context);
+            return false;
+        }
+    }
+    if (!eglMakeCurrent(display, surface, surface, context)) {
+        *attempts += egl_error("eglMakeCurrent") + "; ";
+        if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
+        eglDestroyContext(display, context);
+        return false;
+    }
+    *out_context = context;
+    *out_surface = surface;
+    return true;
+}
+
+}  // namespace
+
+std::unique_ptr<HeadlessContext> HeadlessContext::create(const ContextOptions& options, std::string* error) {
+    std::unique_ptr<HeadlessContext> c(new HeadlessContext());
+    std::string attempts;
+    const EGLDisplay display = open_display(options, &c->platform_, &attempts);
+    if (display == EGL_NO_DISPLAY) {
+        set_error(error, "headless EGL: " + attempts);
+        return nullptr;
     }
     c->display_ = display;
     if (!eglBindAPI(EGL_OPENGL_ES_API)) {
@@ -68,46 +125,10 @@ std::unique_ptr<HeadlessContext> HeadlessContext::create(const ContextOptions& o
     }
     const char* display_extensions = eglQueryString(display, EGL_EXTENSIONS);
     const bool surfaceless_ok = c->platform_ == "surfaceless" && has_token(display_extensions, "EGL_KHR_surfaceless_context");
-
     for (int major = options.gles_major >= 3 ? 3 : 2; major >= 2 && !c->context_; --major) {
-        const EGLint renderable = major >= 3 ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_ES2_BIT;
-        const EGLint config_attributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, renderable,
-                                            EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_NONE};
-        EGLConfig config = nullptr;
-        EGLint count = 0;
-        if (!eglChooseConfig(display, config_attributes, &config, 1, &count) || count < 1) {
-            config = nullptr;
-            if (!(surfaceless_ok && has_token(display_extensions, "EGL_KHR_no_config_context"))) {
-                attempts += "no pbuffer config for GLES " + std::to_string(major) + "; ";
-                continue;
-            }
-        }
-        const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_NONE};
-        EGLContext context = eglCreateContext(display, config ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attributes);
-        if (context == EGL_NO_CONTEXT) {
-            attempts += egl_error(("eglCreateContext(GLES " + std::to_string(major) + ")").c_str()) + "; ";
-            continue;
-        }
+        EGLContext context = EGL_NO_CONTEXT;
         EGLSurface surface = EGL_NO_SURFACE;
-        if (!surfaceless_ok) {
-            if (!config) {
-                eglDestroyContext(display, context);
-                continue;
-            }
-            const EGLint pbuffer_attributes[] = {EGL_WIDTH, 1, EGL_HEIGHT, 1, EGL_NONE};
-            surface = eglCreatePbufferSurface(display, config, pbuffer_attributes);
-            if (surface == EGL_NO_SURFACE) {
-                attempts += egl_error("eglCreatePbufferSurface") + "; ";
-                eglDestroyContext(display, context);
-                continue;
-            }
-        }
-        if (!eglMakeCurrent(display, surface, surface, context)) {
-            attempts += egl_error("eglMakeCurrent") + "; ";
-            if (surface != EGL_NO_SURFACE) eglDestroySurface(display, surface);
-            eglDestroyContext(display, context);
-            continue;
-        }
+        if (!make_current_context(display, major, surfaceless_ok, display_extensions, &context, &surface, &attempts)) continue;
         c->context_ = context;
         c->surface_ = surface;
         c->gles_major_ = major;
