@@ -500,6 +500,37 @@ void write_outputs(const BakeOptions& options, const vap::Instance& instance, co
     commit_together(all);
 }
 
+// Runs options.algorithms in order from `start`, each with its share of the time left, into
+// outcome->results and ->fidelity (stopping after one the user interrupted); outcome->best the lowest F.
+void run_searches(const BakeOptions& options, const vap::Instance& instance, const vap::Assignment& start,
+                  vap::ThreadPool& pool, const BakeClock& clock, const vap::CoverageModel& coverage,
+                  const Foreground& foreground, const Mesh& mesh, BakeOutcome* out) {
+    BakeOutcome& outcome = *out;
+    for (size_t k = 0; k < options.algorithms.size(); ++k) {
+        const std::string& name = options.algorithms[k];
+        vap::SearchContext context;
+        context.evaluator = options.evaluator;
+        context.pool = &pool;
+        context.seed = options.seed;
+        context.limits.deadline = clock.share(options.algorithms.size() - k);
+        context.limits.iteration_limit = options.iteration_limit;
+        context.limits.interrupt = options.interrupt;
+        if (options.progress)
+            context.limits.progress = [&](double, double best_f, double iou) {
+                options.progress(name, clock.elapsed(), options.time_limit_seconds, best_f, iou);
+            };
+        outcome.results.push_back(run_algorithm(name, instance, start, context, options));
+        outcome.fidelity.push_back(
+            measure_fidelity(instance, coverage, foreground, mesh.indices, outcome.results.back().assignment));
+        if (outcome.results.back().stop_reason == vap::StopReason::Interrupted) {
+            outcome.interrupted = true;
+            break;  // the remaining algorithms are skipped: the user asked to stop
+        }
+    }
+    for (size_t k = 1; k < outcome.results.size(); ++k)
+        if (outcome.results[k].value.searched < outcome.results[outcome.best].value.searched) outcome.best = k;
+}
+
 BakeOutcome bake(const BakeOptions& given) {
     BakeOptions options = given;
     const BakeClock clock(options);
@@ -559,29 +590,7 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.image_height = image.height;
     outcome.detection = in.detection;
     outcome.detection.corners.clear();  // the instance holds them
-    for (size_t k = 0; k < options.algorithms.size(); ++k) {
-        const std::string& name = options.algorithms[k];
-        vap::SearchContext context;
-        context.evaluator = options.evaluator;
-        context.pool = &pool;
-        context.seed = options.seed;
-        context.limits.deadline = clock.share(options.algorithms.size() - k);
-        context.limits.iteration_limit = options.iteration_limit;
-        context.limits.interrupt = options.interrupt;
-        if (options.progress)
-            context.limits.progress = [&](double, double best_f, double iou) {
-                options.progress(name, clock.elapsed(), options.time_limit_seconds, best_f, iou);
-            };
-        outcome.results.push_back(run_algorithm(name, *instance, start, context, options));
-        outcome.fidelity.push_back(
-            measure_fidelity(*instance, *coverage, foreground, mesh.indices, outcome.results.back().assignment));
-        if (outcome.results.back().stop_reason == vap::StopReason::Interrupted) {
-            outcome.interrupted = true;
-            break;  // the remaining algorithms are skipped: the user asked to stop
-        }
-    }
-    for (size_t k = 1; k < outcome.results.size(); ++k)
-        if (outcome.results[k].value.searched < outcome.results[outcome.best].value.searched) outcome.best = k;
+    run_searches(options, *instance, start, pool, clock, *coverage, foreground, mesh, &outcome);
     outcome.predicted_peak_bytes = budget.peak();
     rusage usage{};
     if (getrusage(RUSAGE_SELF, &usage) == 0) outcome.peak_bytes = static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // KiB on Linux
