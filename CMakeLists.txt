@@ -21,7 +21,7 @@ option(SEAMLESS_WERROR "Treat warnings as errors (CI turns this on)" OFF)
 option(SEAMLESS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SEAMLESS_BUILD_OFFLINE_TOOL "Build seamless-bake (needs OpenCV, tinyobjloader, CLI11, nlohmann-json)" ON)
 option(SEAMLESS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(SEAMLESS_BUILD_BENCHMARKS "Build the benchmarks (seamless-vap-bench, runtime_bench; not run by ctest)" ON)
+option(SEAMLESS_BUILD_BENCHMARKS "Build the solver benchmark (seamless-vap-bench; not run by ctest)" ON)
 
 # Warnings for every target of the project.
 add_compile_options(-Wall -Wextra)

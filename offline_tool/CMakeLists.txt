@@ -1,11 +1,13 @@
-# The offline tool, in three layers:
-#   seamless_vap          the VAP solver (docs/vap.md): standard library and threads only, no I/O
-#   seamless_seam_writer  the .seam encoder: standard library and the runtime's format header only
-#   seamless_bake_core    inputs (OBJ, glTF, image, corners), the bake pipeline, its report and the glTF
-#                         export, on top of both; OpenCV, tinyobjloader, tinygltf, meshoptimizer, Draco and
-#                         nlohmann-json are used here and nowhere else
-# and seamless-bake (CLI11). The first two are built in every configuration (the tests use them); the rest
-# only with SEAMLESS_BUILD_OFFLINE_TOOL.
+# The offline tool, in five libraries:
+#   seamless_seam_writer   the .seam encoder: standard library and the runtime's format header only
+#   seamless_vap           the VAP solver (docs/vap.md): standard library and threads only, no I/O
+#   seamless_seam_compact  the compact layout's encoder, on the writer (meshoptimizer)
+#   seamless_bake_core     inputs (OBJ, glTF, image, corners), the bake pipeline, its report and the glTF
+#                          export, on the three above; OpenCV, tinyobjloader, tinygltf, meshoptimizer, Draco and
+#                          nlohmann-json are used here and nowhere else
+#   seamless_bake_cli      the command line's exit codes and help format (CLI11), linked only by seamless-bake
+# The writer is built in every configuration (the tests use it), the solver too except in cross builds
+# without the tool; the rest only with SEAMLESS_BUILD_OFFLINE_TOOL.
 find_package(Threads REQUIRED)
 
 add_library(seamless_seam_writer STATIC src/io/seam_writer.cpp)

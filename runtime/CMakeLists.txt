@@ -1,4 +1,4 @@
-# seamless::runtime: what ships on devices. Standard library, GLES, stb_image, GLM and meshoptimizer's
+# seamless::runtime: what ships on devices. libc and libm, GLES, stb_image and meshoptimizer's
 # decoders (Debian's meshoptimizer 0.18 sources, cmake/MeshoptimizerSource.cmake, compiled in by
 # src/meshopt_codecs.cpp) only.
 #

@@ -1,7 +1,7 @@
 // seamless-play: renders frames of a .seam transition headless (EGL) to PNG files. `seamless-play --help`
 // lists the options (kOptions below) with their defaults.
 //
-// Prints the view ("view: legacy z", or a 1.1 file's R) and each file it writes.
+// Prints the view ("view: legacy z", or the file's VIEW) and each file it writes.
 // Exit codes: 0 success, 1 the file cannot be loaded (or lacks what an option needs), 2 bad usage,
 // 3 rendering or writing failed.
 // Depends on the runtime and platform/ only. The argument parser is hand-written on purpose: CLI11 is an

@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -217,14 +218,15 @@ void add_output_options(CLI::App& app, seamless::bake::BakeOptions& options, Com
 void add_limit_options(CLI::App& app, seamless::bake::BakeOptions& options, CommandLine& line) {
     app.add_option("--max-image-pixels", options.limits.max_image_pixels,
                    "refuse images with more pixels (checked from the header, before decoding)")
-        ->check(CLI::PositiveNumber)
+        ->check(CLI::Range(uint64_t{1}, std::numeric_limits<uint64_t>::max()))
         ->capture_default_str();
     line.max_table_mib = options.limits.max_table_bytes >> 20;
     app.add_option("--max-table-memory", line.max_table_mib,
-                   "MiB the solver's corner-distance and gain tables may take together (8 n^2 + 16 m n bytes)")
+                   "MiB the solver's tables may take together: corner distances, candidate lists, gain tables and the "
+                   "coverage grid (docs/errors.md, \"Memory\")")
         ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 40))
         ->capture_default_str();
-    app.add_flag("-q,--quiet", line.quiet, "no progress line");
+    app.add_flag("-q,--quiet", line.quiet, "no progress line or summary (warnings and errors are still printed)");
 }
 
 // --view or --up into the options; an error message for a bad --view, else empty.

@@ -1,5 +1,6 @@
 // algorithms.h: the greedy start and the four meta-heuristics of docs/vap.md (sections 4.4, 4.5).
-// Each returns no worse than its start and re-evaluates its result in full.
+// Each returns a local optimum or better of what it searched from, re-evaluated in full (ls-best from
+// 2,000 vertices descends from the multilevel start, not greedy: docs/vap.md).
 #pragma once
 
 #include "vap/search.h"
