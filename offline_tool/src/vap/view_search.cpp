@@ -76,13 +76,37 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
         const int j0 = std::max(0, static_cast<int>(std::ceil(std::min({ay, by, cy}))));
         const int j1 = std::min(n - 1, static_cast<int>(std::floor(std::max({ay, by, cy}))));
         const double sign = area > 0 ? 1.0 : -1.0;
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) {
-                const double e0 = sign * ((bx - ax) * (j - ay) - (by - ay) * (i - ax));
-                const double e1 = sign * ((cx - bx) * (j - by) - (cy - by) * (i - bx));
-                const double e2 = sign * ((ax - cx) * (j - cy) - (ay - cy) * (i - cx));
-                if (e0 >= 0 && e1 >= 0 && e2 >= 0) mask[static_cast<size_t>(j) * n + i] = 1;
+        // A cell centre is inside when its three edge functions are >= 0.
+        const auto inside = [&](int i, int j) {
+            const double e0 = sign * ((bx - ax) * (j - ay) - (by - ay) * (i - ax));
+            const double e1 = sign * ((cx - bx) * (j - by) - (cy - by) * (i - bx));
+            const double e2 = sign * ((ax - cx) * (j - cy) - (ay - cy) * (i - cx));
+            return e0 >= 0 && e1 >= 0 && e2 >= 0;
+        };
+        // Each row's inside cells are one span (a triangle is convex): its ends solved from the edges, then
+        // moved to where the test itself changes, so that the span holds exactly the cells it accepts.
+        if (i1 - i0 < 8) {  // narrow: testing every cell costs less than solving for the span
+            for (int j = j0; j <= j1; ++j)
+                for (int i = i0; i <= i1; ++i)
+                    if (inside(i, j)) mask[static_cast<size_t>(j) * n + i] = 1;
+            continue;
+        }
+        const double edges[3][3] = {{ax, ay, bx - ax}, {bx, by, cx - bx}, {cx, cy, ax - cx}};
+        const double rises[3] = {by - ay, cy - by, ay - cy};
+        for (int j = j0; j <= j1; ++j) {
+            double lo = i0, hi = i1;
+            for (int e = 0; e < 3; ++e) {
+                // sign * (dx * (j - y) - dy * (i - x)) >= 0: a bound on i unless the edge is horizontal.
+                const double dy = sign * rises[e], c = sign * edges[e][2] * (j - edges[e][1]);
+                if (dy > 0) hi = std::min(hi, edges[e][0] + c / dy);
+                else if (dy < 0) lo = std::max(lo, edges[e][0] + c / dy);
             }
+            if (!(lo <= hi + 1)) continue;
+            int first = std::max(i0, static_cast<int>(std::ceil(lo)) - 1), last = std::min(i1, static_cast<int>(std::floor(hi)) + 1);
+            while (first <= last && !inside(first, j)) ++first;
+            while (last >= first && !inside(last, j)) --last;
+            if (first <= last) std::fill(mask.begin() + static_cast<size_t>(j) * n + first, mask.begin() + static_cast<size_t>(j) * n + last + 1, 1);
+        }
     }
     double sx = 0, sy = 0;
     for (int j = 0; j < n; ++j)
