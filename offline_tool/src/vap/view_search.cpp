@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numeric>
 
@@ -161,21 +162,48 @@ void for_each_index(ThreadPool* pool, size_t count, const std::function<void(siz
     });
 }
 
-// The rolls of a pose's direction around its roll: (roll - step, roll, roll + step), the best kept.
-void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double step, int size, int* scored) {
-    const ViewRotation base = view_from_angles(up, pose->azimuth, pose->elevation, 0);
+// The scores one refinement has computed, by pose to a millionth of a degree: a pattern search comes back
+// to poses it has scored (the move back, the roll alone), and those are not drawn again.
+using ScoreMemo = std::map<std::array<long long, 3>, double>;
+
+std::array<long long, 3> memo_key(double azimuth, double elevation, double roll) {
+    return {std::llround(azimuth * 1e6), std::llround(elevation * 1e6), std::llround(std::remainder(roll, 360.0) * 1e6)};
+}
+
+// The rolls of a pose's direction around its roll: (roll - step, roll, roll + step), the best kept; upright
+// poses keep roll 0. Those not in `memo` are scored with one rasterisation (any subset of three rolls a step
+// apart is evenly spaced).
+void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double step, int size, ScoreMemo* memo, int* scored) {
+    const int count = pose->upright_only ? 1 : 3;
+    const double first = pose->upright_only ? 0.0 : pose->roll - step;
+    std::array<double, 3> s{};
+    std::vector<int> missing;
+    for (int k = 0; k < count; ++k) {
+        const auto found = memo->find(memo_key(pose->azimuth, pose->elevation, first + k * step));
+        if (found != memo->end()) s[static_cast<size_t>(k)] = found->second;
+        else missing.push_back(k);
+    }
+    if (!missing.empty()) {
+        const int gap = missing.size() > 1 ? missing[1] - missing[0] : 1;
+        const std::vector<double> scores =
+            scorer.score_rolls(view_from_angles(up, pose->azimuth, pose->elevation, 0), size, first + missing[0] * step,
+                               gap * step, static_cast<int>(missing.size()));
+        for (size_t q = 0; q < missing.size(); ++q) {
+            const int k = missing[q];
+            s[static_cast<size_t>(k)] = scores[q];
+            (*memo)[memo_key(pose->azimuth, pose->elevation, first + k * step)] = scores[q];
+        }
+        *scored += static_cast<int>(missing.size());
+    }
     if (pose->upright_only) {
-        pose->score = scorer.score(base, size);
-        ++*scored;
+        pose->score = s[0];
         return;
     }
-    const std::vector<double> s = scorer.score_rolls(base, size, pose->roll - step, step, 3);
-    *scored += 3;
     int best = 1;
     for (int k : {0, 2})
-        if (s[k] > s[best]) best = k;
+        if (s[static_cast<size_t>(k)] > s[static_cast<size_t>(best)]) best = k;
     pose->roll = std::remainder(pose->roll + (best - 1) * step, 360.0);
-    pose->score = s[best];
+    pose->score = s[static_cast<size_t>(best)];
 }
 
 // Pattern search from `pose` at grid size `size`: the direction moves by `step` degrees in azimuth or
@@ -183,7 +211,8 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
 // down to `last_step`.
 Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, double step, double last_step,
             const std::function<bool()>& stopped, int* scored) {
-    best_of_rolls(scorer, up, &pose, step, size, scored);
+    ScoreMemo memo;
+    best_of_rolls(scorer, up, &pose, step, size, &memo, scored);
     for (int round = 0; round < 48 && step >= last_step && !(stopped && stopped()); ++round) {
         Pose best = pose;
         const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
@@ -194,7 +223,7 @@ Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, doub
             const double highest = pose.upright_only ? kUprightElevation : 90.0;
             next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
             if (next.elevation == pose.elevation && move[1] != 0) continue;
-            best_of_rolls(scorer, up, &next, step, size, scored);
+            best_of_rolls(scorer, up, &next, step, size, &memo, scored);
             if (next.score > best.score) best = next;
         }
         if (best.score > pose.score) pose = best;
@@ -226,7 +255,7 @@ SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const s
         }
         coarse_.triangles.push_back(static_cast<uint32_t>(renumbered[v]));
     }
-    for (int size : {kViewCoarseSize, kViewRefineSize, kViewFinalSize}) grids_.push_back({size, make_grid(size)});
+    for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize, kViewFinalSize}) grids_.push_back({size, make_grid(size)});
 }
 
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::foreground_grid(int size) const {
@@ -302,7 +331,7 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     const MeshUp up = options.mesh_up;
     const auto stopped = [&] { return options.stopped && options.stopped(); };
 
-    // Stage 1: every sampled direction (the six axis directions first) at every roll, coarse.
+    // Stage 1a: every sampled direction (the six axis directions first) at every roll, rough.
     std::vector<std::pair<double, double>> directions;
     for (const char* name : {"front", "back", "left", "right", "top", "bottom"}) {
         const ViewAngles a = view_angles(up, *named_view(up, name));
@@ -311,25 +340,51 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     for (const auto& d : sphere_directions(options.directions)) directions.push_back(d);
     const int rolls = std::max(options.rolls, 1);
     const double roll_step = 360.0 / rolls;
-    std::vector<std::vector<double>> coarse(directions.size());
-    std::vector<char> done(directions.size(), 0);
+    const auto direction_view = [&](size_t k) { return view_from_angles(up, directions[k].first, directions[k].second, 0); };
+    std::vector<std::vector<double>> rough(directions.size());
     for_each_index(options.pool, directions.size(), [&](size_t k) {
         if (k >= 6 && stopped()) return;  // the axis directions always
-        coarse[k] = scorer.score_rolls(view_from_angles(up, directions[k].first, directions[k].second, 0), kViewCoarseSize, 0,
-                                       roll_step, rolls);
-        done[k] = 1;
+        rough[k] = scorer.score_rolls(direction_view(k), kViewRoughSize, 0, roll_step, rolls);
+    });
+    // The directions kept: the six axis directions, the best by their best roll, the best upright by roll 0.
+    // Kept whole (every roll) or upright only (roll 0 alone: it was kept for its upright roll only).
+    enum class Kept : char { No, Upright, Whole };
+    std::vector<Kept> kept(directions.size(), Kept::No);
+    std::vector<size_t> order;
+    for (size_t k = 0; k < directions.size(); ++k) {
+        if (rough[k].empty()) continue;
+        result.views_scored += rolls;
+        if (k < 6) kept[k] = Kept::Whole;
+        else order.push_back(k);
+    }
+    const auto keep_best = [&](std::vector<size_t> among, const std::function<double(size_t)>& by, int most, Kept how) {
+        std::stable_sort(among.begin(), among.end(), [&](size_t a, size_t b) { return by(a) > by(b); });
+        for (size_t q = 0; q < among.size() && q < static_cast<size_t>(std::max(most, 0)); ++q)
+            if (kept[among[q]] == Kept::No || how == Kept::Whole) kept[among[q]] = how;
+    };
+    std::vector<size_t> upright_eligible;
+    for (size_t k : order)
+        if (std::fabs(directions[k].second) <= kUprightElevation) upright_eligible.push_back(k);
+    keep_best(upright_eligible, [&](size_t k) { return rough[k][0]; }, options.kept_upright_directions, Kept::Upright);
+    keep_best(order, [&](size_t k) { return *std::max_element(rough[k].begin(), rough[k].end()); }, options.kept_directions,
+              Kept::Whole);
+
+    // Stage 1b: the kept directions at their kept rolls, on the coarse grid.
+    std::vector<std::vector<double>> coarse(directions.size());
+    for_each_index(options.pool, directions.size(), [&](size_t k) {
+        if (kept[k] == Kept::No || (k >= 6 && stopped())) return;
+        coarse[k] = scorer.score_rolls(direction_view(k), kViewCoarseSize, 0, roll_step, kept[k] == Kept::Whole ? rolls : 1);
     });
     std::vector<Pose> poses;
-    for (size_t k = 0; k < directions.size(); ++k)
-        if (done[k]) {
-            result.views_scored += rolls;
-            for (int r = 0; r < rolls; ++r)
-                poses.push_back({directions[k].first, directions[k].second, std::remainder(r * roll_step, 360.0), coarse[k][r]});
-        }
+    for (size_t k = 0; k < directions.size(); ++k) {
+        result.views_scored += static_cast<int>(coarse[k].size());
+        for (size_t r = 0; r < coarse[k].size(); ++r)
+            poses.push_back({directions[k].first, directions[k].second, std::remainder(r * roll_step, 360.0), coarse[k][r]});
+    }
 
     // Seeds: the best poses at least 15 degrees apart, and the best upright ones (roll 0), refined with
     // roll 0 kept.
-    std::vector<size_t> order(poses.size());
+    order.resize(poses.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return poses[a].score > poses[b].score; });
     std::vector<Pose> seeds;

@@ -20,8 +20,9 @@ class ThreadPool;
 // the flat state's coverage decides between.
 constexpr double kViewPreferMargin = 0.05;
 constexpr double kViewTieMargin = 0.005;
-// The silhouettes' resolutions: the longest side of the foreground's grid in the three stages (every
-// sampled view; the local refinement; the final ranking).
+// The silhouettes' resolutions: the longest side of the foreground's grid in the four stages (every
+// sampled view, rough; the directions kept from it; the local refinement; the final ranking).
+constexpr int kViewRoughSize = 20;
 constexpr int kViewCoarseSize = 40;
 constexpr int kViewRefineSize = 80;
 constexpr int kViewFinalSize = 160;
@@ -66,8 +67,12 @@ struct ViewCandidate {
 
 struct ViewSearchOptions {
     MeshUp mesh_up = MeshUp::Y;      // what "upright" means
-    int directions = 600;            // sampled directions of the first stage, each at kRolls rolls
+    int directions = 600;            // sampled directions of the first stage, each at `rolls` rolls
     int rolls = 24;
+    // The directions the rough stage passes on to the coarse one: those whose best roll scores highest, and
+    // those whose upright roll (roll 0) does, among the directions that have one.
+    int kept_directions = 128;
+    int kept_upright_directions = 96;
     std::function<bool()> stopped;   // the bake's time limit or Ctrl-C: the stages left are cut short
     ThreadPool* pool = nullptr;      // optional; the result does not depend on it
 };
