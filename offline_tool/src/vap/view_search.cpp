@@ -303,12 +303,27 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
     for (int r = 0; r < rolls; ++r) {
         const double a = (roll0 + r * step) * kPi / 180;
         const double c = std::cos(a) * k, sn = std::sin(a) * k;
+        // Turned counter-clockwise on the screen (y up), then onto the foreground's grid (y down), in the
+        // grid's border-shifted coordinates (cell centres at integers); outside it the foreground is 0.
+        const float cf = static_cast<float>(c), sf = static_cast<float>(sn);
+        const float ox = static_cast<float>(f.centre_x + 0.5), oy = static_cast<float>(f.centre_y + 0.5);
+        const float xmax = static_cast<float>(f.width + 1), ymax = static_cast<float>(f.height + 1);
+        const int stride = f.width + 2;
+        const float* value = f.value.data();
         double hits = 0;
+        float row_hits = 0;
         for (size_t q = 0; q < s.x.size(); ++q) {
-            const double x = s.x[q], y = s.y[q];
-            // Turned counter-clockwise on the screen (y up), then onto the foreground's grid (y down).
-            hits += f.at(f.centre_x + (c * x - sn * y), f.centre_y - (sn * x + c * y));
+            const float x = s.x[q], y = s.y[q];
+            const float fx = ox + (cf * x - sf * y), fy = oy - (sf * x + cf * y);
+            if (fx >= 0 && fy >= 0 && fx < xmax && fy < ymax) {
+                const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
+                const float tx = fx - static_cast<float>(ix), ty = fy - static_cast<float>(iy);
+                const float* cell = value + static_cast<size_t>(iy) * stride + ix;
+                row_hits += (cell[0] + (cell[1] - cell[0]) * tx) * (1 - ty) + (cell[stride] + (cell[stride + 1] - cell[stride]) * tx) * ty;
+            }
+            if ((q & 255) == 255) hits += row_hits, row_hits = 0;  // float sums of at most 256 terms
         }
+        hits += row_hits;
         const double intersection = std::min(hits * k * k, f.area);
         scores[static_cast<size_t>(r)] = intersection / (2 * f.area - intersection);
     }
