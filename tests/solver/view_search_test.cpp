@@ -93,6 +93,14 @@ std::vector<std::array<double, 2>> turned(const std::vector<std::array<double, 2
     return out;
 }
 
+// The angle of the rotation between two views, radians.
+double angle_between(const ViewRotation& a, const ViewRotation& b) {
+    double trace = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) trace += a.m[i][j] * b.m[i][j];
+    return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0));
+}
+
 double best_axis_aligned(const SilhouetteScorer& scorer) {
     double best = 0;
     for (const ViewRotation& v : axis_aligned_views(MeshUp::Y)) best = std::max(best, scorer.score(v, kViewFinalSize));
@@ -126,6 +134,57 @@ TEST(SilhouetteScorer, RollsOfOneRasterisationEqualSeparateScores) {
     EXPECT_GT(scorer.score(view_from_angles(MeshUp::Y, 0, 0, 30), kViewFinalSize), 0.96);
     for (int k : {0, 5, 13})
         EXPECT_NEAR(rolls[k], scorer.score(view_from_angles(MeshUp::Y, 0, 0, 15 * k), kViewRefineSize), 0.03) << k;
+}
+
+TEST(SilhouetteScorer, ThinTrianglesAndWideOnesDrawTheSameSilhouette) {
+    // The rasteriser fills a wide triangle's rows as spans and tests a narrow one's cells one by one: the same
+    // L cut into wide triangles (the prism) and into slivers a fraction of a cell wide scores the same.
+    const TestMesh wide = prism(kL, 0.5);
+    TestMesh slivers;
+    const auto add = [&](std::array<double, 2> a, std::array<double, 2> b, std::array<double, 2> c) {
+        const uint32_t base = static_cast<uint32_t>(slivers.positions.size() / 3);
+        for (const auto& p : {a, b, c}) slivers.positions.insert(slivers.positions.end(), {p[0], p[1], 0.0});
+        slivers.triangles.insert(slivers.triangles.end(), {base, base + 1, base + 2});
+    };
+    // The L's two rectangles, [0, 3] x [0, 1] and [0, 1] x [1, 4], each cut into 200 vertical strips.
+    for (const auto& [x0, x1, y0, y1] : {std::array<double, 4>{0, 3, 0, 1}, {0, 1, 1, 4}})
+        for (int k = 0; k < 200; ++k) {
+            const double a = x0 + (x1 - x0) * k / 200, b = x0 + (x1 - x0) * (k + 1) / 200;
+            add({a, y0}, {b, y0}, {b, y1});
+            add({a, y0}, {b, y1}, {a, y1});
+        }
+    const CoverageTarget image = draw(turned(kL, 20), 200);
+    const SilhouetteScorer wide_scorer(wide.positions, wide.triangles, image), sliver_scorer(slivers.positions, slivers.triangles, image);
+    for (const ViewRotation& view : {*named_view(MeshUp::Y, "front"), view_from_angles(MeshUp::Y, 0, 0, 20), view_from_angles(MeshUp::Y, 0, 0, -35)})
+        for (int size : {kViewRoughSize, kViewCoarseSize, kViewFinalSize})
+            EXPECT_NEAR(wide_scorer.score(view, size), sliver_scorer.score(view, size), 0.02) << size;
+    EXPECT_GT(wide_scorer.score(view_from_angles(MeshUp::Y, 0, 0, 20), kViewFinalSize), 0.95);
+}
+
+TEST(ViewSearch, TheRoughPassKeepsTheDirectionsThatWin) {
+    // Passing every direction of the rough pass on to the coarse stage chooses what the default's pruned
+    // pass chooses, and scores more silhouettes doing so.
+    const TestMesh mesh = box(1, 2, 3);
+    const TestMesh l = prism(kL, 0.5);
+    const struct {
+        const TestMesh* mesh;
+        CoverageTarget image;
+    } cases[] = {{&mesh, draw(hull_seen(mesh, view_from_angles(MeshUp::Y, 40, 20, 35)), 300)},
+                 {&mesh, draw(hull_seen(mesh, view_from_angles(MeshUp::Y, -60, 25, -8)), 300)},
+                 {&l, draw(turned(kL, 35), 300)}};
+    for (const auto& c : cases) {
+        const SilhouetteScorer scorer(c.mesh->positions, c.mesh->triangles, c.image);
+        const ViewSearchResult pruned = search_views(scorer, {});
+        ViewSearchOptions all;
+        all.kept_directions = all.kept_upright_directions = all.directions + 6;
+        const ViewSearchResult whole = search_views(scorer, all);
+        ASSERT_FALSE(pruned.preferred.empty());
+        ASSERT_FALSE(whole.preferred.empty());
+        EXPECT_GE(pruned.preferred.front().score, whole.preferred.front().score - 0.002);
+        EXPECT_EQ(pruned.preferred.front().upright, whole.preferred.front().upright);
+        EXPECT_LT(angle_between(pruned.preferred.front().view, whole.preferred.front().view), 3 * M_PI / 180);
+        EXPECT_LT(pruned.views_scored, whole.views_scored);
+    }
 }
 
 TEST(ViewSearch, FindsAnObliqueView) {
