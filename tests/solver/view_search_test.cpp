@@ -187,6 +187,24 @@ TEST(ViewSearch, TheRoughPassKeepsTheDirectionsThatWin) {
     }
 }
 
+TEST(ViewSearch, TheRoughPassKeepsEveryDirectionNearTheBest) {
+    // Asked to keep no direction by count, the rough pass still passes on the six axis directions and every
+    // direction within kViewRoughMargin of its best: the oblique view is found, from fewer directions.
+    const TestMesh mesh = box(1, 2, 3);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, view_from_angles(MeshUp::Y, 40, 20, 35)), 300));
+    ViewSearchOptions none;
+    none.kept_directions = none.kept_upright_directions = 0;
+    const ViewSearchResult found = search_views(scorer, none);
+    EXPECT_GT(found.kept_directions, 6);
+    EXPECT_LT(found.kept_directions, none.directions / 2);
+    ASSERT_FALSE(found.preferred.empty());
+    EXPECT_GT(found.preferred.front().score, 0.96);
+    EXPECT_FALSE(found.preferred.front().axis_aligned);
+    // By default at least the counts are kept.
+    const ViewSearchResult default_found = search_views(scorer, {});
+    EXPECT_GE(default_found.kept_directions, ViewSearchOptions().kept_directions + 6);
+}
+
 TEST(ViewSearch, FindsAnObliqueView) {
     const TestMesh mesh = box(1, 2, 3);
     const ViewRotation truth = view_from_angles(MeshUp::Y, 40, 20, 35);

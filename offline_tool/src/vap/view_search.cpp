@@ -361,7 +361,8 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
         if (k >= 6 && stopped()) return;  // the axis directions always
         rough[k] = scorer.score_rolls(direction_view(k), kViewRoughSize, 0, roll_step, rolls);
     });
-    // The directions kept: the six axis directions, the best by their best roll, the best upright by roll 0.
+    // The directions kept: the six axis directions, the best by their best roll, the best upright by roll 0,
+    // each with those within kViewRoughMargin of its best.
     // Kept whole (every roll) or upright only (roll 0 alone: it was kept for its upright roll only).
     enum class Kept : char { No, Upright, Whole };
     std::vector<Kept> kept(directions.size(), Kept::No);
@@ -374,7 +375,7 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     }
     const auto keep_best = [&](std::vector<size_t> among, const std::function<double(size_t)>& by, int most, Kept how) {
         std::stable_sort(among.begin(), among.end(), [&](size_t a, size_t b) { return by(a) > by(b); });
-        for (size_t q = 0; q < among.size() && q < static_cast<size_t>(std::max(most, 0)); ++q)
+        for (size_t q = 0; q < among.size() && (q < static_cast<size_t>(std::max(most, 0)) || by(among[q]) >= by(among[0]) - kViewRoughMargin); ++q)
             if (kept[among[q]] == Kept::No || how == Kept::Whole) kept[among[q]] = how;
     };
     std::vector<size_t> upright_eligible;
@@ -390,6 +391,7 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
         if (kept[k] == Kept::No || (k >= 6 && stopped())) return;
         coarse[k] = scorer.score_rolls(direction_view(k), kViewCoarseSize, 0, roll_step, kept[k] == Kept::Whole ? rolls : 1);
     });
+    result.kept_directions = static_cast<int>(std::count_if(kept.begin(), kept.end(), [](Kept k) { return k != Kept::No; }));
     std::vector<Pose> poses;
     for (size_t k = 0; k < directions.size(); ++k) {
         result.views_scored += static_cast<int>(coarse[k].size());

@@ -23,6 +23,11 @@ constexpr double kViewTieMargin = 0.005;
 // The silhouettes' resolutions: the longest side of the foreground's grid in the four stages (every
 // sampled view, rough; the directions kept from it; the local refinement; the final ranking).
 constexpr int kViewRoughSize = 20;
+// The rough pass keeps, besides its best directions by count, every direction whose score there is within
+// this of the best: the rough grid's score strays from the coarse grid's by a few hundredths (more on
+// silhouettes a few cells wide), and a ring of directions that score alike (an object turned about its
+// axis of symmetry) is kept whole, so that the seeds are chosen among all of them.
+constexpr double kViewRoughMargin = 0.06;
 constexpr int kViewCoarseSize = 40;
 constexpr int kViewRefineSize = 80;
 constexpr int kViewFinalSize = 160;
@@ -70,7 +75,8 @@ struct ViewSearchOptions {
     int directions = 600;            // sampled directions of the first stage, each at `rolls` rolls
     int rolls = 24;
     // The directions the rough stage passes on to the coarse one: those whose best roll scores highest, and
-    // those whose upright roll (roll 0) does, among the directions that have one.
+    // those whose upright roll (roll 0) does, among the directions that have one; and, of each, those
+    // within kViewRoughMargin of the best.
     int kept_directions = 128;
     int kept_upright_directions = 96;
     std::function<bool()> stopped;   // the bake's time limit or Ctrl-C: the stages left are cut short
@@ -86,6 +92,7 @@ struct ViewSearchResult {
     // worse than the best axis-aligned view. The caller takes the first, or breaks the tie by coverage.
     std::vector<ViewCandidate> preferred;
     int views_scored = 0;  // silhouettes scored, every roll counted
+    int kept_directions = 0;  // directions the rough pass passed on to the coarse grid, the six axis ones included
 };
 
 ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options);
