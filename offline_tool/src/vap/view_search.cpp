@@ -19,15 +19,14 @@ struct SilhouetteScorer::Grid {
     int width = 0, height = 0;  // cells, without the border
     std::vector<float> value;   // (width + 2) x (height + 2), row-major
     double centre_x = 0, centre_y = 0, area = 0;  // in cells, x right, y down
-    // The bilinear foreground area at (x, y) in cell units (cell centres at k + 0.5); 0 outside.
-    float at(double x, double y) const {
-        const double fx = x + 0.5, fy = y + 0.5;  // border-shifted, centres at integers
-        if (!(fx >= 0 && fy >= 0 && fx < width + 1 && fy < height + 1)) return 0;
-        const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-        const float tx = static_cast<float>(fx - ix), ty = static_cast<float>(fy - iy);
-        const float* row = &value[static_cast<size_t>(iy) * (width + 2) + ix];
-        const float* next = row + width + 2;
-        return (row[0] * (1 - tx) + row[1] * tx) * (1 - ty) + (next[0] * (1 - tx) + next[1] * tx) * ty;
+    // The bilinear foreground area at (fx, fy), in cells with the border's shift (cell centres at integers,
+    // the first inner cell's at 1); 0 outside.
+    float at(float fx, float fy) const {
+        if (!(fx >= 0 && fy >= 0 && fx < static_cast<float>(width + 1) && fy < static_cast<float>(height + 1))) return 0;
+        const int ix = static_cast<int>(fx), iy = static_cast<int>(fy), stride = width + 2;
+        const float tx = fx - static_cast<float>(ix), ty = fy - static_cast<float>(iy);
+        const float* cell = &value[static_cast<size_t>(iy) * stride + ix];
+        return (cell[0] + (cell[1] - cell[0]) * tx) * (1 - ty) + (cell[stride] + (cell[stride + 1] - cell[stride]) * tx) * ty;
     }
 };
 
@@ -304,23 +303,14 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
         const double a = (roll0 + r * step) * kPi / 180;
         const double c = std::cos(a) * k, sn = std::sin(a) * k;
         // Turned counter-clockwise on the screen (y up), then onto the foreground's grid (y down), in the
-        // grid's border-shifted coordinates (cell centres at integers); outside it the foreground is 0.
+        // grid's border-shifted coordinates.
         const float cf = static_cast<float>(c), sf = static_cast<float>(sn);
         const float ox = static_cast<float>(f.centre_x + 0.5), oy = static_cast<float>(f.centre_y + 0.5);
-        const float xmax = static_cast<float>(f.width + 1), ymax = static_cast<float>(f.height + 1);
-        const int stride = f.width + 2;
-        const float* value = f.value.data();
         double hits = 0;
         float row_hits = 0;
         for (size_t q = 0; q < s.x.size(); ++q) {
             const float x = s.x[q], y = s.y[q];
-            const float fx = ox + (cf * x - sf * y), fy = oy - (sf * x + cf * y);
-            if (fx >= 0 && fy >= 0 && fx < xmax && fy < ymax) {
-                const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-                const float tx = fx - static_cast<float>(ix), ty = fy - static_cast<float>(iy);
-                const float* cell = value + static_cast<size_t>(iy) * stride + ix;
-                row_hits += (cell[0] + (cell[1] - cell[0]) * tx) * (1 - ty) + (cell[stride] + (cell[stride + 1] - cell[stride]) * tx) * ty;
-            }
+            row_hits += f.at(ox + (cf * x - sf * y), oy - (sf * x + cf * y));
             if ((q & 255) == 255) hits += row_hits, row_hits = 0;  // float sums of at most 256 terms
         }
         hits += row_hits;
