@@ -331,18 +331,26 @@ std::vector<ViewRotation> axis_aligned_views(MeshUp up) {
     return views;
 }
 
-ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options) {
-    ViewSearchResult result;
-    const MeshUp up = options.mesh_up;
-    const auto stopped = [&] { return options.stopped && options.stopped(); };
+namespace {
 
-    // Stage 1a: every sampled direction (the six axis directions first) at every roll, rough.
+// The directions sampled: the six axis directions first, then options.directions spread over the sphere.
+std::vector<std::pair<double, double>> sampled_directions(MeshUp up, int count) {
     std::vector<std::pair<double, double>> directions;
     for (const char* name : {"front", "back", "left", "right", "top", "bottom"}) {
         const ViewAngles a = view_angles(up, *named_view(up, name));
         directions.push_back({a.azimuth, a.elevation});
     }
-    for (const auto& d : sphere_directions(options.directions)) directions.push_back(d);
+    for (const auto& d : sphere_directions(count)) directions.push_back(d);
+    return directions;
+}
+
+// Stage 1: every sampled direction at every roll on the rough grid; the directions kept (the six axis
+// directions, the best by their best roll, the best upright by roll 0, each with those within
+// kViewRoughMargin of its best) scored again on the coarse grid. The poses of that grid.
+std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
+    const MeshUp up = options.mesh_up;
+    const auto stopped = [&] { return options.stopped && options.stopped(); };
+    const std::vector<std::pair<double, double>> directions = sampled_directions(up, options.directions);
     const int rolls = std::max(options.rolls, 1);
     const double roll_step = 360.0 / rolls;
     const auto direction_view = [&](size_t k) { return view_from_angles(up, directions[k].first, directions[k].second, 0); };
@@ -351,15 +359,13 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
         if (k >= 6 && stopped()) return;  // the axis directions always
         rough[k] = scorer.score_rolls(direction_view(k), kViewRoughSize, 0, roll_step, rolls);
     });
-    // The directions kept: the six axis directions, the best by their best roll, the best upright by roll 0,
-    // each with those within kViewRoughMargin of its best.
     // Kept whole (every roll) or upright only (roll 0 alone: it was kept for its upright roll only).
     enum class Kept : char { No, Upright, Whole };
     std::vector<Kept> kept(directions.size(), Kept::No);
     std::vector<size_t> order;
     for (size_t k = 0; k < directions.size(); ++k) {
         if (rough[k].empty()) continue;
-        result.views_scored += rolls;
+        result->views_scored += rolls;
         if (k < 6) kept[k] = Kept::Whole;
         else order.push_back(k);
     }
@@ -375,23 +381,27 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     keep_best(order, [&](size_t k) { return *std::max_element(rough[k].begin(), rough[k].end()); }, options.kept_directions,
               Kept::Whole);
 
-    // Stage 1b: the kept directions at their kept rolls, on the coarse grid.
     std::vector<std::vector<double>> coarse(directions.size());
     for_each_index(options.pool, directions.size(), [&](size_t k) {
         if (kept[k] == Kept::No || (k >= 6 && stopped())) return;
         coarse[k] = scorer.score_rolls(direction_view(k), kViewCoarseSize, 0, roll_step, kept[k] == Kept::Whole ? rolls : 1);
     });
-    result.kept_directions = static_cast<int>(std::count_if(kept.begin(), kept.end(), [](Kept k) { return k != Kept::No; }));
+    result->kept_directions = static_cast<int>(std::count_if(kept.begin(), kept.end(), [](Kept k) { return k != Kept::No; }));
     std::vector<Pose> poses;
     for (size_t k = 0; k < directions.size(); ++k) {
-        result.views_scored += static_cast<int>(coarse[k].size());
+        result->views_scored += static_cast<int>(coarse[k].size());
         for (size_t r = 0; r < coarse[k].size(); ++r)
             poses.push_back({directions[k].first, directions[k].second, std::remainder(r * roll_step, 360.0), coarse[k][r]});
     }
+    return poses;
+}
 
-    // Seeds: the best poses at least 15 degrees apart, and the best upright ones (roll 0), refined with
-    // roll 0 kept.
-    order.resize(poses.size());
+// Stage 2: the seeds, the best poses at least 15 degrees apart and the best upright ones (roll 0, refined
+// with roll 0 kept), each refined on the refinement grid.
+std::vector<Pose> refined_seeds(const SilhouetteScorer& scorer, const ViewSearchOptions& options,
+                                const std::vector<Pose>& poses, ViewSearchResult* result) {
+    const MeshUp up = options.mesh_up;
+    std::vector<size_t> order(poses.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return poses[a].score > poses[b].score; });
     std::vector<Pose> seeds;
@@ -411,38 +421,44 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     };
     pick(false, 8);
     pick(true, 4);
-
     std::vector<int> refine_scored(seeds.size(), 0);
-    // Stage 2: each seed refined.
     for_each_index(options.pool, seeds.size(), [&](size_t k) {
         seeds[k] = refine(scorer, up, seeds[k], kViewRefineSize, 8, 0.5, options.stopped, &refine_scored[k]);
     });
-    for (int s : refine_scored) result.views_scored += s;
+    for (int s : refine_scored) result->views_scored += s;
+    return seeds;
+}
 
-    // Stage 3: the 24 axis-aligned views and the refined seeds, fine; near duplicates dropped.
+// Stage 3: the 24 axis-aligned views and the refined seeds (near duplicates dropped) scored on the final
+// grid into result->ranked, best first.
+void rank_finalists(const SilhouetteScorer& scorer, const ViewSearchOptions& options, const std::vector<Pose>& seeds,
+                    ViewSearchResult* result) {
+    const MeshUp up = options.mesh_up;
     std::vector<ViewRotation> finalists = axis_aligned_views(up);
     for (const Pose& p : seeds) {
         const ViewRotation v = pose_view(up, p);
         if (std::none_of(finalists.begin(), finalists.end(), [&](const ViewRotation& f) { return angle_between(f, v) < 0.5 * kPi / 180; }))
             finalists.push_back(v);
     }
-    result.ranked.resize(finalists.size());
+    result->ranked.resize(finalists.size());
     for_each_index(options.pool, finalists.size(), [&](size_t k) {
-        ViewCandidate& c = result.ranked[k];
+        ViewCandidate& c = result->ranked[k];
         c.view = finalists[k];
         c.score = scorer.score(c.view, kViewFinalSize);
         c.axis_aligned = axis_aligned(c.view);
         c.upright = upright(up, c.view);
     });
-    result.views_scored += static_cast<int>(finalists.size());
-    std::stable_sort(result.ranked.begin(), result.ranked.end(),
+    result->views_scored += static_cast<int>(finalists.size());
+    std::stable_sort(result->ranked.begin(), result->ranked.end(),
                      [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; });
+}
 
-    // The preference: within kViewPreferMargin of the best and no worse than the best axis-aligned view, the first
-    // class that has members; near ties within it.
-    const double best = result.ranked.front().score;
+// The preference: within kViewPreferMargin of the best and no worse than the best axis-aligned view, the
+// first class that has members; its near ties into result->preferred.
+void choose_preferred(ViewSearchResult* result) {
+    const double best = result->ranked.front().score;
     double best_axis = 0;
-    for (const ViewCandidate& c : result.ranked)
+    for (const ViewCandidate& c : result->ranked)
         if (c.axis_aligned) best_axis = std::max(best_axis, c.score);
     const double floor = std::max(best - kViewPreferMargin, best_axis);
     const std::function<bool(const ViewCandidate&)> classes[] = {
@@ -452,22 +468,25 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
         [](const ViewCandidate&) { return true; }};
     for (const auto& in_class : classes) {
         double class_best = -1;
-        for (const ViewCandidate& c : result.ranked)
+        for (const ViewCandidate& c : result->ranked)
             if (c.score >= floor && in_class(c)) class_best = std::max(class_best, c.score);
         if (class_best < 0) continue;
-        for (const ViewCandidate& c : result.ranked)
-            if (c.score >= floor && in_class(c) && c.score >= class_best - kViewTieMargin) result.preferred.push_back(c);
+        for (const ViewCandidate& c : result->ranked)
+            if (c.score >= floor && in_class(c) && c.score >= class_best - kViewTieMargin) result->preferred.push_back(c);
         break;
     }
+}
 
-    // Stage 4: the preferred upright views that are not axis-aligned polished on the final grid, kept
-    // upright (roll 0: one drawing a step), so that the one written is a local best where it was ranked,
-    // not where the refinement's coarser grid put it. A polished view only gains, so it stays preferred.
-    // Other views are the ranking's best within the margin already.
-    const std::vector<ViewCandidate> unpolished = result.preferred;
-    std::vector<int> polish_scored(result.preferred.size(), 0);
-    for_each_index(options.pool, result.preferred.size(), [&](size_t k) {
-        ViewCandidate& c = result.preferred[k];
+// Stage 4: the preferred upright views that are not axis-aligned polished on the final grid, kept upright
+// (roll 0: one drawing a step), so that the one written is a local best where it was ranked, not where the
+// refinement's coarser grid put it. A polished view only gains, so it stays preferred. Other views are the
+// ranking's best within the margin already.
+void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
+    const MeshUp up = options.mesh_up;
+    const std::vector<ViewCandidate> unpolished = result->preferred;
+    std::vector<int> polish_scored(result->preferred.size(), 0);
+    for_each_index(options.pool, result->preferred.size(), [&](size_t k) {
+        ViewCandidate& c = result->preferred[k];
         if (c.axis_aligned || !c.upright) return;
         const ViewAngles a = view_angles(up, c.view);
         Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
@@ -478,12 +497,23 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     });
     // The ranking shows the polished views too (after the threads: each may match any entry).
     for (size_t k = 0; k < unpolished.size(); ++k)
-        for (ViewCandidate& r : result.ranked)
-            if (r.view == unpolished[k].view) r = result.preferred[k];
-    for (int s : polish_scored) result.views_scored += s;
+        for (ViewCandidate& r : result->ranked)
+            if (r.view == unpolished[k].view) r = result->preferred[k];
+    for (int s : polish_scored) result->views_scored += s;
     const auto by_score = [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; };
-    std::stable_sort(result.preferred.begin(), result.preferred.end(), by_score);
-    std::stable_sort(result.ranked.begin(), result.ranked.end(), by_score);
+    std::stable_sort(result->preferred.begin(), result->preferred.end(), by_score);
+    std::stable_sort(result->ranked.begin(), result->ranked.end(), by_score);
+}
+
+}  // namespace
+
+ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options) {
+    ViewSearchResult result;
+    const std::vector<Pose> poses = coarse_poses(scorer, options, &result);
+    const std::vector<Pose> seeds = refined_seeds(scorer, options, poses, &result);
+    rank_finalists(scorer, options, seeds, &result);
+    choose_preferred(&result);
+    polish_preferred(scorer, options, &result);
     return result;
 }
 
