@@ -1,17 +1,32 @@
-# The offline tool, in five libraries:
-#   seamless_seam_writer   the .seam encoder: standard library and the runtime's format header only
-#   seamless_vap           the VAP solver (docs/vap.md): standard library and threads only, no I/O
-#   seamless_seam_compact  the compact layout's encoder, on the writer (meshoptimizer)
-#   seamless_bake_core     inputs (OBJ, glTF, image, corners), the bake pipeline, its report and the glTF
-#                          export, on the three above; OpenCV, tinyobjloader, tinygltf, meshoptimizer, Draco and
-#                          nlohmann-json are used here and nowhere else
-#   seamless_bake_cli      the command line's exit codes and help format (CLI11), linked only by seamless-bake
+# The offline tool, one library per folder of src/ (the walls below):
+#   seamless_seam_writer   the .seam encoder (io/): standard library and the runtime's format header only
+#   seamless_vap           the VAP solver (vap/, docs/vap.md): standard library and threads only, no I/O
+#   seamless_seam_compact  the compact layout's encoder (io/), on the writer (meshoptimizer)
+#   seamless_io            the files (io/): OBJ and glTF in, the glTF export; tinyobjloader, tinygltf,
+#                          meshoptimizer, Draco, nlohmann-json
+#   seamless_corners       all OpenCV code (corners/): image loading, corner detection, the foreground
+#   seamless_bake          the pipeline and its report (bake/), on the others
+#   seamless_bake_core     all of the above as one, for the tests and tools
+#   seamless_bake_cli      the command line's exit codes and help format (cli/, CLI11), linked only by
+#                          seamless-bake
 # The writer is built in every configuration (the tests use it), the solver too except in cross builds
 # without the tool; the rest only with SEAMLESS_BUILD_OFFLINE_TOOL.
 find_package(Threads REQUIRED)
 
+# The walls (tests/layout/walls.cmake): each folder's library has its own include root, a folder in the
+# build tree that holds only a link to that source folder, so a file sees the folders of the libraries it
+# links and no others: an include across a wall does not compile.
+function(seamless_folder_root target folder)
+  set(root "${CMAKE_CURRENT_BINARY_DIR}/include-roots/${folder}")
+  file(MAKE_DIRECTORY "${root}")
+  if(NOT EXISTS "${root}/${folder}")
+    file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/src/${folder}" "${root}/${folder}" SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC "${root}")
+endfunction()
+
 add_library(seamless_seam_writer STATIC src/io/seam_writer.cpp)
-target_include_directories(seamless_seam_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+seamless_folder_root(seamless_seam_writer io)
 target_link_libraries(seamless_seam_writer PUBLIC seamless::runtime)
 
 # Cross builds are for devices: they leave the solver (and its tests) out unless the baker is built too.
@@ -40,7 +55,7 @@ add_library(seamless_vap STATIC
 # Without trapping math the compiler may compute both sides of a select, so the row loops vectorise; no
 # result changes (row_kernels.h).
 set_source_files_properties(src/vap/row_kernels.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
-target_include_directories(seamless_vap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+seamless_folder_root(seamless_vap vap)
 target_link_libraries(seamless_vap PUBLIC Threads::Threads)
 
 if(NOT SEAMLESS_BUILD_OFFLINE_TOOL)
@@ -61,15 +76,9 @@ find_package(nlohmann_json REQUIRED)
 add_library(seamless_seam_compact STATIC src/io/seam_compact.cpp)
 target_link_libraries(seamless_seam_compact PUBLIC seamless_seam_writer PRIVATE meshoptimizer::meshoptimizer)
 
-add_library(seamless_bake_core STATIC
-  src/bake/bake.cpp
-  src/bake/fidelity.cpp
-  src/corners/foreground.cpp
-  src/corners/image_tools.cpp
-  src/bake/memory_budget.cpp
-  src/bake/report.cpp
+# io/: the files (meshes into io/mesh.h, image headers, the glTF writer, atomic outputs).
+add_library(seamless_io STATIC
   src/io/atomic_file.cpp
-  src/corners/contour_corners.cpp
   src/io/gltf_accessors.cpp
   src/io/gltf_buffer.cpp
   src/io/gltf_draco.cpp
@@ -78,31 +87,53 @@ add_library(seamless_bake_core STATIC
   src/io/gltf_mesh.cpp
   src/io/gltf_quantized.cpp
   src/io/gltf_writer.cpp
-  src/corners/image_corners.cpp
   src/io/image_header.cpp
   src/io/input_error.cpp
   src/io/mesh_input.cpp
   src/io/obj_mesh.cpp
   src/io/tinygltf_impl.cpp
 )
-target_include_directories(seamless_bake_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(seamless_bake_core SYSTEM PUBLIC ${SEAMLESS_TINYGLTF_INCLUDE_DIR})
-target_link_libraries(seamless_bake_core PUBLIC seamless_vap seamless_seam_writer seamless_seam_compact seamless::runtime
-  seamless::easing_names SeamlessOpenCV::OpenCV tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json
-  PRIVATE meshoptimizer::meshoptimizer draco::draco)
+target_include_directories(seamless_io SYSTEM PUBLIC ${SEAMLESS_TINYGLTF_INCLUDE_DIR})
+target_link_libraries(seamless_io PUBLIC seamless_seam_writer seamless_seam_compact seamless::runtime
+  tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json PRIVATE meshoptimizer::meshoptimizer draco::draco)
+target_compile_definitions(seamless_io PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
+
+# corners/: everything OpenCV does (image loading, corner detection, the foreground).
+add_library(seamless_corners STATIC
+  src/corners/contour_corners.cpp
+  src/corners/foreground.cpp
+  src/corners/image_corners.cpp
+  src/corners/image_tools.cpp
+)
+seamless_folder_root(seamless_corners corners)
+target_link_libraries(seamless_corners PUBLIC seamless_io seamless_vap SeamlessOpenCV::OpenCV nlohmann_json::nlohmann_json)
+
+# bake/: the pipeline and its report.
+add_library(seamless_bake STATIC
+  src/bake/bake.cpp
+  src/bake/fidelity.cpp
+  src/bake/memory_budget.cpp
+  src/bake/report.cpp
+)
+seamless_folder_root(seamless_bake bake)
+target_link_libraries(seamless_bake PUBLIC seamless_corners seamless_io seamless_vap seamless::runtime
+  seamless::easing_names nlohmann_json::nlohmann_json PRIVATE meshoptimizer::meshoptimizer)
 # --preview renders through platform/ (headless EGL); without it (SEAMLESS_BUILD_PLATFORM=OFF) the baker
 # refuses --preview.
 if(TARGET seamless::platform)
-  target_link_libraries(seamless_bake_core PUBLIC seamless::platform)
-  target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_HAVE_PREVIEW=1)
+  target_link_libraries(seamless_bake PUBLIC seamless::platform)
+  target_compile_definitions(seamless_bake PUBLIC SEAMLESS_HAVE_PREVIEW=1)
 else()
-  target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_HAVE_PREVIEW=0)
+  target_compile_definitions(seamless_bake PUBLIC SEAMLESS_HAVE_PREVIEW=0)
 endif()
-target_compile_definitions(seamless_bake_core PUBLIC SEAMLESS_VERSION="${PROJECT_VERSION}")
+# The tests and tools take the baker's libraries as one.
+add_library(seamless_bake_core INTERFACE)
+target_link_libraries(seamless_bake_core INTERFACE seamless_bake)
 
 # cli/: the command line, only in the executable (and the tests of its exit codes).
 add_library(seamless_bake_cli STATIC src/cli/exit_codes.cpp src/cli/help_formatter.cpp)
-target_link_libraries(seamless_bake_cli PUBLIC seamless_bake_core CLI11::CLI11)
+seamless_folder_root(seamless_bake_cli cli)
+target_link_libraries(seamless_bake_cli PUBLIC seamless_bake CLI11::CLI11)
 add_executable(seamless-bake src/cli/bake_main.cpp)
 target_link_libraries(seamless-bake PRIVATE seamless_bake_cli)
 add_executable(seamless::bake ALIAS seamless-bake)
