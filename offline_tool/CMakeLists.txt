@@ -13,16 +13,12 @@
 # without the tool; the rest only with SEAMLESS_BUILD_OFFLINE_TOOL.
 find_package(Threads REQUIRED)
 
-# The walls (tests/layout/walls.cmake): each folder's library has its own include root, a folder in the
-# build tree that holds only a link to that source folder, so a file sees the folders of the libraries it
-# links and no others: an include across a wall does not compile.
+# The walls (tests/layout/walls.cmake): each folder's library has its own include root,
+# include-roots/FOLDER/, which holds only a link to that source folder, so a file sees the folders of the
+# libraries it links and no others: an include across a wall does not compile. The roots are in the
+# source tree, so every build folder compiles the same paths (and ccache reuses another's objects).
 function(seamless_folder_root target folder)
-  set(root "${CMAKE_CURRENT_BINARY_DIR}/include-roots/${folder}")
-  file(MAKE_DIRECTORY "${root}")
-  if(NOT EXISTS "${root}/${folder}")
-    file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/src/${folder}" "${root}/${folder}" SYMBOLIC)
-  endif()
-  target_include_directories(${target} PUBLIC "${root}")
+  target_include_directories(${target} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include-roots/${folder}")
 endfunction()
 
 add_library(seamless_seam_writer STATIC src/io/seam_writer.cpp)
