@@ -322,12 +322,24 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
 
 double SilhouetteScorer::score(const ViewRotation& view, int size) const { return score_rolls(view, size, 0, 0, 1)[0]; }
 
-std::vector<ViewRotation> axis_aligned_views(MeshUp up) {
-    std::vector<ViewRotation> views;
+namespace {
+
+// The six axis directions (azimuth, elevation) of the named views, in their order.
+std::vector<std::pair<double, double>> axis_directions(MeshUp up) {
+    std::vector<std::pair<double, double>> directions;
     for (const char* name : {"front", "back", "left", "right", "top", "bottom"}) {
         const ViewAngles a = view_angles(up, *named_view(up, name));
-        for (double roll : {0.0, 90.0, 180.0, -90.0}) views.push_back(view_from_angles(up, a.azimuth, a.elevation, roll));
+        directions.push_back({a.azimuth, a.elevation});
     }
+    return directions;
+}
+
+}  // namespace
+
+std::vector<ViewRotation> axis_aligned_views(MeshUp up) {
+    std::vector<ViewRotation> views;
+    for (const auto& [azimuth, elevation] : axis_directions(up))
+        for (double roll : {0.0, 90.0, 180.0, -90.0}) views.push_back(view_from_angles(up, azimuth, elevation, roll));
     return views;
 }
 
@@ -335,11 +347,7 @@ namespace {
 
 // The directions sampled: the six axis directions first, then options.directions spread over the sphere.
 std::vector<std::pair<double, double>> sampled_directions(MeshUp up, int count) {
-    std::vector<std::pair<double, double>> directions;
-    for (const char* name : {"front", "back", "left", "right", "top", "bottom"}) {
-        const ViewAngles a = view_angles(up, *named_view(up, name));
-        directions.push_back({a.azimuth, a.elevation});
-    }
+    std::vector<std::pair<double, double>> directions = axis_directions(up);
     for (const auto& d : sphere_directions(count)) directions.push_back(d);
     return directions;
 }
