@@ -39,6 +39,7 @@ add_library(seamless_vap STATIC
   src/vap/coverage.cpp
   src/vap/evaluator.cpp
   src/vap/gain_table.cpp
+  src/vap/pair_bins.cpp
   src/vap/row_kernels.cpp
   src/vap/thread_pool.cpp
   src/vap/search.cpp

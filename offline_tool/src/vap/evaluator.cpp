@@ -10,7 +10,7 @@
 
 namespace seamless::vap {
 
-Evaluator::Evaluator(const Instance& instance, Assignment start, ThreadPool* pool)
+Evaluator::Evaluator(const Instance& instance, Assignment start, ThreadPool* pool, bool sum_pairs)
     : instance_(instance), assignment_(std::move(start)) {
     const int n = instance.corner_count();
     assert(static_cast<int>(assignment_.size()) == instance.vertex_count());
@@ -25,7 +25,7 @@ Evaluator::Evaluator(const Instance& instance, Assignment start, ThreadPool* poo
         snap_sum_ += instance.snap_distance(i, assignment_[i]);
     }
     find_largest_used();
-    f1_ = pair_sum(instance, assignment_, pool);
+    if (sum_pairs) f1_ = pair_sum(instance, assignment_, pool);
     if (instance.coverage())
         coverage_ = std::make_unique<Coverage>(*instance.coverage(), assignment_, instance.uncovered_budget());
 }

@@ -7,7 +7,8 @@
 //   Direct     a proposal's delta in O(m), an accepted move in O(m);
 //   GainTable  D[i][s] = sum_{j != i} h(a(cand_i[s], A_j), b_ij) kept up to date: a proposal in O(1), a
 //              best-improvement scan in O(m) plus O(k) for each row that could win (gain_table.cpp), an
-//              accepted move in O(m k), building it O(m^2 k).
+//              accepted move in O(m k), building it O(m^2) pair terms of one division each (pair_bins.h;
+//              O(m^2 k) divisions where binning does not pay).
 // The fidelity part of a move (f3, f4) re-rasterises the moved vertex's triangles (coverage.h); the gain table also caches
 // it per candidate until a move changes pixels near it. f2's normaliser R (eq. 4.3) depends on which
 // corners are used; the base class keeps it in O(n) per move.
@@ -57,7 +58,9 @@ public:
     uint64_t moves_evaluated() const { return moves_evaluated_; }
 
 protected:
-    Evaluator(const Instance& instance, Assignment start, ThreadPool* pool = nullptr);  // pool: for f1's sum
+    // pool: for f1's sum. An evaluator that knows f1 otherwise (the gain table: half the sum of its rows'
+    // own entries) passes sum_pairs false and sets f1_ itself.
+    Evaluator(const Instance& instance, Assignment start, ThreadPool* pool = nullptr, bool sum_pairs = true);
     // w3 times the change of f3 + kCoverGuardWeight f4 when `vertex` moves to `corner` (0 when w3 is 0 or
     // there is no model).
     double fidelity_delta(int vertex, int corner);
@@ -91,7 +94,7 @@ private:
 };
 
 // The evaluator of `kind` at `start`. `stop` (optional, called from this thread between parts of the
-// gain table's O(m^2 k) build) ends the build early: then the result is null.
+// gain table's O(m^2) build) ends the build early: then the result is null.
 std::unique_ptr<Evaluator> make_evaluator(EvaluatorKind kind, const Instance& instance, Assignment start,
                                           ThreadPool* pool, const std::function<bool()>* stop = nullptr);
 

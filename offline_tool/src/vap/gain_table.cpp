@@ -17,6 +17,7 @@
 // evaluates is what an eager scan computes, bit for bit.
 #include "vap/gain_table.h"
 
+#include "vap/pair_bins.h"
 #include "vap/row_kernels.h"
 #include "vap/thread_pool.h"
 
@@ -53,7 +54,7 @@ constexpr size_t kBuildBlock = size_t(1) << 23;
 class GainTableEvaluator final : public Evaluator {
 public:
     GainTableEvaluator(const Instance& instance, Assignment start, ThreadPool* pool, const std::function<bool()>* stop)
-        : Evaluator(instance, std::move(start), pool), pool_(pool), n_(instance.corner_count()), k_(instance.candidate_count()),
+        : Evaluator(instance, std::move(start), pool, false), pool_(pool), n_(instance.corner_count()), k_(instance.candidate_count()),
           full_(instance.full_neighbourhood()) {
         const int m = instance.vertex_count();
         table_.assign(static_cast<size_t>(m) * k_, 0.0);
@@ -79,7 +80,7 @@ public:
         for (std::vector<double>& buffer : update_scratch_) size_thread_buffer(buffer, k_);
         row_travel_.resize(m);
         row_snap_slope_.resize(m);
-        // The build, O(m^2 k), in blocks of rows of about kBuildBlock terms, `stop` asked between blocks.
+        // The build, O(m^2) pairs, in blocks of rows of about kBuildBlock terms, `stop` asked between blocks.
         const size_t row_terms = static_cast<size_t>(m) * (full_ ? n_ : k_ + 1);
         const int block = static_cast<int>(std::clamp<size_t>(kBuildBlock / std::max<size_t>(row_terms, 1), 1, m));
         for (int first = 0; first < m && !stopped_; first += block) {
@@ -89,6 +90,10 @@ public:
             }
             build_rows(first, std::min(m, first + block));
         }
+        // Every pair is in two rows' own entries: f1 = (1/2) sum_i D[i][A_i].
+        double own_sum = 0;
+        for (int i = 0; i < m && !stopped_; ++i) own_sum += pair_value(i, assignment_[i]);
+        f1_ = 0.5 * own_sum;
         if (fidelity_on()) {
             cache_.resize(static_cast<size_t>(m) * k_);
             cache_gain_.resize(static_cast<size_t>(m) * k_);
@@ -110,17 +115,22 @@ public:
 
     bool stopped() const { return stopped_; }
 
-    // D's rows [first, last) from the start assignment. With candidate lists a row first lays out
-    // a(cand_i[s], c) for every corner c (n runs of k + 1: the candidates, then A_i), so that each vertex j
-    // adds one contiguous run, in the plain loop's order (the same sums bit for bit); above
-    // kGainTableBuildRunsMax entries (gain_table.h) it reads a pair by pair instead.
+    // D's rows [first, last) from the start assignment. A row's slots are its columns (full
+    // neighbourhood: every corner) or, with candidate lists, its candidates and then A_i. Where it pays
+    // (PairBins::pays) a row bins its pairs by the values a(slot, c) (pair_bins.h: one division a pair).
+    // Otherwise, with candidate lists, each vertex j adds one contiguous run of a(slot, A_j), in the plain
+    // loop's order, laid out for every corner up to kGainTableBuildRunsMax entries (gain_table.h), and read
+    // pair by pair above it.
     void build_rows(int first, int last) {
         const int m = instance_.vertex_count();
-        const int width = k_ + 1;
+        const int width = full_ ? n_ : k_ + 1;
         const bool by_corner = !full_ && static_cast<size_t>(n_ + 1) * width <= kGainTableBuildRunsMax;
+        const bool binned = n_ <= Instance::kCornerTableMax && PairBins::pays(n_, width, m - 1);
         const int parts = pool_ ? pool_->size() : 1;
         build_scratch_.resize(parts);
+        if (binned) prepare_binned_build(parts);
         const auto row_of = [&](int i, int part) {
+            if (binned) return binned_row(i, part);
             double* row = &table_[static_cast<size_t>(i) * k_];
             const int32_t* cand = instance_.candidates(i);
             std::vector<double>& scratch = build_scratch_[part];
@@ -130,14 +140,8 @@ public:
                 return;
             }
             if (by_corner) {
-                scratch.resize(static_cast<size_t>(n_ + 1) * width);
-                double* runs = scratch.data();
+                double* runs = lay_out_slot_values(i, scratch);
                 double* sums = runs + static_cast<size_t>(n_) * width;  // D[i][cand[s]], then D[i][A_i]
-                for (int c = 0; c < n_; ++c) {
-                    double* run = runs + static_cast<size_t>(c) * width;
-                    for (int s = 0; s < k_; ++s) run[s] = instance_.corner_pair(cand[s], c);
-                    run[k_] = instance_.corner_pair(assignment_[i], c);
-                }
                 std::fill_n(sums, width, 0.0);
                 for (int j = 0; j < m; ++j)
                     if (j != i) add_pair_terms(sums, runs + static_cast<size_t>(assignment_[j]) * width, instance_.vertex_pair(i, j), width);
@@ -163,6 +167,64 @@ public:
         pool_->parallel_for(static_cast<size_t>(last - first), [&](size_t begin, size_t end, int part) {
             for (size_t i = begin; i < end; ++i) row_of(first + static_cast<int>(i), part);
         });
+    }
+
+    // With candidate lists, row i's slot values for every corner c at runs[c * (k + 1) + s]: a(cand_i[s], c),
+    // then a(A_i, c); (n + 1)(k + 1) doubles of `scratch`, the last k + 1 for the caller's sums.
+    double* lay_out_slot_values(int i, std::vector<double>& scratch) const {
+        const int width = k_ + 1;
+        const int32_t* cand = instance_.candidates(i);
+        scratch.resize(static_cast<size_t>(n_ + 1) * width);
+        double* runs = scratch.data();
+        for (int c = 0; c < n_; ++c) {
+            double* run = runs + static_cast<size_t>(c) * width;
+            for (int s = 0; s < k_; ++s) run[s] = instance_.corner_pair(cand[s], c);
+            run[k_] = instance_.corner_pair(assignment_[i], c);
+        }
+        return runs;
+    }
+
+    // The binned build's per-thread state: its bins, the pairs' b and 1/b, the row's slots (its corners,
+    // then A_i with candidate lists) and how many vertices use each corner at the start.
+    struct BinnedBuild {
+        PairBins bins;
+        std::vector<double> b, inverse, sums;
+        std::vector<int32_t> slots, group_size;
+    };
+    void prepare_binned_build(int parts) {
+        if (static_cast<int>(binned_build_.size()) == parts) return;
+        binned_build_.assign(parts, {});
+        std::vector<int32_t> use(n_, 0);
+        for (int32_t c : assignment_) ++use[c];
+        std::vector<double> pairs(static_cast<size_t>(n_) * n_);
+        for (int l = 0; l < n_; ++l)
+            for (int c = 0; c < n_; ++c) pairs[static_cast<size_t>(l) * n_ + c] = instance_.corner_pair(c, l);
+        for (BinnedBuild& build : binned_build_) {
+            build.bins.prepare(pairs.data(), n_);
+            build.b.resize(kGainTableBinnedBlock);
+            build.inverse.resize(kGainTableBinnedBlock);
+            build.group_size = use;
+        }
+    }
+    void binned_row(int i, int part) {
+        const int m = instance_.vertex_count();
+        BinnedBuild& build = binned_build_[part];
+        for (int first = 0; first < m; first += kGainTableBinnedBlock) {
+            const int count = std::min(kGainTableBinnedBlock, m - first);
+            for (int t = 0; t < count; ++t) build.b[t] = instance_.vertex_pair(i, first + t);
+            inverses(build.b.data(), build.inverse.data(), count);
+            const int skip = i >= first && i < first + count ? i - first : -1;
+            build.bins.add(build.b.data(), build.inverse.data(), assignment_.data() + first, count, skip);
+        }
+        const int32_t* cand = instance_.candidates(i);
+        build.slots.assign(cand, cand + k_);
+        if (!full_) build.slots.push_back(assignment_[i]);
+        build.sums.assign(build.slots.size(), 0.0);
+        --build.group_size[assignment_[i]];  // the pairs are i's with the others
+        build.bins.finish(build.slots.data(), static_cast<int>(build.slots.size()), build.group_size.data(), build.sums.data());
+        ++build.group_size[assignment_[i]];
+        std::copy_n(build.sums.data(), k_, &table_[static_cast<size_t>(i) * k_]);
+        if (!full_) own_[i] = build.sums[k_];
     }
 
     double delta(int vertex, int corner) override {
@@ -692,6 +754,7 @@ private:
     std::vector<OnItsOwnLine<std::vector<int32_t>>> selected_;  // per part: its share of rows_
     std::vector<double> scratch_new_, scratch_old_;
     std::vector<std::vector<double>> build_scratch_;  // per thread of the build: a's rows, or the by-corner runs
+    std::vector<BinnedBuild> binned_build_;           // per thread of a binned build, prepared at its first row
     std::vector<Ranked> candidates_;            // best_move's pass-2 moves that could win, sorted by bound
     std::vector<std::pair<int, int>> seeds_;    // (vertex, slot): the last scan's likeliest moves (without f3: rows)
     std::vector<Ranked> offered_;               // best_move: what it offers as the next scan's seeds

@@ -1,6 +1,7 @@
 // objective.cpp: eqs. 4.1, 4.3, 4.4 and f3 of docs/vap.md, term by term.
 #include "vap/objective.h"
 
+#include "vap/row_kernels.h"
 #include "vap/thread_pool.h"
 
 #include <algorithm>
@@ -18,14 +19,22 @@ double used_corner_radius(const Instance& instance, const Assignment& assignment
 double pair_sum(const Instance& instance, const Assignment& assignment, ThreadPool* pool) {
     const int m = instance.vertex_count();
     assert(static_cast<int>(assignment.size()) == m);
-    // Row sums, added in row order: the same total whichever thread summed which row.
+    // Row sums, added in row order: the same total whichever thread summed which row. A row's pairs go in
+    // blocks (their b, then their terms: sum_pair_terms).
     std::vector<double> rows(m, 0.0);
-    const auto sum_rows = [&](size_t begin, size_t end, int) {
+    constexpr int kPairBlock = 1024;
+    const int parts = pool ? pool->size() : 1;
+    std::vector<std::vector<double>> corner_rows(parts), distances(parts, std::vector<double>(kPairBlock));
+    const auto sum_rows = [&](size_t begin, size_t end, int part) {
+        std::vector<double>& b = distances[part];
         for (size_t i = begin; i < end; ++i) {
-            const int c = assignment[i];
+            const double* a_row = instance.corner_pair_row(assignment[i], corner_rows[part]);
             double sum = 0;
-            for (int j = static_cast<int>(i) + 1; j < m; ++j)
-                sum += pair_term(instance.corner_pair(c, assignment[j]), instance.vertex_pair(static_cast<int>(i), j));
+            for (int first = static_cast<int>(i) + 1; first < m; first += kPairBlock) {
+                const int count = std::min(kPairBlock, m - first);
+                for (int t = 0; t < count; ++t) b[t] = instance.vertex_pair(static_cast<int>(i), first + t);
+                sum += sum_pair_terms(a_row, assignment.data() + first, b.data(), count);
+            }
             rows[i] = sum;
         }
     };

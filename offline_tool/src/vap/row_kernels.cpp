@@ -105,6 +105,21 @@ void fidelity_floors(const double* __restrict delta, const double* __restrict ga
 }
 
 SEAMLESS_VECTOR_CLONES
+double sum_pair_terms(const double* __restrict a_row, const int32_t* __restrict corner, const double* __restrict b, int count) {
+    double lanes[4] = {0, 0, 0, 0};
+    int j = 0;
+    for (; j + 4 <= count; j += 4)
+        for (int lane = 0; lane < 4; ++lane) lanes[lane] += pair_term(a_row[corner[j + lane]], b[j + lane]);
+    for (int lane = 0; j < count; ++j, ++lane) lanes[lane] += pair_term(a_row[corner[j]], b[j]);
+    return (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+}
+
+SEAMLESS_VECTOR_CLONES
+void inverses(const double* __restrict b, double* __restrict inverse, int count) {
+    for (int j = 0; j < count; ++j) inverse[j] = 1.0 / b[j];
+}
+
+SEAMLESS_VECTOR_CLONES
 double lowest(const double* __restrict values, int k) { return lowest_of(values, k); }
 
 }  // namespace seamless::vap

@@ -43,6 +43,12 @@ struct RowFloors {
 void fidelity_floors(const double* delta, const double* gain, const double* background, const RowFloors& row,
                      double* floor, int k);
 
+// sum_j h(a_row[corner[j]], b[j]) for j < count, added in four lanes (lane j % 4, then (0 + 1) + (2 + 3)),
+// so the sum is the same whatever the vector width.
+double sum_pair_terms(const double* a_row, const int32_t* corner, const double* b, int count);
+// inverse[j] = 1 / b[j] for j < count (+inf for b[j] = 0).
+void inverses(const double* b, double* inverse, int count);
+
 // The lowest of values[0 .. k), +infinity when k is 0. Values must not be NaN.
 double lowest(const double* values, int k);
 
