@@ -35,7 +35,7 @@ TEST(PairBins, EverySlotsSumIsThePairTermsSum) {
                 a[static_cast<size_t>(l) * corners + c] = a[static_cast<size_t>(c) * corners + l] = value;
             }
         PairBins bins;
-        bins.prepare(a.data(), corners);
+        bins.prepare(a.data(), corners, corners + 1);
         const int pairs = 3000;
         std::vector<double> b(pairs), inverse(pairs);
         std::vector<int32_t> group(pairs), group_size(corners, 0);
@@ -55,23 +55,33 @@ TEST(PairBins, EverySlotsSumIsThePairTermsSum) {
             if (j != skip) ++group_size[group[j]];
         }
         inverses(b.data(), inverse.data(), pairs);
+        std::vector<int32_t> slots;  // every corner, one twice, and the others again in a second row
+        for (int c = corners; c-- > 0;) slots.push_back(c);
+        slots.push_back(0);
+        bins.begin_row(slots.data(), static_cast<int>(slots.size()));
         bins.add(b.data(), inverse.data(), group.data(), 1000, skip);  // in two calls, as the build's blocks
         bins.add(b.data() + 1000, inverse.data() + 1000, group.data() + 1000, pairs - 1000, -1);
-        std::vector<int32_t> slots;
-        for (int c = corners; c-- > 0;) slots.push_back(c);
-        slots.push_back(0);  // a corner twice
-        std::vector<double> sums(slots.size(), 0.0);
-        bins.finish(slots.data(), static_cast<int>(slots.size()), group_size.data(), sums.data());
-        for (size_t s = 0; s < slots.size(); ++s) {
-            double expected = 0;
-            for (int j = 0; j < pairs; ++j)
-                if (j != skip) expected += pair_term(a[static_cast<size_t>(group[j]) * corners + slots[s]], b[j]);
-            EXPECT_NEAR(sums[s], expected, 1e-9 * std::max(1.0, expected)) << corners << " corners, slot " << s;
-        }
-        // finish() cleared the bins: a row of no pairs sums to 0.
+        const auto expect_sums = [&](const std::vector<int32_t>& row_slots, const char* row) {
+            std::vector<double> sums(row_slots.size(), 0.0);
+            bins.finish(group_size.data(), sums.data());
+            for (size_t s = 0; s < row_slots.size(); ++s) {
+                double expected = 0;
+                for (int j = 0; j < pairs; ++j)
+                    if (j != skip) expected += pair_term(a[static_cast<size_t>(group[j]) * corners + row_slots[s]], b[j]);
+                EXPECT_NEAR(sums[s], expected, 1e-9 * std::max(1.0, expected)) << corners << " corners, " << row << " row, slot " << s;
+            }
+        };
+        expect_sums(slots, "first");
+        // The next row: other slots (every third corner), the same pairs; finish() cleared the bins.
+        std::vector<int32_t> fewer;
+        for (int c = 1; c < corners; c += 3) fewer.push_back(c);
+        bins.begin_row(fewer.data(), static_cast<int>(fewer.size()));
+        bins.add(b.data(), inverse.data(), group.data(), pairs, skip);
+        expect_sums(fewer, "second");
+        // A row of no pairs sums to 0.
         std::vector<int32_t> none(corners, 0);
-        std::vector<double> empty(slots.size(), 0.0);
-        bins.finish(slots.data(), static_cast<int>(slots.size()), none.data(), empty.data());
+        std::vector<double> empty(fewer.size(), 0.0);
+        bins.finish(none.data(), empty.data());
         for (double value : empty) EXPECT_EQ(value, 0.0);
     }
 }

@@ -119,7 +119,7 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
         const uint64_t width = k < n ? k + 1 : n;  // each thread's bins, where the build bins its pairs
         if (vertices > 1 && n <= uint64_t(vap::Instance::kCornerTableMax) && vertices <= uint64_t(INT32_MAX) &&
             vap::PairBins::pays(static_cast<int>(n), static_cast<int>(width), static_cast<int>(vertices - 1)))
-            bytes = add(bytes, mul(threads, add(vap::PairBins::bytes(static_cast<int>(n)), vap::kGainTableBinnedBlock * 2 * sizeof(double) + (width + n) * 8)));
+            bytes = add(bytes, mul(threads, add(vap::PairBins::bytes(static_cast<int>(n), static_cast<int>(width)), vap::kGainTableBinnedBlock * 2 * sizeof(double) + (width + n) * 8)));
         return bytes;
     };
     if (size.gain_table) {

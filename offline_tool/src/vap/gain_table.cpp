@@ -200,7 +200,7 @@ public:
         for (int l = 0; l < n_; ++l)
             for (int c = 0; c < n_; ++c) pairs[static_cast<size_t>(l) * n_ + c] = instance_.corner_pair(c, l);
         for (BinnedBuild& build : binned_build_) {
-            build.bins.prepare(pairs.data(), n_);
+            build.bins.prepare(pairs.data(), n_, full_ ? n_ : k_ + 1);
             build.b.resize(kGainTableBinnedBlock);
             build.inverse.resize(kGainTableBinnedBlock);
             build.group_size = use;
@@ -209,6 +209,10 @@ public:
     void binned_row(int i, int part) {
         const int m = instance_.vertex_count();
         BinnedBuild& build = binned_build_[part];
+        const int32_t* cand = instance_.candidates(i);
+        build.slots.assign(cand, cand + k_);
+        if (!full_) build.slots.push_back(assignment_[i]);
+        build.bins.begin_row(build.slots.data(), static_cast<int>(build.slots.size()));
         for (int first = 0; first < m; first += kGainTableBinnedBlock) {
             const int count = std::min(kGainTableBinnedBlock, m - first);
             for (int t = 0; t < count; ++t) build.b[t] = instance_.vertex_pair(i, first + t);
@@ -216,12 +220,9 @@ public:
             const int skip = i >= first && i < first + count ? i - first : -1;
             build.bins.add(build.b.data(), build.inverse.data(), assignment_.data() + first, count, skip);
         }
-        const int32_t* cand = instance_.candidates(i);
-        build.slots.assign(cand, cand + k_);
-        if (!full_) build.slots.push_back(assignment_[i]);
         build.sums.assign(build.slots.size(), 0.0);
         --build.group_size[assignment_[i]];  // the pairs are i's with the others
-        build.bins.finish(build.slots.data(), static_cast<int>(build.slots.size()), build.group_size.data(), build.sums.data());
+        build.bins.finish(build.group_size.data(), build.sums.data());
         ++build.group_size[assignment_[i]];
         std::copy_n(build.sums.data(), k_, &table_[static_cast<size_t>(i) * k_]);
         if (!full_) own_[i] = build.sums[k_];

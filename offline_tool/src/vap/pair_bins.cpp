@@ -31,12 +31,12 @@ double cell_edge(int cell) {
     return edge;
 }
 
-// The pairs' bins: r = the number of group l's thresholds <= b, from the group's table of cells (the values
-// below the cell's least b) and a step up over the thresholds in b's cell below b, then the two sums of copy
-// j % Copies of bin r.
+// The pairs' bins: g = the number of group l's values <= b (the global bin), from the group's table of
+// cells (the values below the cell's least b) and a step up over the values in b's cell below b; then the
+// row's bin of g, and the two sums of copy j % Copies of that bin.
 template <int Copies>
 void add_pairs(const double* b, const double* inverse, const int32_t* group, int count, int skip, const double* thresholds,
-               const uint16_t* cells, double* sums, int32_t* zeros, int bins) {
+               const uint16_t* cells, const uint16_t* row_bin, double* sums, int32_t* zeros, int bins, int row_bins) {
     for (int j = 0; j < count; ++j) {
         if (j == skip) continue;
         const double bj = b[j];
@@ -46,9 +46,10 @@ void add_pairs(const double* b, const double* inverse, const int32_t* group, int
             continue;
         }
         const double* t = thresholds + static_cast<size_t>(l) * bins;
-        int r = cells[static_cast<size_t>(l) * PairBins::kCells + cell_of(bj)];
-        while (t[r] <= bj) ++r;  // t[bins - 1] is +inf
-        double* at = sums + ((static_cast<size_t>(l) * bins + r) * Copies + (j % Copies)) * 2;
+        int g = cells[static_cast<size_t>(l) * PairBins::kCells + cell_of(bj)];
+        while (t[g] <= bj) ++g;  // t[bins - 1] is +inf
+        const int q = row_bin[static_cast<size_t>(l) * bins + g];
+        double* at = sums + ((static_cast<size_t>(l) * row_bins + q) * Copies + (j % Copies)) * 2;
         at[0] += bj;
         at[1] += inverse[j];
     }
@@ -57,23 +58,24 @@ void add_pairs(const double* b, const double* inverse, const int32_t* group, int
 }  // namespace
 
 bool PairBins::pays(int corners, int width, int pairs) {
-    // A binned pair costs about three plain terms (a division, the lookup, two additions); a row's prefix
-    // sums read every copy of every bin.
+    // In units of one plain term: a binned pair costs about three (a division, the lookups, two additions); a
+    // row's own bins cost about a third of one a global bin, and its prefix sums read every copy of its bins.
     const double saved = static_cast<double>(pairs) * (width - 3);
-    const double row_cost = 4.0 * corners * (kCopies * (corners + 1.0) + width);
-    return saved > row_cost;
+    const double row_cost = corners * ((corners + 1.0) / 3 + kCopies * (width + 1.0) + width);
+    return saved > 4 * row_cost;
 }
 
-size_t PairBins::bytes(int corners) {
-    const size_t n = static_cast<size_t>(corners), bins = n + 1;
-    return n * n * (sizeof(double) + sizeof(int32_t))            // values_, rank_
-           + n * bins * (sizeof(double) + kCopies * 2 * sizeof(double))  // thresholds_, sums_
-           + n * (kCells * sizeof(uint16_t) + sizeof(int32_t))   // cells_, zeros_
-           + 2 * bins * sizeof(double);                          // below_, above_
+size_t PairBins::bytes(int corners, int width) {
+    const size_t n = static_cast<size_t>(corners), bins = n + 1, w = static_cast<size_t>(width);
+    return n * n * (sizeof(double) + sizeof(int32_t))                          // values_, rank_
+           + n * bins * (sizeof(double) + sizeof(uint16_t))                     // thresholds_, row_bin_
+           + n * (kCells * sizeof(uint16_t) + sizeof(int32_t))                  // cells_, zeros_
+           + n * w * sizeof(uint16_t) + w * sizeof(int32_t)                     // slot_bin_, slots_
+           + n * (w + 1) * kCopies * 2 * sizeof(double) + 2 * (w + 2) * sizeof(double);  // sums_, below_, above_
 }
 
-void PairBins::prepare(const double* corner_pairs, int corners) {
-    corners_ = corners;
+void PairBins::prepare(const double* corner_pairs, int corners, int width) {
+    corners_ = corners, width_ = 0, row_bins_ = width + 1;
     const size_t n = static_cast<size_t>(corners);
     values_.assign(corner_pairs, corner_pairs + n * n);
     std::vector<std::vector<double>> distinct(n);
@@ -108,47 +110,76 @@ void PairBins::prepare(const double* corner_pairs, int corners) {
             cells_[l * kCells + cell] = static_cast<uint16_t>(below);
         }
     }
-    sums_.assign(n * bins_ * kCopies * 2, 0.0);
+    slots_.clear();
+    row_bin_.assign(n * bins_, 0);
+    slot_bin_.assign(n * width, 0);
+    sums_.assign(n * row_bins_ * kCopies * 2, 0.0);
     zeros_.assign(n, 0);
-    below_.resize(bins_);
-    above_.resize(bins_ + 1);
+    below_.resize(row_bins_);
+    above_.resize(row_bins_ + 1);
+}
+
+void PairBins::begin_row(const int32_t* slot, int width) {
+    assert(width + 1 <= row_bins_);
+    if (width == width_ && std::equal(slot, slot + width, slots_.begin())) return;  // the last row's bins
+    width_ = width;
+    slots_.assign(slot, slot + width);
+    const size_t n = static_cast<size_t>(corners_);
+    std::vector<uint8_t> present(bins_);
+    for (size_t l = 0; l < n; ++l) {
+        // Global bin g's row bin: how many of the row's slot values (their global ranks) are below g.
+        std::fill(present.begin(), present.end(), 0);
+        for (int s = 0; s < width; ++s)
+            if (const int rank = rank_[l * n + slot[s]]; rank >= 0) present[rank] = 1;
+        uint16_t* row_bin = &row_bin_[l * bins_];
+        uint16_t count = 0;
+        for (int g = 0; g < bins_; ++g) {
+            row_bin[g] = count;
+            count = static_cast<uint16_t>(count + present[g]);
+        }
+        // b < a(slot, l) exactly when b's row bin is at most the row bin of a's global rank.
+        for (int s = 0; s < width; ++s) {
+            const int rank = rank_[l * n + slot[s]];
+            slot_bin_[l * width + s] = rank >= 0 ? row_bin[rank] : kNoBin;
+        }
+    }
 }
 
 void PairBins::add(const double* b, const double* inverse, const int32_t* group, int count, int skip) {
-    add_pairs<kCopies>(b, inverse, group, count, skip, thresholds_.data(), cells_.data(), sums_.data(), zeros_.data(), bins_);
+    add_pairs<kCopies>(b, inverse, group, count, skip, thresholds_.data(), cells_.data(), row_bin_.data(), sums_.data(),
+                       zeros_.data(), bins_, row_bins_);
 }
 
-void PairBins::finish(const int32_t* slot, int width, const int32_t* group_size, double* sums) {
+void PairBins::finish(const int32_t* group_size, double* sums) {
     const size_t n = static_cast<size_t>(corners_);
+    const int row_bins = width_ + 1;  // the row's bins in use: 0 .. its slots' count
     for (size_t l = 0; l < n; ++l) {
         if (group_size[l] == 0) continue;
-        const double* cells = &sums_[l * bins_ * kCopies * 2];
+        double* cells = &sums_[l * row_bins_ * kCopies * 2];
         double running = 0;
-        for (int r = 0; r < bins_; ++r) {
-            for (int c = 0; c < kCopies; ++c) running += cells[(r * kCopies + c) * 2];
-            below_[r] = running;  // sum of b over bins 0 .. r
+        for (int q = 0; q < row_bins; ++q) {
+            for (int c = 0; c < kCopies; ++c) running += cells[(q * kCopies + c) * 2];
+            below_[q] = running;  // sum of b over row bins 0 .. q
         }
         running = 0;
-        above_[bins_] = 0;
-        for (int r = bins_; r-- > 0;) {
-            for (int c = 0; c < kCopies; ++c) running += cells[(r * kCopies + c) * 2 + 1];
-            above_[r] = running;  // sum of 1/b over bins r ..
+        above_[row_bins] = 0;
+        for (int q = row_bins; q-- > 0;) {
+            for (int c = 0; c < kCopies; ++c) running += cells[(q * kCopies + c) * 2 + 1];
+            above_[q] = running;  // sum of 1/b over row bins q ..
         }
+        std::fill(cells, cells + static_cast<size_t>(row_bins) * kCopies * 2, 0.0);
         const double size = group_size[l];
-        for (int s = 0; s < width; ++s) {
-            const size_t at = l * n + slot[s];
-            const int rank = rank_[at];
-            if (rank < 0) {
+        for (int s = 0; s < width_; ++s) {
+            const int bin = slot_bin_[l * width_ + s];
+            if (bin == kNoBin) {
                 sums[s] += size - zeros_[l];  // h(0, b) = 1 for b > 0, h(0, 0) = 0
                 continue;
             }
-            // Bin r holds thresholds[r - 1] <= b < thresholds[r]: those below a are the bins up to its rank.
-            const double a = values_[at];
-            sums[s] += size - below_[rank] / a - a * above_[rank + 1];
+            const double a = values_[l * n + slots_[s]];
+            sums[s] += size - below_[bin] / a - a * above_[bin + 1];
         }
+        zeros_[l] = 0;
     }
-    std::fill(sums_.begin(), sums_.end(), 0.0);
-    std::fill(zeros_.begin(), zeros_.end(), 0);
 }
 
 }  // namespace seamless::vap
