@@ -12,7 +12,7 @@ namespace {
 // b's cell: the top bits of its exponent and mantissa, kCellsPerOctave to an octave from 2^-kOctaves up
 // (so the cells follow squared distances, which crowd near 0); cell 0 is everything below, and the last
 // cell everything from 1 (b <= 1 but for rounding).
-constexpr int kMantissaBits = 6;
+constexpr int kMantissaBits = 10;
 constexpr int kOctaves = 24;
 static_assert(PairBins::kCells == (kOctaves << kMantissaBits) + 2, "one cell below the octaves, one from 1");
 constexpr uint64_t kFirstOctave = uint64_t(1023 - kOctaves) << kMantissaBits;  // 2^-kOctaves's top bits

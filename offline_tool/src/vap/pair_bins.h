@@ -38,7 +38,7 @@ public:
     void finish(const int32_t* group_size, double* sums);
 
     // A group's lookup table of b's bin has this many cells (pair_bins.cpp, cell_of).
-    static constexpr int kCells = (24 << 6) + 2;
+    static constexpr int kCells = (24 << 10) + 2;
 
 private:
     static constexpr int kCopies = 4;  // pair j adds to copy j % 4: four independent chains of additions
