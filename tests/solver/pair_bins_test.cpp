@@ -87,7 +87,8 @@ TEST(PairBins, EverySlotsSumIsThePairTermsSum) {
 }
 
 // Rows long enough for the binned build (PairBins::pays), with the full neighbourhood and with candidate
-// lists, and vertices that share a position (b = 0): every move's delta against full re-evaluation.
+// lists, and vertices that share a position (b = 0): every move's delta against full re-evaluation, and the
+// same bits with one, two and three threads.
 TEST(PairBins, TheBinnedTableGivesEveryMovesDelta) {
     for (int candidates : {0, 4}) {
         auto problem = random_problem(900, 7, 31u + candidates);
@@ -97,9 +98,13 @@ TEST(PairBins, TheBinnedTableGivesEveryMovesDelta) {
         options.candidates = candidates;
         const Instance instance(problem.corners, problem.positions, options);
         ASSERT_TRUE(PairBins::pays(instance.corner_count(), candidates ? candidates + 1 : 7, 899));
-        ThreadPool pool(2);
+        ThreadPool pool(2), one(1), three(3);
         Assignment current = random_assignment(900, 7, 5u + candidates);
         auto table = make_evaluator(EvaluatorKind::GainTable, instance, current, &pool);
+        auto alone = make_evaluator(EvaluatorKind::GainTable, instance, current, &one);
+        auto split = make_evaluator(EvaluatorKind::GainTable, instance, current, &three);
+        EXPECT_EQ(table->objective(), alone->objective());  // bit for bit, whatever the thread count
+        EXPECT_EQ(table->objective(), split->objective());
         const double f = evaluate(instance, current).f;
         EXPECT_NEAR(table->objective(), f, 1e-12 * f);
         std::mt19937 rng(3);
@@ -110,7 +115,10 @@ TEST(PairBins, TheBinnedTableGivesEveryMovesDelta) {
             if (q == current[i]) continue;
             Assignment proposed = current;
             proposed[i] = q;
-            EXPECT_NEAR(table->delta(i, q), evaluate(instance, proposed).f - f, 1e-12) << "vertex " << i << ", corner " << q;
+            const double delta = table->delta(i, q);
+            EXPECT_NEAR(delta, evaluate(instance, proposed).f - f, 1e-12) << "vertex " << i << ", corner " << q;
+            EXPECT_EQ(delta, alone->delta(i, q));
+            EXPECT_EQ(delta, split->delta(i, q));
         }
     }
 }
