@@ -7,7 +7,9 @@
 #include "io/image_header.h"
 #include "io/input_error.h"
 #include "test_dir.h"
+#include "vap/gain_table.h"
 #include "vap/instance.h"
+#include "vap/pair_bins.h"
 
 #include <gtest/gtest.h>
 #include <malloc.h>
@@ -320,15 +322,17 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     EXPECT_EQ(leveled.solver_tables(), 2 * (leveled.corner_pairs + leveled.candidate_lists) + leveled.gain_table +
                                            leveled.multilevel + leveled.coverage);
     // The limit: 256 MiB of gain tables over the full neighbourhood, and its multilevel start (levels of
-    // 16,384, 4,096 and 1,024 vertices), admit 65,536 vertices of 256 corners (16 B a pair, 48 B a row), not
-    // one more.
+    // 16,384, 4,096 and 1,024 vertices), admit 65,536 vertices of 256 corners (16 B a pair, 48 B a row, and
+    // at both sizes the build bins its pairs: one thread's bins and buffers), not one more.
     MemoryLimits limits;
     BakeSize big;
     big.vertices = 65536;
     big.corners = 256;
     big.gain_table = true;
     const uint64_t corner_table = 256u * 256u * 8u;
-    limits.max_table_bytes = 65536ull * (256u * 16u + 48u) + corner_table + 3 * corner_table + 16384ull * (256u * 16u + 48u);
+    ASSERT_TRUE(seamless::vap::PairBins::pays(256, 256, 16383));
+    const uint64_t bins = seamless::vap::PairBins::bytes(256, 256) + seamless::vap::kGainTableBinnedBlock * 2 * 8 + (256 + 256) * 8;
+    limits.max_table_bytes = 65536ull * (256u * 16u + 48u) + bins + corner_table + 3 * corner_table + 16384ull * (256u * 16u + 48u) + bins;
     EXPECT_NO_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"));
     big.vertices = 65537;
     EXPECT_THROW(check_solver_tables(predict_bake_memory(big), big, limits, "c.json"), InputError);
