@@ -496,7 +496,7 @@ const std::vector<BadInput>& bad_inputs() {
                                              "--max-table-memory", "16", "--threads", "1"};
          },
          1, "c.json",
-         {"2000 corners for 24 vertices", "the 2000 x 2000 corner-distance table x2 (61.1 MiB)", "the gain tables (294.1 KiB)",
+         {"2000 corners for 24 vertices", "the 2000 x 2000 corner-distance table x2 (61.1 MiB)", "the gain tables (303.1 KiB)",
           "(x2: --up auto tries two view axes at a time)", "need 67.1 MiB", "above the limit of 16.0 MiB", "--max-table-memory",
           "fewer corners (--max-corners) lowers the largest part"},
          100 * 1024},
@@ -504,7 +504,7 @@ const std::vector<BadInput>& bad_inputs() {
         {"coverage_grid_above_the_limit",
          [](const Workspace&) { return std::vector<std::string>{kCrossPng, kCrossObj, "--max-table-memory", "1", "--threads", "1"}; },
          1, "cross.png",
-         {"the 12 x 12 corner-distance table x2 (2.3 KiB)", "the gain tables (22.3 KiB)", "the coverage grid (5.8 MiB)",
+         {"the 12 x 12 corner-distance table x2 (2.3 KiB)", "the gain tables (29.0 KiB)", "the coverage grid (5.8 MiB)",
           "need 5.8 MiB", "above the limit of 1.0 MiB", "a smaller --coverage-size lowers the largest part"}},
         // --- the command line ---
         {"usage_max_image_pixels_zero", [](const Workspace&) { return std::vector<std::string>{kCrossPng, kCrossObj, "--max-image-pixels", "0"}; },

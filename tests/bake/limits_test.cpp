@@ -120,8 +120,9 @@ TEST_F(LimitsTest, BigEndianAndLargeSidesReadExactly) {
 }
 
 // The prediction (the report's predicted_peak_bytes, the bake's own use of predict_bake_memory) is an upper
-// bound of the measured peak, and not a loose one: within a factor 1.6, on cases where each part dominates in
-// turn. The three large-image cases are issue 28's (8192² images went to 2.0 and 2.6 GB, predicted 1.6 GB):
+// bound of the measured peak, and not a loose one: within a factor 1.7, on cases where each part dominates in
+// turn (the gain tables' cases come nearest it: the model counts a scan's gathered moves for every entry, as
+// the bakes of 30k-vertex public meshes nearly reach, and these small cases gather few). The three large-image cases are issue 28's (8192² images went to 2.0 and 2.6 GB, predicted 1.6 GB):
 // Shi-Tomasi on a photograph-like texture, a noise image of a colour region a pixel (auto's segmentation, then
 // Shi-Tomasi), a flat drawing saved as JPEG (its mean-shift copy), here at 2048² to 3000².
 TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
@@ -192,7 +193,7 @@ TEST_F(LimitsTest, PredictedPeakBoundsTheMeasuredPeak) {
         }
         const auto run = seamless::testing::run_child(SEAMLESS_BAKE_EXE, args, path("stderr.txt"));
         ASSERT_EQ(run.exit_code, 0) << c.name << ": " << run.err;
-        expect_prediction_bounds(c.name, run.peak_rss_kib, 1.6);
+        expect_prediction_bounds(c.name, run.peak_rss_kib, 1.7);
     }
 }
 
@@ -301,11 +302,11 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     const MemoryBudget listed = predict_bake_memory(lists);
     EXPECT_EQ(listed.corner_pairs, 0u);
     EXPECT_EQ(listed.candidate_lists, 1000u * 16u * 4u);
-    EXPECT_EQ(listed.gain_table, 1000u * 16u * (16u + 49u) + 1000u * (48u + 120u) + 2u * 5001u * 17u * 8u);
+    EXPECT_EQ(listed.gain_table, 1000u * 16u * (16u + 73u) + 1000u * (48u + 120u) + 2u * 5001u * 17u * 8u);
     EXPECT_EQ(listed.coverage, 512u * 384u * (28u + 2u * 64u));
     EXPECT_EQ(listed.solver_tables(), 2 * listed.candidate_lists + listed.gain_table + listed.coverage);
     lists.corners = 60000;  // the runs stop at 2^18 doubles a thread
-    EXPECT_EQ(predict_bake_memory(lists).gain_table, 1000u * 16u * (16u + 49u) + 1000u * (48u + 120u) + 2u * (1u << 18) * 8u);
+    EXPECT_EQ(predict_bake_memory(lists).gain_table, 1000u * 16u * (16u + 73u) + 1000u * (48u + 120u) + 2u * (1u << 18) * 8u);
     size.gain_table = false;
     EXPECT_EQ(predict_bake_memory(size).gain_table, 0u);
     size.image_pixels = ~0ull;  // a header's 2^32 x 2^32 does not wrap around
@@ -318,7 +319,7 @@ TEST(MemoryBudget, TablesAreExactAndSaturate) {
     levels.corners = 300;
     const MemoryBudget leveled = predict_bake_memory(levels);
     EXPECT_EQ(leveled.multilevel, 3u * 300u * 300u * 8u + (10000u + 2500u + 625u) * 16u * 4u +
-                                      10000u * 16u * (16u + 49u) + 10000u * (48u + 120u) + 2u * 301u * 17u * 8u);
+                                      10000u * 16u * (16u + 73u) + 10000u * (48u + 120u) + 2u * 301u * 17u * 8u);
     EXPECT_EQ(leveled.solver_tables(), 2 * (leveled.corner_pairs + leveled.candidate_lists) + leveled.gain_table +
                                            leveled.multilevel + leveled.coverage);
     // The limit: 256 MiB of gain tables over the full neighbourhood, and its multilevel start (levels of

@@ -24,9 +24,10 @@ uint64_t mul(uint64_t a, uint64_t b) { return a != 0 && b > kSaturated / a ? kSa
 uint64_t add(uint64_t a, uint64_t b) { return b > kSaturated - a ? kSaturated : a + b; }
 
 constexpr uint64_t kProcessBytes = 72ull << 20;  // code, libraries, thread stacks
-// Per gain-table entry with w3 > 0: its pixel change (2 x 8 B), state byte, the floors' two doubles, and
-// the delta and floor a scan's first pass keeps for its second.
-constexpr uint64_t kCachedChangeBytes = 49;
+// Per gain-table entry with w3 > 0: its pixel change (2 x 8 B), state byte, the floors' two doubles, the
+// delta and floor a scan's first pass keeps for its second, and at most one gathered move of its second
+// (24 B: gather_bounded_moves).
+constexpr uint64_t kCachedChangeBytes = 49 + 24;
 // Per vertex with w3 > 0: its fan's box and the box of every new fan (32 B each), the grid cells they
 // touch (16 B), uncover bound, fan version, flags, lowest floor and the scan its kept deltas are of
 // (rounded up).

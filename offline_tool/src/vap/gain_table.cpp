@@ -729,7 +729,8 @@ private:
     enum : uint8_t { kBoxBound, kGainKnown, kGained, kExact };
     std::vector<uint8_t> cache_state_;
     std::vector<OnItsOwnLine<Ranked>> parts_;
-    std::vector<std::vector<Ranked>> pending_;  // per part: pass 2's moves and their bounds, in scan order
+    std::vector<uint8_t> gather_rows_;                   // per entry of rows_: gather_bounded_moves' flags
+    std::vector<OnItsOwnLine<size_t>> gather_counts_;    // per part: its moves, then its first place
     std::vector<std::vector<double>> row_deltas_;  // per part: the row's move deltas (move_deltas)
     std::vector<std::vector<double>> row_floors_;  // per part: the row's floors (fidelity_floors)
     std::vector<double> row_lowest_;               // per vertex: its row's lowest floor in this scan (or a bound)
@@ -845,7 +846,6 @@ private:
         scanned_ = true;
         parts_.assign(scan.part_count, {});
         runners_.assign(scan.part_count, Runners{});  // a part may not run (parallel_for runs small counts inline)
-        pending_.resize(scan.part_count);
         row_deltas_.resize(scan.part_count);
         row_floors_.resize(scan.part_count);
         pricing_.resize(scan.part_count);
@@ -1027,10 +1027,15 @@ private:
 
     // Pass 2 (with f3), first half: candidates_, the moves of the rows whose lowest floor is within reach of
     // pass 1's best whose exact change is not known and whose floor is within reach, each with its floor
-    // less the slack as its bound.
+    // less the slack as its bound. In two passes over the rows (a part covers the same rows in both): the
+    // first learns what rows need and counts each part's moves, the second writes them in place, so that
+    // candidates_ holds them once (at most m k; docs/errors.md, "Memory").
     void gather_bounded_moves(const ScanState& scan, const Ranked& best) {
-        const auto gather = [&](size_t first, size_t last, int part) {
-            std::vector<Ranked>& pending = pending_[part];
+        constexpr uint8_t kGathered = 1, kExactGained = 2;  // gather_rows_: the row is gathered; exact_gained
+        gather_rows_.assign(rows_.size(), 0);
+        const auto within = [&](double floor) { return !(floor > best.delta + scan.floor_slack) && !(floor - scan.floor_slack > best.delta); };
+        const auto count = [&](size_t first, size_t last, int part) {
+            size_t moves = 0;
             for (size_t r = first; r < last; ++r) {
                 const size_t i = rows_[r];
                 if (row_lowest_[i] > best.delta + scan.floor_slack) continue;
@@ -1044,26 +1049,44 @@ private:
                 // Pass 1 priced the entries exact before it; one it makes exact (kGained, now that the
                 // fan is known to cover no pixel alone) is gathered, its floor now its price.
                 const bool exact_gained = only_empty_[i];  // exact_known as pass 1 saw it
+                gather_rows_[r] = kGathered | (exact_gained ? kExactGained : 0);
                 if (!only_known_[i] && row_uncover_most_[i] > 0) {
                     learn_uncover(static_cast<int>(i), pricing_[part].for_vertex(static_cast<int>(i)));
                     row_floors(scan, i, row_deltas, row_floor);
                 }
                 const uint8_t* state = &cache_state_[i * k_];
+                for (int s = 0; s < k_; ++s) moves += within(row_floor[s]) && !exact_given(state[s], exact_gained);
+            }
+            gather_counts_[part].value = moves;
+        };
+        const auto write = [&](size_t first, size_t last, int part) {
+            Ranked* entry = candidates_.data() + gather_counts_[part].value;  // the part's first place
+            for (size_t r = first; r < last; ++r) {
+                if (!(gather_rows_[r] & kGathered)) continue;
+                const size_t i = rows_[r];
+                const bool exact_gained = gather_rows_[r] & kExactGained;
+                const double* row_deltas = &kept_deltas_[i * k_];
+                const double* row_floor = &kept_floors_[i * k_];
+                const uint8_t* state = &cache_state_[i * k_];
                 for (int s = 0; s < k_; ++s) {
-                    if (row_floor[s] > best.delta + scan.floor_slack || exact_given(state[s], exact_gained)) continue;
+                    if (!within(row_floor[s]) || exact_given(state[s], exact_gained)) continue;
                     // Field by field into place: a Ranked built on the stack and copied stalls on its loads.
-                    Ranked& entry = pending.emplace_back();
-                    entry.delta = row_floor[s] - scan.floor_slack, entry.vertex = static_cast<int>(i), entry.slot = s,
-                    entry.thesis = row_deltas[s];
+                    entry->delta = row_floor[s] - scan.floor_slack, entry->vertex = static_cast<int>(i), entry->slot = s,
+                    entry->thesis = row_deltas[s];
+                    ++entry;
                 }
             }
         };
-        for (std::vector<Ranked>& pending : pending_) pending.clear();
-        for_parts(rows_.size(), gather, scan.parallel_rows);
-        candidates_.clear();
-        for (const std::vector<Ranked>& pending : pending_)
-            for (const Ranked& bound : pending)
-                if (!(bound.delta > best.delta)) candidates_.push_back(bound);
+        gather_counts_.assign(scan.part_count, {});
+        for_parts(rows_.size(), count, scan.parallel_rows);
+        size_t total = 0;
+        for (OnItsOwnLine<size_t>& part : gather_counts_) {  // each part's count becomes its first place
+            const size_t moves = part.value;
+            part.value = total;
+            total += moves;
+        }
+        candidates_.resize(total);
+        for_parts(rows_.size(), write, scan.parallel_rows);
     }
 
     // Pass 2, second half: the gathered moves whose bound could beat the best, lowest bound first, until the
