@@ -9,7 +9,7 @@
 namespace seamless::vap {
 namespace {
 
-// b's cell: the top bits of its exponent and mantissa, kCellsPerOctave to an octave from 2^-kOctaves up
+// b's cell: the top bits of its exponent and mantissa, 2^kMantissaBits cells an octave from 2^-kOctaves up
 // (so the cells follow squared distances, which crowd near 0); cell 0 is everything below, and the last
 // cell everything from 1 (b <= 1 but for rounding).
 constexpr int kMantissaBits = 10;
