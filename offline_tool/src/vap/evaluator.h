@@ -76,6 +76,8 @@ protected:
     // Names what radius() and radius_without() depend on (the largest and second largest used corners,
     // and whether the largest has one vertex): while it stays the same, so do they, for every corner.
     uint64_t radius_state() const;
+    // How many vertices use each corner now (R's bookkeeping).
+    const std::vector<int>& corner_use() const { return use_count_; }
 
     const Instance& instance_;
     Assignment assignment_;

@@ -194,8 +194,6 @@ public:
     void prepare_binned_build(int parts) {
         if (static_cast<int>(binned_build_.size()) == parts) return;
         binned_build_.assign(parts, {});
-        std::vector<int32_t> use(n_, 0);
-        for (int32_t c : assignment_) ++use[c];
         std::vector<double> pairs(static_cast<size_t>(n_) * n_);
         for (int l = 0; l < n_; ++l)
             for (int c = 0; c < n_; ++c) pairs[static_cast<size_t>(l) * n_ + c] = instance_.corner_pair(c, l);
@@ -203,7 +201,7 @@ public:
             build.bins.prepare(pairs.data(), n_, full_ ? n_ : k_ + 1);
             build.b.resize(kGainTableBinnedBlock);
             build.inverse.resize(kGainTableBinnedBlock);
-            build.group_size = use;
+            build.group_size.assign(corner_use().begin(), corner_use().end());  // the build is at the start
         }
     }
     void binned_row(int i, int part) {
@@ -1033,6 +1031,8 @@ private:
     void gather_bounded_moves(const ScanState& scan, const Ranked& best) {
         constexpr uint8_t kGathered = 1, kExactGained = 2;  // gather_rows_: the row is gathered; exact_gained
         gather_rows_.assign(rows_.size(), 0);
+        // Within reach: the floor no more than the best plus the slack, and the bound (the floor less the slack)
+        // no more than the best, which rounding can tell apart.
         const auto within = [&](double floor) { return !(floor > best.delta + scan.floor_slack) && !(floor - scan.floor_slack > best.delta); };
         const auto count = [&](size_t first, size_t last, int part) {
             size_t moves = 0;

@@ -125,7 +125,8 @@ void PairBins::begin_row(const int32_t* slot, int width) {
     width_ = width;
     slots_.assign(slot, slot + width);
     const size_t n = static_cast<size_t>(corners_);
-    std::vector<uint8_t> present(bins_);
+    std::vector<uint8_t>& present = present_;
+    present.resize(bins_);
     for (size_t l = 0; l < n; ++l) {
         // Global bin g's row bin: how many of the row's slot values (their global ranks) are below g.
         std::fill(present.begin(), present.end(), 0);

@@ -1,5 +1,5 @@
 // pair_bins.h: many sums of the thesis' pair term h (instance.h, pair_term) over one vertex's pairs at once,
-// for the gain table's build (gain_table.cpp; docs/vap.md, "Incremental evaluation of f").
+// for the gain table's build (gain_table.cpp; docs/vap.md, "The table and its build").
 //
 // A row of the table needs, for each of its slots (corners c), sum_j h(a(c, A_j), b_j) over the other
 // vertices j. Group the j by their corner l. For a > 0, h(a, b) = 1 - b/a when b < a and 1 - a/b when
@@ -55,6 +55,7 @@ private:
     std::vector<double> sums_;         // corners x row_bins_ x kCopies x 2: sum b and sum 1/b of the bin's pairs
     std::vector<int32_t> zeros_;       // corners: pairs with b = 0
     std::vector<double> below_, above_;  // finish's prefix sums of b and suffix sums of 1/b over a group's bins
+    std::vector<uint8_t> present_;       // begin_row's: which global bins hold one of the row's values
 };
 
 }  // namespace seamless::vap
