@@ -104,6 +104,36 @@ TEST(Multilevel, ClustersEveryVertexWithinTheTarget) {
     EXPECT_FALSE(coarsen(bare, bare.vertex_count() / kMultilevelRatio));
 }
 
+// Each coarse vertex stands for as many fine ones wherever the mesh is dense (f1 counts pairs of vertices,
+// so a coarse level weighs the mesh's parts as the fine one does): on a surface whose columns crowd
+// towards one side (x = u^3: from nearly 0 to 3 rows' spacing apart), every cluster holds floor or
+// ceil(m / target) vertices, and its members are near each other (a box of at most 6 rows' spacing).
+TEST(Multilevel, ClustersHoldEqualCountsWhereverTheMeshIsDense) {
+    const int side = 40;
+    Surface s = surface(side, 20, 2);
+    for (size_t i = 0; i < s.positions.size(); i += 3) s.positions[i] = std::pow(s.positions[i], 3);
+    const Instance fine = instance_of(s, 0.5);
+    const int m = fine.vertex_count(), target = m / kMultilevelRatio + 3;  // not a divisor of m
+    const auto level = coarsen(fine, target);
+    ASSERT_TRUE(level);
+    ASSERT_EQ(level->instance->vertex_count(), target);
+    std::vector<int> members(target, 0);
+    std::vector<Vec3> low(target, Vec3{1e9, 1e9, 1e9}), high(target, Vec3{-1e9, -1e9, -1e9});
+    for (int i = 0; i < m; ++i) {
+        const int c = level->cluster[i];
+        const Vec3 v = fine.vertex_view(i);
+        ++members[c];
+        low[c] = {std::min(low[c].x, v.x), std::min(low[c].y, v.y), std::min(low[c].z, v.z)};
+        high[c] = {std::max(high[c].x, v.x), std::max(high[c].y, v.y), std::max(high[c].z, v.z)};
+    }
+    const double row_spacing = 1.0 / (side - 1);
+    for (int c = 0; c < target; ++c) {
+        EXPECT_GE(members[c], m / target) << "cluster " << c;
+        EXPECT_LE(members[c], (m + target - 1) / target) << "cluster " << c;
+        EXPECT_LE(std::max(high[c].x - low[c].x, high[c].y - low[c].y), 6 * row_spacing) << "cluster " << c;
+    }
+}
+
 TEST(Multilevel, LsBestEndsAtATrueLocalOptimumOfTheFullInstance) {
     const Surface s = surface(12, 10, 2);
     for (const auto& [w3, candidates] : {std::pair{0.7, 0}, std::pair{0.7, 5}, std::pair{0.0, 0}}) {

@@ -8,32 +8,36 @@
 namespace seamless::vap {
 namespace {
 
-// The finest grid searched has this many cells along the longest side of the vertices' box.
-constexpr int kMostCellsPerSide = 1 << 16;
-
-struct Grid {
-    double x0, y0, z0, cell;  // the box's low corner, the cubic cell's side
-    int cells;                // along each side
-};
-
-// Vertex i's cell as one key (cells < 2^16 along each axis: 48 bits).
-uint64_t cell_key(const Instance& instance, const Grid& grid, int i) {
-    const Vec3 v = instance.vertex_view(i);
-    const auto axis = [&](double value, double low) {
-        const double at = std::floor((value - low) / grid.cell);
-        return static_cast<uint64_t>(std::clamp(at, 0.0, static_cast<double>(grid.cells - 1)));
+// Vertices order[begin, end) split into `leaves` clusters of equal counts (within one): cut where the
+// longest side of their box puts each part's share of the leaves (ties by index), recursively. Each
+// cluster is numbered in turn from *next into cluster[].
+void split_clusters(const Instance& fine, std::vector<int>& order, int begin, int end, int leaves, std::vector<int32_t>& cluster,
+                    int32_t* next) {
+    if (leaves <= 1 || end - begin <= 1) {
+        for (int r = begin; r < end; ++r) cluster[order[r]] = *next;
+        ++*next;
+        return;
+    }
+    Vec3 low = fine.vertex_view(order[begin]), high = low;
+    for (int r = begin + 1; r < end; ++r) {
+        const Vec3 v = fine.vertex_view(order[r]);
+        low = {std::min(low.x, v.x), std::min(low.y, v.y), std::min(low.z, v.z)};
+        high = {std::max(high.x, v.x), std::max(high.y, v.y), std::max(high.z, v.z)};
+    }
+    const double dx = high.x - low.x, dy = high.y - low.y, dz = high.z - low.z;
+    const int axis = dx >= dy && dx >= dz ? 0 : (dy >= dz ? 1 : 2);
+    const auto along = [&](int i) {
+        const Vec3 v = fine.vertex_view(i);
+        return axis == 0 ? v.x : (axis == 1 ? v.y : v.z);
     };
-    return (axis(v.x, grid.x0) << 32) | (axis(v.y, grid.y0) << 16) | axis(v.z, grid.z0);
-}
-
-// Every vertex's cell key, and how many cells hold a vertex.
-size_t occupied_cells(const Instance& instance, const Grid& grid, std::vector<uint64_t>& keys) {
-    const int m = instance.vertex_count();
-    keys.resize(m);
-    for (int i = 0; i < m; ++i) keys[i] = cell_key(instance, grid, i);
-    std::vector<uint64_t> sorted = keys;
-    std::sort(sorted.begin(), sorted.end());
-    return static_cast<size_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
+    const int left_leaves = leaves / 2;
+    const int middle = begin + static_cast<int>(static_cast<int64_t>(end - begin) * left_leaves / leaves);
+    std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end, [&](int a, int b) {
+        const double pa = along(a), pb = along(b);
+        return pa < pb || (pa == pb && a < b);
+    });
+    split_clusters(fine, order, begin, middle, left_leaves, cluster, next);
+    split_clusters(fine, order, middle, end, leaves - left_leaves, cluster, next);
 }
 
 }  // namespace
@@ -43,31 +47,14 @@ std::optional<CoarseLevel> coarsen(const Instance& fine, int target_vertices) {
     const int m = fine.vertex_count();
     if (!model || target_vertices < 2 || target_vertices >= m) return std::nullopt;
 
-    Vec3 low = fine.vertex_view(0), high = low;
-    for (int i = 1; i < m; ++i) {
-        const Vec3 v = fine.vertex_view(i);
-        low = {std::min(low.x, v.x), std::min(low.y, v.y), std::min(low.z, v.z)};
-        high = {std::max(high.x, v.x), std::max(high.y, v.y), std::max(high.z, v.z)};
-    }
-    const double side = std::max({high.x - low.x, high.y - low.y, high.z - low.z});
-    if (!(side > 0)) return std::nullopt;
-    // The most cells per side whose occupied cells stay within the target, by bisection (the count grows
-    // with the cells, nearly monotonically; the result always meets the target).
-    std::vector<uint64_t> keys;
-    const auto grid_of = [&](int cells) { return Grid{low.x, low.y, low.z, side / cells, cells}; };
-    int fits = 1, too_many = kMostCellsPerSide + 1;
-    while (too_many - fits > 1) {
-        const int cells = fits + (too_many - fits) / 2;
-        if (occupied_cells(fine, grid_of(cells), keys) <= static_cast<size_t>(target_vertices))
-            fits = cells;
-        else
-            too_many = cells;
-    }
-    const size_t clusters = occupied_cells(fine, grid_of(fits), keys);
-    if (clusters < 2 || clusters >= static_cast<size_t>(m)) return std::nullopt;
+    std::vector<int> order(m);
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<int32_t> keys(m, -1);  // vertex -> its cluster in the order the split made them
+    int32_t clusters = 0;
+    split_clusters(fine, order, 0, m, target_vertices, keys, &clusters);
+    if (clusters < 2 || clusters >= m) return std::nullopt;
 
     // Clusters numbered in the order of their lowest vertex, so the coarse vertices keep the fine order.
-    std::vector<int> order(m);
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return keys[a] < keys[b]; });
     CoarseLevel level;

@@ -1,5 +1,6 @@
 // multilevel.h: the coarse-to-fine start of LS best improvement (docs/vap.md, "The multilevel start").
-// The mesh's vertices are clustered on a grid in view coordinates; the clusters' representatives and the
+// The mesh's vertices are split into clusters of equal counts by median cuts in view coordinates (so that
+// each coarse vertex stands for as many fine ones, wherever the mesh is dense); the clusters' representatives and the
 // triangles between distinct clusters make a coarser instance with the same corners, weights and image.
 // Its local optimum, each fine vertex given its cluster's corner, starts the search one level finer.
 #pragma once
@@ -22,7 +23,7 @@ struct CoarseLevel {
     std::vector<int32_t> cluster;  // fine vertex -> its cluster, the coarse vertex
 };
 
-// `fine` clustered into at most `target_vertices` clusters (the finest grid that gives no more). Empty
+// `fine` clustered into `target_vertices` clusters of floor or ceil(m / target_vertices) vertices. Empty
 // when `fine` has no coverage model (no triangles), when clustering leaves as many vertices, or when the
 // coarse instance is degenerate.
 std::optional<CoarseLevel> coarsen(const Instance& fine, int target_vertices);
