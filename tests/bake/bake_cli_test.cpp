@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <string>
 #include <chrono>
 #include <csignal>
@@ -805,6 +806,36 @@ TEST_F(BakeTest, DefaultResultCoversTheImageAsWellAsGreedy) {
             EXPECT_EQ(results[lowest]["f4"].get<double>(), 0.0);
         }
     }
+}
+
+// --no-multilevel: ls-best descends from greedy on the full mesh alone. A prism of 2,200 vertices (above
+// kMultilevelMinVertices) then takes other moves (the report's iterations count every level's), while a
+// mesh below 2,000 vertices, which has no coarser levels, gives the same file either way.
+TEST_F(BakeTest, NoMultilevelDescendsOnTheFullMeshAlone) {
+    const auto disc = seamless::testing::write_prism_case(seamless::testing::star_outline(240, 550, 0.97, 0.1), 240, 0.5,
+                                                          dir_.string(), "disc");
+    ASSERT_GE(disc.vertex_count, 2000);
+    const auto small = seamless::testing::write_prism_case(seamless::testing::star_outline(240, 7, 0.5, 0.2), 240, 0.5,
+                                                           dir_.string(), "star");
+    std::map<std::string, json> reports;
+    for (const auto* c : {&disc, &small})
+        for (const std::string& flag : {std::string(""), std::string(" --no-multilevel")}) {
+            const std::string name = (c == &disc ? "disc" : "star") + std::string(flag.empty() ? "" : "_single");
+            const BakeRun run = run_bake(c->image_path + " " + c->mesh_path + " -o " + path(name + ".seam") + " --report " +
+                                         path(name + ".json") + " --algo ls-best --quiet --up z" + flag);
+            ASSERT_EQ(run.exit_code, 0) << run.err;
+            reports[name] = read_json(path(name + ".json"));
+            EXPECT_EQ(reports[name]["options"]["multilevel"].get<bool>(), flag.empty()) << name;
+        }
+    const auto ls_best = [&](const std::string& name) {
+        for (const json& r : reports[name]["results"])
+            if (r["algorithm"] == "ls-best") return r;
+        ADD_FAILURE() << name << ": no ls-best result";
+        return json();
+    };
+    EXPECT_NE(ls_best("disc")["iterations"], ls_best("disc_single")["iterations"]);
+    EXPECT_EQ(ls_best("star")["assignment"], ls_best("star_single")["assignment"]);
+    EXPECT_EQ(read_bytes(path("star.seam")), read_bytes(path("star_single.seam")));
 }
 
 // --up auto keeps the view whose silhouette looks like the image, not the one whose greedy flat state covers

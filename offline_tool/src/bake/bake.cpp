@@ -29,6 +29,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <vector>
@@ -514,6 +515,7 @@ void run_searches(const BakeOptions& options, const vap::Instance& instance, con
         context.seed = options.seed;
         context.limits.deadline = clock.share(options.algorithms.size() - k);
         context.limits.iteration_limit = options.iteration_limit;
+        if (options.no_multilevel) context.multilevel_min_vertices = std::numeric_limits<int>::max();
         context.limits.interrupt = options.interrupt;
         if (options.progress)
             context.limits.progress = [&](double, double best_f, double iou) {

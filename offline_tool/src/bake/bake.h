@@ -56,6 +56,7 @@ struct BakeOptions {
     uint64_t seed = 1;
     vap::AnnealingOptions annealing;
     vap::IteratedLocalSearchOptions ils;
+    bool no_multilevel = false;    // ls-best without the multilevel start (docs/vap.md): from greedy at full resolution
     bool embed_image = false;
     bool quantize = false;         // --layout quantized (QPOS)
     bool compact = true;           // --layout compact, the default (docs/format.md, "The compact layout")

@@ -87,7 +87,8 @@ nlohmann::json options_json(const BakeOptions& options, const vap::Instance& ins
             {"max_iterations", options.iteration_limit},
             {"detector", detector_json(options, outcome.detection)},
             {vap::algorithm_name(vap::AlgorithmId::Sa), {{"t0", options.annealing.t0}, {"tf", options.annealing.tf}, {"steps", options.annealing.steps}}},
-            {vap::algorithm_name(vap::AlgorithmId::Ils), {{"patience", options.ils.patience}}}};
+            {vap::algorithm_name(vap::AlgorithmId::Ils), {{"patience", options.ils.patience}}},
+            {"multilevel", !options.no_multilevel}};
 }
 
 // The chosen view, and with --view auto what the search found beside it.

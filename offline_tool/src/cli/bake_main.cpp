@@ -174,6 +174,9 @@ void add_solver_options(CLI::App& app, seamless::bake::BakeOptions& options, Com
     app.add_option("--sa-steps", options.annealing.steps, "SA temperature steps M (default: derived)");
     app.add_option("--ils-patience", options.ils.patience, "ILS rounds without improvement before it stops")
         ->check(CLI::Range(1, 1000000));
+    app.add_flag("--no-multilevel", options.no_multilevel,
+                 "ls-best descends from greedy on the full mesh alone, without the coarser levels' start (the thesis' descent; "
+                 "slower from 2,000 vertices)");
 }
 
 void add_output_options(CLI::App& app, seamless::bake::BakeOptions& options, CommandLine& line) {
