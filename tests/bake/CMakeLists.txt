@@ -16,6 +16,7 @@ endfunction()
 
 seamless_bake_test_executable(bake_tests bake_cli_test.cpp cross_mesh_test.cpp image_strips_test.cpp view_bake_test.cpp
                               compact_bake_test.cpp)
+target_link_libraries(bake_tests PRIVATE seamless_map_case)  # a map case for ls-best's start
 seamless_bake_test_executable(bake_bad_input_tests bad_input_test.cpp limits_test.cpp)  # every bad input, the limits
 target_link_libraries(bake_bad_input_tests PRIVATE seamless_gltf_test_files seamless_bake_cli)  # its hostile glTF files; the exit codes
 seamless_bake_test_executable(bake_kill_tests kill_test.cpp)                            # nothing left behind

@@ -3,6 +3,7 @@
 // its message and no output file.
 #include "io/obj_mesh.h"
 #include "bake_process.h"
+#include "map_case.h"
 #include "prism_case.h"
 #include "test_dir.h"
 #include "seamless/seamless.h"
@@ -836,6 +837,27 @@ TEST_F(BakeTest, NoMultilevelDescendsOnTheFullMeshAlone) {
     EXPECT_NE(ls_best("disc")["iterations"], ls_best("disc_single")["iterations"]);
     EXPECT_EQ(ls_best("star")["assignment"], ls_best("star_single")["assignment"]);
     EXPECT_EQ(read_bytes(path("star.seam")), read_bytes(path("star_single.seam")));
+}
+
+// ls-best never ends above the greedy start it is given. On a map (300 buildings: 2,620 vertices, 1,310
+// corners) greedy is near its optimum and the multilevel start is not (a cluster's vertices share one
+// corner): taken as the start anyway, it led ls-best to three times greedy's F.
+TEST_F(BakeTest, LsBestNeverEndsAboveGreedyOnAMap) {
+    seamless::testing::MapOptions map;
+    map.buildings = 300;
+    map.size = 640;
+    map.antialias = true;
+    seamless::testing::write_map_case(seamless::testing::make_map_case(map), dir_.string());
+    const BakeRun run = run_bake(path("map.png") + " " + path("map.obj") + " -o " + path("m.seam") + " --report " +
+                                 path("m.json") + " --quiet --up z");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json report = read_json(path("m.json"));
+    ASSERT_GE(report["inputs"]["vertex_count"].get<int>(), 2000);  // the multilevel start is tried
+    const json& results = report["results"];
+    ASSERT_EQ(results.size(), 2u);
+    ASSERT_EQ(results[0]["algorithm"], "greedy");
+    EXPECT_LE(results[1]["searched"].get<double>(), results[0]["searched"].get<double>());
+    EXPECT_GT(results[1]["iterations"].get<int>(), 0);  // the coarse levels' moves, counted though unused
 }
 
 // --up auto keeps the view whose silhouette looks like the image, not the one whose greedy flat state covers

@@ -516,6 +516,8 @@ void run_searches(const BakeOptions& options, const vap::Instance& instance, con
         context.limits.deadline = clock.share(options.algorithms.size() - k);
         context.limits.iteration_limit = options.iteration_limit;
         if (options.no_multilevel) context.multilevel_min_vertices = std::numeric_limits<int>::max();
+        for (const vap::SearchResult& done : outcome.results)  // greedy's result is the start every search is given
+            if (done.algorithm == vap::algorithm_name(vap::AlgorithmId::Greedy)) context.start_objective = done.value.searched;
         context.limits.interrupt = options.interrupt;
         if (options.progress)
             context.limits.progress = [&](double, double best_f, double iou) {

@@ -4,6 +4,8 @@
 #include "vap/algorithm_table.h"
 #include "vap/multilevel.h"
 
+#include <cmath>
+
 namespace seamless::vap {
 
 void finish_result(const Instance& instance, const char* algorithm, const Assignment& assignment,
@@ -52,6 +54,14 @@ struct Descents {
     bool stopped = false;  // a limit ended a descent: the levels left are not searched
 };
 
+// The descent of `evaluator` (built on `instance`): its local optimum, or where a limit stopped it.
+Assignment descend_with(Evaluator& evaluator, SearchClock& clock, Descents& descents) {
+    descents.reason = descend_best(evaluator, clock, &descents.steps, &descents.steps);
+    descents.evaluated += evaluator.moves_evaluated();
+    descents.stopped = descents.reason != StopReason::LocalOptimum;
+    return evaluator.assignment();
+}
+
 // The descent of `instance` from `start`: its local optimum, or where a limit stopped it.
 Assignment descend_from(const Instance& instance, const Assignment& start, const SearchContext& context, SearchClock& clock,
                         Descents& descents) {
@@ -60,10 +70,25 @@ Assignment descend_from(const Instance& instance, const Assignment& start, const
         descents.stopped = true;
         return start;
     }
-    descents.reason = descend_best(*evaluator, clock, &descents.steps, &descents.steps);
-    descents.evaluated += evaluator->moves_evaluated();
-    descents.stopped = descents.reason != StopReason::LocalOptimum;
-    return evaluator->assignment();
+    return descend_with(*evaluator, clock, descents);
+}
+
+// The full instance's descent from the multilevel start where its F is below the given start's, else from
+// the given start: where no coarse level can hold the given start's quality (a map, whose corners are
+// about half as many as its vertices, each cluster's vertices then sharing one corner), the coarse levels
+// only cost their time. The given start's F is context.start_objective when known.
+Assignment descend_from_better(const Instance& instance, const Assignment& given, const Assignment& multilevel,
+                               const SearchContext& context, SearchClock& clock, Descents& descents) {
+    if (multilevel == given) return descend_from(instance, given, context, clock, descents);
+    auto evaluator = start_evaluator(context.evaluator, instance, multilevel, context.pool, clock, &descents.reason);
+    if (!evaluator) {
+        descents.stopped = true;
+        return given;
+    }
+    const double given_f =
+        std::isnan(context.start_objective) ? evaluate(instance, given, context.pool).searched : context.start_objective;
+    if (evaluator->objective() < given_f) return descend_with(*evaluator, clock, descents);
+    return descend_from(instance, given, context, clock, descents);
 }
 
 // The start of the finest level: the coarsest level's greedy start descended, prolonged and descended
@@ -95,7 +120,7 @@ SearchResult local_search_best(const Instance& instance, const Assignment& start
     Descents descents;
     // A limit that stops a coarser level's descent leaves the given start.
     const Assignment first = multilevel_start(instance, start, context, clock, descents);
-    const Assignment found = descents.stopped ? start : descend_from(instance, first, context, clock, descents);
+    const Assignment found = descents.stopped ? start : descend_from_better(instance, start, first, context, clock, descents);
     finish_result(instance, algorithm_name(AlgorithmId::LsBest), found, clock, descents.steps, descents.evaluated, descents.reason,
                   &result, context.pool);
     return result;

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 
 namespace seamless::vap {
@@ -52,6 +53,9 @@ struct SearchContext {
     SearchLimits limits;
     uint64_t seed = 1;
     int multilevel_min_vertices = kMultilevelMinVertices;  // ls-best's multilevel start from this many vertices
+    // The searched F of the start the algorithm is given, when the caller has it (NaN: ls-best evaluates it
+    // when it needs it, to compare with the multilevel start).
+    double start_objective = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Tracks time, iteration and interrupt limits for one run.
