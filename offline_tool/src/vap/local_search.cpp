@@ -88,6 +88,7 @@ Assignment descend_from_better(const Instance& instance, const Assignment& given
     const double given_f =
         std::isnan(context.start_objective) ? evaluate(instance, given, context.pool).searched : context.start_objective;
     if (evaluator->objective() < given_f) return descend_with(*evaluator, clock, descents);
+    evaluator.reset();  // one gain table at a time, as the memory model counts
     return descend_from(instance, given, context, clock, descents);
 }
 
