@@ -125,18 +125,17 @@ void PairBins::begin_row(const int32_t* slot, int width) {
     width_ = width;
     slots_.assign(slot, slot + width);
     const size_t n = static_cast<size_t>(corners_);
-    std::vector<uint8_t>& present = present_;
-    present.resize(bins_);
+    present_.resize(bins_);
     for (size_t l = 0; l < n; ++l) {
         // Global bin g's row bin: how many of the row's slot values (their global ranks) are below g.
-        std::fill(present.begin(), present.end(), 0);
+        std::fill(present_.begin(), present_.end(), 0);
         for (int s = 0; s < width; ++s)
-            if (const int rank = rank_[l * n + slot[s]]; rank >= 0) present[rank] = 1;
+            if (const int rank = rank_[l * n + slot[s]]; rank >= 0) present_[rank] = 1;
         uint16_t* row_bin = &row_bin_[l * bins_];
         uint16_t count = 0;
         for (int g = 0; g < bins_; ++g) {
             row_bin[g] = count;
-            count = static_cast<uint16_t>(count + present[g]);
+            count = static_cast<uint16_t>(count + present_[g]);
         }
         // b < a(slot, l) exactly when b's row bin is at most the row bin of a's global rank.
         for (int s = 0; s < width; ++s) {
