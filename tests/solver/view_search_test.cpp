@@ -136,6 +136,39 @@ TEST(SilhouetteScorer, RollsOfOneRasterisationEqualSeparateScores) {
         EXPECT_NEAR(rolls[k], scorer.score(view_from_angles(MeshUp::Y, 0, 0, 15 * k), kViewRefineSize), 0.03) << k;
 }
 
+// A closed part is drawn by its triangles of one facing alone (view_search.cpp, closed_part_triangles): the
+// same scores as drawing every triangle, which the scorer does for a part that is open.
+TEST(SilhouetteScorer, AClosedPartScoresAsEveryTriangleDrawn) {
+    const TestMesh closed = prism(kL, 0.7);
+    // The same surface with one triangle on vertices of its own (copies): every edge of that triangle is then
+    // unpaired, so the part counts as open and each of its triangles is drawn.
+    TestMesh open = closed;
+    for (int corner = 0; corner < 3; ++corner) {
+        const uint32_t v = open.triangles[static_cast<size_t>(corner)];
+        open.triangles[static_cast<size_t>(corner)] = static_cast<uint32_t>(open.positions.size() / 3);
+        open.positions.insert(open.positions.end(), closed.positions.begin() + 3 * v, closed.positions.begin() + 3 * v + 3);
+    }
+    const CoverageTarget image = draw(turned(kL, 20), 120);
+    const SilhouetteScorer a(closed.positions, closed.triangles, image), b(open.positions, open.triangles, image);
+    for (int k = 0; k < 40; ++k) {
+        const ViewRotation view = view_from_angles(MeshUp::Y, -180 + 37.3 * k, -80 + 4.1 * k, 11.0 * k);
+        for (int size : {kViewRoughSize, kViewRefineSize, kViewFinalSize}) EXPECT_EQ(a.score(view, size), b.score(view, size)) << k;
+    }
+}
+
+// An open part seen through its opening: its far side faces away, and is drawn all the same.
+TEST(SilhouetteScorer, AnOpenPartIsSeenThroughItsOpening) {
+    TestMesh cup = box(2, 2, 2);  // prism's order: 8 side triangles, then the caps at -z and +z by turns
+    const size_t sides = 3 * 8;
+    std::vector<uint32_t> kept(cup.triangles.begin(), cup.triangles.begin() + sides);
+    for (size_t t = sides; t < cup.triangles.size(); t += 6) kept.insert(kept.end(), cup.triangles.begin() + t, cup.triangles.begin() + t + 3);
+    cup.triangles = kept;  // the +z cap gone: open towards the front
+    const ViewRotation front = *named_view(MeshUp::Y, "front");
+    const SilhouetteScorer scorer(cup.positions, cup.triangles, draw(hull_seen(cup, front), 100));
+    EXPECT_GT(scorer.score(front, kViewFinalSize), 0.97);
+    EXPECT_GT(scorer.score(*named_view(MeshUp::Y, "back"), kViewFinalSize), 0.97);
+}
+
 TEST(SilhouetteScorer, ThinTrianglesAndWideOnesDrawTheSameSilhouette) {
     // The rasteriser fills a wide triangle's rows as spans and tests a narrow one's cells one by one: the same
     // L cut into wide triangles (the prism) and into slivers a fraction of a cell wide scores the same.

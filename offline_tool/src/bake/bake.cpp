@@ -419,20 +419,27 @@ std::unique_ptr<vap::Instance> searched_view(const ViewChoice& v, BakeOutcome* o
     const size_t ties = std::min<size_t>(found.preferred.size(), kViewTiesTried);
     std::unique_ptr<vap::Instance> instance;
     double best_iou = -1;
+    const auto since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    };
+    double kept_build_seconds = 0;  // the kept view's instance is the bake's own, not the search's cost
     for (size_t k = 0; k < ties; ++k) {
         if (instance && v.clock.stopped()) break;
+        const auto build_began = std::chrono::steady_clock::now();
         auto trial = v.make_instance(found.preferred[k].view);
+        const double build_seconds = since(build_began);
         const double iou = ties > 1 ? v.greedy_iou(*trial) : -1;
         if (ties > 1) report.tie_greedy_iou.push_back(iou);
         if (!instance || iou > best_iou) {
             instance = std::move(trial);
             best_iou = iou;
             outcome->view = found.preferred[k].view;
+            kept_build_seconds = build_seconds;
         }
     }
     for (size_t k = 0; k < report.ranked.size(); ++k)
         if (report.ranked[k].view == outcome->view) report.chosen = k;
-    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    report.seconds = since(began) - kept_build_seconds;
     return instance;
 }
 

@@ -92,7 +92,7 @@ struct ViewSearchOutcome {
     std::vector<double> tie_greedy_iou;      // the near ties' greedy IoU, in ranked's order of them (empty: no tie)
     size_t chosen = 0;                       // index into ranked
     int views_scored = 0;
-    double seconds = 0;
+    double seconds = 0;  // silhouettes and near ties; not the chosen view's instance, which the bake builds anyway
 };
 
 // One view axis tried by --up auto: the IoU with the image's foreground of the mesh seen along it

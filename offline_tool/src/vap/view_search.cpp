@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -28,6 +29,46 @@ struct SilhouetteScorer::Grid {
         const float* cell = &value[static_cast<size_t>(iy) * stride + ix];
         return (cell[0] + (cell[1] - cell[0]) * tx) * (1 - ty) + (cell[stride] + (cell[stride + 1] - cell[stride]) * tx) * ty;
     }
+    // The sum of at() over points (x, y) turned and placed: (ox + c x - s y, oy - (s x + c y)), in order, as
+    // float sums of 256 terms added up in double. Four points at a time, each as at() computes it.
+    double sum_turned(const std::vector<float>& xs, const std::vector<float>& ys, float c, float s, float ox, float oy) const {
+        typedef float F4 __attribute__((vector_size(16)));
+        typedef int I4 __attribute__((vector_size(16)));
+        const size_t count = xs.size();
+        const int stride = width + 2;
+        const F4 c4 = {c, c, c, c}, s4 = {s, s, s, s}, ox4 = {ox, ox, ox, ox}, oy4 = {oy, oy, oy, oy};
+        const float wf = static_cast<float>(width + 1), hf = static_cast<float>(height + 1);
+        const F4 w4 = {wf, wf, wf, wf}, h4 = {hf, hf, hf, hf}, zero = {0, 0, 0, 0}, one = {1, 1, 1, 1};
+        const I4 stride4 = {stride, stride, stride, stride};
+        double hits = 0;
+        float row_hits = 0;
+        size_t q = 0;
+        for (; q + 4 <= count; q += 4) {
+            F4 x, y;
+            __builtin_memcpy(&x, &xs[q], sizeof x);
+            __builtin_memcpy(&y, &ys[q], sizeof y);
+            const F4 fx = ox4 + (c4 * x - s4 * y), fy = oy4 - (s4 * x + c4 * y);
+            const I4 in = (fx >= zero) & (fy >= zero) & (fx < w4) & (fy < h4);
+            const I4 ix = __builtin_convertvector(fx, I4) & in, iy = __builtin_convertvector(fy, I4) & in;
+            const F4 tx = fx - __builtin_convertvector(ix, F4), ty = fy - __builtin_convertvector(iy, F4);
+            const I4 index = iy * stride4 + ix;
+            F4 c00, c01, c10, c11;
+            for (int l = 0; l < 4; ++l) {
+                const float* cell = &value[static_cast<size_t>(index[l])];
+                c00[l] = cell[0], c01[l] = cell[1], c10[l] = cell[stride], c11[l] = cell[stride + 1];
+            }
+            F4 v = (c00 + (c01 - c00) * tx) * (one - ty) + (c10 + (c11 - c10) * tx) * ty;
+            v = reinterpret_cast<F4>(reinterpret_cast<I4>(v) & in);
+            for (int l = 0; l < 4; ++l) row_hits += v[l];
+            if (((q + 3) & 255) == 255) hits += row_hits, row_hits = 0;
+        }
+        for (; q < count; ++q) {
+            const float x = xs[q], y = ys[q];
+            row_hits += at(ox + (c * x - s * y), oy - (s * x + c * y));
+            if ((q & 255) == 255) hits += row_hits, row_hits = 0;
+        }
+        return hits + row_hits;
+    }
 };
 
 namespace {
@@ -40,8 +81,44 @@ struct Silhouette {
     std::vector<float> x, y;
 };
 
-Silhouette rasterise(const std::vector<double>& positions, const std::vector<uint32_t>& triangles, const ViewRotation& view,
-                     int n) {
+// Per triangle: 1 where its connected part (triangles sharing vertices) is closed and consistently wound,
+// every directed edge once and its reverse once. Along any line such a part is crossed as often by
+// triangles facing one way as the other, so its silhouette is the union of its triangles of one facing.
+std::vector<uint8_t> closed_part_triangles(size_t vertex_count, const std::vector<uint32_t>& triangles) {
+    const size_t count = triangles.size() / 3;
+    std::vector<uint32_t> parent(vertex_count);
+    std::iota(parent.begin(), parent.end(), 0u);
+    const auto root = [&](uint32_t v) {
+        while (parent[v] != v) v = parent[v] = parent[parent[v]];
+        return v;
+    };
+    for (size_t t = 0; t < count; ++t)
+        for (int e = 1; e < 3; ++e) parent[root(triangles[3 * t + e])] = root(triangles[3 * t]);
+    std::vector<uint64_t> edges;
+    edges.reserve(triangles.size());
+    const auto edge = [](uint32_t a, uint32_t b) { return (static_cast<uint64_t>(a) << 32) | b; };
+    for (size_t t = 0; t < count; ++t)
+        for (int e = 0; e < 3; ++e) edges.push_back(edge(triangles[3 * t + e], triangles[3 * t + (e + 1) % 3]));
+    std::sort(edges.begin(), edges.end());
+    const auto occurrences = [&](uint64_t key) {
+        const auto range = std::equal_range(edges.begin(), edges.end(), key);
+        return range.second - range.first;
+    };
+    std::vector<uint8_t> open_part(vertex_count, 0);  // by root
+    for (size_t t = 0; t < count; ++t)
+        for (int e = 0; e < 3; ++e) {
+            const uint32_t a = triangles[3 * t + e], b = triangles[3 * t + (e + 1) % 3];
+            if (occurrences(edge(a, b)) != 1 || occurrences(edge(b, a)) != 1) open_part[root(a)] = 1;
+        }
+    std::vector<uint8_t> closed(count);
+    for (size_t t = 0; t < count; ++t) closed[t] = !open_part[root(triangles[3 * t])];
+    return closed;
+}
+
+// `closed`: closed_part_triangles of `triangles`; of those parts only the triangles facing the viewer
+// (positive area on the grid) are drawn.
+Silhouette rasterise(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
+                     const std::vector<uint8_t>& closed, const ViewRotation& view, int n) {
     Silhouette s;
     const size_t m = positions.size() / 3;
     if (m == 0 || triangles.empty()) return s;
@@ -70,7 +147,7 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
         const uint32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
         const double ax = px[a], ay = py[a], bx = px[b], by = py[b], cx = px[c], cy = py[c];
         const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-        if (area == 0) continue;
+        if (area == 0 || (area < 0 && closed[t / 3])) continue;
         const int i0 = std::max(0, static_cast<int>(std::ceil(std::min({ax, bx, cx}))));
         const int i1 = std::min(n - 1, static_cast<int>(std::floor(std::max({ax, bx, cx}))));
         const int j0 = std::max(0, static_cast<int>(std::ceil(std::min({ay, by, cy}))));
@@ -85,10 +162,12 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
         };
         // Each row's inside cells are one span (a triangle is convex): its ends solved from the edges, then
         // moved to where the test itself changes, so that the span holds exactly the cells it accepts.
-        if (i1 - i0 < 8) {  // narrow: testing every cell costs less than solving for the span
+        if (i1 - i0 < 8) {  // narrow: testing every cell not yet covered costs less than solving for the span
             for (int j = j0; j <= j1; ++j)
-                for (int i = i0; i <= i1; ++i)
-                    if (inside(i, j)) mask[static_cast<size_t>(j) * n + i] = 1;
+                for (int i = i0; i <= i1; ++i) {
+                    uint8_t& cell = mask[static_cast<size_t>(j) * n + i];
+                    if (!cell && inside(i, j)) cell = 1;
+                }
             continue;
         }
         const double edges[3][3] = {{ax, ay, bx - ax}, {bx, by, cx - bx}, {cx, cy, ax - cx}};
@@ -151,13 +230,17 @@ std::vector<std::pair<double, double>> sphere_directions(int count) {
     return out;
 }
 
+// body(k) for every k < count, the threads taking the next k as each finishes one: the views' costs differ
+// (a refinement's rounds, a silhouette's cells), so fixed halves would leave a thread idle.
 void for_each_index(ThreadPool* pool, size_t count, const std::function<void(size_t)>& body) {
     if (!pool) {
         for (size_t k = 0; k < count; ++k) body(k);
         return;
     }
-    pool->parallel_for(count, [&](size_t begin, size_t end, int) {
-        for (size_t k = begin; k < end; ++k) body(k);
+    std::atomic<size_t> next{0};
+    pool->parallel_for(static_cast<size_t>(pool->size()), [&](size_t, size_t, int) {
+        for (size_t k = next.fetch_add(1, std::memory_order_relaxed); k < count; k = next.fetch_add(1, std::memory_order_relaxed))
+            body(k);
     });
 }
 
@@ -235,17 +318,19 @@ Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, doub
 
 SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
                                    const CoverageTarget& foreground, const std::vector<uint32_t>& coarse_triangles)
-    : full_{positions, {}}, foreground_(foreground) {
-    // A triangle drawn twice, or with a repeated vertex, adds nothing to a silhouette: each kept once.
-    std::vector<std::array<uint32_t, 3>> distinct;
+    : full_{positions, {}, {}}, foreground_(foreground) {
+    // A triangle drawn twice, or with a repeated vertex, adds nothing to a silhouette: each kept once, in
+    // its first winding (closed_part_triangles reads the windings).
+    std::vector<std::pair<std::array<uint32_t, 3>, size_t>> distinct;  // sorted corners, first place
     for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
         std::array<uint32_t, 3> k = {triangles[t], triangles[t + 1], triangles[t + 2]};
         std::sort(k.begin(), k.end());
-        if (k[0] != k[1] && k[1] != k[2]) distinct.push_back(k);
+        if (k[0] != k[1] && k[1] != k[2]) distinct.push_back({k, t});
     }
     std::sort(distinct.begin(), distinct.end());
-    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    for (const auto& k : distinct) full_.triangles.insert(full_.triangles.end(), k.begin(), k.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+                   distinct.end());
+    for (const auto& k : distinct) full_.triangles.insert(full_.triangles.end(), triangles.begin() + k.second, triangles.begin() + k.second + 3);
     std::vector<int64_t> renumbered(positions.size() / 3, -1);
     for (uint32_t v : coarse_triangles) {
         if (renumbered[v] < 0) {
@@ -254,6 +339,7 @@ SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const s
         }
         coarse_.triangles.push_back(static_cast<uint32_t>(renumbered[v]));
     }
+    for (Shape* shape : {&full_, &coarse_}) shape->closed = closed_part_triangles(shape->positions.size() / 3, shape->triangles);
     for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize, kViewFinalSize}) grids_.push_back({size, make_grid(size)});
 }
 
@@ -296,7 +382,7 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
     const Grid& f = *grid;
     if (!(f.area > 0)) return scores;
     const Shape& shape = size < kViewFinalSize && !coarse_.triangles.empty() ? coarse_ : full_;
-    const Silhouette s = rasterise(shape.positions, shape.triangles, view, size);
+    const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size);
     if (s.x.empty()) return scores;
     const double k = std::sqrt(f.area / static_cast<double>(s.x.size()));  // foreground cells per silhouette cell
     for (int r = 0; r < rolls; ++r) {
@@ -306,14 +392,7 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
         // grid's border-shifted coordinates.
         const float cf = static_cast<float>(c), sf = static_cast<float>(sn);
         const float ox = static_cast<float>(f.centre_x + 0.5), oy = static_cast<float>(f.centre_y + 0.5);
-        double hits = 0;
-        float row_hits = 0;
-        for (size_t q = 0; q < s.x.size(); ++q) {
-            const float x = s.x[q], y = s.y[q];
-            row_hits += f.at(ox + (cf * x - sf * y), oy - (sf * x + cf * y));
-            if ((q & 255) == 255) hits += row_hits, row_hits = 0;  // float sums of at most 256 terms
-        }
-        hits += row_hits;
+        const double hits = f.sum_turned(s.x, s.y, cf, sf, ox, oy);
         const double intersection = std::min(hits * k * k, f.area);
         scores[static_cast<size_t>(r)] = intersection / (2 * f.area - intersection);
     }

@@ -58,6 +58,7 @@ private:
     struct Shape {
         std::vector<double> positions;
         std::vector<uint32_t> triangles;
+        std::vector<uint8_t> closed;  // per triangle: its part is closed (only the facing half is drawn)
     };
     Shape full_, coarse_;  // coarse_: the vertices coarse_triangles use, renumbered; empty: none given
     CoverageTarget foreground_;
