@@ -860,6 +860,23 @@ TEST_F(BakeTest, LsBestNeverEndsAboveGreedyOnAMap) {
     EXPECT_GT(results[1]["iterations"].get<int>(), 0);  // the coarse levels' moves, counted though unused
 }
 
+// A dense map (1,600 buildings, each a few pixels wide) ends on the side it is drawn from: on the search's
+// 160-cell grid a building is about a cell wide and the mirror view (back, roll 180) scored higher; the final
+// ranking on a grid that resolves the buildings tells them apart (docs/vap.md, "The view search").
+TEST_F(BakeTest, ADenseMapEndsOnItsDrawnSide) {
+    seamless::testing::MapOptions map;
+    map.buildings = 1600;
+    map.size = 1024;
+    map.antialias = true;
+    seamless::testing::write_map_case(seamless::testing::make_map_case(map), dir_.string());
+    const BakeRun run = run_bake(path("map.png") + " " + path("map.obj") + " -o " + path("m.seam") + " --report " +
+                                 path("m.json") + " --quiet --algo greedy");
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json report = read_json(path("m.json"));
+    EXPECT_EQ(report["view"]["name"], "front");
+    EXPECT_GT(report["results"][0]["iou"].get<double>(), 0.95);  // its flat state covers the drawn buildings
+}
+
 // --up auto keeps the view whose silhouette looks like the image, not the one whose greedy flat state covers
 // it best: a goblet (a lathe around z) drawn from the side. Its top view, a disc, snaps onto the side view's
 // outline better than the side view does (greedy IoU 0.83 against 0.49), but its search stopped at IoU 0.84;

@@ -169,6 +169,26 @@ TEST(SilhouetteScorer, AnOpenPartIsSeenThroughItsOpening) {
     EXPECT_GT(scorer.score(*named_view(MeshUp::Y, "back"), kViewFinalSize), 0.97);
 }
 
+// The final grid is as fine as the foreground's detail needs: an outline keeps kViewFinalSize, a drawing of
+// dots a few pixels wide (a map's buildings) gets a finer one, never finer than the image.
+TEST(SilhouetteScorer, TheFinalGridResolvesTheForegroundsDetail) {
+    const TestMesh mesh = box(1, 2, 3);
+    EXPECT_EQ(SilhouetteScorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, *named_view(MeshUp::Y, "front")), 480)).final_size(),
+              kViewFinalSize);
+    const auto dots = [](int size) {
+        CoverageTarget t;
+        t.width = t.height = size;
+        t.foreground.assign(static_cast<size_t>(size) * size, 0);
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) t.foreground[static_cast<size_t>(y) * size + x] = (x % 7 < 3) && (y % 7 < 3);
+        return t;
+    };
+    const int fine = SilhouetteScorer(mesh.positions, mesh.triangles, dots(480)).final_size();
+    EXPECT_GT(fine, kViewFinalSize);
+    EXPECT_LE(fine, 480);
+    EXPECT_EQ(SilhouetteScorer(mesh.positions, mesh.triangles, dots(120)).final_size(), kViewFinalSize);  // no finer than the image
+}
+
 TEST(SilhouetteScorer, ThinTrianglesAndWideOnesDrawTheSameSilhouette) {
     // The rasteriser fills a wide triangle's rows as spans and tests a narrow one's cells one by one: the same
     // L cut into wide triangles (the prism) and into slivers a fraction of a cell wide scores the same.
@@ -320,12 +340,12 @@ TEST(ViewSearch, TheChosenUprightViewIsALocalBestOnTheFinalGrid) {
         ASSERT_FALSE(found.preferred.empty());
         const ViewCandidate& chosen = found.preferred.front();
         ASSERT_TRUE(chosen.upright && !chosen.axis_aligned);
-        EXPECT_DOUBLE_EQ(chosen.score, scorer.score(chosen.view, kViewFinalSize));
+        EXPECT_DOUBLE_EQ(chosen.score, scorer.score(chosen.view, scorer.final_size()));
         EXPECT_TRUE(std::any_of(found.ranked.begin(), found.ranked.end(), [&](const ViewCandidate& c) { return c.view == chosen.view; }));
         const ViewAngles a = view_angles(MeshUp::Y, chosen.view);
         for (const auto& [da, de] : {std::array<double, 2>{0.25, 0}, {-0.25, 0}, {0, 0.25}, {0, -0.25}}) {
             const ViewRotation step = view_from_angles(MeshUp::Y, a.azimuth + da, a.elevation + de, 0);
-            EXPECT_LE(scorer.score(step, kViewFinalSize), chosen.score + 1e-12) << da << " " << de;
+            EXPECT_LE(scorer.score(step, scorer.final_size()), chosen.score + 1e-12) << da << " " << de;
         }
     }
 }

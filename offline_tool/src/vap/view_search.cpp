@@ -340,13 +340,37 @@ SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const s
         coarse_.triangles.push_back(static_cast<uint32_t>(renumbered[v]));
     }
     for (Shape* shape : {&full_, &coarse_}) shape->closed = closed_part_triangles(shape->positions.size() / 3, shape->triangles);
-    for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize, kViewFinalSize}) grids_.push_back({size, make_grid(size)});
+    const int longest = std::max(foreground.width, foreground.height);
+    while (final_size_ < std::min(longest, kViewFinestSize) && unresolved_share(final_size_) > kViewUnresolvedShare)
+        final_size_ = std::min({2 * final_size_, longest, kViewFinestSize});
+    for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize, final_size_}) grids_.push_back({size, make_grid(size)});
 }
 
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::foreground_grid(int size) const {
     for (const auto& [s, grid] : grids_)
         if (s == size) return grid;
     return make_grid(size);
+}
+
+double SilhouetteScorer::unresolved_share(int size) const {
+    const int w = foreground_.width, h = foreground_.height;
+    const double factor = std::max(1.0, static_cast<double>(std::max(w, h)) / size);  // as make_grid's cells
+    const int cells_x = std::max(1, static_cast<int>(std::ceil(w / factor)));
+    const int cells_y = std::max(1, static_cast<int>(std::ceil(h / factor)));
+    std::vector<uint32_t> pixels(static_cast<size_t>(cells_x) * cells_y, 0), inside(pixels.size(), 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t cell = static_cast<size_t>(std::min(cells_y - 1, static_cast<int>(y / factor))) * cells_x +
+                                static_cast<size_t>(std::min(cells_x - 1, static_cast<int>(x / factor)));
+            ++pixels[cell];
+            inside[cell] += foreground_.foreground[static_cast<size_t>(y) * w + x] ? 1 : 0;
+        }
+    uint64_t part = 0, all = 0;
+    for (size_t c = 0; c < pixels.size(); ++c) {
+        all += inside[c];
+        if (inside[c] > 0 && inside[c] < pixels[c]) part += inside[c];
+    }
+    return all > 0 ? static_cast<double>(part) / static_cast<double>(all) : 0;
 }
 
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::make_grid(int size) const {
@@ -531,7 +555,7 @@ void rank_finalists(const SilhouetteScorer& scorer, const ViewSearchOptions& opt
     for_each_index(options.pool, finalists.size(), [&](size_t k) {
         ViewCandidate& c = result->ranked[k];
         c.view = finalists[k];
-        c.score = scorer.score(c.view, kViewFinalSize);
+        c.score = scorer.score(c.view, scorer.final_size());
         c.axis_aligned = axis_aligned(c.view);
         c.upright = upright(up, c.view);
     });
@@ -577,7 +601,7 @@ void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& o
         if (c.axis_aligned || !c.upright) return;
         const ViewAngles a = view_angles(up, c.view);
         Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
-        pose = refine(scorer, up, pose, kViewFinalSize, 1, 0.25, options.stopped, &polish_scored[k]);
+        pose = refine(scorer, up, pose, scorer.final_size(), 1, 0.25, options.stopped, &polish_scored[k]);
         if (pose.score <= c.score) return;
         c.view = pose_view(up, pose);
         c.score = pose.score;

@@ -31,6 +31,12 @@ constexpr double kViewRoughMargin = 0.06;
 constexpr int kViewCoarseSize = 40;
 constexpr int kViewRefineSize = 80;
 constexpr int kViewFinalSize = 160;
+// The final ranking's and the polish's grid doubles, up to the foreground's own grid and kViewFinestSize,
+// while more than kViewUnresolvedShare of the foreground's pixels lie in cells it covers in part: detail a
+// few pixels wide (a map's buildings) is then resolved where the image has it. An outline leaves a thin
+// rim of such cells (at most 0.05 of a public icon's pixels, drawn at 512 pixels) and keeps kViewFinalSize.
+constexpr int kViewFinestSize = 512;
+constexpr double kViewUnresolvedShare = 0.25;
 
 // The silhouette seen along views and how much it looks like the image's foreground.
 class SilhouetteScorer {
@@ -48,6 +54,8 @@ public:
     // The same for `rolls` rolls of one direction: roll k turns `view`'s picture by roll0 + k * step
     // degrees, counter-clockwise. One rasterisation for all of them.
     std::vector<double> score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const;
+    // The final ranking's grid size (kViewFinalSize, or finer where the foreground's detail needs it).
+    int final_size() const { return final_size_; }
 
 private:
     struct Grid;
@@ -55,6 +63,8 @@ private:
     // at once), any other made per call.
     std::shared_ptr<const Grid> foreground_grid(int size) const;
     std::shared_ptr<const Grid> make_grid(int size) const;
+    // The share of the foreground's pixels that lie in cells of the grid at `size` it covers in part.
+    double unresolved_share(int size) const;
     struct Shape {
         std::vector<double> positions;
         std::vector<uint32_t> triangles;
@@ -62,12 +72,13 @@ private:
     };
     Shape full_, coarse_;  // coarse_: the vertices coarse_triangles use, renumbered; empty: none given
     CoverageTarget foreground_;
+    int final_size_ = kViewFinalSize;
     std::vector<std::pair<int, std::shared_ptr<const Grid>>> grids_;
 };
 
 struct ViewCandidate {
     ViewRotation view;
-    double score = 0;  // SilhouetteScorer::score at kViewFinalSize
+    double score = 0;  // SilhouetteScorer::score at its final_size()
     bool axis_aligned = false, upright = false;
 };
 
