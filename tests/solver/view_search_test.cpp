@@ -329,6 +329,49 @@ TEST(ViewSearch, AZUpMeshIsUprightInItsOwnConvention) {
     EXPECT_GT(found.preferred.front().score, 0.95);
 }
 
+// A lathe (a frustum, narrow foot, wide top) looks alike from below and from the other side above: the
+// two silhouettes are mirror images, the same for a symmetric object. The view from above is taken, however
+// the drawing was made.
+TEST(ViewSearch, AMirrorSymmetricObjectIsSeenFromAbove) {
+    TestMesh cup;
+    const int around = 24;
+    for (const auto& [y, r] : {std::array<double, 2>{0, 0.5}, {2, 1.2}})
+        for (int k = 0; k < around; ++k)
+            cup.positions.insert(cup.positions.end(), {r * std::cos(2 * M_PI * k / around), y, r * std::sin(2 * M_PI * k / around)});
+    const uint32_t foot = static_cast<uint32_t>(cup.positions.size() / 3);
+    cup.positions.insert(cup.positions.end(), {0, 0, 0, 0, 2, 0});
+    for (uint32_t k = 0; k < around; ++k) {
+        const uint32_t n = (k + 1) % around;
+        cup.triangles.insert(cup.triangles.end(), {k, around + n, n, k, around + k, around + n, foot, k, n, foot + 1, around + n, around + k});
+    }
+    for (const double elevation : {-30.0, 30.0}) {
+        const ViewRotation drawn = view_from_angles(MeshUp::Y, 20, elevation, 0);
+        const SilhouetteScorer scorer(cup.positions, cup.triangles, draw(hull_seen(cup, drawn), 200));
+        const ViewSearchResult found = search_views(scorer, {});
+        ASSERT_FALSE(found.preferred.empty());
+        EXPECT_GT(view_angles(MeshUp::Y, found.preferred.front().view).elevation, kViewBelowElevation) << elevation;
+        EXPECT_TRUE(found.preferred.front().upright) << elevation;
+    }
+}
+
+// An axis-aligned view is preferred to a better upright one only within kViewAxisMargin of it: a slab drawn
+// turned 12 degrees about its up axis ends on the turned view, not on its front (about 0.03 lower).
+TEST(ViewSearch, AnAxisAlignedViewYieldsToAnUprightOneThatScoresClearlyHigher) {
+    const TestMesh mesh = box(1.5, 2, 0.5);
+    const ViewRotation drawn = view_from_angles(MeshUp::Y, 12, 0, 0);
+    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, drawn), 200));
+    const ViewSearchResult found = search_views(scorer, {});
+    ASSERT_FALSE(found.preferred.empty());
+    const ViewCandidate& chosen = found.preferred.front();
+    EXPECT_TRUE(chosen.upright);
+    EXPECT_FALSE(chosen.axis_aligned);
+    double best_axis_upright = 0;
+    for (const ViewCandidate& c : found.ranked)
+        if (c.axis_aligned && c.upright) best_axis_upright = std::max(best_axis_upright, c.score);
+    EXPECT_GT(best_axis_upright, chosen.score - kViewPreferMargin);  // within the old margin: the front would have won
+    EXPECT_LT(best_axis_upright, chosen.score - kViewAxisMargin);
+}
+
 TEST(ViewSearch, TheChosenUprightViewIsALocalBestOnTheFinalGrid) {
     // A drawing a few degrees off upright: the upright view preferred to it is polished where it is ranked,
     // so no quarter-degree step of its azimuth or elevation scores higher on the final grid, and the ranking

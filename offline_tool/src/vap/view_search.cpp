@@ -564,28 +564,87 @@ void rank_finalists(const SilhouetteScorer& scorer, const ViewSearchOptions& opt
                      [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; });
 }
 
-// The preference: within kViewPreferMargin of the best and no worse than the best axis-aligned view, the
-// first class that has members; its near ties into result->preferred.
-void choose_preferred(ViewSearchResult* result) {
-    const double best = result->ranked.front().score;
+// The preference: among the views within kViewPreferMargin of the best and no worse than the best
+// axis-aligned view, the upright ones if there are any, else all of them; of that group the axis-aligned
+// ones where their best is within kViewAxisMargin of the group's best, else the whole group. Its near
+// ties into result->preferred.
+// The lowest score a preferred view may have: within kViewPreferMargin of the best, and no lower than the
+// best axis-aligned view.
+double preference_floor(const ViewSearchResult& result) {
     double best_axis = 0;
-    for (const ViewCandidate& c : result->ranked)
+    for (const ViewCandidate& c : result.ranked)
         if (c.axis_aligned) best_axis = std::max(best_axis, c.score);
-    const double floor = std::max(best - kViewPreferMargin, best_axis);
-    const std::function<bool(const ViewCandidate&)> classes[] = {
-        [](const ViewCandidate& c) { return c.axis_aligned && c.upright; },
-        [](const ViewCandidate& c) { return c.upright; },
-        [](const ViewCandidate& c) { return c.axis_aligned; },
-        [](const ViewCandidate&) { return true; }};
-    for (const auto& in_class : classes) {
-        double class_best = -1;
+    return std::max(result.ranked.front().score - kViewPreferMargin, best_axis);
+}
+
+void choose_preferred(ViewSearchResult* result) {
+    const double floor = preference_floor(*result);
+    const auto best_of = [&](const std::function<bool(const ViewCandidate&)>& in) {
+        double top = -1;
         for (const ViewCandidate& c : result->ranked)
-            if (c.score >= floor && in_class(c)) class_best = std::max(class_best, c.score);
-        if (class_best < 0) continue;
+            if (c.score >= floor && in(c)) top = std::max(top, c.score);
+        return top;
+    };
+    for (const bool upright_only : {true, false}) {
+        const auto in_group = [&](const ViewCandidate& c) { return c.upright || !upright_only; };
+        const double group_best = best_of(in_group);
+        if (group_best < 0) continue;
+        const bool axis_only = best_of([&](const ViewCandidate& c) { return in_group(c) && c.axis_aligned; }) >= group_best - kViewAxisMargin;
+        const auto in_class = [&](const ViewCandidate& c) { return in_group(c) && (c.axis_aligned || !axis_only); };
+        const double class_best = best_of(in_class);
         for (const ViewCandidate& c : result->ranked)
             if (c.score >= floor && in_class(c) && c.score >= class_best - kViewTieMargin) result->preferred.push_back(c);
         break;
     }
+}
+
+// The view from the other side: the direction reversed, the screen's up kept (a half turn about it), so
+// the picture is the mirror image of `view`'s.
+ViewRotation other_side(const ViewRotation& view) {
+    ViewRotation o = view;
+    for (int j = 0; j < 3; ++j) o.m[0][j] = -view.m[0][j], o.m[2][j] = -view.m[2][j];
+    return o;
+}
+
+// A preferred view seen from below (more than kViewBelowElevation) yields to the view from the other side,
+// seen from above (turned to its best roll where the view is not upright), where that scores within
+// kViewAxisMargin of it and no lower than the preference's floor: the two silhouettes are mirror images,
+// alike on an object that is mirror-symmetric, and designers draw from the front or above (a cup's
+// opening, not its foot). The ranking shows the views taken.
+void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
+    const MeshUp up = options.mesh_up;
+    const double floor = preference_floor(*result);
+    std::vector<ViewCandidate> taken(result->preferred.size());
+    std::vector<char> took(result->preferred.size(), 0);
+    std::vector<int> scored(result->preferred.size(), 0);
+    for_each_index(options.pool, result->preferred.size(), [&](size_t k) {
+        const ViewCandidate& c = result->preferred[k];
+        if (!(view_angles(up, c.view).elevation < -kViewBelowElevation)) return;
+        ViewCandidate o;
+        o.view = other_side(c.view);
+        if (!c.upright) {  // the mirror image of a turned picture is turned the other way: its best roll, every 5 degrees
+            const std::vector<double> rolls = scorer.score_rolls(o.view, scorer.final_size(), 0, 5, 72);
+            const size_t r = static_cast<size_t>(std::max_element(rolls.begin(), rolls.end()) - rolls.begin());
+            const ViewAngles a = view_angles(up, o.view);
+            o.view = view_from_angles(up, a.azimuth, a.elevation, a.roll + 5.0 * static_cast<double>(r));
+            scored[k] += 72;
+        }
+        o.score = scorer.score(o.view, scorer.final_size());
+        ++scored[k];
+        o.axis_aligned = axis_aligned(o.view);
+        o.upright = upright(up, o.view);
+        if (o.score >= std::max(c.score - kViewAxisMargin, floor)) taken[k] = o, took[k] = 1;
+    });
+    for (int n : scored) result->views_scored += n;
+    for (size_t k = 0; k < taken.size(); ++k) {
+        if (!took[k]) continue;
+        result->preferred[k] = taken[k];
+        if (std::none_of(result->ranked.begin(), result->ranked.end(), [&](const ViewCandidate& r) { return r.view == taken[k].view; }))
+            result->ranked.push_back(taken[k]);
+    }
+    const auto by_score = [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; };
+    std::stable_sort(result->preferred.begin(), result->preferred.end(), by_score);
+    std::stable_sort(result->ranked.begin(), result->ranked.end(), by_score);
 }
 
 // Stage 4: the preferred upright views that are not axis-aligned polished on the final grid, kept upright
@@ -624,6 +683,7 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     const std::vector<Pose> seeds = refined_seeds(scorer, options, poses, &result);
     rank_finalists(scorer, options, seeds, &result);
     choose_preferred(&result);
+    prefer_seen_from_above(scorer, options, &result);
     polish_preferred(scorer, options, &result);
     return result;
 }

@@ -15,10 +15,14 @@ namespace seamless::vap {
 
 class ThreadPool;
 
-// A view whose score is within this of the best is preferred to it when it is upright or axis-aligned
-// (docs/vap.md gives the reason); within kViewTieMargin of its class's best, views are near ties that
-// the flat state's coverage decides between.
+// A view whose score is within kViewPreferMargin of the best is preferred to it when it is upright, and an
+// axis-aligned one within kViewAxisMargin of the best of those (docs/vap.md gives the reasons); within
+// kViewTieMargin of its class's best, views are near ties that the flat state's coverage decides between.
 constexpr double kViewPreferMargin = 0.05;
+constexpr double kViewAxisMargin = 0.02;
+// A preferred view seen from more than this many degrees below yields to its mirror image seen from above
+// when that scores within kViewAxisMargin of it (docs/vap.md).
+constexpr double kViewBelowElevation = 10;
 constexpr double kViewTieMargin = 0.005;
 // The silhouettes' resolutions: the longest side of the foreground's grid in the four stages (every
 // sampled view, rough; the directions kept from it; the local refinement; the final ranking).
@@ -99,9 +103,11 @@ struct ViewSearchResult {
     // Every finalist (refined views and the 24 axis-aligned ones), best score first (ties: the order
     // found, the 24 first).
     std::vector<ViewCandidate> ranked;
-    // The preferred views, best first: near ties within the preferred class (upright and axis-aligned,
-    // then upright, then axis-aligned, then any) among those within kViewPreferMargin of the best and no
-    // worse than the best axis-aligned view. The caller takes the first, or breaks the tie by coverage.
+    // The preferred views, best first: near ties within the preferred class among those within
+    // kViewPreferMargin of the best and no worse than the best axis-aligned view (the upright ones if any;
+    // of those, the axis-aligned ones within kViewAxisMargin of their best), a view seen from below replaced
+    // by its mirror image from above where that scores alike. The caller takes the first, or breaks the tie
+    // by coverage.
     std::vector<ViewCandidate> preferred;
     int views_scored = 0;  // silhouettes scored, every roll counted
     int kept_directions = 0;  // directions the rough pass passed on to the coarse grid, the six axis ones included
