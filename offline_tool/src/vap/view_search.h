@@ -38,7 +38,7 @@ constexpr int kViewFinalSize = 160;
 // The final ranking's and the polish's grid doubles, up to the foreground's own grid and kViewFinestSize,
 // while more than kViewUnresolvedShare of the foreground's pixels lie in cells it covers in part: detail a
 // few pixels wide (a map's buildings) is then resolved where the image has it. An outline leaves a thin
-// rim of such cells (at most 0.05 of a public icon's pixels, drawn at 512 pixels) and keeps kViewFinalSize.
+// rim of such cells and keeps kViewFinalSize.
 constexpr int kViewFinestSize = 512;
 constexpr double kViewUnresolvedShare = 0.25;
 
