@@ -66,6 +66,18 @@ protected:
         return path(name);
     }
 
+    // An antialiased map of `buildings` footprints in a `size`-pixel image: map.png and map.obj, and the
+    // bake of them with `options` writing m.seam and m.json.
+    BakeRun bake_map(int buildings, int size, const std::string& options) const {
+        seamless::testing::MapOptions map;
+        map.buildings = buildings;
+        map.size = size;
+        map.antialias = true;
+        seamless::testing::write_map_case(seamless::testing::make_map_case(map), dir_.string());
+        return run_bake(path("map.png") + " " + path("map.obj") + " -o " + path("m.seam") + " --report " + path("m.json") +
+                        " --quiet " + options);
+    }
+
     fs::path dir_;
 };
 
@@ -843,13 +855,7 @@ TEST_F(BakeTest, NoMultilevelDescendsOnTheFullMeshAlone) {
 // corners) greedy is near its optimum and the multilevel start is not (a cluster's vertices share one
 // corner): taken as the start anyway, it led ls-best to three times greedy's F.
 TEST_F(BakeTest, LsBestNeverEndsAboveGreedyOnAMap) {
-    seamless::testing::MapOptions map;
-    map.buildings = 300;
-    map.size = 640;
-    map.antialias = true;
-    seamless::testing::write_map_case(seamless::testing::make_map_case(map), dir_.string());
-    const BakeRun run = run_bake(path("map.png") + " " + path("map.obj") + " -o " + path("m.seam") + " --report " +
-                                 path("m.json") + " --quiet --up z");
+    const BakeRun run = bake_map(300, 640, "--up z");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const json report = read_json(path("m.json"));
     ASSERT_GE(report["inputs"]["vertex_count"].get<int>(), 2000);  // the multilevel start is tried
@@ -864,13 +870,7 @@ TEST_F(BakeTest, LsBestNeverEndsAboveGreedyOnAMap) {
 // 160-cell grid a building is about a cell wide and the mirror view (back, roll 180) scored higher; the final
 // ranking on a grid that resolves the buildings tells them apart (docs/vap.md, "The view search").
 TEST_F(BakeTest, ADenseMapEndsOnItsDrawnSide) {
-    seamless::testing::MapOptions map;
-    map.buildings = 1600;
-    map.size = 1024;
-    map.antialias = true;
-    seamless::testing::write_map_case(seamless::testing::make_map_case(map), dir_.string());
-    const BakeRun run = run_bake(path("map.png") + " " + path("map.obj") + " -o " + path("m.seam") + " --report " +
-                                 path("m.json") + " --quiet --algo greedy");
+    const BakeRun run = bake_map(1600, 1024, "--algo greedy");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const json report = read_json(path("m.json"));
     EXPECT_EQ(report["view"]["name"], "front");

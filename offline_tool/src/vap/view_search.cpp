@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 namespace seamless::vap {
 
@@ -20,6 +21,7 @@ struct SilhouetteScorer::Grid {
     int width = 0, height = 0;  // cells, without the border
     std::vector<float> value;   // (width + 2) x (height + 2), row-major
     double centre_x = 0, centre_y = 0, area = 0;  // in cells, x right, y down
+    double unresolved_share = 0;  // of the foreground's pixels, those in cells it covers in part
     // The bilinear foreground area at (fx, fy), in cells with the border's shift (cell centres at integers,
     // the first inner cell's at 1); 0 outside.
     float at(float fx, float fy) const {
@@ -341,36 +343,19 @@ SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const s
     }
     for (Shape* shape : {&full_, &coarse_}) shape->closed = closed_part_triangles(shape->positions.size() / 3, shape->triangles);
     const int longest = std::max(foreground.width, foreground.height);
-    while (final_size_ < std::min(longest, kViewFinestSize) && unresolved_share(final_size_) > kViewUnresolvedShare)
+    std::shared_ptr<const Grid> final_grid = make_grid(final_size_);
+    while (final_size_ < std::min(longest, kViewFinestSize) && final_grid->unresolved_share > kViewUnresolvedShare) {
         final_size_ = std::min({2 * final_size_, longest, kViewFinestSize});
-    for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize, final_size_}) grids_.push_back({size, make_grid(size)});
+        final_grid = make_grid(final_size_);
+    }
+    for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize}) grids_.push_back({size, make_grid(size)});
+    grids_.push_back({final_size_, final_grid});
 }
 
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::foreground_grid(int size) const {
     for (const auto& [s, grid] : grids_)
         if (s == size) return grid;
     return make_grid(size);
-}
-
-double SilhouetteScorer::unresolved_share(int size) const {
-    const int w = foreground_.width, h = foreground_.height;
-    const double factor = std::max(1.0, static_cast<double>(std::max(w, h)) / size);  // as make_grid's cells
-    const int cells_x = std::max(1, static_cast<int>(std::ceil(w / factor)));
-    const int cells_y = std::max(1, static_cast<int>(std::ceil(h / factor)));
-    std::vector<uint32_t> pixels(static_cast<size_t>(cells_x) * cells_y, 0), inside(pixels.size(), 0);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const size_t cell = static_cast<size_t>(std::min(cells_y - 1, static_cast<int>(y / factor))) * cells_x +
-                                static_cast<size_t>(std::min(cells_x - 1, static_cast<int>(x / factor)));
-            ++pixels[cell];
-            inside[cell] += foreground_.foreground[static_cast<size_t>(y) * w + x] ? 1 : 0;
-        }
-    uint64_t part = 0, all = 0;
-    for (size_t c = 0; c < pixels.size(); ++c) {
-        all += inside[c];
-        if (inside[c] > 0 && inside[c] < pixels[c]) part += inside[c];
-    }
-    return all > 0 ? static_cast<double>(part) / static_cast<double>(all) : 0;
 }
 
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::make_grid(int size) const {
@@ -382,13 +367,24 @@ std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::make_grid(int si
     const int stride = grid->width + 2;
     grid->value.assign(static_cast<size_t>(stride) * (grid->height + 2), 0.0f);
     const double cell_share = 1.0 / (factor * factor);
+    std::vector<uint32_t> pixels(static_cast<size_t>(grid->width) * grid->height, 0), inside(pixels.size(), 0);
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
+        for (int x = 0; x < w; ++x) {
+            const int cx = std::min(grid->width - 1, static_cast<int>(x / factor));
+            const int cy = std::min(grid->height - 1, static_cast<int>(y / factor));
+            const size_t cell = static_cast<size_t>(cy) * grid->width + cx;
+            ++pixels[cell];
             if (foreground_.foreground[static_cast<size_t>(y) * w + x]) {
-                const int cx = std::min(grid->width - 1, static_cast<int>(x / factor));
-                const int cy = std::min(grid->height - 1, static_cast<int>(y / factor));
+                ++inside[cell];
                 grid->value[static_cast<size_t>(cy + 1) * stride + cx + 1] += static_cast<float>(cell_share);
             }
+        }
+    uint64_t part = 0, all = 0;
+    for (size_t c = 0; c < pixels.size(); ++c) {
+        all += inside[c];
+        if (inside[c] > 0 && inside[c] < pixels[c]) part += inside[c];
+    }
+    grid->unresolved_share = all > 0 ? static_cast<double>(part) / static_cast<double>(all) : 0;
     double sx = 0, sy = 0, area = 0;
     for (int y = 0; y < grid->height; ++y)
         for (int x = 0; x < grid->width; ++x) {
@@ -614,8 +610,7 @@ ViewRotation other_side(const ViewRotation& view) {
 void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
     const double floor = preference_floor(*result);
-    std::vector<ViewCandidate> taken(result->preferred.size());
-    std::vector<char> took(result->preferred.size(), 0);
+    std::vector<std::optional<ViewCandidate>> taken(result->preferred.size());
     std::vector<int> scored(result->preferred.size(), 0);
     for_each_index(options.pool, result->preferred.size(), [&](size_t k) {
         const ViewCandidate& c = result->preferred[k];
@@ -633,14 +628,14 @@ void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOpti
         ++scored[k];
         o.axis_aligned = axis_aligned(o.view);
         o.upright = upright(up, o.view);
-        if (o.score >= std::max(c.score - kViewAxisMargin, floor)) taken[k] = o, took[k] = 1;
+        if (o.score >= std::max(c.score - kViewAxisMargin, floor)) taken[k] = o;
     });
     for (int n : scored) result->views_scored += n;
     for (size_t k = 0; k < taken.size(); ++k) {
-        if (!took[k]) continue;
-        result->preferred[k] = taken[k];
-        if (std::none_of(result->ranked.begin(), result->ranked.end(), [&](const ViewCandidate& r) { return r.view == taken[k].view; }))
-            result->ranked.push_back(taken[k]);
+        if (!taken[k]) continue;
+        result->preferred[k] = *taken[k];
+        if (std::none_of(result->ranked.begin(), result->ranked.end(), [&](const ViewCandidate& r) { return r.view == taken[k]->view; }))
+            result->ranked.push_back(*taken[k]);
     }
     const auto by_score = [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; };
     std::stable_sort(result->preferred.begin(), result->preferred.end(), by_score);

@@ -63,12 +63,10 @@ public:
 
 private:
     struct Grid;
-    // The foreground at `size`: the three stages' sizes made at construction (so that threads may score
+    // The foreground at `size`: the four stages' sizes made at construction (so that threads may score
     // at once), any other made per call.
     std::shared_ptr<const Grid> foreground_grid(int size) const;
     std::shared_ptr<const Grid> make_grid(int size) const;
-    // The share of the foreground's pixels that lie in cells of the grid at `size` it covers in part.
-    double unresolved_share(int size) const;
     struct Shape {
         std::vector<double> positions;
         std::vector<uint32_t> triangles;
