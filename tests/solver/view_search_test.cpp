@@ -45,10 +45,12 @@ TestMesh box(double sx, double sy, double sz) {
 // An L: a tall bar with a foot to the right; asymmetric under every turn and mirror.
 const std::vector<std::array<double, 2>> kL = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 4}, {0, 4}};
 
-// The image of `outline` (screen coordinates, y up), fitted into a size x size image with a margin: 1 inside.
-CoverageTarget draw(const std::vector<std::array<double, 2>>& outline, int size) {
+// The image of `outlines` (screen coordinates, y up), fitted together into a size x size image with a
+// margin: 1 inside any of them.
+CoverageTarget draw(const std::vector<std::vector<std::array<double, 2>>>& outlines, int size) {
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (const auto& p : outline) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
+    for (const auto& outline : outlines)
+        for (const auto& p : outline) x0 = std::min(x0, p[0]), x1 = std::max(x1, p[0]), y0 = std::min(y0, p[1]), y1 = std::max(y1, p[1]);
     const double scale = 0.8 * size / std::max(x1 - x0, y1 - y0);
     CoverageTarget t;
     t.width = t.height = size;
@@ -56,15 +58,23 @@ CoverageTarget draw(const std::vector<std::array<double, 2>>& outline, int size)
     for (int row = 0; row < size; ++row)
         for (int col = 0; col < size; ++col) {
             const double x = (col + 0.5 - size / 2.0) / scale + (x0 + x1) / 2, y = (size / 2.0 - row - 0.5) / scale + (y0 + y1) / 2;
-            bool inside = false;
-            for (size_t a = 0, b = outline.size() - 1; a < outline.size(); b = a++) {
-                const auto& p = outline[a];
-                const auto& q = outline[b];
-                if ((p[1] > y) != (q[1] > y) && x < (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]) + p[0]) inside = !inside;
+            bool inside_any = false;
+            for (const auto& outline : outlines) {
+                bool inside = false;
+                for (size_t a = 0, b = outline.size() - 1; a < outline.size(); b = a++) {
+                    const auto& p = outline[a];
+                    const auto& q = outline[b];
+                    if ((p[1] > y) != (q[1] > y) && x < (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1]) + p[0]) inside = !inside;
+                }
+                inside_any = inside_any || inside;
             }
-            t.foreground[static_cast<size_t>(row) * size + col] = inside;
+            t.foreground[static_cast<size_t>(row) * size + col] = inside_any;
         }
     return t;
+}
+
+CoverageTarget draw(const std::vector<std::array<double, 2>>& outline, int size) {
+    return draw(std::vector<std::vector<std::array<double, 2>>>{outline}, size);
 }
 
 // The convex hull of the mesh's vertices seen along `view` (its silhouette when the mesh is convex).
@@ -329,10 +339,8 @@ TEST(ViewSearch, AZUpMeshIsUprightInItsOwnConvention) {
     EXPECT_GT(found.preferred.front().score, 0.95);
 }
 
-// A lathe (a frustum, narrow foot, wide top) looks alike from below and from the other side above: the
-// two silhouettes are mirror images, the same for a symmetric object. The view from above is taken, however
-// the drawing was made.
-TEST(ViewSearch, AMirrorSymmetricObjectIsSeenFromAbove) {
+// A lathe cup: a frustum, narrow foot, wide top, its axis y.
+TestMesh lathe_cup() {
     TestMesh cup;
     const int around = 24;
     for (const auto& [y, r] : {std::array<double, 2>{0, 0.5}, {2, 1.2}})
@@ -344,6 +352,35 @@ TEST(ViewSearch, AMirrorSymmetricObjectIsSeenFromAbove) {
         const uint32_t n = (k + 1) % around;
         cup.triangles.insert(cup.triangles.end(), {k, around + n, n, k, around + k, around + n, foot, k, n, foot + 1, around + n, around + k});
     }
+    return cup;
+}
+
+// The two meshes as one.
+TestMesh joined(const TestMesh& a, const TestMesh& b) {
+    TestMesh both = a;
+    const uint32_t first = static_cast<uint32_t>(a.positions.size() / 3);
+    both.positions.insert(both.positions.end(), b.positions.begin(), b.positions.end());
+    for (uint32_t v : b.triangles) both.triangles.push_back(first + v);
+    return both;
+}
+
+// `mesh` moved by (dx, dy, dz).
+TestMesh moved(TestMesh mesh, double dx, double dy, double dz) {
+    for (size_t i = 0; i < mesh.positions.size(); i += 3) mesh.positions[i] += dx, mesh.positions[i + 1] += dy, mesh.positions[i + 2] += dz;
+    return mesh;
+}
+
+// The view from the other side of `view`: the direction reversed, the screen's up kept.
+ViewRotation other_side_of(const ViewRotation& view) {
+    ViewRotation o = view;
+    for (int j = 0; j < 3; ++j) o.m[0][j] = -view.m[0][j], o.m[2][j] = -view.m[2][j];
+    return o;
+}
+
+// The lathe looks alike from below and from the other side above: the two silhouettes are mirror images,
+// the same for a symmetric object. The view from above is taken, however the drawing was made.
+TEST(ViewSearch, AMirrorSymmetricObjectIsSeenFromAbove) {
+    const TestMesh cup = lathe_cup();
     for (const double elevation : {-30.0, 30.0}) {
         const ViewRotation drawn = view_from_angles(MeshUp::Y, 20, elevation, 0);
         const SilhouetteScorer scorer(cup.positions, cup.triangles, draw(hull_seen(cup, drawn), 200));
@@ -351,6 +388,27 @@ TEST(ViewSearch, AMirrorSymmetricObjectIsSeenFromAbove) {
         ASSERT_FALSE(found.preferred.empty());
         EXPECT_GT(view_angles(MeshUp::Y, found.preferred.front().view).elevation, kViewBelowElevation) << elevation;
         EXPECT_TRUE(found.preferred.front().upright) << elevation;
+    }
+}
+
+// With a handle the cup is no longer mirror-symmetric: drawn from 30 degrees below, its view from the other
+// side puts the handle on the wrong side and scores clearly lower. The view from 30 degrees above with the
+// handle where it is drawn outlines the same (a lathe's rims project alike from above and below) and is
+// taken instead.
+TEST(ViewSearch, AnAsymmetricObjectIsSeenFromAboveOnItsDrawnSide) {
+    const TestMesh body = lathe_cup(), handle = moved(box(1.2, 0.5, 0.3), 1.4, 1.1, 0);  // the handle out to +x
+    const TestMesh cup = joined(body, handle);
+    const ViewRotation drawn = view_from_angles(MeshUp::Y, 0, -30, 0);  // the handle to the right
+    const SilhouetteScorer scorer(cup.positions, cup.triangles, draw({hull_seen(body, drawn), hull_seen(handle, drawn)}, 200));
+    const double drawn_score = scorer.score(drawn, scorer.final_size());
+    EXPECT_LT(scorer.score(other_side_of(drawn), scorer.final_size()), drawn_score - kViewAxisMargin);
+    const ViewSearchResult found = search_views(scorer, {});
+    ASSERT_FALSE(found.preferred.empty());
+    for (const ViewCandidate& c : found.preferred) {
+        EXPECT_GT(view_angles(MeshUp::Y, c.view).elevation, kViewBelowElevation);
+        EXPECT_TRUE(c.upright);
+        EXPECT_GT(c.view.m[0][0], 0.9);  // the screen's right along +x: the handle to the right
+        EXPECT_GT(c.score, drawn_score - kViewAxisMargin);
     }
 }
 

@@ -560,10 +560,6 @@ void rank_finalists(const SilhouetteScorer& scorer, const ViewSearchOptions& opt
                      [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; });
 }
 
-// The preference: among the views within kViewPreferMargin of the best and no worse than the best
-// axis-aligned view, the upright ones if there are any, else all of them; of that group the axis-aligned
-// ones where their best is within kViewAxisMargin of the group's best, else the whole group. Its near
-// ties into result->preferred.
 // The lowest score a preferred view may have: within kViewPreferMargin of the best, and no lower than the
 // best axis-aligned view.
 double preference_floor(const ViewSearchResult& result) {
@@ -573,25 +569,40 @@ double preference_floor(const ViewSearchResult& result) {
     return std::max(result.ranked.front().score - kViewPreferMargin, best_axis);
 }
 
-void choose_preferred(ViewSearchResult* result) {
-    const double floor = preference_floor(*result);
-    const auto best_of = [&](const std::function<bool(const ViewCandidate&)>& in) {
+// The views the preference keeps: those at or above the floor, upright ones only where any is, and of those
+// axis-aligned ones only where their best is within kViewAxisMargin of the group's best.
+struct PreferredClass {
+    double floor = 0;
+    bool upright_only = false, axis_only = false;
+    bool contains(const ViewCandidate& c) const {
+        return c.score >= floor && (c.upright || !upright_only) && (c.axis_aligned || !axis_only);
+    }
+};
+
+// The preference's class and its near ties (within kViewTieMargin of its best) into result->preferred.
+PreferredClass choose_preferred(ViewSearchResult* result) {
+    PreferredClass chosen;
+    chosen.floor = preference_floor(*result);
+    const auto best_in = [&](const PreferredClass& in) {
         double top = -1;
         for (const ViewCandidate& c : result->ranked)
-            if (c.score >= floor && in(c)) top = std::max(top, c.score);
+            if (in.contains(c)) top = std::max(top, c.score);
         return top;
     };
     for (const bool upright_only : {true, false}) {
-        const auto in_group = [&](const ViewCandidate& c) { return c.upright || !upright_only; };
-        const double group_best = best_of(in_group);
+        PreferredClass group = chosen;
+        group.upright_only = upright_only;
+        const double group_best = best_in(group);
         if (group_best < 0) continue;
-        const bool axis_only = best_of([&](const ViewCandidate& c) { return in_group(c) && c.axis_aligned; }) >= group_best - kViewAxisMargin;
-        const auto in_class = [&](const ViewCandidate& c) { return in_group(c) && (c.axis_aligned || !axis_only); };
-        const double class_best = best_of(in_class);
-        for (const ViewCandidate& c : result->ranked)
-            if (c.score >= floor && in_class(c) && c.score >= class_best - kViewTieMargin) result->preferred.push_back(c);
+        PreferredClass axis = group;
+        axis.axis_only = true;
+        chosen = best_in(axis) >= group_best - kViewAxisMargin ? axis : group;
         break;
     }
+    const double class_best = best_in(chosen);
+    for (const ViewCandidate& c : result->ranked)
+        if (chosen.contains(c) && c.score >= class_best - kViewTieMargin) result->preferred.push_back(c);
+    return chosen;
 }
 
 // The view from the other side: the direction reversed, the screen's up kept (a half turn about it), so
@@ -602,19 +613,23 @@ ViewRotation other_side(const ViewRotation& view) {
     return o;
 }
 
-// A preferred view seen from below (more than kViewBelowElevation) yields to the view from the other side,
-// seen from above (turned to its best roll where the view is not upright), where that scores within
-// kViewAxisMargin of it and no lower than the preference's floor: the two silhouettes are mirror images,
-// alike on an object that is mirror-symmetric, and designers draw from the front or above (a cup's
-// opening, not its foot). The ranking shows the views taken.
-void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
+// A preferred view seen from below (more than kViewBelowElevation) yields to the view from the other side
+// where that scores within kViewAxisMargin of it and no lower than the floor (turned to its best roll where
+// the view is not upright): the mirror image of its silhouette, alike on a mirror-symmetric object. Failing
+// that, it yields to the best ranked view of the preference's class seen from above within the same margin
+// (a cup whose mirror image has its handle on the wrong side). Designers draw from the front or above (a
+// cup's opening, not its foot), and the silhouette tells the two apart by little. The ranking shows the
+// views taken.
+void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOptions& options, const PreferredClass& in,
+                            ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
-    const double floor = preference_floor(*result);
+    const auto from_below = [&](const ViewCandidate& c) { return view_angles(up, c.view).elevation < -kViewBelowElevation; };
     std::vector<std::optional<ViewCandidate>> taken(result->preferred.size());
     std::vector<int> scored(result->preferred.size(), 0);
     for_each_index(options.pool, result->preferred.size(), [&](size_t k) {
         const ViewCandidate& c = result->preferred[k];
-        if (!(view_angles(up, c.view).elevation < -kViewBelowElevation)) return;
+        if (!from_below(c)) return;
+        const double lowest = std::max(c.score - kViewAxisMargin, in.floor);
         ViewCandidate o;
         o.view = other_side(c.view);
         if (!c.upright) {  // the mirror image of a turned picture is turned the other way: its best roll, every 5 degrees
@@ -628,15 +643,23 @@ void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOpti
         ++scored[k];
         o.axis_aligned = axis_aligned(o.view);
         o.upright = upright(up, o.view);
-        if (o.score >= std::max(c.score - kViewAxisMargin, floor)) taken[k] = o;
+        if (o.score >= lowest) {
+            taken[k] = o;
+            return;
+        }
+        for (const ViewCandidate& r : result->ranked)
+            if (in.contains(r) && !from_below(r) && r.score >= lowest && (!taken[k] || r.score > taken[k]->score)) taken[k] = r;
     });
     for (int n : scored) result->views_scored += n;
+    std::vector<ViewCandidate> preferred;
     for (size_t k = 0; k < taken.size(); ++k) {
-        if (!taken[k]) continue;
-        result->preferred[k] = *taken[k];
-        if (std::none_of(result->ranked.begin(), result->ranked.end(), [&](const ViewCandidate& r) { return r.view == taken[k]->view; }))
-            result->ranked.push_back(*taken[k]);
+        const ViewCandidate& c = taken[k] ? *taken[k] : result->preferred[k];
+        if (std::any_of(preferred.begin(), preferred.end(), [&](const ViewCandidate& p) { return p.view == c.view; })) continue;
+        preferred.push_back(c);
+        if (std::none_of(result->ranked.begin(), result->ranked.end(), [&](const ViewCandidate& r) { return r.view == c.view; }))
+            result->ranked.push_back(c);
     }
+    result->preferred = preferred;
     const auto by_score = [](const ViewCandidate& a, const ViewCandidate& b) { return a.score > b.score; };
     std::stable_sort(result->preferred.begin(), result->preferred.end(), by_score);
     std::stable_sort(result->ranked.begin(), result->ranked.end(), by_score);
@@ -677,8 +700,8 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     const std::vector<Pose> poses = coarse_poses(scorer, options, &result);
     const std::vector<Pose> seeds = refined_seeds(scorer, options, poses, &result);
     rank_finalists(scorer, options, seeds, &result);
-    choose_preferred(&result);
-    prefer_seen_from_above(scorer, options, &result);
+    const PreferredClass preferred = choose_preferred(&result);
+    prefer_seen_from_above(scorer, options, preferred, &result);
     polish_preferred(scorer, options, &result);
     return result;
 }

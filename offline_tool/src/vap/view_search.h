@@ -20,8 +20,9 @@ class ThreadPool;
 // kViewTieMargin of its class's best, views are near ties that the flat state's coverage decides between.
 constexpr double kViewPreferMargin = 0.05;
 constexpr double kViewAxisMargin = 0.02;
-// A preferred view seen from more than this many degrees below yields to its mirror image seen from above
-// when that scores within kViewAxisMargin of it (docs/vap.md).
+// A preferred view seen from more than this many degrees below yields to its mirror image seen from above,
+// or else to the best ranked view seen from above, when that scores within kViewAxisMargin of it
+// (docs/vap.md).
 constexpr double kViewBelowElevation = 10;
 constexpr double kViewTieMargin = 0.005;
 // The silhouettes' resolutions: the longest side of the foreground's grid in the four stages (every
@@ -104,8 +105,8 @@ struct ViewSearchResult {
     // The preferred views, best first: near ties within the preferred class among those within
     // kViewPreferMargin of the best and no worse than the best axis-aligned view (the upright ones if any;
     // of those, the axis-aligned ones within kViewAxisMargin of their best), a view seen from below replaced
-    // by its mirror image from above where that scores alike. The caller takes the first, or breaks the tie
-    // by coverage.
+    // by its mirror image from above, or else by the class's best view from above, where that scores alike.
+    // The caller takes the first, or breaks the tie by coverage.
     std::vector<ViewCandidate> preferred;
     int views_scored = 0;  // silhouettes scored, every roll counted
     int kept_directions = 0;  // directions the rough pass passed on to the coarse grid, the six axis ones included
