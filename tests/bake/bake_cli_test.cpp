@@ -852,18 +852,25 @@ TEST_F(BakeTest, NoMultilevelDescendsOnTheFullMeshAlone) {
 }
 
 // ls-best never ends above the greedy start it is given. On a map (300 buildings: 2,620 vertices, 1,310
-// corners) greedy is near its optimum and the multilevel start is not (a cluster's vertices share one
-// corner): taken as the start anyway, it led ls-best to three times greedy's F.
+// corners) greedy is near its optimum and a multilevel start is not (a cluster's vertices share one corner):
+// taken as the start, it led ls-best to three times greedy's F. With fewer than kMultilevelRatio vertices
+// a corner the multilevel start is not taken (takes_multilevel_start), so the map's ls-best is the
+// single-level descent from greedy, move for move.
 TEST_F(BakeTest, LsBestNeverEndsAboveGreedyOnAMap) {
+    const BakeRun single = bake_map(300, 640, "--up z --no-multilevel");
+    ASSERT_EQ(single.exit_code, 0) << single.err;
+    const json single_report = read_json(path("m.json"));
     const BakeRun run = bake_map(300, 640, "--up z");
     ASSERT_EQ(run.exit_code, 0) << run.err;
     const json report = read_json(path("m.json"));
-    ASSERT_GE(report["inputs"]["vertex_count"].get<int>(), 2000);  // the multilevel start is tried
+    ASSERT_GE(report["inputs"]["vertex_count"].get<int>(), 2000);  // enough vertices for the multilevel start
+    ASSERT_GT(report["inputs"]["corner_count"].get<int>(), report["inputs"]["vertex_count"].get<int>() / 4);
     const json& results = report["results"];
     ASSERT_EQ(results.size(), 2u);
     ASSERT_EQ(results[0]["algorithm"], "greedy");
     EXPECT_LE(results[1]["searched"].get<double>(), results[0]["searched"].get<double>());
-    EXPECT_GT(results[1]["iterations"].get<int>(), 0);  // the coarse levels' moves, counted though unused
+    EXPECT_EQ(results[1]["assignment"], single_report["results"][1]["assignment"]);
+    EXPECT_EQ(results[1]["iterations"], single_report["results"][1]["iterations"]);
 }
 
 // A dense map (1,600 buildings, each a few pixels wide) ends on the side it is drawn from: on the search's

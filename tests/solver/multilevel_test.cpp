@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <set>
@@ -181,6 +182,30 @@ TEST(Multilevel, SameResultWhateverTheThreads) {
     EXPECT_EQ(a.assignment, b.assignment);
     EXPECT_EQ(a.value.searched, b.value.searched);
     EXPECT_EQ(a.iterations, b.iterations);
+}
+
+// The multilevel start is taken only where the first coarser level keeps at least as many vertices as the
+// image has corners: with 40 corners, 144 vertices make no level of 36, and ls-best is the single-level
+// descent, move for move; with 30 corners they do.
+TEST(Multilevel, NoStartWhereTheFirstLevelHasFewerVerticesThanCorners) {
+    EXPECT_FALSE(takes_multilevel_start(144, 40, 40));
+    EXPECT_TRUE(takes_multilevel_start(144, 36, 40));
+    EXPECT_FALSE(takes_multilevel_start(36, 8, 40));  // below the minimum
+    for (const int corners : {40, 30}) {
+        const Surface s = surface(12, corners, 2);
+        const Instance instance = instance_of(s, 0.7);
+        SearchContext multilevel, single;
+        multilevel.multilevel_min_vertices = 40;
+        single.multilevel_min_vertices = std::numeric_limits<int>::max();
+        const Assignment start = greedy_assignment(instance);
+        const SearchResult a = local_search_best(instance, start, multilevel), b = local_search_best(instance, start, single);
+        if (corners == 40) {
+            EXPECT_EQ(a.assignment, b.assignment);
+            EXPECT_EQ(a.iterations, b.iterations);
+        } else {
+            EXPECT_NE(a.iterations, b.iterations);  // the coarse level's moves counted too
+        }
+    }
 }
 
 TEST(Multilevel, ALimitThatStopsACoarserLevelReturnsTheStart) {

@@ -125,7 +125,8 @@ MemoryBudget predict_bake_memory(const BakeSize& size) {
     };
     if (size.gain_table) {
         budget.gain_table = gain_table_bytes(m);
-        if (m >= static_cast<uint64_t>(vap::kMultilevelMinVertices)) {
+        if (vap::takes_multilevel_start(static_cast<int64_t>(std::min<uint64_t>(m, INT64_MAX)), static_cast<int64_t>(std::min<uint64_t>(n, INT64_MAX)),
+                                        vap::kMultilevelMinVertices)) {
             for (uint64_t level = m / vap::kMultilevelRatio;; level /= vap::kMultilevelRatio) {
                 budget.multilevel = add(budget.multilevel, add(budget.corner_pairs, k < n ? mul(mul(level, k), sizeof(int32_t)) : 0));
                 if (level < static_cast<uint64_t>(vap::kMultilevelMinVertices)) break;

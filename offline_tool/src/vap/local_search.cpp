@@ -93,11 +93,13 @@ Assignment descend_from_better(const Instance& instance, const Assignment& given
 }
 
 // The start of the finest level: the coarsest level's greedy start descended, prolonged and descended
-// again level by level up to the one below `instance`'s; `start` when no coarser level can be made.
+// again level by level up to the one below `instance`'s; `start` when it takes no multilevel start
+// (takes_multilevel_start) or no coarser level can be made.
 Assignment multilevel_start(const Instance& instance, const Assignment& start, const SearchContext& context, SearchClock& clock,
                             Descents& descents) {
     std::vector<CoarseLevel> levels;
     const Instance* finest = &instance;
+    if (!takes_multilevel_start(instance.vertex_count(), instance.corner_count(), context.multilevel_min_vertices)) return start;
     while (finest->vertex_count() >= context.multilevel_min_vertices) {
         std::optional<CoarseLevel> level = coarsen(*finest, finest->vertex_count() / kMultilevelRatio);
         if (!level) break;

@@ -7,6 +7,7 @@
 
 #include "vap/instance.h"
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -15,6 +16,16 @@ namespace seamless::vap {
 
 // Each coarser level has about 1 / kMultilevelRatio of the vertices of the one above.
 constexpr int kMultilevelRatio = 4;
+
+// Whether ls-best takes the multilevel start on a mesh of `vertices` vertices: from `min_vertices`, and where
+// its first coarser level keeps at least as many vertices as the image has corners. With fewer than
+// kMultilevelRatio vertices a corner (a map: about two), greedy gives most vertices a corner of their own
+// and is near the optimum, while a cluster's vertices share one: the coarse start was never taken there,
+// only its time spent. Below that first level, levels are made as before, down to min_vertices, even with
+// fewer vertices than corners.
+inline bool takes_multilevel_start(int64_t vertices, int64_t corners, int64_t min_vertices) {
+    return vertices >= min_vertices && vertices / kMultilevelRatio >= corners;
+}
 
 struct CoarseLevel {
     // The representatives (the member nearest its cluster's mean, ties to the lowest index) in view
