@@ -370,13 +370,6 @@ TestMesh moved(TestMesh mesh, double dx, double dy, double dz) {
     return mesh;
 }
 
-// The view from the other side of `view`: the direction reversed, the screen's up kept.
-ViewRotation other_side_of(const ViewRotation& view) {
-    ViewRotation o = view;
-    for (int j = 0; j < 3; ++j) o.m[0][j] = -view.m[0][j], o.m[2][j] = -view.m[2][j];
-    return o;
-}
-
 // The lathe looks alike from below and from the other side above: the two silhouettes are mirror images,
 // the same for a symmetric object. The view from above is taken, however the drawing was made.
 TEST(ViewSearch, AMirrorSymmetricObjectIsSeenFromAbove) {
@@ -401,7 +394,7 @@ TEST(ViewSearch, AnAsymmetricObjectIsSeenFromAboveOnItsDrawnSide) {
     const ViewRotation drawn = view_from_angles(MeshUp::Y, 0, -30, 0);  // the handle to the right
     const SilhouetteScorer scorer(cup.positions, cup.triangles, draw({hull_seen(body, drawn), hull_seen(handle, drawn)}, 200));
     const double drawn_score = scorer.score(drawn, scorer.final_size());
-    EXPECT_LT(scorer.score(other_side_of(drawn), scorer.final_size()), drawn_score - kViewAxisMargin);
+    EXPECT_LT(scorer.score(other_side(drawn), scorer.final_size()), drawn_score - kViewAxisMargin);
     const ViewSearchResult found = search_views(scorer, {});
     ASSERT_FALSE(found.preferred.empty());
     for (const ViewCandidate& c : found.preferred) {

@@ -97,9 +97,9 @@ Assignment descend_from_better(const Instance& instance, const Assignment& given
 // (takes_multilevel_start) or no coarser level can be made.
 Assignment multilevel_start(const Instance& instance, const Assignment& start, const SearchContext& context, SearchClock& clock,
                             Descents& descents) {
+    if (!takes_multilevel_start(instance.vertex_count(), instance.corner_count(), context.multilevel_min_vertices)) return start;
     std::vector<CoarseLevel> levels;
     const Instance* finest = &instance;
-    if (!takes_multilevel_start(instance.vertex_count(), instance.corner_count(), context.multilevel_min_vertices)) return start;
     while (finest->vertex_count() >= context.multilevel_min_vertices) {
         std::optional<CoarseLevel> level = coarsen(*finest, finest->vertex_count() / kMultilevelRatio);
         if (!level) break;

@@ -435,6 +435,12 @@ std::vector<std::pair<double, double>> axis_directions(MeshUp up) {
 
 }  // namespace
 
+ViewRotation other_side(const ViewRotation& view) {
+    ViewRotation o = view;
+    for (int j = 0; j < 3; ++j) o.m[0][j] = -view.m[0][j], o.m[2][j] = -view.m[2][j];
+    return o;
+}
+
 std::vector<ViewRotation> axis_aligned_views(MeshUp up) {
     std::vector<ViewRotation> views;
     for (const auto& [azimuth, elevation] : axis_directions(up))
@@ -603,14 +609,6 @@ PreferredClass choose_preferred(ViewSearchResult* result) {
     for (const ViewCandidate& c : result->ranked)
         if (chosen.contains(c) && c.score >= class_best - kViewTieMargin) result->preferred.push_back(c);
     return chosen;
-}
-
-// The view from the other side: the direction reversed, the screen's up kept (a half turn about it), so
-// the picture is the mirror image of `view`'s.
-ViewRotation other_side(const ViewRotation& view) {
-    ViewRotation o = view;
-    for (int j = 0; j < 3; ++j) o.m[0][j] = -view.m[0][j], o.m[2][j] = -view.m[2][j];
-    return o;
 }
 
 // A preferred view seen from below (more than kViewBelowElevation) yields to the view from the other side

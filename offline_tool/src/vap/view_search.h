@@ -118,4 +118,8 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
 // of its 4 rolls.
 std::vector<ViewRotation> axis_aligned_views(MeshUp up);
 
+// The view from the other side: the direction reversed, the screen's up kept (a half turn about it), so
+// the picture is the mirror image of `view`'s.
+ViewRotation other_side(const ViewRotation& view);
+
 }  // namespace seamless::vap
