@@ -84,7 +84,8 @@ std::string write_box(const std::string& path) {
     return path;
 }
 
-void draw_box_seen(const vap::ViewRotation& view, const std::string& path) {
+// `stroke` > 0: only the silhouette's outline, that many pixels wide (line art).
+void draw_box_seen(const vap::ViewRotation& view, const std::string& path, int stroke = 0) {
     std::vector<cv::Point2f> points;
     for (int k = 0; k < 8; ++k) {
         const vap::Vec3 v = view.to_view({(k & 1) ? 0.5 : -0.5, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.5 : -1.5});
@@ -95,7 +96,10 @@ void draw_box_seen(const vap::ViewRotation& view, const std::string& path) {
     std::vector<cv::Point> polygon;
     for (const cv::Point2f& p : hull) polygon.emplace_back(cvRound(p.x), cvRound(p.y));
     cv::Mat image(320, 320, CV_8UC3, cv::Scalar(255, 255, 255));
-    cv::fillPoly(image, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(40, 120, 220), cv::LINE_AA);
+    if (stroke > 0)
+        cv::polylines(image, std::vector<std::vector<cv::Point>>{polygon}, true, cv::Scalar(40, 40, 40), stroke, cv::LINE_AA);
+    else
+        cv::fillPoly(image, std::vector<std::vector<cv::Point>>{polygon}, cv::Scalar(40, 120, 220), cv::LINE_AA);
     ASSERT_TRUE(cv::imwrite(path, image));
 }
 
@@ -174,6 +178,7 @@ TEST_F(ViewBake, TheDefaultEndsOnTheViewTheImageShows) {
     for (const json& c : view["next_candidates"]) EXPECT_LE(c["score"].get<double>(), view["score"].get<double>() + 0.02);
     EXPECT_GE(view["seconds"].get<double>(), 0.0);
     EXPECT_GT(view["views_scored"].get<int>(), 10000);
+    EXPECT_FALSE(view["line_art"].get<bool>());
     vap::ViewRotation chosen;
     for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) chosen.m[r][k] = view["matrix"][r][k].get<double>();
@@ -210,6 +215,20 @@ TEST_F(ViewBake, TheDefaultEndsOnTheViewTheImageShows) {
         const double f = recompute_f(corners, turned, r["assignment"].get<std::vector<int>>(), report["options"]["w1"].get<double>());
         EXPECT_NEAR(r["objective"].get<double>(), f, 1e-9) << r["algorithm"];
     }
+}
+
+// The same box drawn as an outline, 4 pixels wide: the search scores the shape the outline encloses and ends
+// on a view as like the drawing as the filled one's (docs/vap.md, "Line art").
+TEST_F(ViewBake, AnOutlinedDrawingEndsOnTheViewItShows) {
+    const std::string mesh = write_box(path("box.obj"));
+    const vap::ViewRotation drawn = vap::view_from_angles(vap::MeshUp::Y, 40, 20, 35);
+    draw_box_seen(drawn, path("outline.png"), 4);
+    const st::ChildRun run = bake({path("outline.png"), mesh, "-o", path("outline.seam"), "--report", path("outline.json"), "--algo", "greedy"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json view = read_json(path("outline.json"))["view"];
+    EXPECT_TRUE(view["line_art"].get<bool>());
+    EXPECT_GT(view["score"].get<double>(), 0.95);
+    EXPECT_FALSE(view["axis_aligned"].get<bool>());
 }
 
 TEST_F(ViewBake, NamedViewsAndAnglesAreTaken) {

@@ -4,7 +4,7 @@ if(NOT TARGET seamless_bake_core)
 endif()
 find_package(CLI11 REQUIRED)
 
-add_executable(corner_tests corner_detector_test.cpp map_case_test.cpp)
+add_executable(corner_tests corner_detector_test.cpp map_case_test.cpp silhouette_target_test.cpp)
 target_link_libraries(corner_tests PRIVATE seamless_bake_core seamless_map_case GTest::gtest_main)
 gtest_discover_tests(corner_tests DISCOVERY_TIMEOUT 60)
 

@@ -411,9 +411,10 @@ std::unique_ptr<vap::Instance> searched_view(const ViewChoice& v, BakeOutcome* o
     search.mesh_up = v.options.mesh_up;
     search.stopped = [&] { return v.clock.stopped(); };
     search.pool = &v.pool;
-    const vap::SilhouetteScorer scorer(v.mesh.positions, v.mesh.indices, v.foreground.target, simplified_for_view_search(v.mesh));
-    const vap::ViewSearchResult found = vap::search_views(scorer, search);
     ViewSearchOutcome& report = outcome->view_search;
+    const vap::SilhouetteScorer scorer(v.mesh.positions, v.mesh.indices, silhouette_target(v.foreground.target, &report.line_art),
+                                       simplified_for_view_search(v.mesh));
+    const vap::ViewSearchResult found = vap::search_views(scorer, search);
     report.ranked = found.ranked;
     report.views_scored = found.views_scored;
     const size_t ties = std::min<size_t>(found.preferred.size(), kViewTiesTried);

@@ -92,6 +92,7 @@ struct ViewSearchOutcome {
     std::vector<double> tie_greedy_iou;      // the near ties' greedy IoU, in ranked's order of them (empty: no tie)
     size_t chosen = 0;                       // index into ranked
     int views_scored = 0;
+    bool line_art = false;  // the silhouettes were scored against the foreground's filled shape (silhouette_target)
     double seconds = 0;  // silhouettes and near ties; not the chosen view's instance, which the bake builds anyway
 };
 

@@ -119,6 +119,7 @@ nlohmann::json chosen_view_json(vap::MeshUp up, const BakeOutcome& outcome) {
     }
     view["tie_greedy_iou"] = search.tie_greedy_iou;
     view["views_scored"] = search.views_scored;
+    view["line_art"] = search.line_art;
     view["seconds"] = search.seconds;
     return view;
 }

@@ -101,4 +101,28 @@ Foreground image_foreground(const LoadedImage& image, int grid_size, const cv::M
     return result;
 }
 
+vap::CoverageTarget silhouette_target(const vap::CoverageTarget& foreground, bool* line_art) {
+    if (line_art) *line_art = false;
+    const int w = foreground.width, h = foreground.height;
+    if (w <= 0 || h <= 0 || foreground.foreground.size() != static_cast<size_t>(w) * h) return foreground;
+    // A border of background around the grid, so that the background touching the edge is one region.
+    cv::Mat padded = cv::Mat::zeros(h + 2, w + 2, CV_8U);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) padded.at<uint8_t>(y + 1, x + 1) = foreground.foreground[static_cast<size_t>(y) * w + x] ? 255 : 0;
+    constexpr uint8_t kOutside = 128;
+    cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(kOutside), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
+    vap::CoverageTarget filled = foreground;
+    size_t drawn = 0, inside = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t i = static_cast<size_t>(y) * w + x;
+            drawn += foreground.foreground[i] != 0;
+            filled.foreground[i] = padded.at<uint8_t>(y + 1, x + 1) != kOutside;
+            inside += filled.foreground[i];
+        }
+    if (!(static_cast<double>(drawn) < kLineArtShare * static_cast<double>(inside))) return foreground;
+    if (line_art) *line_art = true;
+    return filled;
+}
+
 }  // namespace seamless::bake
