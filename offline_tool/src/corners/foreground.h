@@ -41,10 +41,11 @@ struct Foreground {
 Foreground image_foreground(const LoadedImage& image, int grid_size, const cv::Mat& background_region = cv::Mat());
 
 // A foreground that covers less than this share of its filled shape (itself and the background it encloses,
-// which no path of background pixels joins to the grid's edge) is line art: strokes along a shape's edges,
+// which no path of background pixels, side by side, joins to the grid's edge: a stroke whose pixels touch
+// at their corners closes it) is line art: strokes along a shape's edges,
 // as outlined icon sets draw. A filled drawing with holes (a ring, a frame) covers more.
 constexpr double kLineArtShare = 0.5;
-// What the view search compares the mesh's silhouette with (docs/vap.md, "The view search"): the
+// What the view search compares the mesh's silhouette with (docs/vap.md, "Line art"): the
 // foreground, or for line art its filled shape, the outline the strokes draw. *line_art (optional) says which.
 vap::CoverageTarget silhouette_target(const vap::CoverageTarget& foreground, bool* line_art = nullptr);
 
