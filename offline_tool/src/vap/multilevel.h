@@ -20,9 +20,9 @@ constexpr int kMultilevelRatio = 4;
 // Whether ls-best takes the multilevel start on a mesh of `vertices` vertices: from `min_vertices`, and where
 // its first coarser level keeps at least as many vertices as the image has corners. With fewer than
 // kMultilevelRatio vertices a corner (a map: about two), greedy gives most vertices a corner of their own
-// and is near the optimum, while a cluster's vertices share one: the coarse start was never taken there,
-// only its time spent. Below that first level, levels are made as before, down to min_vertices, even with
-// fewer vertices than corners.
+// and is near the optimum, while a cluster's vertices share one: the coarse start does not reach greedy's F
+// there, and its levels would only cost time. Below that first level, levels are made as before, down to
+// min_vertices, even with fewer vertices than corners.
 inline bool takes_multilevel_start(int64_t vertices, int64_t corners, int64_t min_vertices) {
     return vertices >= min_vertices && vertices / kMultilevelRatio >= corners;
 }
