@@ -1,6 +1,7 @@
 // The view end to end (docs/vap.md, "The view"): --up bakes write the bytes of the baker before views were
 // rotations; --view auto ends on the side the image shows and says so in the report and the file; f can be
 // recomputed from the mesh file with the reported rotation; --view's names and angles, and its bad values.
+#include "bake/bake.h"
 #include "bake_process.h"
 #include "test_dir.h"
 #include "seamless/seamless.h"
@@ -178,7 +179,8 @@ TEST_F(ViewBake, TheDefaultEndsOnTheViewTheImageShows) {
     for (const json& c : view["next_candidates"]) EXPECT_LE(c["score"].get<double>(), view["score"].get<double>() + 0.02);
     EXPECT_GE(view["seconds"].get<double>(), 0.0);
     EXPECT_GT(view["views_scored"].get<int>(), 10000);
-    EXPECT_FALSE(view["line_art"].get<bool>());
+    EXPECT_FALSE(report["inputs"]["line_art"].get<bool>());
+    EXPECT_TRUE(report["best"]["shape_iou"].is_null());
     vap::ViewRotation chosen;
     for (int r = 0; r < 3; ++r)
         for (int k = 0; k < 3; ++k) chosen.m[r][k] = view["matrix"][r][k].get<double>();
@@ -225,10 +227,16 @@ TEST_F(ViewBake, AnOutlinedDrawingEndsOnTheViewItShows) {
     draw_box_seen(drawn, path("outline.png"), 4);
     const st::ChildRun run = bake({path("outline.png"), mesh, "-o", path("outline.seam"), "--report", path("outline.json"), "--algo", "greedy"});
     ASSERT_EQ(run.exit_code, 0) << run.err;
-    const json view = read_json(path("outline.json"))["view"];
-    EXPECT_TRUE(view["line_art"].get<bool>());
+    const json report = read_json(path("outline.json"));
+    const json& view = report["view"];
+    EXPECT_TRUE(report["inputs"]["line_art"].get<bool>());
     EXPECT_GT(view["score"].get<double>(), 0.95);
     EXPECT_FALSE(view["axis_aligned"].get<bool>());
+    // The flat state spreads over the box's outline, and is measured against that shape: no warning that
+    // t = 0 will not look like the drawing, though its IoU with the thin strokes themselves is low.
+    EXPECT_GT(report["best"]["shape_iou"].get<double>(), bake::kPoorCoverageIou);
+    EXPECT_LT(report["best"]["iou"].get<double>(), report["best"]["shape_iou"].get<double>());
+    for (const json& w : report["warnings"]) EXPECT_EQ(w.get<std::string>().find("covers the image poorly"), std::string::npos) << w;
 }
 
 TEST_F(ViewBake, NamedViewsAndAnglesAreTaken) {

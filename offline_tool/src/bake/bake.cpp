@@ -160,13 +160,16 @@ void add_warnings(const BakeOptions& options, const Mesh& mesh, BakeOutcome* out
                                     "(the flat layout, R, the camera); remove them if they are strays");
     if (every_triangle_flat(mesh))
         outcome->warnings.push_back("every triangle of the mesh has zero area (its corners on a line): t = 1 draws nothing");
-    if (const double written = outcome->fidelity.empty() ? 1.0 : outcome->fidelity[outcome->best].iou; written < kPoorCoverageIou) {
-        char text[320];
+    // Line art's flat state is measured against the shape its strokes draw: a mesh spread over that shape
+    // shows the strokes in its texture, and no mesh covers thin strokes alone.
+    const double written = outcome->fidelity.empty() ? 1.0 : outcome->line_art ? outcome->shape_iou : outcome->fidelity[outcome->best].iou;
+    if (written < kPoorCoverageIou) {
+        char text[360];
         const std::string view = vap::view_description(options.mesh_up, outcome->view);
         std::snprintf(text, sizeof text,
-                      "the written flat state covers the image poorly (IoU %.3f with its foreground): t = 0 will not look "
+                      "the written flat state covers the image poorly (IoU %.3f with %s): t = 0 will not look "
                       "like the image; the mesh seen from %s %s",
-                      written, view.c_str(),
+                      written, outcome->line_art ? "the shape its outline encloses" : "its foreground", view.c_str(),
                       options.view_mode == ViewMode::Search ? "was the view most like it (--view auto)"
                       : options.view_mode == ViewMode::UpTrial ? "was the view most like it of the three (--up auto)"
                                                                : "may not be the view that resembles it (try --view auto)");
@@ -395,6 +398,7 @@ struct ViewChoice {
     const BakeOptions& options;
     const Mesh& mesh;
     const Foreground& foreground;
+    const vap::CoverageTarget& shape;  // what the view search compares silhouettes with (silhouette_target)
     const vap::CoverageModel& coverage;
     const BakeClock& clock;
     vap::ThreadPool& pool;
@@ -412,8 +416,7 @@ std::unique_ptr<vap::Instance> searched_view(const ViewChoice& v, BakeOutcome* o
     search.stopped = [&] { return v.clock.stopped(); };
     search.pool = &v.pool;
     ViewSearchOutcome& report = outcome->view_search;
-    const vap::SilhouetteScorer scorer(v.mesh.positions, v.mesh.indices, silhouette_target(v.foreground.target, &report.line_art),
-                                       simplified_for_view_search(v.mesh));
+    const vap::SilhouetteScorer scorer(v.mesh.positions, v.mesh.indices, v.shape, simplified_for_view_search(v.mesh));
     const vap::ViewSearchResult found = vap::search_views(scorer, search);
     report.ranked = found.ranked;
     report.views_scored = found.views_scored;
@@ -561,10 +564,12 @@ BakeOutcome bake(const BakeOptions& given) {
     // The fidelity model: the image's foreground on the working grid, the mesh's triangles.
     clock.phase("setting up");
     const Foreground foreground = image_foreground(image, options.coverage_size, in.detection.background_region);
+    bool line_art = false;
+    const vap::CoverageTarget shape = silhouette_target(foreground.target, &line_art);
     const auto coverage = std::make_shared<const vap::CoverageModel>(in.corners, static_cast<int>(mesh.vertex_count()),
                                                                      mesh.indices, foreground.target);
     vap::ThreadPool pool(options.threads);
-    const ViewChoice choice{options, mesh, foreground, *coverage, clock, pool, [&](const vap::ViewRotation& view) {
+    const ViewChoice choice{options, mesh, foreground, shape, *coverage, clock, pool, [&](const vap::ViewRotation& view) {
         vap::InstanceOptions instance_options = options.instance;
         instance_options.view = view;
         try {
@@ -603,6 +608,11 @@ BakeOutcome bake(const BakeOptions& given) {
     outcome.detection = in.detection;
     outcome.detection.corners.clear();  // the instance holds them
     run_searches(options, *instance, start, pool, clock, *coverage, foreground, mesh, &outcome);
+    outcome.line_art = line_art;
+    if (line_art)  // the flat state against the shape the strokes draw, which its texture shows them on
+        outcome.shape_iou = vap::Coverage(vap::CoverageModel(in.corners, static_cast<int>(mesh.vertex_count()), mesh.indices, shape),
+                                          outcome.results[outcome.best].assignment)
+                                .iou();
     outcome.predicted_peak_bytes = budget.peak();
     rusage usage{};
     if (getrusage(RUSAGE_SELF, &usage) == 0) outcome.peak_bytes = static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // KiB on Linux

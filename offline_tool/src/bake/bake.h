@@ -92,7 +92,6 @@ struct ViewSearchOutcome {
     std::vector<double> tie_greedy_iou;      // the near ties' greedy IoU, in ranked's order of them (empty: no tie)
     size_t chosen = 0;                       // index into ranked
     int views_scored = 0;
-    bool line_art = false;  // the silhouettes were scored against the foreground's filled shape (silhouette_target)
     double seconds = 0;  // silhouettes and near ties; not the chosen view's instance, which the bake builds anyway
 };
 
@@ -111,6 +110,8 @@ struct ViewTrial {
 struct BakeOutcome {
     std::vector<vap::SearchResult> results;
     std::vector<FidelityMetrics> fidelity;  // one per result
+    bool line_art = false;   // the foreground is line art: the view search scored its filled shape (silhouette_target)
+    double shape_iou = -1;   // line art: the written flat state's IoU with that filled shape (else -1)
     size_t best = 0;            // index into results: the lowest searched objective F
     vap::ViewRotation view;                 // the view used
     ViewSearchOutcome view_search;          // --view auto's search (ranked empty otherwise)

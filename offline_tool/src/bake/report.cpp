@@ -39,7 +39,8 @@ nlohmann::json inputs_json(const BakeOptions& options, const BakeOutcome& outcom
             {"triangle_count", outcome.triangle_count},
             {"corner_count", outcome.corner_count},
             {"welded_vertices", outcome.welded_vertices},
-            {"unused_vertices", outcome.unused_vertices}};
+            {"unused_vertices", outcome.unused_vertices},
+            {"line_art", outcome.line_art}};
 }
 
 nlohmann::json detector_json(const BakeOptions& options, const CornerDetection& detection) {
@@ -119,7 +120,6 @@ nlohmann::json chosen_view_json(vap::MeshUp up, const BakeOutcome& outcome) {
     }
     view["tie_greedy_iou"] = search.tie_greedy_iou;
     view["views_scored"] = search.views_scored;
-    view["line_art"] = search.line_art;
     view["seconds"] = search.seconds;
     return view;
 }
@@ -166,6 +166,7 @@ std::string report_json(const BakeOptions& options, const vap::Instance& instanc
                       {"objective", best.value.f},
                       {"searched", best.value.searched},
                       {"iou", outcome.fidelity[outcome.best].iou},
+                      {"shape_iou", outcome.line_art ? json(outcome.shape_iou) : json(nullptr)},
                       {"index", outcome.best}};
     report["warnings"] = outcome.warnings;
     report["output"] = options.output_path;
