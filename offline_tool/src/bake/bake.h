@@ -110,8 +110,9 @@ struct ViewTrial {
 struct BakeOutcome {
     std::vector<vap::SearchResult> results;
     std::vector<FidelityMetrics> fidelity;  // one per result
-    bool line_art = false;   // the foreground is line art: the view search scored its filled shape (silhouette_target)
-    double shape_iou = -1;   // line art: the written flat state's IoU with that filled shape (else -1)
+    bool line_art = false;   // the foreground is line art (silhouette_target): --view auto scores its filled shape
+    double shape_iou = -1;   // line art: the written flat state's IoU with that filled shape (else -1); the
+                             // poor-coverage warning reads it
     size_t best = 0;            // index into results: the lowest searched objective F
     vap::ViewRotation view;                 // the view used
     ViewSearchOutcome view_search;          // --view auto's search (ranked empty otherwise)
