@@ -105,23 +105,18 @@ vap::CoverageTarget silhouette_target(const vap::CoverageTarget& foreground, boo
     if (line_art) *line_art = false;
     const int w = foreground.width, h = foreground.height;
     if (w <= 0 || h <= 0 || foreground.foreground.size() != static_cast<size_t>(w) * h) return foreground;
+    const cv::Mat drawn(h, w, CV_8U, const_cast<uint8_t*>(foreground.foreground.data()));  // 1 foreground, 0 not; read only
     // A border of background around the grid, so that the background touching the edge is one region.
-    cv::Mat padded = cv::Mat::zeros(h + 2, w + 2, CV_8U);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) padded.at<uint8_t>(y + 1, x + 1) = foreground.foreground[static_cast<size_t>(y) * w + x] ? 255 : 0;
-    constexpr uint8_t kOutside = 128;
+    cv::Mat padded;
+    cv::copyMakeBorder(drawn, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    constexpr uint8_t kOutside = 2;
     cv::floodFill(padded, cv::Point(0, 0), cv::Scalar(kOutside), nullptr, cv::Scalar(0), cv::Scalar(0), 4);
-    vap::CoverageTarget filled = foreground;
-    size_t drawn = 0, inside = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const size_t i = static_cast<size_t>(y) * w + x;
-            drawn += foreground.foreground[i] != 0;
-            filled.foreground[i] = padded.at<uint8_t>(y + 1, x + 1) != kOutside;
-            inside += filled.foreground[i];
-        }
-    if (!(static_cast<double>(drawn) < kLineArtShare * static_cast<double>(inside))) return foreground;
+    const cv::Mat inside = padded(cv::Rect(1, 1, w, h)) != kOutside;  // 255 in the filled shape
+    if (!(cv::countNonZero(drawn) < kLineArtShare * cv::countNonZero(inside))) return foreground;
     if (line_art) *line_art = true;
+    vap::CoverageTarget filled = foreground;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) filled.foreground[static_cast<size_t>(y) * w + x] = inside.at<uint8_t>(y, x) != 0;
     return filled;
 }
 

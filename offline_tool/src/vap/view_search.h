@@ -47,8 +47,9 @@ constexpr double kViewUnresolvedShare = 0.25;
 class SilhouetteScorer {
 public:
     // positions: m (x, y, z) in mesh coordinates; triangles: 3 indices each, < m. `foreground` is the
-    // image's on the working grid (the bake gives line art's filled shape: its silhouette_target). `coarse_triangles` (optional, indices < m): a simplified mesh over the
-    // same positions, drawn instead of the mesh at sizes below kViewFinalSize.
+    // image's on the working grid (the bake gives line art's filled shape: its silhouette_target).
+    // `coarse_triangles` (optional, indices < m): a simplified mesh over the same positions, drawn instead
+    // of the mesh at sizes below kViewFinalSize.
     SilhouetteScorer(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
                      const CoverageTarget& foreground, const std::vector<uint32_t>& coarse_triangles = {});
 
