@@ -556,7 +556,7 @@ TEST_F(BakeTest, DuplicateTrianglesChangeNoFigure) {
         ASSERT_EQ(run.exit_code, 0) << run.err;
         json p = read_json(path("p.json")), c = read_json(path("c.json"));
         EXPECT_EQ(c["inputs"]["triangle_count"].get<int>(), p["inputs"]["triangle_count"].get<int>() + 1000000);
-        p["view"].erase("seconds"), c["view"].erase("seconds");  // the search's time, the one figure that may differ
+        for (json* report : {&p, &c}) (*report)["view"].erase("seconds"), (*report)["view"].erase("stage_seconds");  // times may differ
         EXPECT_EQ(c["view"], p["view"]) << view;
         ASSERT_EQ(p["results"].size(), c["results"].size());
         for (size_t k = 0; k < p["results"].size(); ++k) {

@@ -178,6 +178,16 @@ TEST_F(ViewBake, TheDefaultEndsOnTheViewTheImageShows) {
     EXPECT_EQ(view["next_candidates"].size(), 5u);
     for (const json& c : view["next_candidates"]) EXPECT_LE(c["score"].get<double>(), view["score"].get<double>() + 0.02);
     EXPECT_GE(view["seconds"].get<double>(), 0.0);
+    // The stages' seconds, each stage by its name in docs/vap.md, within the search's.
+    double stages = 0;
+    for (const char* stage : {"rough", "coarse", "refined", "ranked", "preferred", "polished"}) {
+        ASSERT_TRUE(view["stage_seconds"][stage].is_number()) << stage;
+        EXPECT_GE(view["stage_seconds"][stage].get<double>(), 0.0) << stage;
+        stages += view["stage_seconds"][stage].get<double>();
+    }
+    EXPECT_EQ(view["stage_seconds"].size(), 6u);
+    EXPECT_GT(stages, 0.0);
+    EXPECT_LE(stages, view["seconds"].get<double>());
     EXPECT_GT(view["views_scored"].get<int>(), 10000);
     EXPECT_FALSE(report["inputs"]["line_art"].get<bool>());
     EXPECT_TRUE(report["best"]["shape_iou"].is_null());

@@ -146,6 +146,53 @@ TEST(SilhouetteScorer, RollsOfOneRasterisationEqualSeparateScores) {
         EXPECT_NEAR(rolls[k], scorer.score(view_from_angles(MeshUp::Y, 0, 0, 15 * k), kViewRefineSize), 0.03) << k;
 }
 
+// The first stages' score integrates each row of the silhouette across the foreground turned ahead of time:
+// close to the exact score at every roll (closer on the finer grid), the best roll's score too.
+TEST(SilhouetteScorer, TheFirstStagesScoreIsCloseToTheExactOne) {
+    const TestMesh l = prism(kL, 0.5), brick = box(1, 2, 3);
+    const struct {
+        const TestMesh* mesh;
+        CoverageTarget image;
+    } cases[] = {{&l, draw(turned(kL, 30), 200)}, {&brick, draw(hull_seen(brick, view_from_angles(MeshUp::Y, 40, 20, 35)), 300)}};
+    for (const auto& [size, most, mean] : {std::array<double, 3>{kViewRoughSize, 0.1, 0.015}, {kViewCoarseSize, 0.03, 0.005}}) {
+        double largest = 0, sum = 0;
+        int count = 0;
+        for (const auto& c : cases) {
+            const SilhouetteScorer scorer(c.mesh->positions, c.mesh->triangles, c.image);
+            for (int k = 0; k < 12; ++k) {
+                const ViewRotation view = view_from_angles(MeshUp::Y, -170 + 31.0 * k, -75 + 13.0 * k, 0);
+                const std::vector<double> turns = scorer.score_turns(view, static_cast<int>(size), kViewRolls);
+                const std::vector<double> exact = scorer.score_rolls(view, static_cast<int>(size), 0, 360.0 / kViewRolls, kViewRolls);
+                ASSERT_EQ(turns.size(), exact.size());
+                for (size_t r = 0; r < turns.size(); ++r) largest = std::max(largest, std::fabs(turns[r] - exact[r])), sum += std::fabs(turns[r] - exact[r]), ++count;
+                EXPECT_NEAR(*std::max_element(turns.begin(), turns.end()), *std::max_element(exact.begin(), exact.end()), most) << size << " " << k;
+            }
+        }
+        EXPECT_LT(largest, most) << size;
+        EXPECT_LT(sum / count, mean) << size;
+        EXPECT_GT(largest, 0) << size;  // an approximation, not the same sum
+    }
+}
+
+// The view from the other side draws the mirror image of a view's silhouette: one rasterisation scores both.
+TEST(SilhouetteScorer, BothSidesOfADirectionScoreAsEachAlone) {
+    const TestMesh l = prism(kL, 0.5);
+    const SilhouetteScorer scorer(l.positions, l.triangles, draw(turned(kL, 30), 200));
+    for (int k = 0; k < 10; ++k) {
+        const ViewRotation view = view_from_angles(MeshUp::Y, -150 + 33.0 * k, -60 + 12.0 * k, 0);
+        const auto both = scorer.score_turns_both(view, kViewCoarseSize, kViewRolls, 3);
+        ASSERT_EQ(both[0].size(), static_cast<size_t>(kViewRolls));
+        ASSERT_EQ(both[1].size(), 3u);
+        EXPECT_EQ(both[0], scorer.score_turns(view, kViewCoarseSize, kViewRolls));
+        const std::vector<double> other = scorer.score_turns(other_side(view), kViewCoarseSize, 3);
+        for (size_t r = 0; r < 3; ++r) EXPECT_NEAR(both[1][r], other[r], 1e-6) << k << " " << r;
+    }
+    // The L seen from the front at roll 30 and from behind (its mirror image) tell apart.
+    const auto front = scorer.score_turns_both(*named_view(MeshUp::Y, "front"), kViewCoarseSize, 3, 3);
+    EXPECT_GT(front[0][2], 0.85);
+    EXPECT_LT(front[1][2], 0.7);
+}
+
 // A closed part is drawn by its triangles of one facing alone (view_search.cpp, closed_part_triangles): the
 // same scores as drawing every triangle, which the scorer does for a part that is open.
 TEST(SilhouetteScorer, AClosedPartScoresAsEveryTriangleDrawn) {

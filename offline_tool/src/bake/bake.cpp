@@ -226,7 +226,7 @@ private:
 // The view search's first stages draw the mesh simplified to at most this many triangles (meshoptimizer,
 // within kViewSearchSimplifyError of the mesh's extent: under a cell of their 40- and 80-cell grids); its
 // final ranking draws the mesh itself.
-constexpr size_t kViewSearchTriangles = 4000;
+constexpr size_t kViewSearchTriangles = 1000;
 constexpr float kViewSearchSimplifyError = 0.01f;
 
 // Each triangle of `indices` once, in its first winding and place, without those with a repeated vertex:
@@ -420,6 +420,7 @@ std::unique_ptr<vap::Instance> searched_view(const ViewChoice& v, BakeOutcome* o
     const vap::ViewSearchResult found = vap::search_views(scorer, search);
     report.ranked = found.ranked;
     report.views_scored = found.views_scored;
+    report.stage_seconds = found.stage_seconds;
     const size_t ties = std::min<size_t>(found.preferred.size(), kViewTiesTried);
     std::unique_ptr<vap::Instance> instance;
     double best_iou = -1;

@@ -93,6 +93,7 @@ struct ViewSearchOutcome {
     size_t chosen = 0;                       // index into ranked
     int views_scored = 0;
     double seconds = 0;  // silhouettes and near ties; not the chosen view's instance, which the bake builds anyway
+    decltype(vap::ViewSearchResult::stage_seconds) stage_seconds{};
 };
 
 // One view axis tried by --up auto: the IoU with the image's foreground of the mesh seen along it

@@ -121,6 +121,9 @@ nlohmann::json chosen_view_json(vap::MeshUp up, const BakeOutcome& outcome) {
     view["tie_greedy_iou"] = search.tie_greedy_iou;
     view["views_scored"] = search.views_scored;
     view["seconds"] = search.seconds;
+    json stages = json::object();
+    for (size_t k = 0; k < search.stage_seconds.size(); ++k) stages[vap::ViewSearchResult::kStageNames[k]] = search.stage_seconds[k];  // docs/vap.md's stages
+    view["stage_seconds"] = stages;
     return view;
 }
 

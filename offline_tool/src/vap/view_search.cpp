@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cassert>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -73,14 +75,49 @@ struct SilhouetteScorer::Grid {
     }
 };
 
+// A first stage's foreground turned to each of the kViewRolls rolls: sampled (bilinear) at whole cells
+// around its centroid, u right and v up as a silhouette's cells, each row with its running integral (the
+// samples joined by straight lines), so that a run of a silhouette's cells is summed in a few steps.
+struct SilhouetteScorer::Turned {
+    int radius = 0, side = 0;  // u and v from -radius to radius, sample index u + radius; beyond: 0
+    std::vector<float> value, integral;  // per roll, side rows of side samples; integral: from the row's start
+    // The integral along row `row` of roll `roll` from its start to u (cells from the centroid).
+    float row_integral(int roll, int row, float u) const {
+        const size_t at = (static_cast<size_t>(roll) * side + row) * side;
+        const float p = u + static_cast<float>(radius);
+        if (!(p > 0)) return 0;
+        if (p >= static_cast<float>(side - 1)) return integral[at + side - 1];
+        const int i = static_cast<int>(p);
+        const float t = p - static_cast<float>(i), a = value[at + i], b = value[at + i + 1];
+        return integral[at + i] + t * (a + 0.5f * t * (b - a));
+    }
+    // The integral across roll `roll`'s samples from (u0, v) to (u1, v), linear between rows.
+    double run_integral(int roll, float v, float u0, float u1) const {
+        const float p = v + static_cast<float>(radius);
+        if (!(p > -1 && p < static_cast<float>(side))) return 0;
+        const int i = static_cast<int>(std::floor(p));
+        const float t = p - static_cast<float>(i);
+        double sum = 0;
+        if (i >= 0) sum += (1 - t) * (row_integral(roll, i, u1) - row_integral(roll, i, u0));
+        if (i + 1 < side) sum += t * (row_integral(roll, i + 1, u1) - row_integral(roll, i + 1, u0));
+        return sum;
+    }
+};
+
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
 // The silhouette of the mesh seen along a view on an N x N grid around its bounding circle (so that every
-// roll of it fits), as the covered cells' centres relative to their centroid, screen y up, in cells.
+// roll of it fits), as the covered cells' centres relative to their centroid, screen y up, in cells; and the
+// same cells as runs along the rows.
 struct Silhouette {
-    std::vector<float> x, y;
+    size_t cells = 0;
+    std::vector<float> x, y;  // empty unless asked for
+    struct Run {
+        float y, first, last;  // the row and its first and last cell's centres, as x and y above
+    };
+    std::vector<Run> runs;
 };
 
 // Per triangle: 1 where its connected part (triangles sharing vertices) is closed and consistently wound,
@@ -117,14 +154,28 @@ std::vector<uint8_t> closed_part_triangles(size_t vertex_count, const std::vecto
     return closed;
 }
 
+// floor and ceil of a grid coordinate (well inside int's range) as ints: without SSE4.1 std::floor and
+// std::ceil are not one instruction, and the rasteriser takes six a triangle.
+int floor_int(double x) {
+    const int t = static_cast<int>(x);  // towards zero
+    return t - (x < t);
+}
+int ceil_int(double x) {
+    const int t = static_cast<int>(x);
+    return t + (x > t);
+}
+
 // `closed`: closed_part_triangles of `triangles`; of those parts only the triangles facing the viewer
-// (positive area on the grid) are drawn.
+// (positive area on the grid) are drawn. `with_cells`: the cells' list too, else the runs alone.
 Silhouette rasterise(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
-                     const std::vector<uint8_t>& closed, const ViewRotation& view, int n) {
+                     const std::vector<uint8_t>& closed, const ViewRotation& view, int n, bool with_cells) {
     Silhouette s;
     const size_t m = positions.size() / 3;
     if (m == 0 || triangles.empty()) return s;
-    std::vector<double> px(m), py(m);
+    // Scratch kept per thread: the search draws thousands of silhouettes.
+    thread_local std::vector<double> px, py;
+    thread_local std::vector<uint8_t> mask;
+    px.resize(m), py.resize(m);
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (size_t i = 0; i < m; ++i) {
         const double* p = &positions[3 * i];
@@ -144,62 +195,107 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
         px[i] = (px[i] - (mx - r)) * inv_cell - 0.5;
         py[i] = (py[i] - (my - r)) * inv_cell - 0.5;
     }
-    std::vector<uint8_t> mask(static_cast<size_t>(n) * n, 0);
+    mask.assign(static_cast<size_t>(n) * n, 0);
+    int covered_i0 = n, covered_i1 = -1, covered_j0 = n, covered_j1 = -1;  // the box of the cells drawn
     for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
         const uint32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
         const double ax = px[a], ay = py[a], bx = px[b], by = py[b], cx = px[c], cy = py[c];
+        const int i0 = std::max(0, ceil_int(std::min({ax, bx, cx}))), i1 = std::min(n - 1, floor_int(std::max({ax, bx, cx})));
+        const int j0 = std::max(0, ceil_int(std::min({ay, by, cy}))), j1 = std::min(n - 1, floor_int(std::max({ay, by, cy})));
+        if (i0 > i1 || j0 > j1) continue;  // between cell centres
         const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
         if (area == 0 || (area < 0 && closed[t / 3])) continue;
-        const int i0 = std::max(0, static_cast<int>(std::ceil(std::min({ax, bx, cx}))));
-        const int i1 = std::min(n - 1, static_cast<int>(std::floor(std::max({ax, bx, cx}))));
-        const int j0 = std::max(0, static_cast<int>(std::ceil(std::min({ay, by, cy}))));
-        const int j1 = std::min(n - 1, static_cast<int>(std::floor(std::max({ay, by, cy}))));
+        covered_i0 = std::min(covered_i0, i0), covered_i1 = std::max(covered_i1, i1);
+        covered_j0 = std::min(covered_j0, j0), covered_j1 = std::max(covered_j1, j1);
+        // A cell centre is inside when its three edge functions, sign * (dx (j - y) - dy (i - x)) along each
+        // edge from (x, y) (the sign: the triangle's facing), are >= 0. The sign is folded into dx and dy
+        // (exactly: it is +-1), and a row's first terms are computed once.
         const double sign = area > 0 ? 1.0 : -1.0;
-        // A cell centre is inside when its three edge functions are >= 0.
-        const auto inside = [&](int i, int j) {
-            const double e0 = sign * ((bx - ax) * (j - ay) - (by - ay) * (i - ax));
-            const double e1 = sign * ((cx - bx) * (j - by) - (cy - by) * (i - bx));
-            const double e2 = sign * ((ax - cx) * (j - cy) - (ay - cy) * (i - cx));
-            return e0 >= 0 && e1 >= 0 && e2 >= 0;
+        struct Edge {
+            double x, y, dx, dy;
         };
-        // Each row's inside cells are one span (a triangle is convex): its ends solved from the edges, then
-        // moved to where the test itself changes, so that the span holds exactly the cells it accepts.
-        if (i1 - i0 < 8) {  // narrow: testing every cell not yet covered costs less than solving for the span
-            for (int j = j0; j <= j1; ++j)
-                for (int i = i0; i <= i1; ++i) {
-                    uint8_t& cell = mask[static_cast<size_t>(j) * n + i];
-                    if (!cell && inside(i, j)) cell = 1;
-                }
+        const Edge edges[3] = {{ax, ay, sign * (bx - ax), sign * (by - ay)},
+                               {bx, by, sign * (cx - bx), sign * (cy - by)},
+                               {cx, cy, sign * (ax - cx), sign * (ay - cy)}};
+        double row_terms[3];
+        const auto start_row = [&](int j) {
+            for (int e = 0; e < 3; ++e) row_terms[e] = edges[e].dx * (j - edges[e].y);
+        };
+        const auto inside = [&](int i) {
+            return row_terms[0] - edges[0].dy * (i - edges[0].x) >= 0 && row_terms[1] - edges[1].dy * (i - edges[1].x) >= 0 &&
+                   row_terms[2] - edges[2].dy * (i - edges[2].x) >= 0;
+        };
+        // Each row's inside cells are one span (a triangle is convex): its ends solved from the edges, and where
+        // an end lies within rounding of a cell centre, moved to where the test itself changes, so that the
+        // span holds exactly the cells it accepts.
+        if (i1 - i0 < 2) {  // one or two cells wide: testing them costs less than solving for the span
+            for (int j = j0; j <= j1; ++j) {
+                start_row(j);
+                uint8_t* row = &mask[static_cast<size_t>(j) * n];
+                for (int i = i0; i <= i1; ++i)
+                    if (!row[i] && inside(i)) row[i] = 1;
+            }
             continue;
         }
-        const double edges[3][3] = {{ax, ay, bx - ax}, {bx, by, cx - bx}, {cx, cy, ax - cx}};
-        const double rises[3] = {by - ay, cy - by, ay - cy};
+        double inverse_dy[3];
+        for (int e = 0; e < 3; ++e) inverse_dy[e] = edges[e].dy != 0 ? 1 / edges[e].dy : 0;
+        // Bounds this far from a cell centre decide it as the test does: their rounding is far smaller.
+        constexpr double kClearOfCentre = 1e-7;
+        const auto clear = [](double bound) {
+            const double above = bound - floor_int(bound);
+            return above > kClearOfCentre && above < 1 - kClearOfCentre;
+        };
         for (int j = j0; j <= j1; ++j) {
+            start_row(j);
             double lo = i0, hi = i1;
-            for (int e = 0; e < 3; ++e) {
-                // sign * (dx * (j - y) - dy * (i - x)) >= 0: a bound on i unless the edge is horizontal.
-                const double dy = sign * rises[e], c = sign * edges[e][2] * (j - edges[e][1]);
-                if (dy > 0) hi = std::min(hi, edges[e][0] + c / dy);
-                else if (dy < 0) lo = std::max(lo, edges[e][0] + c / dy);
+            bool row_open = true;
+            for (int e = 0; e < 3; ++e) {  // dx (j - y) >= dy (i - x): a bound on i, or on the row if the edge is horizontal
+                if (edges[e].dy > 0) hi = std::min(hi, edges[e].x + row_terms[e] * inverse_dy[e]);
+                else if (edges[e].dy < 0) lo = std::max(lo, edges[e].x + row_terms[e] * inverse_dy[e]);
+                else row_open = row_open && row_terms[e] >= 0;
             }
-            if (!(lo <= hi + 1)) continue;
-            int first = std::max(i0, static_cast<int>(std::ceil(lo)) - 1), last = std::min(i1, static_cast<int>(std::floor(hi)) + 1);
-            while (first <= last && !inside(first, j)) ++first;
-            while (last >= first && !inside(last, j)) --last;
+            if (!row_open || !(lo <= hi + 1)) continue;
+            int first, last;
+            if (clear(lo) && clear(hi)) {
+                first = ceil_int(lo), last = floor_int(hi);
+            } else {
+                first = std::max(i0, ceil_int(lo) - 1), last = std::min(i1, floor_int(hi) + 1);
+                while (first <= last && !inside(first)) ++first;
+                while (last >= first && !inside(last)) --last;
+            }
             if (first <= last) std::fill(mask.begin() + static_cast<size_t>(j) * n + first, mask.begin() + static_cast<size_t>(j) * n + last + 1, 1);
         }
     }
     double sx = 0, sy = 0;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i)
-            if (mask[static_cast<size_t>(j) * n + i]) {
-                s.x.push_back(static_cast<float>(i));
-                s.y.push_back(static_cast<float>(j));
-                sx += i, sy += j;
-            }
-    if (s.x.empty()) return s;
-    const float cx = static_cast<float>(sx / s.x.size()), cy = static_cast<float>(sy / s.x.size());
-    for (size_t k = 0; k < s.x.size(); ++k) s.x[k] -= cx, s.y[k] -= cy;
+    size_t count = 0;
+    for (int j = covered_j0; j <= covered_j1; ++j) {
+        const uint8_t* row = &mask[static_cast<size_t>(j) * n];
+        for (int i = covered_i0; i <= covered_i1; ++i) {
+            if (!row[i]) continue;
+            int last = i;
+            while (last < covered_i1 && row[last + 1]) ++last;
+            s.runs.push_back({static_cast<float>(j), static_cast<float>(i), static_cast<float>(last)});
+            const double cells = last - i + 1;
+            count += static_cast<size_t>(last - i + 1);
+            sx += 0.5 * (i + last) * cells, sy += j * cells;
+            i = last;
+        }
+    }
+    s.cells = count;
+    if (count == 0) return s;
+    const float cx = static_cast<float>(sx / count), cy = static_cast<float>(sy / count);
+    if (with_cells) {
+        s.x.resize(count), s.y.resize(count);
+        size_t k = 0;
+        for (const Silhouette::Run& run : s.runs) {
+            const int first = static_cast<int>(run.first), cells = static_cast<int>(run.last) - first + 1;
+            float* x = &s.x[k];
+            float* y = &s.y[k];
+            for (int c = 0; c < cells; ++c) x[c] = static_cast<float>(first + c) - cx, y[c] = run.y - cy;
+            k += static_cast<size_t>(cells);
+        }
+    }
+    for (Silhouette::Run& run : s.runs) run.y -= cy, run.first -= cx, run.last -= cx;
     return s;
 }
 
@@ -220,11 +316,12 @@ struct Pose {
 
 ViewRotation pose_view(MeshUp up, const Pose& p) { return view_from_angles(up, p.azimuth, p.elevation, p.roll); }
 
-// Points evenly spread over the sphere (a Fibonacci lattice), as (azimuth, elevation) in degrees.
-std::vector<std::pair<double, double>> sphere_directions(int count) {
+// Points evenly spread over the upper half of the sphere, count / 2 of them (the upper half of a Fibonacci
+// lattice of count points), as (azimuth, elevation) in degrees.
+std::vector<std::pair<double, double>> upper_sphere_directions(int count) {
     std::vector<std::pair<double, double>> out;
     const double golden = kPi * (3 - std::sqrt(5.0));
-    for (int k = 0; k < count; ++k) {
+    for (int k = 0; k < count / 2; ++k) {
         const double y = 1 - (k + 0.5) * 2.0 / count;
         const double azimuth = std::remainder(golden * k, 2 * kPi);
         out.push_back({azimuth * 180 / kPi, std::asin(y) * 180 / kPi});
@@ -290,31 +387,40 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
     pose->score = s[static_cast<size_t>(best)];
 }
 
-// Pattern search from `pose` at grid size `size`: the direction moves by `step` degrees in azimuth or
-// elevation, the roll follows (or the roll alone moves by `step`); the step halves when no move helps,
-// down to `last_step`.
-Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, double step, double last_step,
-            const std::function<bool()>& stopped, int* scored) {
-    ScoreMemo memo;
-    best_of_rolls(scorer, up, &pose, step, size, &memo, scored);
-    for (int round = 0; round < 48 && step >= last_step && !(stopped && stopped()); ++round) {
-        Pose best = pose;
-        const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
-        for (const auto& move : moves) {
-            if (pose.upright_only && move[0] == 0 && move[1] == 0) continue;  // its roll stays 0
-            Pose next = pose;
-            next.azimuth = std::remainder(pose.azimuth + move[0], 360.0);
-            const double highest = pose.upright_only ? kUprightElevation : 90.0;
-            next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
-            if (next.elevation == pose.elevation && move[1] != 0) continue;
-            best_of_rolls(scorer, up, &next, step, size, &memo, scored);
-            if (next.score > best.score) best = next;
-        }
-        if (best.score > pose.score) pose = best;
-        else step /= 2;
+// A pattern search from a pose at grid size `size`: the direction moves by `step` degrees in azimuth or
+// elevation, the roll follows (or the roll alone moves by `step`); the step halves when no move helps.
+struct Refinement {
+    Refinement(const SilhouetteScorer& scorer, MeshUp up, Pose start, int size, double step)
+        : scorer(scorer), up(up), pose(start), size(size), step(step) {
+        best_of_rolls(scorer, up, &pose, step, size, &memo, &scored);
     }
-    return pose;
-}
+    // Moves while the step is at least `last_step` (and fewer than 48 rounds have been run).
+    void run(double last_step, const std::function<bool()>& stopped) {
+        for (; rounds < 48 && step >= last_step && !(stopped && stopped()); ++rounds) {
+            Pose best = pose;
+            const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
+            for (const auto& move : moves) {
+                if (pose.upright_only && move[0] == 0 && move[1] == 0) continue;  // its roll stays 0
+                Pose next = pose;
+                next.azimuth = std::remainder(pose.azimuth + move[0], 360.0);
+                const double highest = pose.upright_only ? kUprightElevation : 90.0;
+                next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
+                if (next.elevation == pose.elevation && move[1] != 0) continue;
+                best_of_rolls(scorer, up, &next, step, size, &memo, &scored);
+                if (next.score > best.score) best = next;
+            }
+            if (best.score > pose.score) pose = best;
+            else step /= 2;
+        }
+    }
+    const SilhouetteScorer& scorer;
+    MeshUp up;
+    Pose pose;
+    int size;
+    double step;
+    ScoreMemo memo;
+    int scored = 0, rounds = 0;
+};
 
 }  // namespace
 
@@ -350,6 +456,36 @@ SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const s
     }
     for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize}) grids_.push_back({size, make_grid(size)});
     grids_.push_back({final_size_, final_grid});
+    for (int size : {kViewRoughSize, kViewCoarseSize}) turned_.push_back({size, make_turned(*foreground_grid(size))});
+}
+
+std::shared_ptr<const SilhouetteScorer::Turned> SilhouetteScorer::make_turned(const Grid& f) {
+    auto t = std::make_shared<Turned>();
+    const int stride = f.width + 2;
+    const double ox = f.centre_x + 0.5, oy = f.centre_y + 0.5;  // the centroid in the border's coordinates
+    double reach = 0;  // the farthest foreground cell's centre from the centroid
+    for (int y = 1; y <= f.height; ++y)
+        for (int x = 1; x <= f.width; ++x)
+            if (f.value[static_cast<size_t>(y) * stride + x] > 0) reach = std::max(reach, std::hypot(x - ox, y - oy));
+    t->radius = static_cast<int>(std::ceil(reach)) + 2;  // and the bilinear lookup's cell beyond it
+    t->side = 2 * t->radius + 1;
+    const size_t row = static_cast<size_t>(t->side), plane = row * row;
+    t->value.assign(plane * kViewRolls, 0.0f);
+    t->integral.assign(plane * kViewRolls, 0.0f);
+    for (int r = 0; r < kViewRolls; ++r) {
+        const double a = 2 * kPi * r / kViewRolls, c = std::cos(a), s = std::sin(a);
+        for (int j = 0; j < t->side; ++j) {
+            float* value = &t->value[r * plane + j * row];
+            float* integral = &t->integral[r * plane + j * row];
+            const double v = j - t->radius;
+            for (int i = 0; i < t->side; ++i) {
+                const double u = i - t->radius;  // turned as score_rolls turns a silhouette's cell
+                value[i] = f.at(static_cast<float>(ox + (c * u - s * v)), static_cast<float>(oy - (s * u + c * v)));
+                if (i > 0) integral[i] = integral[i - 1] + 0.5f * (value[i - 1] + value[i]);
+            }
+        }
+    }
+    return t;
 }
 
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::foreground_grid(int size) const {
@@ -402,9 +538,9 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
     const Grid& f = *grid;
     if (!(f.area > 0)) return scores;
     const Shape& shape = size < kViewFinalSize && !coarse_.triangles.empty() ? coarse_ : full_;
-    const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size);
-    if (s.x.empty()) return scores;
-    const double k = std::sqrt(f.area / static_cast<double>(s.x.size()));  // foreground cells per silhouette cell
+    const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size, true);
+    if (s.cells == 0) return scores;
+    const double k = std::sqrt(f.area / static_cast<double>(s.cells));  // foreground cells per silhouette cell
     for (int r = 0; r < rolls; ++r) {
         const double a = (roll0 + r * step) * kPi / 180;
         const double c = std::cos(a) * k, sn = std::sin(a) * k;
@@ -420,6 +556,38 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
 }
 
 double SilhouetteScorer::score(const ViewRotation& view, int size) const { return score_rolls(view, size, 0, 0, 1)[0]; }
+
+std::vector<double> SilhouetteScorer::score_turns(const ViewRotation& view, int size, int rolls) const {
+    return score_turns_both(view, size, rolls, 0)[0];
+}
+
+std::array<std::vector<double>, 2> SilhouetteScorer::score_turns_both(const ViewRotation& view, int size, int rolls, int other_rolls) const {
+    assert(rolls >= 0 && rolls <= kViewRolls && other_rolls >= 0 && other_rolls <= kViewRolls);
+    std::array<std::vector<double>, 2> scores = {std::vector<double>(static_cast<size_t>(rolls), 0.0),
+                                                 std::vector<double>(static_cast<size_t>(other_rolls), 0.0)};
+    const auto found = std::find_if(turned_.begin(), turned_.end(), [&](const auto& t) { return t.first == size; });
+    assert(found != turned_.end());
+    const Grid& f = *foreground_grid(size);
+    const Turned& turned = *found->second;
+    if (!(f.area > 0) || rolls + other_rolls == 0) return scores;
+    const Shape& shape = !coarse_.triangles.empty() ? coarse_ : full_;
+    const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size, false);
+    if (s.cells == 0) return scores;
+    const double k = std::sqrt(f.area / static_cast<double>(s.cells));  // foreground cells per silhouette cell
+    const float kf = static_cast<float>(k), half = 0.5f * kf;
+    for (int side = 0; side < 2; ++side)
+        for (int r = 0; r < (side == 0 ? rolls : other_rolls); ++r) {
+            // A run of cells x..x' on row y covers u from k (x - 1/2) to k (x' + 1/2) at v = k y; the other
+            // side's picture is the mirror image, u reversed.
+            double integral = 0;
+            for (const Silhouette::Run& run : s.runs)
+                integral += side == 0 ? turned.run_integral(r, kf * run.y, kf * run.first - half, kf * run.last + half)
+                                      : turned.run_integral(r, kf * run.y, -kf * run.last - half, -kf * run.first + half);
+            const double intersection = std::min(integral * k, f.area);  // each row k cells high
+            scores[static_cast<size_t>(side)][static_cast<size_t>(r)] = intersection / (2 * f.area - intersection);
+        }
+    return scores;
+}
 
 namespace {
 
@@ -450,28 +618,74 @@ std::vector<ViewRotation> axis_aligned_views(MeshUp up) {
 
 namespace {
 
-// The directions sampled: the six axis directions first, then options.directions spread over the sphere.
-std::vector<std::pair<double, double>> sampled_directions(MeshUp up, int count) {
-    std::vector<std::pair<double, double>> directions = axis_directions(up);
-    for (const auto& d : sphere_directions(count)) directions.push_back(d);
-    return directions;
+// The directions sampled: the six axis directions first, then count / 2 directions spread over the upper half
+// of the sphere, then the opposite of each, in the same order: the view from the other side of a direction
+// draws its silhouette's mirror image (other_side), so that one rasterisation serves both.
+struct SampledDirections {
+    std::vector<std::pair<double, double>> angles;  // (azimuth, elevation)
+    size_t pairs = 0;
+    // The opposite direction's index, or -1 for an axis direction (scored alone: a top or bottom view's roll
+    // 0 is not its opposite's mirror image).
+    long opposite(size_t k) const {
+        if (k < 6) return -1;
+        return static_cast<long>(k < 6 + pairs ? k + pairs : k - pairs);
+    }
+};
+
+SampledDirections sampled_directions(MeshUp up, int count) {
+    SampledDirections d;
+    d.angles = axis_directions(up);
+    const std::vector<std::pair<double, double>> upper = upper_sphere_directions(count);
+    d.pairs = upper.size();
+    for (const auto& a : upper) d.angles.push_back(a);
+    for (const auto& [azimuth, elevation] : upper) d.angles.push_back({std::remainder(azimuth + 180, 360.0), -elevation});
+    return d;
 }
+
+// Times the stages into ViewSearchResult::stage_seconds, one lap a stage.
+class StageClock {
+public:
+    explicit StageClock(ViewSearchResult* result) : result_(result), last_(std::chrono::steady_clock::now()) {}
+    void lap() {
+        const auto now = std::chrono::steady_clock::now();
+        if (stage_ < result_->stage_seconds.size()) result_->stage_seconds[stage_++] = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+    }
+
+private:
+    ViewSearchResult* result_;
+    std::chrono::steady_clock::time_point last_;
+    size_t stage_ = 0;
+};
 
 // Stage 1: every sampled direction at every roll on the rough grid; the directions kept (the six axis
 // directions, the best by their best roll, the best upright by roll 0, each with those within
 // kViewRoughMargin of its best) scored again on the coarse grid. The poses of that grid.
-std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
+std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result,
+                               StageClock* clock) {
     const MeshUp up = options.mesh_up;
     const auto stopped = [&] { return options.stopped && options.stopped(); };
-    const std::vector<std::pair<double, double>> directions = sampled_directions(up, options.directions);
-    const int rolls = std::max(options.rolls, 1);
+    const SampledDirections sampled = sampled_directions(up, options.directions);
+    const std::vector<std::pair<double, double>>& directions = sampled.angles;
+    const int rolls = kViewRolls;
     const double roll_step = 360.0 / rolls;
     const auto direction_view = [&](size_t k) { return view_from_angles(up, directions[k].first, directions[k].second, 0); };
+    // Scores the first counts[k] rolls of direction k on grid `size` into out[k], for every k with a count,
+    // an opposite pair with one rasterisation.
+    const auto score_directions = [&](int size, const std::vector<int>& counts, std::vector<std::vector<double>>* out) {
+        for_each_index(options.pool, 6 + sampled.pairs, [&](size_t k) {  // the axis directions and the upper half
+            if (k >= 6 && stopped()) return;  // the axis directions always
+            const long opposite = sampled.opposite(k);
+            const int opposite_count = opposite < 0 ? 0 : counts[static_cast<size_t>(opposite)];
+            if (counts[k] == 0 && opposite_count == 0) return;
+            auto both = scorer.score_turns_both(direction_view(k), size, counts[k], opposite_count);
+            (*out)[k] = std::move(both[0]);
+            if (opposite >= 0) (*out)[static_cast<size_t>(opposite)] = std::move(both[1]);
+        });
+    };
     std::vector<std::vector<double>> rough(directions.size());
-    for_each_index(options.pool, directions.size(), [&](size_t k) {
-        if (k >= 6 && stopped()) return;  // the axis directions always
-        rough[k] = scorer.score_rolls(direction_view(k), kViewRoughSize, 0, roll_step, rolls);
-    });
+    score_directions(kViewRoughSize, std::vector<int>(directions.size(), rolls), &rough);
+    clock->lap();
     // Kept whole (every roll) or upright only (roll 0 alone: it was kept for its upright roll only).
     enum class Kept : char { No, Upright, Whole };
     std::vector<Kept> kept(directions.size(), Kept::No);
@@ -494,12 +708,12 @@ std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchO
     keep_best(order, [&](size_t k) { return *std::max_element(rough[k].begin(), rough[k].end()); }, options.kept_directions,
               Kept::Whole);
 
+    std::vector<int> coarse_rolls(directions.size(), 0);
+    for (size_t k = 0; k < directions.size(); ++k) coarse_rolls[k] = kept[k] == Kept::Whole ? rolls : kept[k] == Kept::Upright ? 1 : 0;
     std::vector<std::vector<double>> coarse(directions.size());
-    for_each_index(options.pool, directions.size(), [&](size_t k) {
-        if (kept[k] == Kept::No || (k >= 6 && stopped())) return;
-        coarse[k] = scorer.score_rolls(direction_view(k), kViewCoarseSize, 0, roll_step, kept[k] == Kept::Whole ? rolls : 1);
-    });
+    score_directions(kViewCoarseSize, coarse_rolls, &coarse);
     result->kept_directions = static_cast<int>(std::count_if(kept.begin(), kept.end(), [](Kept k) { return k != Kept::No; }));
+    clock->lap();
     std::vector<Pose> poses;
     for (size_t k = 0; k < directions.size(); ++k) {
         result->views_scored += static_cast<int>(coarse[k].size());
@@ -510,7 +724,9 @@ std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchO
 }
 
 // Stage 2: the seeds, the best poses at least 15 degrees apart and the best upright ones (roll 0, refined
-// with roll 0 kept), each refined on the refinement grid.
+// with roll 0 kept), each refined on the refinement grid, steps from kViewRefineFirstStep down to
+// kViewRefineLastStep.
+constexpr double kViewRefineFirstStep = 8, kViewRefineLastStep = 0.5;
 std::vector<Pose> refined_seeds(const SilhouetteScorer& scorer, const ViewSearchOptions& options,
                                 const std::vector<Pose>& poses, ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
@@ -534,11 +750,15 @@ std::vector<Pose> refined_seeds(const SilhouetteScorer& scorer, const ViewSearch
     };
     pick(false, 8);
     pick(true, 4);
-    std::vector<int> refine_scored(seeds.size(), 0);
+    std::vector<std::optional<Refinement>> refinements(seeds.size());
     for_each_index(options.pool, seeds.size(), [&](size_t k) {
-        seeds[k] = refine(scorer, up, seeds[k], kViewRefineSize, 8, 0.5, options.stopped, &refine_scored[k]);
+        refinements[k].emplace(scorer, up, seeds[k], kViewRefineSize, kViewRefineFirstStep);
+        refinements[k]->run(kViewRefineLastStep, options.stopped);
     });
-    for (int s : refine_scored) result->views_scored += s;
+    for (size_t k = 0; k < seeds.size(); ++k) {
+        seeds[k] = refinements[k]->pose;
+        result->views_scored += refinements[k]->scored;
+    }
     return seeds;
 }
 
@@ -676,7 +896,10 @@ void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& o
         if (c.axis_aligned || !c.upright) return;
         const ViewAngles a = view_angles(up, c.view);
         Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
-        pose = refine(scorer, up, pose, scorer.final_size(), 1, 0.25, options.stopped, &polish_scored[k]);
+        Refinement polish(scorer, up, pose, scorer.final_size(), 1);
+        polish.run(0.25, options.stopped);
+        pose = polish.pose;
+        polish_scored[k] = polish.scored;
         if (pose.score <= c.score) return;
         c.view = pose_view(up, pose);
         c.score = pose.score;
@@ -695,12 +918,17 @@ void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& o
 
 ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options) {
     ViewSearchResult result;
-    const std::vector<Pose> poses = coarse_poses(scorer, options, &result);
+    StageClock clock(&result);
+    const std::vector<Pose> poses = coarse_poses(scorer, options, &result, &clock);
     const std::vector<Pose> seeds = refined_seeds(scorer, options, poses, &result);
+    clock.lap();
     rank_finalists(scorer, options, seeds, &result);
+    clock.lap();
     const PreferredClass preferred = choose_preferred(&result);
     prefer_seen_from_above(scorer, options, preferred, &result);
+    clock.lap();
     polish_preferred(scorer, options, &result);
+    clock.lap();
     return result;
 }
 

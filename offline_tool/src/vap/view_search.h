@@ -6,8 +6,10 @@
 #include "vap/coverage.h"
 #include "vap/view.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <vector>
 
@@ -28,6 +30,8 @@ constexpr double kViewTieMargin = 0.005;
 // The silhouettes' resolutions: the longest side of the foreground's grid in the four stages (every
 // sampled view, rough; the directions kept from it; the local refinement; the final ranking).
 constexpr int kViewRoughSize = 20;
+// The first stages score every direction at this many rolls, 360 / kViewRolls degrees apart from roll 0.
+constexpr int kViewRolls = 24;
 // The rough pass keeps, besides its best directions by count, every direction whose score there is within
 // this of the best: the rough grid's score strays from the coarse grid's by a few hundredths (more on
 // silhouettes a few cells wide), and a ring of directions that score alike (an object turned about its
@@ -60,6 +64,14 @@ public:
     // The same for `rolls` rolls of one direction: roll k turns `view`'s picture by roll0 + k * step
     // degrees, counter-clockwise. One rasterisation for all of them.
     std::vector<double> score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const;
+    // The first stages' score (size kViewRoughSize or kViewCoarseSize) of the first `rolls` (0 to
+    // kViewRolls) of the kViewRolls rolls of `view`: score_rolls', with each row of the silhouette's cells
+    // summed as an integral across the foreground turned to that roll ahead of time (docs/vap.md). It
+    // stays within a few hundredths of score_rolls and costs a row what that costs a cell.
+    std::vector<double> score_turns(const ViewRotation& view, int size, int rolls) const;
+    // score_turns of `view` (its first `rolls` rolls) and of other_side(view) (its first `other_rolls`), from
+    // one rasterisation: the other side's picture is the mirror image. Either count may be 0.
+    std::array<std::vector<double>, 2> score_turns_both(const ViewRotation& view, int size, int rolls, int other_rolls) const;
     // The final ranking's grid size (kViewFinalSize, or finer where the foreground's detail needs it).
     int final_size() const { return final_size_; }
 
@@ -69,6 +81,8 @@ private:
     // at once), any other made per call.
     std::shared_ptr<const Grid> foreground_grid(int size) const;
     std::shared_ptr<const Grid> make_grid(int size) const;
+    struct Turned;
+    static std::shared_ptr<const Turned> make_turned(const Grid& grid);
     struct Shape {
         std::vector<double> positions;
         std::vector<uint32_t> triangles;
@@ -78,6 +92,7 @@ private:
     CoverageTarget foreground_;
     int final_size_ = kViewFinalSize;
     std::vector<std::pair<int, std::shared_ptr<const Grid>>> grids_;
+    std::vector<std::pair<int, std::shared_ptr<const Turned>>> turned_;  // the first stages' sizes
 };
 
 struct ViewCandidate {
@@ -88,8 +103,7 @@ struct ViewCandidate {
 
 struct ViewSearchOptions {
     MeshUp mesh_up = MeshUp::Y;      // what "upright" means
-    int directions = 600;            // sampled directions of the first stage, each at `rolls` rolls
-    int rolls = 24;
+    int directions = 600;            // sampled directions of the first stage (opposite pairs), each at kViewRolls rolls
     // The directions the rough stage passes on to the coarse one: those whose best roll scores highest, and
     // those whose upright roll (roll 0) does, among the directions that have one; and, of each, those
     // within kViewRoughMargin of the best.
@@ -111,6 +125,9 @@ struct ViewSearchResult {
     std::vector<ViewCandidate> preferred;
     int views_scored = 0;  // silhouettes scored, every roll counted
     int kept_directions = 0;  // directions the rough pass passed on to the coarse grid, the six axis ones included
+    // Wall-clock seconds of the stages (docs/vap.md, "The view search", 1. to 6.), in that order.
+    static constexpr const char* kStageNames[] = {"rough", "coarse", "refined", "ranked", "preferred", "polished"};
+    std::array<double, std::size(kStageNames)> stage_seconds{};
 };
 
 ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options);
