@@ -387,40 +387,31 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
     pose->score = s[static_cast<size_t>(best)];
 }
 
-// A pattern search from a pose at grid size `size`: the direction moves by `step` degrees in azimuth or
-// elevation, the roll follows (or the roll alone moves by `step`); the step halves when no move helps.
-struct Refinement {
-    Refinement(const SilhouetteScorer& scorer, MeshUp up, Pose start, int size, double step)
-        : scorer(scorer), up(up), pose(start), size(size), step(step) {
-        best_of_rolls(scorer, up, &pose, step, size, &memo, &scored);
-    }
-    // Moves while the step is at least `last_step` (and fewer than 48 rounds have been run).
-    void run(double last_step, const std::function<bool()>& stopped) {
-        for (; rounds < 48 && step >= last_step && !(stopped && stopped()); ++rounds) {
-            Pose best = pose;
-            const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
-            for (const auto& move : moves) {
-                if (pose.upright_only && move[0] == 0 && move[1] == 0) continue;  // its roll stays 0
-                Pose next = pose;
-                next.azimuth = std::remainder(pose.azimuth + move[0], 360.0);
-                const double highest = pose.upright_only ? kUprightElevation : 90.0;
-                next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
-                if (next.elevation == pose.elevation && move[1] != 0) continue;
-                best_of_rolls(scorer, up, &next, step, size, &memo, &scored);
-                if (next.score > best.score) best = next;
-            }
-            if (best.score > pose.score) pose = best;
-            else step /= 2;
-        }
-    }
-    const SilhouetteScorer& scorer;
-    MeshUp up;
-    Pose pose;
-    int size;
-    double step;
+// Pattern search from `pose` at grid size `size`: the direction moves by `step` degrees in azimuth or
+// elevation, the roll follows (or the roll alone moves by `step`); the step halves when no move helps,
+// down to `last_step`.
+Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, double step, double last_step,
+            const std::function<bool()>& stopped, int* scored) {
     ScoreMemo memo;
-    int scored = 0, rounds = 0;
-};
+    best_of_rolls(scorer, up, &pose, step, size, &memo, scored);
+    for (int round = 0; round < 48 && step >= last_step && !(stopped && stopped()); ++round) {
+        Pose best = pose;
+        const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
+        for (const auto& move : moves) {
+            if (pose.upright_only && move[0] == 0 && move[1] == 0) continue;  // its roll stays 0
+            Pose next = pose;
+            next.azimuth = std::remainder(pose.azimuth + move[0], 360.0);
+            const double highest = pose.upright_only ? kUprightElevation : 90.0;
+            next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
+            if (next.elevation == pose.elevation && move[1] != 0) continue;
+            best_of_rolls(scorer, up, &next, step, size, &memo, scored);
+            if (next.score > best.score) best = next;
+        }
+        if (best.score > pose.score) pose = best;
+        else step /= 2;
+    }
+    return pose;
+}
 
 }  // namespace
 
@@ -724,9 +715,7 @@ std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchO
 }
 
 // Stage 2: the seeds, the best poses at least 15 degrees apart and the best upright ones (roll 0, refined
-// with roll 0 kept), each refined on the refinement grid, steps from kViewRefineFirstStep down to
-// kViewRefineLastStep.
-constexpr double kViewRefineFirstStep = 8, kViewRefineLastStep = 0.5;
+// with roll 0 kept), each refined on the refinement grid.
 std::vector<Pose> refined_seeds(const SilhouetteScorer& scorer, const ViewSearchOptions& options,
                                 const std::vector<Pose>& poses, ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
@@ -750,15 +739,11 @@ std::vector<Pose> refined_seeds(const SilhouetteScorer& scorer, const ViewSearch
     };
     pick(false, 8);
     pick(true, 4);
-    std::vector<std::optional<Refinement>> refinements(seeds.size());
+    std::vector<int> refine_scored(seeds.size(), 0);
     for_each_index(options.pool, seeds.size(), [&](size_t k) {
-        refinements[k].emplace(scorer, up, seeds[k], kViewRefineSize, kViewRefineFirstStep);
-        refinements[k]->run(kViewRefineLastStep, options.stopped);
+        seeds[k] = refine(scorer, up, seeds[k], kViewRefineSize, 8, 0.5, options.stopped, &refine_scored[k]);
     });
-    for (size_t k = 0; k < seeds.size(); ++k) {
-        seeds[k] = refinements[k]->pose;
-        result->views_scored += refinements[k]->scored;
-    }
+    for (int s : refine_scored) result->views_scored += s;
     return seeds;
 }
 
@@ -896,10 +881,7 @@ void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& o
         if (c.axis_aligned || !c.upright) return;
         const ViewAngles a = view_angles(up, c.view);
         Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
-        Refinement polish(scorer, up, pose, scorer.final_size(), 1);
-        polish.run(0.25, options.stopped);
-        pose = polish.pose;
-        polish_scored[k] = polish.scored;
+        pose = refine(scorer, up, pose, scorer.final_size(), 1, 0.25, options.stopped, &polish_scored[k]);
         if (pose.score <= c.score) return;
         c.view = pose_view(up, pose);
         c.score = pose.score;
