@@ -10,6 +10,7 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -268,17 +269,20 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
     }
     double sx = 0, sy = 0;
     size_t count = 0;
-    for (int j = covered_j0; j <= covered_j1; ++j) {
+    for (int j = covered_j0; j <= covered_j1; ++j) {  // the runs: memchr finds each run's first cell and the cell after it
         const uint8_t* row = &mask[static_cast<size_t>(j) * n];
-        for (int i = covered_i0; i <= covered_i1; ++i) {
-            if (!row[i]) continue;
-            int last = i;
-            while (last < covered_i1 && row[last + 1]) ++last;
+        const uint8_t* const end = row + covered_i1 + 1;
+        for (const uint8_t* at = row + covered_i0; at < end;) {
+            const uint8_t* first = static_cast<const uint8_t*>(std::memchr(at, 1, static_cast<size_t>(end - at)));
+            if (!first) break;
+            const uint8_t* after = static_cast<const uint8_t*>(std::memchr(first, 0, static_cast<size_t>(end - first)));
+            if (!after) after = end;
+            const int i = static_cast<int>(first - row), last = static_cast<int>(after - row) - 1;
             s.runs.push_back({static_cast<float>(j), static_cast<float>(i), static_cast<float>(last)});
             const double cells = last - i + 1;
             count += static_cast<size_t>(last - i + 1);
             sx += 0.5 * (i + last) * cells, sy += j * cells;
-            i = last;
+            at = after;
         }
     }
     s.cells = count;
