@@ -66,8 +66,8 @@ public:
     std::vector<double> score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const;
     // The first stages' score (size kViewRoughSize or kViewCoarseSize) of the first `rolls` (0 to
     // kViewRolls) of the kViewRolls rolls of `view`: score_rolls', with each row of the silhouette's cells
-    // summed as an integral across the foreground turned to that roll ahead of time (docs/vap.md). It
-    // stays within a few hundredths of score_rolls and costs a row what that costs a cell.
+    // summed as an integral across the foreground turned to that roll ahead of time: close to score_rolls
+    // (docs/vap.md says how close), at the cost of a row where that pays a cell.
     std::vector<double> score_turns(const ViewRotation& view, int size, int rolls) const;
     // score_turns of `view` (its first `rolls` rolls) and of other_side(view) (its first `other_rolls`), from
     // one rasterisation: the other side's picture is the mirror image. Either count may be 0.
@@ -125,7 +125,7 @@ struct ViewSearchResult {
     std::vector<ViewCandidate> preferred;
     int views_scored = 0;  // silhouettes scored, every roll counted
     int kept_directions = 0;  // directions the rough pass passed on to the coarse grid, the six axis ones included
-    // Wall-clock seconds of the stages (docs/vap.md, "The view search", 1. to 6.), in that order.
+    // Wall-clock seconds of the stages (docs/vap.md, "The view search": 1. in two, 2., 3., 4. with 5., 6.).
     static constexpr const char* kStageNames[] = {"rough", "coarse", "refined", "ranked", "preferred", "polished"};
     std::array<double, std::size(kStageNames)> stage_seconds{};
 };
