@@ -82,25 +82,59 @@ struct SilhouetteScorer::Grid {
 struct SilhouetteScorer::Turned {
     int radius = 0, side = 0;  // u and v from -radius to radius, sample index u + radius; beyond: 0
     std::vector<float> value, integral;  // per roll, side rows of side samples; integral: from the row's start
-    // The integral along row `row` of roll `roll` from its start to u (cells from the centroid).
-    float row_integral(int roll, int row, float u) const {
-        const size_t at = (static_cast<size_t>(roll) * side + row) * side;
+    // Where u falls along a row: before its first sample, between samples `index` and `index` + 1 (`t` of
+    // the way), or past its last.
+    struct End {
+        enum Kind : char { Before, Between, Past } kind = Before;
+        int index = 0;
+        float t = 0;
+    };
+    // Where a run from (u0, v) to (u1, v) falls among the samples, the same at every roll: the row below v
+    // (`row`, which may be -1) and the one above, weighted by v's place between them, and its two ends.
+    struct Place {
+        bool inside = false;  // v lies within the rows (else the run covers nothing)
+        int row = 0;
+        float t = 0;
+        End from, to;
+    };
+    End end_at(float u) const {
+        End e;
         const float p = u + static_cast<float>(radius);
-        if (!(p > 0)) return 0;
-        if (p >= static_cast<float>(side - 1)) return integral[at + side - 1];
-        const int i = static_cast<int>(p);
-        const float t = p - static_cast<float>(i), a = value[at + i], b = value[at + i + 1];
-        return integral[at + i] + t * (a + 0.5f * t * (b - a));
+        if (!(p > 0)) return e;
+        if (p >= static_cast<float>(side - 1)) {
+            e.kind = End::Past;
+            return e;
+        }
+        e.kind = End::Between;
+        e.index = static_cast<int>(p);
+        e.t = p - static_cast<float>(e.index);
+        return e;
     }
-    // The integral across roll `roll`'s samples from (u0, v) to (u1, v), linear between rows.
-    double run_integral(int roll, float v, float u0, float u1) const {
+    Place place(float v, float u0, float u1) const {
+        Place at;
         const float p = v + static_cast<float>(radius);
-        if (!(p > -1 && p < static_cast<float>(side))) return 0;
-        const int i = static_cast<int>(std::floor(p));
-        const float t = p - static_cast<float>(i);
+        if (!(p > -1 && p < static_cast<float>(side))) return at;
+        at.inside = true;
+        at.row = static_cast<int>(std::floor(p));
+        at.t = p - static_cast<float>(at.row);
+        at.from = end_at(u0), at.to = end_at(u1);
+        return at;
+    }
+    // The integral along row `row` of roll `roll` from its start to `e`, the samples joined by straight lines.
+    float row_integral(int roll, int row, const End& e) const {
+        const size_t at = (static_cast<size_t>(roll) * side + row) * side;
+        if (e.kind == End::Before) return 0;
+        if (e.kind == End::Past) return integral[at + side - 1];
+        const float a = value[at + e.index], b = value[at + e.index + 1];
+        return integral[at + e.index] + e.t * (a + 0.5f * e.t * (b - a));
+    }
+    // The integral across roll `roll`'s samples over a run at `place`, linear between rows.
+    double run_integral(int roll, const Place& place) const {
+        if (!place.inside) return 0;
         double sum = 0;
-        if (i >= 0) sum += (1 - t) * (row_integral(roll, i, u1) - row_integral(roll, i, u0));
-        if (i + 1 < side) sum += t * (row_integral(roll, i + 1, u1) - row_integral(roll, i + 1, u0));
+        if (place.row >= 0) sum += (1 - place.t) * (row_integral(roll, place.row, place.to) - row_integral(roll, place.row, place.from));
+        if (place.row + 1 < side)
+            sum += place.t * (row_integral(roll, place.row + 1, place.to) - row_integral(roll, place.row + 1, place.from));
         return sum;
     }
 };
@@ -570,17 +604,24 @@ std::array<std::vector<double>, 2> SilhouetteScorer::score_turns_both(const View
     if (s.cells == 0) return scores;
     const double k = std::sqrt(f.area / static_cast<double>(s.cells));  // foreground cells per silhouette cell
     const float kf = static_cast<float>(k), half = 0.5f * kf;
-    for (int side = 0; side < 2; ++side)
-        for (int r = 0; r < (side == 0 ? rolls : other_rolls); ++r) {
-            // A run of cells x..x' on row y covers u from k (x - 1/2) to k (x' + 1/2) at v = k y; the other
-            // side's picture is the mirror image, u reversed.
+    std::vector<Turned::Place> places(s.runs.size());
+    for (int side = 0; side < 2; ++side) {
+        const int count = side == 0 ? rolls : other_rolls;
+        if (count == 0) continue;
+        // A run of cells x..x' on row y covers u from k (x - 1/2) to k (x' + 1/2) at v = k y; the other side's
+        // picture is the mirror image, u reversed.
+        for (size_t q = 0; q < s.runs.size(); ++q) {
+            const Silhouette::Run& run = s.runs[q];
+            places[q] = side == 0 ? turned.place(kf * run.y, kf * run.first - half, kf * run.last + half)
+                                  : turned.place(kf * run.y, -kf * run.last - half, -kf * run.first + half);
+        }
+        for (int r = 0; r < count; ++r) {
             double integral = 0;
-            for (const Silhouette::Run& run : s.runs)
-                integral += side == 0 ? turned.run_integral(r, kf * run.y, kf * run.first - half, kf * run.last + half)
-                                      : turned.run_integral(r, kf * run.y, -kf * run.last - half, -kf * run.first + half);
+            for (const Turned::Place& place : places) integral += turned.run_integral(r, place);
             const double intersection = std::min(integral * k, f.area);  // each row k cells high
             scores[static_cast<size_t>(side)][static_cast<size_t>(r)] = intersection / (2 * f.area - intersection);
         }
+    }
     return scores;
 }
 
