@@ -115,8 +115,8 @@ vap::CoverageTarget silhouette_target(const vap::CoverageTarget& foreground, boo
     if (!(cv::countNonZero(drawn) < kLineArtShare * cv::countNonZero(inside))) return foreground;
     if (line_art) *line_art = true;
     vap::CoverageTarget filled = foreground;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) filled.foreground[static_cast<size_t>(y) * w + x] = inside.at<uint8_t>(y, x) != 0;
+    cv::Mat out(h, w, CV_8U, filled.foreground.data());
+    cv::min(inside, 1, out);  // 255 -> 1, into filled's own pixels
     return filled;
 }
 

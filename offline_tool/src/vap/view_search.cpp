@@ -189,6 +189,13 @@ std::vector<uint8_t> closed_part_triangles(size_t vertex_count, const std::vecto
     return closed;
 }
 
+// The IoU of a silhouette scaled to the foreground's area with the foreground, from the area they share
+// (clamped to that area: sampling can overshoot it).
+double overlap_iou(double shared, double area) {
+    const double intersection = std::min(shared, area);
+    return intersection / (2 * area - intersection);
+}
+
 // floor and ceil of a grid coordinate (well inside int's range) as ints: without SSE4.1 std::floor and
 // std::ceil are not one instruction, and the rasteriser takes six a triangle.
 int floor_int(double x) {
@@ -517,6 +524,10 @@ std::shared_ptr<const SilhouetteScorer::Turned> SilhouetteScorer::make_turned(co
     return t;
 }
 
+const SilhouetteScorer::Shape& SilhouetteScorer::shape_at(int size) const {
+    return size < kViewFinalSize && !coarse_.triangles.empty() ? coarse_ : full_;
+}
+
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::foreground_grid(int size) const {
     for (const auto& [s, grid] : grids_)
         if (s == size) return grid;
@@ -566,7 +577,7 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
     const std::shared_ptr<const Grid> grid = foreground_grid(size);
     const Grid& f = *grid;
     if (!(f.area > 0)) return scores;
-    const Shape& shape = size < kViewFinalSize && !coarse_.triangles.empty() ? coarse_ : full_;
+    const Shape& shape = shape_at(size);
     const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size, true);
     if (s.cells == 0) return scores;
     const double k = std::sqrt(f.area / static_cast<double>(s.cells));  // foreground cells per silhouette cell
@@ -578,8 +589,7 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
         const float cf = static_cast<float>(c), sf = static_cast<float>(sn);
         const float ox = static_cast<float>(f.centre_x + 0.5), oy = static_cast<float>(f.centre_y + 0.5);
         const double hits = f.sum_turned(s.x, s.y, cf, sf, ox, oy);
-        const double intersection = std::min(hits * k * k, f.area);
-        scores[static_cast<size_t>(r)] = intersection / (2 * f.area - intersection);
+        scores[static_cast<size_t>(r)] = overlap_iou(hits * k * k, f.area);
     }
     return scores;
 }
@@ -599,7 +609,7 @@ std::array<std::vector<double>, 2> SilhouetteScorer::score_turns_both(const View
     const Grid& f = *foreground_grid(size);
     const Turned& turned = *found->second;
     if (!(f.area > 0) || rolls + other_rolls == 0) return scores;
-    const Shape& shape = !coarse_.triangles.empty() ? coarse_ : full_;
+    const Shape& shape = shape_at(size);
     const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size, false);
     if (s.cells == 0) return scores;
     const double k = std::sqrt(f.area / static_cast<double>(s.cells));  // foreground cells per silhouette cell
@@ -618,8 +628,7 @@ std::array<std::vector<double>, 2> SilhouetteScorer::score_turns_both(const View
         for (int r = 0; r < count; ++r) {
             double integral = 0;
             for (const Turned::Place& place : places) integral += turned.run_integral(r, place);
-            const double intersection = std::min(integral * k, f.area);  // each row k cells high
-            scores[static_cast<size_t>(side)][static_cast<size_t>(r)] = intersection / (2 * f.area - intersection);
+            scores[static_cast<size_t>(side)][static_cast<size_t>(r)] = overlap_iou(integral * k, f.area);  // each row k cells high
         }
     }
     return scores;

@@ -89,6 +89,7 @@ private:
         std::vector<uint8_t> closed;  // per triangle: its part is closed (only the facing half is drawn)
     };
     Shape full_, coarse_;  // coarse_: the vertices coarse_triangles use, renumbered; empty: none given
+    const Shape& shape_at(int size) const;  // what a grid of `size` draws: coarse_ below kViewFinalSize, if given
     CoverageTarget foreground_;
     int final_size_ = kViewFinalSize;
     std::vector<std::pair<int, std::shared_ptr<const Grid>>> grids_;
