@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
         const auto t1 = clock::now();
         const bake::ColourRegions regions = bake::segment_colour_regions(image.colour);
         const auto t2 = clock::now();
-        const std::vector<bake::ContourCorner> corners = bake::contour_corners(image.colour, regions);
+        const std::vector<bake::ContourCorner> corners = bake::contour_corners(image.colour, regions, bake::background_label(regions, image.colour));
         const auto t3 = clock::now();
         bake::CornerOptions defaults;  // auto, as a bake with no corner options runs it
         detection = bake::detect_corners(image, defaults);

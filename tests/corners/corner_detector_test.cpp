@@ -304,6 +304,48 @@ TEST_F(CornerTest, TouchingRegionsOfDifferentColoursShareTheirCornersOnce) {
     }
 }
 
+// A tightly cropped drawing: shapes the image's frame cuts have corners where their outlines meet the frame
+// and at an image corner they cover (a flat state needs them to reach the image's edge); the background,
+// which the frame also cuts, has none at the image's other corners. Corners lie within the pixel centres'
+// box, so a point on the frame (x or y = -0.5 or W - 0.5) is expected half a pixel inside it.
+TEST_F(CornerTest, ShapesTheFrameCutsHaveCornersWhereTheyMeetIt) {
+    drawn::Drawing drawing;
+    drawing.width = drawing.height = 120;
+    drawn::DrawnShape through_top, over_corner;
+    through_top.rings = {{{20, -30}, {70, -30}, {100, 80}, {30, 90}}};
+    through_top.colour = {40, 90, 200};
+    over_corner.rings = {{{140, 60}, {140, 140}, {60, 140}}};  // x + y = 200 within the image
+    over_corner.colour = {200, 60, 40};
+    drawing.shapes = {through_top, over_corner};
+    const double top = -0.5, edge = 119.5;
+    const auto on_top = [&](Point2 a, Point2 b) { return Point2{a.x + (b.x - a.x) * (top - a.y) / (b.y - a.y), top}; };
+    std::vector<Point2> expected = {on_top({20, -30}, {30, 90}), on_top({70, -30}, {100, 80}), {100, 80}, {30, 90},
+                                    {edge, 200 - edge}, {200 - edge, edge}, {edge, edge}};
+    for (Point2& p : expected) p = {std::clamp(p.x, 0.0, 119.0), std::clamp(p.y, 0.0, 119.0)};
+    for (const bool aa : {false, true}) {
+        const bake::CornerDetection d = detect(drawing, aa, contour());
+        const std::vector<Point2> found = points(d.corners);
+        EXPECT_EQ(found.size(), expected.size()) << (aa ? "anti-aliased" : "hard edges");
+        for (const Point2& p : expected)
+            EXPECT_LE(nearest(p, found), aa ? 0.5 : kNear) << "(" << p.x << ", " << p.y << ")" << (aa ? " anti-aliased" : " hard edges");
+        for (const Point2& image_corner : std::vector<Point2>{{0, 0}, {119, 0}, {0, 119}})
+            EXPECT_GT(nearest(image_corner, found), 10) << "the background's frame (" << image_corner.x << ", " << image_corner.y << ")";
+    }
+}
+
+// A band across the whole image parts the background in two: neither piece (both of the background's
+// colour) has corners on the frame. The band's anti-aliased edges cover a fifth of their pixels, so its own
+// pixels touch no flat pixel, only mixed ones: it is still no speck.
+TEST_F(CornerTest, ABandAcrossTheImageHasCornersOnlyWhereItMeetsTheFrame) {
+    const drawn::Drawing band = single(120, {{{-10, 50.3}, {130, 50.3}, {130, 61.7}, {-10, 61.7}}});
+    const std::vector<Point2> band_corners = {{0, 50.3}, {119, 50.3}, {119, 61.7}, {0, 61.7}};
+    for (const bool aa : {false, true}) {
+        const std::vector<Point2> found = points(detect(band, aa, contour()).corners);
+        EXPECT_EQ(found.size(), band_corners.size()) << (aa ? "anti-aliased band" : "hard-edged band");
+        for (const Point2& p : band_corners) EXPECT_LE(nearest(p, found), aa ? 0.5 : kNear) << "band (" << p.x << ", " << p.y << ")";
+    }
+}
+
 TEST_F(CornerTest, TransparentBackground) {
     const drawn::Drawing drawing = single(128, {drawn::star_ring({64, 64}, 50, 5, 0.5, 0.4)});
     const cv::Mat bgr = drawn::render_drawing(drawing, true);

@@ -30,6 +30,10 @@ constexpr double kCornerOutlier = 0.55;
 // Outline rings enclosing less than this (px^2, the polygon of their pixel centres: a ring around a 2 x 2
 // pixel hole encloses 9) are specks.
 constexpr double kMinRingArea = 8.0;
+// A ring enclosing at least this (px^2, as kMinRingArea) is no speck even where it borders only mixed
+// pixels: a band whose edges run along the pixel grid, anti-aliased on both sides, touches no flat pixel
+// of its neighbours.
+constexpr double kSpeckArea = 32.0;
 // A polygon vertex this far from the chord of its neighbours is never merged away as staircase wobble
 // (which approxPolyDP keeps at just over kOutlineTolerance).
 constexpr double kStaircaseWobble = 2.0;
@@ -198,8 +202,9 @@ double distance(const cv::Point2d& a, const cv::Point2d& b) { return std::hypot(
 // order, and the polygon (indices into those points of its vertices).
 class Ring {
 public:
-    Ring(const std::vector<cv::Point>& chain, const cv::Mat& alpha, cv::Point origin, cv::Size image)
-        : chain_(chain) {
+    // `frame_outlines`: beyond the image's frame counts as outside the region (contour_corners).
+    Ring(const std::vector<cv::Point>& chain, const cv::Mat& alpha, cv::Point origin, cv::Size image, bool frame_outlines)
+        : chain_(chain), frame_outlines_(frame_outlines) {
         collect_edge_points(alpha, origin, image);
     }
 
@@ -229,7 +234,8 @@ public:
         collapse_chamfers();
     }
 
-    // Appends the ring's corners (those on the image's border rows and columns left out).
+    // Appends the ring's corners (those on the image's border rows and columns left out, unless the frame
+    // outlines the ring).
     void corners(cv::Size image, std::vector<ContourCorner>* out) const {
         const size_t k = vertices_.size();
         if (k < 3) return;
@@ -247,7 +253,8 @@ public:
         }
         for (size_t v = 0; v < k; ++v) {
             const cv::Point& pixel = chain_[points_[vertices_[v]].chain];
-            if (pixel.x <= 0 || pixel.y <= 0 || pixel.x >= image.width - 1 || pixel.y >= image.height - 1) continue;
+            if (!frame_outlines_ && (pixel.x <= 0 || pixel.y <= 0 || pixel.x >= image.width - 1 || pixel.y >= image.height - 1))
+                continue;
             const cv::Point2d a = refined[v] - refined[(v + k - 1) % k], b = refined[(v + 1) % k] - refined[v];
             const double turn = std::abs(std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y));
             out->push_back({refined[v].x, refined[v].y, turn});
@@ -279,8 +286,9 @@ private:
             const float ap = at(p);
             for (const cv::Point& s : steps) {
                 const cv::Point q = p + s;
-                if (q.x < 0 || q.y < 0 || q.x >= image.width || q.y >= image.height) continue;  // the border
-                const float aq = at(q);
+                const bool beyond = q.x < 0 || q.y < 0 || q.x >= image.width || q.y >= image.height;
+                if (beyond && !frame_outlines_) continue;  // the border is no outline
+                const float aq = beyond ? 0.0f : at(q);  // beyond the frame: outside, the edge on the frame
                 if (aq >= 0.5f) continue;
                 const double side = double(s.x) * tangent.y - double(s.y) * tangent.x;
                 const double t = (ap - 0.5) / std::max(1e-6, double(ap - aq));
@@ -363,6 +371,7 @@ private:
     }
 
     std::vector<cv::Point> chain_;
+    bool frame_outlines_ = false;
     std::vector<EdgePoint> points_;  // the outline, in chain order
     std::vector<int> vertices_;      // indices into points_
 };
@@ -538,10 +547,17 @@ ColourRegions segment_colour_regions(const cv::Mat& image) {
     return regions;
 }
 
-std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourRegions& regions) {
+std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourRegions& regions, int background) {
     const cv::Size size = image.size();
     const cv::Rect whole(0, 0, size.width, size.height);
     std::vector<ContourCorner> found;
+    // The background, and the pieces of it that a shape across the whole image parts from it, are not
+    // outlined along the frame: regions of its colour.
+    const auto of_background = [&](size_t r) {
+        if (background < 0) return false;
+        const cv::Vec3d d = regions.colours[r] - regions.colours[static_cast<size_t>(background)];
+        return std::max({std::abs(d[0]), std::abs(d[1]), std::abs(d[2])}) <= kColourTolerance;
+    };
     for (size_t r = 0; r < regions.areas.size(); ++r) {
         if (!regions.flat[r]) continue;
         const cv::Rect& b = regions.boxes[r];
@@ -551,8 +567,8 @@ std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourReg
         std::vector<std::vector<cv::Point>> chains;
         std::vector<cv::Vec4i> hierarchy;
         cv::findContours(inside.clone(), chains, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE, box.tl());
-        // A ring is an outline where it borders another flat region; one that borders only mixed pixels is
-        // a speck (a sharp anti-aliased tip's last pixels can part from it) and has no corners of its own.
+        // A small ring is an outline where it borders another flat region; one that borders only mixed pixels
+        // is a speck (a sharp anti-aliased tip's last pixels can part from it) and has no corners of its own.
         auto borders_another_region = [&](const std::vector<cv::Point>& chain) {
             static const cv::Point steps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
             for (const cv::Point& p : chain)
@@ -567,8 +583,9 @@ std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourReg
             return false;
         };
         for (const std::vector<cv::Point>& chain : chains) {
-            if (chain.size() < 4 || std::abs(cv::contourArea(chain)) < kMinRingArea || !borders_another_region(chain)) continue;
-            Ring ring(chain, alpha, box.tl(), size);
+            const double area = std::abs(cv::contourArea(chain));
+            if (chain.size() < 4 || area < kMinRingArea || (area < kSpeckArea && !borders_another_region(chain))) continue;
+            Ring ring(chain, alpha, box.tl(), size, !of_background(r));
             ring.fit_polygon();
             ring.corners(size, &found);
         }

@@ -46,8 +46,12 @@ constexpr double kHardOutlineTolerance = 1.5;
 // The vertices of every flat region's outline polygons (outer and hole rings), sub-pixel: where the
 // two edges meeting at a vertex are straight, the vertex is the intersection of lines fitted to their
 // edge points (the 0.5 level of the region's coverage, interpolated between pixel centres); elsewhere
-// (curves) the outline point nearest the polygon vertex. Vertices on the image's border rows and
-// columns are left out (the border is not an outline); a vertex two regions share is reported once.
-std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourRegions& regions);
+// (curves) the outline point nearest the polygon vertex. A region cut by the image's frame is outlined
+// along the frame too (the image's edge, half a pixel beyond the border pixels' centres), so that where its
+// outline meets the frame, and an image corner it covers, are vertices: a tightly cropped icon's parts that
+// reach the edge are corners of its shape. The background (`background`: its region's index, or -1; and
+// the regions of its colour) is not: the frame is not its outline, and its vertices on the image's border
+// rows and columns are left out. A vertex two regions share is reported once.
+std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourRegions& regions, int background);
 
 }  // namespace seamless::bake

@@ -261,9 +261,9 @@ const char* detection_limit_name(DetectionLimit limit) {
 
 namespace {
 
-void detect_contour(const cv::Mat& colour, const ColourRegions& regions, const CornerOptions& options,
+void detect_contour(const cv::Mat& colour, const ColourRegions& regions, int background, const CornerOptions& options,
                     CornerDetection* out) {
-    std::vector<ContourCorner> found = contour_corners(colour, regions);
+    std::vector<ContourCorner> found = contour_corners(colour, regions, background);
     out->candidates = static_cast<int>(found.size());
     if (options.max_corners > 0 && found.size() > static_cast<size_t>(options.max_corners)) {
         std::stable_sort(found.begin(), found.end(),
@@ -326,10 +326,10 @@ cv::Mat without_ringing(const cv::Mat& colour) {
     return filtered;
 }
 
-// CornerDetection::background_region of `regions`, which cut `image`: the flat region holding the most of
-// the border's pixels of its dominant colour (border_colour), so that a gradient-filled shape that reaches
-// most of the border does not count as the background.
-cv::Mat background_region(const ColourRegions& regions, const cv::Mat& image) {
+
+}  // namespace
+
+int background_label(const ColourRegions& regions, const cv::Mat& image) {
     const cv::Mat& labels = regions.labels;
     const cv::Vec3b dominant = border_colour(image);
     const int channels = image.channels();
@@ -344,14 +344,13 @@ cv::Mat background_region(const ColourRegions& regions, const cv::Mat& image) {
     int best = -1;
     for (size_t r = 0; r < border.size(); ++r)
         if (regions.flat[r] && border[r] > 0 && (best < 0 || border[r] > border[best])) best = static_cast<int>(r);
-    return best < 0 ? cv::Mat() : cv::Mat(labels == best);
+    return best;
 }
-
-}  // namespace
 
 CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& options) {
     CornerDetection detection;
     std::optional<ColourRegions> regions;
+    int background = -1;  // the regions' background, if they have one
     const cv::Mat& pixels = image.colour.empty() ? image.gray : image.colour;
     cv::Mat colour;
     if (options.detector == Detector::Auto || options.detector == Detector::Contour) {
@@ -359,12 +358,13 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
         regions = segment_colour_regions(colour);
         detection.flat_share = regions->flat_share;
         detection.colour_regions = regions->areas.size();
-        detection.background_region = background_region(*regions, colour);
+        background = background_label(*regions, colour);
+        if (background >= 0) detection.background_region = regions->labels == background;  // CornerDetection's
     }
     detection.method = options.detector;
     if (options.detector == Detector::Auto)
         detection.method = regions->flat_share >= kFlatShareForContour ? Detector::Contour : Detector::ShiTomasi;
-    if (detection.method == Detector::Contour) detect_contour(colour, *regions, options, &detection);
+    if (detection.method == Detector::Contour) detect_contour(colour, *regions, background, options, &detection);
     // Auto falls back when the outlines give no polygon (a flat logo saved as JPEG: ringing at every edge).
     if (options.detector == Detector::Auto && detection.method == Detector::Contour &&
         detection.corners.size() / 2 < kFewestContourCorners) {

@@ -23,6 +23,11 @@ cv::Mat bgr_rows(const cv::Mat& pixels, int first, int last, cv::Mat& bgr);
 // The most frequent colour along the border of an 8-bit image of 1, 3 or 4 channels, as BGR (ties: the
 // smallest packed value).
 cv::Vec3b border_colour(const cv::Mat& pixels);
+// The background of `regions`, which cut `image` (its index, or -1: none): the flat region holding the most
+// of the border's pixels of its dominant colour (border_colour), so that a gradient-filled shape that
+// reaches most of the border does not count as the background.
+struct ColourRegions;  // contour_corners.h
+int background_label(const ColourRegions& regions, const cv::Mat& image);
 
 struct LoadedImage {
     std::string path;
