@@ -326,7 +326,6 @@ cv::Mat without_ringing(const cv::Mat& colour) {
     return filtered;
 }
 
-
 }  // namespace
 
 int background_label(const ColourRegions& regions, const cv::Mat& image) {
@@ -359,7 +358,7 @@ CornerDetection detect_corners(const LoadedImage& image, const CornerOptions& op
         detection.flat_share = regions->flat_share;
         detection.colour_regions = regions->areas.size();
         background = background_label(*regions, colour);
-        if (background >= 0) detection.background_region = regions->labels == background;  // CornerDetection's
+        if (background >= 0) detection.background_region = regions->labels == background;
     }
     detection.method = options.detector;
     if (options.detector == Detector::Auto)
