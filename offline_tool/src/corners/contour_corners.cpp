@@ -555,8 +555,7 @@ std::vector<ContourCorner> contour_corners(const cv::Mat& image, const ColourReg
     // outlined along the frame: regions of its colour.
     const auto of_background = [&](size_t r) {
         if (background < 0) return false;
-        const cv::Vec3d d = regions.colours[r] - regions.colours[static_cast<size_t>(background)];
-        return std::max({std::abs(d[0]), std::abs(d[1]), std::abs(d[2])}) <= kColourTolerance;
+        return cv::norm(regions.colours[r] - regions.colours[static_cast<size_t>(background)], cv::NORM_INF) <= kColourTolerance;
     };
     for (size_t r = 0; r < regions.areas.size(); ++r) {
         if (!regions.flat[r]) continue;
