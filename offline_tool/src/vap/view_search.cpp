@@ -207,6 +207,12 @@ int ceil_int(double x) {
     return t + (x > t);
 }
 
+// Triangles fewer cells wide than this have their cells tested one by one, wider ones are filled as spans:
+// at the search's grids (20 to 160 cells) the tests cost less up to this width (measured on public meshes).
+constexpr int kTestedWidth = 8;
+// Beyond any grid coordinate: an edge function's bound where no edge bounds a row on that side.
+constexpr double kFar = 1e300;
+
 // `closed`: closed_part_triangles of `triangles`; of those parts only the triangles facing the viewer
 // (positive area on the grid) are drawn. `with_cells`: the cells' list too, else the runs alone.
 Silhouette rasterise(const std::vector<double>& positions, const std::vector<uint32_t>& triangles,
@@ -267,18 +273,25 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
             return row_terms[0] - edges[0].dy * (i - edges[0].x) >= 0 && row_terms[1] - edges[1].dy * (i - edges[1].x) >= 0 &&
                    row_terms[2] - edges[2].dy * (i - edges[2].x) >= 0;
         };
-        // Each row's inside cells are one span (a triangle is convex): its ends solved from the edges, and where
-        // an end lies within rounding of a cell centre, moved to where the test itself changes, so that the
-        // span holds exactly the cells it accepts.
-        if (i1 - i0 < 2) {  // one or two cells wide: testing them costs less than solving for the span
+        // A narrow triangle's cells are tested one by one: dx (j - y) - dy (i - x) >= 0 is dx (j - y) >= dy (i - x)
+        // for finite values, so with each column's right sides computed once a cell costs three comparisons.
+        if (i1 - i0 < kTestedWidth) {
+            double column_terms[3][kTestedWidth];
+            const int width = i1 - i0 + 1;
+            for (int e = 0; e < 3; ++e)
+                for (int q = 0; q < width; ++q) column_terms[e][q] = edges[e].dy * ((i0 + q) - edges[e].x);
             for (int j = j0; j <= j1; ++j) {
                 start_row(j);
-                uint8_t* row = &mask[static_cast<size_t>(j) * n];
-                for (int i = i0; i <= i1; ++i)
-                    if (!row[i] && inside(i)) row[i] = 1;
+                uint8_t* row = &mask[static_cast<size_t>(j) * n + i0];
+                for (int q = 0; q < width; ++q)
+                    row[q] |= static_cast<uint8_t>((row_terms[0] >= column_terms[0][q]) & (row_terms[1] >= column_terms[1][q]) &
+                                                   (row_terms[2] >= column_terms[2][q]));
             }
             continue;
         }
+        // A wider one's inside cells in a row are one span (a triangle is convex): its ends solved from the
+        // edges, and where an end lies within rounding of a cell centre, moved to where the test itself
+        // changes, so that the span holds exactly the cells it accepts.
         double inverse_dy[3];
         for (int e = 0; e < 3; ++e) inverse_dy[e] = edges[e].dy != 0 ? 1 / edges[e].dy : 0;
         // Bounds this far from a cell centre decide it as the test does: their rounding is far smaller.
@@ -289,19 +302,21 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
         };
         for (int j = j0; j <= j1; ++j) {
             start_row(j);
-            double lo = i0, hi = i1;
+            double lo = -kFar, hi = kFar;  // the edges' bounds on i, before the box's
             bool row_open = true;
             for (int e = 0; e < 3; ++e) {  // dx (j - y) >= dy (i - x): a bound on i, or on the row if the edge is horizontal
                 if (edges[e].dy > 0) hi = std::min(hi, edges[e].x + row_terms[e] * inverse_dy[e]);
                 else if (edges[e].dy < 0) lo = std::max(lo, edges[e].x + row_terms[e] * inverse_dy[e]);
                 else row_open = row_open && row_terms[e] >= 0;
             }
-            if (!row_open || !(lo <= hi + 1)) continue;
+            const double lo_in_box = std::max<double>(i0, lo), hi_in_box = std::min<double>(i1, hi);
+            if (!row_open || !(lo_in_box <= hi_in_box + 1)) continue;
             int first, last;
-            if (clear(lo) && clear(hi)) {
-                first = ceil_int(lo), last = floor_int(hi);
+            // A bound a cell or more beyond the box decides nothing; the box's own bounds are cell centres.
+            if ((lo < i0 - 1 || clear(lo)) && (hi > i1 + 1 || clear(hi))) {
+                first = std::max(i0, ceil_int(lo_in_box)), last = std::min(i1, floor_int(hi_in_box));
             } else {
-                first = std::max(i0, ceil_int(lo) - 1), last = std::min(i1, floor_int(hi) + 1);
+                first = std::max(i0, ceil_int(lo_in_box) - 1), last = std::min(i1, floor_int(hi_in_box) + 1);
                 while (first <= last && !inside(first)) ++first;
                 while (last >= first && !inside(last)) --last;
             }
