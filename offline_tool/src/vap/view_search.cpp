@@ -403,36 +403,43 @@ void for_each_index(ThreadPool* pool, size_t count, const std::function<void(siz
     });
 }
 
-// The scores one refinement has computed, by pose to a millionth of a degree: a pattern search comes back
-// to poses it has scored (the move back, the roll alone), and those are not drawn again.
-using ScoreMemo = std::map<std::array<long long, 3>, double>;
+// What one refinement has computed: the scores by pose, to a millionth of a degree, and the silhouettes by
+// direction (of poses whose roll varies). A pattern search comes back to poses it has scored (the move
+// back) and to directions it has drawn (the roll alone, the next step's rolls), and draws neither again.
+struct RefineMemo {
+    std::map<std::array<long long, 3>, double> scores;
+    std::map<std::array<long long, 2>, std::shared_ptr<const SilhouetteScorer::Drawing>> drawings;
+};
 
 std::array<long long, 3> memo_key(double azimuth, double elevation, double roll) {
     return {std::llround(azimuth * 1e6), std::llround(elevation * 1e6), std::llround(std::remainder(roll, 360.0) * 1e6)};
 }
 
 // The rolls of a pose's direction around its roll: (roll - step, roll, roll + step), the best kept; upright
-// poses keep roll 0. Those not in `memo` are scored with one rasterisation (any subset of three rolls a step
+// poses keep roll 0. Those not in `memo` are scored from one drawing (any subset of three rolls a step
 // apart is evenly spaced).
-void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double step, int size, ScoreMemo* memo, int* scored) {
+void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double step, int size, RefineMemo* memo, int* scored) {
     const int count = pose->upright_only ? 1 : 3;
     const double first = pose->upright_only ? 0.0 : pose->roll - step;
     std::array<double, 3> s{};
     std::vector<int> missing;
     for (int k = 0; k < count; ++k) {
-        const auto found = memo->find(memo_key(pose->azimuth, pose->elevation, first + k * step));
-        if (found != memo->end()) s[static_cast<size_t>(k)] = found->second;
+        const auto found = memo->scores.find(memo_key(pose->azimuth, pose->elevation, first + k * step));
+        if (found != memo->scores.end()) s[static_cast<size_t>(k)] = found->second;
         else missing.push_back(k);
     }
     if (!missing.empty()) {
+        const std::array<long long, 3> key = memo_key(pose->azimuth, pose->elevation, 0);
+        std::shared_ptr<const SilhouetteScorer::Drawing>& drawing = memo->drawings[{key[0], key[1]}];
+        if (!drawing) drawing = scorer.draw(view_from_angles(up, pose->azimuth, pose->elevation, 0), size);
         const int gap = missing.size() > 1 ? missing[1] - missing[0] : 1;
         const std::vector<double> scores =
-            scorer.score_rolls(view_from_angles(up, pose->azimuth, pose->elevation, 0), size, first + missing[0] * step,
-                               gap * step, static_cast<int>(missing.size()));
+            scorer.score_rolls(*drawing, first + missing[0] * step, gap * step, static_cast<int>(missing.size()));
+        if (pose->upright_only) drawing.reset();  // its one roll is scored now
         for (size_t q = 0; q < missing.size(); ++q) {
             const int k = missing[q];
             s[static_cast<size_t>(k)] = scores[q];
-            (*memo)[memo_key(pose->azimuth, pose->elevation, first + k * step)] = scores[q];
+            memo->scores[memo_key(pose->azimuth, pose->elevation, first + k * step)] = scores[q];
         }
         *scored += static_cast<int>(missing.size());
     }
@@ -452,7 +459,7 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
 // down to `last_step`.
 Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, double step, double last_step,
             const std::function<bool()>& stopped, int* scored) {
-    ScoreMemo memo;
+    RefineMemo memo;
     best_of_rolls(scorer, up, &pose, step, size, &memo, scored);
     for (int round = 0; round < 48 && step >= last_step && !(stopped && stopped()); ++round) {
         Pose best = pose;
@@ -469,6 +476,11 @@ Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, doub
         }
         if (best.score > pose.score) pose = best;
         else step /= 2;
+        // The next rounds draw the pose's direction again, not the others (memory fresh from the system costs
+        // more than a drawing).
+        const std::array<long long, 3> kept = memo_key(pose.azimuth, pose.elevation, 0);
+        for (auto d = memo.drawings.begin(); d != memo.drawings.end();)
+            d = d->first == std::array<long long, 2>{kept[0], kept[1]} ? std::next(d) : memo.drawings.erase(d);
     }
     return pose;
 }
@@ -587,14 +599,29 @@ std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::make_grid(int si
     return grid;
 }
 
-std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const {
-    std::vector<double> scores(static_cast<size_t>(std::max(rolls, 0)), 0.0);
-    const std::shared_ptr<const Grid> grid = foreground_grid(size);
-    const Grid& f = *grid;
-    if (!(f.area > 0)) return scores;
+struct SilhouetteScorer::Drawing {
+    int size = 0;
+    Silhouette silhouette;  // with its cells
+};
+
+std::shared_ptr<const SilhouetteScorer::Drawing> SilhouetteScorer::draw(const ViewRotation& view, int size) const {
+    auto drawing = std::make_shared<Drawing>();
+    drawing->size = size;
     const Shape& shape = shape_at(size);
-    const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size, true);
-    if (s.cells == 0) return scores;
+    drawing->silhouette = rasterise(shape.positions, shape.triangles, shape.closed, view, size, true);
+    return drawing;
+}
+
+std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const {
+    return score_rolls(*draw(view, size), roll0, step, rolls);
+}
+
+std::vector<double> SilhouetteScorer::score_rolls(const Drawing& drawing, double roll0, double step, int rolls) const {
+    std::vector<double> scores(static_cast<size_t>(std::max(rolls, 0)), 0.0);
+    const std::shared_ptr<const Grid> grid = foreground_grid(drawing.size);
+    const Grid& f = *grid;
+    const Silhouette& s = drawing.silhouette;
+    if (!(f.area > 0) || s.cells == 0) return scores;
     const double k = std::sqrt(f.area / static_cast<double>(s.cells));  // foreground cells per silhouette cell
     for (int r = 0; r < rolls; ++r) {
         const double a = (roll0 + r * step) * kPi / 180;

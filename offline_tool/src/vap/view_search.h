@@ -64,6 +64,11 @@ public:
     // The same for `rolls` rolls of one direction: roll k turns `view`'s picture by roll0 + k * step
     // degrees, counter-clockwise. One rasterisation for all of them.
     std::vector<double> score_rolls(const ViewRotation& view, int size, double roll0, double step, int rolls) const;
+    // A view's silhouette drawn on the grid of `size`, kept to score more rolls of it without drawing it
+    // again: score_rolls(draw(view, size), ...) is score_rolls(view, size, ...).
+    struct Drawing;
+    std::shared_ptr<const Drawing> draw(const ViewRotation& view, int size) const;
+    std::vector<double> score_rolls(const Drawing& drawing, double roll0, double step, int rolls) const;
     // The first stages' score (size kViewRoughSize or kViewCoarseSize) of the first `rolls` (0 to
     // kViewRolls) of the kViewRolls rolls of `view`: score_rolls', with each row of the silhouette's cells
     // summed as an integral across the foreground turned to that roll ahead of time: close to score_rolls
