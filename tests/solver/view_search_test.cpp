@@ -491,6 +491,33 @@ TEST(ViewSearch, TheChosenUprightViewIsALocalBestOnTheFinalGrid) {
     }
 }
 
+// Two seeds refined or polished to one pose, or a view from below whose mirror image from above is a refined
+// view, reach a view twice: on 32 drawings of four meshes the ranking and the preferred views (the near
+// ties the flat state decides between) hold each view once, and every preferred view is in the ranking as
+// it is. (Views less than half a degree apart are one; exactly half a degree apart may both stay.)
+TEST(ViewSearch, EachViewIsRankedOnce) {
+    const TestMesh cup = lathe_cup(), l = prism(kL, 0.5), brick = box(1, 2, 3);
+    const TestMesh mug = joined(cup, moved(box(1.2, 0.5, 0.3), 1.4, 1.1, 0));
+    struct Case {
+        const TestMesh* mesh;
+        ViewRotation drawn;
+    };
+    std::vector<Case> cases;
+    for (const TestMesh* mesh : {&cup, &mug, &brick, &l})
+        for (int k = 0; k < 8; ++k) cases.push_back({mesh, view_from_angles(MeshUp::Y, -150 + 41 * k, -40 + 13 * k, k % 2 ? 0 : 10 * k - 30)});
+    for (const auto& c : cases) {
+        const SilhouetteScorer scorer(c.mesh->positions, c.mesh->triangles, draw(hull_seen(*c.mesh, c.drawn), 200));
+        const ViewSearchResult found = search_views(scorer, {});
+        ASSERT_FALSE(found.preferred.empty());
+        for (const std::vector<ViewCandidate>* views : {&found.ranked, &found.preferred})
+            for (size_t a = 0; a < views->size(); ++a)
+                for (size_t b = a + 1; b < views->size(); ++b)
+                    EXPECT_GT(angle_between((*views)[a].view, (*views)[b].view), 0.4 * M_PI / 180) << a << " " << b;
+        for (const ViewCandidate& p : found.preferred)
+            EXPECT_TRUE(std::any_of(found.ranked.begin(), found.ranked.end(), [&](const ViewCandidate& r) { return r.view == p.view; }));
+    }
+}
+
 TEST(ViewSearch, TheResultDoesNotDependOnThreads) {
     const TestMesh mesh = box(1, 2, 3);
     const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, view_from_angles(MeshUp::Y, -70, 35, -20)), 200));

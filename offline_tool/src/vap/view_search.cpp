@@ -367,6 +367,12 @@ double angle_between(const ViewRotation& a, const ViewRotation& b) {
     return std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0));
 }
 
+// Views closer than this are one view reached twice (two seeds refined to one pose, a mirror image that is
+// a refined view): the search keeps one of them.
+constexpr double kSameViewDegrees = 0.5;
+
+bool same_view(const ViewRotation& a, const ViewRotation& b) { return angle_between(a, b) < kSameViewDegrees * kPi / 180; }
+
 // A view by angles in the mesh's convention, and its score.
 struct Pose {
     double azimuth = 0, elevation = 0, roll = 0;
@@ -851,7 +857,7 @@ void rank_finalists(const SilhouetteScorer& scorer, const ViewSearchOptions& opt
     std::vector<ViewRotation> finalists = axis_aligned_views(up);
     for (const Pose& p : seeds) {
         const ViewRotation v = pose_view(up, p);
-        if (std::none_of(finalists.begin(), finalists.end(), [&](const ViewRotation& f) { return angle_between(f, v) < 0.5 * kPi / 180; }))
+        if (std::none_of(finalists.begin(), finalists.end(), [&](const ViewRotation& f) { return same_view(f, v); }))
             finalists.push_back(v);
     }
     result->ranked.resize(finalists.size());
@@ -992,6 +998,25 @@ void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& o
     std::stable_sort(result->ranked.begin(), result->ranked.end(), by_score);
 }
 
+// The views the later stages reach twice kept once: in `preferred` the first (the best), in `ranked` the
+// one `preferred` holds, else the first. So the next candidates a report lists and the near ties the flat
+// state decides between are distinct views.
+void drop_repeated_views(ViewSearchResult* result) {
+    std::vector<ViewCandidate> preferred;
+    for (const ViewCandidate& c : result->preferred)
+        if (std::none_of(preferred.begin(), preferred.end(), [&](const ViewCandidate& p) { return same_view(p.view, c.view); }))
+            preferred.push_back(c);
+    std::vector<ViewCandidate> ranked;
+    for (const ViewCandidate& c : result->ranked) {
+        const auto held = std::find_if(preferred.begin(), preferred.end(), [&](const ViewCandidate& p) { return same_view(p.view, c.view); });
+        if (held != preferred.end() && !(held->view == c.view)) continue;  // the preferred one is kept
+        if (std::none_of(ranked.begin(), ranked.end(), [&](const ViewCandidate& r) { return same_view(r.view, c.view); }))
+            ranked.push_back(c);
+    }
+    result->preferred = std::move(preferred);
+    result->ranked = std::move(ranked);
+}
+
 }  // namespace
 
 ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOptions& options) {
@@ -1006,6 +1031,7 @@ ViewSearchResult search_views(const SilhouetteScorer& scorer, const ViewSearchOp
     prefer_seen_from_above(scorer, options, preferred, &result);
     clock.lap();
     polish_preferred(scorer, options, &result);
+    drop_repeated_views(&result);
     clock.lap();
     return result;
 }

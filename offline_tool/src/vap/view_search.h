@@ -121,7 +121,8 @@ struct ViewSearchOptions {
 
 struct ViewSearchResult {
     // Every finalist (refined views and the 24 axis-aligned ones), best score first (ties: the order
-    // found, the 24 first).
+    // found, the 24 first). Here and in `preferred` each view once: views less than half a degree apart
+    // are one (the one `preferred` holds, else the better).
     std::vector<ViewCandidate> ranked;
     // The preferred views, best first: near ties within the preferred class among those within
     // kViewPreferMargin of the best and no worse than the best axis-aligned view (the upright ones if any;
