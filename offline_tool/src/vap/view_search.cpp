@@ -417,8 +417,13 @@ struct RefineMemo {
     std::map<std::array<long long, 2>, std::shared_ptr<const SilhouetteScorer::Drawing>> drawings;
 };
 
+std::array<long long, 2> direction_key(double azimuth, double elevation) {
+    return {std::llround(azimuth * 1e6), std::llround(elevation * 1e6)};
+}
+
 std::array<long long, 3> memo_key(double azimuth, double elevation, double roll) {
-    return {std::llround(azimuth * 1e6), std::llround(elevation * 1e6), std::llround(std::remainder(roll, 360.0) * 1e6)};
+    const std::array<long long, 2> direction = direction_key(azimuth, elevation);
+    return {direction[0], direction[1], std::llround(std::remainder(roll, 360.0) * 1e6)};
 }
 
 // The rolls of a pose's direction around its roll: (roll - step, roll, roll + step), the best kept; upright
@@ -435,13 +440,13 @@ void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double
         else missing.push_back(k);
     }
     if (!missing.empty()) {
-        const std::array<long long, 3> key = memo_key(pose->azimuth, pose->elevation, 0);
-        std::shared_ptr<const SilhouetteScorer::Drawing>& drawing = memo->drawings[{key[0], key[1]}];
+        std::shared_ptr<const SilhouetteScorer::Drawing> once;  // an upright pose's one roll is scored now
+        std::shared_ptr<const SilhouetteScorer::Drawing>& drawing =
+            pose->upright_only ? once : memo->drawings[direction_key(pose->azimuth, pose->elevation)];
         if (!drawing) drawing = scorer.draw(view_from_angles(up, pose->azimuth, pose->elevation, 0), size);
         const int gap = missing.size() > 1 ? missing[1] - missing[0] : 1;
         const std::vector<double> scores =
             scorer.score_rolls(*drawing, first + missing[0] * step, gap * step, static_cast<int>(missing.size()));
-        if (pose->upright_only) drawing.reset();  // its one roll is scored now
         for (size_t q = 0; q < missing.size(); ++q) {
             const int k = missing[q];
             s[static_cast<size_t>(k)] = scores[q];
@@ -484,9 +489,8 @@ Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, doub
         else step /= 2;
         // The next rounds draw the pose's direction again, not the others (memory fresh from the system costs
         // more than a drawing).
-        const std::array<long long, 3> kept = memo_key(pose.azimuth, pose.elevation, 0);
-        for (auto d = memo.drawings.begin(); d != memo.drawings.end();)
-            d = d->first == std::array<long long, 2>{kept[0], kept[1]} ? std::next(d) : memo.drawings.erase(d);
+        const std::array<long long, 2> kept = direction_key(pose.azimuth, pose.elevation);
+        for (auto d = memo.drawings.begin(); d != memo.drawings.end();) d = d->first == kept ? std::next(d) : memo.drawings.erase(d);
     }
     return pose;
 }
