@@ -57,11 +57,19 @@ struct SilhouetteScorer::Grid {
             const I4 ix = __builtin_convertvector(fx, I4) & in, iy = __builtin_convertvector(fy, I4) & in;
             const F4 tx = fx - __builtin_convertvector(ix, F4), ty = fy - __builtin_convertvector(iy, F4);
             const I4 index = iy * stride4 + ix;
-            F4 c00, c01, c10, c11;
-            for (int l = 0; l < 4; ++l) {
-                const float* cell = &value[static_cast<size_t>(index[l])];
-                c00[l] = cell[0], c01[l] = cell[1], c10[l] = cell[stride], c11[l] = cell[stride + 1];
-            }
+            // A point's two cells of a row are adjacent: read as pairs, two points' to a vector, then split
+            // into left and right corners (half the scalar reads of one cell at a time).
+            const float* cell0 = &value[static_cast<size_t>(index[0])];
+            const float* cell1 = &value[static_cast<size_t>(index[1])];
+            const float* cell2 = &value[static_cast<size_t>(index[2])];
+            const float* cell3 = &value[static_cast<size_t>(index[3])];
+            const F4 upper_01 = {cell0[0], cell0[1], cell1[0], cell1[1]}, upper_23 = {cell2[0], cell2[1], cell3[0], cell3[1]};
+            const F4 lower_01 = {cell0[stride], cell0[stride + 1], cell1[stride], cell1[stride + 1]};
+            const F4 lower_23 = {cell2[stride], cell2[stride + 1], cell3[stride], cell3[stride + 1]};
+            const F4 c00 = __builtin_shufflevector(upper_01, upper_23, 0, 2, 4, 6);
+            const F4 c01 = __builtin_shufflevector(upper_01, upper_23, 1, 3, 5, 7);
+            const F4 c10 = __builtin_shufflevector(lower_01, lower_23, 0, 2, 4, 6);
+            const F4 c11 = __builtin_shufflevector(lower_01, lower_23, 1, 3, 5, 7);
             F4 v = (c00 + (c01 - c00) * tx) * (one - ty) + (c10 + (c11 - c10) * tx) * ty;
             v = reinterpret_cast<F4>(reinterpret_cast<I4>(v) & in);
             for (int l = 0; l < 4; ++l) row_hits += v[l];
