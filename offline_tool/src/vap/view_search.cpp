@@ -537,7 +537,7 @@ SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const s
     }
     for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize}) grids_.push_back({size, make_grid(size)});
     grids_.push_back({final_size_, final_grid});
-    for (int size : {kViewRoughSize, kViewCoarseSize}) turned_.push_back({size, make_turned(*foreground_grid(size))});
+    for (int size : {kViewRoughSize, kViewCoarseSize}) turned_.push_back({size, make_turned(*stage_grid(size))});
 }
 
 std::shared_ptr<const SilhouetteScorer::Turned> SilhouetteScorer::make_turned(const Grid& f) {
@@ -573,10 +573,10 @@ const SilhouetteScorer::Shape& SilhouetteScorer::shape_at(int size) const {
     return size < kViewFinalSize && !coarse_.triangles.empty() ? coarse_ : full_;
 }
 
-std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::foreground_grid(int size) const {
+const SilhouetteScorer::Grid* SilhouetteScorer::stage_grid(int size) const {
     for (const auto& [s, grid] : grids_)
-        if (s == size) return grid;
-    return make_grid(size);
+        if (s == size) return grid.get();
+    return nullptr;
 }
 
 std::shared_ptr<const SilhouetteScorer::Grid> SilhouetteScorer::make_grid(int size) const {
@@ -636,7 +636,9 @@ std::vector<double> SilhouetteScorer::score_rolls(const ViewRotation& view, int 
 
 std::vector<double> SilhouetteScorer::score_rolls(const Drawing& drawing, double roll0, double step, int rolls) const {
     std::vector<double> scores(static_cast<size_t>(std::max(rolls, 0)), 0.0);
-    const std::shared_ptr<const Grid> grid = foreground_grid(drawing.size);
+    std::shared_ptr<const Grid> made;  // a grid of another size, for this call
+    const Grid* grid = stage_grid(drawing.size);
+    if (!grid) made = make_grid(drawing.size), grid = made.get();
     const Grid& f = *grid;
     const Silhouette& s = drawing.silhouette;
     if (!(f.area > 0) || s.cells == 0) return scores;
@@ -666,7 +668,7 @@ std::array<std::vector<double>, 2> SilhouetteScorer::score_turns_both(const View
                                                  std::vector<double>(static_cast<size_t>(other_rolls), 0.0)};
     const auto found = std::find_if(turned_.begin(), turned_.end(), [&](const auto& t) { return t.first == size; });
     assert(found != turned_.end());
-    const Grid& f = *foreground_grid(size);
+    const Grid& f = *stage_grid(size);
     const Turned& turned = *found->second;
     if (!(f.area > 0) || rolls + other_rolls == 0) return scores;
     const Shape& shape = shape_at(size);

@@ -82,9 +82,9 @@ public:
 
 private:
     struct Grid;
-    // The foreground at `size`: the four stages' sizes made at construction (so that threads may score
-    // at once), any other made per call.
-    std::shared_ptr<const Grid> foreground_grid(int size) const;
+    // The foreground at one of the four stages' sizes, made at construction (so that threads may score at
+    // once, sharing no counts); nullptr for any other size, which a caller makes itself (make_grid).
+    const Grid* stage_grid(int size) const;
     std::shared_ptr<const Grid> make_grid(int size) const;
     struct Turned;
     static std::shared_ptr<const Turned> make_turned(const Grid& grid);
