@@ -537,8 +537,17 @@ SilhouetteScorer::SilhouetteScorer(const std::vector<double>& positions, const s
     }
     for (int size : {kViewRoughSize, kViewCoarseSize, kViewRefineSize}) grids_.push_back({size, make_grid(size)});
     grids_.push_back({final_size_, final_grid});
-    for (int size : {kViewRoughSize, kViewCoarseSize}) turned_.push_back({size, make_turned(*stage_grid(size))});
+    turned_[0].size = kViewRoughSize, turned_[1].size = kViewCoarseSize;
 }
+
+const SilhouetteScorer::Turned& SilhouetteScorer::turned_at(int size) const {
+    const auto slot = std::find_if(turned_.begin(), turned_.end(), [&](const TurnedSlot& t) { return t.size == size; });
+    assert(slot != turned_.end());
+    std::call_once(slot->made, [&] { slot->turned = make_turned(*stage_grid(size)); });
+    return *slot->turned;
+}
+
+void SilhouetteScorer::prepare_turns(int size) const { turned_at(size); }
 
 std::shared_ptr<const SilhouetteScorer::Turned> SilhouetteScorer::make_turned(const Grid& f) {
     auto t = std::make_shared<Turned>();
@@ -666,11 +675,9 @@ std::array<std::vector<double>, 2> SilhouetteScorer::score_turns_both(const View
     assert(rolls >= 0 && rolls <= kViewRolls && other_rolls >= 0 && other_rolls <= kViewRolls);
     std::array<std::vector<double>, 2> scores = {std::vector<double>(static_cast<size_t>(rolls), 0.0),
                                                  std::vector<double>(static_cast<size_t>(other_rolls), 0.0)};
-    const auto found = std::find_if(turned_.begin(), turned_.end(), [&](const auto& t) { return t.first == size; });
-    assert(found != turned_.end());
     const Grid& f = *stage_grid(size);
-    const Turned& turned = *found->second;
     if (!(f.area > 0) || rolls + other_rolls == 0) return scores;
+    const Turned& turned = turned_at(size);
     const Shape& shape = shape_at(size);
     const Silhouette s = rasterise(shape.positions, shape.triangles, shape.closed, view, size, false);
     if (s.cells == 0) return scores;
@@ -779,8 +786,13 @@ std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchO
     const auto direction_view = [&](size_t k) { return view_from_angles(up, directions[k].first, directions[k].second, 0); };
     // Scores the first counts[k] rolls of direction k on grid `size` into out[k], for every k with a count,
     // an opposite pair with one rasterisation.
-    const auto score_directions = [&](int size, const std::vector<int>& counts, std::vector<std::vector<double>>* out) {
-        for_each_index(options.pool, 6 + sampled.pairs, [&](size_t k) {  // the axis directions and the upper half
+    // `alongside`, if given, runs as one more task (first taken) among the directions'.
+    const auto score_directions = [&](int size, const std::vector<int>& counts, std::vector<std::vector<double>>* out,
+                                      const std::function<void()>& alongside) {
+        const size_t first = alongside ? 1 : 0;
+        for_each_index(options.pool, first + 6 + sampled.pairs, [&](size_t task) {  // the axis directions and the upper half
+            if (task < first) return alongside();
+            const size_t k = task - first;
             if (k >= 6 && stopped()) return;  // the axis directions always
             const long opposite = sampled.opposite(k);
             const int opposite_count = opposite < 0 ? 0 : counts[static_cast<size_t>(opposite)];
@@ -791,7 +803,9 @@ std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchO
         });
     };
     std::vector<std::vector<double>> rough(directions.size());
-    score_directions(kViewRoughSize, std::vector<int>(directions.size(), rolls), &rough);
+    // The coarse grid's turned foreground is made by one thread while the others score the rough grid.
+    score_directions(kViewRoughSize, std::vector<int>(directions.size(), rolls), &rough,
+                     [&] { scorer.prepare_turns(kViewCoarseSize); });
     clock->lap();
     // Kept whole (every roll) or upright only (roll 0 alone: it was kept for its upright roll only).
     enum class Kept : char { No, Upright, Whole };
@@ -818,7 +832,7 @@ std::vector<Pose> coarse_poses(const SilhouetteScorer& scorer, const ViewSearchO
     std::vector<int> coarse_rolls(directions.size(), 0);
     for (size_t k = 0; k < directions.size(); ++k) coarse_rolls[k] = kept[k] == Kept::Whole ? rolls : kept[k] == Kept::Upright ? 1 : 0;
     std::vector<std::vector<double>> coarse(directions.size());
-    score_directions(kViewCoarseSize, coarse_rolls, &coarse);
+    score_directions(kViewCoarseSize, coarse_rolls, &coarse, {});
     result->kept_directions = static_cast<int>(std::count_if(kept.begin(), kept.end(), [](Kept k) { return k != Kept::No; }));
     clock->lap();
     std::vector<Pose> poses;

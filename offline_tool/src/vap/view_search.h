@@ -11,6 +11,7 @@
 #include <functional>
 #include <iterator>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace seamless::vap {
@@ -77,6 +78,10 @@ public:
     // score_turns of `view` (its first `rolls` rolls) and of other_side(view) (its first `other_rolls`), from
     // one rasterisation: the other side's picture is the mirror image. Either count may be 0.
     std::array<std::vector<double>, 2> score_turns_both(const ViewRotation& view, int size, int rolls, int other_rolls) const;
+    // Makes the foreground turned ahead for score_turns at `size` (kViewRoughSize or kViewCoarseSize) now,
+    // if no call has yet: it is made once, by whichever call needs it first, so that one thread can make
+    // the next stage's while others score. Its memory, fresh from the system, costs more than its samples.
+    void prepare_turns(int size) const;
     // The final ranking's grid size (kViewFinalSize, or finer where the foreground's detail needs it).
     int final_size() const { return final_size_; }
 
@@ -98,7 +103,14 @@ private:
     CoverageTarget foreground_;
     int final_size_ = kViewFinalSize;
     std::vector<std::pair<int, std::shared_ptr<const Grid>>> grids_;
-    std::vector<std::pair<int, std::shared_ptr<const Turned>>> turned_;  // the first stages' sizes
+    // The first stages' turned foregrounds (kViewRoughSize, kViewCoarseSize), each made once, on first use.
+    struct TurnedSlot {
+        int size = 0;
+        std::once_flag made;
+        std::shared_ptr<const Turned> turned;
+    };
+    mutable std::array<TurnedSlot, 2> turned_;
+    const Turned& turned_at(int size) const;
 };
 
 struct ViewCandidate {
