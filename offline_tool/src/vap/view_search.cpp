@@ -957,20 +957,37 @@ void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOpti
                             ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
     const auto from_below = [&](const ViewCandidate& c) { return view_angles(up, c.view).elevation < -kViewBelowElevation; };
-    std::vector<std::optional<ViewCandidate>> taken(result->preferred.size());
-    std::vector<int> scored(result->preferred.size(), 0);
-    for_each_index(options.pool, result->preferred.size(), [&](size_t k) {
+    const size_t count = result->preferred.size();
+    // The mirror image of a turned picture is turned the other way: its best roll, every 5 degrees. One such
+    // view at a time, its rolls split among the threads (its drawing then freed: memory fresh from the
+    // system costs more than a drawing).
+    constexpr int kMirrorRolls = 72, kRollsATask = 12, kTasksAView = kMirrorRolls / kRollsATask;
+    constexpr double kMirrorRollStep = 360.0 / kMirrorRolls;
+    std::vector<std::vector<double>> mirror_rolls(count);
+    for (size_t k = 0; k < count; ++k) {
+        if (!from_below(result->preferred[k]) || result->preferred[k].upright) continue;
+        const std::shared_ptr<const SilhouetteScorer::Drawing> mirrored = scorer.draw(other_side(result->preferred[k].view), scorer.final_size());
+        mirror_rolls[k].resize(kMirrorRolls);
+        for_each_index(options.pool, kTasksAView, [&](size_t task) {
+            const int first = static_cast<int>(task) * kRollsATask;
+            const std::vector<double> part = scorer.score_rolls(*mirrored, first * kMirrorRollStep, kMirrorRollStep, kRollsATask);
+            std::copy(part.begin(), part.end(), mirror_rolls[k].begin() + first);
+        });
+    }
+    std::vector<std::optional<ViewCandidate>> taken(count);
+    std::vector<int> scored(count, 0);
+    for_each_index(options.pool, count, [&](size_t k) {
         const ViewCandidate& c = result->preferred[k];
         if (!from_below(c)) return;
         const double lowest = std::max(c.score - kViewAxisMargin, in.floor);
         ViewCandidate o;
         o.view = other_side(c.view);
-        if (!c.upright) {  // the mirror image of a turned picture is turned the other way: its best roll, every 5 degrees
-            const std::vector<double> rolls = scorer.score_rolls(o.view, scorer.final_size(), 0, 5, 72);
+        if (!c.upright) {
+            const std::vector<double>& rolls = mirror_rolls[k];
             const size_t r = static_cast<size_t>(std::max_element(rolls.begin(), rolls.end()) - rolls.begin());
             const ViewAngles a = view_angles(up, o.view);
-            o.view = view_from_angles(up, a.azimuth, a.elevation, a.roll + 5.0 * static_cast<double>(r));
-            scored[k] += 72;
+            o.view = view_from_angles(up, a.azimuth, a.elevation, a.roll + kMirrorRollStep * static_cast<double>(r));
+            scored[k] += kMirrorRolls;
         }
         o.score = scorer.score(o.view, scorer.final_size());
         ++scored[k];
