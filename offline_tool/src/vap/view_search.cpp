@@ -435,53 +435,73 @@ std::array<long long, 3> memo_key(double azimuth, double elevation, double roll)
 }
 
 // The rolls of a pose's direction around its roll: (roll - step, roll, roll + step), the best kept; upright
-// poses keep roll 0. Those not in `memo` are scored from one drawing (any subset of three rolls a step
-// apart is evenly spaced).
-void best_of_rolls(const SilhouetteScorer& scorer, MeshUp up, Pose* pose, double step, int size, RefineMemo* memo, int* scored) {
-    const int count = pose->upright_only ? 1 : 3;
-    const double first = pose->upright_only ? 0.0 : pose->roll - step;
-    std::array<double, 3> s{};
-    std::vector<int> missing;
-    for (int k = 0; k < count; ++k) {
-        const auto found = memo->scores.find(memo_key(pose->azimuth, pose->elevation, first + k * step));
-        if (found != memo->scores.end()) s[static_cast<size_t>(k)] = found->second;
-        else missing.push_back(k);
+// poses keep roll 0. Those not in the memo are scored from one drawing (any subset of three rolls a step
+// apart is evenly spaced). In three steps, so that the moves of a round can be scored at once: look_up and
+// settle read and write the memo (one thread), score_query draws and scores what look_up left (any thread).
+struct RollQuery {
+    Pose pose;
+    std::array<double, 3> scores{};
+    std::vector<int> missing;  // of the rolls, those the memo had not
+    std::shared_ptr<const SilhouetteScorer::Drawing> drawing;  // the direction's, if the memo kept it
+    int count() const { return pose.upright_only ? 1 : 3; }
+    double first_roll(double step) const { return pose.upright_only ? 0.0 : pose.roll - step; }
+};
+
+void look_up(const RefineMemo& memo, double step, RollQuery* q) {
+    for (int k = 0; k < q->count(); ++k) {
+        const auto found = memo.scores.find(memo_key(q->pose.azimuth, q->pose.elevation, q->first_roll(step) + k * step));
+        if (found != memo.scores.end()) q->scores[static_cast<size_t>(k)] = found->second;
+        else q->missing.push_back(k);
     }
-    if (!missing.empty()) {
-        std::shared_ptr<const SilhouetteScorer::Drawing> once;  // an upright pose's one roll is scored now
-        std::shared_ptr<const SilhouetteScorer::Drawing>& drawing =
-            pose->upright_only ? once : memo->drawings[direction_key(pose->azimuth, pose->elevation)];
-        if (!drawing) drawing = scorer.draw(view_from_angles(up, pose->azimuth, pose->elevation, 0), size);
-        const int gap = missing.size() > 1 ? missing[1] - missing[0] : 1;
-        const std::vector<double> scores =
-            scorer.score_rolls(*drawing, first + missing[0] * step, gap * step, static_cast<int>(missing.size()));
-        for (size_t q = 0; q < missing.size(); ++q) {
-            const int k = missing[q];
-            s[static_cast<size_t>(k)] = scores[q];
-            memo->scores[memo_key(pose->azimuth, pose->elevation, first + k * step)] = scores[q];
-        }
-        *scored += static_cast<int>(missing.size());
-    }
-    if (pose->upright_only) {
-        pose->score = s[0];
-        return;
+    if (q->missing.empty() || q->pose.upright_only) return;  // an upright pose's drawing is not kept: it has one roll
+    const auto kept = memo.drawings.find(direction_key(q->pose.azimuth, q->pose.elevation));
+    if (kept != memo.drawings.end()) q->drawing = kept->second;
+}
+
+void score_query(const SilhouetteScorer& scorer, MeshUp up, double step, int size, RollQuery* q) {
+    if (q->missing.empty()) return;
+    if (!q->drawing) q->drawing = scorer.draw(view_from_angles(up, q->pose.azimuth, q->pose.elevation, 0), size);
+    const int gap = q->missing.size() > 1 ? q->missing[1] - q->missing[0] : 1;
+    const std::vector<double> fresh = scorer.score_rolls(*q->drawing, q->first_roll(step) + q->missing[0] * step, gap * step,
+                                                         static_cast<int>(q->missing.size()));
+    for (size_t m = 0; m < q->missing.size(); ++m) q->scores[static_cast<size_t>(q->missing[m])] = fresh[m];
+    if (q->pose.upright_only) q->drawing.reset();  // its one roll is scored: the memory serves the next drawing
+}
+
+// The query's new scores (and, unless upright, its drawing) into the memo; its pose turned to its best roll.
+Pose settle(RollQuery* q, double step, RefineMemo* memo, int* scored) {
+    for (int k : q->missing)
+        memo->scores[memo_key(q->pose.azimuth, q->pose.elevation, q->first_roll(step) + k * step)] = q->scores[static_cast<size_t>(k)];
+    *scored += static_cast<int>(q->missing.size());
+    if (!q->missing.empty() && !q->pose.upright_only) memo->drawings[direction_key(q->pose.azimuth, q->pose.elevation)] = q->drawing;
+    Pose pose = q->pose;
+    if (pose.upright_only) {
+        pose.score = q->scores[0];
+        return pose;
     }
     int best = 1;
     for (int k : {0, 2})
-        if (s[static_cast<size_t>(k)] > s[static_cast<size_t>(best)]) best = k;
-    pose->roll = std::remainder(pose->roll + (best - 1) * step, 360.0);
-    pose->score = s[static_cast<size_t>(best)];
+        if (q->scores[static_cast<size_t>(k)] > q->scores[static_cast<size_t>(best)]) best = k;
+    pose.roll = std::remainder(pose.roll + (best - 1) * step, 360.0);
+    pose.score = q->scores[static_cast<size_t>(best)];
+    return pose;
 }
 
 // Pattern search from `pose` at grid size `size`: the direction moves by `step` degrees in azimuth or
 // elevation, the roll follows (or the roll alone moves by `step`); the step halves when no move helps,
-// down to `last_step`.
+// down to `last_step`. With a pool a round's moves are scored at once (the result does not depend on it).
 Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, double step, double last_step,
-            const std::function<bool()>& stopped, int* scored) {
+            const std::function<bool()>& stopped, int* scored, ThreadPool* pool = nullptr) {
     RefineMemo memo;
-    best_of_rolls(scorer, up, &pose, step, size, &memo, scored);
+    {
+        RollQuery first;
+        first.pose = pose;
+        look_up(memo, step, &first);
+        score_query(scorer, up, step, size, &first);
+        pose = settle(&first, step, &memo, scored);
+    }
     for (int round = 0; round < 48 && step >= last_step && !(stopped && stopped()); ++round) {
-        Pose best = pose;
+        std::vector<RollQuery> moved;
         const double moves[5][2] = {{step, 0}, {-step, 0}, {0, step}, {0, -step}, {0, 0}};  // the last: the roll alone
         for (const auto& move : moves) {
             if (pose.upright_only && move[0] == 0 && move[1] == 0) continue;  // its roll stays 0
@@ -490,7 +510,16 @@ Pose refine(const SilhouetteScorer& scorer, MeshUp up, Pose pose, int size, doub
             const double highest = pose.upright_only ? kUprightElevation : 90.0;
             next.elevation = std::clamp(pose.elevation + move[1], -highest, highest);
             if (next.elevation == pose.elevation && move[1] != 0) continue;
-            best_of_rolls(scorer, up, &next, step, size, &memo, scored);
+            moved.emplace_back();
+            moved.back().pose = next;
+            look_up(memo, step, &moved.back());  // the moves' directions differ: none finds another's rolls
+        }
+        const auto score_move = [&](size_t k) { score_query(scorer, up, step, size, &moved[k]); };
+        if (pool) for_each_index(pool, moved.size(), score_move);
+        else for (size_t k = 0; k < moved.size(); ++k) score_move(k);
+        Pose best = pose;
+        for (RollQuery& q : moved) {
+            const Pose next = settle(&q, step, &memo, scored);
             if (next.score > best.score) best = next;
         }
         if (best.score > pose.score) pose = best;
@@ -1022,13 +1051,18 @@ void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOpti
 void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
     const std::vector<ViewCandidate> unpolished = result->preferred;
+    std::vector<size_t> polished;
+    for (size_t k = 0; k < result->preferred.size(); ++k)
+        if (!result->preferred[k].axis_aligned && result->preferred[k].upright) polished.push_back(k);
+    // The threads take a view each, or share the moves of the one view.
+    ThreadPool* const moves_pool = polished.size() == 1 ? options.pool : nullptr;
     std::vector<int> polish_scored(result->preferred.size(), 0);
-    for_each_index(options.pool, result->preferred.size(), [&](size_t k) {
+    for_each_index(moves_pool ? nullptr : options.pool, polished.size(), [&](size_t q) {
+        const size_t k = polished[q];
         ViewCandidate& c = result->preferred[k];
-        if (c.axis_aligned || !c.upright) return;
         const ViewAngles a = view_angles(up, c.view);
         Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
-        pose = refine(scorer, up, pose, scorer.final_size(), 1, 0.25, options.stopped, &polish_scored[k]);
+        pose = refine(scorer, up, pose, scorer.final_size(), 1, 0.25, options.stopped, &polish_scored[k], moves_pool);
         if (pose.score <= c.score) return;
         c.view = pose_view(up, pose);
         c.score = pose.score;
