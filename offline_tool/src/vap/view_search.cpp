@@ -247,18 +247,29 @@ Silhouette rasterise(const std::vector<double>& positions, const std::vector<uin
     if (!(r > 0) || !std::isfinite(r)) return s;
     // Grid coordinates with cell centres at integers.
     const double inv_cell = n / (2 * r);
+    // Each vertex's nearest cell centres on either side, rounded once: a triangle's box of cell centres is
+    // then their minima and maxima (the ceil of a minimum is the minimum of the ceils).
+    struct CellBounds {
+        int ceil_i, floor_i, ceil_j, floor_j;
+    };
+    thread_local std::vector<CellBounds> bounds;
+    bounds.resize(m);
     for (size_t i = 0; i < m; ++i) {
         px[i] = (px[i] - (mx - r)) * inv_cell - 0.5;
         py[i] = (py[i] - (my - r)) * inv_cell - 0.5;
+        bounds[i] = {ceil_int(px[i]), floor_int(px[i]), ceil_int(py[i]), floor_int(py[i])};
     }
     mask.assign(static_cast<size_t>(n) * n, 0);
     int covered_i0 = n, covered_i1 = -1, covered_j0 = n, covered_j1 = -1;  // the box of the cells drawn
     for (size_t t = 0; t + 2 < triangles.size(); t += 3) {
         const uint32_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
-        const double ax = px[a], ay = py[a], bx = px[b], by = py[b], cx = px[c], cy = py[c];
-        const int i0 = std::max(0, ceil_int(std::min({ax, bx, cx}))), i1 = std::min(n - 1, floor_int(std::max({ax, bx, cx})));
-        const int j0 = std::max(0, ceil_int(std::min({ay, by, cy}))), j1 = std::min(n - 1, floor_int(std::max({ay, by, cy})));
+        const CellBounds &ba = bounds[a], &bb = bounds[b], &bc = bounds[c];
+        const int i0 = std::max({0, std::min({ba.ceil_i, bb.ceil_i, bc.ceil_i})});
+        const int i1 = std::min({n - 1, std::max({ba.floor_i, bb.floor_i, bc.floor_i})});
+        const int j0 = std::max({0, std::min({ba.ceil_j, bb.ceil_j, bc.ceil_j})});
+        const int j1 = std::min({n - 1, std::max({ba.floor_j, bb.floor_j, bc.floor_j})});
         if (i0 > i1 || j0 > j1) continue;  // between cell centres
+        const double ax = px[a], ay = py[a], bx = px[b], by = py[b], cx = px[c], cy = py[c];
         const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
         if (area == 0 || (area < 0 && closed[t / 3])) continue;
         covered_i0 = std::min(covered_i0, i0), covered_i1 = std::max(covered_i1, i1);
