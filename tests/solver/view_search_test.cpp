@@ -518,21 +518,40 @@ TEST(ViewSearch, EachViewIsRankedOnce) {
     }
 }
 
+// One thread or two: the same views, scores and counts, on drawings that take each way the stages split
+// their work: a view or a direction a thread, a mirror image's rolls shared (drawn from below, turned), and
+// a lone polished view's moves shared (the knobbed brick drawn upright).
 TEST(ViewSearch, TheResultDoesNotDependOnThreads) {
-    const TestMesh mesh = box(1, 2, 3);
-    const SilhouetteScorer scorer(mesh.positions, mesh.triangles, draw(hull_seen(mesh, view_from_angles(MeshUp::Y, -70, 35, -20)), 200));
-    ViewSearchOptions options;
-    options.directions = 200;
-    const ViewSearchResult alone = search_views(scorer, options);
+    const TestMesh brick = box(1, 2, 3), cup = lathe_cup(), l = prism(kL, 0.5);
+    const TestMesh mug = joined(cup, moved(box(1.2, 0.5, 0.3), 1.4, 1.1, 0));
+    const TestMesh knobbed = joined(brick, moved(box(0.4, 0.6, 0.8), 0.6, 1.0, 1.0));
+    struct Case {
+        const TestMesh* mesh;
+        ViewRotation drawn;
+    };
+    const Case cases[] = {{&brick, view_from_angles(MeshUp::Y, -70, 35, -20)}, {&cup, view_from_angles(MeshUp::Y, 20, 30, 0)},
+                          {&l, view_from_angles(MeshUp::Y, 40, -35, 25)},      {&mug, view_from_angles(MeshUp::Y, -20, -30, 0)},
+                          {&knobbed, view_from_angles(MeshUp::Y, 30, 15, 0)}};
     ThreadPool pool(2);
-    options.pool = &pool;
-    const ViewSearchResult shared = search_views(scorer, options);
-    ASSERT_EQ(alone.ranked.size(), shared.ranked.size());
-    for (size_t k = 0; k < alone.ranked.size(); ++k) {
-        EXPECT_EQ(alone.ranked[k].view, shared.ranked[k].view) << k;
-        EXPECT_EQ(alone.ranked[k].score, shared.ranked[k].score) << k;
+    int lone_polished = 0;
+    for (const Case& c : cases) {
+        const SilhouetteScorer scorer(c.mesh->positions, c.mesh->triangles, draw(hull_seen(*c.mesh, c.drawn), 200));
+        ViewSearchOptions options;
+        const ViewSearchResult alone = search_views(scorer, options);
+        options.pool = &pool;
+        const ViewSearchResult shared = search_views(scorer, options);
+        for (const auto& [a, b] : {std::pair{&alone.ranked, &shared.ranked}, std::pair{&alone.preferred, &shared.preferred}}) {
+            ASSERT_EQ(a->size(), b->size());
+            for (size_t k = 0; k < a->size(); ++k) {
+                EXPECT_EQ((*a)[k].view, (*b)[k].view) << k;
+                EXPECT_EQ((*a)[k].score, (*b)[k].score) << k;
+            }
+        }
+        EXPECT_EQ(alone.views_scored, shared.views_scored);
+        lone_polished += std::count_if(alone.preferred.begin(), alone.preferred.end(),
+                                       [](const ViewCandidate& v) { return v.upright && !v.axis_aligned; }) == 1;
     }
-    EXPECT_EQ(alone.views_scored, shared.views_scored);
+    EXPECT_GT(lone_polished, 0);
 }
 
 TEST(ViewSearch, StoppedAtOnceStillRanksTheAxisAlignedViews) {
