@@ -491,6 +491,35 @@ TEST(ViewSearch, TheChosenUprightViewIsALocalBestOnTheFinalGrid) {
     }
 }
 
+// Every upright view polished on the final grid is a local best there, a pose the search reaches twice (a
+// ranked view and a mirror image, apart by rounding) too, polished once: on the cup and the knobbed brick
+// drawn from below and the mug drawn from the side, each of which reaches one (checked in a build that
+// printed it), no quarter-degree step of a polished view scores higher, and its score is its exact one.
+TEST(ViewSearch, EveryPolishedViewIsALocalBestOnTheFinalGrid) {
+    const TestMesh cup = lathe_cup(), brick = box(1, 2, 3);
+    const TestMesh mug = joined(cup, moved(box(1.2, 0.5, 0.3), 1.4, 1.1, 0));
+    const TestMesh knobbed = joined(brick, moved(box(0.4, 0.6, 0.8), 0.6, 1.0, 1.0));
+    const std::pair<const TestMesh*, ViewRotation> cases[] = {{&cup, view_from_angles(MeshUp::Y, -150, -20, 0)},
+                                                              {&knobbed, view_from_angles(MeshUp::Y, -90, -20, 0)},
+                                                              {&mug, view_from_angles(MeshUp::Y, 90, 10, 0)}};
+    for (const auto& [mesh, drawn] : cases) {
+        const SilhouetteScorer scorer(mesh->positions, mesh->triangles, draw(hull_seen(*mesh, drawn), 200));
+        const ViewSearchResult found = search_views(scorer, {});
+        int polished = 0;
+        for (const ViewCandidate& c : found.preferred) {
+            if (!c.upright || c.axis_aligned) continue;
+            ++polished;
+            EXPECT_DOUBLE_EQ(c.score, scorer.score(c.view, scorer.final_size()));
+            const ViewAngles a = view_angles(MeshUp::Y, c.view);
+            for (const auto& [da, de] : {std::array<double, 2>{0.25, 0}, {-0.25, 0}, {0, 0.25}, {0, -0.25}}) {
+                const ViewRotation step = view_from_angles(MeshUp::Y, a.azimuth + da, a.elevation + de, 0);
+                EXPECT_LE(scorer.score(step, scorer.final_size()), c.score + 1e-12) << a.azimuth << " " << a.elevation << " " << da << " " << de;
+            }
+        }
+        EXPECT_GE(polished, 3);
+    }
+}
+
 // Two seeds refined or polished to one pose, or a view from below whose mirror image from above is a refined
 // view, reach a view twice: on 32 drawings of four meshes the ranking and the preferred views (the near
 // ties the flat state decides between) hold each view once, and every preferred view is in the ranking as
@@ -519,8 +548,9 @@ TEST(ViewSearch, EachViewIsRankedOnce) {
 }
 
 // One thread or two: the same views, scores and counts, on drawings that take each way the stages split
-// their work: a view or a direction a thread, a mirror image's rolls shared (drawn from below, turned), and
-// a lone polished view's moves shared (the knobbed brick drawn upright).
+// their work: a view or a direction a thread, a mirror image's rolls shared (drawn from below, turned), a
+// lone polished view's moves shared (the knobbed brick drawn upright), and three polished views, two a
+// thread and the one left over shared (the knobbed brick drawn from below).
 TEST(ViewSearch, TheResultDoesNotDependOnThreads) {
     const TestMesh brick = box(1, 2, 3), cup = lathe_cup(), l = prism(kL, 0.5);
     const TestMesh mug = joined(cup, moved(box(1.2, 0.5, 0.3), 1.4, 1.1, 0));
@@ -531,9 +561,9 @@ TEST(ViewSearch, TheResultDoesNotDependOnThreads) {
     };
     const Case cases[] = {{&brick, view_from_angles(MeshUp::Y, -70, 35, -20)}, {&cup, view_from_angles(MeshUp::Y, 20, 30, 0)},
                           {&l, view_from_angles(MeshUp::Y, 40, -35, 25)},      {&mug, view_from_angles(MeshUp::Y, -20, -30, 0)},
-                          {&knobbed, view_from_angles(MeshUp::Y, 30, 15, 0)}};
+                          {&knobbed, view_from_angles(MeshUp::Y, 30, 15, 0)},  {&knobbed, view_from_angles(MeshUp::Y, -90, -20, 0)}};
     ThreadPool pool(2);
-    int lone_polished = 0;
+    int lone_polished = 0, left_over = 0;
     for (const Case& c : cases) {
         const SilhouetteScorer scorer(c.mesh->positions, c.mesh->triangles, draw(hull_seen(*c.mesh, c.drawn), 200));
         ViewSearchOptions options;
@@ -548,10 +578,13 @@ TEST(ViewSearch, TheResultDoesNotDependOnThreads) {
             }
         }
         EXPECT_EQ(alone.views_scored, shared.views_scored);
-        lone_polished += std::count_if(alone.preferred.begin(), alone.preferred.end(),
-                                       [](const ViewCandidate& v) { return v.upright && !v.axis_aligned; }) == 1;
+        const auto polished = std::count_if(alone.preferred.begin(), alone.preferred.end(),
+                                            [](const ViewCandidate& v) { return v.upright && !v.axis_aligned; });
+        lone_polished += polished == 1;
+        left_over += polished >= 3 && polished % 2 == 1;
     }
     EXPECT_GT(lone_polished, 0);
+    EXPECT_GT(left_over, 0);
 }
 
 TEST(ViewSearch, StoppedAtOnceStillRanksTheAxisAlignedViews) {

@@ -1058,17 +1058,29 @@ void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOpti
 // Stage 4: the preferred upright views that are not axis-aligned polished on the final grid, kept upright
 // (roll 0: one drawing a step), so that the one written is a local best where it was ranked, not where the
 // refinement's coarser grid put it. A polished view only gains, so it stays preferred. Other views are the
-// ranking's best within the margin already.
+// ranking's best within the margin already. A pose reached twice is polished once.
 void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
     const std::vector<ViewCandidate> unpolished = result->preferred;
     std::vector<size_t> polished;
-    for (size_t k = 0; k < result->preferred.size(); ++k)
-        if (!result->preferred[k].axis_aligned && result->preferred[k].upright) polished.push_back(k);
-    // The threads take a view each, or share the moves of the one view.
-    ThreadPool* const moves_pool = polished.size() == 1 ? options.pool : nullptr;
+    // (k, j): view k is view j's pose reached twice (a ranked view and a mirror image, apart by rounding), polished
+    // once. One pose as the refinement's memo has it: the same direction to a millionth of a degree, roll 0.
+    std::vector<std::pair<size_t, size_t>> reached_twice;
+    std::vector<std::array<long long, 2>> polished_directions;
+    for (size_t k = 0; k < result->preferred.size(); ++k) {
+        const ViewCandidate& c = result->preferred[k];
+        if (c.axis_aligned || !c.upright) continue;
+        const ViewAngles a = view_angles(up, c.view);
+        const auto seen = std::find(polished_directions.begin(), polished_directions.end(), direction_key(a.azimuth, a.elevation));
+        if (seen != polished_directions.end()) {
+            reached_twice.push_back({k, polished[static_cast<size_t>(seen - polished_directions.begin())]});
+            continue;
+        }
+        polished.push_back(k);
+        polished_directions.push_back(direction_key(a.azimuth, a.elevation));
+    }
     std::vector<int> polish_scored(result->preferred.size(), 0);
-    for_each_index(moves_pool ? nullptr : options.pool, polished.size(), [&](size_t q) {
+    const auto polish = [&](size_t q, ThreadPool* moves_pool) {
         const size_t k = polished[q];
         ViewCandidate& c = result->preferred[k];
         const ViewAngles a = view_angles(up, c.view);
@@ -1077,7 +1089,14 @@ void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& o
         if (pose.score <= c.score) return;
         c.view = pose_view(up, pose);
         c.score = pose.score;
-    });
+    };
+    // The threads take a view each while every thread has one; the views left over (fewer than the threads)
+    // share their moves between the threads, one view at a time.
+    const size_t threads = options.pool ? static_cast<size_t>(options.pool->size()) : 1;
+    const size_t each_alone = polished.size() - polished.size() % threads;
+    for_each_index(options.pool, each_alone, [&](size_t q) { polish(q, nullptr); });
+    for (size_t q = each_alone; q < polished.size(); ++q) polish(q, options.pool);
+    for (const auto& [k, j] : reached_twice) result->preferred[k] = result->preferred[j];
     // The ranking shows the polished views too (after the threads: each may match any entry).
     for (size_t k = 0; k < unpolished.size(); ++k)
         for (ViewCandidate& r : result->ranked)
