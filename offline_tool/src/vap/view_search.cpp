@@ -1062,28 +1062,29 @@ void prefer_seen_from_above(const SilhouetteScorer& scorer, const ViewSearchOpti
 void polish_preferred(const SilhouetteScorer& scorer, const ViewSearchOptions& options, ViewSearchResult* result) {
     const MeshUp up = options.mesh_up;
     const std::vector<ViewCandidate> unpolished = result->preferred;
-    std::vector<size_t> polished;
+    // The views polished: their places in `preferred` and their angles there.
+    struct Polished {
+        size_t k;
+        ViewAngles start;
+    };
+    std::vector<Polished> polished;
     // (k, j): view k is view j's pose reached twice (a ranked view and a mirror image, apart by rounding), polished
     // once. One pose as the refinement's memo has it: the same direction to a millionth of a degree, roll 0.
     std::vector<std::pair<size_t, size_t>> reached_twice;
-    std::vector<std::array<long long, 2>> polished_directions;
     for (size_t k = 0; k < result->preferred.size(); ++k) {
         const ViewCandidate& c = result->preferred[k];
         if (c.axis_aligned || !c.upright) continue;
         const ViewAngles a = view_angles(up, c.view);
-        const auto seen = std::find(polished_directions.begin(), polished_directions.end(), direction_key(a.azimuth, a.elevation));
-        if (seen != polished_directions.end()) {
-            reached_twice.push_back({k, polished[static_cast<size_t>(seen - polished_directions.begin())]});
-            continue;
-        }
-        polished.push_back(k);
-        polished_directions.push_back(direction_key(a.azimuth, a.elevation));
+        const auto seen = std::find_if(polished.begin(), polished.end(), [&](const Polished& p) {
+            return direction_key(p.start.azimuth, p.start.elevation) == direction_key(a.azimuth, a.elevation);
+        });
+        if (seen != polished.end()) reached_twice.push_back({k, seen->k});
+        else polished.push_back({k, a});
     }
     std::vector<int> polish_scored(result->preferred.size(), 0);
     const auto polish = [&](size_t q, ThreadPool* moves_pool) {
-        const size_t k = polished[q];
+        const auto& [k, a] = polished[q];
         ViewCandidate& c = result->preferred[k];
-        const ViewAngles a = view_angles(up, c.view);
         Pose pose{a.azimuth, a.elevation, 0.0, c.score, true};
         pose = refine(scorer, up, pose, scorer.final_size(), 1, 0.25, options.stopped, &polish_scored[k], moves_pool);
         if (pose.score <= c.score) return;
